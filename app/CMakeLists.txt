@@ -1,0 +1,23 @@
+# app: the command line (rocketsim-cli) and the desktop program (rocketsim).
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+list(FILTER CLI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(rocketsim_cli_lib STATIC ${CLI_SOURCES})
+target_include_directories(rocketsim_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(rocketsim_cli_lib PUBLIC simcore designer)
+set_target_properties(rocketsim_cli_lib PROPERTIES AUTOMOC OFF)
+if(ROCKETSIM_BUILD_VIZ)
+  target_link_libraries(rocketsim_cli_lib PUBLIC viz)
+  target_compile_definitions(rocketsim_cli_lib PUBLIC ROCKETSIM_HAVE_VIZ=1)
+endif()
+if(ROCKETSIM_WITH_MPI AND MPI_FOUND)
+  target_link_libraries(rocketsim_cli_lib PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(rocketsim_cli_lib PUBLIC ROCKETSIM_HAVE_MPI=1)
+endif()
+
+add_executable(rocketsim-cli ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+target_link_libraries(rocketsim-cli PRIVATE rocketsim_cli_lib)
+set_target_properties(rocketsim-cli PROPERTIES AUTOMOC OFF)
+
+if(ROCKETSIM_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
+  add_subdirectory(gui)
+endif()

@@ -1,0 +1,50 @@
+# Project-wide compiler settings and dependency lookups, kept out of the
+# top-level CMakeLists so that it holds options and add_subdirectory only.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports false -Wmaybe-uninitialized inside std::variant moves.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
+
+if(ROCKETSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tinyxml2 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
+if(ROCKETSIM_BUILD_GUI OR ROCKETSIM_BUILD_TESTS)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets Test Concurrent Charts OpenGL OpenGLWidgets LinguistTools Svg)
+  set(CMAKE_AUTOMOC ON)
+endif()
+
+if(ROCKETSIM_BUILD_VIZ)
+  find_package(VTK REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonColor CommonTransforms
+    FiltersSources FiltersCore FiltersGeneral FiltersModeling FiltersGeometry
+    RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+    RenderingContextOpenGL2 InteractionStyle IOImage ImagingCore)
+endif()
+
+if(ROCKETSIM_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+
+if(ROCKETSIM_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+endif()
+
+# Where tests find their data files, and examples their resources.
+set(ROCKETSIM_TEST_DATA_DIR "${CMAKE_SOURCE_DIR}/tests/data")
+set(ROCKETSIM_RESOURCES_DIR "${CMAKE_SOURCE_DIR}/resources")

@@ -1,0 +1,1 @@
+namespace designer { const char* version() { return "0.1.0"; } }

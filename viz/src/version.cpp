@@ -1,0 +1,1 @@
+namespace viz { const char* version() { return "0.1.0"; } }
