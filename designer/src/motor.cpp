@@ -180,7 +180,9 @@ std::vector<simcore::MotorCurve> parseEng(std::string_view text, const std::stri
             m.name = stripDelaySuffix(tok[0]);
             m.diameter = requireNumber(tok[1], file, headerLine, "diameter") / 1000.0;
             m.length = requireNumber(tok[2], file, headerLine, "length") / 1000.0;
-            parseDelays(tok[3], '-', m, file, headerLine);
+            std::string delays = tok[3];   // a few files separate delays with commas
+            std::replace(delays.begin(), delays.end(), ',', '-');
+            parseDelays(delays, '-', m, file, headerLine);
             const double prop = requireNumber(tok[4], file, headerLine, "propellant mass");
             m.loadedMass = requireNumber(tok[5], file, headerLine, "total mass");
             if (prop < 0.0) throw MotorFileError(file, headerLine, "propellant mass", "negative mass");
