@@ -30,6 +30,9 @@ struct OutputXmlOptions {
     bool longForm = false;                 ///< the original's ShortData = false
     std::string function = "OneStageFlight"; ///< written as <Function>
     double siteEast = 0.0, siteNorth = 0.0;  ///< added to every position
+    /// Written as <Time>; empty by default so that equal runs give
+    /// byte-identical files.
+    std::string timeStamp;
 };
 
 /// Streaming, atomic writer: begin(), addRun() per run, finish().

@@ -1,0 +1,121 @@
+#include "crs_xml_util.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace simcore::crsxml {
+
+std::string readFile(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw InputError(path, 0, "", std::string("cannot open file: ") + std::strerror(errno));
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (in.bad())
+        throw InputError(path, 0, "", "read error");
+    return ss.str();
+}
+
+void parse(tinyxml2::XMLDocument& doc, const std::string& text, const std::string& file)
+{
+    if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+        std::string msg = doc.ErrorStr() ? doc.ErrorStr() : "malformed XML";
+        // tinyxml2's message repeats the line; keep it, it names the construct.
+        throw InputError(file, doc.ErrorLineNum(), "", "malformed XML: " + msg);
+    }
+}
+
+const tinyxml2::XMLElement* root(const tinyxml2::XMLDocument& doc, const char* name, const std::string& file)
+{
+    const tinyxml2::XMLElement* r = doc.RootElement();
+    if (!r)
+        throw InputError(file, 0, name, "no root element (empty file?)");
+    if (std::strcmp(r->Name(), name) != 0)
+        throw InputError(file, r->GetLineNum(), r->Name(),
+                         std::string("unexpected root element; expected <") + name + ">");
+    return r;
+}
+
+const tinyxml2::XMLElement* child(const tinyxml2::XMLElement* parent, const char* name, const std::string& file)
+{
+    const tinyxml2::XMLElement* c = parent->FirstChildElement(name);
+    if (!c)
+        throw InputError(file, parent->GetLineNum(), name,
+                         std::string("missing (required inside <") + parent->Name() + ">)");
+    return c;
+}
+
+std::vector<double> list(const tinyxml2::XMLElement* e, const std::string& file)
+{
+    return parseNumberList(text(e), source(e, file));
+}
+
+double number(const tinyxml2::XMLElement* e, const std::string& file)
+{
+    return parseNumber(text(e), source(e, file));
+}
+
+bool boolean(const tinyxml2::XMLElement* e, const std::string& file)
+{
+    std::string t = text(e);
+    std::string s;
+    for (char c : t)
+        if (c != ' ' && c != '\t' && c != '\n' && c != '\r')
+            s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (s == "true" || s == "1" || s == "yes")
+        return true;
+    if (s == "false" || s == "0" || s == "no")
+        return false;
+    fail(e, file, "expected true or false, got '" + t + "'");
+}
+
+long integer(const tinyxml2::XMLElement* e, const std::string& file)
+{
+    const double v = number(e, file);
+    if (v != static_cast<double>(static_cast<long>(v)) || v < -2e9 || v > 2e9)
+        fail(e, file, "expected an integer, got '" + text(e) + "'");
+    return static_cast<long>(v);
+}
+
+void requireIncreasing(const std::vector<double>& v, const tinyxml2::XMLElement* e, const std::string& file)
+{
+    for (std::size_t i = 1; i < v.size(); ++i)
+        if (!(v[i] > v[i - 1]))
+            fail(e, file, "values must increase strictly: value " + std::to_string(i + 1) + " (" +
+                              formatNumber(v[i]) + ") follows " + formatNumber(v[i - 1]));
+}
+
+void requirePositive(const std::vector<double>& v, const tinyxml2::XMLElement* e, const std::string& file,
+                     bool allowZero)
+{
+    for (std::size_t i = 0; i < v.size(); ++i)
+        if (allowZero ? !(v[i] >= 0.0) : !(v[i] > 0.0))
+            fail(e, file, "value " + std::to_string(i + 1) + " (" + formatNumber(v[i]) + ") must be " +
+                              (allowZero ? "non-negative" : "positive"));
+}
+
+void requireLength(const std::vector<double>& v, std::size_t n, const tinyxml2::XMLElement* e,
+                   const std::string& file, const std::string& refName)
+{
+    if (v.size() != n)
+        fail(e, file, "has " + std::to_string(v.size()) + " values but <" + refName + "> has " +
+                          std::to_string(n));
+}
+
+std::string escape(const std::string& s)
+{
+    std::string r;
+    r.reserve(s.size());
+    for (char c : s) {
+        if (c == '&') r += "&amp;";
+        else if (c == '<') r += "&lt;";
+        else if (c == '>') r += "&gt;";
+        else r += c;
+    }
+    return r;
+}
+
+} // namespace simcore::crsxml
