@@ -132,7 +132,12 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
     }
 
     const auto wall0 = std::chrono::steady_clock::now();
-    const long n = opt.runs;
+    // The slice [first, last) of the ensemble this call flies (all runs by
+    // default, a block of them for an MPI rank or a shard); run i keeps its
+    // draws from (seed, i) whatever the slice.
+    const long first = std::clamp<long>(opt.runBegin, 0, opt.runs);
+    const long last = opt.runEnd < 0 ? opt.runs : std::clamp<long>(opt.runEnd, first, opt.runs);
+    const long n = last - first;
     int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency());
     threads = std::clamp<long>(threads, 1, std::max<long>(1, n));
 
@@ -163,7 +168,7 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
     std::mutex streamMutex;
     std::condition_variable streamCv;
     std::map<long, std::optional<std::pair<SampledInputs, FlightResult>>> pending;
-    long nextEmit = 0;
+    long nextEmit = first;
     auto emitReady = [&]() {
         // caller holds streamMutex
         for (auto it = pending.find(nextEmit); it != pending.end(); it = pending.find(nextEmit)) {
@@ -179,8 +184,8 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
 
     auto worker = [&]() {
         for (;;) {
-            const long i = nextRun.fetch_add(1);
-            if (i >= n)
+            const long i = first + nextRun.fetch_add(1);
+            if (i >= last)
                 return;
             if (opt.onFlight) {
                 // Bounded window: do not run ahead of the writer.
@@ -202,7 +207,7 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
                     fr.failureReason = std::string("exception: ") + e.what();
                 }
                 if (fr.status != FlightStatus::Cancelled) {
-                    RunRecord& r = records[static_cast<std::size_t>(i)];
+                    RunRecord& r = records[static_cast<std::size_t>(i - first)];
                     r.run = static_cast<int>(i);
                     r.status = fr.status;
                     r.failureReason = fr.failureReason;
@@ -226,7 +231,7 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
                             r.tracks.push_back(std::move(t));
                         }
                     }
-                    finished[static_cast<std::size_t>(i)] = 1;
+                    finished[static_cast<std::size_t>(i - first)] = 1;
                     const long d = done.fetch_add(1) + 1;
                     if (opt.progress) {
                         std::lock_guard lk(progressMutex);

@@ -36,6 +36,10 @@ using FlightFunction = std::function<FlightResult(const SimulationCase&, const F
 
 struct EnsembleOptions {
     long runs = 100;                    ///< total runs including the nominal run 0
+    /// Fly only runs [runBegin, runEnd) of the `runs` (runEnd < 0: to the
+    /// end), each with the same draws as in the whole ensemble: the slice of
+    /// an MPI rank or a shard. onFlight then starts at run runBegin.
+    long runBegin = 0, runEnd = -1;
     std::uint64_t seed = 1;             ///< master seed
     int threads = 0;                    ///< 0 = all hardware threads
     bool keepTracks = true;             ///< keep the compact resampled tracks for the statistics
