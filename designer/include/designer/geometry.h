@@ -47,6 +47,7 @@ struct FinGeometry {
     double rootChord = 0.0;
     double tipChord = 0.0;
     double midChordSweep = 0.0;  ///< rad, sweep of the mid-chord line (Barrowman)
+    double leadingEdgeSweep = 0.0; ///< rad, root leading edge to tip leading edge
     double macLength = 0.0;      ///< mean aerodynamic chord, m
     double macLead = 0.0;        ///< x of the MAC leading edge from the root leading edge
     double macSpanPos = 0.0;     ///< y of the MAC from the root

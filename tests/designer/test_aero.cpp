@@ -1,0 +1,176 @@
+// Barrowman normal-force slope, centre of pressure and drag build-up of a
+// simple ogive - tube - three-fin rocket against Barrowman's equations
+// written out by hand.
+#include <QtTest>
+
+#include <cmath>
+
+#include "designer/aero.h"
+#include "designer/components.h"
+#include "designer/geometry.h"
+
+using namespace designer;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// Nose: tangent ogive 150 mm x 25 mm (fineness 6). Tube: 450 mm. Fins: three
+// trapezoids root 70, tip 35, span 50, sweep 35 mm, at the tube's aft end.
+Rocket simpleRocket(FinCrossSection cs = FinCrossSection::Square)
+{
+    Rocket r = makeEmptyRocket();
+    Component nose = makeComponent(ComponentKind::NoseCone);
+    auto& n = std::get<NoseCone>(nose.data);
+    n.shape = NoseShape::Ogive; n.shapeParameter = 1.0; n.length = 0.15; n.baseRadius = 0.0125;
+    Component tube = makeComponent(ComponentKind::BodyTube);
+    auto& b = std::get<BodyTube>(tube.data);
+    b.length = 0.45; b.outerRadius = 0.0125; b.thickness = 0.0005;
+    Component fins = makeComponent(ComponentKind::TrapezoidalFinSet);
+    auto& f = std::get<TrapezoidalFinSet>(fins.data);
+    f.fins.count = 3; f.fins.thickness = 0.003; f.fins.crossSection = cs;
+    f.rootChord = 0.07; f.tipChord = 0.035; f.span = 0.05; f.sweepLength = 0.035;
+    fins.placement = {AxialMethod::Bottom, 0.0};
+    tube.children.push_back(fins);
+    r.stages[0].components = {nose, tube};
+    normaliseIds(r);
+    return r;
+}
+} // namespace
+
+class TestAero : public QObject {
+    Q_OBJECT
+private slots:
+    void barrowmanByHand()
+    {
+        const Rocket r = simpleRocket();
+        AeroConditions c;
+        c.mach = 0.0;
+        const AeroResult a = computeAero(r, c);
+
+        // Hand calculation (Barrowman 1967, subsonic, incompressible).
+        const double d = 0.025, R = d / 2, Ln = 0.15;
+        const double cnaNose = 2.0;
+        const double xNose = 0.466 * Ln;
+        const double cr = 0.07, ct = 0.035, s = 0.05, xr = 0.035, N = 3;
+        const double xb = 0.15 + 0.45 - cr;                 // fin root leading edge
+        const double lm = std::sqrt(s * s + std::pow(xr + ct / 2 - cr / 2, 2)); // mid-chord line
+        const double kfb = 1 + R / (s + R);
+        const double cnaFins = kfb * 4 * N * std::pow(s / d, 2) / (1 + std::sqrt(1 + std::pow(2 * lm / (cr + ct), 2)));
+        const double xFins = xb + xr * (cr + 2 * ct) / (3 * (cr + ct)) + (cr + ct - cr * ct / (cr + ct)) / 6;
+        const double cna = cnaNose + cnaFins;
+        const double xcp = (cnaNose * xNose + cnaFins * xFins) / cna;
+
+        // The hand figure itself: 1.2 x 48 / (1 + sqrt(1 + 1.0090^2)) = 23.796.
+        QVERIFY2(std::fabs(cnaFins - 23.796) < 0.001, qPrintable(QString::number(cnaFins)));
+        QCOMPARE_LE(std::fabs(a.cna - cna), 1e-3 * cna);
+        // The nose CP by the volume formula (L A - V)/A is 0.4656 L for a
+        // fineness-6 tangent ogive; Barrowman's rounded 0.466 L is within 0.1 %.
+        QCOMPARE_LE(std::fabs(a.cp - xcp), 0.001 * Ln + 1e-4);
+        QCOMPARE(a.components.size(), std::size_t(3));
+        QCOMPARE_LE(std::fabs(a.components[0].cna - 2.0), 1e-9);
+        QCOMPARE_LE(std::fabs(a.components[0].cp - xNose), 0.001 * Ln);
+        QCOMPARE_LE(std::fabs(a.components[1].cna), 1e-12);   // tube: no lift at zero alpha
+        QCOMPARE_LE(std::fabs(a.components[2].cna - cnaFins), 1e-3 * cnaFins);
+        QCOMPARE_LE(std::fabs(a.components[2].cp - xFins), 1e-6);
+        QCOMPARE_LE(std::fabs(a.refDiameter - d), 1e-12);
+        QCOMPARE_LE(std::fabs(a.refLength - 0.6), 1e-12);
+    }
+
+    void compressibilityAndSupersonic()
+    {
+        const Rocket r = simpleRocket();
+        AeroConditions c;
+        c.mach = 0.0;
+        const double fin0 = computeAero(r, c).components[2].cna;
+        c.mach = 0.8;
+        const double fin08 = computeAero(r, c).components[2].cna;
+        // Prandtl-Glauert in the Diederich formula: slope grows with Mach.
+        QVERIFY(fin08 > fin0 * 1.05);
+        c.mach = 2.0;
+        const AeroResult s = computeAero(r, c);
+        // Linear supersonic theory: 4/beta per fin area, tip-loss corrected.
+        const double beta = std::sqrt(3.0);
+        const double area = 0.05 * (0.07 + 0.035) / 2, aref = kPi * 0.0125 * 0.0125;
+        const double ar = 2 * 0.05 * 0.05 / area;
+        const double expected = 4 / beta * (1 - 1 / (2 * ar * beta)) * area / aref * 1.5 * (1 + 0.0125 / 0.0625);
+        QCOMPARE_LE(std::fabs(s.components[2].cna - expected), 1e-9 * expected);
+        // CP moves aft on the fins at supersonic speed.
+        c.mach = 0.0;
+        QVERIFY(s.components[2].cp > computeAero(r, c).components[2].cp);
+    }
+
+    void bodyLiftAtAngleOfAttack()
+    {
+        const Rocket r = simpleRocket();
+        AeroConditions c;
+        c.alpha = 0.1;
+        const AeroResult a = computeAero(r, c);
+        // Tube: 1.1 (planform / Aref) sin^2(alpha) / alpha.
+        const double plan = 0.025 * 0.45, aref = kPi * 0.0125 * 0.0125;
+        const double expected = 1.1 * plan / aref * std::sin(0.1) * std::sin(0.1) / 0.1;
+        QCOMPARE_LE(std::fabs(a.components[1].cna - expected), 1e-6 * expected);
+        QCOMPARE_LE(std::fabs(a.components[1].cp - (0.15 + 0.225)), 1e-6);
+        QVERIFY(a.cd > a.cdZeroAlpha);
+    }
+
+    void skinFrictionFormulas()
+    {
+        // Turbulent 1/(1.5 ln Re - 5.6)^2 times 1 - 0.1 M^2, smooth surface.
+        const double re = 3e6;
+        QCOMPARE_LE(std::fabs(skinFriction(re, 0.0, 0.0, 1.0) - 1 / std::pow(1.5 * std::log(re) - 5.6, 2)), 1e-12);
+        QCOMPARE_LE(std::fabs(skinFriction(re, 0.5, 0.0, 1.0) - 0.975 / std::pow(1.5 * std::log(re) - 5.6, 2)), 1e-12);
+        // Laminar (perfect finish) 1.328/sqrt(Re).
+        QCOMPARE_LE(std::fabs(skinFriction(2e5, 0.0, 0.0, 1.0, true) - 1.328 / std::sqrt(2e5)), 1e-12);
+        // Roughness-limited: 0.032 (Rs/L)^0.2 dominates at high Re.
+        QCOMPARE_LE(std::fabs(skinFriction(1e9, 0.0, 200e-6, 1.0) - 0.032 * std::pow(200e-6, 0.2)), 1e-12);
+        QCOMPARE_LE(std::fabs(baseDrag(0.5) - (0.12 + 0.13 * 0.25)), 1e-12);
+        QCOMPARE_LE(std::fabs(baseDrag(2.0) - 0.125), 1e-12);
+        QCOMPARE_LE(std::fabs(stagnationDrag(0.0) - 0.85), 1e-12);
+    }
+
+    void dragBuildUp()
+    {
+        const Rocket r = simpleRocket();
+        AeroConditions c;
+        c.mach = 0.3;
+        const AeroResult a = computeAero(r, c);
+        // Friction of the body by hand: cf x wetted x (1 + 1/(2 f)) / Aref.
+        const double L = 0.6, re = 0.3 * 340.294 * L / 1.4607e-5;
+        const double cf = skinFriction(re, 0.3, 60e-6, L);
+        const double aref = kPi * 0.0125 * 0.0125;
+        const double tubeWet = 2 * kPi * 0.0125 * 0.45;
+        QCOMPARE_LE(std::fabs(a.components[1].cdFriction - cf * tubeWet * (1 + 1 / (2 * 24.0)) / aref), 1e-9);
+        // Fins: cf (1 + 2 t / MAC) x both sides x count.
+        const double mac = 2.0 / 3 * (0.07 + 0.035 - 0.07 * 0.035 / 0.105);
+        const double finWet = 2 * 0.05 * 0.105 / 2 * 3;
+        QCOMPARE_LE(std::fabs(a.components[2].cdFriction - cf * (1 + 2 * 0.003 / mac) * finWet / aref), 1e-9);
+        // Base: 0.12 + 0.13 M^2 on the full base.
+        QVERIFY(std::fabs(a.cdBase - (0.12 + 0.13 * 0.09)) < 1e-9);
+        // Square fin edges: stagnation cos^2(sweep) on the leading edge plus
+        // base drag on the trailing edge, on span x thickness x count.
+        const double gle = std::atan(0.035 / 0.05);
+        const double edges = (stagnationDrag(0.3) * std::pow(std::cos(gle), 2) + baseDrag(0.3)) * 0.05 * 0.003 * 3 / aref;
+        QCOMPARE_LE(std::fabs(a.components[2].cdPressure - edges), 1e-3 * edges);
+        // The ogive is tangent to the tube: no subsonic nose pressure drag.
+        QCOMPARE_LE(std::fabs(a.components[0].cdPressure), 1e-4);
+        // Airfoiled fins have less edge drag than square ones.
+        const AeroResult af = computeAero(simpleRocket(FinCrossSection::Airfoil), c);
+        QVERIFY(af.components[2].cdPressure < a.components[2].cdPressure);
+        // Supersonic base drag 0.25/M.
+        c.mach = 2.0;
+        QVERIFY(std::fabs(computeAero(r, c).cdBase - 0.125) < 1e-9);
+    }
+
+    void dragOverride()
+    {
+        Rocket r = simpleRocket();
+        r.dragOverride.enabled = true;
+        r.dragOverride.cdPowerOff = simcore::Table1D({0.0, 1.0}, {0.4, 0.6});
+        AeroConditions c;
+        c.mach = 0.5;
+        QCOMPARE_LE(std::fabs(computeAero(r, c).cdZeroAlpha - 0.5), 1e-12);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestAero)
+#include "test_aero.moc"
