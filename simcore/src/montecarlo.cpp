@@ -24,6 +24,20 @@ FlightResult simulateFlight(const SimulationCase& sc, const FlightOptions& opt) 
 
 namespace simcore {
 
+namespace {
+
+FlightFunction defaultFlightFunction()
+{
+    using Fn = FlightResult (*)(const SimulationCase&, const FlightOptions&);
+    // Read the (possibly weak, unresolved) address at run time.
+    volatile Fn core = &simulateFlight;
+    if (core == nullptr)
+        throw std::runtime_error("Monte Carlo: no flight core linked (simulateFlight missing)");
+    return [](const SimulationCase& c, const FlightOptions& o) { return simulateFlight(c, o); };
+}
+
+} // namespace
+
 SampledInputs sampleRunInputs(const UncertaintySpec& u, const SimulationCase& sc, std::uint64_t seed, long run)
 {
     if (run == 0)
@@ -122,14 +136,7 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
 {
     if (opt.runs < 1)
         throw std::invalid_argument("Monte Carlo: the number of runs must be at least 1");
-    FlightFunction fly = opt.flight;
-    if (!fly) {
-#if defined(__GNUC__)
-        if (!&simulateFlight)
-            throw std::runtime_error("Monte Carlo: no flight core linked (simulateFlight missing)");
-#endif
-        fly = [](const SimulationCase& c, const FlightOptions& o) { return simulateFlight(c, o); };
-    }
+    const FlightFunction fly = opt.flight ? opt.flight : defaultFlightFunction();
 
     const auto wall0 = std::chrono::steady_clock::now();
     // The slice [first, last) of the ensemble this call flies (all runs by

@@ -1,0 +1,282 @@
+// The Monte Carlo engine with a stand-in flight function (an analytic
+// trajectory that depends on the dispersion), so the tests check the engine
+// itself: reproducibility for any thread count, nominal run 0, ordered
+// streaming, cancellation, failed runs, compact tracks.
+#include <QtTest>
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include "simcore/montecarlo.h"
+#include "simcore/rng.h"
+
+using namespace simcore;
+
+namespace {
+
+/// A parabolic flight: apogee 1000 m x thrustScale / cdScale at t = 10 s,
+/// drift east by the declination delta; phase 0 up, 1 down. Fails when
+/// cdScale > failAbove (non-finite state, as the core would report).
+FlightResult fakeFlight(const SimulationCase&, const FlightOptions& o, double failAbove = 1e9, int sleepMicros = 0)
+{
+    const Dispersion& d = o.dispersion;
+    FlightResult r;
+    if (sleepMicros > 0)
+        std::this_thread::sleep_for(std::chrono::microseconds(sleepMicros));
+    if (o.cancel && o.cancel->load()) {
+        r.status = FlightStatus::Cancelled;
+        return r;
+    }
+    if (d.cdScale > failAbove) {
+        r.status = FlightStatus::Failed;
+        r.failureReason = "non-finite state at t = 3.2 s";
+        return r;
+    }
+    const double top = 1000.0 * d.thrustScale / d.cdScale;
+    BodyResult b;
+    b.name = "SingleStage";
+    double dist = 0.0;
+    Eigen::Vector3d prev = Eigen::Vector3d::Zero();
+    for (int i = 0; i <= 200; ++i) {
+        TrajectorySample s;
+        s.time = 0.1 * i;
+        const double x = (s.time - 10.0) / 10.0;
+        s.position = Eigen::Vector3d(d.declinationDeltaDeg * s.time, 2.0 * s.time, top * (1.0 - x * x));
+        dist += (s.position - prev).norm();
+        prev = s.position;
+        s.distance = dist;
+        s.phase = s.time >= 10.0 ? 1 : 0;
+        b.samples.push_back(s);
+    }
+    b.landed = true;
+    b.landingTime = 20.0;
+    b.landingPosition = b.samples.back().position;
+    r.summary.apogee = top;
+    r.summary.apogeeTime = 10.0;
+    r.summary.landingTime = 20.0;
+    r.summary.landingEast = b.landingPosition.x();
+    r.summary.landingNorth = b.landingPosition.y();
+    r.events.push_back({EventKind::Apogee, 10.0, 0, "", Eigen::Vector3d(0, 0, top)});
+    r.bodies.push_back(std::move(b));
+    return r;
+}
+
+UncertaintySpec spec()
+{
+    UncertaintySpec u = UncertaintySpec::none();
+    u.cd = NormalInput(0.2);
+    u.thrust = NormalInput(0.05);
+    u.declinationDeg = NormalInput(1.0);
+    return u;
+}
+
+bool sameRecord(const RunRecord& a, const RunRecord& b)
+{
+    if (a.run != b.run || a.status != b.status || a.failureReason != b.failureReason)
+        return false;
+    if (a.inputs.cd != b.inputs.cd || a.inputs.thrust != b.inputs.thrust || a.inputs.declinationDeg != b.inputs.declinationDeg)
+        return false;
+    if (a.summary.apogee != b.summary.apogee || a.summary.landingEast != b.summary.landingEast)
+        return false;
+    if (a.tracks.size() != b.tracks.size())
+        return false;
+    for (std::size_t t = 0; t < a.tracks.size(); ++t) {
+        const auto& p = a.tracks[t].points;
+        const auto& q = b.tracks[t].points;
+        if (p.size() != q.size())
+            return false;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (p[i].east != q[i].east || p[i].north != q[i].north || p[i].altitude != q[i].altitude
+                || p[i].time != q[i].time || p[i].phase != q[i].phase)
+                return false;
+    }
+    return true;
+}
+
+} // namespace
+
+class TestMonteCarlo : public QObject {
+    Q_OBJECT
+private slots:
+    void nominalRunHasNoDispersion()
+    {
+        EnsembleOptions o;
+        o.runs = 20;
+        o.threads = 2;
+        o.flight = [](const SimulationCase& c, const FlightOptions& f) { return fakeFlight(c, f); };
+        const EnsembleResult r = runMonteCarlo(SimulationCase{}, spec(), o);
+        QCOMPARE(r.completed, 20L);
+        QVERIFY(!r.cancelled);
+        QCOMPARE(r.runs.front().run, 0);
+        QCOMPARE(r.runs.front().summary.apogee, 1000.0);
+        QCOMPARE(r.runs.front().inputs.cd, 1.0);
+        QVERIFY(r.runs[1].inputs.cd != 1.0);
+        // The runs' apogees are the dispersed ones: 1000 thrust / cd.
+        for (const RunRecord& rec : r.runs)
+            QVERIFY(std::fabs(rec.summary.apogee - 1000.0 * rec.inputs.thrust / rec.inputs.cd) < 1e-9);
+        QCOMPARE(r.nominal(), &r.runs.front());
+    }
+
+    void bitIdenticalForAnyThreadCount()
+    {
+        EnsembleOptions o;
+        o.runs = 57;
+        o.seed = 123456789;
+        // Random delays scramble the completion order between threads.
+        o.flight = [](const SimulationCase& c, const FlightOptions& f) {
+            Rng jitter(static_cast<std::uint64_t>(f.dispersion.cdScale * 1e9), 0);
+            return fakeFlight(c, f, 1e9, static_cast<int>(jitter.uniform() * 2000));
+        };
+        std::vector<EnsembleResult> res;
+        for (int t : {1, 2, 3}) {
+            o.threads = t;
+            res.push_back(runMonteCarlo(SimulationCase{}, spec(), o));
+            QCOMPARE(res.back().threads, t);
+        }
+        for (int k = 1; k < 3; ++k) {
+            QCOMPARE(res[k].runs.size(), res[0].runs.size());
+            for (std::size_t i = 0; i < res[0].runs.size(); ++i)
+                QVERIFY2(sameRecord(res[0].runs[i], res[k].runs[i]), qPrintable(QString("run %1").arg(i)));
+        }
+        // Another seed gives other draws.
+        o.seed = 987654321;
+        const EnsembleResult other = runMonteCarlo(SimulationCase{}, spec(), o);
+        QVERIFY(other.runs[5].inputs.cd != res[0].runs[5].inputs.cd);
+        // Run i's inputs do not depend on the ensemble size.
+        EnsembleOptions small = o;
+        small.seed = 123456789;
+        small.runs = 10;
+        const EnsembleResult s = runMonteCarlo(SimulationCase{}, spec(), small);
+        QVERIFY(sameRecord(s.runs[9], res[0].runs[9]));
+    }
+
+    void streamsInRunOrderWithBoundedWindow()
+    {
+        EnsembleOptions o;
+        o.runs = 40;
+        o.threads = 3;
+        o.reorderWindow = 4;
+        o.keepTracks = false;
+        o.flight = [](const SimulationCase& c, const FlightOptions& f) {
+            Rng jitter(static_cast<std::uint64_t>(f.dispersion.thrustScale * 1e9), 0);
+            return fakeFlight(c, f, 1e9, static_cast<int>(jitter.uniform() * 3000));
+        };
+        std::vector<int> order;
+        std::mutex m;
+        o.onFlight = [&](int run, const SampledInputs& in, const FlightResult& fr) {
+            std::lock_guard lk(m);
+            order.push_back(run);
+            // The full result is passed: every sample, and the inputs drawn.
+            QCOMPARE(fr.bodies.front().samples.size(), std::size_t(201));
+            QVERIFY(std::fabs(fr.summary.apogee - 1000.0 * in.thrust / in.cd) < 1e-9);
+        };
+        const EnsembleResult r = runMonteCarlo(SimulationCase{}, spec(), o);
+        QCOMPARE(order.size(), std::size_t(40));
+        for (int i = 0; i < 40; ++i)
+            QCOMPARE(order[static_cast<std::size_t>(i)], i);
+        QVERIFY(r.runs.front().tracks.empty()); // keepTracks = false
+    }
+
+    void failedRunsAreRecordedWithTheirReason()
+    {
+        EnsembleOptions o;
+        o.runs = 200;
+        o.threads = 2;
+        o.flight = [](const SimulationCase& c, const FlightOptions& f) {
+            if (f.dispersion.cdScale < 0.7)
+                throw std::runtime_error("table lookup failed");
+            return fakeFlight(c, f, 1.2);
+        };
+        const EnsembleResult r = runMonteCarlo(SimulationCase{}, spec(), o);
+        QCOMPARE(r.completed, 200L);
+        QVERIFY(!r.cancelled);
+        long failed = 0, thrown = 0;
+        for (const RunRecord& rec : r.runs) {
+            const bool shouldFail = rec.inputs.cd > 1.2 || rec.inputs.cd < 0.7;
+            QCOMPARE(rec.status == FlightStatus::Failed, shouldFail);
+            if (rec.inputs.cd > 1.2)
+                QCOMPARE(rec.failureReason, std::string("non-finite state at t = 3.2 s"));
+            if (rec.inputs.cd < 0.7) {
+                QVERIFY(rec.failureReason.find("table lookup failed") != std::string::npos);
+                ++thrown;
+            }
+            failed += shouldFail;
+            if (!rec.ok())
+                QVERIFY(rec.tracks.empty());
+        }
+        QCOMPARE(r.failed, failed);
+        QVERIFY(failed > 20 && thrown > 0); // N(1, 0.2): about 16 % above 1.2, 7 % below 0.7
+        // Failed runs are excluded from the statistics' track set.
+        QCOMPARE(static_cast<long>(r.trackSet().tracks.size()), r.completed - r.failed);
+    }
+
+    void cancelKeepsFinishedRuns()
+    {
+        std::atomic<bool> cancel{false};
+        EnsembleOptions o;
+        o.runs = 1000;
+        o.threads = 2;
+        o.cancel = &cancel;
+        o.flight = [](const SimulationCase& c, const FlightOptions& f) { return fakeFlight(c, f, 1e9, 200); };
+        long lastDone = 0;
+        o.progress = [&](long done, long total) {
+            QCOMPARE(total, 1000L);
+            lastDone = std::max(lastDone, done);
+            if (done >= 25)
+                cancel = true;
+        };
+        std::vector<int> streamed;
+        o.onFlight = [&](int run, const SampledInputs&, const FlightResult&) { streamed.push_back(run); };
+        const EnsembleResult r = runMonteCarlo(SimulationCase{}, spec(), o);
+        QVERIFY(r.cancelled);
+        QVERIFY(r.completed >= 25 && r.completed < 1000);
+        QCOMPARE(static_cast<long>(r.runs.size()), r.completed);
+        QCOMPARE(lastDone, r.completed);
+        QCOMPARE(static_cast<long>(streamed.size()), r.completed);
+        for (std::size_t i = 1; i < streamed.size(); ++i)
+            QVERIFY(streamed[i] > streamed[i - 1]);
+        for (std::size_t i = 1; i < r.runs.size(); ++i)
+            QVERIFY(r.runs[i].run > r.runs[i - 1].run);
+    }
+
+    void compactTracksKeepPhaseBoundaries()
+    {
+        FlightOptions fo;
+        const FlightResult fr = fakeFlight(SimulationCase{}, fo);
+        const Track t = compactTrack(fr.bodies.front(), 3, 11);
+        QCOMPARE(t.run, 3);
+        QCOMPARE(t.stage, std::string("SingleStage"));
+        QCOMPARE(t.points.size(), std::size_t(21)); // 10 + 11: the boundary point is shared
+        QCOMPARE(t.points.front().time, 0.0);
+        QCOMPARE(t.points[10].time, 10.0);           // phase change (apogee) exactly
+        QCOMPARE(t.points[10].phase, 1);
+        QCOMPARE(t.points[9].phase, 0);
+        QVERIFY(std::fabs(t.points[10].altitude - 1000.0) < 1e-9);
+        QCOMPARE(t.points.back().time, 20.0);
+        QVERIFY(std::fabs(t.points[5].altitude - 1000.0 * (1 - 0.25)) < 1e-9); // t = 5: x = -0.5
+    }
+
+    void siteOffsetAndOptions()
+    {
+        SimulationCase sc;
+        sc.site.east = 100.0;
+        sc.site.north = -50.0;
+        EnsembleOptions o;
+        o.runs = 3;
+        o.pointsPerPhase = 5;
+        o.flight = [](const SimulationCase& c, const FlightOptions& f) { return fakeFlight(c, f); };
+        const EnsembleResult r = runMonteCarlo(sc, UncertaintySpec::none(), o);
+        const Track& t = r.runs.front().tracks.front();
+        QCOMPARE(t.points.size(), std::size_t(9));
+        QCOMPARE(t.points.front().east, 100.0);      // offset like the CSV export
+        QCOMPARE(t.points.front().north, -50.0);
+        o.runs = 0;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, runMonteCarlo(sc, UncertaintySpec::none(), o));
+        QVERIFY(peakRssBytes() > 0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestMonteCarlo)
+#include "test_montecarlo.moc"
