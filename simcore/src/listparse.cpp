@@ -136,7 +136,7 @@ std::vector<std::vector<double>> parseNumberTable(std::string_view text, const L
         const std::string_view row = text.substr(start, semi - start);
         if (trim(row).empty()) {
             if (!last)
-                throw InputError(src.file, lineAt(text, start, src), src.element,
+                throw InputError(src.file, lineAt(text, semi, src), src.element,
                                  "empty row " + std::to_string(rows.size() + 1));
         } else {
             std::vector<double> r;
@@ -168,11 +168,24 @@ double parseNumber(std::string_view text, const ListSource& src)
     return v;
 }
 
+namespace {
+
+// Shortest exact text; whole numbers below 1e15 in plain digits ("1000000",
+// not "1e+06"), as the original's writers did.
+char* writeNumber(char* buf, char* end, double v)
+{
+    if (v == std::floor(v) && std::abs(v) < 1e15)
+        return std::to_chars(buf, end, v, std::chars_format::fixed).ptr;
+    return std::to_chars(buf, end, v).ptr;
+}
+
+} // namespace
+
 std::string formatNumber(double v)
 {
     char buf[64];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
+    char* e = writeNumber(buf, buf + sizeof buf, v);
+    return std::string(buf, e);
 }
 
 std::string formatNumberList(const std::vector<double>& v)
@@ -183,8 +196,7 @@ std::string formatNumberList(const std::vector<double>& v)
     for (std::size_t i = 0; i < v.size(); ++i) {
         if (i)
             s += ", ";
-        auto r = std::to_chars(buf, buf + sizeof buf, v[i]);
-        s.append(buf, r.ptr);
+        s.append(buf, writeNumber(buf, buf + sizeof buf, v[i]));
     }
     s += ';';
     return s;
