@@ -1,14 +1,114 @@
+// 'rocketsim-cli merge SHARD... [--summary F.json] [--csv F] [--xml F]':
+// join the shard files of 'run --shard K/M --out-shard F' into what the
+// plain 'run' writes. The shards are read and checked (one ensemble, every
+// shard once); the input they name is re-read (and its digest checked) and
+// the Monte Carlo branch of 'run' is re-entered with the shards as its
+// source, so the summary comes from the same code as a single process's.
 #include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
 
+#include "args.h"
 #include "commands.h"
+#include "run_context.h"
+#include "shard_distribution.h"
+#include "simcore/shard_io.h"
 
 namespace cli {
 
-// Placeholder until the 'merge' command is implemented.
-int cmdMerge(const Args&)
+namespace {
+
+void mergeUsage()
 {
-    std::fputs("rocketsim-cli merge: not implemented yet\n", stderr);
-    return 2;
+    std::fputs("Usage: rocketsim-cli merge SHARD... [--summary F.json] [--csv F] [--xml F] [--input PATH]\n"
+               "  Join the shard files written by 'run ... --runs N --shard K/M --out-shard F'.\n"
+               "  Every shard 1..M must be given once; they must come from the same input,\n"
+               "  uncertainty, options, seed and N. The result equals the plain run's.\n"
+               "  --input PATH  read the input from PATH instead of the path stored in the\n"
+               "                shards (its digest must match)\n"
+               "Exit status: 0 merged, 1 the ensemble is incomplete, 2 bad usage or a missing,\n"
+               "duplicated, damaged or mismatched shard (named on stderr).\n",
+               stderr);
+}
+
+// Clears the registered source however cmdMerge leaves.
+struct MergeSourceGuard {
+    explicit MergeSourceGuard(const MergeSource* s) { setMergeSource(s); }
+    ~MergeSourceGuard() { setMergeSource(nullptr); }
+};
+
+} // namespace
+
+int cmdMerge(const Args& argv)
+{
+    for (const auto& a : argv)
+        if (a == "--help" || a == "-h") {
+            mergeUsage();
+            return 0;
+        }
+    const ParsedArgs args = parseArgs(argv, {"summary", "csv", "xml", "input", "threads"});
+    if (args.positional.empty()) {
+        mergeUsage();
+        return 2;
+    }
+
+    MergeSource source;
+    bool bad = false;
+    for (const std::string& path : args.positional) {
+        try {
+            source.shards.push_back(simcore::readShardFile(path));
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "rocketsim-cli merge: %s\n", e.what());
+            bad = true;
+        }
+    }
+    if (bad)
+        return 2;
+    const std::vector<std::string> problems = checkShards(source.shards, args.has("csv"), args.has("xml"));
+    if (!problems.empty()) {
+        for (const auto& p : problems)
+            std::fprintf(stderr, "rocketsim-cli merge: %s\n", p.c_str());
+        return 2;
+    }
+
+    // The run's own options, with this command's outputs instead of its.
+    const simcore::ShardHeader& h = source.shards.front().header;
+    ParsedArgs runArgs;
+    if (const simcore::Json* a = h.context.find("args")) {
+        if (const simcore::Json* v = a->find("values"); v && v->isObject())
+            for (const auto& [k, val] : v->toObject())
+                if (val.isString())
+                    runArgs.values[k] = val.toString();
+        if (const simcore::Json* f = a->find("flags"); f && f->isArray())
+            for (const auto& val : f->toArray())
+                if (val.isString())
+                    runArgs.flags.insert(val.toString());
+    }
+    for (const char* k : {"shard", "out-shard", "summary", "csv", "xml"})
+        runArgs.values.erase(k);
+    for (const char* k : {"summary", "csv", "xml", "threads"})
+        if (auto v = args.get(k))
+            runArgs.values[k] = *v;
+    runArgs.values["runs"] = std::to_string(h.runs);
+    runArgs.values["seed"] = std::to_string(h.seed);
+
+    std::string inputPath = args.get("input", "");
+    if (inputPath.empty()) {
+        const simcore::Json* in = h.context.find("input");
+        if (!in || !in->isString() || in->toString().empty()) {
+            std::fprintf(stderr, "rocketsim-cli merge: %s: the shard does not name its input; give --input\n",
+                         source.shards.front().path.c_str());
+            return 2;
+        }
+        inputPath = in->toString();
+    }
+    runArgs.positional = {inputPath};
+
+    const int simulation = static_cast<int>(runArgs.getInt("simulation", 0));
+    LoadedInput input = loadInput(inputPath, simulation);
+    MergeSourceGuard guard(&source);
+    return runEnsemble(input, runArgs, h.runs);
 }
 
 } // namespace cli

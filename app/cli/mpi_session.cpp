@@ -46,6 +46,8 @@ MpiSession::MpiSession()
 
 MpiSession::~MpiSession()
 {
+    if (mAbortCode != 0)
+        abort(mAbortCode);
     finalize();
 }
 

@@ -31,6 +31,9 @@ public:
     void barrier();
     /// MPI_Abort the whole job (after a message has been printed).
     [[noreturn]] void abort(int code);
+    /// At exit, MPI_Abort(code) instead of MPI_Finalize (rank 0 failed: the
+    /// other ranks must not wait for it).
+    void abortAtExit(int code) { mAbortCode = code; }
     /// MPI_Finalize now (idempotent); later calls to send/receive are errors.
     void finalize();
 
@@ -44,6 +47,7 @@ private:
     bool mFinalized = false;
     int mRank = 0;
     int mSize = 1;
+    int mAbortCode = 0;
 };
 
 } // namespace cli
