@@ -15,6 +15,15 @@
 #include "shard_distribution.h"
 #include "simcore/shard_io.h"
 
+// Until the input loader and the Monte Carlo branch are in the tree, merge
+// links against weak references and says so (instead of breaking the build).
+#if defined(__GNUC__)
+namespace cli {
+LoadedInput loadInput(const std::string& path, int simulation) __attribute__((weak));
+int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs) __attribute__((weak));
+} // namespace cli
+#endif
+
 namespace cli {
 
 namespace {
@@ -105,6 +114,12 @@ int cmdMerge(const Args& argv)
     }
     runArgs.positional = {inputPath};
 
+#if defined(__GNUC__)
+    if (!&loadInput || !&runEnsemble) {
+        std::fputs("rocketsim-cli merge: this build has no Monte Carlo branch of 'run' to write the result\n", stderr);
+        return 2;
+    }
+#endif
     const int simulation = static_cast<int>(runArgs.getInt("simulation", 0));
     LoadedInput input = loadInput(inputPath, simulation);
     MergeSourceGuard guard(&source);
