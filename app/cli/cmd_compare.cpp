@@ -1,14 +1,114 @@
+// 'compare A.csv B.csv': the paper's Table 5 for two trajectory exports:
+// the k-sigma tubes of both ensembles voxelised at each block size, cells
+// added / removed / unchanged as percentages of A's cells.
+#include <array>
 #include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
 
+#include "args.h"
 #include "commands.h"
+#include "simcore/atomic_file.h"
+#include "simcore/csv.h"
+#include "simcore/input_error.h"
+#include "simcore/statistics.h"
+#include "simcore/voxel.h"
 
 namespace cli {
 
-// Placeholder until the 'compare' command is implemented.
-int cmdCompare(const Args&)
+/// "100,50,20" -> {100, 50, 20}; throws UsageError naming the option.
+std::vector<double> parseBlockList(const std::string& text)
 {
-    std::fputs("rocketsim-cli compare: not implemented yet\n", stderr);
-    return 2;
+    std::vector<double> out;
+    std::stringstream ss(text);
+    std::string tok;
+    while (std::getline(ss, tok, ',')) {
+        char* end = nullptr;
+        const double v = std::strtod(tok.c_str(), &end);
+        if (tok.empty() || *end != '\0' || !(v > 0.0) || v > 1e5)
+            throw UsageError("--blocks: expected positive block sizes in metres separated by commas, got '" + text + "'");
+        out.push_back(v);
+    }
+    if (out.empty())
+        throw UsageError("--blocks: empty list");
+    return out;
+}
+
+/// Print Table 5 rows; `paper` (optional, same length) adds the paper's values.
+void printComparisonTable(const std::string& title, const std::vector<simcore::VoxelComparison>& rows,
+                          const std::vector<std::array<double, 3>>* paper)
+{
+    std::printf("%s\n", title.c_str());
+    if (paper)
+        std::printf("  %-17s %9s %9s %9s   | paper: %7s %7s %7s\n", "block [m^3]", "added", "removed", "unchanged",
+                    "added", "removed", "unch.");
+    else
+        std::printf("  %-17s %9s %9s %9s   %s\n", "block [m^3]", "added", "removed", "unchanged", "cells (A, B)");
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const auto& c = rows[i];
+        char b[64];
+        std::snprintf(b, sizeof b, "%g x %g x %g", c.block, c.block, c.block);
+        if (paper && i < paper->size())
+            std::printf("  %-17s %8.1f%% %8.1f%% %8.1f%%   |        %6.1f%% %6.1f%% %6.1f%%\n", b, c.addedPct,
+                        c.removedPct, c.unchangedPct, (*paper)[i][0], (*paper)[i][1], (*paper)[i][2]);
+        else
+            std::printf("  %-17s %8.1f%% %8.1f%% %8.1f%%   (%ld, %ld)\n", b, c.addedPct, c.removedPct, c.unchangedPct,
+                        c.first, c.second);
+    }
+}
+
+int cmdCompare(const Args& argv)
+{
+    const ParsedArgs args = parseArgs(argv, {"sigma", "blocks", "json", "points", "stage"}, {"help"});
+    if (args.has("help") || args.positional.size() != 2) {
+        std::fputs("Usage: rocketsim-cli compare A.csv B.csv [--sigma K] [--blocks 100,50,20] [--json F]\n"
+                   "                     [--points M] [--stage NAME]\n"
+                   "  Voxel comparison of the K-sigma tubes (default K = 1) of two trajectory CSV exports\n"
+                   "  (this program's or the original's rocket_trajectories.csv): cells added, removed and\n"
+                   "  unchanged as percentages of A's cells, per block size (the paper's Table 5).\n",
+                   args.has("help") ? stdout : stderr);
+        return args.has("help") ? 0 : 2;
+    }
+    const double k = args.getDouble("sigma", 1.0);
+    if (!(k > 0.0) || k > 10.0)
+        throw UsageError("--sigma: expected a number in (0, 10]");
+    const std::vector<double> blocks = parseBlockList(args.get("blocks", "100,50,20"));
+    simcore::AlignmentOptions al;
+    al.points = static_cast<int>(args.getInt("points", 100));
+    if (al.points < 2 || al.points > 100000)
+        throw UsageError("--points: expected 2 to 100000");
+    al.stage = args.get("stage", "");
+
+    simcore::TrajectoryStatistics st[2];
+    for (int i = 0; i < 2; ++i) {
+        const std::string& path = args.positional[static_cast<std::size_t>(i)];
+        try {
+            const simcore::TrackSet set = simcore::readTrajectoryCsv(path);
+            st[i] = simcore::trajectoryStatistics(set, al);
+        } catch (const simcore::InputError& e) {
+            std::fprintf(stderr, "rocketsim-cli compare: %s\n", e.what());
+            return 2;
+        } catch (const std::invalid_argument& e) {
+            std::fprintf(stderr, "rocketsim-cli compare: %s: %s\n", path.c_str(), e.what());
+            return 2;
+        }
+    }
+    const auto rows = simcore::compareScenarios(st[0], st[1], k, blocks);
+    char title[512];
+    std::snprintf(title, sizeof title, "%g-sigma volume of %s (%ld tracks) versus %s (%ld tracks)", k,
+                  args.positional[0].c_str(), st[0].count, args.positional[1].c_str(), st[1].count);
+    printComparisonTable(title, rows, nullptr);
+    if (auto p = args.get("json")) {
+        simcore::Json j = simcore::comparisonJson(rows);
+        j["sigma"] = k;
+        j["a"] = args.positional[0];
+        j["b"] = args.positional[1];
+        j["a_tracks"] = st[0].count;
+        j["b_tracks"] = st[1].count;
+        simcore::writeFileAtomic(*p, j.dump(2) + "\n");
+    }
+    return 0;
 }
 
 } // namespace cli

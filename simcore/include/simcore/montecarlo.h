@@ -11,6 +11,7 @@
 
 #include "simcore/ensemble.h"
 #include "simcore/flight.h"
+#include "simcore/json.h"
 #include "simcore/uncertainty.h"
 
 namespace simcore {
@@ -85,6 +86,15 @@ SampledInputs sampleRunInputs(const UncertaintySpec& u, const SimulationCase& sc
 /// evenly spaced in time within each phase (runs of equal `phase`),
 /// boundaries included.
 Track compactTrack(const BodyResult& body, int run, int pointsPerPhase);
+
+/// The ensemble part of the CLI's JSON summary (keys in docs/statistics.md):
+/// "completed", "failed_count", "cancelled", "ensemble" {apogee_m,
+/// landing_east_m, landing_north_m, landing_time_s: {mean, std, p05, p95,
+/// min, max, count}}, "landing_ellipse" {mean_east_m, mean_north_m,
+/// angle_deg, azimuth_deg, sigma1/2/3 {semi_major_m, semi_minor_m,
+/// probability}}, "failed" [{run, reason}]. Statistics use the Ok runs
+/// (nominal included).
+Json ensembleSummaryJson(const EnsembleResult& r);
 
 /// Peak resident set size of this process so far, bytes (getrusage).
 long long peakRssBytes();

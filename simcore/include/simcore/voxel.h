@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "simcore/json.h"
 #include "simcore/statistics.h"
 
 namespace simcore {
@@ -53,5 +54,10 @@ VoxelComparison compareVoxels(const VoxelSet& a, const VoxelSet& b);
 /// Table 5: the k-sigma tubes of A and B voxelised at each block size.
 std::vector<VoxelComparison> compareScenarios(const TrajectoryStatistics& a, const TrajectoryStatistics& b,
                                               double k = 1.0, const std::vector<double>& blocks = {100, 50, 20});
+
+/// {"blocks": {"100": {"added_pct", "removed_pct", "unchanged_pct",
+/// "first_cells", "second_cells", "added", "removed", "unchanged"}, ...}}
+/// keyed by the block size written as a number ("100", "2.5").
+Json comparisonJson(const std::vector<VoxelComparison>& rows);
 
 } // namespace simcore

@@ -1,0 +1,176 @@
+// The Monte Carlo branch of 'run' (cli::runEnsemble): fly the ensemble on
+// all cores, stream the per-step files if asked, write the JSON summary.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "run_context.h"
+#include "simcore/atomic_file.h"
+#include "simcore/csv.h"
+#include "simcore/montecarlo.h"
+#include "simcore/output_xml.h"
+#include "simcore/uncertainty.h"
+
+namespace cli {
+
+namespace {
+
+// Ctrl-C (or SIGTERM) during an ensemble stops it: the finished runs are
+// kept, written and summarised with "cancelled": true.
+std::atomic<bool> gCancel{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void onSignal(int) { gCancel.store(true); }
+
+struct SignalGuard {
+    using Handler = void (*)(int);
+    Handler oldInt, oldTerm;
+    SignalGuard()
+    {
+        gCancel = false;
+        oldInt = std::signal(SIGINT, onSignal);
+        oldTerm = std::signal(SIGTERM, onSignal);
+    }
+    ~SignalGuard()
+    {
+        std::signal(SIGINT, oldInt);
+        std::signal(SIGTERM, oldTerm);
+    }
+};
+
+} // namespace
+
+/// The uncertainty an ensemble uses: --uncertainty FILE, else the input's own
+/// file, else the paper's defaults (Table 4 plus the original's wind model).
+simcore::UncertaintySpec ensembleUncertainty(const LoadedInput& in, const ParsedArgs& args, std::string* source)
+{
+    std::string path = args.get("uncertainty", in.uncertaintyPath);
+    if (!path.empty()) {
+        if (source)
+            *source = path;
+        return simcore::readUncertaintyFile(path);
+    }
+    if (source)
+        *source = "default (paper Table 4 + original wind model)";
+    return simcore::UncertaintySpec::paperDefaults();
+}
+
+int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
+{
+    if (runs < 1)
+        throw UsageError("--runs: must be at least 1");
+    const long seedArg = args.getInt("seed", 1);
+    if (seedArg < 0)
+        throw UsageError("--seed: must not be negative");
+    const long threads = args.getInt("threads", 0);
+    if (threads < 0)
+        throw UsageError("--threads: must not be negative");
+
+    std::string source;
+    const simcore::UncertaintySpec u = ensembleUncertainty(in, args, &source);
+
+    simcore::EnsembleOptions opt;
+    opt.runs = runs;
+    opt.seed = static_cast<std::uint64_t>(seedArg);
+    opt.threads = static_cast<int>(threads);
+    opt.keepTracks = false; // the summary needs only the run summaries
+    opt.cancel = &gCancel;
+
+    // Per-step output only when asked; both writers are atomic and streamed
+    // in run order.
+    std::unique_ptr<simcore::TrajectoryCsvWriter> csv;
+    std::unique_ptr<simcore::SimulationOutputWriter> xml;
+    if (auto p = args.get("csv"))
+        csv = std::make_unique<simcore::TrajectoryCsvWriter>(*p);
+    if (auto p = args.get("xml")) {
+        simcore::OutputXmlOptions xo;
+        xo.longForm = !in.shortData;
+        xo.function = in.function.empty() ? (in.sc.vehicle.stages.size() > 1 ? "TwoStageMonte" : "OneStageMonte")
+                                          : in.function;
+        xo.siteEast = in.sc.site.east;
+        xo.siteNorth = in.sc.site.north;
+        xml = std::make_unique<simcore::SimulationOutputWriter>(*p, xo);
+        xml->begin();
+    }
+    simcore::FlightResult nominal;
+    bool haveNominal = false;
+    // The nominal (run 0) full result is kept for the "nominal" summary.
+    opt.onFlight = [&](int run, const simcore::SampledInputs&, const simcore::FlightResult& fr) {
+        if (run == 0) {
+            nominal = fr;
+            haveNominal = true;
+        }
+        if (csv)
+            csv->addRun(run, fr, in.sc.site);
+        if (xml)
+            xml->addRun(run, fr);
+    };
+    if (!csv && !xml) {
+        // No per-step files: do not make every run record its steps; fly
+        // the nominal on its own (bit-identical to run 0).
+        opt.onFlight = nullptr;
+    }
+    const bool quiet = args.has("quiet");
+    long lastPct = -1;
+    opt.progress = [&](long done, long total) {
+        const long pct = done * 100 / total;
+        if (!quiet && pct / 10 != lastPct / 10) {
+            std::fprintf(stderr, "\rrocketsim-cli run: %ld / %ld runs", done, total);
+            if (done == total)
+                std::fputc('\n', stderr);
+            lastPct = pct;
+        }
+    };
+
+    simcore::EnsembleResult res;
+    {
+        SignalGuard guard;
+        res = simcore::runMonteCarlo(in.sc, u, opt);
+    }
+    if (!quiet && res.cancelled)
+        std::fprintf(stderr, "\nrocketsim-cli run: cancelled after %ld of %ld runs\n", res.completed, runs);
+    if (!haveNominal) {
+        simcore::FlightOptions fo;
+        nominal = simcore::simulateFlight(in.sc, fo);
+    }
+    if (csv)
+        csv->finish();
+    if (xml)
+        xml->finish();
+
+    simcore::Json j = simcore::Json::object();
+    j["input"] = in.path;
+    j["runs"] = runs;
+    j["seed"] = static_cast<double>(opt.seed);
+    j["threads"] = res.threads;
+    j["uncertainty"] = source;
+    j["nominal"] = nominalSummary(nominal);
+    const simcore::Json e = simcore::ensembleSummaryJson(res);
+    for (const auto& [k, v] : e.toObject())
+        j[k] = v;
+    j["wall_s"] = res.wallSeconds;
+    j["runs_per_s"] = res.wallSeconds > 0 ? res.completed / res.wallSeconds : 0.0;
+    if (auto p = args.get("summary"))
+        simcore::writeFileAtomic(*p, j.dump(2) + "\n");
+
+    const simcore::Json& ap = *j.find("ensemble")->find("apogee_m");
+    const simcore::Json& el = *j.find("landing_ellipse");
+    std::printf("ensemble: %ld of %ld runs (%ld failed%s), seed %llu, %d threads, %.2f s\n", res.completed, runs,
+                res.failed, res.cancelled ? ", cancelled" : "", static_cast<unsigned long long>(opt.seed), res.threads,
+                res.wallSeconds);
+    if (ap.find("mean")->isNumber())
+        std::printf("apogee: mean %.1f m, std %.1f m, 5-95 %% [%.1f, %.1f] m\n", ap.find("mean")->toNumber(),
+                    ap.find("std")->toNumber(), ap.find("p05")->toNumber(), ap.find("p95")->toNumber());
+    if (const simcore::Json* s1 = el.find("sigma1"))
+        std::printf("landing: mean (%.1f E, %.1f N) m, 1-sigma ellipse %.1f x %.1f m, major axis at %.1f deg from east\n",
+                    el.find("mean_east_m")->toNumber(), el.find("mean_north_m")->toNumber(),
+                    s1->find("semi_major_m")->toNumber(), s1->find("semi_minor_m")->toNumber(),
+                    el.find("angle_deg")->toNumber());
+    if (res.cancelled)
+        return 1;
+    return res.failed == res.completed ? 1 : 0;
+}
+
+} // namespace cli

@@ -1,0 +1,104 @@
+#include <cmath>
+#include <sstream>
+
+#include "simcore/montecarlo.h"
+#include "simcore/statistics.h"
+#include "simcore/voxel.h"
+
+namespace simcore {
+
+namespace {
+
+Json quantityJson(const QuantityStats& q)
+{
+    Json j = Json::object();
+    j["mean"] = q.mean;
+    j["std"] = q.std;
+    j["p05"] = q.p05;
+    j["p50"] = q.p50;
+    j["p95"] = q.p95;
+    j["min"] = q.min;
+    j["max"] = q.max;
+    j["count"] = q.count;
+    return j;
+}
+
+} // namespace
+
+Json ensembleSummaryJson(const EnsembleResult& r)
+{
+    std::vector<double> apogee, east, north, time;
+    std::vector<Eigen::Vector2d> land;
+    Json failed = Json::array();
+    for (const RunRecord& rec : r.runs) {
+        if (!rec.ok()) {
+            Json f = Json::object();
+            f["run"] = rec.run;
+            f["reason"] = rec.failureReason;
+            failed.push(std::move(f));
+            continue;
+        }
+        apogee.push_back(rec.summary.apogee);
+        east.push_back(rec.summary.landingEast);
+        north.push_back(rec.summary.landingNorth);
+        time.push_back(rec.summary.landingTime);
+        land.emplace_back(rec.summary.landingEast, rec.summary.landingNorth);
+    }
+    Json j = Json::object();
+    j["completed"] = r.completed;
+    j["failed_count"] = r.failed;
+    j["cancelled"] = r.cancelled;
+    Json e = Json::object();
+    e["apogee_m"] = quantityJson(quantityStats(apogee));
+    e["landing_east_m"] = quantityJson(quantityStats(east));
+    e["landing_north_m"] = quantityJson(quantityStats(north));
+    e["landing_time_s"] = quantityJson(quantityStats(time));
+    j["ensemble"] = std::move(e);
+
+    const LandingStatistics ls = landingStatistics(land);
+    Json el = Json::object();
+    el["count"] = ls.count;
+    el["mean_east_m"] = ls.mean.x();
+    el["mean_north_m"] = ls.mean.y();
+    el["cov_ee_m2"] = ls.covariance(0, 0);
+    el["cov_en_m2"] = ls.covariance(0, 1);
+    el["cov_nn_m2"] = ls.covariance(1, 1);
+    if (!ls.ellipses.empty()) {
+        el["angle_deg"] = ls.ellipses[0].angleDeg;
+        el["azimuth_deg"] = ls.ellipses[0].azimuthDeg;
+        for (const DispersionEllipse& d : ls.ellipses) {
+            Json s = Json::object();
+            s["semi_major_m"] = d.semiMajor;
+            s["semi_minor_m"] = d.semiMinor;
+            s["probability"] = d.probability;
+            el["sigma" + std::to_string(static_cast<int>(d.k))] = std::move(s);
+        }
+    }
+    j["landing_ellipse"] = std::move(el);
+    j["failed"] = std::move(failed);
+    return j;
+}
+
+Json comparisonJson(const std::vector<VoxelComparison>& rows)
+{
+    Json blocks = Json::object();
+    for (const VoxelComparison& c : rows) {
+        std::ostringstream key;
+        key << c.block;
+        Json o = Json::object();
+        o["added_pct"] = c.addedPct;
+        o["removed_pct"] = c.removedPct;
+        o["unchanged_pct"] = c.unchangedPct;
+        o["first_cells"] = c.first;
+        o["second_cells"] = c.second;
+        o["added"] = c.added;
+        o["removed"] = c.removed;
+        o["unchanged"] = c.unchanged;
+        blocks[key.str()] = std::move(o);
+    }
+    Json j = Json::object();
+    j["blocks"] = std::move(blocks);
+    return j;
+}
+
+} // namespace simcore
