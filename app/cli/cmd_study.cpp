@@ -1,14 +1,236 @@
+// 'study DIR': the paper's section III study with the bundled sample rocket.
+// Four ensembles with the same seed (so they share every draw the scenario
+// does not change): standard conditions, strong southerly wind, parachute
+// failure, thrust sigma 5 %; each written as DIR/<name>.csv; the 1-sigma
+// tubes compared at 100, 50 and 20 m blocks (Table 5) in DIR/comparison.json.
+#include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
 
+#include <unistd.h>
+
+#include "args.h"
 #include "commands.h"
+#include "run_context.h"
+#include "simcore/atomic_file.h"
+#include "simcore/csv.h"
+#include "simcore/input_error.h"
+#include "simcore/montecarlo.h"
+#include "simcore/statistics.h"
+#include "simcore/voxel.h"
+#include "simcore/wind_io.h"
 
 namespace cli {
 
-// Placeholder until the 'study' command is implemented.
-int cmdStudy(const Args&)
+// From cmd_compare.cpp.
+std::vector<double> parseBlockList(const std::string& text);
+void printComparisonTable(const std::string& title, const std::vector<simcore::VoxelComparison>& rows,
+                          const std::vector<std::array<double, 3>>* paper);
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The bundled resources: --resources DIR, $ROCKETSIM_RESOURCES, or
+/// resources/ beside the executable (build tree: two levels up; install
+/// tree: ../share/rocketsim/resources), or ./resources.
+fs::path findResources(const ParsedArgs& args)
 {
-    std::fputs("rocketsim-cli study: not implemented yet\n", stderr);
-    return 2;
+    std::vector<fs::path> candidates;
+    if (auto r = args.get("resources"))
+        return fs::path(*r);
+    if (const char* env = std::getenv("ROCKETSIM_RESOURCES"))
+        candidates.emplace_back(env);
+    char buf[4096];
+    const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+    if (n > 0) {
+        buf[n] = '\0';
+        const fs::path exe = fs::path(buf).parent_path();
+        candidates.push_back(exe / "resources");
+        candidates.push_back(exe / ".." / "resources");
+        candidates.push_back(exe / ".." / ".." / "resources");
+        candidates.push_back(exe / ".." / "share" / "rocketsim" / "resources");
+    }
+    candidates.emplace_back("resources");
+    for (const fs::path& c : candidates)
+        if (fs::exists(c / "study" / "SimulationInput.xml"))
+            return c;
+    throw simcore::InputError("resources/study/SimulationInput.xml", 0, "",
+                              "bundled study files not found (use --resources DIR or --input F with --wind-standard/--wind-strong)");
+}
+
+// Table 5 of the paper: added, removed, unchanged (%) at 100, 50, 20 m.
+const std::vector<std::array<double, 3>> kPaperWind{{{79.7, 78.1, 21.9}, {76.1, 78.5, 21.5}, {75.4, 78.3, 21.7}}};
+const std::vector<std::array<double, 3>> kPaperChute{{{22.4, 15.7, 84.3}, {20.3, 17.5, 82.5}, {20.7, 18.1, 81.9}}};
+const std::vector<std::array<double, 3>> kPaperThrust{{{21.1, 8.1, 91.9}, {18.2, 8.6, 91.4}, {17.6, 8.6, 91.4}}};
+
+simcore::Json paperJson(const std::vector<std::array<double, 3>>& rows)
+{
+    simcore::Json b = simcore::Json::object();
+    const char* keys[] = {"100", "50", "20"};
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        simcore::Json o = simcore::Json::object();
+        o["added_pct"] = rows[i][0];
+        o["removed_pct"] = rows[i][1];
+        o["unchanged_pct"] = rows[i][2];
+        b[keys[i]] = std::move(o);
+    }
+    simcore::Json j = simcore::Json::object();
+    j["blocks"] = std::move(b);
+    return j;
+}
+
+struct Scenario {
+    std::string name, label;
+    simcore::SimulationCase sc;
+    simcore::UncertaintySpec u;
+    simcore::TrajectoryStatistics stats;
+    simcore::Json summary;
+};
+
+} // namespace
+
+int cmdStudy(const Args& argv)
+{
+    const ParsedArgs args = parseArgs(argv,
+                                      {"runs", "seed", "threads", "input", "resources", "wind-standard", "wind-strong",
+                                       "uncertainty", "sigma", "blocks", "points"},
+                                      {"help", "quiet"});
+    if (args.has("help") || args.positional.size() != 1) {
+        std::fputs(
+            "Usage: rocketsim-cli study DIR [--runs N] [--seed S] [--threads T] [--sigma K] [--blocks 100,50,20]\n"
+            "                           [--input SimulationInput.xml] [--uncertainty F] [--resources DIR]\n"
+            "  The paper's study (section III): standard conditions (declination 10 deg, azimuth 0, light\n"
+            "  northerly wind wpNtherly01, parachute at 750 m), strong southerly wind (wpSrtherly01),\n"
+            "  parachute failure (ballistic), thrust sigma 5 %; N runs each (default 500), same seed.\n"
+            "  Writes DIR/standard.csv, wind.csv, parachute_failure.csv, thrust.csv and DIR/comparison.json.\n",
+            args.has("help") ? stdout : stderr);
+        return args.has("help") ? 0 : 2;
+    }
+    const fs::path dir = args.positional.front();
+    const long runs = args.getInt("runs", 500);
+    if (runs < 2)
+        throw UsageError("--runs: at least 2");
+    const long seed = args.getInt("seed", 1);
+    if (seed < 0)
+        throw UsageError("--seed: must not be negative");
+    const long threads = args.getInt("threads", 0);
+    const double k = args.getDouble("sigma", 1.0);
+    if (!(k > 0.0) || k > 10.0)
+        throw UsageError("--sigma: expected a number in (0, 10]");
+    const std::vector<double> blocks = parseBlockList(args.get("blocks", "100,50,20"));
+    const bool paperBlocks = blocks == std::vector<double>{100, 50, 20};
+    simcore::AlignmentOptions al;
+    al.points = static_cast<int>(args.getInt("points", 100));
+    const bool quiet = args.has("quiet");
+
+    std::vector<Scenario> sc(4);
+    try {
+        std::string input, windStd, windStrong;
+        if (args.has("input") && args.has("wind-standard") && args.has("wind-strong")) {
+            input = *args.get("input");
+            windStd = *args.get("wind-standard");
+            windStrong = *args.get("wind-strong");
+        } else {
+            const fs::path res = findResources(args);
+            input = args.get("input", (res / "study" / "SimulationInput.xml").string());
+            windStd = args.get("wind-standard", (res / "study" / "Atmospheres" / "wpNtherly01.xml").string());
+            windStrong = args.get("wind-strong", (res / "study" / "Atmospheres" / "wpSrtherly01.xml").string());
+        }
+        const LoadedInput in = loadInput(input, 0);
+        simcore::SimulationCase base = in.sc;
+        // The paper's standard launch: 10 deg from vertical towards the north,
+        // the canopy opening at 750 m on the way down instead of at apogee.
+        base.site.declinationDeg = 10.0;
+        base.site.azimuthDeg = 0.0;
+        for (simcore::Stage& st : base.vehicle.stages)
+            for (simcore::BodyTables* b : {&st.stack, &st.spent})
+                for (simcore::Parachute& p : b->parachutes)
+                    if (p.trigger != simcore::DeployTrigger::Never) {
+                        p.trigger = simcore::DeployTrigger::Altitude;
+                        p.altitude = 750.0;
+                    }
+        const simcore::WindProfile wStd = simcore::readWindProfile(windStd);
+        const simcore::WindProfile wStrong = simcore::readWindProfile(windStrong);
+        simcore::applyWindProfile(base, wStd, false);
+        const simcore::UncertaintySpec u = args.has("uncertainty") ? simcore::readUncertaintyFile(*args.get("uncertainty"))
+                                                                   : simcore::UncertaintySpec::paperDefaults();
+
+        sc[0] = {"standard", "standard conditions", base, u, {}, {}};
+        sc[1] = {"wind", "strong southerly wind", base, u, {}, {}};
+        simcore::applyWindProfile(sc[1].sc, wStrong, false);
+        sc[2] = {"parachute_failure", "parachute failure", base, u, {}, {}};
+        sc[2].sc.settings.ballisticFailure = true;
+        sc[3] = {"thrust", "variable thrust curve (sigma 5 %)", base, u, {}, {}};
+        sc[3].u.thrust.sigma = 0.05;
+    } catch (const simcore::InputError& e) {
+        std::fprintf(stderr, "rocketsim-cli study: %s\n", e.what());
+        return 2;
+    }
+
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) {
+        std::fprintf(stderr, "rocketsim-cli study: cannot create %s: %s\n", dir.string().c_str(), ec.message().c_str());
+        return 2;
+    }
+
+    for (Scenario& s : sc) {
+        const std::string csvPath = (dir / (s.name + ".csv")).string();
+        simcore::TrajectoryCsvWriter csv(csvPath);
+        simcore::TrackSet tracks;
+        simcore::EnsembleOptions opt;
+        opt.runs = runs;
+        opt.seed = static_cast<std::uint64_t>(seed);
+        opt.threads = static_cast<int>(threads);
+        opt.keepTracks = false;
+        // The statistics use exactly the tracks written to the CSV, so that
+        // 'compare' on the CSV files gives the same table.
+        opt.onFlight = [&](int run, const simcore::SampledInputs&, const simcore::FlightResult& fr) {
+            csv.addRun(run, fr, s.sc.site);
+            if (fr.status == simcore::FlightStatus::Ok)
+                for (simcore::Track& t : simcore::tracksFromResult(run, fr, s.sc.site).tracks)
+                    tracks.tracks.push_back(std::move(t));
+        };
+        const simcore::EnsembleResult r = simcore::runMonteCarlo(s.sc, s.u, opt);
+        csv.finish();
+        s.summary = simcore::ensembleSummaryJson(r);
+        if (tracks.tracks.empty()) {
+            std::fprintf(stderr, "rocketsim-cli study: %s: every run failed\n", s.name.c_str());
+            return 1;
+        }
+        s.stats = simcore::trajectoryStatistics(tracks, al);
+        if (!quiet)
+            std::printf("%-20s %ld runs (%ld failed) in %.1f s -> %s\n", s.name.c_str(), r.completed, r.failed,
+                        r.wallSeconds, csvPath.c_str());
+    }
+
+    simcore::Json out = simcore::Json::object();
+    out["runs"] = runs;
+    out["seed"] = seed;
+    out["sigma"] = k;
+    simcore::Json scen = simcore::Json::object();
+    for (const Scenario& s : sc)
+        scen[s.name] = s.summary;
+    const std::vector<std::array<double, 3>>* paper[] = {nullptr, &kPaperWind, &kPaperChute, &kPaperThrust};
+    simcore::Json paperAll = simcore::Json::object();
+    for (int i = 1; i < 4; ++i) {
+        const auto rows = simcore::compareScenarios(sc[0].stats, sc[static_cast<std::size_t>(i)].stats, k, blocks);
+        out[sc[static_cast<std::size_t>(i)].name] = simcore::comparisonJson(rows);
+        paperAll[sc[static_cast<std::size_t>(i)].name] = paperJson(*paper[i]);
+        printComparisonTable("versus the " + sc[static_cast<std::size_t>(i)].label, rows,
+                             paperBlocks ? paper[i] : nullptr);
+    }
+    out["scenarios"] = std::move(scen);
+    out["paper"] = std::move(paperAll);
+    const std::string jsonPath = (dir / "comparison.json").string();
+    simcore::writeFileAtomic(jsonPath, out.dump(2) + "\n");
+    if (!quiet)
+        std::printf("written %s\n", jsonPath.c_str());
+    return 0;
 }
 
 } // namespace cli
