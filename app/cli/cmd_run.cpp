@@ -36,6 +36,7 @@ const char* kRunUsage =
     "  --wind F              replace the input's wind profile (WindProfile XML or wind CSV)\n"
     "  --simulation K        stored simulation of an OpenRocket input (1-based)\n"
     "  --long                long-form output XML (velocities, attitude, forces per sample)\n"
+    "  --quiet               no progress or result lines on stderr\n"
     "  --shard K/M --out-shard F   fly slice K of M of the ensemble into a shard file (see 'merge')\n"
     "Exit status: 0 success, 1 the flight failed, 2 bad usage or bad input.\n";
 
@@ -103,7 +104,7 @@ int cmdRun(const Args& args)
                                    {"runs", "seed", "threads", "xml", "csv", "summary", "uncertainty", "wind", "simulation",
                                     // the ensemble's distribution over processes (shard_distribution.h)
                                     "shard", "out-shard"},
-                                   {"long", "help"});
+                                   {"long", "help", "quiet"});
     if (a.has("help")) {
         std::fputs(kRunUsage, stdout);
         return 0;
@@ -231,7 +232,8 @@ int cmdRun(const Args& args)
     } catch (const std::exception& e) {
         return inputError(e.what());
     }
-    std::fprintf(stderr, "rocketsim-cli run: nominal flight: apogee %.2f m at %.2f s, landing at %.1f s, %.1f m east, %.1f m north\n",
+    if (!a.has("quiet"))
+        std::fprintf(stderr, "rocketsim-cli run: nominal flight: apogee %.2f m at %.2f s, landing at %.1f s, %.1f m east, %.1f m north\n",
                  r.summary.apogee, r.summary.apogeeTime, r.summary.landingTime, r.summary.landingEast,
                  r.summary.landingNorth);
     return 0;

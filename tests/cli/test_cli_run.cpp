@@ -1,0 +1,249 @@
+// 'rocketsim-cli run' end to end through the real binary: the original's
+// sample flown nominally with every output, bad input (exit 2, no output
+// files), a failed flight (exit 1, JSON with the status), wind replacement
+// and the hand-over of ensembles.
+#include <QtTest>
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <set>
+
+#include "simcore/csv.h"
+#include "simcore/output_xml.h"
+
+namespace {
+
+const QString kSample = QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml");
+
+struct Result {
+    int exitCode = -1;
+    QByteArray out, err;
+};
+
+Result runCli(const QStringList& args)
+{
+    QProcess p;
+    p.start(QStringLiteral(ROCKETSIM_CLI), QStringList{"run"} + args);
+    Result r;
+    if (!p.waitForFinished(600000)) {
+        p.kill();
+        p.waitForFinished();
+        r.err = "timed out";
+        return r;
+    }
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+QByteArray readAll(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return f.readAll();
+}
+
+QString writeVariant(const QTemporaryDir& dir, const QString& name, const QByteArray& from, const QByteArray& to)
+{
+    QByteArray text = readAll(kSample);
+    const int at = text.indexOf(from);
+    if (at < 0)
+        qFatal("writeVariant: pattern not found");
+    text.replace(at, from.size(), to);
+    const QString path = dir.filePath(name);
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly))
+        qFatal("cannot write %s", qPrintable(path));
+    f.write(text);
+    return path;
+}
+
+} // namespace
+
+class TestCliRun : public QObject {
+    Q_OBJECT
+private slots:
+    void help()
+    {
+        const Result r = runCli({"--help"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.contains("--runs"));
+        QVERIFY(r.out.contains("--summary"));
+    }
+
+    void nominalSampleWithAllOutputs()
+    {
+        QTemporaryDir dir;
+        const QString json = dir.filePath("x.json"), csv = dir.filePath("x.csv"), xml = dir.filePath("x.xml");
+        const Result r = runCli({kSample, "--runs", "1", "--summary", json, "--csv", csv, "--xml", xml});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+
+        const QJsonObject s = QJsonDocument::fromJson(readAll(json)).object();
+        QCOMPARE(s["runs"].toInt(), 1);
+        QCOMPARE(s["status"].toString(), QString("ok"));
+        QCOMPARE(s["function"].toString(), QString("OneStageMonte"));
+        const QJsonObject n = s["nominal"].toObject();
+        QCOMPARE(n["status"].toString(), QString("ok"));
+        // The original core: apogee 2613.04 m at 22.22 s, landing at 669.8 s.
+        const double apogee = n["apogee_m"].toDouble();
+        QVERIFY2(std::abs(apogee - 2613.04) < 0.02 * 2613.04, qPrintable(QString::number(apogee)));
+        QVERIFY(std::abs(n["apogee_time_s"].toDouble() - 22.22) < 1.0);
+        QVERIFY(std::abs(n["landing_time_s"].toDouble() - 669.8) < 0.05 * 669.8);
+        QVERIFY(n["max_speed_mps"].toDouble() > 100.0);
+        QVERIFY(n["rail_exit_speed_mps"].toDouble() > 5.0);
+        QVERIFY(std::abs(n["burnout_time_s"].toDouble() - 3.59) < 0.2);
+        for (const char* key : {"max_mach", "rail_exit_time_s", "landing_east_m", "landing_north_m", "landing_speed_mps"})
+            QVERIFY2(n[key].isDouble(), key);
+        QVERIFY(n["events"].isArray());
+        bool sawApogee = false;
+        for (const QJsonValue& e : n["events"].toArray()) {
+            QVERIFY(e.toObject()["time_s"].isDouble());
+            QCOMPARE(e.toObject()["body"].toString(), QString("SingleStage"));
+            sawApogee = sawApogee || e.toObject()["name"].toString().contains("pogee", Qt::CaseInsensitive);
+        }
+        QVERIFY(sawApogee);
+        QVERIFY(n["warnings"].isArray());
+
+        const simcore::TrackSet ts = simcore::readTrajectoryCsv(csv.toStdString());
+        QCOMPARE(ts.tracks.size(), std::size_t(1));
+        QCOMPARE(ts.tracks[0].run, 0);
+        QCOMPARE(ts.tracks[0].stage, std::string("SingleStage"));
+        std::set<int> phases;
+        double top = 0.0;
+        for (const simcore::TrackPoint& p : ts.tracks[0].points) {
+            phases.insert(p.phase);
+            top = std::max(top, p.altitude);
+        }
+        QVERIFY(phases.count(0) && phases.count(*phases.rbegin()) && *phases.rbegin() >= 1);
+        QVERIFY(std::abs(top - apogee) < 5.0);
+        QVERIFY(std::abs(ts.tracks[0].points.back().altitude) < 5.0);
+
+        const simcore::SimulationOutput out = simcore::readSimulationOutput(xml.toStdString());
+        QCOMPARE(out.runs.size(), std::size_t(1));
+        QCOMPARE(out.runs[0].number, 1);
+        QVERIFY(std::abs(out.runs[0].bodies[0].apogee.z() - apogee) < 1e-3 * apogee);
+        QCOMPARE(out.runs[0].bodies[0].time.size(), ts.tracks[0].points.size());
+    }
+
+    void summaryToStandardOutput()
+    {
+        const Result r = runCli({kSample, "--runs", "1", "--summary", "-"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QJsonParseError err;
+        const QJsonDocument d = QJsonDocument::fromJson(r.out, &err);
+        QVERIFY2(err.error == QJsonParseError::NoError, qPrintable(err.errorString()));
+        QVERIFY(d.object()["nominal"].toObject()["apogee_m"].toDouble() > 2000.0);
+    }
+
+    void malformedInput_data()
+    {
+        QTest::addColumn<QByteArray>("from");
+        QTest::addColumn<QByteArray>("to");
+        QTest::addColumn<QByteArray>("element");
+        QTest::newRow("bad number") << QByteArray("892.67") << QByteArray("89#2.67") << QByteArray("<Thrust>");
+        QTest::newRow("NaN") << QByteArray("<CN>5.306965241177362") << QByteArray("<CN>nan") << QByteArray("<CN>");
+        QTest::newRow("missing element") << QByteArray("<MaxTimeSpan>2000</MaxTimeSpan>") << QByteArray("")
+                                         << QByteArray("<MaxTimeSpan>");
+        QTest::newRow("truncated") << QByteArray("<intab3>") << QByteArray("<intab3><") << QByteArray("");
+        QTest::newRow("negative mass") << QByteArray("<Mass>6.79") << QByteArray("<Mass>-6.79") << QByteArray("<Mass>");
+    }
+    void malformedInput()
+    {
+        QFETCH(QByteArray, from);
+        QFETCH(QByteArray, to);
+        QFETCH(QByteArray, element);
+        QTemporaryDir dir;
+        const QString input = writeVariant(dir, "bad.xml", from, to);
+        const QString json = dir.filePath("x.json"), csv = dir.filePath("x.csv"), xml = dir.filePath("x.xml");
+        const Result r = runCli({input, "--runs", "1", "--summary", json, "--csv", csv, "--xml", xml});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("bad.xml:1"), r.err.constData()); // file and line (the sample is one line)
+        if (!element.isEmpty())
+            QVERIFY2(r.err.contains("element " + element), r.err.constData());
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{"bad.xml"}); // no output, no temporaries
+    }
+
+    void missingOrUnsupportedInput()
+    {
+        QTemporaryDir dir;
+        for (const QString& input : {dir.filePath("none.xml"), dir.filePath("none.ork"), dir.filePath("none.rsim")}) {
+            const Result r = runCli({input, "--runs", "1", "--summary", dir.filePath("x.json")});
+            QCOMPARE(r.exitCode, 2);
+            QVERIFY(r.err.contains(input.toUtf8()));
+        }
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 0);
+    }
+
+    void badUsage()
+    {
+        QCOMPARE(runCli({kSample, "--bogus"}).exitCode, 2);
+        QCOMPARE(runCli({kSample, "--runs", "zero"}).exitCode, 2);
+        QCOMPARE(runCli({kSample, "--runs", "0"}).exitCode, 2);
+        QCOMPARE(runCli({}).exitCode, 2);
+    }
+
+    void badWindFile()
+    {
+        QTemporaryDir dir;
+        const QString wind = dir.filePath("w.csv");
+        QFile f(wind);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("altitude_m,east_mps,north_mps\n0,1,2\n100,x,2\n");
+        f.close();
+        const Result r = runCli({kSample, "--runs", "1", "--wind", wind, "--csv", dir.filePath("x.csv")});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("w.csv:3: element <east_mps>"), r.err.constData());
+        QVERIFY(!QFile::exists(dir.filePath("x.csv")));
+    }
+
+    void windReplacement()
+    {
+        QTemporaryDir dir;
+        const QString json = dir.filePath("w.json");
+        const Result r = runCli({kSample, "--runs", "1", "--summary", json, "--wind",
+                                 ROCKETSIM_TEST_DATA_DIR "/crs/Atmospheres/wpSWsterly02.xml"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject n = QJsonDocument::fromJson(readAll(json)).object()["nominal"].toObject();
+        // A strong wind from the south-southwest: the rocket drifts far from the pad.
+        const double drift = std::hypot(n["landing_east_m"].toDouble(), n["landing_north_m"].toDouble());
+        QVERIFY2(drift > 500.0, qPrintable(QString::number(drift)));
+    }
+
+    void failedFlight()
+    {
+        QTemporaryDir dir;
+        const QString input = writeVariant(dir, "short.xml", "<MaxTimeSpan>2000</MaxTimeSpan>", "<MaxTimeSpan>5</MaxTimeSpan>");
+        const QString json = dir.filePath("f.json"), csv = dir.filePath("f.csv");
+        const Result r = runCli({input, "--runs", "1", "--summary", json, "--csv", csv});
+        QCOMPARE(r.exitCode, 1);
+        const QJsonObject s = QJsonDocument::fromJson(readAll(json)).object();
+        QCOMPARE(s["status"].toString(), QString("failed"));
+        QVERIFY(!s["nominal"].toObject()["failure_reason"].toString().isEmpty());
+        QVERIFY(!QFile::exists(csv));
+    }
+
+    void ensembleFromTheInputsFunction()
+    {
+        // Without --runs the sample's OneStageMonte x 3 applies: runs 0..2.
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("m.csv");
+        const Result r = runCli({kSample, "--seed", "7", "--csv", csv, "--summary", dir.filePath("m.json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const simcore::TrackSet ts = simcore::readTrajectoryCsv(csv.toStdString());
+        std::set<int> runs;
+        for (const auto& t : ts.tracks)
+            runs.insert(t.run);
+        QCOMPARE(runs, (std::set<int>{0, 1, 2}));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliRun)
+#include "test_cli_run.moc"
