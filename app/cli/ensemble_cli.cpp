@@ -7,6 +7,7 @@
 #include <string>
 
 #include "run_context.h"
+#include "shard_distribution.h"
 #include "simcore/atomic_file.h"
 #include "simcore/csv.h"
 #include "simcore/montecarlo.h"
@@ -77,21 +78,27 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
     opt.threads = static_cast<int>(threads);
     opt.keepTracks = false; // the summary needs only the run summaries
     opt.cancel = &gCancel;
+    // Which part of the ensemble this process flies (all of it, an MPI
+    // rank's block, a shard, or nothing when merging shards).
+    EnsembleDistribution dist = EnsembleDistribution::fromArgs(args, runs);
+    dist.applySlice(opt);
+    const std::string csvPath = dist.localCsvPath(args.get("csv", ""));
+    const std::string xmlPath = dist.localXmlPath(args.get("xml", ""));
 
     // Per-step output only when asked; both writers are atomic and streamed
     // in run order.
     std::unique_ptr<simcore::TrajectoryCsvWriter> csv;
     std::unique_ptr<simcore::SimulationOutputWriter> xml;
-    if (auto p = args.get("csv"))
-        csv = std::make_unique<simcore::TrajectoryCsvWriter>(*p);
-    if (auto p = args.get("xml")) {
+    if (!csvPath.empty())
+        csv = std::make_unique<simcore::TrajectoryCsvWriter>(csvPath);
+    if (!xmlPath.empty()) {
         simcore::OutputXmlOptions xo;
         xo.longForm = !in.shortData;
         xo.function = in.function.empty() ? (in.sc.vehicle.stages.size() > 1 ? "TwoStageMonte" : "OneStageMonte")
                                           : in.function;
         xo.siteEast = in.sc.site.east;
         xo.siteNorth = in.sc.site.north;
-        xml = std::make_unique<simcore::SimulationOutputWriter>(*p, xo);
+        xml = std::make_unique<simcore::SimulationOutputWriter>(xmlPath, xo);
         xml->begin();
     }
     simcore::FlightResult nominal;
@@ -108,8 +115,8 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
             xml->addRun(run, fr);
     };
     if (!csv && !xml) {
-        // No per-step files: do not make every run record its steps; fly
-        // the nominal on its own (bit-identical to run 0).
+        // No per-step files: do not make every run record its steps; the
+        // nominal is flown on its own below (bit-identical to run 0).
         opt.onFlight = nullptr;
     }
     const bool quiet = args.has("quiet");
@@ -130,15 +137,24 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
         res = simcore::runMonteCarlo(in.sc, u, opt);
     }
     if (!quiet && res.cancelled)
-        std::fprintf(stderr, "\nrocketsim-cli run: cancelled after %ld of %ld runs\n", res.completed, runs);
-    if (!haveNominal) {
-        simcore::FlightOptions fo;
-        nominal = simcore::simulateFlight(in.sc, fo);
-    }
+        std::fprintf(stderr, "\nrocketsim-cli run: cancelled after %ld of %ld runs\n", res.completed, res.requested);
     if (csv)
         csv->finish();
     if (xml)
         xml->finish();
+
+    EnsembleIdentity id;
+    id.inputPath = in.path;
+    id.uncertaintyXml = simcore::uncertaintyToXml(u);
+    id.args = &args;
+    if (!dist.finish(res, id))
+        return dist.exitCode();
+    res.requested = runs;
+    if (!haveNominal) {
+        simcore::FlightOptions fo;
+        fo.cancel = nullptr;
+        nominal = simcore::simulateFlight(in.sc, fo);
+    }
 
     simcore::Json j = simcore::Json::object();
     j["input"] = in.path;
@@ -152,19 +168,41 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
         j[k] = v;
     j["wall_s"] = res.wallSeconds;
     j["runs_per_s"] = res.wallSeconds > 0 ? res.completed / res.wallSeconds : 0.0;
-    if (auto p = args.get("summary"))
-        simcore::writeFileAtomic(*p, j.dump(2) + "\n");
+    simcore::Json site = simcore::Json::object();
+    site["east_m"] = in.sc.site.east;
+    site["north_m"] = in.sc.site.north;
+    site["altitude_m"] = in.sc.site.altitude;
+    j["site"] = std::move(site);
+    simcore::Json warnings = simcore::Json::array();
+    for (const std::string& w : in.warnings)
+        warnings.push(w);
+    j["warnings"] = std::move(warnings);
+    // --summary F ('-' or /dev/stdout: standard output); with no output at
+    // all asked for, the summary goes to standard output, like a single run.
+    std::string summaryPath = args.get("summary", "");
+    if (summaryPath.empty() && !args.has("csv") && !args.has("xml"))
+        summaryPath = "-";
+    const bool toStdout = summaryPath == "-" || summaryPath == "/dev/stdout";
+    if (toStdout) {
+        const std::string text = j.dump(2) + "\n";
+        std::fwrite(text.data(), 1, text.size(), stdout);
+        std::fflush(stdout);
+    } else if (!summaryPath.empty())
+        simcore::writeFileAtomic(summaryPath, j.dump(2) + "\n");
+    FILE* human = toStdout ? stderr : stdout;
 
     const simcore::Json& ap = *j.find("ensemble")->find("apogee_m");
     const simcore::Json& el = *j.find("landing_ellipse");
-    std::printf("ensemble: %ld of %ld runs (%ld failed%s), seed %llu, %d threads, %.2f s\n", res.completed, runs,
+    if (quiet)
+        return res.cancelled ? 1 : (res.failed == res.completed ? 1 : 0);
+    std::fprintf(human, "ensemble: %ld of %ld runs (%ld failed%s), seed %llu, %d threads, %.2f s\n", res.completed, runs,
                 res.failed, res.cancelled ? ", cancelled" : "", static_cast<unsigned long long>(opt.seed), res.threads,
                 res.wallSeconds);
     if (ap.find("mean")->isNumber())
-        std::printf("apogee: mean %.1f m, std %.1f m, 5-95 %% [%.1f, %.1f] m\n", ap.find("mean")->toNumber(),
+        std::fprintf(human, "apogee: mean %.1f m, std %.1f m, 5-95 %% [%.1f, %.1f] m\n", ap.find("mean")->toNumber(),
                     ap.find("std")->toNumber(), ap.find("p05")->toNumber(), ap.find("p95")->toNumber());
     if (const simcore::Json* s1 = el.find("sigma1"))
-        std::printf("landing: mean (%.1f E, %.1f N) m, 1-sigma ellipse %.1f x %.1f m, major axis at %.1f deg from east\n",
+        std::fprintf(human, "landing: mean (%.1f E, %.1f N) m, 1-sigma ellipse %.1f x %.1f m, major axis at %.1f deg from east\n",
                     el.find("mean_east_m")->toNumber(), el.find("mean_north_m")->toNumber(),
                     s1->find("semi_major_m")->toNumber(), s1->find("semi_minor_m")->toNumber(),
                     el.find("angle_deg")->toNumber());
