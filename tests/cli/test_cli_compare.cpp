@@ -1,0 +1,141 @@
+// 'rocketsim-cli compare': Table 5 from two CSV exports, checked against
+// the library's own comparison, the identity case, a shifted copy of the
+// original's export, and bad input.
+#include <QtTest>
+
+#include "simcore/csv.h"
+#include "simcore/json.h"
+#include "simcore/statistics.h"
+#include "simcore/voxel.h"
+
+using namespace simcore;
+
+namespace {
+
+const QString kOriginal = QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/rocket_trajectories.csv");
+
+struct Run {
+    int code = -1;
+    QString out, err;
+};
+
+Run cli(const QStringList& args)
+{
+    QProcess p;
+    p.start(QStringLiteral(ROCKETSIM_CLI), args);
+    Run r;
+    if (!p.waitForFinished(300000))
+        return r;
+    r.code = p.exitCode();
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+Json readJson(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return Json();
+    return Json::parse(f.readAll().toStdString());
+}
+
+} // namespace
+
+class TestCliCompare : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir mDir;
+    QString mShifted;
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(mDir.isValid());
+        // The original export moved 60 m east and 10 m up, written with
+        // this project's CSV writer.
+        TrackSet s = readTrajectoryCsv(kOriginal.toStdString());
+        mShifted = mDir.filePath("shifted.csv");
+        TrajectoryCsvWriter w(mShifted.toStdString());
+        for (Track t : s.tracks) {
+            for (TrackPoint& p : t.points) {
+                p.east += 60.0;
+                p.altitude += 10.0;
+            }
+            w.addTrack(t);
+        }
+        w.finish();
+    }
+
+    void identicalEnsemblesAreUnchanged()
+    {
+        const QString json = mDir.filePath("same.json");
+        const Run r = cli({"compare", kOriginal, kOriginal, "--json", json});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.contains("100 x 100 x 100"));
+        const Json j = readJson(json);
+        const Json* b = j.find("blocks");
+        QVERIFY(b);
+        for (const char* key : {"100", "50", "20"}) {
+            const Json* o = b->find(key);
+            QVERIFY2(o, key);
+            QCOMPARE(o->find("unchanged_pct")->toNumber(), 100.0);
+            QCOMPARE(o->find("added_pct")->toNumber(), 0.0);
+            QCOMPARE(o->find("removed_pct")->toNumber(), 0.0);
+        }
+        QCOMPARE(j.find("a_tracks")->toNumber(), 100.0);
+    }
+
+    void shiftedEnsembleMatchesTheLibrary()
+    {
+        const QString json = mDir.filePath("shift.json");
+        const Run r = cli({"compare", kOriginal, mShifted, "--json", json, "--sigma", "2", "--blocks", "50,25"});
+        QCOMPARE(r.code, 0);
+        const Json j = readJson(json);
+        QCOMPARE(j.find("sigma")->toNumber(), 2.0);
+        // The same numbers in-process.
+        const TrajectoryStatistics a = trajectoryStatistics(readTrajectoryCsv(kOriginal.toStdString()));
+        const TrajectoryStatistics b = trajectoryStatistics(readTrajectoryCsv(mShifted.toStdString()));
+        const auto rows = compareScenarios(a, b, 2.0, {50, 25});
+        const char* keys[] = {"50", "25"};
+        for (int i = 0; i < 2; ++i) {
+            const Json* o = j.find("blocks")->find(keys[i]);
+            QVERIFY(o);
+            QCOMPARE(o->find("unchanged_pct")->toNumber(), rows[i].unchangedPct);
+            QCOMPARE(o->find("added_pct")->toNumber(), rows[i].addedPct);
+            QCOMPARE(o->find("first_cells")->toNumber(), double(rows[i].first));
+            QVERIFY(std::fabs(o->find("removed_pct")->toNumber() + o->find("unchanged_pct")->toNumber() - 100.0) < 1e-9);
+            // A 60 m shift of a tube hundreds of metres wide changes some,
+            // not all, of it.
+            QVERIFY(rows[i].unchangedPct > 5.0 && rows[i].unchangedPct < 99.0);
+        }
+    }
+
+    void badInput()
+    {
+        Run r = cli({"compare", kOriginal});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("Usage"));
+        r = cli({"compare", kOriginal, kOriginal, "--blocks", "100,x"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("--blocks"), qPrintable(r.err));
+        r = cli({"compare", kOriginal, kOriginal, "--sigma", "-1"});
+        QCOMPARE(r.code, 2);
+        const QString bad = mDir.filePath("bad.csv");
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("INDEX,ID_STR,ID_STAGE_STR,TIME_SECONDS_DOUBLE,EASTINGS_METERS_DOUBLE,NORTHINGS_METERS_DOUBLE,"
+                "ALTITUDE_METERS_DOUBLE,DISTANCE_METERS_DOUBLE,EVENT_INT\n0,0,SingleStage,0,0,0,0,0,0\n"
+                "1,0,SingleStage,abc,0,0,0,0,0\n");
+        f.close();
+        r = cli({"compare", kOriginal, bad});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("bad.csv:3"), qPrintable(r.err));
+        r = cli({"compare", kOriginal, mDir.filePath("missing.csv")});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("missing.csv"), qPrintable(r.err));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliCompare)
+#include "test_cli_compare.moc"

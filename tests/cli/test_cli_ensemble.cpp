@@ -1,0 +1,159 @@
+// 'rocketsim-cli run INPUT --runs N': the Monte Carlo branch end to end on
+// the sample rocket: the JSON summary's keys and values, reproducibility
+// across thread counts, the streamed CSV / XML, the uncertainty file.
+#include <QtTest>
+
+#include <set>
+
+#include "simcore/csv.h"
+#include "simcore/json.h"
+#include "simcore/output_xml.h"
+
+using namespace simcore;
+
+namespace {
+
+const QString kSample = QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml");
+
+struct Run {
+    int code = -1;
+    QString out, err;
+};
+
+Run cli(const QStringList& args)
+{
+    QProcess p;
+    p.start(QStringLiteral(ROCKETSIM_CLI), args);
+    Run r;
+    if (!p.waitForFinished(600000))
+        return r;
+    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+Json readJson(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return Json();
+    return Json::parse(f.readAll().toStdString());
+}
+
+double num(const Json& j, std::initializer_list<const char*> path)
+{
+    const Json* p = &j;
+    for (const char* k : path) {
+        p = p->find(k);
+        if (!p)
+            return std::nan("");
+    }
+    return p->isNumber() ? p->toNumber() : std::nan("");
+}
+
+} // namespace
+
+class TestCliEnsemble : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir mDir;
+
+private slots:
+    void summaryKeysAndValues()
+    {
+        const QString json = mDir.filePath("mc.json");
+        const Run r = cli({"run", kSample, "--runs", "24", "--seed", "11", "--threads", "2", "--summary", json, "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const Json j = readJson(json);
+        QCOMPARE(num(j, {"runs"}), 24.0);
+        QCOMPARE(num(j, {"seed"}), 11.0);
+        QCOMPARE(num(j, {"completed"}), 24.0);
+        QVERIFY(j.find("cancelled") && !j.find("cancelled")->toBool());
+        QVERIFY(j.find("failed") && j.find("failed")->isArray());
+        const double nomApogee = num(j, {"nominal", "apogee_m"});
+        QVERIFY(nomApogee > 2000.0 && nomApogee < 3500.0);
+        for (const char* q : {"apogee_m", "landing_east_m", "landing_north_m", "landing_time_s"}) {
+            const double mean = num(j, {"ensemble", q, "mean"}), sd = num(j, {"ensemble", q, "std"});
+            const double p05 = num(j, {"ensemble", q, "p05"}), p95 = num(j, {"ensemble", q, "p95"});
+            QVERIFY2(std::isfinite(mean) && std::isfinite(sd) && sd > 0.0, q);
+            QVERIFY2(p05 <= mean && mean <= p95, q);
+        }
+        // The dispersed apogees scatter around the nominal one.
+        QVERIFY(std::fabs(num(j, {"ensemble", "apogee_m", "mean"}) - nomApogee) < 3 * num(j, {"ensemble", "apogee_m", "std"}));
+        const double a1 = num(j, {"landing_ellipse", "sigma1", "semi_major_m"});
+        const double a3 = num(j, {"landing_ellipse", "sigma3", "semi_major_m"});
+        QVERIFY(a1 > 0.0 && std::fabs(a3 - 3 * a1) < 1e-6 * a3);
+        QVERIFY(num(j, {"landing_ellipse", "sigma1", "semi_minor_m"}) <= a1);
+        QVERIFY(std::isfinite(num(j, {"landing_ellipse", "angle_deg"})));
+    }
+
+    void sameResultForAnyThreadCount()
+    {
+        QString dumps[2];
+        int i = 0;
+        for (const char* t : {"1", "3"}) {
+            const QString json = mDir.filePath(QString("t%1.json").arg(t));
+            const Run r = cli({"run", kSample, "--runs", "12", "--seed", "5", "--threads", t, "--summary", json, "--quiet"});
+            QVERIFY2(r.code == 0, qPrintable(r.err));
+            const Json j = readJson(json);
+            dumps[i++] = QString::fromStdString(j.find("ensemble")->dump(-1) + j.find("landing_ellipse")->dump(-1));
+        }
+        QCOMPARE(dumps[0], dumps[1]);
+    }
+
+    void nominalIsTheSingleRun()
+    {
+        const QString one = mDir.filePath("one.json"), many = mDir.filePath("many.json");
+        QCOMPARE(cli({"run", kSample, "--runs", "1", "--summary", one}).code, 0);
+        QCOMPARE(cli({"run", kSample, "--runs", "4", "--summary", many, "--quiet"}).code, 0);
+        QCOMPARE(num(readJson(one), {"nominal", "apogee_m"}), num(readJson(many), {"nominal", "apogee_m"}));
+        QCOMPARE(num(readJson(one), {"nominal", "landing_time_s"}), num(readJson(many), {"nominal", "landing_time_s"}));
+    }
+
+    void streamedCsvAndXml()
+    {
+        const QString csv = mDir.filePath("mc.csv"), xml = mDir.filePath("mc.xml"), json = mDir.filePath("s.json");
+        const Run r = cli({"run", kSample, "--runs", "10", "--seed", "3", "--csv", csv, "--xml", xml, "--summary", json, "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const TrackSet ts = readTrajectoryCsv(csv.toStdString());
+        std::vector<int> runs;
+        for (const Track& t : ts.tracks)
+            runs.push_back(t.run);
+        QCOMPARE(runs, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9})); // in run order
+        const SimulationOutput out = readSimulationOutput(xml.toStdString());
+        QCOMPARE(out.runs.size(), std::size_t(10));
+        QCOMPARE(out.runs.front().number, 1);
+        // The CSV's nominal track ends where the summary says it lands.
+        const Json j = readJson(json);
+        QVERIFY(std::fabs(ts.tracks.front().points.back().east - num(j, {"nominal", "landing_east_m"})) < 1.0);
+        // Without --csv / --xml nothing per-step is written.
+        const QString json2 = mDir.filePath("only.json");
+        QCOMPARE(cli({"run", kSample, "--runs", "3", "--summary", json2, "--quiet"}).code, 0);
+        QVERIFY(!QFile::exists(mDir.filePath("only.csv")));
+    }
+
+    void uncertaintyFileAndErrors()
+    {
+        const QString json = mDir.filePath("u.json");
+        const QString u = QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/Uncertainty-no-declination-thrust.xml");
+        Run r = cli({"run", kSample, "--runs", "6", "--uncertainty", u, "--summary", json, "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const Json* src = readJson(json).find("uncertainty");
+        QVERIFY(src && src->toString() == u.toStdString());
+
+        QFile bad(mDir.filePath("bad_u.xml"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("<Uncertainty>\n<StochasticCoefficients>\n<CD>-1</CD>\n</StochasticCoefficients>\n</Uncertainty>\n");
+        bad.close();
+        r = cli({"run", kSample, "--runs", "6", "--uncertainty", bad.fileName(), "--quiet"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("bad_u.xml:3") && r.err.contains("<CD>"), qPrintable(r.err));
+        r = cli({"run", kSample, "--runs", "6", "--seed", "-4"});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("--seed"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliEnsemble)
+#include "test_cli_ensemble.moc"

@@ -1,0 +1,104 @@
+// 'rocketsim-cli study DIR' with a few runs per scenario: the four CSV
+// files, comparison.json's structure, agreement with 'compare' on the
+// written CSVs, and the scenarios' physics (parachute failure lands sooner).
+#include <QtTest>
+
+#include "simcore/csv.h"
+#include "simcore/json.h"
+
+using namespace simcore;
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QString out, err;
+};
+
+Run cli(const QStringList& args)
+{
+    QProcess p;
+    p.start(QStringLiteral(ROCKETSIM_CLI), args);
+    Run r;
+    if (!p.waitForFinished(900000))
+        return r;
+    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+Json readJson(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return Json();
+    return Json::parse(f.readAll().toStdString());
+}
+
+} // namespace
+
+class TestCliStudy : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir mDir;
+
+private slots:
+    void smallStudy()
+    {
+        const QString dir = mDir.filePath("study");
+        const Run r = cli({"study", dir, "--runs", "16", "--seed", "2", "--resources", ROCKETSIM_RESOURCES_DIR});
+        QVERIFY2(r.code == 0, qPrintable(r.err + r.out));
+        QVERIFY(r.out.contains("versus the strong southerly wind"));
+        QVERIFY(r.out.contains("paper"));
+        for (const char* name : {"standard", "wind", "parachute_failure", "thrust"}) {
+            const TrackSet ts = readTrajectoryCsv((dir + "/" + name + ".csv").toStdString());
+            QCOMPARE(ts.tracks.size(), std::size_t(16));
+        }
+        const Json j = readJson(dir + "/comparison.json");
+        for (const char* sc : {"wind", "parachute_failure", "thrust"}) {
+            const Json* s = j.find(sc);
+            QVERIFY2(s && s->find("blocks"), sc);
+            for (const char* b : {"100", "50", "20"}) {
+                const Json* o = s->find("blocks")->find(b);
+                QVERIFY2(o, b);
+                const double rem = o->find("removed_pct")->toNumber(), unch = o->find("unchanged_pct")->toNumber();
+                QVERIFY(std::fabs(rem + unch - 100.0) < 1e-9);
+                QVERIFY(o->find("added_pct")->toNumber() >= 0.0);
+            }
+        }
+        // The strong wind moves the tube far more than a 5 % thrust spread.
+        const double windUnch = j.find("wind")->find("blocks")->find("50")->find("unchanged_pct")->toNumber();
+        const double thrustUnch = j.find("thrust")->find("blocks")->find("50")->find("unchanged_pct")->toNumber();
+        QVERIFY2(windUnch < thrustUnch, qPrintable(QString("%1 %2").arg(windUnch).arg(thrustUnch)));
+        // Without a canopy the rocket is down much sooner.
+        const Json* scen = j.find("scenarios");
+        const double tStd = scen->find("standard")->find("ensemble")->find("landing_time_s")->find("mean")->toNumber();
+        const double tFail = scen->find("parachute_failure")->find("ensemble")->find("landing_time_s")->find("mean")->toNumber();
+        QVERIFY2(tFail < 0.5 * tStd, qPrintable(QString("%1 %2").arg(tFail).arg(tStd)));
+
+        // 'compare' on the written CSVs gives the study's numbers.
+        const QString cj = mDir.filePath("cmp.json");
+        const Run c = cli({"compare", dir + "/standard.csv", dir + "/thrust.csv", "--json", cj});
+        QCOMPARE(c.code, 0);
+        const Json cmp = readJson(cj);
+        for (const char* b : {"100", "50", "20"}) {
+            const double a = cmp.find("blocks")->find(b)->find("unchanged_pct")->toNumber();
+            const double s = j.find("thrust")->find("blocks")->find(b)->find("unchanged_pct")->toNumber();
+            // The CSV holds positions rounded to 0.1 mm; cells may flip at the edge.
+            QVERIFY2(std::fabs(a - s) < 1.0, qPrintable(QString("%1: %2 vs %3").arg(b).arg(a).arg(s)));
+        }
+    }
+
+    void badArguments()
+    {
+        QCOMPARE(cli({"study"}).code, 2);
+        QCOMPARE(cli({"study", mDir.filePath("x"), "--runs", "1"}).code, 2);
+        const Run r = cli({"study", mDir.filePath("y"), "--resources", mDir.filePath("nowhere"), "--runs", "4"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("nowhere") || r.err.contains("SimulationInput"), qPrintable(r.err));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliStudy)
+#include "test_cli_study.moc"
