@@ -151,7 +151,422 @@ private slots:
         for (const auto& w : imp.warnings) qInfo("  %s", w.c_str());
     }
 
-private:
+    void simpleModelRocketComponents()
+    {
+        const OrkImport imp = importOrk(orkPath("A_simple_model_rocket.ork"), &mDb);
+        const Rocket& r = imp.design;
+        QCOMPARE(QString::fromStdString(r.name), QString("A simple model rocket"));
+        QCOMPARE(QString::fromStdString(r.designer), QString("Sampo Niskanen"));
+        QCOMPARE(QString::fromStdString(imp.creator), QString("OpenRocket 24.12"));
+        QCOMPARE(r.stages.size(), std::size_t(1));
+        QCOMPARE(QString::fromStdString(r.stages[0].name), QString("Sustainer"));
+        QCOMPARE(r.surfaceRoughness, 60e-6);   // finish "normal"
+        const auto& body = r.stages[0].components;
+        QCOMPARE(body.size(), std::size_t(2));
+
+        const NoseCone* nose = body[0].as<NoseCone>();
+        QVERIFY(nose);
+        QCOMPARE(nose->shape, NoseShape::Ogive);
+        QCOMPARE(nose->shapeParameter, 1.0);
+        QCOMPARE(nose->length, 0.1);
+        QCOMPARE(nose->baseRadius, 0.0125);
+        QCOMPARE(nose->thickness, 0.002);
+        QCOMPARE(nose->shoulderLength, 0.02);
+        QCOMPARE(nose->shoulderRadius, 0.0115);
+        QVERIFY(nose->shoulderCapped);
+        QCOMPARE(QString::fromStdString(body[0].material.name), QString("Polystyrene"));
+        QCOMPARE(body[0].material.density, 1050.0);
+        QCOMPARE(body[0].placement.method, AxialMethod::After);
+
+        const BodyTube* tube = body[1].as<BodyTube>();
+        QVERIFY(tube);
+        QCOMPARE(tube->length, 0.3);
+        QCOMPARE(tube->outerRadius, 0.0125);   // "auto 0.0125"
+        QCOMPARE(tube->thickness, 0.001);
+        QCOMPARE(body[1].material.density, 680.0);
+
+        const auto& ch = body[1].children;
+        QCOMPARE(ch.size(), std::size_t(8));
+        const Parachute* chute = ch[0].as<Parachute>();
+        QVERIFY(chute);
+        QCOMPARE(ch[0].placement.method, AxialMethod::Top);
+        QCOMPARE(ch[0].placement.offset, 0.032);
+        QCOMPARE(chute->diameter, 0.3);
+        QCOMPARE(chute->cd, 0.8);              // "auto": OpenRocket's 0.8
+        QCOMPARE(chute->lineCount, 6);
+        QCOMPARE(chute->lineLength, 0.3);
+        QCOMPARE(chute->deploy.event, DeployEvent::Ejection);
+        QCOMPARE(ch[0].material.type, MaterialType::Surface);
+        QCOMPARE(ch[0].material.density, 0.067);
+        QCOMPARE(chute->lineMaterial.type, MaterialType::Line);
+        QCOMPARE(chute->lineMaterial.density, 0.0018);
+
+        const ShockCord* cord = ch[1].as<ShockCord>();
+        QVERIFY(cord);
+        QCOMPARE(cord->cordLength, 0.4);
+        QCOMPARE(ch[1].material.type, MaterialType::Line);
+        const MassComponent* wad = ch[2].as<MassComponent>();
+        QVERIFY(wad);
+        QCOMPARE(wad->mass, 0.002);
+        QCOMPARE(wad->length, 0.03);
+        QCOMPARE(QString::fromStdString(ch[2].name), QString("Wadding"));
+        const LaunchLug* lug = ch[3].as<LaunchLug>();
+        QVERIFY(lug);
+        QCOMPARE(ch[3].placement.method, AxialMethod::Middle);
+        QCOMPARE(lug->outerRadius, 0.0035);
+        QCOMPARE(lug->angleDeg, 19.0);
+        const TrapezoidalFinSet* fins = ch[4].as<TrapezoidalFinSet>();
+        QVERIFY(fins);
+        QCOMPARE(ch[4].placement.method, AxialMethod::Bottom);
+        QCOMPARE(fins->fins.count, 3);
+        QCOMPARE(fins->fins.crossSection, FinCrossSection::Rounded);
+        QCOMPARE(fins->rootChord, 0.0508);
+        QCOMPARE(fins->tipChord, 0.0508);
+        QCOMPARE(fins->sweepLength, 0.0254);
+        QCOMPARE(fins->span, 0.03);
+        QCOMPARE(fins->fins.thickness, 0.002);
+        const CenteringRing* ring = ch[5].as<CenteringRing>();
+        QVERIFY(ring);
+        QCOMPARE(ch[5].placement.offset, -0.045);
+        QCOMPARE(ring->outerRadius, 0.0);      // auto: fit the body tube
+        QCOMPARE(ring->innerRadius, 0.0);      // auto: fit the inner tube
+        QCOMPARE(ch[6].placement.offset, 0.0);
+        QVERIFY(ch[6].as<CenteringRing>());
+        const InnerTube* mmt = ch[7].as<InnerTube>();
+        QVERIFY(mmt);
+        QCOMPARE(ch[7].placement.offset, 0.005);
+        QCOMPARE(mmt->outerRadius, 0.0095);
+        QCOMPARE(mmt->length, 0.075);
+        QVERIFY(mmt->mount.isMotorMount);
+        QCOMPARE(mmt->mount.overhang, 0.003);
+        QCOMPARE(ch[7].children.size(), std::size_t(1));
+        QVERIFY(ch[7].children[0].as<EngineBlock>());
+        QCOMPARE(ch[7].children[0].as<EngineBlock>()->thickness, 0.003);
+
+        // the default configuration (C6-5) is mounted, with its curve
+        QCOMPARE(imp.configurations.size(), std::size_t(5));
+        QCOMPARE(imp.defaultConfiguration, 3);
+        QCOMPARE(QString::fromStdString(imp.configurations[3].name), QString("C6-5"));
+        QCOMPARE(QString::fromStdString(mmt->mount.motor.designation), QString("C6"));
+        QCOMPARE(mmt->mount.motor.delay, 5.0);
+        QVERIFY(mmt->mount.motor.ejectionDeploys);   // the parachute opens at ejection
+        QCOMPARE(mmt->mount.motor.curve.diameter, 0.018);
+        QVERIFY(mmt->mount.motor.curve.time.size() > 10);
+        QCOMPARE(QString::fromStdString(imp.configurations[0].name), QString("A8-3"));
+        QCOMPARE(QString::fromStdString(imp.configurations[1].name), QString("B4-4"));
+        // only the turbulence of the five simulations cannot be represented
+        QCOMPARE(imp.warnings.size(), std::size_t(5));
+        for (const auto& w : imp.warnings) QVERIFY(w.find("turbulence") != std::string::npos);
+    }
+
+    void simpleModelRocketSimulations()
+    {
+        const OrkImport imp = importOrk(orkPath("A_simple_model_rocket.ork"), &mDb);
+        QCOMPARE(imp.simulations.size(), std::size_t(5));
+        const OrkSimulation& s = imp.simulations[3];
+        QCOMPARE(QString::fromStdString(s.name), QString("Simulation 4"));
+        QCOMPARE(s.configIndex, 3);
+        QCOMPARE(imp.simulations[2].configIndex, 2);
+        QCOMPARE(QString::fromStdString(imp.simulations[2].name), QString("Simulation 3 - too short delay"));
+        QCOMPARE(s.site.railLength, 1.0);
+        QCOMPARE(s.site.declinationDeg, 0.0);
+        QCOMPARE(s.site.azimuthDeg, 90.0);
+        QCOMPARE(s.site.altitude, 0.0);
+        QCOMPARE(s.latitudeDeg, 45.0);
+        QVERIFY(s.launchIntoWind);
+        QCOMPARE(s.windSpeed, 2.0);
+        // winddirection 1.5707963 rad: from the east
+        QVERIFY(std::abs(s.windDirectionDeg - 90.0) < 1e-9);
+        QCOMPARE(s.wind.altitude.size(), std::size_t(1));
+        QVERIFY(std::abs(s.wind.east[0] - 2.0) < 1e-12);
+        QVERIFY(std::abs(s.wind.north[0]) < 1e-12);
+        QCOMPARE(s.windTurbulence, 0.1);
+        QCOMPARE(s.atmosphere.kind, simcore::AtmosphereKind::StandardAtmosphere1976);
+        QCOMPARE(s.maxTime, 1200.0);
+        QCOMPARE(s.timeStep, 0.05);
+    }
+
+    void motorConfigurations()
+    {
+        const OrkImport imp = importOrk(orkPath("A_simple_model_rocket.ork"), &mDb);
+        Rocket r = imp.design;
+        auto mountOf = [](const Rocket& rr) {
+            const auto mounts = motorMounts(rr.stages[0]);
+            return mounts.empty() ? MotorMount{} : *motorMountOf(*mounts[0]);
+        };
+        QVERIFY(applyMotorConfiguration(r, imp, 0));
+        QCOMPARE(QString::fromStdString(mountOf(r).motor.designation), QString("A8"));
+        QCOMPARE(mountOf(r).motor.delay, 3.0);
+        QVERIFY(std::abs(mountOf(r).motor.curve.loadedMass - 0.01635) < 1e-12);
+        QVERIFY(applyMotorConfiguration(r, imp, 4));
+        QCOMPARE(mountOf(r).motor.delay, 7.0);
+        QVERIFY(!applyMotorConfiguration(r, imp, 5));
+        QVERIFY(!applyMotorConfiguration(r, imp, -1));
+        QVERIFY(applyMotorConfiguration(r, imp, imp.defaultConfiguration));
+        QVERIFY(r == imp.design);
+    }
+
+    void missingMotorIsAWarning()
+    {
+        const OrkImport imp = importOrk(orkPath("Base_drag_hack_short-wide.ork"), &mDb);
+        int found = 0;
+        for (const auto& w : imp.warnings)
+            if (w.find("Estes E12") != std::string::npos && w.find("not in the motor database") != std::string::npos) ++found;
+        QCOMPARE(found, 1);
+        int unresolved = 0;
+        for (const auto& c : imp.configurations)
+            for (const auto& m : c.motors) unresolved += m.resolved ? 0 : 1;
+        QCOMPARE(unresolved, 1);
+        // the drag override of the "base drag hack" is reported, not dropped
+        bool cd = false;
+        for (const auto& w : imp.warnings) cd = cd || w.find("<overridecd>") != std::string::npos;
+        QVERIFY(cd);
+    }
+
+    void podsAreWarnings()
+    {
+        const OrkImport imp = importOrk(orkPath("Pods--airframes_and_winglets.ork"), &mDb);
+        int pods = 0;
+        for (const auto& w : imp.warnings) pods += w.find("<podset>") != std::string::npos && w.find("not flown") != std::string::npos;
+        QCOMPARE(pods, 2);
+        const OrkImport pb = importOrk(orkPath("Parallel_booster_staging.ork"), &mDb);
+        bool par = false;
+        for (const auto& w : pb.warnings) par = par || w.find("<parallelstage> 'Booster Set'") != std::string::npos;
+        QVERIFY(par);
+    }
+
+    void multiStage()
+    {
+        const OrkImport imp = importOrk(orkPath("Three_stage_low_power_rocket.ork"), &mDb);
+        QCOMPARE(imp.design.stages.size(), std::size_t(3));
+        // each stage has its own motor in the default configuration
+        int mounted = 0;
+        for (const auto& st : imp.design.stages)
+            for (const Component* m : motorMounts(st)) mounted += motorMountOf(*m)->motor.curve.time.empty() ? 0 : 1;
+        QCOMPARE(mounted, 3);
+        const OrkImport two = importOrk(orkPath("Two_stage_high_power_rocket.ork"), &mDb);
+        QCOMPARE(two.design.stages.size(), std::size_t(2));
+        QCOMPARE(QString::fromStdString(two.design.stages[1].name), QString("Booster"));
+        // the stage says "ejection", the default configuration overrides it with "burnout"
+        QCOMPARE(two.design.stages[1].separationEvent, SeparationEvent::Burnout);
+        QCOMPARE(two.configurations[0].separations.size(), std::size_t(1));
+        QCOMPARE(two.configurations[0].separations[0].stage, 1);
+        Rocket r = two.design;
+        r.stages[1].separationEvent = SeparationEvent::Never;
+        QVERIFY(applyMotorConfiguration(r, two, 0));
+        QCOMPARE(r.stages[1].separationEvent, SeparationEvent::Burnout);
+    }
+
+    void containers()
+    {
+        const std::string zipped = readAll(orkPath("A_simple_model_rocket.ork"));
+        QCOMPARE(detectContainer(zipped), ContainerKind::Zip);
+        const ZipArchive zip(zipped, "simple.ork");
+        QCOMPARE(zip.entries().size(), std::size_t(3));
+        QVERIFY(zip.find("rocket.ork"));
+        QCOMPARE(zip.find("rocket.ork")->method, std::uint16_t(8));
+        const std::string xml = zip.read("rocket.ork");
+        QCOMPARE(xml.size(), std::size_t(22137));   // unzip -lv: 22137 bytes, CRC a56623e7
+        QCOMPARE(zip.find("rocket.ork")->crc32, std::uint32_t(0xa56623e7));
+        QVERIFY(xml.find("<openrocket") != std::string::npos);
+        const OrkImport fromZip = importOrkData(zipped, "simple.ork", &mDb);
+        // the same document as plain XML, gzip and a stored (uncompressed) ZIP
+        QCOMPARE(detectContainer(xml), ContainerKind::Plain);
+        const OrkImport plain = importOrkData(xml, "simple.xml", &mDb);
+        QVERIFY(plain.design == fromZip.design);
+        const std::string gz = gzipOf(xml);
+        QCOMPARE(detectContainer(gz), ContainerKind::Gzip);
+        QCOMPARE(gunzip(gz, "x.gz"), xml);
+        QVERIFY(importOrkData(gz, "simple.ork.gz", &mDb).design == fromZip.design);
+        const std::string stored = storedZip("rocket.ork", xml);
+        const ZipArchive sz(stored, "stored.ork");
+        QCOMPARE(sz.find("rocket.ork")->method, std::uint16_t(0));
+        QVERIFY(importOrkData(stored, "stored.ork", &mDb).design == fromZip.design);
+        QCOMPARE(plain.simulations.size(), fromZip.simulations.size());
+    }
+
+    void damagedContainers_data()
+    {
+        QTest::addColumn<int>("kind");
+        QTest::addColumn<QString>("expect");
+        QTest::newRow("zip cut in half") << 0 << "truncated";
+        QTest::newRow("zip without its last byte") << 1 << "truncated";
+        QTest::newRow("gzip cut") << 2 << "truncated gzip";
+        QTest::newRow("zip entry corrupted") << 3 << "";
+        QTest::newRow("zip without rocket.ork") << 4 << "without rocket.ork";
+        QTest::newRow("stored zip with bad crc") << 5 << "CRC";
+        QTest::newRow("gzip garbage") << 6 << "gzip";
+    }
+    void damagedContainers()
+    {
+        QFETCH(int, kind);
+        QFETCH(QString, expect);
+        const std::string zipped = readAll(orkPath("A_simple_model_rocket.ork"));
+        const std::string xml = ZipArchive(zipped, "z").read("rocket.ork");
+        std::string data;
+        switch (kind) {
+        case 0: data = zipped.substr(0, zipped.size() / 2); break;
+        case 1: data = zipped.substr(0, zipped.size() - 1); break;
+        case 2: { const std::string gz = gzipOf(xml); data = gz.substr(0, gz.size() / 2); break; }
+        case 3: data = zipped; for (int i = 200; i < 260; ++i) data[i] = char(data[i] ^ 0x5a); break;
+        case 4: data = storedZip("other.txt", "hello"); break;
+        case 5: { data = storedZip("rocket.ork", xml); data[40] = char(data[40] ^ 1); break; }
+        case 6: data = std::string("\x1f\x8b", 2) + std::string(100, 'x'); break;
+        }
+        try {
+            importOrkData(data, "damaged.ork", &mDb);
+            QFAIL("no error");
+        } catch (const OrkError& e) {
+            QCOMPARE(QString::fromStdString(e.file()), QString("damaged.ork"));
+            QVERIFY2(QString(e.what()).startsWith("damaged.ork:"), e.what());
+            QVERIFY2(QString(e.what()).contains(expect), e.what());
+        }
+    }
+
+    void legacyTagsAndAutoValues()
+    {
+        const OrkImport imp = importOrkData(kMinimal, "legacy.ork", &mDb);
+        QCOMPARE(QString::fromStdString(imp.fileVersion), QString("1.0"));
+        const auto& body = imp.design.stages.at(0).components;
+        QCOMPARE(body.size(), std::size_t(3));
+        // aftradius "auto" with no value: from the next body component
+        QCOMPARE(body[0].as<NoseCone>()->baseRadius, 0.02);
+        QCOMPARE(body[0].as<NoseCone>()->shape, NoseShape::Conical);
+        // foreradius "auto": from the previous body component
+        QCOMPARE(body[2].as<Transition>()->foreRadius, 0.02);
+        QCOMPARE(body[2].as<Transition>()->aftRadius, 0.015);
+        const auto& fins = body[1].children.at(0);
+        QCOMPARE(fins.placement.method, AxialMethod::Bottom);      // <position type="bottom">
+        QCOMPARE(fins.as<TrapezoidalFinSet>()->fins.count, 4);
+        QCOMPARE(fins.as<TrapezoidalFinSet>()->fins.rotationDeg, 45.0);   // legacy <rotation>
+        QCOMPARE(body[1].children.size(), std::size_t(1));
+        bool unknown = false;
+        for (const auto& w : imp.warnings)
+            unknown = unknown || (w.find("legacy.ork:14: <widget> 'Thing'") == 0 && w.find("unknown component") != std::string::npos);
+        QVERIFY(unknown);
+        QVERIFY(imp.simulations.empty());
+        QCOMPARE(imp.defaultConfiguration, -1);
+    }
+
+    void badValuesAreErrors_data()
+    {
+        QTest::addColumn<QString>("from");
+        QTest::addColumn<QString>("to");
+        QTest::addColumn<int>("line");
+        QTest::addColumn<QString>("expect");
+        QTest::newRow("negative length") << "<length>0.3</length>" << "<length>-0.3</length>" << 10 << "<bodytube> 'Tube' <length>: negative";
+        QTest::newRow("NaN radius") << "<radius>0.02</radius>" << "<radius>NaN</radius>" << 10 << "<bodytube> 'Tube' <radius>: value is not finite";
+        QTest::newRow("word as number") << "<rootchord>0.05</rootchord>" << "<rootchord>wide</rootchord>" << 13 << "<rootchord>: 'wide' is not a number";
+        QTest::newRow("negative fin height") << "<height>0.04</height>" << "<height>-1</height>" << 13 << "<trapezoidfinset> 'Fins' <height>: negative";
+        QTest::newRow("malformed XML") << "</bodytube>" << "</bodytub>" << 10 << "malformed XML";   // tinyxml2 names the unclosed element's line
+        QTest::newRow("not OpenRocket") << "<openrocket version=\"1.0\" creator=\"test\">" << "<rocksim>" << 2 << "not an OpenRocket document";
+        QTest::newRow("no stage") << "<stage>" << "<stagex>" << 0 << "";
+    }
+    void badValuesAreErrors()
+    {
+        QFETCH(QString, from);
+        QFETCH(QString, to);
+        QFETCH(int, line);
+        QFETCH(QString, expect);
+        std::string text = kMinimal;
+        const std::string f = from.toStdString();
+        QVERIFY(text.find(f) != std::string::npos);
+        text.replace(text.find(f), f.size(), to.toStdString());
+        if (to == "<rocksim>") text.replace(text.rfind("</openrocket>"), 13, "</rocksim>");
+        if (to == "<stagex>") text.replace(text.find("</stage>"), 8, "</stagex>");
+        try {
+            const OrkImport imp = importOrkData(text, "bad.ork", &mDb);
+            if (line == 0) {   // not an error: reported as a warning and the rocket has no stage -> error
+                QFAIL("expected an error for a rocket without stages");
+            }
+            QFAIL("no error");
+        } catch (const OrkError& e) {
+            if (line > 0) QCOMPARE(e.line(), line);
+            QVERIFY2(QString(e.what()).contains(expect), e.what());
+            QVERIFY2(QString(e.what()).startsWith("bad.ork:"), e.what());
+        }
+    }
+
+    void unsupportedPropertiesAreWarnings()
+    {
+        std::string text = kMinimal;
+        const std::string at = "<thickness>0.001</thickness>";
+        text.replace(text.find(at), at.size(), at + "<wobble>3</wobble><overridecd>0.5</overridecd><overridemass>0.05</overridemass>");
+        const OrkImport imp = importOrkData(text, "extra.ork", &mDb);
+        bool wobble = false, cd = false;
+        for (const auto& w : imp.warnings) {
+            wobble = wobble || (w.find("extra.ork:10: <bodytube> 'Tube' <wobble>") == 0 && w.find("not supported") != std::string::npos);
+            cd = cd || w.find("<overridecd>") != std::string::npos;
+        }
+        QVERIFY(wobble);
+        QVERIFY(cd);
+        const Component& tube = imp.design.stages[0].components[1];
+        QVERIFY(tube.massOverride.overrideMass);
+        QCOMPARE(tube.massOverride.mass, 0.05);
+        QVERIFY(!tube.massOverride.includesChildren);
+    }
+
+    void multiLevelWind()
+    {
+        std::string text = kMinimal;
+        const std::string sims = R"(<simulations><simulation><name>ML</name><conditions>
+            <configid>nothing</configid><launchrodlength>2.5</launchrodlength><launchrodangle>5</launchrodangle>
+            <launchroddirection>10</launchroddirection><launchintowind>false</launchintowind>
+            <windaverage>4</windaverage><winddirection>0</winddirection><windturbulence>0</windturbulence>
+            <wind model="multilevel" altituderef="msl">
+              <windlevel altitude="100" speed="2" direction="0" standarddeviation="0"/>
+              <windlevel altitude="600" speed="6" direction="3.14159265358979" standarddeviation="0"/>
+            </wind>
+            <windmodeltype>Multilevel</windmodeltype><launchaltitude>100</launchaltitude>
+            <atmosphere model="extendedisa"><basetemperature>300</basetemperature><basepressure>100000</basepressure></atmosphere>
+          </conditions></simulation></simulations>)";
+        text.replace(text.rfind("</openrocket>"), 13, sims + "</openrocket>");
+        const OrkImport imp = importOrkData(text, "wind.ork", &mDb);
+        QCOMPARE(imp.simulations.size(), std::size_t(1));
+        const OrkSimulation& s = imp.simulations[0];
+        QCOMPARE(s.site.railLength, 2.5);
+        QCOMPARE(s.site.declinationDeg, 5.0);
+        QCOMPARE(s.site.azimuthDeg, 10.0);
+        QCOMPARE(s.site.altitude, 100.0);
+        // levels above sea level become heights above the site
+        QCOMPARE(s.wind.altitude.size(), std::size_t(2));
+        QCOMPARE(s.wind.altitude[0], 0.0);
+        QCOMPARE(s.wind.altitude[1], 500.0);
+        QVERIFY(std::abs(s.wind.north[0] - 2.0) < 1e-12);   // from the north
+        QVERIFY(std::abs(s.wind.north[1] + 6.0) < 1e-9);    // from the south
+        QVERIFY(std::abs(s.wind.east[1]) < 1e-9);
+        bool unknownCfg = false, atm = false;
+        for (const auto& w : imp.warnings) {
+            unknownCfg = unknownCfg || w.find("unknown motor configuration") != std::string::npos;
+            atm = atm || w.find("extendedisa") != std::string::npos;
+        }
+        QVERIFY(unknownCfg);
+        QVERIFY(atm);
+    }
+
+    void finishes()
+    {
+        QCOMPARE(finishRoughness("rough"), 500e-6);
+        QCOMPARE(finishRoughness("unfinished"), 150e-6);
+        QCOMPARE(finishRoughness("normal"), 60e-6);
+        QCOMPARE(finishRoughness("smooth"), 20e-6);
+        QCOMPARE(finishRoughness("polished"), 2e-6);
+        QCOMPARE(finishRoughness("sandpaper"), -1.0);
+        // 4 rough parts and 1 unfinished: rough, with a warning
+        const OrkImport imp = importOrk(orkPath("3D_printable_nose_cone_and_fins.ork"), &mDb);
+        QCOMPARE(imp.design.surfaceRoughness, 500e-6);
+    }
+
+    void missingFileIsAnError()
+    {
+        try {
+            importOrk("/nonexistent/rocket.ork", &mDb);
+            QFAIL("no error");
+        } catch (const OrkError& e) {
+            QCOMPARE(e.line(), 0);
+            QVERIFY(QString(e.what()).startsWith("/nonexistent/rocket.ork:0: cannot open"));
+        }
+    }
 };
 
 QTEST_GUILESS_MAIN(TestOrkImport)
