@@ -590,6 +590,9 @@ bool EnsembleDistribution::finishMpi(simcore::EnsembleResult& result, const Ense
 
     // Rank 0: its own block first, then every other rank's in rank order,
     // so the files come out in run order without holding the trajectories.
+    const auto reduce0 = std::chrono::steady_clock::now();
+    std::uint64_t bytesIn = 0;
+    double waitSec = 0.0; // blocked until a rank had flown its block: not reduction cost
     std::unique_ptr<CsvJoiner> csvOut;
     std::unique_ptr<XmlJoiner> xmlOut;
     if (withCsv) {
@@ -607,7 +610,10 @@ bool EnsembleDistribution::finishMpi(simcore::EnsembleResult& result, const Ense
     bool cancelled = result.cancelled;
     for (int r = 1; r < mParts; ++r) {
         const RunSlice s = sliceOf(mRuns, mParts, r);
+        const auto wait0 = std::chrono::steady_clock::now();
         const std::string msg = mpi.receive(r, kTagResult);
+        waitSec += std::chrono::duration<double>(std::chrono::steady_clock::now() - wait0).count();
+        bytesIn += msg.size();
         simcore::ByteReader rd(msg, "MPI rank " + std::to_string(r));
         const bool ok = rd.u8() != 0;
         const std::string error = rd.str();
@@ -635,6 +641,7 @@ bool EnsembleDistribution::finishMpi(simcore::EnsembleResult& result, const Ense
         auto drain = [&](int tag, auto&& sink) {
             for (;;) {
                 const std::string c = mpi.receive(r, tag);
+                bytesIn += c.size();
                 if (c.empty())
                     return;
                 sink(c);
@@ -661,6 +668,17 @@ bool EnsembleDistribution::finishMpi(simcore::EnsembleResult& result, const Ense
         csvOut->finish();
     if (xmlOut)
         xmlOut->finish();
+    if (const char* t = std::getenv("ROCKETSIM_MPI_TIMING"); t && *t) {
+        // Wait for the others included: the reduction's cost is what rank 0
+        // spends here beyond its own block (scripts/bench-mpi.sh).
+        const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - reduce0).count();
+        std::fprintf(stderr,
+                     "rocketsim-cli run: MPI reduction on rank 0: %.6f s (%.6f s of it waiting for ranks to finish "
+                     "their blocks) for %ld runs from %d ranks, %llu bytes received, %.1f us per run excluding the "
+                     "wait\n",
+                     sec, waitSec, mRuns, mParts, static_cast<unsigned long long>(bytesIn),
+                     mRuns > 0 ? (sec - waitSec) * 1e6 / mRuns : 0.0);
+    }
     return true;
 }
 
