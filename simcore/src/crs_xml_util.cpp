@@ -75,7 +75,7 @@ bool boolean(const tinyxml2::XMLElement* e, const std::string& file)
 long integer(const tinyxml2::XMLElement* e, const std::string& file)
 {
     const double v = number(e, file);
-    if (v != static_cast<double>(static_cast<long>(v)) || v < -2e9 || v > 2e9)
+    if (v < -2e9 || v > 2e9 || v != static_cast<double>(static_cast<long>(v)))
         fail(e, file, "expected an integer, got '" + text(e) + "'");
     return static_cast<long>(v);
 }

@@ -220,8 +220,11 @@ OutputBody readBody(const XMLElement* holder, const std::string& file)
     if (const XMLElement* ph = optionalChild(fd, "Phase")) {
         const auto v = list(ph, file);
         requireLength(v, b.time.size(), ph, file, "Time");
-        for (double x : v)
+        for (double x : v) {
+            if (x < 0.0 || x > 1e6 || x != static_cast<double>(static_cast<int>(x)))
+                fail(ph, file, "phases must be non-negative integers, got " + formatNumber(x));
             b.phase.push_back(static_cast<int>(x));
+        }
     } else {
         // The original writes no phases: each event before the landing
         // starts a new one.
