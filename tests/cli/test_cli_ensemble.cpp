@@ -139,7 +139,8 @@ private slots:
         const QString u = QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/Uncertainty-no-declination-thrust.xml");
         Run r = cli({"run", kSample, "--runs", "6", "--uncertainty", u, "--summary", json, "--quiet"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
-        const Json* src = readJson(json).find("uncertainty");
+        const Json uj = readJson(json);
+        const Json* src = uj.find("uncertainty");
         QVERIFY(src && src->toString() == u.toStdString());
 
         QFile bad(mDir.filePath("bad_u.xml"));
