@@ -1,14 +1,285 @@
+// rocketsim-cli render: a PNG of an ensemble's 3-D view (trajectories and
+// the k-sigma volume), of a two-scenario block comparison, or of a
+// constant-altitude slice chart. See docs/viz.md.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
 
+#include "args.h"
 #include "commands.h"
+
+#ifdef ROCKETSIM_HAVE_VIZ
+#include <QApplication>
+#include <QCoreApplication>
+#include <QString>
+
+#include "simcore/csv.h"
+#include "simcore/statistics.h"
+#include "simcore/voxel.h"
+#include "viz/offscreen.h"
+#include "viz/scene.h"
+#include "viz/slice_chart.h"
+#include "viz/statistics_adapter.h"
+#endif
 
 namespace cli {
 
-// Placeholder until the 'render' command is implemented.
-int cmdRender(const Args&)
+#ifdef ROCKETSIM_HAVE_VIZ
+namespace {
+
+const char* kUsage =
+    "Usage: rocketsim-cli render INPUT.csv --png OUT.png [options]\n"
+    "  INPUT.csv            a trajectory CSV export (the original's or ours)\n"
+    "  --png OUT.png        the image to write (required)\n"
+    "  --size WxH           image size in pixels (default 1280x960)\n"
+    "  --view iso|side|top  camera preset (default iso)\n"
+    "  --compare OTHER.csv  compare with a second scenario: blocks added (green),\n"
+    "                       removed (red), unchanged (blue) of the k-sigma regions\n"
+    "  --block B            comparison block edge in m (default 20)\n"
+    "  --sigma K            standard deviations of the region (default 1)\n"
+    "  --runs N             trajectories drawn (default 50; 0 = all)\n"
+    "  --color phase|time|altitude|run   trajectory colours (default phase)\n"
+    "  --slice ALT          write the constant-altitude slice chart at ALT m instead\n"
+    "                       (with --compare: both scenarios)\n"
+    "  --label A --label-compare B       scenario names in legends\n"
+    "  --title TEXT         title drawn on the image\n"
+    "  --scale auto|true|cube  axis scaling: auto compresses a tall scene's altitude,\n"
+    "                       true keeps metres equal, cube fills a box (as the paper)\n"
+    "  --keep-out E,N;E,N;E,N...          a keep-out polygon on the ground (m)\n"
+    "  --no-volume --no-legend --no-tracks   leave parts out\n"
+    "  --benchmark FRAMES   time FRAMES interactive frames (camera orbiting) and\n"
+    "                       print the median frame time; --replicate N first makes\n"
+    "                       the ensemble N runs by copying runs with offsets\n"
+    "Needs an X server for OpenGL (run under xvfb-run -a when headless).\n";
+
+struct Size {
+    int w = 1280, h = 960;
+};
+
+Size parseSize(const std::string& s)
 {
-    std::fputs("rocketsim-cli render: not implemented yet\n", stderr);
+    Size z;
+    const auto x = s.find('x');
+    char* end = nullptr;
+    if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + s + "'");
+    z.w = static_cast<int>(std::strtol(s.c_str(), &end, 10));
+    if (end != s.c_str() + x) throw UsageError("--size: expected WxH, got '" + s + "'");
+    z.h = static_cast<int>(std::strtol(s.c_str() + x + 1, &end, 10));
+    if (*end != '\0' || z.w < 16 || z.h < 16 || z.w > 8192 || z.h > 8192)
+        throw UsageError("--size: expected WxH with 16..8192 pixels per side, got '" + s + "'");
+    return z;
+}
+
+std::vector<Eigen::Vector2d> parsePolygon(const std::string& s)
+{
+    std::vector<Eigen::Vector2d> out;
+    size_t pos = 0;
+    while (pos <= s.size()) {
+        const size_t semi = std::min(s.find(';', pos), s.size());
+        const std::string pair = s.substr(pos, semi - pos);
+        const auto comma = pair.find(',');
+        char* e1 = nullptr;
+        char* e2 = nullptr;
+        if (comma == std::string::npos) throw UsageError("--keep-out: expected E,N;E,N;E,N, got '" + s + "'");
+        const double e = std::strtod(pair.c_str(), &e1);
+        const double n = std::strtod(pair.c_str() + comma + 1, &e2);
+        if (e1 != pair.c_str() + comma || *e2 != '\0' || !std::isfinite(e) || !std::isfinite(n))
+            throw UsageError("--keep-out: '" + pair + "' is not E,N in metres");
+        out.emplace_back(e, n);
+        pos = semi + 1;
+    }
+    if (out.size() < 3) throw UsageError("--keep-out: a polygon needs at least 3 vertices");
+    return out;
+}
+
+// Benchmark input: grow the ensemble to n runs by copying runs with a
+// deterministic lateral offset (the geometry, not the physics, is what the
+// frame time depends on).
+simcore::TrackSet replicate(const simcore::TrackSet& in, long n)
+{
+    simcore::TrackSet out = in;
+    int nextRun = 0;
+    for (const auto& t : in.tracks) nextRun = std::max(nextRun, t.run + 1);
+    const size_t base = in.tracks.size();
+    for (long i = 0; static_cast<long>(out.tracks.size()) < n && base > 0; ++i) {
+        simcore::Track t = in.tracks[static_cast<size_t>(i) % base];
+        t.run = nextRun++;
+        const double dx = std::sin(i * 1.7) * 30.0, dy = std::cos(i * 2.3) * 30.0;
+        for (auto& p : t.points) {
+            p.east += dx * p.altitude / 2000.0;
+            p.north += dy * p.altitude / 2000.0;
+        }
+        out.tracks.push_back(std::move(t));
+    }
+    return out;
+}
+
+std::vector<Eigen::Vector2d> landings(const simcore::TrackSet& set)
+{
+    return simcore::landingPoints(set);
+}
+
+} // namespace
+#endif
+
+int cmdRender(const Args& argv)
+{
+#ifndef ROCKETSIM_HAVE_VIZ
+    (void)argv;
+    std::fputs("rocketsim-cli render: this build has no visualisation module (ROCKETSIM_BUILD_VIZ=OFF)\n", stderr);
     return 2;
+#else
+    const ParsedArgs a = parseArgs(argv,
+                                   {"png", "size", "view", "compare", "block", "sigma", "runs", "color", "slice", "label",
+                                    "label-compare", "title", "keep-out", "benchmark", "replicate", "scale"},
+                                   {"help", "no-volume", "no-legend", "no-tracks"});
+    if (a.has("help")) {
+        std::fputs(kUsage, stdout);
+        return 0;
+    }
+    if (a.positional.size() != 1) throw UsageError(std::string("expected one INPUT.csv\n") + kUsage);
+    const std::string input = a.positional[0];
+    const std::string png = a.get("png", "");
+    if (png.empty() && !a.has("benchmark")) throw UsageError(std::string("--png OUT.png is required\n") + kUsage);
+    const Size size = a.has("size") ? parseSize(*a.get("size")) : Size{};
+    const double k = a.getDouble("sigma", 1.0);
+    if (!(k > 0 && k <= 10)) throw UsageError("--sigma: expected a number of standard deviations in (0, 10]");
+    const double block = a.getDouble("block", 20.0);
+    if (!(block > 0)) throw UsageError("--block: expected a positive block size in m");
+    const long runs = a.getInt("runs", 50);
+    if (runs < 0) throw UsageError("--runs: expected 0 (all) or a positive number");
+    viz::ViewPreset view = viz::ViewPreset::Isometric;
+    const std::string v = a.get("view", "iso");
+    if (v == "side") view = viz::ViewPreset::Side;
+    else if (v == "top") view = viz::ViewPreset::Top;
+    else if (v != "iso" && v != "isometric") throw UsageError("--view: expected iso, side or top, got '" + v + "'");
+    viz::ColorMode colour = viz::ColorMode::Phase;
+    const std::string c = a.get("color", "phase");
+    if (c == "time") colour = viz::ColorMode::Time;
+    else if (c == "altitude") colour = viz::ColorMode::Altitude;
+    else if (c == "run") colour = viz::ColorMode::Run;
+    else if (c != "phase") throw UsageError("--color: expected phase, time, altitude or run, got '" + c + "'");
+
+    auto isCsv = [](const std::string& p) {
+        return p.size() > 4 && (p.compare(p.size() - 4, 4, ".csv") == 0 || p.compare(p.size() - 4, 4, ".CSV") == 0);
+    };
+    if (!isCsv(input))
+        throw UsageError("'" + input + "': render reads trajectory CSV files (write one with 'rocketsim-cli run INPUT --csv F.csv')");
+
+    // Bad input files throw simcore::InputError naming file, line and column;
+    // main() prints it and exits 2.
+    simcore::TrackSet set = simcore::readTrajectoryCsv(input);
+    if (a.has("replicate")) set = replicate(set, a.getInt("replicate", 0));
+    const QString labelA = QString::fromStdString(a.get("label", "A"));
+    const QString labelB = QString::fromStdString(a.get("label-compare", "B"));
+
+    simcore::TrajectoryStatistics stA = simcore::trajectoryStatistics(set);
+    simcore::TrackSet setB;
+    simcore::TrajectoryStatistics stB;
+    const bool compare = a.has("compare");
+    if (compare) {
+        setB = simcore::readTrajectoryCsv(*a.get("compare"));
+        stB = simcore::trajectoryStatistics(setB);
+    }
+
+    // Qt: fonts for the charts and tr(); the platform must not need a
+    // display that OpenGL does not need anyway.
+    int qargc = 1;
+    char qname[] = "rocketsim-cli";
+    char* qargv[] = {qname, nullptr};
+    if (!std::getenv("DISPLAY") && !std::getenv("QT_QPA_PLATFORM")) setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    std::unique_ptr<QApplication> app;
+    if (!QCoreApplication::instance()) app = std::make_unique<QApplication>(qargc, qargv);
+
+    QString err;
+    if (a.has("slice")) {
+        const double alt = a.getDouble("slice", 0.0);
+        std::vector<viz::SliceScenario> sc;
+        sc.push_back(viz::sliceScenario(stA, k, alt, labelA, QColor(50, 90, 210)));
+        if (compare) sc.push_back(viz::sliceScenario(stB, k, alt, labelB, QColor(210, 40, 40)));
+        const QString title = a.has("title") ? QString::fromStdString(*a.get("title"))
+                                             : QCoreApplication::translate("cli", "%1-sigma region at %2 m altitude")
+                                                   .arg(k).arg(alt);
+        const QImage img = viz::renderSliceChart(title, sc, size.w, size.h);
+        if (!viz::writePng(img, QString::fromStdString(png), &err)) {
+            std::fprintf(stderr, "rocketsim-cli render: %s\n", err.toUtf8().constData());
+            return 1;
+        }
+        for (size_t i = 0; i < sc.size(); ++i)
+            std::printf("%s: %zu outline loop(s) at %.1f m\n", sc[i].label.toUtf8().constData(), sc[i].outline.size(), alt);
+        std::printf("wrote %s (%dx%d)\n", png.c_str(), size.w, size.h);
+        return 0;
+    }
+
+    viz::EnsembleScene scene;
+    scene.setColorMode(colour);
+    if (!a.has("no-tracks")) scene.setTracks(set, static_cast<int>(runs));
+    const std::string scaling = a.get("scale", "auto");
+    if (scaling == "true") scene.setAxisScaling(viz::AxisScaling::TrueShape);
+    else if (scaling == "cube") scene.setAxisScaling(viz::AxisScaling::FillCube);
+    else if (scaling != "auto") throw UsageError("--scale: expected auto, true or cube, got '" + scaling + "'");
+    const auto land = landings(set);
+    scene.setLandingPoints(land);
+    if (land.size() >= 2) {
+        const simcore::LandingStatistics ls = simcore::landingStatistics(land);
+        viz::GroundOutline o;
+        o.points = viz::ellipseOutline(ls.mean, ls.covariance, k);
+        o.colour = QColor(60, 60, 60);
+        o.label = QCoreApplication::translate("cli", "Landing %1-sigma ellipse").arg(k);
+        scene.addGroundOutline(o);
+    }
+    if (a.has("keep-out")) {
+        viz::GroundPolygon poly;
+        poly.vertices = parsePolygon(*a.get("keep-out"));
+        poly.label = QCoreApplication::translate("cli", "Keep-out zone");
+        scene.addGroundPolygon(poly);
+    }
+    scene.setMeanTrajectory(stA.mean, compare ? QCoreApplication::translate("cli", "Mean (%1)").arg(labelA) : QString());
+    if (compare) {
+        const simcore::VoxelSet va = simcore::voxelizeTube(simcore::SigmaTube(stA, k), block);
+        const simcore::VoxelSet vb = simcore::voxelizeTube(simcore::SigmaTube(stB, k), block);
+        viz::ComparisonBlocks blocks = viz::comparisonBlocks(va, vb);
+        const simcore::VoxelComparison cmp = simcore::compareVoxels(va, vb);
+        blocks.addedLabel = QCoreApplication::translate("cli", "Added (%1 only): %2%").arg(labelB).arg(cmp.addedPct, 0, 'f', 1);
+        blocks.removedLabel = QCoreApplication::translate("cli", "Removed (%1 only): %2%").arg(labelA).arg(cmp.removedPct, 0, 'f', 1);
+        blocks.unchangedLabel = QCoreApplication::translate("cli", "Unchanged: %1%").arg(cmp.unchangedPct, 0, 'f', 1);
+        scene.setComparison(blocks);
+        std::printf("blocks of %.0f m: A %ld, B %ld; added %.1f%%, removed %.1f%%, unchanged %.1f%%\n", block, cmp.first,
+                    cmp.second, cmp.addedPct, cmp.removedPct, cmp.unchangedPct);
+    } else if (!a.has("no-volume")) {
+        scene.setSigmaVolume(viz::tubeData(stA, k));
+    }
+    scene.setShowLegend(!a.has("no-legend"));
+    if (a.has("title")) scene.setTitle(QString::fromStdString(*a.get("title")));
+    scene.setView(view);
+
+    if (a.has("benchmark")) {
+        const long frames = a.getInt("benchmark", 20);
+        if (frames < 1) throw UsageError("--benchmark: expected a number of frames >= 1");
+        viz::OffscreenView ov(scene, size.w, size.h);
+        ov.render();                          // builds the props, first upload
+        std::vector<double> ms;
+        for (long i = 0; i < frames; ++i) ms.push_back(ov.timeFrame(2.0));
+        std::sort(ms.begin(), ms.end());
+        std::printf("{\"trajectories_in_ensemble\": %d, \"trajectories_drawn\": %zu, \"sigma_triangles\": %ld, "
+                    "\"size\": \"%dx%d\", \"frames\": %ld, \"median_ms\": %.2f, \"min_ms\": %.2f, \"max_ms\": %.2f}\n",
+                    scene.trackCount(), scene.shownRuns().size(), scene.sigmaSurfaceTriangles(), size.w, size.h, frames,
+                    ms[ms.size() / 2], ms.front(), ms.back());
+        if (png.empty()) return 0;
+    }
+
+    if (!viz::renderToPng(scene, QString::fromStdString(png), size.w, size.h, view, &err)) {
+        std::fprintf(stderr, "rocketsim-cli render: %s\n", err.toUtf8().constData());
+        return 1;
+    }
+    std::printf("wrote %s (%dx%d): %d runs, %zu drawn, sigma surface %ld triangles\n", png.c_str(), size.w, size.h,
+                scene.trackCount(), scene.shownRuns().size(), scene.sigmaSurfaceTriangles());
+    return 0;
+#endif
 }
 
 } // namespace cli

@@ -1,0 +1,62 @@
+#pragma once
+// Offscreen rendering of an EnsembleScene: PNG export, images for tests and
+// reports, picking and frame timing without a visible window. Needs an X
+// server (Debian's VTK has no EGL/OSMesa): run under `xvfb-run -a` when
+// there is no display.
+#include <memory>
+#include <optional>
+
+#include <QImage>
+#include <QString>
+
+#include "viz/scene.h"
+
+namespace viz {
+
+class OffscreenView {
+public:
+    /// A hidden render window of width x height pixels showing `scene`
+    /// (which must outlive the view).
+    OffscreenView(EnsembleScene& scene, int width, int height);
+    ~OffscreenView();
+    OffscreenView(const OffscreenView&) = delete;
+    OffscreenView& operator=(const OffscreenView&) = delete;
+
+    /// Render and read back the frame (RGB). With a preset, the view uses
+    /// its own camera fitted to that preset; without, the scene's shared
+    /// camera (what an interactive view shows).
+    QImage render(std::optional<ViewPreset> view = std::nullopt);
+    /// Render once more with the current props and camera and return the
+    /// wall time of the frame in milliseconds (for the frame-time benchmark).
+    double timeFrame(double azimuthStepDeg = 2.0);
+    /// Run under display pixel (x, y), origin top left, of the last render; -1 if none.
+    int pickRun(int x, int y);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> d;
+};
+
+/// Render `scene` offscreen and return the image.
+QImage renderToImage(EnsembleScene& scene, int width, int height, std::optional<ViewPreset> view = ViewPreset::Isometric);
+
+/// Render offscreen and write a PNG atomically. Returns false and sets
+/// *error (naming the file) when the size is invalid or the file cannot be
+/// written.
+bool renderToPng(EnsembleScene& scene, const QString& path, int width, int height,
+                 std::optional<ViewPreset> view = ViewPreset::Isometric, QString* error = nullptr);
+
+/// Root-mean-square difference of two images over R, G and B (0..255), and
+/// the fraction of pixels whose largest channel difference exceeds
+/// `pixelThreshold`. Images of different sizes give rms = 255, fraction 1.
+struct ImageDifference {
+    double rms = 0.0;
+    double fractionOver = 0.0;
+};
+ImageDifference compareImages(const QImage& a, const QImage& b, int pixelThreshold = 48);
+
+/// Write an image as PNG atomically (simcore::writeFileAtomic); false and
+/// *error on failure.
+bool writePng(const QImage& image, const QString& path, QString* error = nullptr);
+
+} // namespace viz

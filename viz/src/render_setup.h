@@ -1,0 +1,13 @@
+#pragma once
+// Renderer settings shared by the widget and the offscreen view, so that
+// both draw the same frame.
+class vtkRenderWindow;
+class vtkRenderer;
+
+namespace viz {
+
+/// Depth peeling for the translucent sigma surfaces (correct blending with
+/// the trajectories inside them, whatever the draw order).
+void configureRenderer(vtkRenderer* ren, vtkRenderWindow* win);
+
+} // namespace viz

@@ -1,0 +1,867 @@
+#include "viz/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <set>
+
+#include <Eigen/Geometry>
+#include <QCoreApplication>
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellPicker.h>
+#include <vtkCubeAxesActor.h>
+#include <vtkCubeSource.h>
+#include <vtkFlyingEdges3D.h>
+#include <vtkFloatArray.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkImageData.h>
+#include <vtkIntArray.h>
+#include <vtkLegendBoxActor.h>
+#include <vtkLookupTable.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkProperty.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowedSincPolyDataFilter.h>
+
+#include "scene_impl.h"
+
+namespace viz {
+
+namespace {
+
+QString trScene(const char* s) { return QCoreApplication::translate("viz::EnsembleScene", s); }
+
+void setRgb(double out[3], const QColor& c)
+{
+    out[0] = c.redF();
+    out[1] = c.greenF();
+    out[2] = c.blueF();
+}
+
+// A "nice" step (1, 2 or 5 x 10^n) near `raw`.
+double niceStep(double raw)
+{
+    if (!(raw > 0)) return 1.0;
+    const double p = std::pow(10.0, std::floor(std::log10(raw)));
+    const double f = raw / p;
+    return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * p;
+}
+
+QColor runColour(int run)
+{
+    // Golden-angle hue steps give neighbouring runs distinct colours.
+    const int hue = static_cast<int>(std::fmod(run * 137.508, 360.0));
+    return QColor::fromHsv(hue, 170, 200);
+}
+
+// Colour map for ColorMode::Time / Altitude (blue -> yellow -> red).
+vtkSmartPointer<vtkLookupTable> makeLut(double lo, double hi)
+{
+    auto lut = vtkSmartPointer<vtkLookupTable>::New();
+    lut->SetRange(lo, hi > lo ? hi : lo + 1);
+    lut->SetHueRange(0.667, 0.0);
+    lut->SetSaturationRange(0.85, 0.85);
+    lut->SetValueRange(0.85, 0.85);
+    lut->Build();
+    return lut;
+}
+
+vtkSmartPointer<vtkPolyData> linePolyData(const std::vector<Eigen::Vector3d>& pts, bool closed = false)
+{
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    auto lines = vtkSmartPointer<vtkCellArray>::New();
+    for (const auto& p : pts) points->InsertNextPoint(p.x(), p.y(), p.z());
+    const auto n = static_cast<vtkIdType>(pts.size());
+    if (n >= 2) {
+        lines->InsertNextCell(n + (closed ? 1 : 0));
+        for (vtkIdType i = 0; i < n; ++i) lines->InsertCellPoint(i);
+        if (closed) lines->InsertCellPoint(0);
+    }
+    pd->SetPoints(points);
+    pd->SetLines(lines);
+    return pd;
+}
+
+vtkSmartPointer<vtkActor> actorFor(vtkPolyData* pd, const QColor& c, double width, double opacity = 1.0)
+{
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(pd);
+    mapper->ScalarVisibilityOff();
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    double rgb[3];
+    setRgb(rgb, c);
+    actor->GetProperty()->SetColor(rgb);
+    actor->GetProperty()->SetLineWidth(static_cast<float>(width));
+    actor->GetProperty()->SetOpacity(opacity);
+    actor->GetProperty()->LightingOff();
+    return actor;
+}
+
+// Tracks as one poly data: a line cell per track with cell data "run" (for
+// picking) and per-point colours.
+vtkSmartPointer<vtkPolyData> tracksPolyData(const std::vector<simcore::Track>& tracks, ColorMode mode, double lo, double hi)
+{
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    auto lines = vtkSmartPointer<vtkCellArray>::New();
+    auto runs = vtkSmartPointer<vtkIntArray>::New();
+    runs->SetName("run");
+    auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    colours->SetName("colour");
+    colours->SetNumberOfComponents(3);
+    auto lut = makeLut(lo, hi);
+    for (const auto& t : tracks) {
+        if (t.points.size() < 2) continue;
+        lines->InsertNextCell(static_cast<vtkIdType>(t.points.size()));
+        for (const auto& q : t.points) {
+            lines->InsertCellPoint(points->InsertNextPoint(q.east, q.north, q.altitude));
+            unsigned char rgb[3];
+            QColor c;
+            switch (mode) {
+            case ColorMode::Phase: c = phaseColour(q.phase); break;
+            case ColorMode::Run: c = runColour(t.run); break;
+            case ColorMode::Time:
+            case ColorMode::Altitude: {
+                double d[3];
+                lut->GetColor(mode == ColorMode::Time ? q.time : q.altitude, d);
+                c = QColor::fromRgbF(static_cast<float>(d[0]), static_cast<float>(d[1]), static_cast<float>(d[2]));
+                break;
+            }
+            }
+            rgb[0] = static_cast<unsigned char>(c.red());
+            rgb[1] = static_cast<unsigned char>(c.green());
+            rgb[2] = static_cast<unsigned char>(c.blue());
+            colours->InsertNextTypedTuple(rgb);
+        }
+        runs->InsertNextValue(t.run);
+    }
+    pd->SetPoints(points);
+    pd->SetLines(lines);
+    pd->GetCellData()->AddArray(runs);
+    pd->GetPointData()->SetScalars(colours);
+    return pd;
+}
+
+} // namespace
+
+QColor phaseColour(int phase)
+{
+    // ColorBrewer "Dark2": distinct on white, and none is the volume's blue.
+    static const QColor palette[] = {QColor(217, 95, 2), QColor(117, 112, 179), QColor(27, 158, 119),
+                                     QColor(231, 41, 138), QColor(102, 166, 30), QColor(166, 118, 29)};
+    if (phase < 0) return QColor(120, 120, 120);
+    return palette[phase % 6];
+}
+
+EnsembleScene::Impl::Impl() : camera(vtkSmartPointer<vtkCamera>::New()) {}
+
+std::array<double, 6> EnsembleScene::Impl::dataBounds() const
+{
+    const double inf = std::numeric_limits<double>::infinity();
+    std::array<double, 6> b = {inf, -inf, inf, -inf, inf, -inf};
+    auto add = [&b](double x, double y, double z) {
+        b[0] = std::min(b[0], x);
+        b[1] = std::max(b[1], x);
+        b[2] = std::min(b[2], y);
+        b[3] = std::max(b[3], y);
+        b[4] = std::min(b[4], z);
+        b[5] = std::max(b[5], z);
+    };
+    for (const auto* set : {&shown, &nominal})
+        for (const auto& t : *set)
+            for (const auto& q : t.points) add(q.east, q.north, q.altitude);
+    for (const auto& p : mean) add(p.x(), p.y(), p.z());
+    for (const auto& s : sigma)
+        if (s.surface && s.surface->GetNumberOfPoints() > 0) {
+            double sb[6];
+            s.surface->GetBounds(sb);
+            add(sb[0], sb[2], sb[4]);
+            add(sb[1], sb[3], sb[5]);
+        }
+    if (hasBlocks) {
+        const double h = blocks.blockSize / 2;
+        for (const auto* v : {&blocks.added, &blocks.removed, &blocks.unchanged})
+            for (const auto& c : *v) {
+                add(c.x() - h, c.y() - h, c.z() - h);
+                add(c.x() + h, c.y() + h, c.z() + h);
+            }
+    }
+    add(launchSite.x(), launchSite.y(), 0.0);
+    if (showLanding)
+        for (const auto& p : landing) add(p.x(), p.y(), 0.0);
+    for (const auto& o : outlines)
+        for (const auto& p : o.points) add(p.x(), p.y(), 0.0);
+    for (const auto& o : polygons)
+        for (const auto& p : o.vertices) add(p.x(), p.y(), 0.0);
+    // A flat or point-like scene still needs a volume to frame.
+    const double ext = std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4], 10.0});
+    for (int a = 0; a < 3; ++a)
+        if (b[2 * a + 1] - b[2 * a] < 0.02 * ext) {
+            const double c = 0.5 * (b[2 * a] + b[2 * a + 1]);
+            b[2 * a] = c - 0.01 * ext;
+            b[2 * a + 1] = c + 0.01 * ext;
+        }
+    b[4] = std::min(b[4], 0.0);
+    return b;
+}
+
+void EnsembleScene::Impl::fitCamera(vtkCamera* cam, ViewPreset preset, double aspect) const
+{
+    const auto b = dataBounds();
+    const Eigen::Vector3d sc = effectiveScale();
+    const Eigen::Vector3d lo = Eigen::Vector3d(b[0], b[2], b[4]).cwiseProduct(sc), hi = Eigen::Vector3d(b[1], b[3], b[5]).cwiseProduct(sc);
+    const Eigen::Vector3d centre = 0.5 * (lo + hi);
+    Eigen::Vector3d dir, up(0, 0, 1);
+    switch (preset) {
+    case ViewPreset::Isometric: {
+        // matplotlib's default 3-D view (azimuth -60, elevation 30), as the
+        // paper's figures.
+        const double az = -60.0 * M_PI / 180.0, el = 30.0 * M_PI / 180.0;
+        dir = Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+        break;
+    }
+    case ViewPreset::Side: dir = Eigen::Vector3d(1, 0, 0); break;
+    case ViewPreset::Top:
+        dir = Eigen::Vector3d(0, 0, 1);
+        up = Eigen::Vector3d(0, 1, 0);
+        break;
+    }
+    // Extent of the box across the view: project its corners on the
+    // camera's right and up axes.
+    const Eigen::Vector3d right = (-dir).cross(up).normalized();
+    const Eigen::Vector3d vup = right.cross(-dir).normalized();
+    double halfW = 0, halfH = 0, halfD = 0;
+    for (int i = 0; i < 8; ++i) {
+        const Eigen::Vector3d c((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
+        const Eigen::Vector3d r = c - centre;
+        halfW = std::max(halfW, std::abs(r.dot(right)));
+        halfH = std::max(halfH, std::abs(r.dot(vup)));
+        halfD = std::max(halfD, std::abs(r.dot(dir)));
+    }
+    // Room for the axis labels, legend and title.
+    const double margin = 1.25;
+    const double halfView = std::max(halfH, halfW / std::max(aspect, 1e-3)) * margin;
+    cam->SetFocalPoint(centre.x(), centre.y(), centre.z());
+    cam->SetViewUp(vup.x(), vup.y(), vup.z());
+    if (preset == ViewPreset::Isometric) {
+        cam->ParallelProjectionOff();
+        cam->SetViewAngle(30.0);
+        const double dist = halfView / std::tan(15.0 * M_PI / 180.0) + halfD;
+        const Eigen::Vector3d pos = centre + dir * dist;
+        cam->SetPosition(pos.x(), pos.y(), pos.z());
+    } else {
+        cam->ParallelProjectionOn();
+        cam->SetParallelScale(halfView);
+        const Eigen::Vector3d pos = centre + dir * (halfD * 3 + 100);
+        cam->SetPosition(pos.x(), pos.y(), pos.z());
+    }
+    cam->SetClippingRange(0.01 * halfD + 0.1, (cam->GetDistance() + 4 * halfD) * 2);
+}
+
+Eigen::Vector3d EnsembleScene::Impl::effectiveScale() const
+{
+    const auto b = dataBounds();
+    const Eigen::Vector3d e(b[1] - b[0], b[3] - b[2], b[5] - b[4]);
+    switch (scaling) {
+    case AxisScaling::TrueShape: return Eigen::Vector3d::Ones();
+    case AxisScaling::CompressAltitude: {
+        const double h = std::max(e.x(), e.y());
+        if (!(e.z() > 1.5 * h)) return Eigen::Vector3d::Ones();
+        return Eigen::Vector3d(1, 1, std::clamp(1.2 * h / e.z(), 0.05, 1.0));
+    }
+    case AxisScaling::FillCube: {
+        // Each axis drawn as long as the longest; very thin axes (a flat
+        // scene) are stretched at most 20 times.
+        const double m = e.maxCoeff();
+        Eigen::Vector3d s;
+        for (int i = 0; i < 3; ++i) s[i] = std::clamp(m / std::max(e[i], 1e-9), 1.0, 20.0);
+        return s / s.maxCoeff();
+    }
+    }
+    return Eigen::Vector3d::Ones();
+}
+
+void EnsembleScene::Impl::buildSigma(int slot, const SigmaTubeData& data, const QColor& colour, double opacity,
+                                     double resolution)
+{
+    SigmaSurface& s = sigma[static_cast<size_t>(slot)];
+    s.colour = colour;
+    s.opacity = opacity;
+    s.surface = vtkSmartPointer<vtkPolyData>::New();
+    sigmaK = data.k;
+    if (data.mean.size() < 2) return;
+    // Automatic resolution: 1/120 of the region's largest extent.
+    const SigmaTube probe(data, 0.0);
+    Eigen::Vector3d lo, hi;
+    probe.bounds(&lo, &hi);
+    if (!(resolution > 0)) resolution = std::max((hi - lo).maxCoeff() / 120.0, 0.05);
+    // The floor keeps the zero-dispersion start (rail) a thin visible tube
+    // instead of a surface that vanishes between grid points.
+    const SigmaTube tube(data, 0.6 * resolution / data.k);
+    const double cap = data.k + 2.0;
+    const FieldGrid g = tube.sampleGrid(resolution, cap);
+    if (g.values.empty()) return;
+
+    auto img = vtkSmartPointer<vtkImageData>::New();
+    img->SetDimensions(g.nx, g.ny, g.nz);
+    img->SetOrigin(g.origin.x(), g.origin.y(), g.origin.z());
+    img->SetSpacing(g.spacing, g.spacing, g.spacing);
+    auto arr = vtkSmartPointer<vtkFloatArray>::New();
+    arr->SetName("sigma");
+    arr->SetNumberOfValues(static_cast<vtkIdType>(g.values.size()));
+    std::copy(g.values.begin(), g.values.end(), arr->GetPointer(0));
+    img->GetPointData()->SetScalars(arr);
+
+    auto iso = vtkSmartPointer<vtkFlyingEdges3D>::New();
+    iso->SetInputData(img);
+    iso->SetValue(0, data.k);
+    iso->ComputeNormalsOff();
+    iso->ComputeGradientsOff();
+    // The field is a min over ellipsoids, so its level set has creases where
+    // neighbouring ellipsoids meet: a windowed-sinc pass smooths them
+    // without shrinking the surface.
+    auto smooth = vtkSmartPointer<vtkWindowedSincPolyDataFilter>::New();
+    smooth->SetInputConnection(iso->GetOutputPort());
+    smooth->SetNumberOfIterations(15);
+    smooth->SetPassBand(0.1);
+    smooth->NormalizeCoordinatesOn();
+    smooth->BoundarySmoothingOff();
+    auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
+    normals->SetInputConnection(smooth->GetOutputPort());
+    normals->SetFeatureAngle(60.0);
+    normals->ConsistencyOn();
+    normals->SplittingOff();
+    normals->Update();
+    s.surface->DeepCopy(normals->GetOutput());
+}
+
+ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
+{
+    ViewProps vp;
+    ren->RemoveAllViewProps();
+    double bg[3];
+    setRgb(bg, background);
+    ren->SetBackground(bg);
+    ren->SetActiveCamera(cam);
+    auto add = [&](vtkProp* p) {
+        vp.props.emplace_back(p);
+        ren->AddViewProp(p);
+    };
+    const auto b = dataBounds();
+    const Eigen::Vector3d sc = effectiveScale();
+    // Sizes of markers and offsets, in metres of the largest drawn axis.
+    const double ext = std::max({(b[1] - b[0]) * sc.x(), (b[3] - b[2]) * sc.y(), (b[5] - b[4]) * sc.z()});
+    const double ey = ext / sc.y(); // the same, in metres along north
+    // Every 3-D actor is drawn with the axis scale; the axes label true metres.
+    auto add3d = [&](vtkActor* a) {
+        a->SetScale(sc.x(), sc.y(), sc.z());
+        add(a);
+    };
+
+    auto legend = vtkSmartPointer<vtkLegendBoxActor>::New();
+    struct Entry {
+        QString text;
+        QColor colour;
+        bool box;
+    };
+    std::vector<Entry> entries;
+
+    // Ground grid at a nice spacing over the padded footprint.
+    if (showGrid) {
+        const double step = niceStep(std::max(b[1] - b[0], b[3] - b[2]) / 8.0);
+        const double x0 = std::floor(b[0] / step) * step, x1 = std::ceil(b[1] / step) * step;
+        const double y0 = std::floor(b[2] / step) * step, y1 = std::ceil(b[3] / step) * step;
+        auto pd = vtkSmartPointer<vtkPolyData>::New();
+        auto pts = vtkSmartPointer<vtkPoints>::New();
+        auto lines = vtkSmartPointer<vtkCellArray>::New();
+        for (double x = x0; x <= x1 + 1e-9; x += step) {
+            lines->InsertNextCell(2);
+            lines->InsertCellPoint(pts->InsertNextPoint(x, y0, 0));
+            lines->InsertCellPoint(pts->InsertNextPoint(x, y1, 0));
+        }
+        for (double y = y0; y <= y1 + 1e-9; y += step) {
+            lines->InsertNextCell(2);
+            lines->InsertCellPoint(pts->InsertNextPoint(x0, y, 0));
+            lines->InsertCellPoint(pts->InsertNextPoint(x1, y, 0));
+        }
+        pd->SetPoints(pts);
+        pd->SetLines(lines);
+        add3d(actorFor(pd, QColor(200, 200, 200), 1.0));
+    }
+
+    // Keep-out polygons (filled, translucent) and outlines, just above the grid.
+    const double lift = 0.002 * ext / sc.z(); // metres of altitude, drawn above the grid
+    for (const auto& poly : polygons) {
+        if (poly.vertices.size() < 3) continue;
+        auto pd = vtkSmartPointer<vtkPolyData>::New();
+        auto pts = vtkSmartPointer<vtkPoints>::New();
+        auto cells = vtkSmartPointer<vtkCellArray>::New();
+        cells->InsertNextCell(static_cast<vtkIdType>(poly.vertices.size()));
+        for (const auto& v : poly.vertices) cells->InsertCellPoint(pts->InsertNextPoint(v.x(), v.y(), lift));
+        pd->SetPoints(pts);
+        pd->SetPolys(cells);
+        add3d(actorFor(pd, poly.colour, 1.0, 0.35));
+        std::vector<Eigen::Vector3d> ring;
+        for (const auto& v : poly.vertices) ring.emplace_back(v.x(), v.y(), 2 * lift);
+        add3d(actorFor(linePolyData(ring, true), poly.colour, 2.0));
+        entries.push_back({poly.label.isEmpty() ? trScene("Keep-out zone") : poly.label, poly.colour, true});
+    }
+    for (const auto& o : outlines) {
+        std::vector<Eigen::Vector3d> ring;
+        for (const auto& v : o.points) ring.emplace_back(v.x(), v.y(), 2 * lift);
+        add3d(actorFor(linePolyData(ring), o.colour, 2.0));
+        entries.push_back({o.label.isEmpty() ? trScene("Landing ellipse") : o.label, o.colour, false});
+    }
+
+    // Trajectories: the subset first (thin), then nominal and mean on top.
+    double lo = 0, hi = 1;
+    if (colorMode == ColorMode::Time || colorMode == ColorMode::Altitude) {
+        lo = std::numeric_limits<double>::max();
+        hi = -lo;
+        for (const auto* set : {&shown, &nominal})
+            for (const auto& t : *set)
+                for (const auto& q : t.points) {
+                    const double v = colorMode == ColorMode::Time ? q.time : q.altitude;
+                    lo = std::min(lo, v);
+                    hi = std::max(hi, v);
+                }
+        if (lo > hi) lo = 0, hi = 1;
+    }
+    std::set<int> phases;
+    for (const auto* set : {&shown, &nominal})
+        for (const auto& t : *set)
+            for (const auto& q : t.points) phases.insert(q.phase);
+    if (!shown.empty()) {
+        auto pd = tracksPolyData(shown, colorMode, lo, hi);
+        auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+        mapper->SetInputData(pd);
+        mapper->SetScalarModeToUsePointData();
+        mapper->SetColorModeToDirectScalars();
+        mapper->ScalarVisibilityOn();
+        auto actor = vtkSmartPointer<vtkActor>::New();
+        actor->SetMapper(mapper);
+        actor->GetProperty()->SetLineWidth(1.0f);
+        actor->GetProperty()->LightingOff();
+        add3d(actor);
+        vp.pickable.push_back(actor);
+    }
+    if (colorMode == ColorMode::Phase && (!shown.empty() || !nominal.empty())) {
+        for (int p : phases)
+            entries.push_back({trScene("Phase %1").arg(p), phaseColour(p), false});
+    }
+    if (!nominal.empty() && emphasiseNominal) {
+        auto pd = tracksPolyData(nominal, colorMode, lo, hi);
+        auto a = actorFor(pd, QColor(0, 0, 0), 3.0);
+        add3d(a);
+        vp.pickable.push_back(a);
+        entries.push_back({trScene("Nominal flight"), QColor(0, 0, 0), false});
+    }
+    if (mean.size() >= 2) {
+        add3d(actorFor(linePolyData(mean), QColor(200, 0, 0), 3.0));
+        entries.push_back({meanLabel.isEmpty() ? trScene("Mean trajectory") : meanLabel, QColor(200, 0, 0), false});
+    }
+    if (colorMode == ColorMode::Time || colorMode == ColorMode::Altitude) {
+        auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+        bar->SetLookupTable(makeLut(lo, hi));
+        bar->SetTitle((colorMode == ColorMode::Time ? trScene("Time (s)") : trScene("Altitude (m)")).toUtf8().constData());
+        bar->SetNumberOfLabels(5);
+        bar->SetPosition(0.90, 0.15);
+        bar->SetWidth(0.08);
+        bar->SetHeight(0.6);
+        bar->GetTitleTextProperty()->SetColor(0, 0, 0);
+        bar->GetLabelTextProperty()->SetColor(0, 0, 0);
+        bar->GetTitleTextProperty()->SetFontSize(12);
+        bar->GetLabelTextProperty()->SetFontSize(11);
+        bar->UnconstrainedFontSizeOn();
+        add(bar);
+    }
+
+    // Launch site and landing points.
+    {
+        auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+        sphere->SetCenter(launchSite.x() * sc.x(), launchSite.y() * sc.y(), 0.0); // unscaled actor: a round marker
+        sphere->SetRadius(0.012 * ext);
+        sphere->SetThetaResolution(16);
+        sphere->SetPhiResolution(12);
+        sphere->Update();
+        auto a = actorFor(sphere->GetOutput(), QColor(20, 20, 20), 1.0);
+        a->GetProperty()->LightingOn();
+        add(a);
+        entries.push_back({trScene("Launch site"), QColor(20, 20, 20), true});
+    }
+    if (showLanding && !landing.empty()) {
+        auto pd = vtkSmartPointer<vtkPolyData>::New();
+        auto pts = vtkSmartPointer<vtkPoints>::New();
+        auto verts = vtkSmartPointer<vtkCellArray>::New();
+        for (const auto& p : landing) {
+            verts->InsertNextCell(1);
+            verts->InsertCellPoint(pts->InsertNextPoint(p.x(), p.y(), lift * 3));
+        }
+        pd->SetPoints(pts);
+        pd->SetVerts(verts);
+        auto a = actorFor(pd, QColor(90, 60, 20), 1.0);
+        a->GetProperty()->SetPointSize(4.0f);
+        add3d(a);
+        entries.push_back({trScene("Landing points"), QColor(90, 60, 20), true});
+    }
+
+    // Comparison blocks: one cube glyph per block, instanced on the GPU.
+    if (hasBlocks) {
+        struct Kind {
+            const std::vector<Eigen::Vector3d>* cells;
+            QColor colour;
+            QString label;
+        };
+        const Kind kinds[] = {
+            {&blocks.unchanged, QColor(50, 90, 210), blocks.unchangedLabel.isEmpty() ? trScene("Unchanged") : blocks.unchangedLabel},
+            {&blocks.removed, QColor(210, 40, 40), blocks.removedLabel.isEmpty() ? trScene("Removed") : blocks.removedLabel},
+            {&blocks.added, QColor(40, 170, 60), blocks.addedLabel.isEmpty() ? trScene("Added") : blocks.addedLabel},
+        };
+        for (const Kind& k : kinds) {
+            if (k.cells->empty()) continue;
+            auto pd = vtkSmartPointer<vtkPolyData>::New();
+            auto pts = vtkSmartPointer<vtkPoints>::New();
+            for (const auto& c : *k.cells) pts->InsertNextPoint(c.x(), c.y(), c.z());
+            pd->SetPoints(pts);
+            auto cube = vtkSmartPointer<vtkCubeSource>::New();
+            cube->SetXLength(blocks.blockSize);
+            cube->SetYLength(blocks.blockSize);
+            cube->SetZLength(blocks.blockSize);
+            auto mapper = vtkSmartPointer<vtkGlyph3DMapper>::New();
+            mapper->SetInputData(pd);
+            mapper->SetSourceConnection(cube->GetOutputPort());
+            mapper->ScalingOff();
+            mapper->OrientOff();
+            mapper->ScalarVisibilityOff();
+            auto a = vtkSmartPointer<vtkActor>::New();
+            a->SetMapper(mapper);
+            double rgb[3];
+            setRgb(rgb, k.colour);
+            a->GetProperty()->SetColor(rgb);
+            a->GetProperty()->SetAmbient(0.35);
+            a->GetProperty()->SetDiffuse(0.7);
+            add3d(a);
+            entries.push_back({k.label, k.colour, true});
+        }
+    }
+
+    // Translucent sigma surfaces last among the 3-D props, so that the
+    // opaque trajectories show through them.
+    for (const auto& s : sigma) {
+        if (!s.surface || s.surface->GetNumberOfCells() == 0) continue;
+        auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+        mapper->SetInputData(s.surface);
+        mapper->ScalarVisibilityOff();
+        auto a = vtkSmartPointer<vtkActor>::New();
+        a->SetMapper(mapper);
+        double rgb[3];
+        setRgb(rgb, s.colour);
+        a->GetProperty()->SetColor(rgb);
+        a->GetProperty()->SetOpacity(s.opacity);
+        a->GetProperty()->SetSpecular(0.2);
+        a->GetProperty()->SetAmbient(0.25);
+        add3d(a);
+        QString k = QString::number(sigmaK, 'g', 3);
+        entries.push_back({trScene("%1-sigma region").arg(k), s.colour, true});
+    }
+
+    // Scale bar on the ground along the south edge, west end.
+    if (showScaleBar) {
+        const double len = niceStep((b[1] - b[0]) / 4.0);
+        // Inside the south-west corner of the grid, clear of the axis labels.
+        const double y = b[2] + 0.06 * (b[3] - b[2]) + 0.03 * ey, x0 = b[0] + 0.05 * (b[1] - b[0]);
+        std::vector<Eigen::Vector3d> bar = {{x0, y + 0.015 * ey, lift}, {x0, y, lift}, {x0 + len, y, lift},
+                                            {x0 + len, y + 0.015 * ey, lift}};
+        add3d(actorFor(linePolyData(bar), QColor(0, 0, 0), 3.0));
+        auto text = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+        text->SetInput(trScene("%1 m").arg(len, 0, 'g', 6).toUtf8().constData());
+        text->SetPosition((x0 + len / 2) * sc.x(), (y - 0.01 * ey) * sc.y(), lift * sc.z());
+        text->GetTextProperty()->SetColor(0, 0, 0);
+        text->GetTextProperty()->SetFontSize(14);
+        text->GetTextProperty()->SetJustificationToCentered();
+        text->GetTextProperty()->SetVerticalJustificationToTop();
+        add(text);
+    }
+
+    if (showAxes) {
+        auto axes = vtkSmartPointer<vtkCubeAxesActor>::New();
+        axes->SetBounds(b[0] * sc.x(), b[1] * sc.x(), b[2] * sc.y(), b[3] * sc.y(), b[4] * sc.z(), b[5] * sc.z());
+        axes->SetXAxisRange(b[0], b[1]);
+        axes->SetYAxisRange(b[2], b[3]);
+        axes->SetZAxisRange(b[4], b[5]);
+        axes->SetCamera(cam);
+        axes->SetXTitle(trScene("East (m)").toUtf8().constData());
+        axes->SetYTitle(trScene("North (m)").toUtf8().constData());
+        axes->SetZTitle(trScene("Altitude (m)").toUtf8().constData());
+        axes->SetXUnits(nullptr);
+        axes->SetYUnits(nullptr);
+        axes->SetZUnits(nullptr);
+        axes->SetXLabelFormat("%.0f");
+        axes->SetYLabelFormat("%.0f");
+        axes->SetZLabelFormat("%.0f");
+        axes->SetFlyModeToOuterEdges();
+        axes->SetTickLocationToOutside();
+        // Labels in plain metres: no "x 10^3" exponent factored out.
+        axes->SetLabelScaling(false, 0, 0, 0);
+        axes->SetScreenSize(12.0);
+        axes->SetLabelOffset(12.0);
+        axes->SetTitleOffset(14.0);
+        for (int i = 0; i < 3; ++i) {
+            axes->GetTitleTextProperty(i)->SetColor(0, 0, 0);
+            axes->GetLabelTextProperty(i)->SetColor(0.15, 0.15, 0.15);
+        }
+        axes->GetXAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
+        axes->GetYAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
+        axes->GetZAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
+        add(axes);
+        vp.axes = axes;
+    }
+
+    if (showLegend && !entries.empty()) {
+        legend->SetNumberOfEntries(static_cast<int>(entries.size()));
+        for (size_t i = 0; i < entries.size(); ++i) {
+            const Entry& e = entries[i];
+            vtkSmartPointer<vtkPolyData> symbol;
+            if (e.box) {
+                auto cube = vtkSmartPointer<vtkCubeSource>::New();
+                cube->Update();
+                symbol = cube->GetOutput();
+            } else {
+                symbol = linePolyData({{0, 0, 0}, {1, 0, 0}});
+            }
+            double rgb[3];
+            setRgb(rgb, e.colour);
+            legend->SetEntry(static_cast<int>(i), symbol, e.text.toUtf8().constData(), rgb);
+        }
+        legend->GetEntryTextProperty()->SetColor(0, 0, 0);
+        legend->GetEntryTextProperty()->SetFontSize(12);
+        legend->UseBackgroundOn();
+        legend->SetBackgroundColor(1, 1, 1);
+        legend->SetBackgroundOpacity(0.85);
+        legend->BorderOn();
+        legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+        legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
+        const double h = std::min(0.05 * static_cast<double>(entries.size()), 0.6);
+        legend->GetPositionCoordinate()->SetValue(0.01, 0.97 - h);
+        legend->GetPosition2Coordinate()->SetValue(0.24, h);
+        add(legend);
+    }
+
+    if ((sc - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff() > 1e-6) {
+        auto t = vtkSmartPointer<vtkTextActor>::New();
+        const QString note = scaling == AxisScaling::FillCube
+                                 ? trScene("Axes scaled independently to fill the box")
+                                 : trScene("Altitude drawn at %1x the horizontal scale").arg(sc.z() / sc.x(), 0, 'g', 2);
+        t->SetInput(note.toUtf8().constData());
+        t->GetTextProperty()->SetColor(0.2, 0.2, 0.2);
+        t->GetTextProperty()->SetFontSize(12);
+        t->GetTextProperty()->SetJustificationToRight();
+        t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+        t->GetPositionCoordinate()->SetValue(0.99, 0.01);
+        add(t);
+    }
+
+    if (!title.isEmpty()) {
+        auto t = vtkSmartPointer<vtkTextActor>::New();
+        t->SetInput(title.toUtf8().constData());
+        t->GetTextProperty()->SetColor(0, 0, 0);
+        t->GetTextProperty()->SetFontSize(16);
+        t->GetTextProperty()->SetJustificationToCentered();
+        t->GetTextProperty()->SetVerticalJustificationToTop();
+        t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+        t->GetPositionCoordinate()->SetValue(0.5, 0.98);
+        add(t);
+    }
+    return vp;
+}
+
+int EnsembleScene::Impl::pick(vtkRenderer* ren, const ViewProps& props, int x, int y, int height)
+{
+    if (props.pickable.empty()) return -1;
+    auto picker = vtkSmartPointer<vtkCellPicker>::New();
+    picker->SetTolerance(0.004);
+    picker->PickFromListOn();
+    for (vtkActor* a : props.pickable) picker->AddPickList(a);
+    if (!picker->Pick(x, height - 1 - y, 0.0, ren)) return -1;
+    const vtkIdType cell = picker->GetCellId();
+    vtkDataSet* ds = picker->GetDataSet();
+    if (cell < 0 || !ds) return -1;
+    auto* runs = vtkIntArray::SafeDownCast(ds->GetCellData()->GetArray("run"));
+    if (!runs || cell >= runs->GetNumberOfValues()) return -1;
+    return runs->GetValue(cell);
+}
+
+// ---------------------------------------------------------------------------
+
+EnsembleScene::EnsembleScene() : d(std::make_unique<Impl>()) {}
+EnsembleScene::~EnsembleScene() = default;
+
+void EnsembleScene::setTracks(const simcore::TrackSet& set, int shownCount)
+{
+    d->shown.clear();
+    d->nominal.clear();
+    d->landing.clear();
+    std::vector<int> runs;
+    {
+        std::set<int> seen;
+        for (const auto& t : set.tracks)
+            if (seen.insert(t.run).second) runs.push_back(t.run);
+    }
+    d->trackCount = static_cast<int>(runs.size());
+    // Deterministic subset: run 0, then runs evenly spaced through the
+    // remaining ones (same input, same picture).
+    std::set<int> chosen;
+    std::vector<int> others;
+    for (int r : runs)
+        if (r != 0) others.push_back(r);
+    const bool hasNominal = others.size() != runs.size();
+    const int want = shownCount <= 0 ? static_cast<int>(runs.size()) : std::min<int>(shownCount, static_cast<int>(runs.size()));
+    const int wantOthers = std::max(0, want - (hasNominal ? 1 : 0));
+    if (hasNominal) chosen.insert(0);
+    for (int i = 0; i < wantOthers && !others.empty(); ++i) {
+        const size_t idx = static_cast<size_t>((static_cast<double>(i) * static_cast<double>(others.size())) / wantOthers);
+        chosen.insert(others[std::min(idx, others.size() - 1)]);
+    }
+    for (const auto& t : set.tracks) {
+        if (!t.points.empty()) d->landing.emplace_back(t.points.back().east, t.points.back().north);
+        if (!chosen.count(t.run)) continue;
+        (t.run == 0 ? d->nominal : d->shown).push_back(t);
+    }
+    d->shownRuns.assign(chosen.begin(), chosen.end());
+    d->resetPending = true;
+    d->touch();
+}
+
+std::vector<int> EnsembleScene::shownRuns() const { return d->shownRuns; }
+int EnsembleScene::trackCount() const { return d->trackCount; }
+void EnsembleScene::setColorMode(ColorMode mode) { d->colorMode = mode; d->touch(); }
+ColorMode EnsembleScene::colorMode() const { return d->colorMode; }
+void EnsembleScene::setEmphasiseNominal(bool on) { d->emphasiseNominal = on; d->touch(); }
+
+void EnsembleScene::setMeanTrajectory(const std::vector<Eigen::Vector3d>& mean, const QString& label)
+{
+    d->mean = mean;
+    d->meanLabel = label;
+    d->touch();
+}
+
+void EnsembleScene::setSigmaVolume(const SigmaTubeData& tube, const QColor& colour, double opacity, double resolution)
+{
+    d->buildSigma(0, tube, colour, opacity, resolution);
+    d->resetPending = true;
+    d->touch();
+}
+
+void EnsembleScene::setSecondSigmaVolume(const SigmaTubeData& tube, const QColor& colour, double opacity, double resolution)
+{
+    d->buildSigma(1, tube, colour, opacity, resolution);
+    d->resetPending = true;
+    d->touch();
+}
+
+void EnsembleScene::clearSigmaVolumes()
+{
+    for (auto& s : d->sigma) s.surface = nullptr;
+    d->touch();
+}
+
+long EnsembleScene::sigmaSurfaceTriangles() const
+{
+    long n = 0;
+    for (const auto& s : d->sigma)
+        if (s.surface) n += static_cast<long>(s.surface->GetNumberOfPolys());
+    return n;
+}
+
+void EnsembleScene::setComparison(const ComparisonBlocks& blocks)
+{
+    d->blocks = blocks;
+    d->hasBlocks = true;
+    d->resetPending = true;
+    d->touch();
+}
+
+void EnsembleScene::clearComparison() { d->hasBlocks = false; d->blocks = {}; d->touch(); }
+void EnsembleScene::setLaunchSite(const Eigen::Vector2d& en) { d->launchSite = en; d->touch(); }
+void EnsembleScene::setLandingPoints(const std::vector<Eigen::Vector2d>& p) { d->landing = p; d->touch(); }
+void EnsembleScene::setShowLandingPoints(bool on) { d->showLanding = on; d->touch(); }
+void EnsembleScene::addGroundOutline(const GroundOutline& o) { d->outlines.push_back(o); d->touch(); }
+void EnsembleScene::addGroundPolygon(const GroundPolygon& p) { d->polygons.push_back(p); d->touch(); }
+void EnsembleScene::clearGroundItems() { d->outlines.clear(); d->polygons.clear(); d->touch(); }
+void EnsembleScene::setTitle(const QString& t) { d->title = t; d->touch(); }
+void EnsembleScene::setShowAxes(bool on) { d->showAxes = on; d->touch(); }
+void EnsembleScene::setShowLegend(bool on) { d->showLegend = on; d->touch(); }
+void EnsembleScene::setShowScaleBar(bool on) { d->showScaleBar = on; d->touch(); }
+void EnsembleScene::setShowGroundGrid(bool on) { d->showGrid = on; d->touch(); }
+void EnsembleScene::setBackground(const QColor& c) { d->background = c; d->touch(); }
+void EnsembleScene::setAxisScaling(AxisScaling s) { d->scaling = s; d->resetPending = true; d->touch(); }
+AxisScaling EnsembleScene::axisScaling() const { return d->scaling; }
+Eigen::Vector3d EnsembleScene::axisScale() const { return d->effectiveScale(); }
+
+void EnsembleScene::setView(ViewPreset view)
+{
+    d->view = view;
+    d->resetPending = true;
+    d->touch();
+}
+
+void EnsembleScene::resetCamera() { d->resetPending = true; d->touch(); }
+
+void EnsembleScene::orbit(double az, double el)
+{
+    d->camera->Azimuth(az);
+    d->camera->Elevation(el);
+    d->camera->OrthogonalizeViewUp();
+}
+
+void EnsembleScene::zoom(double factor)
+{
+    if (factor > 0) d->camera->Zoom(factor);
+}
+
+void EnsembleScene::pan(double dx, double dy)
+{
+    vtkCamera* c = d->camera;
+    double fp[3], pos[3], up[3], dop[3];
+    c->GetFocalPoint(fp);
+    c->GetPosition(pos);
+    c->GetViewUp(up);
+    c->GetDirectionOfProjection(dop);
+    const Eigen::Vector3d u(up[0], up[1], up[2]), f(dop[0], dop[1], dop[2]);
+    const Eigen::Vector3d r = f.cross(u).normalized();
+    const double h = c->GetParallelProjection() ? 2 * c->GetParallelScale()
+                                                : 2 * c->GetDistance() * std::tan(c->GetViewAngle() * M_PI / 360.0);
+    const Eigen::Vector3d shift = (r * dx + u * dy) * h;
+    c->SetFocalPoint(fp[0] + shift.x(), fp[1] + shift.y(), fp[2] + shift.z());
+    c->SetPosition(pos[0] + shift.x(), pos[1] + shift.y(), pos[2] + shift.z());
+}
+
+std::vector<double> EnsembleScene::bounds() const
+{
+    const auto b = d->dataBounds();
+    return {b.begin(), b.end()};
+}
+
+unsigned long EnsembleScene::revision() const { return d->revision; }
+
+} // namespace viz

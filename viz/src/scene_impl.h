@@ -1,0 +1,81 @@
+#pragma once
+// The VTK side of viz::EnsembleScene, shared by the views in viz/src only.
+#include <array>
+#include <vector>
+
+#include <vtkSmartPointer.h>
+
+#include "viz/scene.h"
+
+class vtkActor;
+class vtkCamera;
+class vtkCubeAxesActor;
+class vtkPolyData;
+class vtkProp;
+class vtkRenderer;
+
+namespace viz {
+
+/// Props one view built from the scene (so that it can pick and update).
+struct ViewProps {
+    std::vector<vtkSmartPointer<vtkProp>> props;
+    std::vector<vtkActor*> pickable;           ///< trajectory actors (cell data "run")
+    vtkCubeAxesActor* axes = nullptr;
+};
+
+struct SigmaSurface {
+    vtkSmartPointer<vtkPolyData> surface;
+    QColor colour;
+    double opacity = 0.3;
+};
+
+struct EnsembleScene::Impl {
+    Impl();
+
+    // Data as set.
+    std::vector<simcore::Track> shown;         ///< tracks drawn, nominal excluded
+    std::vector<simcore::Track> nominal;       ///< run 0's tracks (all stages)
+    std::vector<int> shownRuns;
+    int trackCount = 0;
+    ColorMode colorMode = ColorMode::Phase;
+    bool emphasiseNominal = true;
+    std::vector<Eigen::Vector3d> mean;
+    QString meanLabel;
+    std::array<SigmaSurface, 2> sigma;
+    double sigmaK = 1.0;
+    ComparisonBlocks blocks;
+    bool hasBlocks = false;
+    Eigen::Vector2d launchSite = Eigen::Vector2d::Zero();
+    std::vector<Eigen::Vector2d> landing;
+    bool showLanding = true;
+    std::vector<GroundOutline> outlines;
+    std::vector<GroundPolygon> polygons;
+    QString title;
+    bool showAxes = true, showLegend = true, showScaleBar = true, showGrid = true;
+    QColor background = QColor(255, 255, 255);
+    AxisScaling scaling = AxisScaling::CompressAltitude;
+    /// Drawn units per metre per axis (see AxisScaling).
+    Eigen::Vector3d effectiveScale() const;
+
+    // Camera shared by the views; a pending reset is applied by the next
+    // view that renders, with its own aspect ratio.
+    vtkSmartPointer<vtkCamera> camera;
+    ViewPreset view = ViewPreset::Isometric;
+    bool resetPending = true;
+    unsigned long revision = 1;
+
+    void touch() { ++revision; }
+    std::array<double, 6> dataBounds() const;
+    /// Point the camera along the preset's direction and fit the bounds
+    /// for a viewport of the given aspect ratio (width / height).
+    void fitCamera(vtkCamera* cam, ViewPreset preset, double aspect) const;
+    /// Build fresh props of the current data into `ren` (which is cleared
+    /// first), using `cam` as the active camera.
+    ViewProps populate(vtkRenderer* ren, vtkCamera* cam) const;
+    /// The run of the trajectory under display pixel (x, y) (origin top
+    /// left), or -1.
+    static int pick(vtkRenderer* ren, const ViewProps& props, int x, int y, int height);
+    void buildSigma(int slot, const SigmaTubeData& tube, const QColor& colour, double opacity, double resolution);
+};
+
+} // namespace viz

@@ -1,0 +1,151 @@
+#include "viz/slice_chart.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <QApplication>
+#include <QChart>
+#include <QChartView>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QPainter>
+#include <QValueAxis>
+
+namespace viz {
+
+SliceScenario sliceScenario(const simcore::TrajectoryStatistics& st, double k, double altitude, const QString& label,
+                            const QColor& colour)
+{
+    SliceScenario s;
+    s.label = label;
+    s.colour = colour;
+    const simcore::SigmaTube tube(st, k);
+    s.outline = simcore::tubeSlice(tube, altitude);
+    for (const auto& p : st.mean) s.meanProjection.emplace_back(p.x(), p.y());
+    return s;
+}
+
+namespace {
+
+QString trChart(const char* s) { return QCoreApplication::translate("viz::SliceChart", s); }
+
+void hideMarker(QChart* chart, QAbstractSeries* s)
+{
+    for (QLegendMarker* m : chart->legend()->markers(s)) m->setVisible(false);
+}
+
+} // namespace
+
+QImage renderSliceChart(const QString& title, const std::vector<SliceScenario>& scenarios, int width, int height)
+{
+    auto* chart = new QChart;
+    chart->setTitle(title);
+    chart->setAnimationOptions(QChart::NoAnimation);
+    chart->legend()->setAlignment(Qt::AlignBottom);
+    auto* ax = new QValueAxis;
+    auto* ay = new QValueAxis;
+    ax->setTitleText(trChart("East (m)"));
+    ay->setTitleText(trChart("North (m)"));
+    ax->setLabelFormat("%.0f");
+    ay->setLabelFormat("%.0f");
+    chart->addAxis(ax, Qt::AlignBottom);
+    chart->addAxis(ay, Qt::AlignLeft);
+
+    double lo[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+    double hi[2] = {-lo[0], -lo[1]};
+    auto grow = [&](const Eigen::Vector2d& p) {
+        for (int i = 0; i < 2; ++i) {
+            lo[i] = std::min(lo[i], p[i]);
+            hi[i] = std::max(hi[i], p[i]);
+        }
+    };
+    bool anyOutline = false;
+    for (const auto& s : scenarios)
+        for (const auto& poly : s.outline)
+            for (const auto& v : poly.vertices) {
+                grow(v);
+                anyOutline = true;
+            }
+    if (!anyOutline)
+        for (const auto& s : scenarios)
+            for (const auto& p : s.meanProjection) grow(p);
+    if (lo[0] > hi[0]) lo[0] = lo[1] = -1, hi[0] = hi[1] = 1;
+
+    for (const auto& s : scenarios) {
+        bool first = true;
+        for (const auto& poly : s.outline) {
+            if (poly.vertices.size() < 2) continue;
+            auto* ls = new QLineSeries;
+            ls->setName(trChart("%1: 1-sigma region").arg(s.label));
+            for (const auto& v : poly.vertices) ls->append(v.x(), v.y());
+            ls->append(poly.vertices.front().x(), poly.vertices.front().y());
+            ls->setPen(QPen(s.colour, 2.0));
+            chart->addSeries(ls);
+            ls->attachAxis(ax);
+            ls->attachAxis(ay);
+            if (!first) hideMarker(chart, ls);
+            first = false;
+        }
+        if (s.outline.empty()) {
+            // Keep the legend entry so the reader sees the scenario misses this altitude.
+            auto* ls = new QLineSeries;
+            ls->setName(trChart("%1: region does not reach this altitude").arg(s.label));
+            ls->setPen(QPen(s.colour, 2.0));
+            chart->addSeries(ls);
+            ls->attachAxis(ax);
+            ls->attachAxis(ay);
+        }
+        if (s.meanProjection.size() >= 2) {
+            auto* ms = new QLineSeries;
+            ms->setName(trChart("%1: mean trajectory (projected)").arg(s.label));
+            for (const auto& p : s.meanProjection) ms->append(p.x(), p.y());
+            QPen pen(s.colour.darker(130), 1.5, Qt::DashLine);
+            ms->setPen(pen);
+            chart->addSeries(ms);
+            ms->attachAxis(ax);
+            ms->attachAxis(ay);
+        }
+    }
+
+    // Pad, then make metres per pixel equal on both axes once the plot
+    // area is known (it depends on the labels, hence the first layout pass).
+    const double pad = 0.08 * std::max(hi[0] - lo[0], hi[1] - lo[1]) + 1.0;
+    double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
+    double hx = 0.5 * (hi[0] - lo[0]) + pad, hy = 0.5 * (hi[1] - lo[1]) + pad;
+    ax->setRange(cx - hx, cx + hx);
+    ay->setRange(cy - hy, cy + hy);
+
+    QChartView view(chart);
+    view.setRenderHint(QPainter::Antialiasing);
+    view.resize(width, height);
+    QImage img(width, height, QImage::Format_RGB888);
+    img.fill(Qt::white);
+    {
+        QPainter p(&img);
+        view.render(&p);
+    }
+    const QRectF area = chart->plotArea();
+    if (area.width() > 10 && area.height() > 10) {
+        const double mpp = std::max(2 * hx / area.width(), 2 * hy / area.height());
+        hx = 0.5 * mpp * area.width();
+        hy = 0.5 * mpp * area.height();
+        ax->setRange(cx - hx, cx + hx);
+        ay->setRange(cy - hy, cy + hy);
+        ax->applyNiceNumbers();
+        ay->applyNiceNumbers();
+        // Nice numbers widen the ranges independently: equalise again.
+        const double mx = (ax->max() - ax->min()) / area.width(), my = (ay->max() - ay->min()) / area.height();
+        const double m = std::max(mx, my);
+        cx = 0.5 * (ax->min() + ax->max());
+        cy = 0.5 * (ay->min() + ay->max());
+        ax->setRange(cx - 0.5 * m * area.width(), cx + 0.5 * m * area.width());
+        ay->setRange(cy - 0.5 * m * area.height(), cy + 0.5 * m * area.height());
+        img.fill(Qt::white);
+        QPainter p(&img);
+        view.render(&p);
+    }
+    return img;
+}
+
+} // namespace viz
