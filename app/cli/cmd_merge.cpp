@@ -56,7 +56,7 @@ int cmdMerge(const Args& argv)
             mergeUsage();
             return 0;
         }
-    const ParsedArgs args = parseArgs(argv, {"summary", "csv", "xml", "input", "threads"});
+    const ParsedArgs args = parseArgs(argv, {"summary", "csv", "xml", "input", "threads"}, {"quiet"});
     if (args.positional.empty()) {
         mergeUsage();
         return 2;
@@ -99,6 +99,10 @@ int cmdMerge(const Args& argv)
     for (const char* k : {"summary", "csv", "xml", "threads"})
         if (auto v = args.get(k))
             runArgs.values[k] = *v;
+    // Whether to talk is this command's business, not the shards'.
+    runArgs.flags.erase("quiet");
+    if (args.has("quiet"))
+        runArgs.flags.insert("quiet");
     runArgs.values["runs"] = std::to_string(h.runs);
     runArgs.values["seed"] = std::to_string(h.seed);
 

@@ -367,7 +367,7 @@ EnsembleDistribution::~EnsembleDistribution()
     try {
         simcore::ByteWriter w;
         w.u8(0);
-        w.str("failed before finishing its " + describeSlice(mSlice) + " (see its error message above)");
+        w.str("failed before finishing its block (see its own error message)");
         mpi.send(0, kTagResult, w.data());
     } catch (...) {
         mpi.abort(2);

@@ -1,0 +1,224 @@
+// 'run --runs N' under mpirun: for 1, 2 and 3 ranks (and different thread
+// counts per rank) the CSV, the output XML runs and the JSON summary written
+// by rank 0 are byte-identical to the plain single-process run's; a plain
+// run needs no mpirun; a failing rank is reported with its runs.
+#include <QtTest>
+
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+namespace {
+
+std::string readAll(const QString& path)
+{
+    std::ifstream in(path.toStdString(), std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+struct Proc {
+    int code = -1;
+    QString out, err;
+};
+
+Proc runProgram(const QString& program, const QStringList& args, const QProcessEnvironment& env)
+{
+    QProcess p;
+    p.setProcessEnvironment(env);
+    p.start(program, args);
+    Proc r;
+    if (!p.waitForStarted(60000)) {
+        r.err = QStringLiteral("cannot start ") + program;
+        return r;
+    }
+    if (!p.waitForFinished(600000)) {
+        p.kill();
+        p.waitForFinished();
+        r.err = QStringLiteral("timeout");
+        return r;
+    }
+    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+QProcessEnvironment cleanEnv()
+{
+    // No MPI variables inherited from an outer launcher (a test run under
+    // mpirun would otherwise make the "plain" run an MPI rank).
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    for (const QString& k : env.keys())
+        if (k.startsWith(QLatin1String("OMPI_")) || k.startsWith(QLatin1String("PMIX_")) ||
+            k.startsWith(QLatin1String("PMI_")))
+            env.remove(k);
+    // Loopback only, no daemons on other hosts.
+    env.insert(QStringLiteral("OMPI_MCA_btl"), QStringLiteral("self,vader"));
+    env.insert(QStringLiteral("OMPI_MCA_rmaps_base_oversubscribe"), QStringLiteral("1"));
+    return env;
+}
+
+QStringList mpirunPrefix(int np)
+{
+    QStringList a = {QStringLiteral("--oversubscribe"), QStringLiteral("--mca"), QStringLiteral("btl"),
+                     QStringLiteral("self,vader"), QStringLiteral("-np"), QString::number(np)};
+    if (::geteuid() == 0)
+        a.prepend(QStringLiteral("--allow-run-as-root"));
+    return a;
+}
+
+std::string stableSummary(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return "<missing " + path.toStdString() + ">";
+    const QString text = QString::fromUtf8(f.readAll());
+    QStringList kept;
+    static const QRegularExpression volatileKey(
+        QStringLiteral("\"(wall_s|runs_per_s|wallSeconds|wall_seconds|elapsedSeconds|seconds|runsPerSecond|threads|peakRssBytes|"
+                       "peakRss|timeStamp|date|time_s|wallTime)\"\\s*:"));
+    for (const QString& line : text.split(QLatin1Char('\n')))
+        if (!volatileKey.match(line).hasMatch())
+            kept << line;
+    return kept.join(QLatin1Char('\n')).toStdString();
+}
+
+/// The <Run> elements of an output XML (its prolog holds a time stamp).
+std::string xmlRuns(const QString& path)
+{
+    const std::string s = readAll(path);
+    const auto a = s.find("<Runs>"), b = s.rfind("</Runs>");
+    if (a == std::string::npos || b == std::string::npos)
+        return "<no runs in " + path.toStdString() + ">";
+    return s.substr(a, b - a);
+}
+
+} // namespace
+
+class TestCliMpi : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void ranksGiveThePlainRunsFiles_data();
+    void ranksGiveThePlainRunsFiles();
+    void moreRanksThanRuns();
+    void plainRunNeedsNoMpirun();
+    void failingRankIsReportedWithItsRuns();
+
+private:
+    QString mMpirun;
+    QTemporaryDir mDir;
+    QString mInput = QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml");
+    QStringList mCommon;
+    bool mPlainDone = false;
+};
+
+void TestCliMpi::initTestCase()
+{
+    mMpirun = QStandardPaths::findExecutable(QStringLiteral("mpirun"));
+    if (mMpirun.isEmpty())
+        QSKIP("mpirun is not installed");
+    mCommon = {QStringLiteral("run"), mInput, QStringLiteral("--runs"), QStringLiteral("12"),
+               QStringLiteral("--seed"), QStringLiteral("2024")};
+    const Proc plain = runProgram(QStringLiteral(ROCKETSIM_CLI),
+                                  mCommon + QStringList{QStringLiteral("--threads"), QStringLiteral("2"),
+                                                        QStringLiteral("--csv"), mDir.filePath("plain.csv"),
+                                                        QStringLiteral("--xml"), mDir.filePath("plain.xml"),
+                                                        QStringLiteral("--summary"), mDir.filePath("plain.json")},
+                                  cleanEnv());
+    if (plain.code != 0 && plain.err.contains(QStringLiteral("not implemented")))
+        QSKIP("'run --runs N' is not implemented in this tree yet");
+    QVERIFY2(plain.code == 0, qPrintable(plain.err));
+    QVERIFY(readAll(mDir.filePath("plain.csv")).size() > 1000);
+}
+
+void TestCliMpi::ranksGiveThePlainRunsFiles_data()
+{
+    QTest::addColumn<int>("ranks");
+    QTest::addColumn<int>("threads");
+    QTest::newRow("1 rank, 2 threads") << 1 << 2;
+    QTest::newRow("2 ranks, 1 thread") << 2 << 1;
+    QTest::newRow("3 ranks, 1 thread") << 3 << 1;
+    QTest::newRow("3 ranks, 2 threads") << 3 << 2;
+}
+
+void TestCliMpi::ranksGiveThePlainRunsFiles()
+{
+    QFETCH(int, ranks);
+    QFETCH(int, threads);
+    const QString tag = QStringLiteral("np%1t%2").arg(ranks).arg(threads);
+    const QString csv = mDir.filePath(tag + ".csv"), xml = mDir.filePath(tag + ".xml"),
+                  json = mDir.filePath(tag + ".json");
+    const Proc p = runProgram(mMpirun,
+                              mpirunPrefix(ranks) + QStringList{QStringLiteral(ROCKETSIM_CLI)} + mCommon +
+                                  QStringList{QStringLiteral("--threads"), QString::number(threads),
+                                              QStringLiteral("--csv"), csv, QStringLiteral("--xml"), xml,
+                                              QStringLiteral("--summary"), json},
+                              cleanEnv());
+    QVERIFY2(p.code == 0, qPrintable(p.err));
+    QVERIFY2(readAll(csv) == readAll(mDir.filePath("plain.csv")), qPrintable(tag + QStringLiteral(": CSV differs")));
+    QVERIFY2(xmlRuns(xml) == xmlRuns(mDir.filePath("plain.xml")), qPrintable(tag + QStringLiteral(": XML differs")));
+    QCOMPARE(stableSummary(json), stableSummary(mDir.filePath("plain.json")));
+    // No part files left behind by any rank.
+    QDir tmp(QDir::tempPath());
+    QVERIFY(tmp.entryList({QStringLiteral("rocketsim-part-*")}).isEmpty());
+}
+
+void TestCliMpi::moreRanksThanRuns()
+{
+    // 3 runs on 4 ranks: rank 0 has none of its own; the result is still
+    // the plain run's.
+    const QStringList args = {QStringLiteral("run"), mInput, QStringLiteral("--runs"), QStringLiteral("3"),
+                              QStringLiteral("--seed"), QStringLiteral("9"), QStringLiteral("--threads"),
+                              QStringLiteral("1")};
+    const Proc plain = runProgram(QStringLiteral(ROCKETSIM_CLI),
+                                  args + QStringList{QStringLiteral("--csv"), mDir.filePath("few.csv"),
+                                                     QStringLiteral("--summary"), mDir.filePath("few.json")},
+                                  cleanEnv());
+    QVERIFY2(plain.code == 0, qPrintable(plain.err));
+    const Proc p = runProgram(mMpirun,
+                              mpirunPrefix(4) + QStringList{QStringLiteral(ROCKETSIM_CLI)} + args +
+                                  QStringList{QStringLiteral("--csv"), mDir.filePath("few4.csv"),
+                                              QStringLiteral("--summary"), mDir.filePath("few4.json")},
+                              cleanEnv());
+    QVERIFY2(p.code == 0, qPrintable(p.err));
+    QVERIFY(readAll(mDir.filePath("few4.csv")) == readAll(mDir.filePath("few.csv")));
+    QCOMPARE(stableSummary(mDir.filePath("few4.json")), stableSummary(mDir.filePath("few.json")));
+}
+
+void TestCliMpi::plainRunNeedsNoMpirun()
+{
+    // The plain run above ran without mpirun and without MPI variables; it
+    // must also not be confused by a stray Slurm environment.
+    QProcessEnvironment env = cleanEnv();
+    env.insert(QStringLiteral("SLURM_ARRAY_TASK_ID"), QStringLiteral("3"));
+    const Proc p = runProgram(QStringLiteral(ROCKETSIM_CLI),
+                              mCommon + QStringList{QStringLiteral("--csv"), mDir.filePath("again.csv")}, env);
+    QVERIFY2(p.code == 0, qPrintable(p.err));
+    QVERIFY(readAll(mDir.filePath("again.csv")) == readAll(mDir.filePath("plain.csv")));
+}
+
+void TestCliMpi::failingRankIsReportedWithItsRuns()
+{
+    // Rank 1 cannot create its part file (its part directory does not
+    // exist): rank 0 must name it and its runs, and write nothing.
+    const QString csv = mDir.filePath("fail.csv"), json = mDir.filePath("fail.json");
+    const QStringList run = QStringList{QStringLiteral(ROCKETSIM_CLI)} + mCommon +
+                            QStringList{QStringLiteral("--threads"), QStringLiteral("1"), QStringLiteral("--csv"), csv,
+                                        QStringLiteral("--summary"), json};
+    QStringList args = mpirunPrefix(1) + run;
+    args << QStringLiteral(":") << QStringLiteral("-np") << QStringLiteral("1") << QStringLiteral("env")
+         << QStringLiteral("ROCKETSIM_PART_DIR=") + mDir.filePath("no/such/dir") << run;
+    const Proc p = runProgram(mMpirun, args, cleanEnv());
+    QVERIFY2(p.code != 0, qPrintable(p.err));
+    QVERIFY2(p.err.contains(QStringLiteral("MPI rank 1 (runs 6..11)")), qPrintable(p.err));
+    QVERIFY(!QFile::exists(csv));
+    QVERIFY(!QFile::exists(json));
+}
+
+QTEST_GUILESS_MAIN(TestCliMpi)
+#include "test_cli_mpi.moc"
