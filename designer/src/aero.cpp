@@ -194,7 +194,8 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
                                         : std::max(1e-3, mach) * kSoundSpeed * length / kKinViscosity;
     out.reynolds = re;
     const double cf = skinFriction(re, mach, r.surfaceRoughness, length);
-    const double fineness = length / (2.0 * rmax);
+    // OpenRocket's fineness for the body form factor is length / max RADIUS.
+    const double fineness = length / rmax;
     const double bodyForm = 1.0 + 1.0 / (2.0 * fineness);
     const double sinA = std::sin(cond.alpha);
     const double liftPerAlpha = std::fabs(cond.alpha) > 1e-9 ? 1.1 * sinA * sinA / cond.alpha : 0.0;

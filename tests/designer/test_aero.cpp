@@ -134,12 +134,13 @@ private slots:
         AeroConditions c;
         c.mach = 0.3;
         const AeroResult a = computeAero(r, c);
-        // Friction of the body by hand: cf x wetted x (1 + 1/(2 f)) / Aref.
+        // Friction of the body by hand: cf x wetted x (1 + 1/(2 f)) / Aref,
+        // OpenRocket's fineness f = length / max radius = 48.
         const double L = 0.6, re = 0.3 * 340.294 * L / 1.4607e-5;
         const double cf = skinFriction(re, 0.3, 60e-6, L);
         const double aref = kPi * 0.0125 * 0.0125;
         const double tubeWet = 2 * kPi * 0.0125 * 0.45;
-        QCOMPARE_LE(std::fabs(a.components[1].cdFriction - cf * tubeWet * (1 + 1 / (2 * 24.0)) / aref), 1e-9);
+        QCOMPARE_LE(std::fabs(a.components[1].cdFriction - cf * tubeWet * (1 + 1 / (2 * 48.0)) / aref), 1e-9);
         // Fins: cf (1 + 2 t / MAC) x both sides x count.
         const double mac = 2.0 / 3 * (0.07 + 0.035 - 0.07 * 0.035 / 0.105);
         const double finWet = 2 * 0.05 * 0.105 / 2 * 3;

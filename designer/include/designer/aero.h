@@ -2,7 +2,8 @@
 // Aerodynamics of a design by the Barrowman method with the usual
 // extensions (as OpenRocket): normal-force slope and centre of pressure per
 // component and total, against Mach and angle of attack; drag build-up
-// (skin friction, pressure, base, fin edges, lugs and buttons) against Mach,
+// (skin friction with the body form factor 1 + 1/(2 L/Rmax) as OpenRocket,
+// pressure, base, fin edges, lugs and buttons) against Mach,
 // Reynolds number and angle of attack; pitch damping.
 //
 // Input struct -> output struct; the reference area is the largest body

@@ -1,0 +1,254 @@
+// The .rsim design file: lossless round trip (model and bytes), the bundled
+// examples, and errors that name the file, line and element.
+#include <QtTest>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "designer/design_file.h"
+#include "designer/geometry.h"
+#include "simcore/input_error.h"
+
+using namespace designer;
+
+namespace {
+std::string example(const char* name) { return std::string(ROCKETSIM_RESOURCES_DIR) + "/examples/" + name; }
+
+std::string readAll(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+/// The error a bad document raises (empty if none).
+std::string errorOf(const std::string& xml, int* line = nullptr, std::string* element = nullptr)
+{
+    try {
+        parseDesign(xml, "bad.rsim");
+    } catch (const simcore::InputError& e) {
+        if (line) *line = e.line();
+        if (element) *element = e.element();
+        return e.what();
+    }
+    return {};
+}
+
+/// The small example with one substitution applied (the first occurrence,
+/// or every one when `all`).
+std::string mutated(const std::string& from, const std::string& to, bool all = false)
+{
+    std::string s = readAll(example("small_model_rocket.rsim"));
+    auto pos = s.find(from);
+    if (pos == std::string::npos) return {};
+    do {
+        s.replace(pos, from.size(), to);
+        pos = s.find(from, pos + to.size());
+    } while (all && pos != std::string::npos);
+    return s;
+}
+} // namespace
+
+class TestDesignFile : public QObject {
+    Q_OBJECT
+private slots:
+    void examplesLoad()
+    {
+        const Design d = loadDesign(example("example.rsim"));
+        QCOMPARE(d.rocket.stages.size(), std::size_t(1));
+        QCOMPARE(d.rocket.stages[0].components.size(), std::size_t(2));
+        QVERIFY(std::fabs(rocketLength(d.rocket) - 1.161) < 1e-9);
+        QVERIFY(d.hasUncertainty);
+        QCOMPARE(d.scenarios.size(), std::size_t(3));
+        QCOMPARE(d.findScenario("Westerly 5 m/s"), 1);
+        QVERIFY(d.scenarios[1].overrideWind);
+        QCOMPARE(d.scenarios[1].wind.east.at(0), -5.0);
+        QVERIFY(d.scenarios[0].parachuteFailure);
+        QCOMPARE(d.uncertaintyFor(2).thrust.sigma, 0.05);
+        QCOMPARE(d.uncertaintyFor(-1).thrust.sigma, 0.01);
+        const Design s = loadDesign(example("small_model_rocket.rsim"));
+        QCOMPARE(s.rocket.name, std::string("Small model rocket"));
+    }
+
+    void roundTripIsLossless_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::newRow("example") << "example.rsim";
+        QTest::newRow("small") << "small_model_rocket.rsim";
+    }
+    void roundTripIsLossless()
+    {
+        QFETCH(QString, file);
+        const std::string path = example(file.toStdString().c_str());
+        const Design a = loadDesign(path);
+        QTemporaryDir dir;
+        const std::string p1 = dir.filePath("one.rsim").toStdString();
+        const std::string p2 = dir.filePath("two.rsim").toStdString();
+        saveDesign(a, p1);
+        const Design b = loadDesign(p1);
+        saveDesign(b, p2);
+        QCOMPARE(readAll(p1), readAll(p2));           // byte streams
+        QVERIFY(a.rocket == b.rocket);                // the model
+        QVERIFY(a.scenarios == b.scenarios);
+        QVERIFY(sameDesign(a, b));
+        // The bundled files are in canonical form already.
+        QCOMPARE(readAll(p1), readAll(path));
+    }
+
+    void roundTripOfEveryKindAndExactNumbers()
+    {
+        Design d;
+        d.rocket = makeEmptyRocket();
+        Component nose = makeComponent(ComponentKind::NoseCone);
+        std::get<NoseCone>(nose.data).shapeParameter = 0.1 + 0.2;   // not a short decimal
+        Component tube = makeComponent(ComponentKind::BodyTube);
+        Component tr = makeComponent(ComponentKind::Transition);
+        for (ComponentKind k : {ComponentKind::TrapezoidalFinSet, ComponentKind::EllipticalFinSet,
+                                ComponentKind::FreeformFinSet, ComponentKind::TubeFinSet, ComponentKind::LaunchLug,
+                                ComponentKind::RailButton, ComponentKind::InnerTube, ComponentKind::Coupler,
+                                ComponentKind::CenteringRing, ComponentKind::Bulkhead, ComponentKind::EngineBlock,
+                                ComponentKind::Parachute, ComponentKind::Streamer, ComponentKind::ShockCord,
+                                ComponentKind::MassComponent})
+            tube.children.push_back(makeComponent(k));
+        tube.children[0].massOverride.overrideMass = true;
+        tube.children[0].massOverride.mass = 1.0 / 3.0;
+        tube.children[0].comment = "line one\nline <two> & \"three\"";
+        std::get<InnerTube>(tube.children[6].data).mount.isMotorMount = true;
+        std::get<InnerTube>(tube.children[6].data).mount.motor.designation = "C6";
+        d.rocket.stages[0].components = {nose, tube, tr};
+        Stage booster;
+        booster.name = "Booster";
+        booster.separationEvent = SeparationEvent::Time;
+        booster.separationDelay = 2.5;
+        booster.components.push_back(makeComponent(ComponentKind::BodyTube));
+        d.rocket.stages.push_back(booster);
+        d.rocket.dragOverride.enabled = true;
+        d.rocket.dragOverride.cdPowerOff = simcore::Table1D({0.0, 0.5, 1.0}, {0.4, 0.41, 0.7});
+        normaliseIds(d.rocket);
+        d.site.altitude = 123.456;
+        d.atmosphere.kind = simcore::AtmosphereKind::Table;
+        d.atmosphere.altitude = {0, 1000};
+        d.atmosphere.density = {1.225, 1.1};
+        d.atmosphere.temperature = {288.15, 281.65};
+        d.wind.altitude = {0, 500};
+        d.wind.east = {1, 2};
+        d.wind.north = {3, 4};
+        d.wind.up = {0, 0};
+        d.hasUncertainty = true;
+        d.windModel = WindModelSource::None;
+        d.uncertainty.chuteFailureProbability = {0.01, 0.02};
+        Scenario s;
+        s.name = "x";
+        s.overrideChuteFailure = true;
+        s.chuteFailureProbability = {0.5};
+        d.scenarios.push_back(s);
+
+        const std::string text = designToXml(d);
+        const Design b = parseDesign(text, "mem.rsim");
+        QVERIFY(d.rocket == b.rocket);
+        QCOMPARE(std::get<NoseCone>(b.rocket.stages[0].components[0].data).shapeParameter, 0.1 + 0.2);
+        QCOMPARE(b.rocket.stages[0].components[1].children[0].comment, std::string("line one\nline <two> & \"three\""));
+        QCOMPARE(designToXml(b), text);
+        QCOMPARE(b.atmosphere.density.at(1), 1.1);
+        QCOMPARE(b.uncertainty.chuteFailureProbability.size(), std::size_t(2));
+        QVERIFY(!b.uncertainty.wind.active());
+    }
+
+    void badInputNamesFileLineElement_data()
+    {
+        QTest::addColumn<QString>("from");
+        QTest::addColumn<QString>("to");
+        QTest::addColumn<QString>("expect");
+        QTest::newRow("negative length") << "length=\"0.3\"" << "length=\"-0.3\"" << "bodytube>: attribute 'length': must not be negative";
+        QTest::newRow("NaN") << "length=\"0.3\"" << "length=\"nan\"" << "must be finite";
+        QTest::newRow("not a number") << "length=\"0.3\"" << "length=\"abc\"" << "not a number";
+        QTest::newRow("missing field") << " length=\"0.3\"" << "" << "missing attribute 'length'";
+        QTest::newRow("unknown component") << "launchlug" << "wingnut" << "unknown component <wingnut>";
+        QTest::newRow("bad shape") << "shape=\"ogive\"" << "shape=\"banana\"" << "unknown value 'banana'";
+        QTest::newRow("wrong version") << "version=\"1\"" << "version=\"7\"" << "unsupported design file version 7";
+        QTest::newRow("malformed") << "</RocketSimDesign>" << "" << "malformed XML";
+        QTest::newRow("negative mass") << "loadedMass=\"0.0243\"" << "loadedMass=\"-1\"" << "must be positive";
+    }
+    void badInputNamesFileLineElement()
+    {
+        QFETCH(QString, from);
+        QFETCH(QString, to);
+        QFETCH(QString, expect);
+        const std::string xml = mutated(from.toStdString(), to.toStdString(), from == "launchlug");
+        QVERIFY2(!xml.empty(), "substitution not found in the example");
+        int line = 0;
+        const std::string msg = errorOf(xml, &line);
+        QVERIFY2(msg.find(expect.toStdString()) != std::string::npos, msg.c_str());
+        QVERIFY2(msg.rfind("bad.rsim:", 0) == 0, msg.c_str());
+        QVERIFY2(line > 0, msg.c_str());
+    }
+
+    void errorLineIsTheElementsLine()
+    {
+        const std::string xml = mutated("span=\"0.04\"", "span=\"-0.04\"");
+        int line = 0;
+        std::string element;
+        errorOf(xml, &line, &element);
+        QCOMPARE(element, std::string("trapezoidfinset"));
+        // The line of the fin set element in the text.
+        std::istringstream in(xml);
+        std::string l;
+        int n = 0, finLine = 0;
+        while (std::getline(in, l)) {
+            ++n;
+            if (l.find("<trapezoidfinset") != std::string::npos) finLine = n;
+        }
+        QCOMPARE(line, finLine);
+    }
+
+    void containmentRulesEnforced()
+    {
+        // A fin set directly in a stage, and a body tube inside a fin set.
+        std::string xml = mutated("bodytube", "ellipticalfinset", true);
+        QVERIFY2(errorOf(xml).find("cannot be placed directly in a stage") != std::string::npos, errorOf(xml).c_str());
+        std::string xml2 = mutated("<launchlug ", "<bulkhead length=\"0.01\" outerRadius=\"0\"><Placement method=\"top\" offset=\"0\"/>"
+                                               "<Material name=\"x\" type=\"bulk\" density=\"1\"/><bodytube length=\"1\" outerRadius=\"1\" thickness=\"0\" filled=\"false\">"
+                                               "<Placement method=\"top\" offset=\"0\"/><Material name=\"x\" type=\"bulk\" density=\"1\"/></bodytube></bulkhead><launchlug ");
+        QVERIFY2(errorOf(xml2).find("cannot be placed inside a <bulkhead>") != std::string::npos, errorOf(xml2).c_str());
+    }
+
+    void missingFileAndAtomicSave()
+    {
+        try {
+            loadDesign("/nonexistent/dir/x.rsim");
+            QFAIL("no error");
+        } catch (const simcore::InputError& e) {
+            QVERIFY(std::string(e.what()).find("/nonexistent/dir/x.rsim") != std::string::npos);
+        }
+        const Design d = loadDesign(example("small_model_rocket.rsim"));
+        QVERIFY_THROWS_EXCEPTION(std::runtime_error, saveDesign(d, "/nonexistent/dir/x.rsim"));
+        // A failed save leaves the previous file intact.
+        QTemporaryDir dir;
+        const std::string p = dir.filePath("keep.rsim").toStdString();
+        saveDesign(d, p);
+        const std::string before = readAll(p);
+        std::filesystem::permissions(dir.path().toStdString(), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+        bool threw = false;
+        try { saveDesign(loadDesign(example("example.rsim")), p); } catch (const std::exception&) { threw = true; }
+        std::filesystem::permissions(dir.path().toStdString(), std::filesystem::perms::owner_all);
+        if (threw) QCOMPARE(readAll(p), before);   // (root may write anyway: then nothing to check)
+    }
+
+    void simulationCaseFromDesign()
+    {
+        const Design d = loadDesign(example("example.rsim"));
+        const simcore::SimulationCase nominal = d.simulationCase();
+        QCOMPARE(nominal.vehicle.stages.size(), std::size_t(1));
+        QVERIFY(nominal.wind.empty());
+        QVERIFY(!nominal.settings.ballisticFailure);
+        const simcore::SimulationCase failure = d.simulationCase(0);
+        QVERIFY(failure.settings.ballisticFailure);
+        const simcore::SimulationCase west = d.simulationCase(1);
+        QCOMPARE(west.wind.altitude.size(), std::size_t(3));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestDesignFile)
+#include "test_design_file.moc"
