@@ -1,0 +1,94 @@
+// Monte Carlo throughput on the sample rocket (tests/data/crs/SimulationInput.xml)
+// with the paper's default uncertainty: runs per second for 1 and 2 threads,
+// one 10,000-run ensemble, and the peak memory of a 100,000-run ensemble
+// (summaries only, as 'run --runs 100000' without --csv/--xml keeps).
+//   bench_montecarlo --benchmark_filter='Throughput|10k'
+//   bench_montecarlo --benchmark_filter=100k     (minutes; reports peak RSS)
+#include <benchmark/benchmark.h>
+
+#include "simcore/crs_io.h"
+#include "simcore/montecarlo.h"
+
+using namespace simcore;
+
+namespace {
+
+const SimulationCase& sampleCase()
+{
+    static const SimulationCase sc = readSimulationInput(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml").sc;
+    return sc;
+}
+
+void report(benchmark::State& state, const EnsembleResult& r)
+{
+    state.counters["runs_per_s"] = benchmark::Counter(static_cast<double>(r.completed), benchmark::Counter::kIsRate);
+    state.counters["failed"] = static_cast<double>(r.failed);
+    state.counters["peak_rss_MB"] = static_cast<double>(peakRssBytes()) / (1024.0 * 1024.0);
+}
+
+void BM_Throughput(benchmark::State& state)
+{
+    const UncertaintySpec u = UncertaintySpec::paperDefaults();
+    EnsembleOptions o;
+    o.runs = 200;
+    o.threads = static_cast<int>(state.range(0));
+    o.keepTracks = false;
+    long runs = 0;
+    EnsembleResult last;
+    for (auto _ : state) {
+        last = runMonteCarlo(sampleCase(), u, o);
+        runs += last.completed;
+    }
+    state.SetItemsProcessed(runs);
+    report(state, last);
+    state.counters["runs_per_s"] = benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Throughput)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// With the compact tracks kept for the statistics (what 'study' and the
+/// GUI need), 2 threads.
+void BM_ThroughputWithTracks(benchmark::State& state)
+{
+    const UncertaintySpec u = UncertaintySpec::paperDefaults();
+    EnsembleOptions o;
+    o.runs = 200;
+    o.threads = 2;
+    o.keepTracks = true;
+    long runs = 0;
+    for (auto _ : state)
+        runs += runMonteCarlo(sampleCase(), u, o).completed;
+    state.counters["runs_per_s"] = benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ThroughputWithTracks)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Ensemble10k(benchmark::State& state)
+{
+    const UncertaintySpec u = UncertaintySpec::paperDefaults();
+    EnsembleOptions o;
+    o.runs = 10000;
+    o.threads = 2;
+    o.keepTracks = false;
+    EnsembleResult r;
+    for (auto _ : state)
+        r = runMonteCarlo(sampleCase(), u, o);
+    report(state, r);
+}
+BENCHMARK(BM_Ensemble10k)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+void BM_Ensemble100kMemory(benchmark::State& state)
+{
+    const UncertaintySpec u = UncertaintySpec::paperDefaults();
+    EnsembleOptions o;
+    o.runs = 100000;
+    o.threads = 2;
+    o.keepTracks = false;
+    EnsembleResult r;
+    for (auto _ : state)
+        r = runMonteCarlo(sampleCase(), u, o);
+    report(state, r);
+}
+BENCHMARK(BM_Ensemble100kMemory)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+} // namespace
+
+BENCHMARK_MAIN();
