@@ -46,6 +46,8 @@ Proc runProgram(const QString& program, const QStringList& args, const QProcessE
     return r;
 }
 
+QString gPartDir; // the ranks' part files go here (ROCKETSIM_PART_DIR)
+
 QProcessEnvironment cleanEnv()
 {
     // No MPI variables inherited from an outer launcher (a test run under
@@ -58,6 +60,8 @@ QProcessEnvironment cleanEnv()
     // Loopback only, no daemons on other hosts.
     env.insert(QStringLiteral("OMPI_MCA_btl"), QStringLiteral("self,vader"));
     env.insert(QStringLiteral("OMPI_MCA_rmaps_base_oversubscribe"), QStringLiteral("1"));
+    if (!gPartDir.isEmpty())
+        env.insert(QStringLiteral("ROCKETSIM_PART_DIR"), gPartDir);
     return env;
 }
 
@@ -119,6 +123,8 @@ private:
 
 void TestCliMpi::initTestCase()
 {
+    QDir(mDir.path()).mkpath(QStringLiteral("parts"));
+    gPartDir = mDir.filePath("parts");
     mMpirun = QStandardPaths::findExecutable(QStringLiteral("mpirun"));
     if (mMpirun.isEmpty())
         QSKIP("mpirun is not installed");
@@ -164,8 +170,7 @@ void TestCliMpi::ranksGiveThePlainRunsFiles()
     QVERIFY2(xmlRuns(xml) == xmlRuns(mDir.filePath("plain.xml")), qPrintable(tag + QStringLiteral(": XML differs")));
     QCOMPARE(stableSummary(json), stableSummary(mDir.filePath("plain.json")));
     // No part files left behind by any rank.
-    QDir tmp(QDir::tempPath());
-    QVERIFY(tmp.entryList({QStringLiteral("rocketsim-part-*")}).isEmpty());
+    QVERIFY(QDir(gPartDir).entryList(QDir::Files).isEmpty());
 }
 
 void TestCliMpi::moreRanksThanRuns()
