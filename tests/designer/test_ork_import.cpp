@@ -12,9 +12,13 @@
 #include <zlib.h>
 
 #include "designer/components.h"
+#include "designer/mass.h"
 #include "designer/motor_database.h"
+#include "designer/ork_case.h"
+#include "designer/vehicle_tables.h"
 #include "designer/ork_import.h"
 #include "designer/zip_reader.h"
+#include "simcore/flight.h"
 
 using namespace designer;
 
@@ -542,6 +546,116 @@ private slots:
         }
         QVERIFY(unknownCfg);
         QVERIFY(atm);
+    }
+
+
+    void simpleModelRocketStability()
+    {
+        // Figures by OpenRocket's methods, computed by hand for this design
+        // (docs/openrocket-import.md, "Reference figures"): dry 48.22 g at
+        // 0.2058 m; with the 23.1 g Estes C6 (motor top 0.338 m) 71.32 g at
+        // 0.2599 m; Barrowman CNa 11.97, CP 0.3198 m (nose 2.0 at 0.0464 m,
+        // fins 9.97 at 0.3746 m, M 0.3); margin 2.39 calibres.
+        const OrkImport imp = importOrk(orkPath("A_simple_model_rocket.ork"), &mDb);
+        const LiftoffSummary s = liftoffSummary(imp.design);
+        qInfo("simple model rocket, C6-5: mass %.2f g, CG %.4f m, CP %.4f m, CNa %.3f, margin %.3f cal, length %.3f m",
+              s.mass * 1000, s.cg, s.cp, s.cna, s.margin, s.length);
+        const MassBreakdown dry = structureMass(imp.design);
+        qInfo("  dry: %.2f g at %.4f m", dry.total.mass * 1000, dry.total.cg);
+        QVERIFY(s.hasMotor);
+        QVERIFY(std::abs(dry.total.mass - 0.04822) < 0.01 * 0.04822);
+        QVERIFY(std::abs(dry.total.cg - 0.2058) < 0.003);
+        QVERIFY(std::abs(s.mass - 0.07132) < 0.01 * 0.07132);
+        QVERIFY(std::abs(s.cg - 0.2599) < 0.003);
+        QVERIFY(std::abs(s.cp - 0.3198) < 0.005);
+        QVERIFY(std::abs(s.cna - 11.97) < 0.3);
+        QVERIFY(std::abs(s.margin - 2.39) < 0.15);
+        QCOMPARE(s.length, 0.4);
+    }
+
+    void examplesFigures()
+    {
+        // Lift-off figures of every example with its default configuration
+        // (the figures of the report; only printed, the simple rocket is
+        // checked above).
+        for (const char* f : {"3D_printable_nose_cone_and_fins.ork", "ARC_payload_rocket.ork", "A_simple_model_rocket.ork",
+                              "Airstart_timing.ork", "Base_drag_hack_short-wide.ork", "Chute_release.ork",
+                              "Clustered_motors.ork", "Deployable_payload.ork", "Dual_parachute_deployment.ork",
+                              "Parallel_booster_staging.ork", "Pods--airframes_and_winglets.ork",
+                              "Pods--powered_with_recovery_deployment.ork", "Simulation_extensions.ork",
+                              "Simulation_scripting.ork", "Three_stage_low_power_rocket.ork", "Tube_fin_rocket.ork",
+                              "Two_stage_high_power_rocket.ork"}) {
+            const OrkImport imp = importOrk(orkPath(f), &mDb);
+            const LiftoffSummary s = liftoffSummary(imp.design);
+            qInfo("%-44s config '%s': mass %.1f g, CG %.3f m, CP %.3f m, margin %.2f cal, length %.3f m",
+                  f, imp.configurations[imp.defaultConfiguration].name.c_str(), s.mass * 1000, s.cg, s.cp, s.margin, s.length);
+            QVERIFY(std::isfinite(s.mass) && s.mass > 0.0);
+            QVERIFY(std::isfinite(s.cp) && std::isfinite(s.cg));
+        }
+    }
+
+    void orkCase()
+    {
+        const OrkCase c = loadOrkCase(orkPath("A_simple_model_rocket.ork"), 4, &mDb);
+        QCOMPARE(c.simulationIndex, 4);
+        QCOMPARE(c.configurationIndex, 3);
+        QCOMPARE(QString::fromStdString(c.simulationName), QString("Simulation 4"));
+        QCOMPARE(c.simulation.vehicle.stages.size(), std::size_t(1));
+        const simcore::BodyTables& b = c.simulation.vehicle.stages[0].stack;
+        QVERIFY(!b.thrust.empty());
+        QVERIFY(std::abs(b.mass.front() - liftoffSummary(c.design).mass) < 1e-9);
+        QCOMPARE(b.parachutes.size(), std::size_t(1));
+        QCOMPARE(b.parachutes[0].trigger, simcore::DeployTrigger::BurnoutDelay);
+        QCOMPARE(b.parachutes[0].delay, 5.0);
+        QVERIFY(std::abs(b.parachutes[0].cdA - 0.8 * M_PI * 0.15 * 0.15) < 1e-9);
+        QCOMPARE(c.simulation.site.railLength, 1.0);
+        QVERIFY(std::abs(c.simulation.wind.east[0] - 2.0) < 1e-12);
+        QVERIFY(simcore::validateCase(c.simulation).empty());
+        // simulation 1 flies the A8-3
+        const OrkCase a8 = loadOrkCase(orkPath("A_simple_model_rocket.ork"), 1, &mDb);
+        QCOMPARE(a8.configurationIndex, 0);
+        QCOMPARE(a8.simulation.vehicle.stages[0].stack.parachutes[0].delay, 3.0);
+        QVERIFY(a8.simulation.vehicle.stages[0].stack.mass.front() < b.mass.front());
+        // 0 = the default configuration without stored conditions
+        const OrkCase d = loadOrkCase(orkPath("A_simple_model_rocket.ork"), 0, &mDb);
+        QCOMPARE(d.configurationIndex, 3);
+        QVERIFY(d.simulation.wind.empty());
+        bool threw = false;
+        try { loadOrkCase(orkPath("A_simple_model_rocket.ork"), 6, &mDb); } catch (const std::invalid_argument& e) {
+            threw = QString(e.what()).contains("simulation 6 does not exist (the file stores 5 simulations");
+        }
+        QVERIFY(threw);
+        // a missing motor: the case builds, with a warning naming it
+        const OrkCase e12 = loadOrkCase(orkPath("Base_drag_hack_short-wide.ork"), 3, &mDb);
+        bool named = false;
+        for (const auto& w : e12.warnings) named = named || w.find("Estes E12") != std::string::npos;
+        QVERIFY(named);
+    }
+
+
+    void simpleModelRocketFlights()
+    {
+        // OpenRocket's own results for this file's five simulations (its
+        // stored flight data, removed from our copy; see
+        // docs/openrocket-import.md): apogee 50.59, 135.07, 278.66 (delay
+        // too short: the chute opens on the way up), 316.58, 319.75 m.
+        const double orApogee[] = {50.59, 135.07, 278.66, 316.58, 319.75};
+        for (int k = 1; k <= 5; ++k) {
+            const OrkCase c = loadOrkCase(orkPath("A_simple_model_rocket.ork"), k, &mDb);
+            const simcore::FlightResult r = simcore::simulateFlight(c.simulation);
+            QCOMPARE(r.status, simcore::FlightStatus::Ok);
+            const double dev = (r.summary.apogee - orApogee[k - 1]) / orApogee[k - 1] * 100.0;
+            qInfo("simulation %d (%s): apogee %.2f m at %.2f s (OpenRocket %.2f m, %+.1f %%), max speed %.2f m/s, "
+                  "rail exit %.2f m/s, landing %.1f s",
+                  k, c.import.configurations[c.configurationIndex].name.c_str(), r.summary.apogee, r.summary.apogeeTime,
+                  orApogee[k - 1], dev, r.summary.maxSpeed, r.summary.railExitSpeed, r.summary.landingTime);
+            // A8 (same curve data as OpenRocket's within its certification
+            // figures): a few percent. B4 and C6: our bundled curves differ
+            // from OpenRocket's ThrustCurve data (C6: max speed 103.5 against
+            // 95.3 m/s with the same airframe), measured +4.9 % and +7 %.
+            QVERIFY2(std::abs(dev) < (k == 1 ? 3.0 : 8.0), qPrintable(QString("deviation %1 %").arg(dev)));
+            QVERIFY(r.summary.landingTime > r.summary.apogeeTime);
+        }
     }
 
     void finishes()
