@@ -13,26 +13,12 @@
 
 #include "simcore/rng.h"
 
-// The flight core is linked in from simcore's flight sources. Declared weak
-// so that the engine (and its tests with a stand-in flight function) link
-// even in a tree where the core is absent; runMonteCarlo then reports it.
-#if defined(__GNUC__)
-namespace simcore {
-FlightResult simulateFlight(const SimulationCase& sc, const FlightOptions& opt) __attribute__((weak));
-}
-#endif
-
 namespace simcore {
 
 namespace {
 
 FlightFunction defaultFlightFunction()
 {
-    using Fn = FlightResult (*)(const SimulationCase&, const FlightOptions&);
-    // Read the (possibly weak, unresolved) address at run time.
-    volatile Fn core = &simulateFlight;
-    if (core == nullptr)
-        throw std::runtime_error("Monte Carlo: no flight core linked (simulateFlight missing)");
     return [](const SimulationCase& c, const FlightOptions& o) { return simulateFlight(c, o); };
 }
 
