@@ -1,0 +1,147 @@
+#include "exporters.h"
+
+#include <QBuffer>
+#include <QImage>
+#include <QOpenGLWidget>
+#include <QPixmap>
+#include <QWidget>
+#include <cmath>
+#include <stdexcept>
+
+#include "fileio.h"
+#include "resultstab.h"
+#include "simcore/csv.h"
+#include "simcore/json.h"
+#include "simcore/output_xml.h"
+#include "simcore/statistics.h"
+#include "viz/sigma_tube.h"
+
+namespace app {
+
+void writeTrajectoryCsv(const RunOutcome& o, const QString& path)
+{
+    simcore::TrajectoryCsvWriter w(path.toStdString());
+    if (o.ensemble) {
+        // The nominal run with its full samples, then every other run's kept
+        // track (offset by the site like the nominal's).
+        w.addRun(0, o.nominal, o.sc.site);
+        for (const auto& r : o.ensembleResult.runs) {
+            if (r.run == 0 || !r.ok())
+                continue;
+            for (simcore::Track t : r.tracks) {
+                for (auto& p : t.points) {
+                    p.east += o.sc.site.east;
+                    p.north += o.sc.site.north;
+                }
+                w.addTrack(t);
+            }
+        }
+    } else {
+        w.addRun(0, o.nominal, o.sc.site);
+    }
+    w.finish();
+}
+
+void writeOutputXml(const RunOutcome& o, const QString& path)
+{
+    simcore::OutputXmlOptions opt;
+    opt.function = o.ensemble ? "OneStageMonte" : "OneStageFlight";
+    if (o.sc.vehicle.stages.size() > 1)
+        opt.function = o.ensemble ? "TwoStageMonte" : "TwoStageFlight";
+    opt.siteEast = o.sc.site.east;
+    opt.siteNorth = o.sc.site.north;
+    simcore::SimulationOutputWriter w(path.toStdString(), opt);
+    w.begin();
+    w.addRun(0, o.nominal);
+    w.finish();
+}
+
+QByteArray summaryJson(const RunOutcome& o)
+{
+    using simcore::Json;
+    Json root = Json::object();
+    root["label"] = o.label.toStdString();
+    root["ensemble"] = o.ensemble;
+    if (o.ensemble) {
+        root["runsRequested"] = o.ensembleResult.requested;
+        root["runsCompleted"] = o.ensembleResult.completed;
+        root["runsFailed"] = o.ensembleResult.failed;
+        root["cancelled"] = o.ensembleResult.cancelled;
+        root["seed"] = static_cast<double>(o.ensembleResult.seed);
+    }
+    const char* keys[] = {"apogee_m", "apogeeTime_s", "railExitSpeed_mps", "maxSpeed_mps", "maxMach", "maxAcceleration_mps2",
+                          "landingEast_m", "landingNorth_m", "landingDistance_m", "landingTime_s", "landingSpeed_mps",
+                          "minStability_cal"};
+    Json nominal = Json::object(), mean = Json::object(), sigma = Json::object();
+    for (int q = 0; q < ResultsTab::QuantityCount; ++q) {
+        const auto s = ResultsTab::statistic(o, ResultsTab::Quantity(q));
+        nominal[keys[q]] = s.nominal;
+        if (o.ensemble) {
+            mean[keys[q]] = s.mean;
+            sigma[keys[q]] = s.sigma;
+        }
+    }
+    root["nominal"] = nominal;
+    if (o.ensemble) {
+        root["mean"] = mean;
+        root["sigma"] = sigma;
+    }
+    return QByteArray::fromStdString(root.dump(2) + "\n");
+}
+
+void writeSummaryJson(const RunOutcome& o, const QString& path)
+{
+    writeTextFile(path, summaryJson(o));
+}
+
+void writeKml(const RunOutcome& o, const SiteSettings& site, const QString& path)
+{
+    KmlContent k;
+    k.name = o.label;
+    k.latitudeDeg = site.latitudeDeg;
+    k.longitudeDeg = site.longitudeDeg;
+    k.siteAltitude = site.site.altitude;
+    std::vector<Eigen::Vector2d> pts;
+    if (o.ensemble) {
+        for (const auto& r : o.ensembleResult.runs)
+            if (r.ok() && r.run != 0)
+                pts.emplace_back(r.summary.landingEast, r.summary.landingNorth);
+        for (int s = 1; s <= 3; ++s)
+            k.ellipses.push_back(viz::landingEllipse(pts, s));
+        k.landings = pts;
+        try {
+            const auto st = simcore::trajectoryStatistics(o.ensembleResult.trackSet());
+            k.meanTrajectory = st.mean;
+        } catch (const std::exception&) {
+        }
+    }
+    if (k.meanTrajectory.empty() && !o.nominal.bodies.empty())
+        for (const auto& s : o.nominal.bodies.front().samples)
+            k.meanTrajectory.push_back(s.position);
+    writeTextFile(path, formatKml(k).toUtf8());
+}
+
+void writeWidgetPng(QWidget* w, const QString& path)
+{
+    if (!w)
+        throw std::runtime_error(path.toStdString() + ": nothing to export");
+    QImage img;
+    if (auto* gl = qobject_cast<QOpenGLWidget*>(w))
+        img = gl->grabFramebuffer();
+    else if (auto* gl2 = w->findChild<QOpenGLWidget*>(); gl2 && gl2->isVisible())
+        img = gl2->grabFramebuffer();
+    else
+        img = w->grab().toImage();
+    if (img.isNull())
+        throw std::runtime_error(path.toStdString() + ": the view could not be captured");
+    QByteArray bytes;
+    {
+        QBuffer buf(&bytes);
+        buf.open(QIODevice::WriteOnly);
+        if (!img.save(&buf, "PNG"))
+            throw std::runtime_error(path.toStdString() + ": PNG encoding failed");
+    }
+    writeTextFile(path, bytes);
+}
+
+} // namespace app

@@ -1,0 +1,23 @@
+#pragma once
+// Exports of a run's outcome: the paper's trajectory CSV, the original
+// output XML, the summary JSON, KML of the landing ellipses and the mean
+// trajectory, and PNG pictures of widgets. All writes are atomic; failures
+// throw std::runtime_error naming the file.
+#include <QString>
+
+#include "model.h"
+#include "runner.h"
+
+class QWidget;
+
+namespace app {
+
+void writeTrajectoryCsv(const RunOutcome& o, const QString& path);
+void writeOutputXml(const RunOutcome& o, const QString& path);
+QByteArray summaryJson(const RunOutcome& o);
+void writeSummaryJson(const RunOutcome& o, const QString& path);
+void writeKml(const RunOutcome& o, const SiteSettings& site, const QString& path);
+/// Grab a widget (QOpenGLWidget: its framebuffer) to a PNG.
+void writeWidgetPng(QWidget* w, const QString& path);
+
+} // namespace app

@@ -1,0 +1,98 @@
+#include "fileio.h"
+
+#include <QSaveFile>
+#include <QTextStream>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "simcore/wind_io.h"
+
+namespace app {
+
+simcore::WindProfile readWindFile(const QString& path)
+{
+    simcore::WindProfile w = simcore::readWindProfile(path.toStdString());
+    const auto problems = simcore::validateWindProfile(w);
+    if (!problems.empty())
+        throw std::runtime_error(path.toStdString() + ": " + problems.front());
+    return w;
+}
+
+void localToGeodetic(double latDeg, double lonDeg, double east, double north, double* outLat, double* outLon)
+{
+    // WGS84 radii of curvature at the site: meridian M and prime vertical N.
+    constexpr double a = 6378137.0, e2 = 6.69437999014e-3;
+    const double phi = latDeg * std::numbers::pi / 180.0;
+    const double s = std::sin(phi);
+    const double w = std::sqrt(1.0 - e2 * s * s);
+    const double m = a * (1.0 - e2) / (w * w * w);
+    const double n = a / w;
+    *outLat = latDeg + north / m * 180.0 / std::numbers::pi;
+    *outLon = lonDeg + east / (n * std::cos(phi)) * 180.0 / std::numbers::pi;
+}
+
+QString formatKml(const KmlContent& k)
+{
+    QString out;
+    QTextStream s(&out);
+    s.setRealNumberPrecision(10);
+    auto coord = [&](double e, double n, double alt) {
+        double lat = 0, lon = 0;
+        localToGeodetic(k.latitudeDeg, k.longitudeDeg, e, n, &lat, &lon);
+        s << QString::number(lon, 'f', 8) << ',' << QString::number(lat, 'f', 8) << ','
+          << QString::number(alt, 'f', 1) << ' ';
+    };
+    s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n"
+      << "<name>" << k.name.toHtmlEscaped() << "</name>\n"
+      << "<Style id=\"track\"><LineStyle><color>ff0000ff</color><width>3</width></LineStyle></Style>\n"
+      << "<Style id=\"e1\"><LineStyle><color>ff00ff00</color><width>2</width></LineStyle><PolyStyle><color>4000ff00</color></PolyStyle></Style>\n"
+      << "<Style id=\"e2\"><LineStyle><color>ff00ffff</color><width>2</width></LineStyle><PolyStyle><color>3000ffff</color></PolyStyle></Style>\n"
+      << "<Style id=\"e3\"><LineStyle><color>ff0000ff</color><width>2</width></LineStyle><PolyStyle><color>200000ff</color></PolyStyle></Style>\n";
+    s << "<Placemark><name>Launch site</name><Point><coordinates>";
+    coord(0, 0, k.siteAltitude);
+    s << "</coordinates></Point></Placemark>\n";
+    if (!k.meanTrajectory.empty()) {
+        s << "<Placemark><name>Mean trajectory</name><styleUrl>#track</styleUrl><LineString>"
+          << "<altitudeMode>absolute</altitudeMode><coordinates>";
+        for (const auto& p : k.meanTrajectory)
+            coord(p.x(), p.y(), k.siteAltitude + p.z());
+        s << "</coordinates></LineString></Placemark>\n";
+    }
+    for (std::size_t i = 0; i < k.ellipses.size(); ++i) {
+        if (k.ellipses[i].empty())
+            continue;
+        s << "<Placemark><name>Landing " << (i + 1) << "-sigma ellipse</name><styleUrl>#e" << std::min<std::size_t>(i + 1, 3)
+          << "</styleUrl><Polygon><altitudeMode>clampToGround</altitudeMode><outerBoundaryIs><LinearRing><coordinates>";
+        for (const auto& p : k.ellipses[i])
+            coord(p.x(), p.y(), k.siteAltitude);
+        coord(k.ellipses[i].front().x(), k.ellipses[i].front().y(), k.siteAltitude);
+        s << "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>\n";
+    }
+    if (!k.landings.empty()) {
+        s << "<Folder><name>Landing points</name>\n";
+        int i = 0;
+        for (const auto& p : k.landings) {
+            s << "<Placemark><name>" << i++ << "</name><Point><coordinates>";
+            coord(p.x(), p.y(), k.siteAltitude);
+            s << "</coordinates></Point></Placemark>\n";
+        }
+        s << "</Folder>\n";
+    }
+    s << "</Document>\n</kml>\n";
+    return out;
+}
+
+void writeTextFile(const QString& path, const QByteArray& content)
+{
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly))
+        throw std::runtime_error(path.toStdString() + ": cannot open for writing: " + f.errorString().toStdString());
+    if (f.write(content) != content.size())
+        throw std::runtime_error(path.toStdString() + ": write failed: " + f.errorString().toStdString());
+    if (!f.commit())
+        throw std::runtime_error(path.toStdString() + ": cannot save: " + f.errorString().toStdString());
+}
+
+} // namespace app

@@ -1,0 +1,35 @@
+#pragma once
+// File formats the GUI reads and writes beyond the design file: wind
+// profiles, KML of the landing ellipses and the mean trajectory, the
+// summary JSON. Errors are thrown as std::runtime_error naming the file.
+#include <QString>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "simcore/vehicle.h"
+
+namespace app {
+
+/// Original WindProfile XML or CSV (simcore::readWindProfile); validated.
+simcore::WindProfile readWindFile(const QString& path);
+
+/// Local east/north metres to WGS84 degrees around the site (an
+/// equirectangular approximation, good to centimetres over tens of km).
+void localToGeodetic(double latDeg, double lonDeg, double east, double north, double* outLat, double* outLon);
+
+struct KmlContent {
+    QString name;
+    double latitudeDeg = 0.0, longitudeDeg = 0.0, siteAltitude = 0.0;
+    /// Mean trajectory, ENU m from the launch site.
+    std::vector<Eigen::Vector3d> meanTrajectory;
+    /// Landing ellipses (k = 1, 2, 3), east/north m from the launch site.
+    std::vector<std::vector<Eigen::Vector2d>> ellipses;
+    std::vector<Eigen::Vector2d> landings;   ///< individual landing points
+};
+/// KML 2.2 text.
+QString formatKml(const KmlContent& k);
+/// Write atomically (QSaveFile); throws std::runtime_error on failure.
+void writeTextFile(const QString& path, const QByteArray& content);
+
+} // namespace app

@@ -1,0 +1,298 @@
+#include "launchtab.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineSeries>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QTableView>
+#include <QValueAxis>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "document.h"
+#include "fileio.h"
+#include "windtablemodel.h"
+
+namespace app {
+
+namespace {
+enum SiteKey { KAltitude = 1, KEast, KNorth, KLatitude, KLongitude, KRail, KDeclination, KAzimuth, KMaxTime };
+}
+
+LaunchTab::LaunchTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc)
+{
+    auto* layout = new QHBoxLayout(this);
+    auto* left = new QVBoxLayout;
+    layout->addLayout(left, 0);
+
+    auto* siteBox = new QGroupBox(tr("Launch site"));
+    auto* siteForm = new QFormLayout(siteBox);
+    mAltitude = addSpin("siteAltitude", -500, 9000, 1, tr(" m"), tr("Altitude of the launch site above sea level, metres"),
+                        KAltitude, 10);
+    mEast = addSpin("siteEast", -1e7, 1e7, 1, tr(" m"), tr("Eastings of the launch site, metres (offsets reported positions)"),
+                    KEast, 10);
+    mNorth = addSpin("siteNorth", -1e7, 1e7, 1, tr(" m"),
+                     tr("Northings of the launch site, metres (offsets reported positions)"), KNorth, 10);
+    mLatitude = addSpin("siteLatitude", -90, 90, 6, tr(" °"), tr("Latitude of the launch site, degrees north (WGS84; for KML)"),
+                        KLatitude, 0.001);
+    mLongitude = addSpin("siteLongitude", -180, 180, 6, tr(" °"),
+                         tr("Longitude of the launch site, degrees east (WGS84; for KML)"), KLongitude, 0.001);
+    siteForm->addRow(tr("Altitude:"), mAltitude);
+    siteForm->addRow(tr("Eastings:"), mEast);
+    siteForm->addRow(tr("Northings:"), mNorth);
+    siteForm->addRow(tr("Latitude:"), mLatitude);
+    siteForm->addRow(tr("Longitude:"), mLongitude);
+    left->addWidget(siteBox);
+
+    auto* railBox = new QGroupBox(tr("Launch rail"));
+    auto* railForm = new QFormLayout(railBox);
+    mRail = addSpin("railLength", 0, 100, 2, tr(" m"), tr("Length travelled along the rail before release, metres"), KRail,
+                    0.1);
+    mDeclination = addSpin("railDeclination", 0, 89, 2, tr(" °"), tr("Rail angle from the vertical, degrees"),
+                           KDeclination, 0.5);
+    mAzimuth = addSpin("railAzimuth", -360, 360, 2, tr(" °"),
+                       tr("Launch direction, degrees from north towards east (0 = towards the north)"), KAzimuth, 1);
+    railForm->addRow(tr("Rail length:"), mRail);
+    railForm->addRow(tr("Declination:"), mDeclination);
+    railForm->addRow(tr("Azimuth:"), mAzimuth);
+    left->addWidget(railBox);
+
+    auto* atmBox = new QGroupBox(tr("Atmosphere and simulation"));
+    auto* atmForm = new QFormLayout(atmBox);
+    mAtmosphere = new QComboBox;
+    mAtmosphere->setObjectName("atmosphereModel");
+    mAtmosphere->addItem(tr("US Standard Atmosphere 1976"));
+    mAtmosphere->addItem(tr("Table from the wind profile (density, temperature)"));
+    mAtmosphere->setToolTip(tr("Model of air density and temperature against altitude"));
+    connect(mAtmosphere, &QComboBox::activated, this, [this](int i) {
+        simcore::AtmosphereSpec a = mDoc->atmosphere();
+        if (i == 0) {
+            a = simcore::AtmosphereSpec{};
+        } else {
+            const auto& w = mDoc->wind();
+            if (w.density.size() != w.altitude.size() || w.temperature.size() != w.altitude.size() || w.altitude.empty()) {
+                QMessageBox::warning(this, tr("Atmosphere"),
+                                     tr("The wind profile has no density and temperature columns; "
+                                        "load an original WindProfile file that has them (Rho, Theta)."));
+                refreshAtmosphere();
+                return;
+            }
+            a.kind = simcore::AtmosphereKind::Table;
+            a.altitude = w.altitude;
+            a.density = w.density;
+            a.temperature = w.temperature;
+        }
+        mDoc->setAtmosphere(a, tr("Change atmosphere model"));
+    });
+    mMaxTime = addSpin("maxTime", 10, 100000, 0, tr(" s"), tr("Longest flight time simulated, seconds"), KMaxTime, 100);
+    atmForm->addRow(tr("Atmosphere:"), mAtmosphere);
+    atmForm->addRow(tr("Maximum time:"), mMaxTime);
+    left->addWidget(atmBox);
+    left->addStretch(1);
+
+    // Wind profile: table + chart.
+    auto* windBox = new QGroupBox(tr("Wind profile"));
+    auto* windLayout = new QVBoxLayout(windBox);
+    mWindName = new QLabel;
+    windLayout->addWidget(mWindName);
+    auto* windSplit = new QHBoxLayout;
+    windLayout->addLayout(windSplit, 1);
+    auto* tableCol = new QVBoxLayout;
+    windSplit->addLayout(tableCol, 0);
+    mWindModel = new WindTableModel(doc, this);
+    mWindTable = new QTableView;
+    mWindTable->setObjectName("windTable");
+    mWindTable->setModel(mWindModel);
+    mWindTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    mWindTable->setToolTip(tr("Wind levels: double-click a cell to edit it"));
+    mWindTable->setMinimumWidth(380);
+    mWindTable->verticalHeader()->setDefaultSectionSize(mWindTable->fontMetrics().height() + 6);
+    tableCol->addWidget(mWindTable, 1);
+    auto* buttons = new QHBoxLayout;
+    auto* add = new QPushButton(tr("Add level"));
+    add->setObjectName("addWindLevel");
+    add->setToolTip(tr("Insert a level after the selected one"));
+    auto* remove = new QPushButton(tr("Remove level"));
+    remove->setObjectName("removeWindLevel");
+    auto* load = new QPushButton(tr("Load file…"));
+    load->setObjectName("loadWind");
+    load->setToolTip(tr("Load an original WindProfile XML file or a CSV file (altitude, east, north[, up])"));
+    buttons->addWidget(add);
+    buttons->addWidget(remove);
+    buttons->addWidget(load);
+    tableCol->addLayout(buttons);
+    connect(add, &QPushButton::clicked, this, &LaunchTab::addWindLevel);
+    connect(remove, &QPushButton::clicked, this, &LaunchTab::removeWindLevel);
+    connect(load, &QPushButton::clicked, this, &LaunchTab::chooseWindFile);
+
+    auto* chart = new QChart;
+    chart->setTitle(tr("Wind against altitude"));
+    mEastSeries = new QLineSeries;
+    mEastSeries->setName(tr("East"));
+    mNorthSeries = new QLineSeries;
+    mNorthSeries->setName(tr("North"));
+    mUpSeries = new QLineSeries;
+    mUpSeries->setName(tr("Vertical"));
+    chart->addSeries(mEastSeries);
+    chart->addSeries(mNorthSeries);
+    chart->addSeries(mUpSeries);
+    mSpeedAxis = new QValueAxis;
+    mSpeedAxis->setTitleText(tr("Wind speed (m/s)"));
+    mAltAxis = new QValueAxis;
+    mAltAxis->setTitleText(tr("Altitude (m)"));
+    chart->addAxis(mSpeedAxis, Qt::AlignBottom);
+    chart->addAxis(mAltAxis, Qt::AlignLeft);
+    for (auto* s : {mEastSeries, mNorthSeries, mUpSeries}) {
+        s->setPointsVisible(true);
+        s->attachAxis(mSpeedAxis);
+        s->attachAxis(mAltAxis);
+    }
+    mChartView = new QChartView(chart);
+    mChartView->setObjectName("windChart");
+    mChartView->setRenderHint(QPainter::Antialiasing);
+    mChartView->setMinimumSize(320, 300);
+    windSplit->addWidget(mChartView, 1);
+    layout->addWidget(windBox, 1);
+
+    connect(doc, &Document::siteChanged, this, &LaunchTab::refreshSite);
+    connect(doc, &Document::atmosphereChanged, this, &LaunchTab::refreshAtmosphere);
+    connect(doc, &Document::windChanged, this, &LaunchTab::refreshChart);
+    refreshSite();
+    refreshAtmosphere();
+    refreshChart();
+}
+
+QDoubleSpinBox* LaunchTab::addSpin(const QString& objectName, double min, double max, int decimals, const QString& suffix,
+                                   const QString& tip, int key, double step)
+{
+    auto* s = new QDoubleSpinBox;
+    s->setObjectName(objectName);
+    s->setRange(min, max);
+    s->setDecimals(decimals);
+    s->setSuffix(suffix);
+    s->setToolTip(tip);
+    s->setSingleStep(step);
+    s->setKeyboardTracking(false);
+    s->setMinimumWidth(140);
+    connect(s, &QDoubleSpinBox::valueChanged, this, [this, key](double v) { siteFieldEdited(key, v); });
+    return s;
+}
+
+void LaunchTab::siteFieldEdited(int key, double v)
+{
+    SiteSettings s = mDoc->site();
+    QString text;
+    switch (key) {
+    case KAltitude: s.site.altitude = v; text = tr("Change site altitude"); break;
+    case KEast: s.site.east = v; text = tr("Change site eastings"); break;
+    case KNorth: s.site.north = v; text = tr("Change site northings"); break;
+    case KLatitude: s.latitudeDeg = v; text = tr("Change latitude"); break;
+    case KLongitude: s.longitudeDeg = v; text = tr("Change longitude"); break;
+    case KRail: s.site.railLength = v; text = tr("Change rail length"); break;
+    case KDeclination: s.site.declinationDeg = v; text = tr("Change declination"); break;
+    case KAzimuth: s.site.azimuthDeg = v; text = tr("Change azimuth"); break;
+    case KMaxTime: s.maxTime = v; text = tr("Change maximum time"); break;
+    }
+    mDoc->setSite(s, text, key);
+}
+
+void LaunchTab::refreshSite()
+{
+    const SiteSettings& s = mDoc->site();
+    auto set = [](QDoubleSpinBox* b, double v) {
+        const QSignalBlocker block(b);
+        b->setValue(v);
+    };
+    set(mAltitude, s.site.altitude);
+    set(mEast, s.site.east);
+    set(mNorth, s.site.north);
+    set(mLatitude, s.latitudeDeg);
+    set(mLongitude, s.longitudeDeg);
+    set(mRail, s.site.railLength);
+    set(mDeclination, s.site.declinationDeg);
+    set(mAzimuth, s.site.azimuthDeg);
+    set(mMaxTime, s.maxTime);
+}
+
+void LaunchTab::refreshAtmosphere()
+{
+    const QSignalBlocker block(mAtmosphere);
+    mAtmosphere->setCurrentIndex(mDoc->atmosphere().kind == simcore::AtmosphereKind::Table ? 1 : 0);
+}
+
+void LaunchTab::refreshChart()
+{
+    const auto& w = mDoc->wind();
+    mWindName->setText(tr("Profile: %1 (%n level(s))", nullptr, int(w.altitude.size()))
+                           .arg(w.name.empty() ? tr("unnamed") : QString::fromStdString(w.name)));
+    QList<QPointF> e, n, u;
+    double lo = 0.0, hi = 1.0, top = 100.0;
+    for (std::size_t i = 0; i < w.altitude.size(); ++i) {
+        const double h = w.altitude[i];
+        const double ve = i < w.east.size() ? w.east[i] : 0.0;
+        const double vn = i < w.north.size() ? w.north[i] : 0.0;
+        const double vu = i < w.up.size() ? w.up[i] : 0.0;
+        e.append({ve, h});
+        n.append({vn, h});
+        u.append({vu, h});
+        lo = std::min({lo, ve, vn, vu});
+        hi = std::max({hi, ve, vn, vu});
+        top = std::max(top, h);
+    }
+    mEastSeries->replace(e);
+    mNorthSeries->replace(n);
+    mUpSeries->replace(u);
+    const double pad = 0.05 * (hi - lo);
+    mSpeedAxis->setRange(lo - pad, hi + pad);
+    mAltAxis->setRange(0.0, top * 1.05);
+}
+
+bool LaunchTab::loadWindFile(const QString& path, QString* error)
+{
+    try {
+        simcore::WindProfile w = readWindFile(path);
+        mDoc->setWind(w, tr("Load wind profile %1").arg(QFileInfo(path).fileName()));
+        return true;
+    } catch (const std::exception& e) {
+        if (error)
+            *error = QString::fromStdString(e.what());
+        return false;
+    }
+}
+
+void LaunchTab::chooseWindFile()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load wind profile"), QString(),
+                                                      tr("Wind profiles (*.xml *.csv);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!loadWindFile(path, &error))
+        QMessageBox::critical(this, tr("Load wind profile"), tr("Cannot load %1:\n%2").arg(path, error));
+}
+
+void LaunchTab::addWindLevel()
+{
+    const QModelIndex cur = mWindTable->currentIndex();
+    mWindModel->insertLevel(cur.isValid() ? cur.row() : -1);
+}
+
+void LaunchTab::removeWindLevel()
+{
+    const QModelIndex cur = mWindTable->currentIndex();
+    if (cur.isValid())
+        mWindModel->removeLevel(cur.row());
+}
+
+} // namespace app

@@ -1,0 +1,54 @@
+#pragma once
+// Property editor of the selected component: name, position, material,
+// mass override and the kind's own dimensions, in display units (mm, g,
+// degrees) with the unit in the suffix and the tooltip. Edits are pushed
+// to the document as undoable commands (consecutive edits of one field
+// merge).
+#include <QWidget>
+#include <functional>
+
+#include "designer/components.h"
+
+class QFormLayout;
+class QLabel;
+
+namespace app {
+
+class Document;
+
+/// Translated name of a component kind.
+QString kindDisplayName(designer::ComponentKind k);
+
+class PropertyEditor : public QWidget {
+    Q_OBJECT
+public:
+    explicit PropertyEditor(Document* doc, QWidget* parent = nullptr);
+    void setComponent(designer::ComponentId id);
+    designer::ComponentId component() const { return mId; }
+
+signals:
+    void chooseMotorRequested(designer::ComponentId id);
+
+private:
+    void rebuild();
+    void refreshValues();
+    /// Apply `change` to a copy of the component and push it.
+    void edit(const std::function<void(designer::Component&)>& change, const QString& text, int field);
+    void addNumber(const QString& objectName, const QString& label, const QString& unit, double scale, double min,
+                   double max, int decimals, const QString& tip, std::function<double(const designer::Component&)> get,
+                   std::function<void(designer::Component&, double)> set);
+    void addChoice(const QString& objectName, const QString& label, const QStringList& options, const QString& tip,
+                   std::function<int(const designer::Component&)> get, std::function<void(designer::Component&, int)> set);
+    void addCheck(const QString& objectName, const QString& label, const QString& tip,
+                  std::function<bool(const designer::Component&)> get, std::function<void(designer::Component&, bool)> set);
+
+    Document* mDoc;
+    designer::ComponentId mId = 0;
+    QFormLayout* mForm;
+    QLabel* mTitle;
+    std::vector<std::function<void(const designer::Component&)>> mRefreshers;
+    int mFieldCount = 0;
+    bool mRebuilding = false;
+};
+
+} // namespace app

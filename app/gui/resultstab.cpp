@@ -1,0 +1,396 @@
+#include "resultstab.h"
+
+#include <QAreaSeries>
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QValueAxis>
+#include <QVBoxLayout>
+#include <cmath>
+#include <numbers>
+
+#include "viz/sigma_tube.h"
+
+namespace app {
+
+namespace {
+
+QChartView* makeChartView(const QString& name, const QString& title)
+{
+    auto* chart = new QChart;
+    chart->setTitle(title);
+    auto* v = new QChartView(chart);
+    v->setObjectName(name);
+    v->setRenderHint(QPainter::Antialiasing);
+    v->setMinimumSize(300, 220);
+    return v;
+}
+
+double summaryValue(const simcore::FlightSummary& s, ResultsTab::Quantity q)
+{
+    switch (q) {
+    case ResultsTab::Apogee: return s.apogee;
+    case ResultsTab::ApogeeTime: return s.apogeeTime;
+    case ResultsTab::RailExitSpeed: return s.railExitSpeed;
+    case ResultsTab::MaxSpeed: return s.maxSpeed;
+    case ResultsTab::MaxMach: return s.maxMach;
+    case ResultsTab::MaxAcceleration: return s.maxAcceleration;
+    case ResultsTab::LandingEast: return s.landingEast;
+    case ResultsTab::LandingNorth: return s.landingNorth;
+    case ResultsTab::LandingDistance: return std::hypot(s.landingEast, s.landingNorth);
+    case ResultsTab::LandingTime: return s.landingTime;
+    case ResultsTab::LandingSpeed: return s.landingSpeed;
+    case ResultsTab::MinStability: return s.minStabilityCal;
+    default: return 0.0;
+    }
+}
+
+} // namespace
+
+ResultsTab::ResultsTab(QWidget* parent) : QWidget(parent)
+{
+    auto* layout = new QVBoxLayout(this);
+    auto* top = new QHBoxLayout;
+    top->addWidget(new QLabel(tr("Results of:")));
+    mWhich = new QComboBox;
+    mWhich->setObjectName("resultsChoice");
+    mWhich->setToolTip(tr("Which run's results to show"));
+    mWhich->setMinimumWidth(220);
+    top->addWidget(mWhich);
+    mInfo = new QLabel(tr("No results yet: run a nominal flight (F5) or a Monte Carlo ensemble (F6)."));
+    mInfo->setObjectName("resultsInfo");
+    top->addWidget(mInfo, 1);
+    layout->addLayout(top);
+
+    auto* split = new QSplitter(Qt::Horizontal);
+    layout->addWidget(split, 1);
+    mSummary = new QTableWidget(QuantityCount, 3);
+    mSummary->setObjectName("summaryTable");
+    mSummary->setHorizontalHeaderLabels({tr("Nominal"), tr("Mean"), tr("Sigma")});
+    for (int q = 0; q < QuantityCount; ++q) {
+        auto* h = new QTableWidgetItem(quantityName(Quantity(q)) + QStringLiteral(" (") + quantityUnit(Quantity(q)) + QLatin1Char(')'));
+        mSummary->setVerticalHeaderItem(q, h);
+    }
+    mSummary->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    mSummary->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    mSummary->setMinimumWidth(380);
+    split->addWidget(mSummary);
+
+    mCharts = new QTabWidget;
+    mCharts->setObjectName("resultCharts");
+    const QString names[5] = {"altitudeChart", "speedChart", "accelerationChart", "aoaChart", "stabilityChart"};
+    const QString titles[5] = {tr("Altitude"), tr("Speed"), tr("Acceleration"), tr("Angle of attack"), tr("Stability")};
+    for (int i = 0; i < 5; ++i) {
+        mTime[i] = makeChartView(names[i], titles[i]);
+        mCharts->addTab(mTime[i], titles[i]);
+    }
+    mLanding = makeChartView("landingChart", tr("Landing points"));
+    mCharts->addTab(mLanding, tr("Landing"));
+    split->addWidget(mCharts);
+    split->setStretchFactor(1, 1);
+
+    connect(mWhich, &QComboBox::currentIndexChanged, this, &ResultsTab::showOutcome);
+}
+
+void ResultsTab::addOutcome(const RunOutcomePtr& o)
+{
+    int at = -1;
+    for (int i = 0; i < mOutcomes.size(); ++i)
+        if (mOutcomes[i]->label == o->label && mOutcomes[i]->ensemble == o->ensemble)
+            at = i;
+    const QString text = o->ensemble ? tr("%1 (ensemble)").arg(o->label) : tr("%1 (nominal)").arg(o->label);
+    if (at >= 0) {
+        mOutcomes[at] = o;
+        mWhich->setItemText(at, text);
+    } else {
+        mOutcomes.push_back(o);
+        const QSignalBlocker block(mWhich);
+        mWhich->addItem(text);
+        at = int(mOutcomes.size()) - 1;
+    }
+    {
+        const QSignalBlocker block(mWhich);
+        mWhich->setCurrentIndex(at);
+    }
+    showOutcome(at);
+}
+
+void ResultsTab::clear()
+{
+    mOutcomes.clear();
+    const QSignalBlocker block(mWhich);
+    mWhich->clear();
+    showOutcome(-1);
+}
+
+RunOutcomePtr ResultsTab::current() const
+{
+    const int i = mWhich->currentIndex();
+    return i >= 0 && i < mOutcomes.size() ? mOutcomes[i] : nullptr;
+}
+
+QWidget* ResultsTab::currentChartWidget() const
+{
+    return mCharts->currentWidget();
+}
+
+QString ResultsTab::quantityName(Quantity q)
+{
+    switch (q) {
+    case Apogee: return tr("Apogee");
+    case ApogeeTime: return tr("Time to apogee");
+    case RailExitSpeed: return tr("Rail exit speed");
+    case MaxSpeed: return tr("Maximum speed");
+    case MaxMach: return tr("Maximum Mach");
+    case MaxAcceleration: return tr("Maximum acceleration");
+    case LandingEast: return tr("Landing east");
+    case LandingNorth: return tr("Landing north");
+    case LandingDistance: return tr("Landing distance");
+    case LandingTime: return tr("Landing time");
+    case LandingSpeed: return tr("Landing speed");
+    case MinStability: return tr("Minimum stability");
+    default: return {};
+    }
+}
+
+QString ResultsTab::quantityUnit(Quantity q)
+{
+    switch (q) {
+    case Apogee: case LandingEast: case LandingNorth: case LandingDistance: return tr("m");
+    case ApogeeTime: case LandingTime: return tr("s");
+    case RailExitSpeed: case MaxSpeed: case LandingSpeed: return tr("m/s");
+    case MaxMach: return tr("-");
+    case MaxAcceleration: return tr("m/s²");
+    case MinStability: return tr("cal");
+    default: return {};
+    }
+}
+
+ResultsTab::Stat ResultsTab::statistic(const RunOutcome& o, Quantity q)
+{
+    Stat s;
+    s.nominal = summaryValue(o.nominal.summary, q);
+    if (!o.ensemble)
+        return s;
+    double sum = 0, sq = 0;
+    for (const auto& r : o.ensembleResult.runs) {
+        if (!r.ok())
+            continue;
+        const double v = summaryValue(r.summary, q);
+        sum += v;
+        sq += v * v;
+        ++s.n;
+    }
+    if (s.n > 0) {
+        s.mean = sum / s.n;
+        s.sigma = std::sqrt(std::max(0.0, sq / s.n - s.mean * s.mean));
+    }
+    return s;
+}
+
+void ResultsTab::showOutcome(int index)
+{
+    if (index < 0 || index >= mOutcomes.size()) {
+        mInfo->setText(tr("No results yet: run a nominal flight (F5) or a Monte Carlo ensemble (F6)."));
+        mSummary->clearContents();
+        for (auto* v : mTime)
+            v->chart()->removeAllSeries();
+        mLanding->chart()->removeAllSeries();
+        emit currentChanged();
+        return;
+    }
+    const RunOutcome& o = *mOutcomes[index];
+    if (o.ensemble) {
+        const auto& e = o.ensembleResult;
+        mInfo->setText(tr("%1: %2 of %3 runs completed, %4 failed%5, %6 s")
+                           .arg(o.label)
+                           .arg(e.completed)
+                           .arg(e.requested)
+                           .arg(e.failed)
+                           .arg(e.cancelled ? tr(" (cancelled)") : QString())
+                           .arg(o.wallSeconds, 0, 'f', 1));
+    } else {
+        mInfo->setText(tr("%1: nominal flight, apogee %2 m at %3 s, %4 steps")
+                           .arg(o.label)
+                           .arg(o.nominal.summary.apogee, 0, 'f', 1)
+                           .arg(o.nominal.summary.apogeeTime, 0, 'f', 2)
+                           .arg(o.nominal.steps));
+    }
+    fillSummary(o);
+    fillTimeCharts(o);
+    fillLanding(o);
+    emit currentChanged();
+}
+
+void ResultsTab::fillSummary(const RunOutcome& o)
+{
+    mSummary->clearContents();
+    for (int q = 0; q < QuantityCount; ++q) {
+        const Stat s = statistic(o, Quantity(q));
+        const int dec = (q == MaxMach || q == MinStability) ? 3 : 2;
+        mSummary->setItem(q, 0, new QTableWidgetItem(QString::number(s.nominal, 'f', dec)));
+        if (o.ensemble && s.n > 0) {
+            mSummary->setItem(q, 1, new QTableWidgetItem(QString::number(s.mean, 'f', dec)));
+            mSummary->setItem(q, 2, new QTableWidgetItem(QString::number(s.sigma, 'f', dec)));
+        }
+    }
+}
+
+void ResultsTab::fillTimeCharts(const RunOutcome& o)
+{
+    const QString yTitles[5] = {tr("Altitude (m)"), tr("Speed (m/s)"), tr("Acceleration (m/s²)"),
+                                tr("Angle of attack (°)"), tr("Stability (cal)")};
+    const BandSeries* bands[5] = {&o.bands.altitude, &o.bands.speed, &o.bands.acceleration, &o.bands.angleOfAttack,
+                                  &o.bands.stability};
+    const auto* body = o.nominal.bodies.empty() ? nullptr : &o.nominal.bodies.front();
+    for (int i = 0; i < 5; ++i) {
+        QChart* chart = mTime[i]->chart();
+        chart->removeAllSeries();
+        for (auto* a : chart->axes())
+            chart->removeAxis(a);
+        auto* tx = new QValueAxis;
+        tx->setTitleText(tr("Time (s)"));
+        auto* ty = new QValueAxis;
+        ty->setTitleText(yTitles[i]);
+        chart->addAxis(tx, Qt::AlignBottom);
+        chart->addAxis(ty, Qt::AlignLeft);
+        double lo = 0, hi = 1, tmax = 1;
+        const BandSeries& b = *bands[i];
+        if (o.ensemble && !b.time.empty()) {
+            auto* upper = new QLineSeries;
+            auto* lower = new QLineSeries;
+            for (std::size_t k = 0; k < b.time.size(); ++k) {
+                upper->append(b.time[k], b.mean[k] + b.sigma[k]);
+                lower->append(b.time[k], b.mean[k] - b.sigma[k]);
+                lo = std::min(lo, b.mean[k] - b.sigma[k]);
+                hi = std::max(hi, b.mean[k] + b.sigma[k]);
+                tmax = std::max(tmax, b.time[k]);
+            }
+            auto* area = new QAreaSeries(upper, lower);
+            area->setName(tr("Ensemble mean ± 1σ"));
+            area->setColor(QColor(70, 130, 220, 80));
+            area->setBorderColor(QColor(70, 130, 220, 140));
+            chart->addSeries(area);
+            area->attachAxis(tx);
+            area->attachAxis(ty);
+        }
+        if (body) {
+            auto* line = new QLineSeries;
+            line->setName(tr("Nominal"));
+            QList<QPointF> pts;
+            // Thin the samples: a few thousand points are plenty for a chart.
+            const std::size_t n = body->samples.size();
+            const std::size_t stride = std::max<std::size_t>(1, n / 3000);
+            for (std::size_t k = 0; k < n; k += stride) {
+                const auto& s = body->samples[k];
+                double v = 0;
+                switch (i) {
+                case 0: v = s.position.z(); break;
+                case 1: v = s.velocity.norm(); break;
+                case 2: v = s.acceleration.norm(); break;
+                case 3: v = s.angleOfAttack * 180.0 / std::numbers::pi; break;
+                case 4: v = s.stabilityCal; break;
+                }
+                if (!std::isfinite(v))
+                    continue;
+                pts.append({s.time, v});
+                lo = std::min(lo, v);
+                hi = std::max(hi, v);
+                tmax = std::max(tmax, s.time);
+            }
+            line->replace(pts);
+            line->setColor(QColor(200, 40, 40));
+            chart->addSeries(line);
+            line->attachAxis(tx);
+            line->attachAxis(ty);
+        }
+        tx->setRange(0, tmax);
+        const double pad = 0.05 * (hi - lo);
+        ty->setRange(lo - pad, hi + pad);
+    }
+}
+
+void ResultsTab::fillLanding(const RunOutcome& o)
+{
+    QChart* chart = mLanding->chart();
+    chart->removeAllSeries();
+    for (auto* a : chart->axes())
+        chart->removeAxis(a);
+    auto* ax = new QValueAxis;
+    ax->setTitleText(tr("East (m)"));
+    auto* ay = new QValueAxis;
+    ay->setTitleText(tr("North (m)"));
+    chart->addAxis(ax, Qt::AlignBottom);
+    chart->addAxis(ay, Qt::AlignLeft);
+    double lo[2] = {-10, -10}, hi[2] = {10, 10};
+    auto grow = [&](double e, double n) {
+        lo[0] = std::min(lo[0], e);
+        hi[0] = std::max(hi[0], e);
+        lo[1] = std::min(lo[1], n);
+        hi[1] = std::max(hi[1], n);
+    };
+    auto attach = [&](QAbstractSeries* s) {
+        chart->addSeries(s);
+        s->attachAxis(ax);
+        s->attachAxis(ay);
+    };
+    std::vector<Eigen::Vector2d> points;
+    if (o.ensemble) {
+        auto* scatter = new QScatterSeries;
+        scatter->setName(tr("Runs"));
+        scatter->setMarkerSize(6);
+        for (const auto& r : o.ensembleResult.runs) {
+            if (!r.ok() || r.run == 0)
+                continue;
+            scatter->append(r.summary.landingEast, r.summary.landingNorth);
+            points.emplace_back(r.summary.landingEast, r.summary.landingNorth);
+            grow(r.summary.landingEast, r.summary.landingNorth);
+        }
+        attach(scatter);
+        const QColor colours[3] = {QColor(30, 160, 30), QColor(220, 160, 0), QColor(210, 30, 30)};
+        for (int k = 1; k <= 3; ++k) {
+            const auto ellipse = viz::landingEllipse(points, k);
+            if (ellipse.empty())
+                continue;
+            auto* line = new QLineSeries;
+            line->setName(tr("%1σ ellipse").arg(k));
+            for (const auto& p : ellipse) {
+                line->append(p.x(), p.y());
+                grow(p.x(), p.y());
+            }
+            line->append(ellipse.front().x(), ellipse.front().y());
+            line->setColor(colours[k - 1]);
+            attach(line);
+        }
+    }
+    auto* nominal = new QScatterSeries;
+    nominal->setName(tr("Nominal"));
+    nominal->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
+    nominal->setMarkerSize(11);
+    nominal->setColor(Qt::black);
+    nominal->append(o.nominal.summary.landingEast, o.nominal.summary.landingNorth);
+    grow(o.nominal.summary.landingEast, o.nominal.summary.landingNorth);
+    attach(nominal);
+    auto* site = new QScatterSeries;
+    site->setName(tr("Launch site"));
+    site->setMarkerShape(QScatterSeries::MarkerShapeCircle);
+    site->setMarkerSize(12);
+    site->setColor(QColor(0, 0, 160));
+    site->append(0, 0);
+    attach(site);
+    // Same scale on both axes so the ellipses are not distorted.
+    const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
+    const double half = 0.55 * std::max(hi[0] - lo[0], hi[1] - lo[1]);
+    ax->setRange(cx - half, cx + half);
+    ay->setRange(cy - half, cy + half);
+}
+
+} // namespace app

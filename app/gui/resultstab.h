@@ -1,0 +1,65 @@
+#pragma once
+// Results tab: charts of altitude, speed, acceleration, angle of attack and
+// stability against time (nominal flight + ensemble band of mean +- 1
+// sigma), a summary table (nominal, ensemble mean and sigma) and the
+// landing scatter with 1/2/3-sigma ellipses.
+#include <QWidget>
+
+#include "runner.h"
+
+class QChartView;
+class QComboBox;
+class QLabel;
+class QTableWidget;
+class QTabWidget;
+
+namespace app {
+
+class ResultsTab : public QWidget {
+    Q_OBJECT
+public:
+    explicit ResultsTab(QWidget* parent = nullptr);
+
+    /// Add (or replace, same label) an outcome and show it.
+    void addOutcome(const RunOutcomePtr& outcome);
+    void clear();
+    /// The outcome shown (nullptr if none).
+    RunOutcomePtr current() const;
+    const QVector<RunOutcomePtr>& outcomes() const { return mOutcomes; }
+
+    QTableWidget* summaryTable() const { return mSummary; }
+    QTabWidget* chartTabs() const { return mCharts; }
+    /// The chart view shown (for PNG export).
+    QWidget* currentChartWidget() const;
+    QChartView* landingChart() const { return mLanding; }
+
+    /// Ensemble statistics used by the summary and the exports.
+    struct Stat {
+        double nominal = 0.0, mean = 0.0, sigma = 0.0;
+        int n = 0;
+    };
+    enum Quantity { Apogee, ApogeeTime, RailExitSpeed, MaxSpeed, MaxMach, MaxAcceleration, LandingEast, LandingNorth,
+                    LandingDistance, LandingTime, LandingSpeed, MinStability, QuantityCount };
+    static Stat statistic(const RunOutcome& o, Quantity q);
+    static QString quantityName(Quantity q);
+    static QString quantityUnit(Quantity q);
+
+signals:
+    void currentChanged();
+
+private:
+    void showOutcome(int index);
+    void fillSummary(const RunOutcome& o);
+    void fillTimeCharts(const RunOutcome& o);
+    void fillLanding(const RunOutcome& o);
+
+    QVector<RunOutcomePtr> mOutcomes;
+    QComboBox* mWhich;
+    QLabel* mInfo;
+    QTableWidget* mSummary;
+    QTabWidget* mCharts;
+    QChartView* mTime[5];
+    QChartView* mLanding;
+};
+
+} // namespace app

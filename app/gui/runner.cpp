@@ -1,0 +1,225 @@
+#include "runner.h"
+
+#include <QCoreApplication>
+#include <QFuture>
+#include <QMetaObject>
+#include <QPointer>
+#include <QThread>
+#include <QtConcurrent>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+namespace app {
+
+namespace {
+
+/// Running sums per time-grid point of the band quantities.
+class BandAccumulator {
+public:
+    explicit BandAccumulator(double dt) : mDt(dt) {}
+
+    void add(const simcore::FlightResult& f)
+    {
+        if (f.status != simcore::FlightStatus::Ok || f.bodies.empty())
+            return;
+        const auto& s = f.bodies.front().samples;
+        if (s.size() < 2)
+            return;
+        std::size_t j = 0;
+        const double tEnd = s.back().time;
+        for (std::size_t k = 0;; ++k) {
+            const double t = double(k) * mDt;
+            if (t > tEnd)
+                break;
+            while (j + 2 < s.size() && s[j + 1].time < t)
+                ++j;
+            const auto& a = s[j];
+            const auto& b = s[j + 1];
+            const double span = b.time - a.time;
+            const double w = span > 0 ? std::clamp((t - a.time) / span, 0.0, 1.0) : 0.0;
+            auto lerp = [w](double x, double y) { return x + w * (y - x); };
+            double v[5] = {lerp(a.position.z(), b.position.z()), lerp(a.velocity.norm(), b.velocity.norm()),
+                           lerp(a.acceleration.norm(), b.acceleration.norm()),
+                           lerp(a.angleOfAttack, b.angleOfAttack) * 180.0 / std::numbers::pi, lerp(a.stabilityCal, b.stabilityCal)};
+            if (mCount.size() <= k) {
+                mCount.resize(k + 1, 0);
+                for (int q = 0; q < 5; ++q) {
+                    mSum[q].resize(k + 1, 0.0);
+                    mSq[q].resize(k + 1, 0.0);
+                }
+            }
+            ++mCount[k];
+            for (int q = 0; q < 5; ++q) {
+                if (!std::isfinite(v[q]))
+                    v[q] = 0.0;
+                mSum[q][k] += v[q];
+                mSq[q][k] += v[q] * v[q];
+            }
+        }
+    }
+
+    EnsembleBands finish() const
+    {
+        EnsembleBands b;
+        BandSeries* out[5] = {&b.altitude, &b.speed, &b.acceleration, &b.angleOfAttack, &b.stability};
+        for (std::size_t k = 0; k < mCount.size(); ++k) {
+            if (mCount[k] < 2)
+                continue; // a band needs two runs
+            const double n = mCount[k];
+            for (int q = 0; q < 5; ++q) {
+                const double m = mSum[q][k] / n;
+                out[q]->time.push_back(double(k) * mDt);
+                out[q]->mean.push_back(m);
+                out[q]->sigma.push_back(std::sqrt(std::max(0.0, mSq[q][k] / n - m * m)));
+            }
+        }
+        return b;
+    }
+
+private:
+    double mDt;
+    std::vector<long> mCount;
+    std::vector<double> mSum[5], mSq[5];
+};
+
+} // namespace
+
+SimulationRunner::SimulationRunner(QObject* parent) : QObject(parent), mAlive(std::make_shared<std::atomic<bool>>(true))
+{
+    qRegisterMetaType<app::RunOutcomePtr>();
+}
+
+SimulationRunner::~SimulationRunner()
+{
+    mQueue.clear();
+    mCancel = true;
+    *mAlive = false;
+    // Wait for the worker: it reads mCancel.
+    QThreadPool::globalInstance()->waitForDone();
+}
+
+void SimulationRunner::enqueue(const simcore::SimulationCase& sc, const UncertaintySettings& u, bool ensemble,
+                               const QString& label, int scenario)
+{
+    mQueue.push_back(Job{sc, u, ensemble, label, scenario});
+    if (!mRunning)
+        startNext();
+}
+
+void SimulationRunner::cancel()
+{
+    mQueue.clear();
+    if (mRunning)
+        mCancel = true;
+}
+
+bool SimulationRunner::waitForIdle(int timeoutMs)
+{
+    QElapsedTimer t;
+    t.start();
+    while (mRunning || !mQueue.isEmpty()) {
+        if (t.elapsed() > timeoutMs)
+            return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+        QThread::msleep(5);
+    }
+    return true;
+}
+
+void SimulationRunner::reportProgress(long done, long total)
+{
+    const double secs = mClock.elapsed() / 1000.0;
+    const double rate = secs > 0 ? done / secs : 0.0;
+    const double left = rate > 0 ? (total - done) / rate : -1.0;
+    emit progress(done, total, rate, left);
+}
+
+void SimulationRunner::startNext()
+{
+    if (mQueue.isEmpty()) {
+        mRunning = false;
+        emit idle();
+        return;
+    }
+    mRunning = true;
+    mCancel = false;
+    const Job job = mQueue.takeFirst();
+    const long total = job.ensemble ? long(job.u.runs) + 1 : 1;
+    mClock.start();
+    emit jobStarted(job.label, total);
+    emit progress(0, total, 0.0, -1.0);
+
+    QPointer<SimulationRunner> self(this);
+    auto alive = mAlive;
+    const int threads = mThreads;
+    std::atomic<bool>* cancel = &mCancel;
+    // The worker never touches `this` directly: results and progress are
+    // posted to the GUI thread, guarded by the QPointer.
+    auto post = [self, alive](auto fn) {
+        if (!*alive)
+            return;
+        QMetaObject::invokeMethod(
+            QCoreApplication::instance(),
+            [self, fn] {
+                if (self)
+                    fn(self.data());
+            },
+            Qt::QueuedConnection);
+    };
+    (void)QtConcurrent::run([job, total, threads, cancel, post] {
+        auto out = std::make_shared<RunOutcome>();
+        out->label = job.label;
+        out->scenario = job.scenario;
+        out->ensemble = job.ensemble;
+        out->sc = job.sc;
+        out->uncertainty = job.u;
+        QString error;
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+            simcore::FlightOptions fo;
+            fo.cancel = cancel;
+            out->nominal = simcore::simulateFlight(job.sc, fo);
+            if (out->nominal.status == simcore::FlightStatus::Cancelled)
+                error = SimulationRunner::tr("Cancelled");
+            else if (!job.ensemble && out->nominal.status == simcore::FlightStatus::Failed)
+                error = SimulationRunner::tr("The flight failed: %1").arg(QString::fromStdString(out->nominal.failureReason));
+            if (error.isEmpty() && job.ensemble) {
+                const double landing = out->nominal.summary.landingTime > 0 ? out->nominal.summary.landingTime : 600.0;
+                BandAccumulator acc(std::max(0.05, landing / 300.0));
+                simcore::EnsembleOptions eo;
+                eo.runs = total;
+                eo.seed = job.u.seed;
+                eo.threads = threads;
+                eo.cancel = cancel;
+                auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+                eo.progress = [post, last](long done, long tot) {
+                    // Serialised by the engine; throttle to ~20 updates a second.
+                    const auto now = std::chrono::steady_clock::now();
+                    if (done != tot && now - *last < std::chrono::milliseconds(50))
+                        return;
+                    *last = now;
+                    post([done, tot](SimulationRunner* r) { r->reportProgress(done, tot); });
+                };
+                eo.onFlight = [&acc](int, const simcore::SampledInputs&, const simcore::FlightResult& f) { acc.add(f); };
+                out->ensembleResult = simcore::runMonteCarlo(job.sc, job.u.spec, eo);
+                out->bands = acc.finish();
+            } else if (error.isEmpty()) {
+                post([](SimulationRunner* r) { r->reportProgress(1, 1); });
+            }
+        } catch (const std::exception& e) {
+            error = QString::fromStdString(e.what());
+        }
+        out->wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        RunOutcomePtr result = out;
+        post([result, error](SimulationRunner* r) {
+            if (error.isEmpty())
+                emit r->jobFinished(result);
+            else
+                emit r->jobFailed(result->label, error);
+            r->startNext();
+        });
+    });
+}
+
+} // namespace app

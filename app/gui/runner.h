@@ -1,0 +1,96 @@
+#pragma once
+// Runs flights off the GUI thread: a nominal flight (simulateFlight) or a
+// Monte Carlo ensemble (runMonteCarlo) on a worker, with progress (runs
+// done, rate, time left) and cancellation through the engine's cancel
+// flag. Jobs queue up and run one at a time; results come back on the GUI
+// thread as signals.
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QVector>
+#include <atomic>
+#include <memory>
+
+#include "model.h"
+#include "simcore/flight.h"
+#include "simcore/montecarlo.h"
+
+namespace app {
+
+/// Per-time statistics of a few flight quantities across an ensemble (for
+/// the chart bands): on a fixed time grid, mean and standard deviation of
+/// the runs still flying at that time.
+struct BandSeries {
+    std::vector<double> time;
+    std::vector<double> mean, sigma;
+};
+
+struct EnsembleBands {
+    BandSeries altitude, speed, acceleration, angleOfAttack, stability;
+};
+
+/// The outcome of one job.
+struct RunOutcome {
+    QString label;                     ///< "Base case", a scenario's name
+    int scenario = -1;                 ///< -1 = base case
+    bool ensemble = false;
+    simcore::SimulationCase sc;        ///< what was flown (nominal)
+    UncertaintySettings uncertainty;
+    simcore::FlightResult nominal;     ///< full nominal flight
+    simcore::EnsembleResult ensembleResult; ///< only if ensemble
+    EnsembleBands bands;               ///< only if ensemble
+    double wallSeconds = 0.0;
+};
+using RunOutcomePtr = std::shared_ptr<const RunOutcome>;
+
+class SimulationRunner : public QObject {
+    Q_OBJECT
+public:
+    explicit SimulationRunner(QObject* parent = nullptr);
+    ~SimulationRunner() override;
+
+    bool isRunning() const { return mRunning; }
+    /// Queue a nominal flight (ensemble = false) or an ensemble of
+    /// u.runs runs plus the nominal run.
+    void enqueue(const simcore::SimulationCase& sc, const UncertaintySettings& u, bool ensemble, const QString& label,
+                 int scenario);
+    /// Threads used by the ensemble (0 = all cores).
+    void setThreads(int t) { mThreads = t; }
+    /// Block until the queue is empty (for tests and --screenshot).
+    bool waitForIdle(int timeoutMs);
+
+public slots:
+    /// Stop the current job (finished runs are kept) and drop the queue.
+    void cancel();
+
+signals:
+    void jobStarted(const QString& label, long total);
+    /// done / total runs, runs per second, seconds left (< 0 unknown).
+    void progress(long done, long total, double rate, double secondsLeft);
+    void jobFinished(app::RunOutcomePtr outcome);
+    void jobFailed(const QString& label, const QString& reason);
+    /// The queue is empty.
+    void idle();
+
+private:
+    struct Job {
+        simcore::SimulationCase sc;
+        UncertaintySettings u;
+        bool ensemble = false;
+        QString label;
+        int scenario = -1;
+    };
+    void startNext();
+    void reportProgress(long done, long total);
+
+    QVector<Job> mQueue;
+    bool mRunning = false;
+    std::atomic<bool> mCancel{false};
+    QElapsedTimer mClock;
+    int mThreads = 0;
+    std::shared_ptr<std::atomic<bool>> mAlive;
+};
+
+} // namespace app
+
+Q_DECLARE_METATYPE(app::RunOutcomePtr)

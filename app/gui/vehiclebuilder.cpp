@@ -1,0 +1,54 @@
+#include "vehiclebuilder.h"
+
+#include <QCoreApplication>
+#include <cmath>
+#include <stdexcept>
+
+#include "designer/aero.h"
+#include "designer/geometry.h"
+#include "designer/mass.h"
+#include "designer/vehicle_tables.h"
+
+namespace app {
+
+simcore::Vehicle buildVehicle(const RocketDesign& design)
+{
+    if (design.useImportedTables) {
+        if (design.importedVehicle.stages.empty())
+            throw std::runtime_error("the imported vehicle has no stage");
+        return design.importedVehicle;
+    }
+    try {
+        return designer::buildVehicle(design.rocket);
+    } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(e.what());
+    }
+}
+
+DesignFigures designFigures(const RocketDesign& design)
+{
+    DesignFigures f;
+    const designer::Rocket& r = design.rocket;
+    f.length = designer::rocketLength(r);
+    f.maxDiameter = 2.0 * designer::maxBodyRadius(r);
+    if (f.length <= 0.0 || f.maxDiameter <= 0.0) {
+        f.problem = QCoreApplication::translate("app::VehicleBuilder", "add a nose cone and a body tube");
+        return f;
+    }
+    try {
+        const designer::LiftoffSummary l = designer::liftoffSummary(r);
+        f.mass = l.mass;
+        f.cg = l.cg;
+        f.cp = l.cp;
+        f.cna = l.cna;
+        f.margin = l.margin;
+        f.valid = f.mass > 0.0 && std::isfinite(f.margin) && f.cna > 0.0;
+        if (!f.valid)
+            f.problem = QCoreApplication::translate("app::VehicleBuilder", "no mass or no lift");
+    } catch (const std::exception& e) {
+        f.problem = QString::fromStdString(e.what());
+    }
+    return f;
+}
+
+} // namespace app
