@@ -1,9 +1,10 @@
 // 'rocketsim-cli merge SHARD... [--summary F.json] [--csv F] [--xml F]':
 // join the shard files of 'run --shard K/M --out-shard F' into what the
 // plain 'run' writes. The shards are read and checked (one ensemble, every
-// shard once); the input they name is re-read (and its digest checked) and
-// the Monte Carlo branch of 'run' is re-entered with the shards as its
-// source, so the summary comes from the same code as a single process's.
+// shard once); then 'run' is re-entered with the shards' own options and
+// the shards registered as the source of the runs: it re-reads the input
+// (--wind, --uncertainty... as the shards had them; digests checked) and
+// writes the summary with the same code as a single process.
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -14,15 +15,6 @@
 #include "run_context.h"
 #include "shard_distribution.h"
 #include "simcore/shard_io.h"
-
-// Until the input loader and the Monte Carlo branch are in the tree, merge
-// links against weak references and says so (instead of breaking the build).
-#if defined(__GNUC__)
-namespace cli {
-LoadedInput loadInput(const std::string& path, int simulation) __attribute__((weak));
-int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs) __attribute__((weak));
-} // namespace cli
-#endif
 
 namespace cli {
 
@@ -116,18 +108,14 @@ int cmdMerge(const Args& argv)
         }
         inputPath = in->toString();
     }
-    runArgs.positional = {inputPath};
 
-#if defined(__GNUC__)
-    if (!&loadInput || !&runEnsemble) {
-        std::fputs("rocketsim-cli merge: this build has no Monte Carlo branch of 'run' to write the result\n", stderr);
-        return 2;
-    }
-#endif
-    const int simulation = static_cast<int>(runArgs.getInt("simulation", 0));
-    LoadedInput input = loadInput(inputPath, simulation);
+    Args runArgv = {inputPath};
+    for (const auto& [k, v] : runArgs.values)
+        runArgv.push_back("--" + k + "=" + v);
+    for (const auto& f : runArgs.flags)
+        runArgv.push_back("--" + f);
     MergeSourceGuard guard(&source);
-    return runEnsemble(input, runArgs, h.runs);
+    return cmdRun(runArgv);
 }
 
 } // namespace cli

@@ -249,6 +249,9 @@ std::vector<std::string> checkShards(std::vector<simcore::ShardFile>& shards, bo
         const std::size_t before = problems.size();
         if (h.inputDigest != r.inputDigest)
             differs(f, "input file", "digest " + h.inputDigest, "digest " + r.inputDigest);
+        if (h.caseDigest != r.caseDigest)
+            differs(f, "flown case (a motor, wind or atmosphere file the input refers to, or --wind?)",
+                    "digest " + h.caseDigest, "digest " + r.caseDigest);
         if (h.uncertaintyDigest != r.uncertaintyDigest)
             differs(f, "uncertainty", "digest " + h.uncertaintyDigest, "digest " + r.uncertaintyDigest);
         if (h.optionsDigest != r.optionsDigest)
@@ -428,6 +431,7 @@ simcore::ShardHeader headerFor(const simcore::EnsembleResult& res, const Ensembl
 {
     simcore::ShardHeader h;
     h.inputDigest = id.inputPath.empty() ? std::string() : simcore::fileDigest(id.inputPath);
+    h.caseDigest = id.sc ? simcore::caseDigest(*id.sc) : std::string();
     h.uncertaintyDigest = simcore::hex64(simcore::fnv1a64(id.uncertaintyXml));
     h.optionsDigest = id.args ? optionsDigest(*id.args) : std::string();
     h.runs = runs;
@@ -490,6 +494,10 @@ bool EnsembleDistribution::finishMerge(simcore::EnsembleResult& result, const En
     if (now.inputDigest != first.header.inputDigest)
         problems.push_back(id.inputPath + ": changed since the shards were flown (digest " + now.inputDigest +
                            ", shards " + first.header.inputDigest + ")");
+    if (now.caseDigest != first.header.caseDigest)
+        problems.push_back(id.inputPath + ": now loads a different case than the shards flew (digest " +
+                           now.caseDigest + ", shards " + first.header.caseDigest +
+                           "): has a motor, wind or atmosphere file it refers to changed?");
     if (now.uncertaintyDigest != first.header.uncertaintyDigest)
         problems.push_back(id.inputPath + ": the uncertainty now read differs from the shards' (digest " +
                            now.uncertaintyDigest + ", shards " + first.header.uncertaintyDigest + ")");

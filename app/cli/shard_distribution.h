@@ -34,6 +34,7 @@ namespace cli {
 /// What has to agree between the processes of one ensemble.
 struct EnsembleIdentity {
     std::string inputPath;          ///< the INPUT of 'run'
+    const simcore::SimulationCase* sc = nullptr; ///< the loaded case (digested: caseDigest)
     std::string uncertaintyXml;     ///< the effective uncertainty (simcore::uncertaintyToXml)
     const ParsedArgs* args = nullptr; ///< the run's options (stored in shards for merge)
 };

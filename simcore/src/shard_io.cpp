@@ -167,6 +167,70 @@ std::vector<double> ByteReader::doubles()
     return v;
 }
 
+// ---------------------------------------------------------------- case digest
+
+namespace {
+
+void putTable(ByteWriter& w, const Table1D& t)
+{
+    w.doubles(t.x);
+    w.doubles(t.y);
+}
+
+void putBody(ByteWriter& w, const BodyTables& b)
+{
+    w.str(b.name);
+    for (const auto* v : {&b.time, &b.thrust, &b.mass, &b.ixx, &b.iyy, &b.izz, &b.ixy, &b.ixz, &b.iyz, &b.cg,
+                          &b.jetDamping})
+        w.doubles(*v);
+    w.doubles(b.cdAlphaRe.x);
+    w.doubles(b.cdAlphaRe.y);
+    w.doubles(b.cdAlphaRe.z);
+    for (const Table1D* t : {&b.cdMachFactor, &b.cdMach, &b.cdMachPowerOn, &b.cnAlpha, &b.cp, &b.pitchDamping})
+        putTable(w, *t);
+    for (double v : {b.cdAlphaGain, b.refLength, b.refArea, b.refDiameter, b.burnoutTime})
+        w.f64(v);
+    w.u64(b.parachutes.size());
+    for (const Parachute& p : b.parachutes) {
+        w.str(p.name);
+        w.f64(p.cdA);
+        w.u8(static_cast<std::uint8_t>(p.trigger));
+        w.f64(p.altitude);
+        w.f64(p.delay);
+    }
+}
+
+} // namespace
+
+std::string caseDigest(const SimulationCase& sc)
+{
+    ByteWriter w;
+    w.u64(sc.vehicle.stages.size());
+    for (const Stage& s : sc.vehicle.stages) {
+        putBody(w, s.stack);
+        putBody(w, s.spent);
+        w.f64(s.separationTime);
+        w.f64(s.ignitionDelay);
+    }
+    const LaunchSite& l = sc.site;
+    for (double v : {l.east, l.north, l.altitude, l.railLength, l.azimuthDeg, l.declinationDeg})
+        w.f64(v);
+    w.u8(static_cast<std::uint8_t>(sc.atmosphere.kind));
+    w.doubles(sc.atmosphere.altitude);
+    w.doubles(sc.atmosphere.density);
+    w.doubles(sc.atmosphere.temperature);
+    const WindProfile& wp = sc.wind;
+    w.str(wp.name);
+    for (const auto* v : {&wp.altitude, &wp.east, &wp.north, &wp.up, &wp.density, &wp.temperature})
+        w.doubles(*v);
+    const FlightSettings& f = sc.settings;
+    for (double v : {f.maxTime, f.relTol, f.absTol, f.maxStep, f.thrustToWeightCap, f.outputInterval})
+        w.f64(v);
+    w.u8(f.ballisticFailure ? 1 : 0);
+    w.u8(f.recordSteps ? 1 : 0);
+    return hex64(fnv1a64(w.data()));
+}
+
 // ---------------------------------------------------------------- records
 
 // Field order is the format: append new fields at the end of a group and
@@ -333,6 +397,7 @@ Json ShardHeader::toJson() const
     j["format"] = "rocketsim-shard";
     j["formatVersion"] = formatVersion;
     j["inputDigest"] = inputDigest;
+    j["caseDigest"] = caseDigest;
     j["uncertaintyDigest"] = uncertaintyDigest;
     j["optionsDigest"] = optionsDigest;
     j["runs"] = runs;
@@ -385,6 +450,7 @@ ShardHeader ShardHeader::fromJson(const Json& j, const std::string& source)
     ShardHeader h;
     h.formatVersion = static_cast<int>(integer("formatVersion"));
     h.inputDigest = str("inputDigest");
+    h.caseDigest = str("caseDigest");
     h.uncertaintyDigest = str("uncertaintyDigest");
     h.optionsDigest = str("optionsDigest");
     h.runs = integer("runs");

@@ -36,6 +36,10 @@ std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h = 0xcbf29ce4842223
 std::string hex64(std::uint64_t v);
 /// fnv1a64 of a whole file, as hex; throws std::runtime_error naming the file.
 std::string fileDigest(const std::string& path);
+/// fnv1a64 (hex) of every number and name of a loaded case (bit patterns):
+/// what is flown, including the motor, atmosphere and wind files the input
+/// refers to and any command-line replacement.
+std::string caseDigest(const SimulationCase& sc);
 
 /// Little-endian byte sink.
 class ByteWriter {
@@ -90,6 +94,7 @@ std::vector<RunRecord> deserialiseRunRecords(std::string_view blob, const std::s
 struct ShardHeader {
     int formatVersion = kShardFormatVersion;
     std::string inputDigest;          ///< fnv1a64 of the input file (hex)
+    std::string caseDigest;           ///< caseDigest() of the loaded case
     std::string uncertaintyDigest;    ///< fnv1a64 of the effective uncertainty XML (hex)
     std::string optionsDigest;        ///< fnv1a64 of the options that change results (hex)
     long runs = 0;                    ///< N, the whole ensemble
