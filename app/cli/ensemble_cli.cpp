@@ -145,6 +145,7 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
 
     EnsembleIdentity id;
     id.inputPath = in.path;
+    id.sc = &in.sc;
     id.uncertaintyXml = simcore::uncertaintyToXml(u);
     id.args = &args;
     if (!dist.finish(res, id))
