@@ -148,7 +148,7 @@ int cmdRun(const Args& args)
         in.shortData = false;
 
     const long runs = runsOpt ? *runsOpt : (in.monteCarlo ? std::max(1L, in.iterations) : 1L);
-    if (runs > 1)
+    if (runs > 1 || a.has("shard")) // a shard of a 1-run ensemble is still a shard
         return runEnsemble(in, a, runs);
 
     // --- the nominal flight ---
