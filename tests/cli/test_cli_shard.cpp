@@ -574,6 +574,33 @@ void TestCliShard::mergeRejectsBadShardSets()
     QCOMPARE(p.code, 2);
     QVERIFY2(p.err.contains(QStringLiteral("holds no trajectory rows")), qPrintable(p.err));
 
+    // The input changed between the shards and the merge: refused, naming
+    // it; the same content under another name (--input) is accepted.
+    const QString copy = dir.filePath("copy.xml"), same = dir.filePath("same.xml");
+    QVERIFY(QFile::copy(in, copy));
+    QVERIFY(QFile::copy(in, same));
+    for (int k = 1; k <= 2; ++k) {
+        const Proc s = runCli({QStringLiteral("run"), copy, QStringLiteral("--runs"), QStringLiteral("4"),
+                               QStringLiteral("--shard"), QStringLiteral("%1/2").arg(k), QStringLiteral("--out-shard"),
+                               dir.filePath(QStringLiteral("c%1.shard").arg(k))});
+        QVERIFY2(s.code == 0, qPrintable(s.err));
+    }
+    const QStringList cShards = {dir.filePath("c1.shard"), dir.filePath("c2.shard")};
+    p = runCli(QStringList{QStringLiteral("merge")} + cShards +
+               QStringList{QStringLiteral("--input"), same, QStringLiteral("--summary"), dir.filePath("c.json")});
+    QVERIFY2(p.code == 0, qPrintable(p.err));
+    QVERIFY(QFile::exists(dir.filePath("c.json")));
+    std::string text = readAll(copy);
+    const std::string from = "<LaunchRailLength>1.0</LaunchRailLength>";
+    QVERIFY(text.find(from) != std::string::npos);
+    text.replace(text.find(from), from.size(), "<LaunchRailLength>1.5</LaunchRailLength>");
+    writeText(copy, text);
+    p = runCli(QStringList{QStringLiteral("merge")} + cShards +
+               QStringList{QStringLiteral("--summary"), dir.filePath("c2.json")});
+    QCOMPARE(p.code, 2);
+    QVERIFY2(p.err.contains(copy + QStringLiteral(": changed since the shards were flown")), qPrintable(p.err));
+    QVERIFY(!QFile::exists(dir.filePath("c2.json")));
+
     // --shard without --out-shard, and a bad K/M, are usage errors.
     p = runCli({QStringLiteral("run"), in, QStringLiteral("--runs"), QStringLiteral("6"), QStringLiteral("--shard"),
                 QStringLiteral("1/3")});
