@@ -257,15 +257,20 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
         emitReady();
     }
 
+    // Compact the finished runs in place (no second copy of the records:
+    // this is the peak memory of a large ensemble).
+    std::size_t kept = 0;
     for (long i = 0; i < n; ++i) {
         if (!finished[static_cast<std::size_t>(i)])
             continue;
-        RunRecord& r = records[static_cast<std::size_t>(i)];
-        if (r.status == FlightStatus::Failed)
+        if (records[static_cast<std::size_t>(i)].status == FlightStatus::Failed)
             ++res.failed;
-        res.runs.push_back(std::move(r));
+        if (kept != static_cast<std::size_t>(i))
+            records[kept] = std::move(records[static_cast<std::size_t>(i)]);
+        ++kept;
     }
-    records.clear();
+    records.resize(kept);
+    res.runs = std::move(records);
     res.completed = static_cast<long>(res.runs.size());
     res.cancelled = res.completed < n;
     res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
