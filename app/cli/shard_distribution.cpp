@@ -638,9 +638,11 @@ bool EnsembleDistribution::finishMpi(simcore::EnsembleResult& result, const Ense
             failures.push_back("MPI rank " + std::to_string(r) + " flew runs [" + std::to_string(h.runBegin) + ", " +
                                std::to_string(h.runEnd) + ") instead of " + describeSlice(s));
         if (h.cancelled) {
+            // As in a single process: the finished runs are kept and the
+            // summary says "cancelled"; the gap is named here.
             cancelled = true;
-            failures.push_back("MPI rank " + std::to_string(r) + " (" + describeSlice(s) + ") was cancelled after " +
-                               std::to_string(h.completed) + " runs");
+            std::fprintf(stderr, "rocketsim-cli run: MPI rank %d (%s) was cancelled after %ld of its runs\n", r,
+                         describeSlice(s).c_str(), h.completed);
         }
         for (auto& rec : recs)
             result.runs.push_back(std::move(rec));
