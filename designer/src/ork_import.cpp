@@ -12,6 +12,7 @@
 #include <tinyxml2.h>
 
 #include "designer/geometry.h"
+#include "designer/mass.h"
 #include "designer/motor.h"
 #include "designer/motor_database.h"
 #include "designer/zip_reader.h"
@@ -223,6 +224,7 @@ private:
     void readRocket(const XMLElement* rocket);
     void readStage(const XMLElement* stage, int index);
     bool readComponent(const XMLElement* e, Component& out, ComponentKind parentKind, bool atStageLevel);
+    bool readPod(const XMLElement* e, Component& out, ComponentKind parentKind, bool atStageLevel);
     void readCommon(const XMLElement* e, Component& c, const std::set<std::string>& handled);
     Material readMaterial(const XMLElement* comp, const char* tag, MaterialType expected, Material def);
     Placement readPlacement(const XMLElement* e, AxialMethod def);
@@ -336,6 +338,7 @@ void Importer::readFinCommon(const XMLElement* e, FinCommon& f)
 {
     f.count = has(e, "fincount") ? integer(e, "fincount", 3) : integer(e, "instancecount", 3);
     if (f.count < 1) fail(e, child(e, "fincount"), "a fin set needs at least one fin");
+    if (f.count > 64) fail(e, child(e, "fincount"), "more than 64 fins");
     f.thickness = num(e, "thickness", f.thickness);
     const std::string cs = lower(text(e, "crosssection"));
     if (cs == "rounded") f.crossSection = FinCrossSection::Rounded;
@@ -403,15 +406,16 @@ void Importer::readMotorMount(const XMLElement* comp, const XMLElement* mm, Moto
 bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind parentKind, bool atStageLevel)
 {
     const std::string tag = e->Name();
-    if (tag == "podset" || tag == "parallelstage") {
+    if (tag == "parallelstage") {
         int n = 0;
         for (const XMLElement* s = e->FirstChildElement("subcomponents"); s; s = s->NextSiblingElement("subcomponents"))
             for (const XMLElement* x = s->FirstChildElement(); x; x = x->NextSiblingElement()) ++n;
-        warn(e, nullptr, std::string(tag == "podset" ? "pod set" : "parallel booster stage") + " with " +
-                             std::to_string(integer(e, "instancecount", 1)) + " instance(s) and " + std::to_string(n) +
+        warn(e, nullptr, "parallel booster stage with " + std::to_string(integer(e, "instancecount", 1)) +
+                             " instance(s) and " + std::to_string(n) +
                              " body component(s) is not supported: it is not flown (its mass, drag and motors are missing)");
         return false;
     }
+    if (tag == "podset") return readPod(e, c, parentKind, atStageLevel);
     ComponentKind kind;
     std::string kindTag = tag == "tubecoupler" ? "coupler" : tag;
     if (tag == "trapezoidfinset") kindTag = "trapezoidfinset";
@@ -566,6 +570,7 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
            "radiusoffset"});
         c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
         d.count = has(e, "fincount") ? integer(e, "fincount", 6) : integer(e, "instancecount", 6);
+        if (d.count < 1 || d.count > 64) fail(e, child(e, "fincount"), "tube fin count must be 1..64");
         d.length = length(d.length);
         AutoNum r = autoNum(e, "radius");
         if (!r.present) r = autoNum(e, "outerradius");
@@ -593,6 +598,7 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
            "instanceseparation", "angleoffset", "radialposition", "screwmass", "nutmass"});
         c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
         d.count = integer(e, "instancecount", 1);
+        if (d.count > 100) fail(e, child(e, "instancecount"), "more than 100 rail buttons");
         d.spacing = num(e, "instanceseparation", 0.0);
         d.outerDiameter = num(e, "outerdiameter", d.outerDiameter);
         d.height = num(e, "height", d.height);
@@ -741,8 +747,9 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
         for (const XMLElement* s = subs->FirstChildElement(); s; s = s->NextSiblingElement()) {
             Component ch;
             if (readComponent(s, ch, kind, false)) {
-                const int copies = (ch.kind() == ComponentKind::CenteringRing || ch.kind() == ComponentKind::Bulkhead)
-                                       ? std::max(1, integer(s, "instancecount", 1)) : 1;
+                int copies = (ch.kind() == ComponentKind::CenteringRing || ch.kind() == ComponentKind::Bulkhead)
+                                 ? std::max(1, integer(s, "instancecount", 1)) : 1;
+                if (copies > 100) fail(s, child(s, "instancecount"), "more than 100 instances");
                 const double sep = num(s, "instanceseparation", 0.0);
                 for (int k = 1; k < copies; ++k) {
                     Component dup = ch;
@@ -755,6 +762,63 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
             }
         }
     }
+    return true;
+}
+
+
+bool Importer::readPod(const XMLElement* e, Component& c, ComponentKind parentKind, bool atStageLevel)
+{
+    // A pod set cannot be flown as a body of its own here. Its structure is
+    // kept as a mass component of the same mass, length and CG on the
+    // parent (so the rocket's mass and CG stay right); its drag, lift and
+    // motors are missing.
+    const int count = std::max(1, integer(e, "instancecount", 1));
+    if (count > 64) fail(e, child(e, "instancecount"), "more than 64 pods");
+    if (atStageLevel || !canContain(parentKind, ComponentKind::MassComponent)) {
+        warn(e, nullptr, "pod set outside a body component: not imported");
+        return false;
+    }
+    const std::size_t mounts = mMounts.size(), deps = mDeployments.size(), pend = mPending.size();
+    const auto finishes = mFinishCount;
+    Rocket pod;
+    pod.stages.emplace_back();
+    int motors = 0;
+    if (const XMLElement* subs = child(e, "subcomponents"))
+        for (const XMLElement* s = subs->FirstChildElement(); s; s = s->NextSiblingElement()) {
+            Component bc;
+            if (readComponent(s, bc, ComponentKind::BodyTube, true)) pod.stages[0].components.push_back(std::move(bc));
+        }
+    motors = static_cast<int>(mMounts.size() - mounts);
+    // the pod's parts are not in the design: forget their mounts, deployments, auto radii and finishes
+    mMounts.resize(mounts);
+    mDeployments.resize(deps);
+    mPending.resize(pend);
+    mFinishCount = finishes;
+    const std::string name = text(e, "name");
+    if (pod.stages[0].components.empty()) {
+        warn(e, nullptr, "empty pod set: not imported");
+        return false;
+    }
+    const MassBreakdown m = structureMass(pod);
+    const double length = rocketLength(pod);
+    c = makeComponent(ComponentKind::MassComponent);
+    c.id = mOut.design.newId();
+    c.name = (name.empty() ? std::string("Pod set") : name) + " (pod mass)";
+    c.comment = "Imported from an OpenRocket pod set of " + std::to_string(count) + " pod(s)";
+    auto& d = std::get<MassComponent>(c.data);
+    d.mass = m.total.mass * count;
+    d.length = std::max(length, 1e-4);
+    d.radius = std::max(maxBodyRadius(pod), 1e-4);
+    d.radialPosition = 0.0;   // the instances are spread around the body: their CG is on the axis
+    // same axial placement as the pod, moved so the mass's middle is the pod's CG
+    c.placement = readPlacement(e, AxialMethod::Top);
+    c.placement.offset += m.total.cg - d.length / 2.0;
+    std::ostringstream os;
+    os << "pod set (" << count << " x " << fmt(m.total.mass * 1000) << " g, " << fmt(length * 1000)
+       << " mm long) imported as a mass component on its parent: its drag and lift are missing";
+    if (motors > 0) os << ", and its " << motors << " motor mount(s) are not flown";
+    if (count == 1) os << "; a single pod's off-axis position is not kept";
+    warn(e, nullptr, os.str());
     return true;
 }
 

@@ -330,9 +330,20 @@ private slots:
     void podsAreWarnings()
     {
         const OrkImport imp = importOrk(orkPath("Pods--airframes_and_winglets.ork"), &mDb);
+        // pods become mass components of the same mass on their parent
         int pods = 0;
-        for (const auto& w : imp.warnings) pods += w.find("<podset>") != std::string::npos && w.find("not flown") != std::string::npos;
+        for (const auto& w : imp.warnings)
+            pods += w.find("<podset>") != std::string::npos && w.find("imported as a mass component") != std::string::npos;
         QCOMPARE(pods, 2);
+        int podMasses = 0;
+        double podMass = 0.0;
+        for (const auto& st : imp.design.stages)
+            for (const auto& bc : st.components)
+                for (const auto& ch : bc.children)
+                    if (ch.name.find("(pod mass)") != std::string::npos) { ++podMasses; podMass += ch.as<MassComponent>()->mass; }
+        QCOMPARE(podMasses, 2);
+        QVERIFY(podMass > 0.001 && podMass < 0.05);
+        qInfo("pod masses: %.2f g", podMass * 1000);
         const OrkImport pb = importOrk(orkPath("Parallel_booster_staging.ork"), &mDb);
         bool par = false;
         for (const auto& w : pb.warnings) par = par || w.find("<parallelstage> 'Booster Set'") != std::string::npos;
