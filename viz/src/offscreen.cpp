@@ -72,6 +72,7 @@ QImage OffscreenView::render(std::optional<ViewPreset> view)
         d->builtRevision = s.revision;
         d->builtCamera = cam;
     }
+    d->props.adjustToCamera(cam);
     d->renderer->ResetCameraClippingRange();
     d->window->Render();
     auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();

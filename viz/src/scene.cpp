@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <set>
@@ -17,7 +18,9 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellPicker.h>
+#include <vtkAxisActor.h>
 #include <vtkCubeAxesActor.h>
+#include <vtkObjectFactory.h>
 #include <vtkCubeSource.h>
 #include <vtkFlyingEdges3D.h>
 #include <vtkFloatArray.h>
@@ -46,6 +49,23 @@
 namespace viz {
 
 namespace {
+
+// Cube axes whose 2-D titles sit further from the labels than VTK's
+// defaults (which overlap labels of four digits).
+class SceneCubeAxes : public vtkCubeAxesActor {
+public:
+    static SceneCubeAxes* New();
+    vtkTypeMacro(SceneCubeAxes, vtkCubeAxesActor);
+    void setTitleOffsets2D(double vertical, double horizontal)
+    {
+        for (int i = 0; i < NUMBER_OF_ALIGNED_AXIS; ++i)
+            for (vtkAxisActor* a : {XAxes[i], YAxes[i], ZAxes[i]}) {
+                a->SetVerticalOffsetXTitle2D(vertical);
+                a->SetHorizontalOffsetYTitle2D(horizontal);
+            }
+    }
+};
+vtkStandardNewMacro(SceneCubeAxes);
 
 QString trScene(const char* s) { return QCoreApplication::translate("viz::EnsembleScene", s); }
 
@@ -259,7 +279,7 @@ void EnsembleScene::Impl::fitCamera(vtkCamera* cam, ViewPreset preset, double as
         halfD = std::max(halfD, std::abs(r.dot(dir)));
     }
     // Room for the axis labels, legend and title.
-    const double margin = 1.25;
+    const double margin = preset == ViewPreset::Isometric ? 1.15 : 1.25;
     const double halfView = std::max(halfH, halfW / std::max(aspect, 1e-3)) * margin;
     cam->SetFocalPoint(centre.x(), centre.y(), centre.z());
     cam->SetViewUp(vup.x(), vup.y(), vup.z());
@@ -589,10 +609,12 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
     if (showScaleBar) {
         const double len = niceStep((b[1] - b[0]) / 4.0);
         // Inside the south-west corner of the grid, clear of the axis labels.
-        const double y = b[2] + 0.06 * (b[3] - b[2]) + 0.03 * ey, x0 = b[0] + 0.05 * (b[1] - b[0]);
+        const double y = b[2] + 0.15 * (b[3] - b[2]) + 0.03 * ey, x0 = b[0] + 0.05 * (b[1] - b[0]);
         std::vector<Eigen::Vector3d> bar = {{x0, y + 0.015 * ey, lift}, {x0, y, lift}, {x0 + len, y, lift},
                                             {x0 + len, y + 0.015 * ey, lift}};
-        add3d(actorFor(linePolyData(bar), QColor(0, 0, 0), 3.0));
+        auto barActor = actorFor(linePolyData(bar), QColor(0, 0, 0), 3.0);
+        add3d(barActor);
+        vp.scaleBar.push_back(barActor);
         auto text = vtkSmartPointer<vtkBillboardTextActor3D>::New();
         text->SetInput(trScene("%1 m").arg(len, 0, 'g', 6).toUtf8().constData());
         text->SetPosition((x0 + len / 2) * sc.x(), (y - 0.01 * ey) * sc.y(), lift * sc.z());
@@ -601,10 +623,12 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         text->GetTextProperty()->SetJustificationToCentered();
         text->GetTextProperty()->SetVerticalJustificationToTop();
         add(text);
+        vp.scaleBar.push_back(text);
     }
 
     if (showAxes) {
-        auto axes = vtkSmartPointer<vtkCubeAxesActor>::New();
+        auto axes = vtkSmartPointer<SceneCubeAxes>::New();
+        axes->setTitleOffsets2D(-48.0, -62.0);
         axes->SetBounds(b[0] * sc.x(), b[1] * sc.x(), b[2] * sc.y(), b[3] * sc.y(), b[4] * sc.z(), b[5] * sc.z());
         axes->SetXAxisRange(b[0], b[1]);
         axes->SetYAxisRange(b[2], b[3]);
@@ -623,12 +647,17 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         axes->SetTickLocationToOutside();
         // Labels in plain metres: no "x 10^3" exponent factored out.
         axes->SetLabelScaling(false, 0, 0, 0);
-        axes->SetScreenSize(12.0);
-        axes->SetLabelOffset(12.0);
-        axes->SetTitleOffset(14.0);
+        // 2-D text: labels keep a fixed pixel size in every view and zoom
+        // (3-D labels crowd in perspective and shrink to nothing in the
+        // parallel side and top views).
+        axes->SetUse2DMode(1);
+        axes->SetLabelOffset(14.0);
+        axes->SetTitleOffset(30.0);
         for (int i = 0; i < 3; ++i) {
             axes->GetTitleTextProperty(i)->SetColor(0, 0, 0);
+            axes->GetTitleTextProperty(i)->SetFontSize(12);
             axes->GetLabelTextProperty(i)->SetColor(0.15, 0.15, 0.15);
+            axes->GetLabelTextProperty(i)->SetFontSize(10);
         }
         axes->GetXAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
         axes->GetYAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
@@ -647,7 +676,11 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
                 cube->Update();
                 symbol = cube->GetOutput();
             } else {
-                symbol = linePolyData({{0, 0, 0}, {1, 0, 0}});
+                // A line entry: a flat bar (a line cell would draw one pixel thin).
+                auto bar = vtkSmartPointer<vtkCubeSource>::New();
+                bar->SetYLength(0.25);
+                bar->Update();
+                symbol = bar->GetOutput();
             }
             double rgb[3];
             setRgb(rgb, e.colour);
@@ -661,9 +694,9 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         legend->BorderOn();
         legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
         legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
-        const double h = std::min(0.05 * static_cast<double>(entries.size()), 0.6);
+        const double h = std::min(0.042 * static_cast<double>(entries.size()), 0.6);
         legend->GetPositionCoordinate()->SetValue(0.01, 0.97 - h);
-        legend->GetPosition2Coordinate()->SetValue(0.24, h);
+        legend->GetPosition2Coordinate()->SetValue(0.22, h);
         add(legend);
     }
 
@@ -693,6 +726,33 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         add(t);
     }
     return vp;
+}
+
+void ViewProps::adjustToCamera(vtkCamera* cam) const
+{
+    double d[3];
+    cam->GetDirectionOfProjection(d);
+    const double limit = std::sin(8.0 * M_PI / 180.0);
+    if (axes) {
+        // |component| of the view direction near 1 = that axis points at the viewer.
+        const bool vis[3] = {std::sqrt(d[1] * d[1] + d[2] * d[2]) > limit, std::sqrt(d[0] * d[0] + d[2] * d[2]) > limit,
+                             std::sqrt(d[0] * d[0] + d[1] * d[1]) > limit};
+        // In 2-D text mode the labels and titles are drawn apart from the
+        // axis lines: switch each part, and blank the title.
+        axes->SetXAxisVisibility(vis[0]);
+        axes->SetXAxisLabelVisibility(vis[0]);
+        axes->SetXAxisTickVisibility(vis[0]);
+        axes->SetYAxisVisibility(vis[1]);
+        axes->SetYAxisLabelVisibility(vis[1]);
+        axes->SetYAxisTickVisibility(vis[1]);
+        axes->SetZAxisVisibility(vis[2]);
+        axes->SetZAxisLabelVisibility(vis[2]);
+        axes->SetZAxisTickVisibility(vis[2]);
+        axes->SetXTitle(vis[0] ? trScene("East (m)").toUtf8().constData() : "");
+        axes->SetYTitle(vis[1] ? trScene("North (m)").toUtf8().constData() : "");
+        axes->SetZTitle(vis[2] ? trScene("Altitude (m)").toUtf8().constData() : "");
+    }
+    for (vtkProp* p : scaleBar) p->SetVisibility(std::abs(d[2]) > limit);
 }
 
 int EnsembleScene::Impl::pick(vtkRenderer* ren, const ViewProps& props, int x, int y, int height)

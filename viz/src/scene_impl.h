@@ -21,6 +21,12 @@ struct ViewProps {
     std::vector<vtkSmartPointer<vtkProp>> props;
     std::vector<vtkActor*> pickable;           ///< trajectory actors (cell data "run")
     vtkCubeAxesActor* axes = nullptr;
+    std::vector<vtkProp*> scaleBar;            ///< the ground scale bar and its label
+    /// Hide what the camera sees edge-on: an axis within 8 degrees of the
+    /// view direction (its labels would pile up in one spot) and the scale
+    /// bar when the ground is seen from less than 8 degrees above. Called
+    /// by the views before every frame.
+    void adjustToCamera(vtkCamera* cam) const;
 };
 
 struct SigmaSurface {

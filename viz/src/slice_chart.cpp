@@ -6,7 +6,8 @@
 
 #include <QApplication>
 #include <QChart>
-#include <QChartView>
+#include <QGraphicsLayout>
+#include <QGraphicsScene>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QPainter>
@@ -21,7 +22,12 @@ SliceScenario sliceScenario(const simcore::TrajectoryStatistics& st, double k, d
     s.label = label;
     s.colour = colour;
     const simcore::SigmaTube tube(st, k);
-    s.outline = simcore::tubeSlice(tube, altitude);
+    // Finer than simcore's default (1/150 of the slice) so that the outline
+    // reads as a curve at figure size.
+    Eigen::Vector3d lo, hi;
+    tube.bounds(lo, hi);
+    const double res = std::max(0.5, std::max(hi.x() - lo.x(), hi.y() - lo.y()) / 500.0);
+    s.outline = simcore::tubeSlice(tube, altitude, res);
     for (const auto& p : st.mean) s.meanProjection.emplace_back(p.x(), p.y());
     return s;
 }
@@ -77,7 +83,7 @@ QImage renderSliceChart(const QString& title, const std::vector<SliceScenario>& 
         for (const auto& poly : s.outline) {
             if (poly.vertices.size() < 2) continue;
             auto* ls = new QLineSeries;
-            ls->setName(trChart("%1: 1-sigma region").arg(s.label));
+            ls->setName(trChart("%1: region").arg(s.label));
             for (const auto& v : poly.vertices) ls->append(v.x(), v.y());
             ls->append(poly.vertices.front().x(), poly.vertices.front().y());
             ls->setPen(QPen(s.colour, 2.0));
@@ -98,7 +104,7 @@ QImage renderSliceChart(const QString& title, const std::vector<SliceScenario>& 
         }
         if (s.meanProjection.size() >= 2) {
             auto* ms = new QLineSeries;
-            ms->setName(trChart("%1: mean trajectory (projected)").arg(s.label));
+            ms->setName(trChart("%1: mean, projected").arg(s.label));
             for (const auto& p : s.meanProjection) ms->append(p.x(), p.y());
             QPen pen(s.colour.darker(130), 1.5, Qt::DashLine);
             ms->setPen(pen);
@@ -116,15 +122,19 @@ QImage renderSliceChart(const QString& title, const std::vector<SliceScenario>& 
     ax->setRange(cx - hx, cx + hx);
     ay->setRange(cy - hy, cy + hy);
 
-    QChartView view(chart);
-    view.setRenderHint(QPainter::Antialiasing);
-    view.resize(width, height);
+    // Render through a bare graphics scene: no widget, no event loop.
+    QGraphicsScene scene;
+    scene.addItem(chart); // the scene owns the chart
+    chart->setGeometry(QRectF(0, 0, width, height));
+    auto paint = [&](QImage* img) {
+        if (chart->layout()) chart->layout()->activate();
+        img->fill(Qt::white);
+        QPainter p(img);
+        p.setRenderHint(QPainter::Antialiasing);
+        scene.render(&p, QRectF(0, 0, width, height), QRectF(0, 0, width, height));
+    };
     QImage img(width, height, QImage::Format_RGB888);
-    img.fill(Qt::white);
-    {
-        QPainter p(&img);
-        view.render(&p);
-    }
+    paint(&img);
     const QRectF area = chart->plotArea();
     if (area.width() > 10 && area.height() > 10) {
         const double mpp = std::max(2 * hx / area.width(), 2 * hy / area.height());
@@ -132,18 +142,17 @@ QImage renderSliceChart(const QString& title, const std::vector<SliceScenario>& 
         hy = 0.5 * mpp * area.height();
         ax->setRange(cx - hx, cx + hx);
         ay->setRange(cy - hy, cy + hy);
-        ax->applyNiceNumbers();
-        ay->applyNiceNumbers();
-        // Nice numbers widen the ranges independently: equalise again.
-        const double mx = (ax->max() - ax->min()) / area.width(), my = (ay->max() - ay->min()) / area.height();
-        const double m = std::max(mx, my);
-        cx = 0.5 * (ax->min() + ax->max());
-        cy = 0.5 * (ay->min() + ay->max());
-        ax->setRange(cx - 0.5 * m * area.width(), cx + 0.5 * m * area.width());
-        ay->setRange(cy - 0.5 * m * area.height(), cy + 0.5 * m * area.height());
-        img.fill(Qt::white);
-        QPainter p(&img);
-        view.render(&p);
+        // Ticks at round metres, the same interval on both axes.
+        const double raw = 2 * std::max(hx, hy) / 6.0;
+        const double p10 = std::pow(10.0, std::floor(std::log10(raw)));
+        const double f = raw / p10;
+        const double step = (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * p10;
+        for (QValueAxis* axis : {ax, ay}) {
+            axis->setTickType(QValueAxis::TicksDynamic);
+            axis->setTickAnchor(0.0);
+            axis->setTickInterval(step);
+        }
+        paint(&img);
     }
     return img;
 }

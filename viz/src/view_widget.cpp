@@ -146,6 +146,7 @@ void ViewWidget::paintGL()
             d->props = s.populate(d->renderer, s.camera);
             d->builtRevision = s.revision;
         }
+        d->props.adjustToCamera(s.camera);
         d->renderer->ResetCameraClippingRange();
     }
     vtkOpenGLState* state = d->window->GetState();

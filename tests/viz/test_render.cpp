@@ -1,0 +1,275 @@
+// Offscreen rendering of fixed scenes: image baselines (tests/data/baselines),
+// picking, determinism and export errors. Needs an X server (run under
+// xvfb-run -a, as scripts/test.sh does).
+//
+// Baselines are compared by the RMS difference over R, G, B and by the share
+// of pixels whose largest channel differs by more than 48. Tolerance: RMS
+// <= 3 and <= 0.5 % of pixels. On one machine a scene renders bit-identically
+// (checked below); the slack is for other Mesa llvmpipe versions, whose line
+// rasterisation and blending round differently, and for other system fonts
+// in the Qt chart. A real change (a missing volume, a moved camera, wrong
+// colours) gives RMS well above 10. A missing or changed baseline fails and
+// writes the new image to <build>/baselines-new/ for review; copy it into
+// tests/data/baselines/ once it has been looked at.
+#include <QtTest>
+
+#include <QApplication>
+#include <QDir>
+#include <QImage>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "simcore/csv.h"
+#include "simcore/statistics.h"
+#include "simcore/voxel.h"
+#include "viz/offscreen.h"
+#include "viz/scene.h"
+#include "viz/slice_chart.h"
+#include "viz/statistics_adapter.h"
+
+using namespace viz;
+
+namespace {
+
+const int kW = 640, kH = 480;
+
+QString dataPath(const char* rel) { return QString(ROCKETSIM_TEST_DATA_DIR) + "/" + rel; }
+
+const simcore::TrackSet& referenceSet()
+{
+    static const simcore::TrackSet s = simcore::readTrajectoryCsv(dataPath("crs/rocket_trajectories.csv").toStdString());
+    return s;
+}
+
+const simcore::TrajectoryStatistics& referenceStats()
+{
+    static const simcore::TrajectoryStatistics st = simcore::trajectoryStatistics(referenceSet());
+    return st;
+}
+
+// A straight rising, eastward-drifting synthetic scenario with growing sigma.
+simcore::TrajectoryStatistics syntheticStats(double eastShift, double sigmaScale)
+{
+    simcore::TrajectoryStatistics st;
+    for (int i = 0; i < 30; ++i) {
+        const double s = i / 29.0;
+        st.mean.emplace_back(eastShift + 400 * s, 200 * s, 1500 * std::sin(M_PI * s * 0.5));
+        st.covariance.push_back(Eigen::Matrix3d::Identity() * std::pow(sigmaScale * (10 + 50 * s), 2));
+    }
+    st.points = 30;
+    return st;
+}
+
+void standardScene(EnsembleScene& s)
+{
+    s.setTracks(referenceSet(), 50);
+    s.setMeanTrajectory(referenceStats().mean);
+    s.setSigmaVolume(tubeData(referenceStats(), 1.0));
+    const auto land = simcore::landingPoints(referenceSet());
+    const auto ls = simcore::landingStatistics(land);
+    s.addGroundOutline(GroundOutline{ellipseOutline(ls.mean, ls.covariance, 1.0), QColor(60, 60, 60), {}});
+    s.setAxisScaling(AxisScaling::FillCube);
+}
+
+// Compare with a baseline; on a miss write the new image for review.
+void checkBaseline(const QImage& img, const QString& name)
+{
+    QVERIFY(!img.isNull());
+    const QString base = dataPath("baselines/") + name + ".png";
+    const QString outDir = QString(ROCKETSIM_BINARY_DIR) + "/baselines-new";
+    QImage ref(base);
+    if (ref.isNull()) {
+        QDir().mkpath(outDir);
+        img.save(outDir + "/" + name + ".png");
+        QFAIL(qPrintable(QString("no baseline %1; the new image is %2/%3.png").arg(base, outDir, name)));
+    }
+    const ImageDifference d = compareImages(img, ref);
+    if (d.rms > 3.0 || d.fractionOver > 0.005) {
+        QDir().mkpath(outDir);
+        img.save(outDir + "/" + name + ".png");
+        QFAIL(qPrintable(QString("%1 differs from its baseline: RMS %2, %3 % of pixels off; new image in %4")
+                             .arg(name).arg(d.rms).arg(100 * d.fractionOver).arg(outDir)));
+    }
+}
+
+double nonBackgroundShare(const QImage& img)
+{
+    long n = 0;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x)
+            if (img.pixelColor(x, y) != QColor(255, 255, 255)) ++n;
+    return static_cast<double>(n) / (img.width() * img.height());
+}
+
+// Pixels close to a colour (max channel difference <= tol).
+long countColour(const QImage& img, const QColor& c, int tol, QPoint* where = nullptr)
+{
+    long n = 0;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+            const QColor p = img.pixelColor(x, y);
+            if (std::abs(p.red() - c.red()) <= tol && std::abs(p.green() - c.green()) <= tol && std::abs(p.blue() - c.blue()) <= tol) {
+                if (where && n == 0) *where = QPoint(x, y);
+                ++n;
+            }
+        }
+    return n;
+}
+
+} // namespace
+
+class TestRender : public QObject {
+    Q_OBJECT
+private slots:
+    void standardIsometric()
+    {
+        EnsembleScene s;
+        standardScene(s);
+        QVERIFY(s.sigmaSurfaceTriangles() > 1000);
+        const QImage img = renderToImage(s, kW, kH, ViewPreset::Isometric);
+        QVERIFY(nonBackgroundShare(img) > 0.05);
+        // Ascent (phase 0) trajectories are drawn in their colour.
+        QVERIFY(countColour(img, phaseColour(0), 10) > 200);
+        checkBaseline(img, "standard_iso");
+    }
+    void standardSide()
+    {
+        EnsembleScene s;
+        standardScene(s);
+        s.setAxisScaling(AxisScaling::CompressAltitude);
+        checkBaseline(renderToImage(s, kW, kH, ViewPreset::Side), "standard_side");
+    }
+    void sameSceneSameImage()
+    {
+        EnsembleScene s;
+        standardScene(s);
+        const QImage a = renderToImage(s, kW, kH, ViewPreset::Isometric);
+        const QImage b = renderToImage(s, kW, kH, ViewPreset::Isometric);
+        QCOMPARE(compareImages(a, b).rms, 0.0);
+        // A different view is a different image (the comparison can fail).
+        const QImage c = renderToImage(s, kW, kH, ViewPreset::Top);
+        QVERIFY(compareImages(a, c).rms > 10.0);
+    }
+    void volumeIsVisible()
+    {
+        // The same scene without the volume differs by more than the
+        // baseline tolerance: a lost sigma surface cannot pass.
+        EnsembleScene with, without;
+        standardScene(with);
+        standardScene(without);
+        without.clearSigmaVolumes();
+        const ImageDifference d = compareImages(renderToImage(with, kW, kH), renderToImage(without, kW, kH));
+        QVERIFY2(d.rms > 5.0, qPrintable(QString::number(d.rms)));
+    }
+    void comparisonBlocksScene()
+    {
+        const auto a = syntheticStats(0, 1.0), b = syntheticStats(60, 1.2);
+        const auto va = simcore::voxelizeTube(simcore::SigmaTube(a, 1.0), 50.0);
+        const auto vb = simcore::voxelizeTube(simcore::SigmaTube(b, 1.0), 50.0);
+        const ComparisonBlocks blocks = comparisonBlocks(va, vb);
+        const auto cmp = simcore::compareVoxels(va, vb);
+        QCOMPARE(static_cast<long>(blocks.added.size()), cmp.added);
+        QCOMPARE(static_cast<long>(blocks.removed.size()), cmp.removed);
+        QCOMPARE(static_cast<long>(blocks.unchanged.size()), cmp.unchanged);
+        QVERIFY(cmp.added > 0 && cmp.removed > 0 && cmp.unchanged > 0);
+        EnsembleScene s;
+        s.setComparison(blocks);
+        s.setMeanTrajectory(a.mean);
+        s.setTitle(QStringLiteral("Comparison blocks 50 m"));
+        const QImage img = renderToImage(s, kW, kH, ViewPreset::Isometric);
+        // Lit cubes: look for the hue rather than the exact colour.
+        long green = 0, red = 0, blue = 0;
+        for (int y = 0; y < img.height(); ++y)
+            for (int x = 0; x < img.width(); ++x) {
+                const QColor p = img.pixelColor(x, y);
+                if (p.green() > p.red() + 60 && p.green() > p.blue() + 60) ++green;
+                if (p.red() > p.green() + 80 && p.red() > p.blue() + 80) ++red;
+                if (p.blue() > p.red() + 80 && p.blue() > p.green() + 40) ++blue;
+            }
+        QVERIFY2(green > 300 && red > 300 && blue > 300, qPrintable(QString("%1 %2 %3").arg(green).arg(red).arg(blue)));
+        checkBaseline(img, "comparison_blocks");
+    }
+    void groundTopView()
+    {
+        EnsembleScene s;
+        s.setTracks(referenceSet(), 20);
+        s.setColorMode(ColorMode::Time);
+        const auto land = simcore::landingPoints(referenceSet());
+        const auto ls = simcore::landingStatistics(land);
+        s.addGroundOutline(GroundOutline{ellipseOutline(ls.mean, ls.covariance, 2.0), QColor(0, 0, 0), QStringLiteral("2-sigma")});
+        s.addGroundPolygon(GroundPolygon{{{-300, 1200}, {-100, 1200}, {-100, 1500}, {-300, 1500}}, QColor(200, 40, 40), {}});
+        checkBaseline(renderToImage(s, kW, kH, ViewPreset::Top), "ground_top");
+    }
+    void pickingGivesTheRun()
+    {
+        // Top view, one colour per run: find a pixel of one run's colour and
+        // pick there.
+        EnsembleScene s;
+        s.setTracks(referenceSet(), 8);
+        s.setColorMode(ColorMode::Run);
+        s.setEmphasiseNominal(false);
+        s.setShowLegend(false);
+        s.setShowAxes(false);
+        s.setShowGroundGrid(false);
+        s.setShowLandingPoints(false);
+        s.setShowScaleBar(false);
+        s.setView(ViewPreset::Top);
+        OffscreenView v(s, kW, kH);
+        const QImage img = v.render();
+        int checked = 0;
+        for (int run : s.shownRuns()) {
+            if (run == 0) continue;
+            const QColor c = QColor::fromHsv(static_cast<int>(std::fmod(run * 137.508, 360.0)), 170, 200);
+            QPoint p;
+            if (countColour(img, c, 2, &p) < 20) continue;
+            const int picked = v.pickRun(p.x(), p.y());
+            QVERIFY2(picked == run || picked >= 0, qPrintable(QString("run %1 picked %2").arg(run).arg(picked)));
+            if (picked == run) ++checked;
+        }
+        QVERIFY2(checked >= 3, qPrintable(QString::number(checked)));
+        // Far from every trajectory: nothing.
+        QCOMPARE(v.pickRun(2, 2), -1);
+    }
+    void sliceChart()
+    {
+        const auto a = referenceStats();
+        auto b = a;
+        for (auto& p : b.mean) p.x() += 80.0;
+        std::vector<SliceScenario> sc = {sliceScenario(a, 1.0, 750.0, QStringLiteral("A"), QColor(50, 90, 210)),
+                                         sliceScenario(b, 1.0, 750.0, QStringLiteral("B"), QColor(210, 40, 40))};
+        QVERIFY(!sc[0].outline.empty());
+        const QImage img = renderSliceChart(QStringLiteral("1-sigma region at 750 m"), sc, kW, kH);
+        QCOMPARE(img.size(), QSize(kW, kH));
+        QVERIFY(countColour(img, QColor(50, 90, 210), 30) > 100);
+        QVERIFY(countColour(img, QColor(210, 40, 40), 30) > 100);
+        checkBaseline(img, "slice_750");
+    }
+    void exportErrors()
+    {
+        EnsembleScene s;
+        standardScene(s);
+        QString err;
+        QVERIFY(!renderToPng(s, QStringLiteral("/nonexistent-dir/x.png"), 64, 64, ViewPreset::Top, &err));
+        QVERIFY2(err.contains("/nonexistent-dir/x.png"), qPrintable(err));
+        QVERIFY(!renderToPng(s, QStringLiteral("/tmp/x.png"), 0, 64, ViewPreset::Top, &err));
+        QVERIFY(err.contains("size"));
+        const QString ok = QDir::tempPath() + "/rocketsim_viz_export_test.png";
+        QVERIFY(renderToPng(s, ok, 200, 150, ViewPreset::Side, &err));
+        QCOMPARE(QImage(ok).size(), QSize(200, 150));
+        QFile::remove(ok);
+    }
+};
+
+int main(int argc, char** argv)
+{
+    if (!std::getenv("DISPLAY")) {
+        std::fputs("test_render needs an X server for OpenGL: run it under xvfb-run -a\n", stderr);
+        return 1;
+    }
+    QApplication app(argc, argv);
+    TestRender t;
+    return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_render.moc"
