@@ -1,14 +1,217 @@
+// rocketsim-cli inspect: the lift-off figures of a design (.rsim or .ork):
+// mass, CG, CP, CNa, static margin, CD at Mach 0.3, per-component mass and
+// CP, and the design warnings; optionally as JSON.
 #include <cstdio>
+#include <map>
+#include <string>
 
+#include "args.h"
 #include "commands.h"
+#include "designer/aero.h"
+#include "designer/design_file.h"
+#include "designer/geometry.h"
+#include "designer/mass.h"
+#include "designer/vehicle_tables.h"
+#include "simcore/atomic_file.h"
+#include "simcore/input_error.h"
+#include "simcore/json.h"
+#if __has_include("designer/ork_case.h")
+#include "designer/ork_case.h"
+#define ROCKETSIM_INSPECT_ORK 1
+#endif
 
 namespace cli {
 
-// Placeholder until the 'inspect' command is implemented.
-int cmdInspect(const Args&)
+namespace {
+
+const char* kInspectUsage =
+    "Usage: rocketsim-cli inspect DESIGN [--json F] [--simulation K]\n"
+    "  DESIGN            a design file (.rsim) or an OpenRocket file (.ork)\n"
+    "  --json F          also write the figures as JSON ('-' = standard output)\n"
+    "  --simulation K    OpenRocket: the stored simulation whose motors and rail to use (1-based)\n"
+    "Prints the lift-off mass, CG, CP and CNa (Mach 0.3), the static margin, CD at\n"
+    "Mach 0.3 (power off), the motor, and per-component mass, CG and CP.\n"
+    "Exit status: 0 success, 2 bad usage or bad input.\n";
+
+std::string lowerExtension(const std::string& path)
 {
-    std::fputs("rocketsim-cli inspect: not implemented yet\n", stderr);
-    return 2;
+    const auto slash = path.find_last_of('/');
+    const auto dot = path.find_last_of('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    std::string e = path.substr(dot);
+    for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return e;
+}
+
+struct Loaded {
+    designer::Rocket rocket;
+    double railLength = 1.0;
+    double declinationDeg = 0.0;
+    std::vector<std::string> warnings;
+};
+
+Loaded loadForInspect(const std::string& path, int simulation)
+{
+    Loaded l;
+    const std::string ext = lowerExtension(path);
+    if (ext == ".rsim") {
+        designer::Design d = designer::loadDesign(path);
+        l.rocket = std::move(d.rocket);
+        l.railLength = d.site.railLength;
+        l.declinationDeg = d.site.declinationDeg;
+        return l;
+    }
+    if (ext == ".ork") {
+#ifdef ROCKETSIM_INSPECT_ORK
+        designer::OrkCase oc = designer::loadOrkCase(path, simulation);
+        l.rocket = std::move(oc.design);
+        l.railLength = oc.simulation.site.railLength;
+        l.declinationDeg = oc.simulation.site.declinationDeg;
+        l.warnings = oc.warnings;
+        return l;
+#else
+        (void)simulation;
+        throw simcore::InputError(path, 0, "", "OpenRocket import is not available in this build");
+#endif
+    }
+    throw UsageError(path + ": not a design file (expected .rsim or .ork)");
+}
+
+} // namespace
+
+int cmdInspect(const Args& argv)
+{
+    const ParsedArgs args = parseArgs(argv, {"json", "simulation"}, {"help"});
+    if (args.flags.count("help")) {
+        std::fputs(kInspectUsage, stdout);
+        return 0;
+    }
+    if (args.positional.size() != 1) {
+        std::fputs(kInspectUsage, stderr);
+        return 2;
+    }
+    const std::string path = args.positional[0];
+    const long sim = args.getInt("simulation", 1);
+    if (sim < 0) throw UsageError("--simulation: must not be negative");
+
+    Loaded in;
+    try {
+        in = loadForInspect(path, static_cast<int>(sim));
+    } catch (const UsageError&) {
+        throw;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rocketsim-cli inspect: %s\n", e.what());
+        return 2;
+    }
+    const designer::Rocket& r = in.rocket;
+    if (r.stages.empty() || r.stages[0].components.empty()) {
+        std::fprintf(stderr, "rocketsim-cli inspect: %s: the design has no body component\n", path.c_str());
+        return 2;
+    }
+
+    const designer::LiftoffSummary s = designer::liftoffSummary(r);
+    const designer::MassBreakdown mb = designer::structureMass(r);
+    designer::AeroConditions cond;
+    cond.mach = 0.3;
+    const designer::AeroResult aero = designer::computeAero(r, cond);
+    const double railExit = s.hasMotor ? designer::railExitSpeed(r, in.railLength, in.declinationDeg) : -1.0;
+    std::vector<designer::DesignWarning> warns =
+        designer::stabilityWarnings(s.margin, s.hasMotor ? s.thrustToWeight : -1.0, railExit);
+    if (!s.hasMotor) warns.push_back({"no-motor", "no motor mounted: lift-off figures are without a motor"});
+    for (const std::string& w : in.warnings) warns.push_back({"input", w});
+
+    std::map<designer::ComponentId, const designer::ComponentMass*> massById;
+    for (const designer::ComponentMass& c : mb.components) massById[c.id] = &c;
+    std::map<designer::ComponentId, const designer::ComponentAero*> aeroById;
+    for (const designer::ComponentAero& c : aero.components) aeroById[c.id] = &c;
+
+    // With the JSON on standard output the table goes to standard error.
+    std::FILE* out = args.get("json", "") == "-" ? stderr : stdout;
+    std::fprintf(out, "Design: %s (%s)\n", r.name.c_str(), path.c_str());
+    std::fprintf(out, "Length %.4f m, reference diameter %.1f mm, %zu stage(s)\n", s.length, s.refDiameter * 1000.0,
+                r.stages.size());
+    std::fprintf(out, "Lift-off mass %.4f kg   CG %.4f m   CP %.4f m   CNa %.3f /rad   margin %.2f cal\n", s.mass, s.cg,
+                s.cp, s.cna, s.margin);
+    std::fprintf(out, "CD at Mach 0.3 (power off) %.4f  (friction %.4f, pressure %.4f, base %.4f)\n", s.cdMach03,
+                aero.cdFriction, aero.cdPressure, aero.cdBase);
+    if (s.hasMotor)
+        std::fprintf(out, "Motor: total impulse %.1f N s, burn %.2f s, peak %.1f N, average thrust/weight %.2f, "
+                    "rail exit %.1f m/s (%.2f m rail)\n",
+                    s.totalImpulse, s.burnTime, s.maxThrust, s.thrustToWeight, railExit, in.railLength);
+    std::fprintf(out, "\n%-28s %-18s %10s %9s %9s %9s\n", "component", "kind", "mass kg", "cg m", "cp m", "CNa");
+
+    simcore::Json comps = simcore::Json::array();
+    for (const designer::PlacedComponent& p : designer::layoutRocket(r)) {
+        const designer::Component& c = *p.component;
+        const auto mi = massById.find(c.id);
+        const auto ai = aeroById.find(c.id);
+        const double mass = mi != massById.end() ? mi->second->props.mass : 0.0;
+        const double cg = mi != massById.end() ? mi->second->props.cg : 0.0;
+        const bool hasCp = ai != aeroById.end() && ai->second->cna != 0.0;
+        const std::string label = std::string(2 * p.depth, ' ') + c.name;
+        std::fprintf(out, "%-28s %-18s %10.4f %9.4f ", label.c_str(), designer::kindName(c.kind()), mass, cg);
+        if (hasCp) std::fprintf(out, "%9.4f %9.3f\n", ai->second->cp, ai->second->cna);
+        else std::fprintf(out, "%9s %9s\n", "-", "-");
+        simcore::Json j = simcore::Json::object();
+        j["id"] = static_cast<unsigned long>(c.id);
+        j["name"] = c.name;
+        j["kind"] = designer::kindName(c.kind());
+        j["stage"] = p.stage;
+        j["mass_kg"] = mass;
+        j["cg_m"] = cg;
+        j["cp_m"] = hasCp ? simcore::Json(ai->second->cp) : simcore::Json();
+        j["cna"] = ai != aeroById.end() ? ai->second->cna : 0.0;
+        j["cd"] = ai != aeroById.end() ? ai->second->cdFriction + ai->second->cdPressure + ai->second->cdBase : 0.0;
+        j["covered_by_parent_override"] = mi == massById.end();
+        comps.push(std::move(j));
+    }
+    simcore::Json jw = simcore::Json::array();
+    if (!warns.empty()) std::fprintf(out, "\nWarnings:\n");
+    for (const designer::DesignWarning& w : warns) {
+        std::fprintf(out, "  %s\n", w.message.c_str());
+        simcore::Json j = simcore::Json::object();
+        j["code"] = w.code;
+        j["message"] = w.message;
+        jw.push(std::move(j));
+    }
+
+    if (auto jsonPath = args.get("json")) {
+        simcore::Json j = simcore::Json::object();
+        j["design"] = path;
+        j["name"] = r.name;
+        j["length_m"] = s.length;
+        j["ref_diameter_m"] = s.refDiameter;
+        j["stages"] = static_cast<unsigned long>(r.stages.size());
+        j["mass_kg"] = s.mass;
+        j["cg_m"] = s.cg;
+        j["cp_m"] = s.cp;
+        j["cna"] = s.cna;
+        j["margin_cal"] = s.margin;
+        j["cd_mach03"] = s.cdMach03;
+        j["structure_mass_kg"] = mb.total.mass;
+        simcore::Json m = simcore::Json::object();
+        m["present"] = s.hasMotor;
+        m["total_impulse_ns"] = s.totalImpulse;
+        m["burn_time_s"] = s.burnTime;
+        m["max_thrust_n"] = s.maxThrust;
+        m["thrust_to_weight"] = s.thrustToWeight;
+        m["rail_exit_speed_mps"] = s.hasMotor ? simcore::Json(railExit) : simcore::Json();
+        j["motor"] = std::move(m);
+        j["components"] = std::move(comps);
+        j["warnings"] = std::move(jw);
+        const std::string text = j.dump(2) + "\n";
+        if (*jsonPath == "-") {
+            std::fputs(text.c_str(), stdout);
+        } else {
+            try {
+                simcore::writeFileAtomic(*jsonPath, text);
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "rocketsim-cli inspect: %s\n", e.what());
+                return 2;
+            }
+        }
+    }
+    return 0;
 }
 
 } // namespace cli

@@ -1,9 +1,14 @@
 // Loading any supported input of 'run' into a SimulationCase.
 #include <algorithm>
 #include <cctype>
+#include <stdexcept>
 #include <string>
 
 #include "run_context.h"
+#include "designer/design_file.h"
+#if __has_include("designer/ork_case.h")
+#include "designer/ork_case.h"
+#endif
 #include "simcore/crs_io.h"
 #include "simcore/input_error.h"
 
@@ -30,14 +35,37 @@ LoadedInput loadInput(const std::string& path, int simulation)
     in.path = path;
     const std::string ext = lowerExtension(path);
 
-    if (ext == ".rsim" || ext == ".ork") {
-        // design and .ork inputs: designer::... (the designer engineer fills
-        // this branch: load the design / OpenRocket file, pick the stored
-        // simulation `simulation`, build in.sc with kind "design" / "ork").
-        in.kind = ext == ".rsim" ? "design" : "ork";
-        throw simcore::InputError(path, 0, "",
-                                  "unsupported input: " + std::string(ext == ".rsim" ? "design (.rsim)" : "OpenRocket (.ork)") +
-                                      " files cannot be flown yet; use a SimulationInput.xml");
+    if (ext == ".rsim") {
+        // Design branch (designer engineer): the design's own site, wind,
+        // atmosphere and settings; `simulation` K > 0 picks scenario K.
+        const designer::Design d = designer::loadDesign(path);
+        in.kind = "design";
+        int scenario = -1;
+        if (simulation > 0) {
+            if (simulation > static_cast<int>(d.scenarios.size()))
+                throw simcore::InputError(path, 0, "Scenarios",
+                                          "--simulation " + std::to_string(simulation) + ": the design has " +
+                                              std::to_string(d.scenarios.size()) + " scenario(s)");
+            scenario = simulation - 1;
+        }
+        try {
+            in.sc = d.simulationCase(scenario, &in.warnings);
+        } catch (const std::invalid_argument& e) {
+            throw simcore::InputError(path, 0, "Rocket", e.what());
+        }
+        return in;
+    }
+    if (ext == ".ork") {
+#if __has_include("designer/ork_case.h")
+        // OpenRocket branch: the import engineer's loadOrkCase.
+        designer::OrkCase oc = designer::loadOrkCase(path, simulation);
+        in.kind = "ork";
+        in.sc = std::move(oc.simulation);
+        in.warnings = std::move(oc.warnings);
+        return in;
+#else
+        throw simcore::InputError(path, 0, "", "OpenRocket (.ork) import is not available in this build");
+#endif
     }
 
     // Everything else must be the original system's SimulationInput.xml

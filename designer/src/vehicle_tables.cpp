@@ -287,12 +287,13 @@ LiftoffSummary liftoffSummary(const Rocket& r)
     for (const PlacedMotor& m : first) {
         s.totalImpulse += totalImpulse(*m.curve) * m.copies;
         s.burnTime = std::max(s.burnTime, burnTime(*m.curve) + m.ignitionDelay);
-        s.maxThrust = 0.0;
     }
     // Peak of the summed curves (clusters and delayed igniters included).
     if (s.hasMotor) {
         const double tEnd = motorsEnd(first);
         for (int i = 0; i <= 2000; ++i) s.maxThrust = std::max(s.maxThrust, motorsThrust(first, tEnd * i / 2000.0));
+        for (const PlacedMotor& m : first)
+            for (double t : m.curve->time) s.maxThrust = std::max(s.maxThrust, motorsThrust(first, t + m.ignitionDelay));
         s.averageThrust = s.burnTime > 0 ? s.totalImpulse / s.burnTime : 0.0;
         s.thrustToWeight = s.mass > 0 ? s.averageThrust / (s.mass * kG0) : 0.0;
     }

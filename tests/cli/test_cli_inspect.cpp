@@ -1,0 +1,119 @@
+// rocketsim-cli inspect on the bundled designs: the printed table, the JSON
+// keys and figures (against the designer library), and bad input.
+#include <QtTest>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include "designer/design_file.h"
+#include "designer/vehicle_tables.h"
+
+namespace {
+QString example(const char* name) { return QString(ROCKETSIM_RESOURCES_DIR) + "/examples/" + name; }
+
+struct Run {
+    int code = -1;
+    QString out, err;
+};
+
+Run runCli(const QStringList& args)
+{
+    QProcess p;
+    p.start(ROCKETSIM_CLI, args);
+    Run r;
+    if (!p.waitForFinished(120000)) return r;
+    r.code = p.exitCode();
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+} // namespace
+
+class TestCliInspect : public QObject {
+    Q_OBJECT
+private slots:
+    void exampleJson()
+    {
+        QTemporaryDir dir;
+        const QString json = dir.filePath("inspect.json");
+        const Run r = runCli({"inspect", example("example.rsim"), "--json", json});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(r.out.contains("Lift-off mass"));
+        QVERIFY(r.out.contains("Main parachute"));
+        QFile f(json);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject j = QJsonDocument::fromJson(f.readAll()).object();
+        for (const char* key : {"mass_kg", "cg_m", "cp_m", "cna", "margin_cal", "cd_mach03", "components", "warnings"})
+            QVERIFY2(j.contains(key), key);
+        // The same figures as the library computes.
+        const designer::Design d = designer::loadDesign(example("example.rsim").toStdString());
+        const designer::LiftoffSummary s = designer::liftoffSummary(d.rocket);
+        QCOMPARE_LE(std::fabs(j["mass_kg"].toDouble() - s.mass), 1e-9);
+        QCOMPARE_LE(std::fabs(j["cp_m"].toDouble() - s.cp), 1e-9);
+        // The design resembles the original's sample rocket: 6.79 kg, CG 0.576 m.
+        QCOMPARE_LE(std::fabs(j["mass_kg"].toDouble() - 6.794), 0.01);
+        QCOMPARE_LE(std::fabs(j["cg_m"].toDouble() - 0.5758), 0.005);
+        QVERIFY(j["margin_cal"].toDouble() > 1.0);
+        const QJsonArray comps = j["components"].toArray();
+        QCOMPARE(comps.size(), 10);   // nose, payload, tube and its seven children
+        double sum = 0;
+        for (const auto& c : comps) {
+            const QJsonObject o = c.toObject();
+            QVERIFY(o.contains("name") && o.contains("kind") && o.contains("mass_kg") && o.contains("cg_m") && o.contains("cp_m") && o.contains("cna"));
+            sum += o["mass_kg"].toDouble();
+        }
+        // Components plus the loaded K570 (1.685 kg).
+        QCOMPARE_LE(std::fabs(sum + 1.685 - j["mass_kg"].toDouble()), 1e-6);
+    }
+
+    void jsonToStdout()
+    {
+        const Run r = runCli({"inspect", example("small_model_rocket.rsim"), "--json", "-"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QVERIFY(j["cna"].toDouble() > 2.0);
+        QVERIFY(r.err.contains("Lift-off mass"));
+    }
+
+    void warnsWhenUnstable()
+    {
+        // Move the payload of the example to the tail: the margin goes negative.
+        designer::Design d = designer::loadDesign(example("example.rsim").toStdString());
+        d.rocket.stages[0].components[0].children[0].placement = {designer::AxialMethod::Absolute, 1.0};
+        auto& tube = d.rocket.stages[0].components[1];
+        tube.children.push_back(d.rocket.stages[0].components[0].children[0]);
+        d.rocket.stages[0].components[0].children.clear();
+        QTemporaryDir dir;
+        const QString path = dir.filePath("unstable.rsim");
+        designer::saveDesign(d, path.toStdString());
+        const Run r = runCli({"inspect", path, "--json", "-"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QVERIFY(j["margin_cal"].toDouble() < 0);
+        bool unstable = false;
+        for (const auto& w : j["warnings"].toArray()) unstable |= w.toObject()["code"].toString() == "unstable";
+        QVERIFY(unstable);
+    }
+
+    void badInput()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("bad.rsim");
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("<?xml version=\"1.0\"?>\n<RocketSimDesign version=\"1\">\n<Rocket>\n<Stage separation=\"burnout\">\n"
+                "<bodytube length=\"-1\" outerRadius=\"0.01\" thickness=\"0\" filled=\"false\"/>\n</Stage>\n</Rocket>\n</RocketSimDesign>\n");
+        f.close();
+        const Run r = runCli({"inspect", path});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("bad.rsim:5") && r.err.contains("length"), qPrintable(r.err));
+        QCOMPARE(runCli({"inspect"}).code, 2);
+        QCOMPARE(runCli({"inspect", dir.filePath("missing.rsim")}).code, 2);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliInspect)
+#include "test_cli_inspect.moc"
