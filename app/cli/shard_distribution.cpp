@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -327,6 +328,14 @@ EnsembleDistribution EnsembleDistribution::fromArgs(const ParsedArgs& args, long
             throw UsageError("--shard " + std::to_string(spec.index) + "/" + std::to_string(spec.count) + ": more shards than runs (" +
                              std::to_string(runs) + ")");
     } else if (launchedByMpi()) {
+#if !defined(ROCKETSIM_HAVE_MPI)
+        // P copies of the whole ensemble writing the same files would be
+        // a silent waste: say so instead.
+        for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+            if (const char* n = std::getenv(v); n && std::atol(n) > 1)
+                throw UsageError("this rocketsim-cli was built without MPI (ROCKETSIM_WITH_MPI=OFF or no MPI found): "
+                                 "run it without mpirun, or split the ensemble with --shard K/M");
+#endif
         MpiSession& mpi = MpiSession::instance();
         if (mpi.active()) {
             d.mMode = Mode::Mpi;

@@ -128,6 +128,9 @@ void TestCliMpi::initTestCase()
     mMpirun = QStandardPaths::findExecutable(QStringLiteral("mpirun"));
     if (mMpirun.isEmpty())
         QSKIP("mpirun is not installed");
+#if !defined(ROCKETSIM_HAVE_MPI)
+    QSKIP("rocketsim-cli is built without MPI");
+#endif
     mCommon = {QStringLiteral("run"), mInput, QStringLiteral("--runs"), QStringLiteral("12"),
                QStringLiteral("--seed"), QStringLiteral("2024")};
     const Proc plain = runProgram(QStringLiteral(ROCKETSIM_CLI),
