@@ -119,6 +119,8 @@ private:
     std::vector<DeploymentRecord> mDeployments;
     std::vector<SeparationRecord> mSeparations;
     std::vector<PendingAuto> mPending;
+    struct StageOverride { int stage = 0; double mass = 0.0; int line = 0; };
+    std::vector<StageOverride> mStageOverrides;
     std::map<std::string, int> mFinishCount;   // finish name -> external components using it
     int mCurrentStage = 0;
 
@@ -233,6 +235,7 @@ private:
     void readFinCommon(const XMLElement* e, FinCommon& f);
     void readSimulations(const XMLElement* sims);
     void resolveAutoRadii();
+    void applyStageOverrides();
     void buildConfigurations(const XMLElement* rocket);
     void applyFinish();
 };
@@ -849,9 +852,15 @@ void Importer::readStage(const XMLElement* st, int index)
         if (const char* cid = sc->Attribute("configid")) sr.perConfig[cid] = {ev, d};
     }
     if (!sr.perConfig.empty()) mSeparations.push_back(std::move(sr));
-    if (has(st, "overridemass") || has(st, "overridecg"))
-        warn(st, child(st, "overridemass") ? child(st, "overridemass") : child(st, "overridecg"),
-             "stage-level mass/CG override is not supported: the components' own masses are used");
+    if (has(st, "overridemass")) {
+        StageOverride so;
+        so.stage = index;
+        so.mass = num(st, "overridemass", 0.0);
+        so.line = child(st, "overridemass")->GetLineNum();
+        mStageOverrides.push_back(so);
+    }
+    if (has(st, "overridecg"))
+        warn(st, child(st, "overridecg"), "stage-level CG override is not supported: the components' CG is used");
     if (const XMLElement* cd = child(st, "overridecd"))
         warn(st, cd, "stage-level drag override is not supported");
     static const std::set<std::string> known = {
@@ -930,6 +939,50 @@ void Importer::resolveAutoRadii()
         const Component* c = findComponent(mOut.design, id);
         mOut.warnings.push_back(mFile + ": '" + (c ? c->name : std::string("?")) +
                                 "': automatic radius without a neighbour to take it from: the default is used");
+    }
+}
+
+
+void Importer::applyStageOverrides()
+{
+    // OpenRocket's stage mass override replaces the mass of the whole stage
+    // structure (motors excluded). The component model has no stage-level
+    // override, so the mass is shared out over the stage's body components
+    // in proportion to their computed subtree masses, each override
+    // covering its subtree: total mass as OpenRocket's, CG as computed.
+    for (const auto& so : mStageOverrides) {
+        Stage& st = mOut.design.stages[static_cast<std::size_t>(so.stage)];
+        StageSelection sel;
+        sel.onlyStage = so.stage;
+        const MassBreakdown mb = structureMass(mOut.design, sel);
+        std::map<ComponentId, double> own;
+        for (const auto& cm : mb.components) own[cm.id] = cm.props.mass;
+        std::vector<double> subtree;
+        double sum = 0.0;
+        for (const auto& bc : st.components) {
+            double m = 0.0;
+            std::vector<const Component*> stack{&bc};
+            while (!stack.empty()) {
+                const Component* x = stack.back();
+                stack.pop_back();
+                if (auto it = own.find(x->id); it != own.end()) m += it->second;
+                for (const auto& ch : x->children) stack.push_back(&ch);
+            }
+            subtree.push_back(m);
+            sum += m;
+        }
+        if (st.components.empty()) continue;
+        for (std::size_t i = 0; i < st.components.size(); ++i) {
+            MassOverride& o = st.components[i].massOverride;
+            o.overrideMass = true;
+            o.mass = sum > 0.0 ? so.mass * subtree[i] / sum : (i == 0 ? so.mass : 0.0);
+            o.includesChildren = true;
+        }
+        std::ostringstream os;
+        os << mFile << ":" << so.line << ": <stage> '" << st.name << "' <overridemass>: stage mass " << fmt(so.mass * 1000)
+           << " g (computed " << fmt(sum * 1000)
+           << " g) shared over its body components as overrides covering their subcomponents";
+        mOut.warnings.push_back(os.str());
     }
 }
 
@@ -1183,6 +1236,7 @@ OrkImport Importer::run(const std::string& xml)
     if (!rocket) throw OrkError(mFile, root->GetLineNum(), "<openrocket> without <rocket>");
     readRocket(rocket);
     resolveAutoRadii();
+    applyStageOverrides();
     applyFinish();
     buildConfigurations(rocket);
 
