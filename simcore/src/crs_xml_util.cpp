@@ -21,11 +21,35 @@ std::string readFile(const std::string& path)
 
 void parse(tinyxml2::XMLDocument& doc, const std::string& text, const std::string& file)
 {
-    if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-        std::string msg = doc.ErrorStr() ? doc.ErrorStr() : "malformed XML";
-        // tinyxml2's message repeats the line; keep it, it names the construct.
-        throw InputError(file, doc.ErrorLineNum(), "", "malformed XML: " + msg);
+    if (doc.Parse(text.data(), text.size()) == tinyxml2::XML_SUCCESS)
+        return;
+    // tinyxml2's ErrorStr() reads "Error=NAME ErrorID=N (0xN) Line number=L: detail";
+    // keep only the detail (e.g. "XMLElement name=SimulationSettings").
+    std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
+    const auto ln = detail.find("Line number=");
+    const auto colon = ln == std::string::npos ? std::string::npos : detail.find(": ", ln);
+    detail = colon == std::string::npos ? std::string() : detail.substr(colon + 2);
+    std::string element;
+    if (const auto n = detail.find("name="); n != std::string::npos)
+        element = detail.substr(n + 5);
+    std::string msg;
+    switch (doc.ErrorID()) {
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+        msg = "empty file (no XML element)";
+        break;
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+        msg = "malformed XML: the element is not closed where its parent ends (mismatched end tag)";
+        break;
+    case tinyxml2::XML_ERROR_PARSING_TEXT:
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+    case tinyxml2::XML_ERROR_PARSING:
+        msg = "malformed XML: unexpected end of file or a stray '<' (truncated file?)";
+        break;
+    default:
+        msg = std::string("malformed XML: ") + doc.ErrorName() + (detail.empty() ? "" : " (" + detail + ")");
+        break;
     }
+    throw InputError(file, doc.ErrorLineNum(), element, msg);
 }
 
 const tinyxml2::XMLElement* root(const tinyxml2::XMLDocument& doc, const char* name, const std::string& file)

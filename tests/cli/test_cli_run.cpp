@@ -94,7 +94,7 @@ private slots:
         QCOMPARE(n["status"].toString(), QString("ok"));
         // The original core: apogee 2613.04 m at 22.22 s, landing at 669.8 s.
         const double apogee = n["apogee_m"].toDouble();
-        QVERIFY2(std::abs(apogee - 2613.04) < 0.02 * 2613.04, qPrintable(QString::number(apogee)));
+        QVERIFY2(std::abs(apogee - 2613.04) < 0.01 * 2613.04, qPrintable(QString::number(apogee)));
         QVERIFY(std::abs(n["apogee_time_s"].toDouble() - 22.22) < 1.0);
         QVERIFY(std::abs(n["landing_time_s"].toDouble() - 669.8) < 0.05 * 669.8);
         QVERIFY(n["max_speed_mps"].toDouble() > 100.0);
