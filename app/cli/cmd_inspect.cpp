@@ -13,6 +13,7 @@
 #include "designer/mass.h"
 #include "designer/vehicle_tables.h"
 #include "simcore/atomic_file.h"
+#include "simcore/crs_io.h"
 #include "simcore/input_error.h"
 #include "simcore/json.h"
 #if __has_include("designer/ork_case.h")
@@ -29,6 +30,7 @@ const char* kInspectUsage =
     "  DESIGN            a design file (.rsim) or an OpenRocket file (.ork)\n"
     "  --json F          also write the figures as JSON ('-' = standard output)\n"
     "  --simulation K    OpenRocket: the stored simulation whose motors and rail to use (1-based)\n"
+    "  --crs-xml F       .rsim: also write the design as the original system's SimulationInput.xml\n"
     "Prints the lift-off mass, CG, CP and CNa (Mach 0.3), the static margin, CD at\n"
     "Mach 0.3 (power off), the motor, and per-component mass, CG and CP.\n"
     "Exit status: 0 success, 2 bad usage or bad input.\n";
@@ -45,6 +47,8 @@ std::string lowerExtension(const std::string& path)
 
 struct Loaded {
     designer::Rocket rocket;
+    designer::Design design;   ///< .rsim only
+    bool isDesign = false;
     double railLength = 1.0;
     double declinationDeg = 0.0;
     std::vector<std::string> warnings;
@@ -55,10 +59,11 @@ Loaded loadForInspect(const std::string& path, int simulation)
     Loaded l;
     const std::string ext = lowerExtension(path);
     if (ext == ".rsim") {
-        designer::Design d = designer::loadDesign(path);
-        l.rocket = std::move(d.rocket);
-        l.railLength = d.site.railLength;
-        l.declinationDeg = d.site.declinationDeg;
+        l.design = designer::loadDesign(path);
+        l.isDesign = true;
+        l.rocket = l.design.rocket;
+        l.railLength = l.design.site.railLength;
+        l.declinationDeg = l.design.site.declinationDeg;
         return l;
     }
     if (ext == ".ork") {
@@ -81,7 +86,7 @@ Loaded loadForInspect(const std::string& path, int simulation)
 
 int cmdInspect(const Args& argv)
 {
-    const ParsedArgs args = parseArgs(argv, {"json", "simulation"}, {"help"});
+    const ParsedArgs args = parseArgs(argv, {"json", "simulation", "crs-xml"}, {"help"});
     if (args.flags.count("help")) {
         std::fputs(kInspectUsage, stdout);
         return 0;
@@ -173,6 +178,19 @@ int cmdInspect(const Args& argv)
         j["code"] = w.code;
         j["message"] = w.message;
         jw.push(std::move(j));
+    }
+
+    if (auto crsPath = args.get("crs-xml")) {
+        if (!in.isDesign) throw UsageError("--crs-xml: only for design files (.rsim)");
+        try {
+            std::vector<std::string> w;
+            const simcore::SimulationInput si = designer::toSimulationInput(in.design, false, 1, -1, &w);
+            for (const std::string& x : simcore::writeSimulationInput(*crsPath, si)) w.push_back(x);
+            for (const std::string& x : w) std::fprintf(stderr, "rocketsim-cli inspect: --crs-xml: %s\n", x.c_str());
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "rocketsim-cli inspect: %s\n", e.what());
+            return 2;
+        }
     }
 
     if (auto jsonPath = args.get("json")) {

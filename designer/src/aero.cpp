@@ -190,8 +190,11 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
     out.refArea = aref;
     out.refDiameter = 2.0 * rmax;
     out.refLength = length;
+    // Reynolds number from Mach at sea level; held at its Mach 0.05 value
+    // below (about the rail exit speed of a model rocket) so that the Mach 0
+    // entry of a drag table is the low-speed flight value, not Re -> 0.
     const double re = cond.reynolds > 0 ? cond.reynolds
-                                        : std::max(1e-3, mach) * kSoundSpeed * length / kKinViscosity;
+                                        : std::max(0.05, mach) * kSoundSpeed * length / kKinViscosity;
     out.reynolds = re;
     const double cf = skinFriction(re, mach, r.surfaceRoughness, length);
     // OpenRocket's fineness for the body form factor is length / max RADIUS.

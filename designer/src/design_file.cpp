@@ -1009,6 +1009,27 @@ bool sameDesign(const Design& a, const Design& b)
     return a.rocket == b.rocket && a.scenarios == b.scenarios && designToXml(a) == designToXml(b);
 }
 
+simcore::SimulationInput toSimulationInput(const Design& d, bool monteCarlo, long iterations, int scenario,
+                                           std::vector<std::string>* warnings)
+{
+    simcore::SimulationInput in;
+    in.sc = d.simulationCase(scenario, warnings);
+    const std::size_t n = in.sc.vehicle.stages.size();
+    if (n > 2) throw std::invalid_argument("the original's SimulationInput.xml holds at most two stages (design has " + std::to_string(n) + ")");
+    if (n == 2) {
+        // The original's layout: body 0 continues as the upper stage.
+        in.sc.vehicle.stages[0].stack.name = "UpperStage";
+        in.sc.vehicle.stages[0].spent.name = "Booster";
+        in.sc.vehicle.stages[1].stack.name = "UpperStage";
+        in.function = monteCarlo ? simcore::CrsFunction::TwoStageMonte : simcore::CrsFunction::TwoStageFlight;
+    } else {
+        in.function = monteCarlo ? simcore::CrsFunction::OneStageMonte : simcore::CrsFunction::OneStageFlight;
+    }
+    in.iterations = iterations;
+    in.shortData = true;
+    return in;
+}
+
 std::string examplesDirectory()
 {
     if (const char* env = std::getenv("ROCKETSIM_RESOURCES_DIR")) return std::string(env) + "/examples";

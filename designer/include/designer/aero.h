@@ -19,8 +19,9 @@ namespace designer {
 struct AeroConditions {
     double mach = 0.3;
     double alpha = 0.0;           ///< angle of attack, rad
-    /// Reynolds number on the rocket length; <= 0 = from `mach` with the
-    /// sea-level standard atmosphere (a = 340.294 m/s, nu = 1.4607e-5 m^2/s).
+    /// Reynolds number on the rocket length; <= 0 = from `mach` (at least
+    /// 0.05) with the sea-level standard atmosphere (a = 340.294 m/s,
+    /// nu = 1.4607e-5 m^2/s).
     double reynolds = 0.0;
     bool powerOn = false;         ///< motor burning: the jet fills the motor's share of the base
 };

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "designer/components.h"
+#include "simcore/crs_io.h"
 #include "simcore/uncertainty.h"
 #include "simcore/vehicle.h"
 
@@ -80,6 +81,13 @@ Design loadDesign(const std::string& path);
 /// std::runtime_error on I/O failure.
 std::string designToXml(const Design& d);
 void saveDesign(const Design& d, const std::string& path);
+
+/// The design as the original system's SimulationInput.xml content
+/// (OneStage/TwoStage Flight or Monte by `monteCarlo`; more than two stages
+/// throw std::invalid_argument). Write it with simcore::writeSimulationInput,
+/// which reports what the format cannot hold.
+simcore::SimulationInput toSimulationInput(const Design& d, bool monteCarlo = false, long iterations = 1,
+                                           int scenario = -1, std::vector<std::string>* warnings = nullptr);
 
 /// The bundled example designs (resources/examples/*.rsim) directory.
 std::string examplesDirectory();
