@@ -468,8 +468,27 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
         d.shoulderLength = num(e, "aftshoulderlength", 0.0);
         d.shoulderThickness = num(e, "aftshoulderthickness", d.shoulderThickness);
         d.shoulderCapped = boolean(e, "aftshouldercapped", false);
-        if (boolean(e, "isflipped", false))
-            warn(e, child(e, "isflipped"), "a flipped nose cone (tail cone) is not supported: imported pointing forward");
+        if (boolean(e, "isflipped", false)) {
+            // A flipped nose cone is a tail cone: the same profile growing from
+            // the aft end, i.e. a transition from the base radius to 0 (the
+            // shoulder moves to the fore end).
+            Transition t;
+            t.shape = d.shape;
+            t.shapeParameter = d.shapeParameter;
+            t.length = d.length;
+            t.foreRadius = d.baseRadius;
+            t.aftRadius = 0.0;
+            t.thickness = d.thickness;
+            t.filled = d.filled;
+            t.foreShoulderLength = d.shoulderLength;
+            t.foreShoulderRadius = d.shoulderRadius;
+            t.foreShoulderThickness = d.shoulderThickness;
+            t.aftShoulderLength = 0.0;
+            if (pend.aft) { pend.aft = false; pend.fore = true; }
+            c.data = t;
+            warn(e, child(e, "isflipped"), "flipped nose cone imported as a transition (tail cone) from radius " +
+                                               fmt(t.foreRadius * 1000) + " mm to 0");
+        }
         break;
     }
     case ComponentKind::BodyTube: {
@@ -738,6 +757,7 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
         break;
     }
     }
+    kind = c.kind();   // a flipped nose cone became a transition
     // Components that OpenRocket places off the axis (radial position)
     if (kind != ComponentKind::InnerTube && kind != ComponentKind::MassComponent && kind != ComponentKind::RailButton &&
         has(e, "radialposition") && num(e, "radialposition", 0.0) > 1e-9)

@@ -669,6 +669,32 @@ private slots:
         }
     }
 
+
+    void stageOverrideAndFlippedNose()
+    {
+        // the Dual parachute example overrides its stage mass: 1.3607771088 kg
+        const OrkImport dual = importOrk(orkPath("Dual_parachute_deployment.ork"), &mDb);
+        StageSelection sel;
+        sel.onlyStage = 0;
+        QVERIFY(std::abs(structureMass(dual.design, sel).total.mass - 1.3607771088) < 1e-9);
+        // a flipped nose cone becomes a tail cone (transition to radius 0)
+        std::string text = kMinimal;
+        const std::string tail = R"(<transition><name>Tail</name><length>0.05</length><foreradius>auto</foreradius><aftradius>0.015</aftradius></transition>)";
+        text.replace(text.find(tail), tail.size(),
+                     "<nosecone><name>Tail cone</name><length>0.06</length><shape>ogive</shape><aftradius>0.02</aftradius>"
+                     "<isflipped>true</isflipped></nosecone>");
+        const OrkImport imp = importOrkData(text, "flip.ork", &mDb);
+        const Transition* t = imp.design.stages[0].components.at(2).as<Transition>();
+        QVERIFY(t);
+        QCOMPARE(t->shape, NoseShape::Ogive);
+        QCOMPARE(t->foreRadius, 0.02);
+        QCOMPARE(t->aftRadius, 0.0);
+        QCOMPARE(t->length, 0.06);
+        bool noted = false;
+        for (const auto& w : imp.warnings) noted = noted || w.find("imported as a transition (tail cone)") != std::string::npos;
+        QVERIFY(noted);
+    }
+
     void finishes()
     {
         QCOMPARE(finishRoughness("rough"), 500e-6);
