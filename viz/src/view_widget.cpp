@@ -84,6 +84,9 @@ ViewWidget::ViewWidget(QWidget* parent) : QOpenGLWidget(parent), d(std::make_uni
 
 ViewWidget::~ViewWidget()
 {
+    // QOpenGLWidget's own destructor destroys the context after ours has
+    // run: the aboutToBeDestroyed hook must not reach the freed window.
+    if (context()) disconnect(context(), nullptr, this, nullptr);
     makeCurrent();
     d->renderer->RemoveAllViewProps();
     d->window->Finalize();
