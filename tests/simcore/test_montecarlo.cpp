@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "simcore/crs_io.h"
 #include "simcore/montecarlo.h"
 #include "simcore/rng.h"
 
@@ -256,6 +257,35 @@ private slots:
         QVERIFY(std::fabs(t.points[10].altitude - 1000.0) < 1e-9);
         QCOMPARE(t.points.back().time, 20.0);
         QVERIFY(std::fabs(t.points[5].altitude - 1000.0 * (1 - 0.25)) < 1e-9); // t = 5: x = -0.5
+    }
+
+    void realCoreOnTheSampleRocket()
+    {
+        // The flight core itself: run 0 is exactly the nominal flight, the
+        // dispersed runs differ, and 1 vs 2 threads give identical records.
+        const SimulationCase sc = readSimulationInput(std::string(ROCKETSIM_TEST_DATA_DIR) + "/crs/SimulationInput.xml").sc;
+        const FlightResult nominal = simulateFlight(sc);
+        QCOMPARE(nominal.status, FlightStatus::Ok);
+        EnsembleOptions o;
+        o.runs = 16;
+        o.seed = 2026;
+        o.threads = 1;
+        const EnsembleResult a = runMonteCarlo(sc, UncertaintySpec::paperDefaults(), o);
+        o.threads = 2;
+        const EnsembleResult b = runMonteCarlo(sc, UncertaintySpec::paperDefaults(), o);
+        QCOMPARE(a.completed, 16L);
+        QCOMPARE(a.failed, 0L);
+        QCOMPARE(a.runs.front().summary.apogee, nominal.summary.apogee);
+        QCOMPARE(a.runs.front().summary.landingTime, nominal.summary.landingTime);
+        for (std::size_t i = 0; i < a.runs.size(); ++i)
+            QVERIFY2(sameRecord(a.runs[i], b.runs[i]), qPrintable(QString("run %1").arg(i)));
+        QVERIFY(a.runs[1].summary.apogee != nominal.summary.apogee);
+        // Compact tracks: one body, three phases (up, coast to the canopy, under it).
+        const Track& t = a.runs.front().tracks.front();
+        QCOMPARE(t.points.front().phase, 0);
+        QVERIFY(t.points.back().phase >= 1);
+        QVERIFY(std::fabs(t.points.back().time - nominal.summary.landingTime) < 1e-9);
+        QVERIFY(t.points.back().altitude < 1.0);
     }
 
     void siteOffsetAndOptions()
