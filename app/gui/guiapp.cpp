@@ -82,8 +82,7 @@ int runApplication(QApplication& a)
     if (p.isSet(runs)) {
         UncertaintySettings u = w.document()->uncertainty();
         u.runs = std::max(1, p.value(runs).toInt());
-        w.document()->setUncertainty(u, QStringLiteral("runs"));
-        w.document()->undoStack()->setClean();
+        w.document()->applyUncertainty(u); // a command-line setting, not an edit
     }
     w.resize(width, height);
     w.show();

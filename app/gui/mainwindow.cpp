@@ -309,7 +309,7 @@ void MainWindow::buildMenus()
 
 void MainWindow::updateTitle()
 {
-    setWindowTitle(tr("%1%2 – Rocketry Simulator").arg(mDoc->displayName(), mDoc->isModified() ? QStringLiteral(" *") : QString()));
+    setWindowTitle(tr("%1[*] – Rocketry Simulator").arg(mDoc->displayName()));
     setWindowModified(mDoc->isModified());
 }
 

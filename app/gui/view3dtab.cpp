@@ -99,7 +99,7 @@ void View3DTab::rebuildScene()
             viz::GroundOutline g;
             g.points = viz::landingEllipse(pts, k);
             g.colour = colours[k - 1];
-            g.label = tr("%1σ landing ellipse").arg(k);
+            g.label = tr("%1-sigma landing ellipse").arg(k);
             if (!g.points.empty())
                 mScene->addGroundOutline(g);
         }
