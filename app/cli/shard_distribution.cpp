@@ -482,8 +482,10 @@ bool EnsembleDistribution::finishShard(simcore::EnsembleResult& result, const En
         xml = p.runs;
     }
     simcore::writeShardFile(mOutShard, h, result.runs, csv, xml);
-    std::fprintf(stderr, "rocketsim-cli run: shard %d/%d (%s, %ld finished, %ld failed) written to %s\n", mRank + 1,
-                 mParts, describeSlice(mSlice).c_str(), result.completed, result.failed, mOutShard.c_str());
+    if (!(id.args && id.args->has("quiet")))
+        std::fprintf(stderr, "rocketsim-cli run: shard %d/%d (%s, %ld finished, %ld failed) written to %s\n",
+                     mRank + 1, mParts, describeSlice(mSlice).c_str(), result.completed, result.failed,
+                     mOutShard.c_str());
     if (result.cancelled) {
         std::fprintf(stderr, "rocketsim-cli run: shard %d/%d was cancelled: %ld of its %ld runs are missing\n",
                      mRank + 1, mParts, mSlice.size() - result.completed, mSlice.size());
