@@ -162,6 +162,17 @@ BodyTables readIntab(const XMLElement* stage, const std::string& file, const std
     return b;
 }
 
+// The same element names occur in every table set, and the original writes
+// the whole file on one line: name the set in the message.
+BodyTables readIntabIn(const XMLElement* stage, const std::string& file, const std::string& bodyName)
+{
+    try {
+        return readIntab(stage, file, bodyName);
+    } catch (const InputError& e) {
+        throw InputError(e.file(), e.line(), e.element(), e.message() + " (in <" + stage->Name() + ">)");
+    }
+}
+
 CrsFunction parseFunction(const XMLElement* e, const std::string& file)
 {
     std::string t = text(e);
@@ -218,15 +229,15 @@ SimulationInput parseSimulationInput(const std::string& xmlText, const std::stri
     const XMLElement* tr = child(r, "INTAB_TR", file);
     if (stageCount(in.function) == 1) {
         Stage s;
-        s.stack = readIntab(tr, file, "SingleStage");
+        s.stack = readIntabIn(tr, file, "SingleStage");
         in.sc.vehicle.stages.push_back(std::move(s));
     } else {
         const XMLElement* st = child(r, "StageTransition", file);
         const XMLElement* bs = child(r, "INTAB_BS", file);
         const XMLElement* us = child(r, "INTAB_US", file);
         Stage booster, upper;
-        booster.stack = readIntab(tr, file, "UpperStage");
-        booster.spent = readIntab(bs, file, "Booster");
+        booster.stack = readIntabIn(tr, file, "UpperStage");
+        booster.spent = readIntabIn(bs, file, "Booster");
         const XMLElement* sepEl = child(st, "SeparationTime", file);
         const XMLElement* delEl = child(st, "IgnitionDelay", file);
         booster.separationTime = number(sepEl, file);
@@ -235,13 +246,18 @@ SimulationInput parseSimulationInput(const std::string& xmlText, const std::stri
             fail(sepEl, file, "must not be negative (s after launch)");
         if (booster.ignitionDelay < 0.0)
             fail(delEl, file, "must not be negative (s after separation)");
-        upper.stack = readIntab(us, file, "UpperStage");
+        upper.stack = readIntabIn(us, file, "UpperStage");
         in.sc.vehicle.stages.push_back(std::move(booster));
         in.sc.vehicle.stages.push_back(std::move(upper));
     }
 
     // One atmosphere and wind for the whole flight: the first table set's.
-    const Intab4 t4 = readIntab4(tr, file);
+    Intab4 t4;
+    try {
+        t4 = readIntab4(tr, file);
+    } catch (const InputError& e) {
+        throw InputError(e.file(), e.line(), e.element(), e.message() + " (in <INTAB_TR>)");
+    }
     in.sc.atmosphere.kind = AtmosphereKind::Table;
     in.sc.atmosphere.altitude = t4.altitude;
     in.sc.atmosphere.density = t4.rho;

@@ -163,6 +163,7 @@ private slots:
         QCOMPARE(e.element(), std::string("Izz"));
         QVERIFY(e.message().find("10 values") != std::string::npos);
         QVERIFY(e.message().find("<time> has 11") != std::string::npos);
+        QVERIFY(e.message().find("(in <INTAB_TR>)") != std::string::npos); // which table set
 
         const std::string t2 = replaceOnce(multiLineSample(), "<ParachuteCDxA>6.3617251235193315;",
                                            "<ParachuteCDxA>6.36, 1.0;");
@@ -211,6 +212,28 @@ private slots:
         const auto e = expectError([&] { parseSimulationInput(text, "t.xml"); });
         QCOMPARE(e.element(), std::string("INTAB_BS"));
         QVERIFY(e.message().find("missing") != std::string::npos);
+    }
+
+    void errorNamesTheTableSet()
+    {
+        // A two-stage file in the original's one-line layout: the error in
+        // the booster's set must say so.
+        const std::string sample = slurp(kData + "SimulationInput.xml");
+        const auto b = sample.find("<INTAB_TR>") + 10, e = sample.find("</INTAB_TR>");
+        const std::string set = sample.substr(b, e - b);
+        const std::string badSet = replaceOnce(set, "<Mass>6.79", "<Mass>-6.79");
+        std::string text = replaceOnce(sample, "<Function>OneStageMonte", "<Function>TwoStageFlight");
+        text = replaceOnce(text, "<StageTransition/>",
+                           "<StageTransition><SeparationTime>4</SeparationTime><IgnitionDelay>0</IgnitionDelay></StageTransition>");
+        text = replaceOnce(text, "</INTAB_TR>", "</INTAB_TR><INTAB_US>" + set + "</INTAB_US><INTAB_BS>" + badSet + "</INTAB_BS>");
+        const auto err = expectError([&] { parseSimulationInput(text, "two.xml"); });
+        QCOMPARE(err.element(), std::string("Mass"));
+        QVERIFY(err.message().find("(in <INTAB_BS>)") != std::string::npos);
+        // Without the error the file reads, with the booster as the spent body.
+        const SimulationInput in = parseSimulationInput(replaceOnce(text, "<Mass>-6.79", "<Mass>6.79"), "two.xml");
+        QCOMPARE(in.sc.vehicle.stages.size(), std::size_t(2));
+        QCOMPARE(in.sc.vehicle.stages[0].spent.name, std::string("Booster"));
+        QCOMPARE(in.sc.vehicle.stages[0].separationTime, 4.0);
     }
 
     void motorErrors()
