@@ -1,0 +1,157 @@
+// GUI test: fly a 50-run Monte Carlo ensemble of the original system's
+// example in the background through the real window, check the results
+// tab, then start a long ensemble and cancel it midway with the status
+// bar's Cancel button while the event loop keeps running.
+#include <QtTest>
+
+#include <QApplication>
+#include <QComboBox>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTabWidget>
+#include <QTableWidget>
+
+#include "document.h"
+#include "exporters.h"
+#include "guiapp.h"
+#include "mainwindow.h"
+#include "resultstab.h"
+#include "runner.h"
+#include "simcore/csv.h"
+#include "simcore/json.h"
+#include "uncertaintytab.h"
+
+using namespace app;
+
+class TestEnsembleRun : public QObject {
+    Q_OBJECT
+
+    void setRuns(MainWindow& w, int runs)
+    {
+        auto* spin = w.uncertaintyTab()->findChild<QSpinBox*>("runs");
+        QVERIFY(spin);
+        spin->setValue(runs);
+        QCOMPARE(w.document()->uncertainty().runs, runs);
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QCoreApplication::setOrganizationName("RocketrySimulatorTest");
+        QStandardPaths::setTestModeEnabled(true);
+    }
+
+    void fiftyRuns()
+    {
+        MainWindow w;
+        w.setProperty("noDialogs", true);
+        w.show();
+        QString error;
+        QVERIFY2(w.openFile(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml", &error), qPrintable(error));
+        setRuns(w, 50);
+        QSignalSpy finished(w.runner(), &SimulationRunner::jobFinished);
+        QSignalSpy progress(w.runner(), &SimulationRunner::progress);
+        w.runEnsemble();
+        QVERIFY(w.runner()->isRunning());
+        QVERIFY(w.progressBar()->isVisible());
+        QVERIFY(finished.wait(120000));
+        const auto o = finished.takeFirst().at(0).value<RunOutcomePtr>();
+        QVERIFY(o->ensemble);
+        QCOMPARE(o->ensembleResult.requested, 51L);
+        QCOMPARE(o->ensembleResult.completed, 51L);
+        QVERIFY(!o->ensembleResult.cancelled);
+        QVERIFY(progress.count() >= 2);
+        // The last progress report says all runs are done.
+        QCOMPARE(progress.last().at(0).toLongLong(), 51LL);
+        QTRY_VERIFY(!w.progressBar()->isVisible());
+
+        // The results tab shows the ensemble: nominal apogee of the original's
+        // reference flight (2613 m in the original core; our core within 2 %),
+        // mean and sigma filled in.
+        ResultsTab* r = w.resultsTab();
+        QCOMPARE(r->current(), o);
+        const auto apogee = ResultsTab::statistic(*o, ResultsTab::Apogee);
+        QVERIFY2(std::abs(apogee.nominal - 2613.0) < 0.02 * 2613.0, qPrintable(QString::number(apogee.nominal)));
+        QCOMPARE(apogee.n, 51);
+        QVERIFY(apogee.sigma > 0.0);
+        QTableWidget* t = r->summaryTable();
+        QCOMPARE(t->item(ResultsTab::Apogee, 0)->text(), QString::number(apogee.nominal, 'f', 2));
+        QCOMPARE(t->item(ResultsTab::Apogee, 1)->text(), QString::number(apogee.mean, 'f', 2));
+        QCOMPARE(t->item(ResultsTab::Apogee, 2)->text(), QString::number(apogee.sigma, 'f', 2));
+        // Bands were accumulated from the runs.
+        QVERIFY(o->bands.altitude.time.size() > 100);
+
+        // Exports of the outcome: CSV with every run, JSON summary.
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("t.csv");
+        writeTrajectoryCsv(*o, csv);
+        const simcore::TrackSet back = simcore::readTrajectoryCsv(csv.toStdString());
+        QCOMPARE(int(back.tracks.size()), 51);
+        const auto json = simcore::Json::parse(summaryJson(*o).toStdString());
+        QCOMPARE(json.find("runsCompleted")->toNumber(), 51.0);
+        QCOMPARE(json.find("nominal")->find("apogee_m")->toNumber(), apogee.nominal);
+    }
+
+    void cancelMidway()
+    {
+        MainWindow w;
+        w.setProperty("noDialogs", true);
+        w.show();
+        QString error;
+        QVERIFY2(w.openFile(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml", &error), qPrintable(error));
+        setRuns(w, 100000);
+        QSignalSpy finished(w.runner(), &SimulationRunner::jobFinished);
+        long seenDone = 0;
+        bool clicked = false;
+        // A timer on the GUI thread must keep firing while the ensemble runs.
+        int ticks = 0;
+        QTimer ticker;
+        connect(&ticker, &QTimer::timeout, this, [&] { ++ticks; });
+        ticker.start(10);
+        connect(w.runner(), &SimulationRunner::progress, this, [&](long done, long) {
+            seenDone = done;
+            if (done >= 20 && !clicked) {
+                clicked = true;
+                QVERIFY(w.cancelButton()->isVisible());
+                QTest::mouseClick(w.cancelButton(), Qt::LeftButton);
+            }
+        });
+        w.runEnsemble();
+        QVERIFY(finished.wait(300000));
+        QVERIFY(clicked);
+        const auto o = finished.takeFirst().at(0).value<RunOutcomePtr>();
+        QVERIFY(o->ensembleResult.cancelled);
+        QVERIFY(o->ensembleResult.completed >= 20);
+        QVERIFY(o->ensembleResult.completed < o->ensembleResult.requested);
+        QVERIFY(seenDone >= 20);
+        QVERIFY(ticks > 0);
+        // The finished runs are kept and shown.
+        QVERIFY(w.resultsTab()->findChild<QLabel*>("resultsInfo")->text().contains(QString::number(o->ensembleResult.completed)));
+        QTRY_VERIFY(!w.runner()->isRunning());
+        QTRY_VERIFY(!w.cancelButton()->isVisible());
+    }
+
+    void designThatCannotFly()
+    {
+        MainWindow w;
+        w.setProperty("noDialogs", true);
+        // An empty design: the run is refused with a reason, nothing queued.
+        w.runNominal();
+        QVERIFY(!w.runner()->isRunning());
+        QVERIFY(!w.property("lastError").toString().isEmpty());
+    }
+};
+
+int main(int argc, char** argv)
+{
+    if (qEnvironmentVariableIsEmpty("DISPLAY"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    app::prepareApplication();
+    QApplication a(argc, argv);
+    TestEnsembleRun t;
+    return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_ensemble_run.moc"
