@@ -74,8 +74,10 @@ simcore::Json argsToJson(const ParsedArgs& a)
 std::string optionsDigest(const ParsedArgs& args)
 {
     // std::map / std::set iterate sorted: the text is canonical.
-    static const std::set<std::string> ignored = {"shard", "out-shard", "threads", "csv", "xml",
-                                                  "summary", "runs", "seed", "uncertainty"};
+    // Left out: what cannot change a run, what has its own check (runs,
+    // seed; the uncertainty and wind by the content digests).
+    static const std::set<std::string> ignored = {"shard", "out-shard", "threads", "csv",         "xml",  "summary",
+                                                  "runs",  "seed",      "uncertainty", "wind", "quiet", "help"};
     std::string text;
     for (const auto& [k, v] : args.values)
         if (!ignored.count(k))

@@ -113,7 +113,8 @@ void setMergeSource(const MergeSource* source);
 std::vector<std::string> checkShards(std::vector<simcore::ShardFile>& shards, bool needCsv, bool needXml);
 
 /// The digest of the options that change results (everything but the
-/// output paths, threads, shard options, --runs, --seed, --uncertainty).
+/// output paths, --threads, --quiet, the shard options, and what is checked
+/// on its own: --runs, --seed, --uncertainty and --wind by content).
 std::string optionsDigest(const ParsedArgs& args);
 
 // ----- Joining parts (shared by the MPI reduction and 'merge') -----
