@@ -119,6 +119,7 @@ private:
     std::vector<DeploymentRecord> mDeployments;
     std::vector<SeparationRecord> mSeparations;
     std::vector<PendingAuto> mPending;
+    std::vector<Component> mSiblings;   // components a child adds beside itself (fin tab masses)
     struct StageOverride { int stage = 0; double mass = 0.0; int line = 0; };
     std::vector<StageOverride> mStageOverrides;
     std::map<std::string, int> mFinishCount;   // finish name -> external components using it
@@ -233,6 +234,7 @@ private:
     void readMotorMount(const XMLElement* comp, const XMLElement* mm, MotorMount& mount, ComponentId id, const std::string& name);
     Deployment readDeployment(const XMLElement* comp, const XMLElement* src, Deployment def);
     void readFinCommon(const XMLElement* e, FinCommon& f);
+    void addFinTab(const XMLElement* e, const Component& fins);
     void readSimulations(const XMLElement* sims);
     void resolveAutoRadii();
     void applyStageOverrides();
@@ -353,12 +355,50 @@ void Importer::readFinCommon(const XMLElement* e, FinCommon& f)
     f.rotationDeg = has(e, "angleoffset") ? num(e, "angleoffset", 0.0, false) : num(e, "rotation", 0.0, false);
     f.filletRadius = num(e, "filletradius", 0.0);
     if (has(e, "filletmaterial")) f.filletMaterial = readMaterial(e, "filletmaterial", MaterialType::Bulk, Material{});
-    const double tabH = num(e, "tabheight", 0.0), tabL = num(e, "tablength", 0.0);
-    if (tabH > 0.0 && tabL > 0.0)
-        warn(e, child(e, "tabheight"), "fin tab (" + fmt(tabL * 1000) + " x " + fmt(tabH * 1000) +
-                                           " mm) is not modelled: its mass is missing");
     if (const XMLElement* ro = child(e, "radiusoffset"); ro && std::abs(num(e, "radiusoffset", 0.0, false)) > 1e-9)
         warn(e, ro, "fins offset from the body surface are not supported: mounted on the surface");
+}
+
+
+void Importer::addFinTab(const XMLElement* e, const Component& fins)
+{
+    // The fin tab (the part of each fin inside the body) has no place in the
+    // component model; OpenRocket counts its mass only, so it becomes a mass
+    // component beside the fin set, at the tab's axial position.
+    const double tabH = num(e, "tabheight", 0.0), tabL = num(e, "tablength", 0.0);
+    if (!(tabH > 0.0 && tabL > 0.0)) return;
+    const FinCommon* fc = nullptr;
+    if (auto* t = fins.as<TrapezoidalFinSet>()) fc = &t->fins;
+    if (auto* t = fins.as<EllipticalFinSet>()) fc = &t->fins;
+    if (auto* t = fins.as<FreeformFinSet>()) fc = &t->fins;
+    if (!fc) return;
+    const double root = componentLength(fins);
+    const XMLElement* tp = child(e, "tabposition");
+    const double pos = num(e, "tabposition", 0.0, false);
+    const std::string rel = lower(tp && tp->Attribute("relativeto") ? tp->Attribute("relativeto") : "front");
+    double dx = pos;                                            // tab front from the root leading edge
+    if (rel == "center" || rel == "middle") dx = (root - tabL) / 2.0 + pos;
+    else if (rel == "end" || rel == "bottom") dx = root - tabL + pos;
+    Component m = makeComponent(ComponentKind::MassComponent);
+    m.id = mOut.design.newId();
+    m.name = fins.name + " (fin tabs)";
+    auto& d = std::get<MassComponent>(m.data);
+    const double density = fins.material.density;
+    d.mass = fc->count * tabL * tabH * fc->thickness * density;
+    d.length = tabL;
+    d.radius = tabH;
+    m.placement = fins.placement;
+    switch (fins.placement.method) {
+    case AxialMethod::Top:
+    case AxialMethod::Absolute:
+    case AxialMethod::After: m.placement.offset += dx; break;
+    case AxialMethod::Middle: m.placement.offset += dx + tabL / 2.0 - root / 2.0; break;
+    case AxialMethod::Bottom: m.placement.offset += dx + tabL - root; break;
+    }
+    warn(e, child(e, "tabheight"), "fin tabs (" + std::to_string(fc->count) + " x " + fmt(tabL * 1000) + " x " +
+                                       fmt(tabH * 1000) + " mm, " + fmt(d.mass * 1000) +
+                                       " g) imported as a mass component beside the fin set");
+    mSiblings.push_back(std::move(m));
 }
 
 void Importer::readMotorMount(const XMLElement* comp, const XMLElement* mm, MotorMount& mount, ComponentId id,
@@ -758,6 +798,7 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
     }
     }
     kind = c.kind();   // a flipped nose cone became a transition
+    if (isFinSet(kind) && kind != ComponentKind::TubeFinSet) addFinTab(e, c);
     // Components that OpenRocket places off the axis (radial position)
     if (kind != ComponentKind::InnerTube && kind != ComponentKind::MassComponent && kind != ComponentKind::RailButton &&
         has(e, "radialposition") && num(e, "radialposition", 0.0) > 1e-9)
@@ -783,6 +824,8 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
                 }
                 c.children.insert(c.children.end() - (copies - 1), std::move(ch));
             }
+            for (auto& sib : mSiblings) c.children.push_back(std::move(sib));
+            mSiblings.clear();
         }
     }
     return true;
