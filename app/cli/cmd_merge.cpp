@@ -35,7 +35,7 @@ void mergeUsage()
 
 // Clears the registered source however cmdMerge leaves.
 struct MergeSourceGuard {
-    explicit MergeSourceGuard(const MergeSource* s) { setMergeSource(s); }
+    explicit MergeSourceGuard(MergeSource* s) { setMergeSource(s); }
     ~MergeSourceGuard() { setMergeSource(nullptr); }
 };
 

@@ -226,10 +226,10 @@ void XmlJoiner::finish()
 // ---------------------------------------------------------------- distribution
 
 namespace {
-const MergeSource* gMergeSource = nullptr;
+MergeSource* gMergeSource = nullptr;
 } // namespace
 
-void setMergeSource(const MergeSource* source)
+void setMergeSource(MergeSource* source)
 {
     gMergeSource = source;
 }
@@ -498,7 +498,7 @@ bool EnsembleDistribution::finishShard(simcore::EnsembleResult& result, const En
 
 bool EnsembleDistribution::finishMerge(simcore::EnsembleResult& result, const EnsembleIdentity& id)
 {
-    const std::vector<simcore::ShardFile>& shards = gMergeSource->shards;
+    std::vector<simcore::ShardFile>& shards = gMergeSource->shards;
     const simcore::ShardFile& first = shards.front();
     // The input and uncertainty re-read for the summary must be the ones
     // the shards were flown with.
@@ -537,9 +537,11 @@ bool EnsembleDistribution::finishMerge(simcore::EnsembleResult& result, const En
     result.completed = result.failed = 0;
     result.cancelled = false;
     double wall = 0.0;
-    for (const simcore::ShardFile& f : shards) {
-        for (const simcore::RunRecord& rec : f.records)
-            result.runs.push_back(rec);
+    for (simcore::ShardFile& f : shards) {
+        for (simcore::RunRecord& rec : f.records)
+            result.runs.push_back(std::move(rec));
+        f.records.clear();
+        f.records.shrink_to_fit();
         result.completed += f.header.completed;
         result.failed += f.header.failed;
         if (const simcore::Json* w = f.header.context.find("wallSeconds"); w && w->isNumber())

@@ -103,7 +103,8 @@ private:
 struct MergeSource {
     std::vector<simcore::ShardFile> shards;
 };
-void setMergeSource(const MergeSource* source);
+/// The records are moved out of `source` into the result by finish().
+void setMergeSource(MergeSource* source);
 
 /// Check that `shards` are the M slices of one ensemble: same format,
 /// input, uncertainty, options, N, M and seed; each K once, none missing,
