@@ -131,6 +131,25 @@ private slots:
         QCOMPARE(out.runs[0].number, 1);
         QVERIFY(std::abs(out.runs[0].bodies[0].apogee.z() - apogee) < 1e-3 * apogee);
         QCOMPARE(out.runs[0].bodies[0].time.size(), ts.tracks[0].points.size());
+
+        // Regression against the original core's own trajectory of this
+        // input (Run 1 of its SimulationOutput sample): our altitude at each
+        // of its sample times stays within 1 % of the apogee.
+        const simcore::SimulationOutput ref =
+            simcore::readSimulationOutput(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationOutput-sample.xml");
+        const simcore::OutputBody& orig = ref.runs[0].bodies[0];
+        const auto& pts = ts.tracks[0].points;
+        double worst = 0.0;
+        std::size_t j = 0;
+        for (std::size_t i = 0; i < orig.time.size(); ++i) {
+            const double t = orig.time[i];
+            while (j + 2 < pts.size() && pts[j + 1].time < t)
+                ++j;
+            const double f = std::clamp((t - pts[j].time) / (pts[j + 1].time - pts[j].time), 0.0, 1.0);
+            const double z = pts[j].altitude + f * (pts[j + 1].altitude - pts[j].altitude);
+            worst = std::max(worst, std::abs(z - orig.position[i].z()));
+        }
+        QVERIFY2(worst < 0.01 * 2613.04, qPrintable(QString("worst altitude difference %1 m").arg(worst)));
     }
 
     void summaryToStandardOutput()
