@@ -692,6 +692,9 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
             cl == "6-star" || cl == "7-star" || cl == "8-star" || cl == "9-star" || cl == "3-star")
             warn(e, child(e, "clusterconfiguration"), "cluster arrangement '" + cl + "' taken as " +
                                                           std::to_string(count) + " tubes on a ring");
+        if (count > 1 && std::abs(num(e, "clusterrotation", 0.0, false)) > 1e-9)
+            warn(e, child(e, "clusterrotation"), "cluster rotation " + text(e, "clusterrotation") +
+                                                     " deg ignored (tubes placed from angle 0)");
         d.cluster.count = count;
         d.cluster.spacing = count > 1 ? num(e, "clusterscale", 1.0) * 2.0 * d.outerRadius : 0.0;
         if (const XMLElement* mm = child(e, "motormount")) readMotorMount(e, mm, d.mount, c.id, text(e, "name"));
@@ -1157,6 +1160,13 @@ void Importer::readSimulations(const XMLElement* sims)
             mOut.simulations.push_back(std::move(sim));
             continue;
         }
+        static const std::set<std::string> knownConditions = {
+            "configid", "launchrodlength", "launchintowind", "launchrodangle", "launchroddirection", "windaverage",
+            "windturbulence", "winddirection", "wind", "windmodeltype", "launchaltitude", "launchlatitude",
+            "launchlongitude", "geodeticmethod", "atmosphere", "timestep", "maxtime", "calculatefinflutter"};
+        for (const XMLElement* p = c->FirstChildElement(); p; p = p->NextSiblingElement())
+            if (!knownConditions.count(p->Name()))
+                mOut.warnings.push_back(where(p) + " simulation '" + sim.name + "': condition not supported, ignored");
         sim.configId = text(c, "configid");
         for (std::size_t i = 0; i < mOut.configurations.size(); ++i)
             if (mOut.configurations[i].id == sim.configId) sim.configIndex = static_cast<int>(i);
@@ -1268,6 +1278,11 @@ void Importer::readRocket(const XMLElement* rocket)
     const std::string ref = lower(text(rocket, "referencetype"));
     if (!ref.empty() && ref != "maximum")
         warn(rocket, child(rocket, "referencetype"), "reference type '" + ref + "': the maximum body diameter is used");
+    static const std::set<std::string> knownRocket = {
+        "name", "id", "comment", "designer", "designtype", "revision", "referencetype", "customreference",
+        "motorconfiguration", "subcomponents", "axialoffset", "position", "appearance", "locked"};
+    for (const XMLElement* p = rocket->FirstChildElement(); p; p = p->NextSiblingElement())
+        if (!knownRocket.count(p->Name())) warn(rocket, p, "rocket property not supported, ignored");
     const XMLElement* subs = child(rocket, "subcomponents");
     if (!subs) throw OrkError(mFile, rocket->GetLineNum(), "<rocket> without <subcomponents> (no stage)");
     int index = 0;
