@@ -119,7 +119,8 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
         // nominal is flown on its own below (bit-identical to run 0).
         opt.onFlight = nullptr;
     }
-    const bool quiet = args.has("quiet");
+    // Under mpirun only rank 0 talks (P progress lines would interleave).
+    const bool quiet = args.has("quiet") || (dist.mode() == EnsembleDistribution::Mode::Mpi && dist.rank() != 0);
     long lastPct = -1;
     opt.progress = [&](long done, long total) {
         const long pct = done * 100 / total;
