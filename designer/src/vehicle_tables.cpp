@@ -175,13 +175,16 @@ simcore::BodyTables buildBodyTables(const Rocket& r, int bottomStage, bool spent
         bt.iyz.push_back(p.inertia(1, 2));
         bt.cg.push_back(p.cg - x0);
     }
-    // Jet damping: mdot (x_nozzle - x_cg)^2, the momentum the exhaust
-    // carries away from a rotating body (mdot by central differences).
+    // Jet damping: mdot (x_nozzle - x_cg)^2, the angular momentum the
+    // exhaust carries away from a rotating body. The propellant burns in
+    // proportion to impulse, so mdot = thrust x propellant mass / total impulse.
     for (std::size_t i = 0; i < grid.size(); ++i) {
         double mdot = 0.0;
-        if (!burning.empty() && grid.size() > 1) {
-            const std::size_t a = i == 0 ? 0 : i - 1, b = std::min(grid.size() - 1, i + 1);
-            mdot = std::max(0.0, -(bt.mass[b] - bt.mass[a]) / (grid[b] - grid[a]));
+        for (const PlacedMotor& m : burning) {
+            const double itot = totalImpulse(*m.curve);
+            if (itot > 0)
+                mdot += thrustAt(*m.curve, grid[i] - m.ignitionDelay) * m.copies
+                        * (m.curve->loadedMass - m.curve->dryMass) / itot;
         }
         bt.jetDamping.push_back(mdot * std::pow(xNozzle - props[i].cg, 2));
     }

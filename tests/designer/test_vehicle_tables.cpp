@@ -1,0 +1,180 @@
+// Vehicle tables from a design: masses and inertia through the burn, thrust,
+// jet damping, aero tables against Mach, recovery, two stages, and the
+// measured drag curve override (RocketPy's Calisto curve).
+#include <QtTest>
+
+#include <cmath>
+
+#include "designer/aero.h"
+#include "designer/design_file.h"
+#include "designer/mass.h"
+#include "designer/motor.h"
+#include "designer/vehicle_tables.h"
+#include "simcore/input_error.h"
+
+using namespace designer;
+
+namespace {
+std::string example(const char* n) { return std::string(ROCKETSIM_RESOURCES_DIR) + "/examples/" + n; }
+} // namespace
+
+class TestVehicleTables : public QObject {
+    Q_OBJECT
+private slots:
+    void singleStageTables()
+    {
+        const Design d = loadDesign(example("example.rsim"));
+        std::vector<std::string> warnings;
+        const simcore::Vehicle v = buildVehicle(d.rocket, {}, &warnings);
+        QCOMPARE(v.stages.size(), std::size_t(1));
+        const simcore::BodyTables& t = v.stages[0].stack;
+        QCOMPARE(t.name, std::string("SingleStage"));
+        QVERIFY(t.time.size() >= 60);
+        const std::size_t n = t.time.size();
+        for (auto* col : {&t.thrust, &t.mass, &t.ixx, &t.iyy, &t.izz, &t.ixy, &t.ixz, &t.iyz, &t.cg, &t.jetDamping})
+            QCOMPARE(col->size(), n);
+        // The K570's 1.033 kg of propellant burns away; the structure stays.
+        QVERIFY(std::fabs((t.mass.front() - t.mass.back()) - (1.685 - 0.652)) < 1e-9);
+        const double structure = structureMass(d.rocket).total.mass;
+        QVERIFY(std::fabs(t.mass.back() - structure - 0.652) < 1e-9);
+        // Mass falls monotonically, CG moves forward as the (aft) motor burns.
+        for (std::size_t i = 1; i < n; ++i) QVERIFY(t.mass[i] <= t.mass[i - 1] + 1e-12);
+        QVERIFY(t.cg.back() < t.cg.front());
+        // Nearly symmetric (only the 0.8 g rail buttons sit off the axis):
+        // ixx ~ iyy, products of inertia tiny but not zero, roll << pitch.
+        QVERIFY(std::fabs(t.ixx[0] - t.iyy[0]) < 1e-4 * t.ixx[0]);
+        QVERIFY(std::fabs(t.ixy[0]) + std::fabs(t.ixz[0]) + std::fabs(t.iyz[0]) < 1e-4 * t.ixx[0]);
+        QVERIFY(std::fabs(t.ixz[0]) > 0);
+        QVERIFY(t.izz[0] < 0.05 * t.ixx[0]);
+        // Thrust matches the curve; the impulse of the table equals the motor's.
+        double impulse = 0;
+        for (std::size_t i = 1; i < n; ++i) impulse += 0.5 * (t.thrust[i] + t.thrust[i - 1]) * (t.time[i] - t.time[i - 1]);
+        QVERIFY(std::fabs(impulse - totalImpulse(std::get<InnerTube>(d.rocket.stages[0].components[1].children[2].data).mount.motor.curve)) < 1e-6 * impulse);
+        // Jet damping mdot (x_nozzle - x_cg)^2 is positive while burning, zero after.
+        QVERIFY(t.jetDamping[n / 2] > 0);
+        QCOMPARE(t.jetDamping.back(), 0.0);
+        // mdot = thrust x propellant / impulse (mass falls with impulse delivered).
+        const double mdot = t.thrust[n / 2] * (1.685 - 0.652) / impulse;
+        QVERIFY(std::fabs(t.jetDamping[n / 2] - mdot * std::pow(1.161 + 0.005 - t.cg[n / 2], 2)) < 1e-9);
+        // Aero tables.
+        QCOMPARE(t.cnAlpha.size(), VehicleTableOptions{}.machs.size());
+        AeroConditions c;
+        c.mach = 0.3;
+        QVERIFY(std::fabs(t.cnAlpha.eval(0.3) - computeAero(d.rocket, c).cna) < 1e-12);
+        QVERIFY(std::fabs(t.cp.eval(0.3) - computeAero(d.rocket, c).cp) < 1e-12);
+        QVERIFY(!t.cdMachPowerOn.empty());
+        QVERIFY(t.cdMachPowerOn.eval(0.3) < t.cdMach.eval(0.3));   // jet fills part of the base
+        QVERIFY(t.cdMach.eval(1.1) > t.cdMach.eval(0.5));          // transonic rise
+        QVERIFY(std::fabs(t.refDiameter - 0.11) < 1e-12);
+        QVERIFY(std::fabs(t.refArea - M_PI * 0.055 * 0.055) < 1e-12);
+        QVERIFY(std::fabs(t.refLength - 1.161) < 1e-12);
+        for (double dmp : t.pitchDamping.y) QVERIFY(dmp <= 0);
+        // One canopy, 3 m at Cd 0.9: CdA 6.36 m^2 as the original's sample.
+        QCOMPARE(t.parachutes.size(), std::size_t(1));
+        QVERIFY(std::fabs(t.parachutes[0].cdA - 6.3617251235193315) < 1e-9);
+        QVERIFY(t.parachutes[0].trigger == simcore::DeployTrigger::Apogee);
+    }
+
+    void ejectionDeployment()
+    {
+        const Design d = loadDesign(example("small_model_rocket.rsim"));
+        const simcore::Vehicle v = buildVehicle(d.rocket);
+        QCOMPARE(v.stages[0].stack.parachutes.size(), std::size_t(1));
+        QVERIFY(v.stages[0].stack.parachutes[0].trigger == simcore::DeployTrigger::BurnoutDelay);
+        QCOMPARE(v.stages[0].stack.parachutes[0].delay, 5.0);
+    }
+
+    void twoStages()
+    {
+        // The small rocket on top of a booster of the same tube and motor.
+        Design d = loadDesign(example("small_model_rocket.rsim"));
+        Stage booster = d.rocket.stages[0];
+        booster.name = "Booster";
+        booster.components.erase(booster.components.begin());   // no nose
+        booster.components[0].children.erase(booster.components[0].children.begin(),
+                                             booster.components[0].children.begin() + 2);   // no chute, cord
+        booster.separationEvent = SeparationEvent::Burnout;
+        for (Component& c : booster.components) assignFreshIds(c, d.rocket);
+        d.rocket.stages[0].ignitionDelay = 0.5;
+        d.rocket.stages.push_back(booster);
+        const simcore::Vehicle v = buildVehicle(d.rocket);
+        QCOMPARE(v.stages.size(), std::size_t(2));
+        const simcore::BodyTables& stack = v.stages[0].stack;
+        const simcore::BodyTables& spent = v.stages[0].spent;
+        const simcore::BodyTables& upper = v.stages[1].stack;
+        QCOMPARE(stack.name, std::string("Booster"));
+        QCOMPARE(upper.name, std::string("Sustainer"));
+        QCOMPARE(v.stages[0].separationTime, -1.0);
+        QCOMPARE(v.stages[0].ignitionDelay, 0.5);
+        // Stack at lift-off = upper stage at ignition + booster at ignition.
+        const double upperLoaded = upper.mass.front();
+        const double boosterLoaded = structureMass(d.rocket, StageSelection{-1, 1}).total.mass + 0.0243;
+        QVERIFY(std::fabs(stack.mass.front() - (upperLoaded + boosterLoaded)) < 1e-9);
+        // Spent booster: its structure with an empty case, CG from its own top.
+        QVERIFY(std::fabs(spent.mass.front() - (boosterLoaded - 0.012)) < 1e-9);
+        QVERIFY(spent.cg.front() > 0 && spent.cg.front() < 0.3);
+        QVERIFY(std::fabs(spent.thrust.front()) < 1e-12);
+        QVERIFY(spent.parachutes.empty());
+        // The stack is longer than the upper stage alone.
+        QVERIFY(stack.refLength > upper.refLength + 0.29);
+    }
+
+    void dragCurveOverride()
+    {
+        const simcore::Table1D cd = readDragCurveCsv(std::string(ROCKETSIM_TEST_DATA_DIR) + "/rocketpy/calisto_drag_curve.csv");
+        QCOMPARE(cd.size(), std::size_t(200));
+        QCOMPARE(cd.x.front(), 0.01);
+        QCOMPARE(cd.y.back(), 0.511890654);
+        Design d = loadDesign(example("example.rsim"));
+        d.rocket.dragOverride.enabled = true;
+        d.rocket.dragOverride.cdPowerOff = cd;
+        d.rocket.dragOverride.source = "calisto_drag_curve.csv";
+        const simcore::BodyTables t = buildVehicle(d.rocket).stages[0].stack;
+        QVERIFY(std::fabs(t.cdMach.eval(0.5) - cd.eval(0.5)) < 1e-12);
+        QVERIFY(std::fabs(t.cdMach.eval(1.2) - cd.eval(1.2)) < 1e-12);
+        QVERIFY(std::fabs(t.cdMachPowerOn.eval(0.5) - cd.eval(0.5)) < 1e-12);   // no power-on curve: same
+        d.rocket.dragOverride.cdPowerOn = simcore::Table1D::constant(0.3);
+        QVERIFY(std::fabs(buildVehicle(d.rocket).stages[0].stack.cdMachPowerOn.eval(0.5) - 0.3) < 1e-12);
+        // The override survives the design file.
+        const Design back = parseDesign(designToXml(d), "mem.rsim");
+        QVERIFY(back.rocket.dragOverride == d.rocket.dragOverride);
+    }
+
+    void badDragCurve()
+    {
+        QTemporaryDir dir;
+        const QString p = dir.filePath("bad.csv");
+        QFile f(p);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("mach,cd\n0.1,0.4\n0.2,abc\n");
+        f.close();
+        try {
+            readDragCurveCsv(p.toStdString());
+            QFAIL("no error");
+        } catch (const simcore::InputError& e) {
+            QCOMPARE(e.line(), 3);
+            QCOMPARE(e.element(), std::string("CD"));
+        }
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write("0.2,0.4\n0.1,0.5\n");
+        f.close();
+        QVERIFY_THROWS_EXCEPTION(simcore::InputError, readDragCurveCsv(p.toStdString()));
+        QVERIFY_THROWS_EXCEPTION(simcore::InputError, readDragCurveCsv("/nonexistent.csv"));
+    }
+
+    void designWithoutMotor()
+    {
+        Design d = loadDesign(example("small_model_rocket.rsim"));
+        auto& mount = std::get<InnerTube>(d.rocket.stages[0].components[1].children[2].data).mount;
+        mount.motor.curve = simcore::MotorCurve{};
+        std::vector<std::string> warnings;
+        const simcore::Vehicle v = buildVehicle(d.rocket, {}, &warnings);
+        QVERIFY(!warnings.empty());
+        QCOMPARE(v.stages[0].stack.thrust.front(), 0.0);
+        Rocket empty;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, buildVehicle(empty));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestVehicleTables)
+#include "test_vehicle_tables.moc"
