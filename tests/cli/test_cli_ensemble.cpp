@@ -133,6 +133,31 @@ private slots:
         QVERIFY(!QFile::exists(mDir.filePath("only.csv")));
     }
 
+    void terminateKeepsFinishedRuns()
+    {
+        // SIGTERM (or Ctrl-C) stops the ensemble; the finished runs are
+        // summarised and the CSV holds exactly them.
+        const QString json = mDir.filePath("cancel.json"), csv = mDir.filePath("cancel.csv");
+        QProcess p;
+        p.start(QStringLiteral(ROCKETSIM_CLI),
+                {"run", kSample, "--runs", "200000", "--threads", "2", "--summary", json, "--csv", csv, "--quiet"});
+        QVERIFY(p.waitForStarted());
+        // Wait until it is flying (the CSV's temporary file grows), then stop it.
+        QTRY_VERIFY_WITH_TIMEOUT(QDir(mDir.path()).entryList({"cancel.csv*"}, QDir::Files | QDir::Hidden).size() > 0, 60000);
+        QTest::qWait(500);
+        p.terminate();
+        QVERIFY(p.waitForFinished(120000));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 1);
+        const Json j = readJson(json);
+        QVERIFY(j.find("cancelled") && j.find("cancelled")->toBool());
+        const double done = num(j, {"completed"});
+        QVERIFY2(done >= 1 && done < 200000, qPrintable(QString::number(done)));
+        const TrackSet ts = readTrajectoryCsv(csv.toStdString());
+        QCOMPARE(double(ts.tracks.size()), done);
+        QCOMPARE(ts.tracks.front().run, 0);
+    }
+
     void uncertaintyFileAndErrors()
     {
         const QString json = mDir.filePath("u.json");
