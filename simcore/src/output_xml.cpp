@@ -5,6 +5,7 @@
 #include <charconv>
 
 #include "crs_xml_util.h"
+#include "simcore/csv.h"
 
 namespace simcore {
 
@@ -299,6 +300,19 @@ TrackSet tracksFromOutput(const SimulationOutput& out, const std::string& mainNa
         }
     }
     return ts;
+}
+
+TrackSet readTrackFile(const std::string& path)
+{
+    const std::string text = readFile(path);
+    std::size_t i = 0;
+    if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF)
+        i = 3;
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r' || text[i] == '\n'))
+        ++i;
+    if (i < text.size() && text[i] == '<')
+        return tracksFromOutput(parseSimulationOutput(text, path));
+    return parseTrajectoryCsv(text, path);
 }
 
 } // namespace simcore

@@ -113,6 +113,14 @@ private slots:
         QVERIFY(ts.tracks[0].points.back().distance > 2 * 2613.0);
     }
 
+    void eitherTrackFile()
+    {
+        const TrackSet a = readTrackFile(kData + "SimulationOutput-sample.xml");
+        const TrackSet b = readTrackFile(kData + "rocket_trajectories.csv");
+        QCOMPARE(a.tracks.size(), std::size_t(3));
+        QCOMPARE(b.tracks.size(), std::size_t(100));
+    }
+
     void writeReadRoundTrip()
     {
         QTemporaryDir dir;

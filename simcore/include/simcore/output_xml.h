@@ -83,6 +83,10 @@ struct SimulationOutput {
 SimulationOutput readSimulationOutput(const std::string& path);
 SimulationOutput parseSimulationOutput(const std::string& xmlText, const std::string& fileName);
 
+/// Read trajectories from either a trajectory CSV or a SimulationOutput.xml
+/// (told apart by content: XML starts with '<'). Throws InputError.
+TrackSet readTrackFile(const std::string& path);
+
 /// Tracks of a read output: run id = Number - 1; stage name = the body's
 /// name, or `mainName` ("SingleStage") for the main body; distance computed.
 TrackSet tracksFromOutput(const SimulationOutput& out, const std::string& mainName = "SingleStage");
