@@ -14,7 +14,7 @@ namespace {
 constexpr std::uint32_t kLocalSig = 0x04034b50;
 constexpr std::uint32_t kCentralSig = 0x02014b50;
 constexpr std::uint32_t kEndSig = 0x06054b50;
-constexpr std::uint64_t kMaxEntrySize = 512u << 20;  // refuse to inflate more than 512 MiB
+constexpr std::uint64_t kMaxEntrySize = 64u << 20;  // refuse to inflate more than 64 MiB (a rocket.ork is ~20 kB)
 
 std::uint16_t le16(const std::string& d, std::size_t at)
 {

@@ -50,7 +50,7 @@ private:
 
 /// Decompress gzip data (one or more members). Throws ArchiveError naming
 /// `name` for truncated or corrupt data. `maxSize` guards against bombs.
-std::string gunzip(std::string_view data, const std::string& name, std::size_t maxSize = 512u << 20);
+std::string gunzip(std::string_view data, const std::string& name, std::size_t maxSize = 64u << 20);
 
 enum class ContainerKind { Zip, Gzip, Plain };
 /// By magic bytes: "PK\3\4" (or an empty "PK\5\6") = ZIP, 1f 8b = gzip.
