@@ -51,8 +51,9 @@ const char* kUsage =
     "                       true keeps metres equal, cube fills a box (as the paper)\n"
     "  --keep-out E,N;E,N;E,N...          a keep-out polygon on the ground (m)\n"
     "  --no-volume --no-legend --no-tracks   leave parts out\n"
-    "  --benchmark FRAMES   time FRAMES interactive frames (camera orbiting) and\n"
-    "                       print the median frame time; --replicate N first makes\n"
+    "  --benchmark FRAMES   time FRAMES frames with the camera orbiting, interactive\n"
+    "                       (as while dragging) and still (as exported); print the\n"
+    "                       median and minimum frame times; --replicate N first makes\n"
     "                       the ensemble N runs by copying runs with offsets\n"
     "Needs an X server for OpenGL (run under xvfb-run -a when headless).\n";
 
@@ -262,13 +263,18 @@ int cmdRender(const Args& argv)
         if (frames < 1) throw UsageError("--benchmark: expected a number of frames >= 1");
         viz::OffscreenView ov(scene, size.w, size.h);
         ov.render();                          // builds the props, first upload
-        std::vector<double> ms;
-        for (long i = 0; i < frames; ++i) ms.push_back(ov.timeFrame(2.0));
-        std::sort(ms.begin(), ms.end());
+        auto measure = [&](bool interactive) {
+            std::vector<double> ms;
+            for (long i = 0; i < frames; ++i) ms.push_back(ov.timeFrame(2.0, interactive));
+            std::sort(ms.begin(), ms.end());
+            return ms;
+        };
+        const auto inter = measure(true), still = measure(false);
         std::printf("{\"trajectories_in_ensemble\": %d, \"trajectories_drawn\": %zu, \"sigma_triangles\": %ld, "
-                    "\"size\": \"%dx%d\", \"frames\": %ld, \"median_ms\": %.2f, \"min_ms\": %.2f, \"max_ms\": %.2f}\n",
+                    "\"size\": \"%dx%d\", \"frames\": %ld, \"interactive_median_ms\": %.2f, \"interactive_min_ms\": %.2f, "
+                    "\"still_median_ms\": %.2f, \"still_min_ms\": %.2f}\n",
                     scene.trackCount(), scene.shownRuns().size(), scene.sigmaSurfaceTriangles(), size.w, size.h, frames,
-                    ms[ms.size() / 2], ms.front(), ms.back());
+                    inter[inter.size() / 2], inter.front(), still[still.size() / 2], still.front());
         if (png.empty()) return 0;
     }
 

@@ -92,16 +92,20 @@ QImage OffscreenView::render(std::optional<ViewPreset> view)
     return out;
 }
 
-double OffscreenView::timeFrame(double azimuthStepDeg)
+double OffscreenView::timeFrame(double azimuthStepDeg, bool interactive)
 {
     vtkCamera* cam = d->renderer->GetActiveCamera();
     cam->Azimuth(azimuthStepDeg);
+    setInteractiveQuality(d->renderer, interactive);
+    d->props.adjustToCamera(cam);
+    d->renderer->ResetCameraClippingRange();
     const auto t0 = std::chrono::steady_clock::now();
     d->window->Render();
     // Render() returns once the commands are queued: wait for the GPU
     // (here llvmpipe) to finish, as a swap would.
     d->window->WaitForCompletion();
     const auto t1 = std::chrono::steady_clock::now();
+    setInteractiveQuality(d->renderer, false);
     return std::chrono::duration<double, std::milli>(t1 - t0).count();
 }
 

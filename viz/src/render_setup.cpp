@@ -15,3 +15,15 @@ void configureRenderer(vtkRenderer* ren, vtkRenderWindow* win)
 }
 
 } // namespace viz
+
+namespace viz {
+
+void setInteractiveQuality(vtkRenderer* ren, bool interactive)
+{
+    // Depth peeling costs about half of a frame on llvmpipe; while the
+    // camera moves, plain blending (the surface drawn after the opaque
+    // lines) looks nearly the same.
+    ren->SetUseDepthPeeling(interactive ? 0 : 1);
+}
+
+} // namespace viz

@@ -10,4 +10,7 @@ namespace viz {
 /// the trajectories inside them, whatever the draw order).
 void configureRenderer(vtkRenderer* ren, vtkRenderWindow* win);
 
+/// Interactive frames (camera moving) skip depth peeling; still frames use it.
+void setInteractiveQuality(vtkRenderer* ren, bool interactive);
+
 } // namespace viz

@@ -137,6 +137,8 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* pd, const QColor& c, double widt
     return actor;
 }
 
+constexpr size_t kMaxDrawnPoints = 160;
+
 // Tracks as one poly data: a line cell per track with cell data "run" (for
 // picking) and per-point colours.
 vtkSmartPointer<vtkPolyData> tracksPolyData(const std::vector<simcore::Track>& tracks, ColorMode mode, double lo, double hi)
@@ -150,10 +152,22 @@ vtkSmartPointer<vtkPolyData> tracksPolyData(const std::vector<simcore::Track>& t
     colours->SetName("colour");
     colours->SetNumberOfComponents(3);
     auto lut = makeLut(lo, hi);
+    std::vector<const simcore::TrackPoint*> keep;
     for (const auto& t : tracks) {
         if (t.points.size() < 2) continue;
-        lines->InsertNextCell(static_cast<vtkIdType>(t.points.size()));
-        for (const auto& q : t.points) {
+        // Drawing needs no more than ~kMaxDrawnPoints per track (a few
+        // pixels apart at any figure size); phase changes and both ends are
+        // always kept, so colours switch where the phase does.
+        keep.clear();
+        const size_t n = t.points.size();
+        const size_t step = std::max<size_t>(1, (n + kMaxDrawnPoints - 1) / kMaxDrawnPoints);
+        for (size_t i = 0; i < n; ++i)
+            if (i % step == 0 || i + 1 == n || t.points[i].phase != t.points[i - (i > 0)].phase
+                || (i + 1 < n && t.points[i + 1].phase != t.points[i].phase))
+                keep.push_back(&t.points[i]);
+        lines->InsertNextCell(static_cast<vtkIdType>(keep.size()));
+        for (const simcore::TrackPoint* qp : keep) {
+            const simcore::TrackPoint& q = *qp;
             lines->InsertCellPoint(points->InsertNextPoint(q.east, q.north, q.altitude));
             unsigned char rgb[3];
             QColor c;

@@ -189,6 +189,7 @@ void ViewWidget::mousePressEvent(QMouseEvent* e)
     mPressPos = mLastPos = e->position().toPoint();
     mButton = e->button();
     mDragged = false;
+    setInteractiveQuality(d->renderer, true);
 }
 
 void ViewWidget::mouseMoveEvent(QMouseEvent* e)
@@ -222,6 +223,9 @@ void ViewWidget::mouseReleaseEvent(QMouseEvent* e)
         }
     }
     mButton = Qt::NoButton;
+    // The still frame after the drag: full quality.
+    setInteractiveQuality(d->renderer, false);
+    update();
 }
 
 void ViewWidget::wheelEvent(QWheelEvent* e)

@@ -26,9 +26,11 @@ public:
     /// its own camera fitted to that preset; without, the scene's shared
     /// camera (what an interactive view shows).
     QImage render(std::optional<ViewPreset> view = std::nullopt);
-    /// Render once more with the current props and camera and return the
-    /// wall time of the frame in milliseconds (for the frame-time benchmark).
-    double timeFrame(double azimuthStepDeg = 2.0);
+    /// Turn the camera by `azimuthStepDeg`, render once more and return the
+    /// wall time of the frame in milliseconds (the frame-time benchmark).
+    /// `interactive` renders as the widget does while the camera moves
+    /// (no depth peeling); otherwise as a still frame / export.
+    double timeFrame(double azimuthStepDeg = 2.0, bool interactive = true);
     /// Run under display pixel (x, y), origin top left, of the last render; -1 if none.
     int pickRun(int x, int y);
 
