@@ -208,7 +208,9 @@ int cmdRun(const Args& args)
         if (xmlPath) {
             simcore::OutputXmlOptions opt;
             opt.longForm = !in.shortData;
-            opt.function = in.function.empty() ? "OneStageFlight" : in.function;
+            opt.function = !in.function.empty()            ? in.function
+                           : in.sc.vehicle.stages.size() > 1 ? "TwoStageFlight"
+                                                              : "OneStageFlight";
             opt.siteEast = in.sc.site.east;
             opt.siteNorth = in.sc.site.north;
             xml = std::make_unique<simcore::SimulationOutputWriter>(*xmlPath, opt);
