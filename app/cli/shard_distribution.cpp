@@ -327,8 +327,8 @@ EnsembleDistribution EnsembleDistribution::fromArgs(const ParsedArgs& args, long
         if (d.mOutShard.empty())
             throw UsageError("--out-shard needs a file name");
         if (spec.count > runs)
-            throw UsageError("--shard " + std::to_string(spec.index) + "/" + std::to_string(spec.count) + ": more shards than runs (" +
-                             std::to_string(runs) + ")");
+            throw UsageError("--shard " + std::to_string(spec.index) + "/" + std::to_string(spec.count) +
+                             ": more shards than runs (" + std::to_string(runs) + ")");
     } else if (launchedByMpi()) {
 #if !defined(ROCKETSIM_HAVE_MPI)
         // P copies of the whole ensemble writing the same files would be

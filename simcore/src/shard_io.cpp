@@ -128,7 +128,8 @@ std::uint32_t ByteReader::u32()
     need(4, "u32");
     std::uint32_t v = 0;
     for (int i = 0; i < 4; ++i)
-        v |= static_cast<std::uint32_t>(static_cast<unsigned char>(mData[mPos + static_cast<std::size_t>(i)])) << (8 * i);
+        v |= static_cast<std::uint32_t>(static_cast<unsigned char>(mData[mPos + static_cast<std::size_t>(i)]))
+             << (8 * i);
     mPos += 4;
     return v;
 }

@@ -116,8 +116,7 @@ std::string stableSummary(const QString& path)
     const QString text = QString::fromUtf8(f.readAll());
     QStringList kept;
     static const QRegularExpression volatileKey(
-        QStringLiteral("\"(wall_s|runs_per_s|wallSeconds|wall_seconds|elapsedSeconds|seconds|runsPerSecond|threads|peakRssBytes|"
-                       "peakRss|timeStamp|date|time_s|wallTime)\"\\s*:"));
+        QStringLiteral("^\\s*\"(threads|wall_s|runs_per_s)\"\\s*:"));
     for (const QString& line : text.split(QLatin1Char('\n')))
         if (!volatileKey.match(line).hasMatch())
             kept << line;
