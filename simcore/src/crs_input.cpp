@@ -205,7 +205,8 @@ SimulationInput parseSimulationInput(const std::string& xmlText, const std::stri
     const XMLElement* itEl = child(ss, "NumberOfIterations", file);
     in.iterations = integer(itEl, file);
     if (in.iterations < (isMonteCarlo(in.function) ? 1 : 0))
-        fail(itEl, file, "must be at least 1 for a Monte Carlo function");
+        fail(itEl, file, isMonteCarlo(in.function) ? "must be at least 1 for a Monte Carlo function"
+                                                   : "must not be negative");
     const XMLElement* mtEl = child(ss, "MaxTimeSpan", file);
     in.sc.settings.maxTime = number(mtEl, file);
     if (!(in.sc.settings.maxTime > 0.0))
