@@ -103,6 +103,7 @@ struct SeparationRecord {
 struct PendingAuto {
     ComponentId id = 0;
     bool fore = false, aft = false, radius = false;
+    int line = 0;
 };
 
 class Importer {
@@ -123,6 +124,7 @@ private:
     struct StageOverride { int stage = 0; double mass = 0.0; int line = 0; };
     std::vector<StageOverride> mStageOverrides;
     std::map<std::string, int> mFinishCount;   // finish name -> external components using it
+    std::map<std::string, int> mFinishLine;    // finish name -> line of its first use
     int mCurrentStage = 0;
 
     // ---- messages
@@ -308,7 +310,10 @@ void Importer::readCommon(const XMLElement* e, Component& c, const std::set<std:
     if (const XMLElement* f = child(e, "finish")) {
         const std::string fn = lower(trim(f->GetText()));
         if (finishRoughness(fn) < 0.0) warn(e, f, "unknown finish '" + fn + "'");
-        else ++mFinishCount[fn];
+        else {
+            ++mFinishCount[fn];
+            mFinishLine.emplace(fn, f->GetLineNum());
+        }
     }
     // Every property OpenRocket wrote that we neither use nor know to be
     // cosmetic is reported.
@@ -480,6 +485,7 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
     c.placement = readPlacement(e, c.placement.method);
     PendingAuto pend;
     pend.id = c.id;
+    pend.line = e->GetLineNum();
 
     auto length = [&](double def) { return num(e, "length", def); };
     switch (kind) {
@@ -849,6 +855,7 @@ bool Importer::readPod(const XMLElement* e, Component& c, ComponentKind parentKi
     }
     const std::size_t mounts = mMounts.size(), deps = mDeployments.size(), pend = mPending.size();
     const auto finishes = mFinishCount;
+    const auto finishLines = mFinishLine;
     Rocket pod;
     pod.stages.emplace_back();
     int motors = 0;
@@ -863,6 +870,7 @@ bool Importer::readPod(const XMLElement* e, Component& c, ComponentKind parentKi
     mDeployments.resize(deps);
     mPending.resize(pend);
     mFinishCount = finishes;
+    mFinishLine = finishLines;
     const std::string name = text(e, "name");
     if (pod.stages[0].components.empty()) {
         warn(e, nullptr, "empty pod set: not imported");
@@ -1003,7 +1011,7 @@ void Importer::resolveAutoRadii()
                 }
     for (const auto& [id, p] : pending) {
         const Component* c = findComponent(mOut.design, id);
-        mOut.warnings.push_back(mFile + ": '" + (c ? c->name : std::string("?")) +
+        mOut.warnings.push_back(mFile + ":" + std::to_string(p.line) + ": '" + (c ? c->name : std::string("?")) +
                                 "': automatic radius without a neighbour to take it from: the default is used");
     }
 }
@@ -1061,7 +1069,10 @@ void Importer::applyFinish()
     if (mFinishCount.size() > 1) {
         std::string list;
         for (const auto& [f, n] : mFinishCount) list += (list.empty() ? "" : ", ") + f + " (" + std::to_string(n) + ")";
-        mOut.warnings.push_back(mFile + ": components have different finishes [" + list +
+        int line = 0;   // the first use of a finish other than the chosen one
+        for (const auto& [f, l] : mFinishLine)
+            if (f != best->first && (line == 0 || l < line)) line = l;
+        mOut.warnings.push_back(mFile + ":" + std::to_string(line) + ": components have different finishes [" + list +
                                 "]; one roughness for the whole rocket is supported: '" + best->first + "' (" +
                                 fmt(mOut.design.surfaceRoughness * 1e6) + " um) used");
     }

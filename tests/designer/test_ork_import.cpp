@@ -143,9 +143,8 @@ private slots:
             QVERIFY(!s.wind.empty());
         }
         // every warning names the file and a line
-        for (const auto& w : imp.warnings) {
-            QVERIFY2(w.rfind(orkPath(file.toStdString()) + ":", 0) == 0, w.c_str());
-        }
+        const QRegularExpression located("^" + QRegularExpression::escape(orkPath(file.toStdString()).c_str()) + ":[1-9][0-9]*: ");
+        for (const auto& w : imp.warnings) QVERIFY2(located.match(QString::fromStdString(w)).hasMatch(), w.c_str());
         int motors = 0, resolved = 0;
         for (const auto& c : imp.configurations)
             for (const auto& m : c.motors) { ++motors; resolved += m.resolved ? 1 : 0; }
