@@ -1,7 +1,12 @@
 // Loading any supported input of 'run' into a SimulationCase.
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
+#include <filesystem>
 #include <stdexcept>
+#include <vector>
+
+#include <unistd.h>
 #include <string>
 
 #include "run_context.h"
@@ -11,6 +16,7 @@
 #endif
 #include "simcore/crs_io.h"
 #include "simcore/input_error.h"
+#include "simcore/uncertainty.h"
 
 namespace cli {
 
@@ -52,6 +58,22 @@ LoadedInput loadInput(const std::string& path, int simulation)
             in.sc = d.simulationCase(scenario, &in.warnings);
         } catch (const std::invalid_argument& e) {
             throw simcore::InputError(path, 0, "Rocket", e.what());
+        }
+        // The design's own uncertainty (with the scenario's overrides) reaches
+        // the Monte Carlo branch as an uncertainty file of this process,
+        // removed at exit; --uncertainty still takes precedence.
+        if (d.hasUncertainty || scenario >= 0) {
+            struct TempFiles {
+                std::vector<std::string> paths;
+                ~TempFiles() { for (const std::string& p : paths) std::remove(p.c_str()); }
+            };
+            static TempFiles temps;
+            const std::string tmp = (std::filesystem::temp_directory_path() /
+                                     ("rocketsim-" + std::to_string(::getpid()) + "-design-uncertainty-" +
+                                      std::to_string(temps.paths.size()) + ".xml")).string();
+            simcore::writeUncertaintyFile(d.uncertaintyFor(scenario), tmp);
+            temps.paths.push_back(tmp);
+            in.uncertaintyPath = tmp;
         }
         return in;
     }
