@@ -340,6 +340,22 @@ private slots:
         QVERIFY(std::abs(back.sc.atmosphere.temperature[50] - 255.65) < 1e-9);
     }
 
+    void windAndAtmosphereOnDifferentAltitudes()
+    {
+        // intab4 has one altitude column: both tables are resampled on the union.
+        SimulationInput in = makeTwoStage();
+        in.sc.wind.altitude = {0.0, 500.0, 5000.0};
+        in.sc.wind.east = {0.0, 5.0, 10.0};
+        std::vector<std::string> warnings;
+        const SimulationInput back = parseSimulationInput(formatSimulationInput(in, &warnings), "u.xml");
+        QCOMPARE(warnings.size(), std::size_t(1));
+        QCOMPARE(back.sc.wind.altitude, (std::vector<double>{0.0, 500.0, 1000.0, 5000.0}));
+        QCOMPARE(back.sc.wind.east[1], 5.0);
+        QCOMPARE(back.sc.wind.east[2], 5.0 + 5.0 * 500.0 / 4500.0);   // interpolated wind at 1000 m
+        QCOMPARE(back.sc.atmosphere.density[1], 1.225 + (1.112 - 1.225) * 0.5); // interpolated density at 500 m
+        QCOMPARE(back.sc.atmosphere.temperature[3], 255.65);
+    }
+
     void motorFiles()
     {
         const QStringList files = QDir(QString::fromStdString(kData + "Motors")).entryList({"*.xml"});
