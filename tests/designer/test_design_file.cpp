@@ -236,6 +236,25 @@ private slots:
         if (threw) QCOMPARE(readAll(p), before);   // (root may write anyway: then nothing to check)
     }
 
+    void exportAsOriginalSimulationInput()
+    {
+        const Design d = loadDesign(example("example.rsim"));
+        std::vector<std::string> warnings;
+        const simcore::SimulationInput si = toSimulationInput(d, true, 50, -1, &warnings);
+        QVERIFY(si.function == simcore::CrsFunction::OneStageMonte);
+        QCOMPARE(si.iterations, 50L);
+        const std::string xml = simcore::formatSimulationInput(si, &warnings);
+        const simcore::SimulationInput back = simcore::parseSimulationInput(xml, "export.xml");
+        const simcore::BodyTables& a = si.sc.vehicle.stages[0].stack;
+        const simcore::BodyTables& b = back.sc.vehicle.stages[0].stack;
+        QCOMPARE(b.mass, a.mass);
+        QCOMPARE(b.time, a.time);
+        QCOMPARE(b.cg, a.cg);
+        QCOMPARE(b.parachutes.size(), std::size_t(1));
+        QVERIFY(std::fabs(b.parachutes[0].cdA - a.parachutes[0].cdA) < 1e-12);
+        QVERIFY(!warnings.empty());   // Mach-dependent CN/CP and drag are approximated, and said so
+    }
+
     void simulationCaseFromDesign()
     {
         const Design d = loadDesign(example("example.rsim"));
