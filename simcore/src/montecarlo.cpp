@@ -206,13 +206,17 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
                     r.failureReason = fr.failureReason;
                     r.summary = fr.summary;
                     r.events = fr.events;
-                    r.inputs = in;
-                    // The wind offset vectors are the bulk of a record; the
-                    // scalar draws say what the run was.
-                    r.inputs.dispersion.windOffsetAltitude.clear();
-                    r.inputs.dispersion.windOffsetAltitude.shrink_to_fit();
-                    r.inputs.dispersion.windOffsetEast = {};
-                    r.inputs.dispersion.windOffsetNorth = {};
+                    // The wind offset vectors are the bulk of a record (3 x 121
+                    // doubles); the scalar draws say what the run was. Copy
+                    // without them (assigning {} would keep their capacity).
+                    {
+                        Dispersion d = in.dispersion;
+                        std::vector<double>().swap(d.windOffsetAltitude);
+                        std::vector<double>().swap(d.windOffsetEast);
+                        std::vector<double>().swap(d.windOffsetNorth);
+                        r.inputs = in;
+                        r.inputs.dispersion = std::move(d);
+                    }
                     if (opt.keepTracks && fr.status == FlightStatus::Ok) {
                         for (const BodyResult& b : fr.bodies) {
                             Track t = compactTrack(b, static_cast<int>(i), opt.pointsPerPhase);
