@@ -61,7 +61,9 @@ public:
                            double diameter = 0.0, double length = 0.0) const;
 
     /// Directory used by standard(): $ROCKETSIM_MOTOR_DIR, else
-    /// $ROCKETSIM_RESOURCES_DIR/motors, else the compiled-in resources/motors.
+    /// $ROCKETSIM_RESOURCES_DIR/motors, else the compiled-in resources/motors
+    /// if it exists, else resources/motors, ../resources/motors or
+    /// ../share/rocketsim/motors beside the executable.
     static std::string defaultDirectory();
     /// The database of defaultDirectory(), loaded once (thread-safe).
     static const MotorDatabase& standard();
