@@ -299,8 +299,10 @@ void Importer::readCommon(const XMLElement* e, Component& c, const std::set<std:
         c.massOverride.overrideCg = true;
         c.massOverride.cg = num(e, "overridecg", 0.0, false);
     }
-    const bool subMass = boolean(e, "overridesubcomponentsmass", false);
-    const bool subCg = boolean(e, "overridesubcomponentscg", false);
+    // before 22.02 a single <overridesubcomponents> covered mass and CG
+    const bool legacySub = boolean(e, "overridesubcomponents", false);
+    const bool subMass = boolean(e, "overridesubcomponentsmass", legacySub);
+    const bool subCg = boolean(e, "overridesubcomponentscg", legacySub);
     c.massOverride.includesChildren = (c.massOverride.overrideMass && subMass) || (c.massOverride.overrideCg && subCg);
     if (c.massOverride.overrideMass && c.massOverride.overrideCg && subMass != subCg)
         warn(e, child(e, "overridesubcomponentscg"),
@@ -320,7 +322,7 @@ void Importer::readCommon(const XMLElement* e, Component& c, const std::set<std:
     static const std::set<std::string> common = {
         "name", "id", "comment", "appearance", "insideappearance", "preset", "axialoffset", "position", "material",
         "finish", "overridemass", "overridecg", "overridecd", "overridesubcomponentsmass", "overridesubcomponentscg",
-        "overridesubcomponentscd", "subcomponents", "locked", "radialdirection"};
+        "overridesubcomponentscd", "overridesubcomponents", "subcomponents", "locked", "radialdirection"};
     for (const XMLElement* p = e->FirstChildElement(); p; p = p->NextSiblingElement()) {
         const std::string tag = p->Name();
         if (common.count(tag) || handled.count(tag)) continue;

@@ -518,6 +518,14 @@ private slots:
         QVERIFY(tube.massOverride.overrideMass);
         QCOMPARE(tube.massOverride.mass, 0.05);
         QVERIFY(!tube.massOverride.includesChildren);
+        // the pre-22.02 tag covers mass and CG of the subcomponents
+        std::string old = kMinimal;
+        old.replace(old.find(at), at.size(), at + "<overridemass>0.05</overridemass><overridecg>0.1</overridecg>"
+                                                 "<overridesubcomponents>true</overridesubcomponents>");
+        const OrkImport legacy = importOrkData(old, "old.ork", &mDb);
+        const MassOverride& o = legacy.design.stages[0].components[1].massOverride;
+        QVERIFY(o.overrideMass && o.overrideCg && o.includesChildren);
+        QCOMPARE(o.cg, 0.1);
     }
 
     void multiLevelWind()
