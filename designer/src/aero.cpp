@@ -196,7 +196,7 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
     const double re = cond.reynolds > 0 ? cond.reynolds
                                         : std::max(0.05, mach) * kSoundSpeed * length / kKinViscosity;
     out.reynolds = re;
-    const double cf = skinFriction(re, mach, r.surfaceRoughness, length);
+    const double cfRocket = skinFriction(re, mach, r.surfaceRoughness, length);
     // OpenRocket's fineness for the body form factor is length / max RADIUS.
     const double fineness = length / rmax;
     const double bodyForm = 1.0 + 1.0 / (2.0 * fineness);
@@ -208,6 +208,8 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
     for (const PlacedComponent& p : all) {
         if (!sel.includes(p.stage, nStages)) continue;
         const Component& c = *p.component;
+        // A component with its own finish gets its own roughness limit.
+        const double cf = c.surfaceRoughness >= 0 ? skinFriction(re, mach, c.surfaceRoughness, length) : cfRocket;
         ComponentAero ca;
         ca.id = c.id;
         ca.name = c.name;

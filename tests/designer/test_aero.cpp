@@ -162,6 +162,22 @@ private slots:
         QVERIFY(std::fabs(computeAero(r, c).cdBase - 0.125) < 1e-9);
     }
 
+    void perComponentRoughness()
+    {
+        Rocket r = simpleRocket();
+        AeroConditions c;
+        c.mach = 0.3;
+        const AeroResult smooth = computeAero(r, c);
+        // A rough (500 um) fin set: its friction follows 0.032 (Rs/L)^0.2, the body's does not change.
+        r.stages[0].components[1].children[0].surfaceRoughness = 500e-6;
+        const AeroResult rough = computeAero(r, c);
+        QCOMPARE(rough.components[1].cdFriction, smooth.components[1].cdFriction);
+        const double ratio = rough.components[2].cdFriction / smooth.components[2].cdFriction;
+        const double re = 0.3 * 340.294 * 0.6 / 1.4607e-5;
+        QVERIFY(std::fabs(ratio - skinFriction(re, 0.3, 500e-6, 0.6) / skinFriction(re, 0.3, 60e-6, 0.6)) < 1e-9);
+        QVERIFY(ratio > 1.4);
+    }
+
     void dragOverride()
     {
         Rocket r = simpleRocket();

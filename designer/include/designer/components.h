@@ -307,6 +307,9 @@ struct Component {
     Placement placement;
     Material material;                ///< Bulk for solids, Surface for Parachute/Streamer, Line for ShockCord
     MassOverride massOverride;
+    /// Surface roughness of this component's finish, m (OpenRocket's per-
+    /// component finish); < 0 = the rocket's surfaceRoughness.
+    double surfaceRoughness = -1.0;
     std::string comment;
     ComponentData data;
     std::vector<Component> children;
