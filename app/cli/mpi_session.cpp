@@ -21,6 +21,20 @@ bool launchedByMpi()
     return false;
 }
 
+std::size_t MpiSession::chunkBytes()
+{
+    // Each message at most this many bytes, far below MPI's int count limit.
+    static const std::size_t bytes = [] {
+        if (const char* v = std::getenv("ROCKETSIM_MPI_CHUNK_BYTES"); v && *v) {
+            const long long n = std::atoll(v);
+            if (n >= 1 && n <= (1LL << 30))
+                return static_cast<std::size_t>(n);
+        }
+        return std::size_t(16) << 20;
+    }();
+    return bytes;
+}
+
 MpiSession& MpiSession::instance()
 {
     static MpiSession session;
@@ -67,7 +81,6 @@ void MpiSession::finalize()
 #if defined(ROCKETSIM_HAVE_MPI)
 namespace {
 // Each message is at most this many bytes, far below MPI's int count limit.
-constexpr std::size_t kChunk = 16u << 20;
 
 void check(int rc, const char* what, int peer)
 {
@@ -91,8 +104,9 @@ void MpiSession::send(int dest, int tag, std::string_view data)
     // keeps messages between two ranks with one tag in order.
     std::uint64_t n = data.size();
     check(MPI_Send(&n, 1, MPI_UINT64_T, dest, tag, MPI_COMM_WORLD), "MPI_Send", dest);
-    for (std::size_t off = 0; off < data.size(); off += kChunk) {
-        const std::size_t len = std::min(kChunk, data.size() - off);
+    const std::size_t chunk = chunkBytes();
+    for (std::size_t off = 0; off < data.size(); off += chunk) {
+        const std::size_t len = std::min(chunk, data.size() - off);
         check(MPI_Send(data.data() + off, static_cast<int>(len), MPI_BYTE, dest, tag, MPI_COMM_WORLD), "MPI_Send",
               dest);
     }
@@ -112,11 +126,20 @@ std::string MpiSession::receive(int source, int tag)
     std::uint64_t n = 0;
     check(MPI_Recv(&n, 1, MPI_UINT64_T, source, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv", source);
     std::string data(static_cast<std::size_t>(n), '\0');
-    for (std::size_t off = 0; off < data.size(); off += kChunk) {
-        const std::size_t len = std::min<std::size_t>(kChunk, data.size() - off);
-        check(MPI_Recv(data.data() + off, static_cast<int>(len), MPI_BYTE, source, tag, MPI_COMM_WORLD,
-                       MPI_STATUS_IGNORE),
+    // Accept whatever chunk size the sender used: each receive may take up
+    // to the rest of the blob (capped at 1 GiB, the largest chunk a sender
+    // uses) and MPI says how much came.
+    for (std::size_t off = 0; off < data.size();) {
+        const std::size_t room = std::min<std::size_t>(data.size() - off, std::size_t(1) << 30);
+        MPI_Status status;
+        check(MPI_Recv(data.data() + off, static_cast<int>(room), MPI_BYTE, source, tag, MPI_COMM_WORLD, &status),
               "MPI_Recv", source);
+        int got = 0;
+        MPI_Get_count(&status, MPI_BYTE, &got);
+        if (got <= 0)
+            throw std::runtime_error("MPI_Recv (peer rank " + std::to_string(source) + "): empty chunk inside a " +
+                                     std::to_string(n) + "-byte message");
+        off += static_cast<std::size_t>(got);
     }
     return data;
 #else

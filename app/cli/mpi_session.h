@@ -26,11 +26,15 @@ public:
     int size() const { return mSize; }
 
     /// Send / receive one blob of any size (chunked; blocking). Tags < 1000.
+    /// Chunks are 16 MiB, or ROCKETSIM_MPI_CHUNK_BYTES (for tests of the
+    /// chunking); the receiver takes any chunk size.
     void send(int dest, int tag, std::string_view data);
     std::string receive(int source, int tag);
     void barrier();
     /// MPI_Abort the whole job (after a message has been printed).
     [[noreturn]] void abort(int code);
+    /// The chunk size in bytes (see send()).
+    static std::size_t chunkBytes();
     /// At exit, MPI_Abort(code) instead of MPI_Finalize (rank 0 failed: the
     /// other ranks must not wait for it).
     void abortAtExit(int code) { mAbortCode = code; }

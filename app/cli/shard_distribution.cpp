@@ -27,7 +27,6 @@ namespace {
 constexpr int kTagResult = 11;
 constexpr int kTagCsv = 12;
 constexpr int kTagXml = 13;
-constexpr std::size_t kStreamChunk = 4u << 20;
 
 std::string partDirectory()
 {
@@ -595,7 +594,9 @@ bool EnsembleDistribution::finishMpi(simcore::EnsembleResult& result, const Ense
             return false;
         }
         auto stream = [&](const simcore::FileRange& range, int tag) {
-            simcore::streamFileRange(range, [&](std::string_view c) { mpi.send(0, tag, c); }, kStreamChunk);
+            // Chunks of a quarter of a message: each is sent in one piece.
+            simcore::streamFileRange(range, [&](std::string_view c) { mpi.send(0, tag, c); },
+                                     std::max<std::size_t>(1, MpiSession::chunkBytes() / 4));
             mpi.send(0, tag, std::string_view());
         };
         try {

@@ -152,13 +152,22 @@ void TestCliMpi::ranksGiveThePlainRunsFiles_data()
     QTest::newRow("2 ranks, 1 thread") << 2 << 1;
     QTest::newRow("3 ranks, 1 thread") << 3 << 1;
     QTest::newRow("3 ranks, 2 threads") << 3 << 2;
+    // Messages cut into 1000-byte chunks: records and rows cross chunk
+    // boundaries everywhere.
+    QTest::newRow("2 ranks, tiny MPI chunks") << 2 << -1;
 }
 
 void TestCliMpi::ranksGiveThePlainRunsFiles()
 {
     QFETCH(int, ranks);
     QFETCH(int, threads);
-    const QString tag = QStringLiteral("np%1t%2").arg(ranks).arg(threads);
+    QProcessEnvironment env = cleanEnv();
+    QString tag = QStringLiteral("np%1t%2").arg(ranks).arg(threads);
+    if (threads < 0) {
+        threads = 1;
+        env.insert(QStringLiteral("ROCKETSIM_MPI_CHUNK_BYTES"), QStringLiteral("1000"));
+        tag = QStringLiteral("np%1chunks").arg(ranks);
+    }
     const QString csv = mDir.filePath(tag + ".csv"), xml = mDir.filePath(tag + ".xml"),
                   json = mDir.filePath(tag + ".json");
     const Proc p = runProgram(mMpirun,
@@ -166,7 +175,7 @@ void TestCliMpi::ranksGiveThePlainRunsFiles()
                                   QStringList{QStringLiteral("--threads"), QString::number(threads),
                                               QStringLiteral("--csv"), csv, QStringLiteral("--xml"), xml,
                                               QStringLiteral("--summary"), json},
-                              cleanEnv());
+                              env);
     QVERIFY2(p.code == 0, qPrintable(p.err));
     QVERIFY2(readAll(csv) == readAll(mDir.filePath("plain.csv")), qPrintable(tag + QStringLiteral(": CSV differs")));
     QVERIFY2(xmlRuns(xml) == xmlRuns(mDir.filePath("plain.xml")), qPrintable(tag + QStringLiteral(": XML differs")));
