@@ -249,6 +249,47 @@ private slots:
         QVERIFY(!QFile::exists(csv));
     }
 
+    void twoStageFlight()
+    {
+        // The sample's tables as whole rocket, upper stage and (motorless)
+        // spent booster: both bodies are flown to the ground and written.
+        QTemporaryDir dir;
+        QByteArray text = readAll(kSample);
+        const int b = text.indexOf("<INTAB_TR>") + 10, e = text.indexOf("</INTAB_TR>");
+        const QByteArray set = text.mid(b, e - b);
+        QByteArray booster = set;
+        const int t0 = booster.indexOf("<Thrust>") + 8, t1 = booster.indexOf("</Thrust>");
+        booster.replace(t0, t1 - t0, "0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0;");
+        text.replace("<Function>OneStageMonte", "<Function>TwoStageFlight");
+        text.replace("<StageTransition/>",
+                     "<StageTransition><SeparationTime>4.0</SeparationTime><IgnitionDelay>0.5</IgnitionDelay></StageTransition>");
+        text.replace("</INTAB_TR>", "</INTAB_TR><INTAB_US>" + set + "</INTAB_US><INTAB_BS>" + booster + "</INTAB_BS>");
+        const QString input = dir.filePath("two.xml");
+        QFile f(input);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(text);
+        f.close();
+        const QString csv = dir.filePath("t.csv"), xml = dir.filePath("t.xml"), json = dir.filePath("t.json");
+        const Result r = runCli({input, "--csv", csv, "--xml", xml, "--summary", json});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject n = QJsonDocument::fromJson(readAll(json)).object()["nominal"].toObject();
+        QCOMPARE(n["bodies"].toArray().size(), 2);
+        QVERIFY(n["apogee_m"].toDouble() > 2613.0); // the upper stage re-ignites
+        const simcore::TrackSet ts = simcore::readTrajectoryCsv(csv.toStdString());
+        std::set<std::string> stages;
+        for (const auto& t : ts.tracks) {
+            QCOMPARE(t.run, 0);
+            stages.insert(t.stage);
+            QVERIFY(std::abs(t.points.back().altitude) < 5.0); // each body lands
+        }
+        QCOMPARE(stages, (std::set<std::string>{"UpperStage", "Booster"}));
+        const simcore::SimulationOutput out = simcore::readSimulationOutput(xml.toStdString());
+        QCOMPARE(out.function, std::string("TwoStageFlight"));
+        QCOMPARE(out.runs[0].bodies.size(), std::size_t(2));
+        QCOMPARE(out.runs[0].bodies[1].name, std::string("Booster"));
+        QCOMPARE(out.runs[0].bodies[0].events.front(), 4.0); // separation first
+    }
+
     void ensembleFromTheInputsFunction()
     {
         // Without --runs the sample's OneStageMonte x 3 applies: runs 0..2.
