@@ -204,6 +204,10 @@ TrackSet parseTrajectoryCsv(std::string_view text, const std::string& file)
                 while (e > b && e[-1] == ' ')
                     --e;
                 if (r == Stage) {
+                    if (e - b >= 2 && *b == '"' && e[-1] == '"') { // quoted by a spreadsheet or pandas
+                        ++b;
+                        --e;
+                    }
                     stage = std::string_view(b, static_cast<std::size_t>(e - b));
                     if (stage.empty())
                         throw InputError(file, line, names[r], "empty stage name");

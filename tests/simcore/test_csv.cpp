@@ -138,6 +138,14 @@ private slots:
         QCOMPARE(ts.tracks.size(), std::size_t(1));
         QCOMPARE(ts.tracks[0].run, 3);
         QCOMPARE(ts.tracks[0].points[2].distance, 17.0);
+        // A quoted stage name (spreadsheets, pandas) is the same stage.
+        const TrackSet q = parseTrajectoryCsv("ID_STR,ID_STAGE_STR,TIME_SECONDS_DOUBLE,EASTINGS_METERS_DOUBLE,"
+                                              "NORTHINGS_METERS_DOUBLE,ALTITUDE_METERS_DOUBLE,EVENT_INT\r\n"
+                                              "0,\"S\",0,0,0,0,0\r\n0,S,1,0,0,1,0\r\n",
+                                              "q.csv");
+        QCOMPARE(q.tracks.size(), std::size_t(1));
+        QCOMPARE(q.tracks[0].stage, std::string("S"));
+        QCOMPARE(q.tracks[0].points.size(), std::size_t(2));
     }
 
     void originalExport()
