@@ -328,6 +328,12 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
             const double frontal = rb->outerDiameter * rb->height * std::max(1, rb->count);
             ca.cdPressure = 1.2 * stagnationDrag(mach) / stagnationDrag(0.0) * frontal / aref;
         }
+        if (c.cdOverride >= 0.0) {
+            relevant = true;
+            ca.cdFriction = 0.0;
+            ca.cdBase = 0.0;
+            ca.cdPressure = c.cdOverride;
+        }
         if (!relevant) continue;
         ca.cp = ca.cna != 0.0 ? cnaMoment / ca.cna : 0.0;
         out.components.push_back(ca);

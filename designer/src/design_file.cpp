@@ -407,6 +407,7 @@ void writeComponent(Writer& w, const Component& c)
     w.attr("id", std::to_string(c.id));
     w.attr("name", c.name);
     if (c.surfaceRoughness >= 0) w.attr("surfaceRoughness", c.surfaceRoughness);
+    if (c.cdOverride >= 0) w.attr("cdOverride", c.cdOverride);
     std::visit([&](const auto& d) {
         auto copy = d;
         WriteIO io{w};
@@ -570,6 +571,7 @@ Component readComponent(const Reader& r, const tinyxml2::XMLElement* e)
     c.id = static_cast<ComponentId>(r.number(e, "id", Check::NonNeg, false, 0));
     c.name = r.str(e, "name", false, kindLabel(kind));
     c.surfaceRoughness = r.number(e, "surfaceRoughness", Check::NonNeg, false, -1.0);
+    c.cdOverride = r.number(e, "cdOverride", Check::NonNeg, false, -1.0);
     std::visit([&](auto& d) {
         ReadIO io{r, e};
         fields(io, d);

@@ -178,6 +178,19 @@ private slots:
         QVERIFY(ratio > 1.4);
     }
 
+    void componentCdOverride()
+    {
+        Rocket r = simpleRocket();
+        AeroConditions c;
+        c.mach = 0.3;
+        const AeroResult a = computeAero(r, c);
+        r.stages[0].components[1].children[0].cdOverride = 0.05;   // the fins
+        const AeroResult b = computeAero(r, c);
+        const double finCd = a.components[2].cdFriction + a.components[2].cdPressure + a.components[2].cdBase;
+        QVERIFY(std::fabs(b.cdZeroAlpha - (a.cdZeroAlpha - finCd + 0.05)) < 1e-12);
+        QCOMPARE(b.cna, a.cna);   // lift unchanged
+    }
+
     void dragOverride()
     {
         Rocket r = simpleRocket();

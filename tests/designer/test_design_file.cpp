@@ -116,6 +116,7 @@ private slots:
         tube.children[0].massOverride.mass = 1.0 / 3.0;
         tube.children[0].comment = "line one\nline <two> & \"three\"";
         tube.children[1].surfaceRoughness = 20e-6;
+        tube.children[2].cdOverride = 0.125;
         std::get<InnerTube>(tube.children[6].data).mount.isMotorMount = true;
         std::get<InnerTube>(tube.children[6].data).mount.motor.designation = "C6";
         d.rocket.stages[0].components = {nose, tube, tr};

@@ -310,6 +310,10 @@ struct Component {
     /// Surface roughness of this component's finish, m (OpenRocket's per-
     /// component finish); < 0 = the rocket's surfaceRoughness.
     double surfaceRoughness = -1.0;
+    /// OpenRocket's component drag override: >= 0 replaces this component's
+    /// computed drag coefficient (friction + pressure + base, on the
+    /// rocket's reference area); < 0 = computed.
+    double cdOverride = -1.0;
     std::string comment;
     ComponentData data;
     std::vector<Component> children;
