@@ -111,6 +111,7 @@ private slots:
     void moreRanksThanRuns();
     void plainRunNeedsNoMpirun();
     void failingRankIsReportedWithItsRuns();
+    void ranksWithDifferentChunkSizes();
 
 private:
     QString mMpirun;
@@ -234,6 +235,24 @@ void TestCliMpi::failingRankIsReportedWithItsRuns()
     QVERIFY2(p.err.contains(QStringLiteral("MPI rank 1 (runs 6..11)")), qPrintable(p.err));
     QVERIFY(!QFile::exists(csv));
     QVERIFY(!QFile::exists(json));
+}
+
+void TestCliMpi::ranksWithDifferentChunkSizes()
+{
+    // Rank 1 sends in 77-byte pieces, rank 2 in 1000-byte ones, rank 0
+    // expects 16 MiB: the blobs must still arrive whole.
+    const QString csv = mDir.filePath("mix.csv"), json = mDir.filePath("mix.json");
+    const QStringList run = QStringList{QStringLiteral(ROCKETSIM_CLI)} + mCommon +
+                            QStringList{QStringLiteral("--threads"), QStringLiteral("1"), QStringLiteral("--csv"), csv,
+                                        QStringLiteral("--summary"), json};
+    QStringList args = mpirunPrefix(1) + run;
+    for (const char* bytes : {"77", "1000"})
+        args << QStringLiteral(":") << QStringLiteral("-np") << QStringLiteral("1") << QStringLiteral("env")
+             << QStringLiteral("ROCKETSIM_MPI_CHUNK_BYTES=") + QLatin1String(bytes) << run;
+    const Proc p = runProgram(mMpirun, args, cleanEnv());
+    QVERIFY2(p.code == 0, qPrintable(p.err));
+    QVERIFY(readAll(csv) == readAll(mDir.filePath("plain.csv")));
+    QCOMPARE(stableSummary(json), stableSummary(mDir.filePath("plain.json")));
 }
 
 QTEST_GUILESS_MAIN(TestCliMpi)
