@@ -202,7 +202,19 @@ int cmdStudy(const Args& argv)
             std::fprintf(stderr, "rocketsim-cli study: %s: every run failed\n", s.name.c_str());
             return 1;
         }
-        s.stats = simcore::trajectoryStatistics(tracks, al);
+        const simcore::AlignedEnsemble aligned = simcore::alignTracks(tracks, al);
+        s.stats = simcore::computeStatistics(aligned);
+        // One tube describes the ensemble only if it does not split into
+        // path families (the paper's caveat); report the clusters.
+        const simcore::ClusterResult cl = simcore::findClusters(aligned);
+        simcore::Json sizes = simcore::Json::array();
+        for (const simcore::Cluster& c : cl.clusters)
+            sizes.push(static_cast<long>(c.runs.size()));
+        s.summary["clusters"] = std::move(sizes);
+        if (cl.multiModal())
+            std::fprintf(stderr, "rocketsim-cli study: %s: the ensemble splits into %zu path families; one sigma tube "
+                                 "misrepresents it\n",
+                         s.name.c_str(), cl.clusters.size());
         if (!quiet)
             std::printf("%-20s %ld runs (%ld failed) in %.1f s -> %s\n", s.name.c_str(), r.completed, r.failed,
                         r.wallSeconds, csvPath.c_str());

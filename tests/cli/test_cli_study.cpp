@@ -77,6 +77,22 @@ private slots:
         const double tFail = scen->find("parachute_failure")->find("ensemble")->find("landing_time_s")->find("mean")->toNumber();
         QVERIFY2(tFail < 0.5 * tStd, qPrintable(QString("%1 %2").arg(tFail).arg(tStd)));
 
+        for (const char* name : {"standard", "wind", "parachute_failure", "thrust"}) {
+            const Json* c = scen->find(name)->find("clusters");
+            QVERIFY2(c && c->isArray() && !c->toArray().empty(), name);
+        }
+        // Regression against the original system: its 100-run export of the
+        // same standard scenario shares most of our 1-sigma tube.
+        {
+            const QString oj = mDir.filePath("orig.json");
+            const Run c = cli({"compare", ROCKETSIM_TEST_DATA_DIR "/crs/rocket_trajectories.csv", dir + "/standard.csv",
+                               "--json", oj});
+            QCOMPARE(c.code, 0);
+            const double unch = readJson(oj).find("blocks")->find("50")->find("unchanged_pct")->toNumber();
+            qInfo("original export vs our standard scenario (16 runs): %.1f %% unchanged at 50 m", unch);
+            QVERIFY2(unch > 30.0, qPrintable(QString::number(unch)));
+        }
+
         // 'compare' on the written CSVs gives the study's numbers.
         const QString cj = mDir.filePath("cmp.json");
         const Run c = cli({"compare", dir + "/standard.csv", dir + "/thrust.csv", "--json", cj});
