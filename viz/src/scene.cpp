@@ -232,6 +232,13 @@ std::array<double, 6> EnsembleScene::Impl::dataBounds() const
             add(sb[0], sb[2], sb[4]);
             add(sb[1], sb[3], sb[5]);
         }
+    for (vtkPolyData* pd : {rocketBody.Get(), rocketNose.Get(), rocketFins.Get()})
+        if (pd && pd->GetNumberOfPoints() > 0) {
+            double rb[6];
+            pd->GetBounds(rb);
+            add(rb[0], rb[2], rb[4]);
+            add(rb[1], rb[3], rb[5]);
+        }
     if (hasBlocks) {
         const double h = blocks.blockSize / 2;
         for (const auto* v : {&blocks.added, &blocks.removed, &blocks.unchanged})
@@ -248,7 +255,7 @@ std::array<double, 6> EnsembleScene::Impl::dataBounds() const
     for (const auto& o : polygons)
         for (const auto& p : o.vertices) add(p.x(), p.y(), 0.0);
     // A flat or point-like scene still needs a volume to frame.
-    const double ext = std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4], 10.0});
+    const double ext = std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4], 1e-3});
     for (int a = 0; a < 3; ++a)
         if (b[2 * a + 1] - b[2 * a] < 0.02 * ext) {
             const double c = 0.5 * (b[2 * a] + b[2 * a + 1]);
@@ -530,8 +537,10 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         add(bar);
     }
 
-    // Launch site and landing points.
-    {
+    // Launch site and landing points (not for a rocket model alone).
+    const bool flightScene = !shown.empty() || !nominal.empty() || mean.size() >= 2 || hasBlocks
+                             || (sigma[0].surface && sigma[0].surface->GetNumberOfCells() > 0) || !landing.empty();
+    if (flightScene) {
         auto sphere = vtkSmartPointer<vtkSphereSource>::New();
         sphere->SetCenter(launchSite.x() * sc.x(), launchSite.y() * sc.y(), 0.0); // unscaled actor: a round marker
         sphere->SetRadius(0.012 * ext);
@@ -599,6 +608,26 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         }
     }
 
+    // The rocket model: lit, opaque surfaces.
+    {
+        const struct {
+            vtkPolyData* pd;
+            QColor colour;
+            const char* label;
+        } parts[] = {{rocketNose, QColor(200, 50, 40), "Nose cone"},
+                     {rocketBody, QColor(210, 210, 215), "Body"},
+                     {rocketFins, QColor(40, 70, 150), "Fins"}};
+        for (const auto& part : parts) {
+            if (!part.pd || part.pd->GetNumberOfCells() == 0) continue;
+            auto a = actorFor(part.pd, part.colour, 1.0);
+            a->GetProperty()->LightingOn();
+            a->GetProperty()->SetSpecular(0.3);
+            a->GetProperty()->SetSpecularPower(20);
+            add3d(a);
+            entries.push_back({trScene(part.label), part.colour, true});
+        }
+    }
+
     // Translucent sigma surfaces last among the 3-D props, so that the
     // opaque trajectories show through them.
     for (const auto& s : sigma) {
@@ -654,9 +683,11 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         axes->SetXUnits(nullptr);
         axes->SetYUnits(nullptr);
         axes->SetZUnits(nullptr);
-        axes->SetXLabelFormat("%.0f");
-        axes->SetYLabelFormat("%.0f");
-        axes->SetZLabelFormat("%.0f");
+        // Whole metres for flights; centimetres for a rocket model.
+        const char* fmt = ext < 20.0 ? "%.2f" : "%.0f";
+        axes->SetXLabelFormat(fmt);
+        axes->SetYLabelFormat(fmt);
+        axes->SetZLabelFormat(fmt);
         axes->SetFlyModeToOuterEdges();
         axes->SetTickLocationToOutside();
         // Labels in plain metres: no "x 10^3" exponent factored out.
@@ -882,6 +913,13 @@ void EnsembleScene::setShowLandingPoints(bool on) { d->showLanding = on; d->touc
 void EnsembleScene::addGroundOutline(const GroundOutline& o) { d->outlines.push_back(o); d->touch(); }
 void EnsembleScene::addGroundPolygon(const GroundPolygon& p) { d->polygons.push_back(p); d->touch(); }
 void EnsembleScene::clearGroundItems() { d->outlines.clear(); d->polygons.clear(); d->touch(); }
+void EnsembleScene::clearRocket()
+{
+    d->rocketBody = d->rocketNose = d->rocketFins = nullptr;
+    d->resetPending = true;
+    d->touch();
+}
+
 void EnsembleScene::setTitle(const QString& t) { d->title = t; d->touch(); }
 void EnsembleScene::setShowAxes(bool on) { d->showAxes = on; d->touch(); }
 void EnsembleScene::setShowLegend(bool on) { d->showLegend = on; d->touch(); }

@@ -56,6 +56,7 @@ struct EnsembleScene::Impl {
     bool showLanding = true;
     std::vector<GroundOutline> outlines;
     std::vector<GroundPolygon> polygons;
+    vtkSmartPointer<vtkPolyData> rocketBody, rocketNose, rocketFins; ///< the rocket model, if any
     QString title;
     bool showAxes = true, showLegend = true, showScaleBar = true, showGrid = true;
     QColor background = QColor(255, 255, 255);

@@ -19,6 +19,8 @@
 #include "simcore/ensemble.h"
 #include "viz/sigma_tube.h"
 
+namespace designer { struct Rocket; }
+
 namespace viz {
 
 /// Camera presets. Isometric looks from the south-east and above; Side
@@ -110,6 +112,13 @@ public:
     void addGroundOutline(const GroundOutline& outline);
     void addGroundPolygon(const GroundPolygon& polygon);
     void clearGroundItems();
+
+    /// A 3-D model of a designed rocket, nose up, its tail at the origin:
+    /// body components revolved from their profiles, fin sets as plates of
+    /// their thickness. Best shown alone (metres, not kilometres). Returns
+    /// the number of surface triangles (0 for a rocket without body).
+    long setRocket(const designer::Rocket& rocket);
+    void clearRocket();
 
     void setTitle(const QString& title);
     void setShowAxes(bool on);
