@@ -123,6 +123,16 @@ std::string stableSummary(const QString& path)
     return kept.join(QLatin1Char('\n')).toStdString();
 }
 
+/// The <Run> elements of an output XML (its prolog holds a time stamp).
+std::string xmlRuns(const QString& path)
+{
+    const std::string s = readAll(path);
+    const auto a = s.find("<Runs>"), b = s.rfind("</Runs>");
+    if (a == std::string::npos || b == std::string::npos)
+        return "<no runs in " + path.toStdString() + ">";
+    return s.substr(a, b - a);
+}
+
 } // namespace
 
 class TestCliShard : public QObject {
@@ -491,7 +501,8 @@ void TestCliShard::shardsAndMergeEqualPlainRun()
     const QStringList common = {QStringLiteral("run"), in, QStringLiteral("--runs"), QStringLiteral("12"),
                                 QStringLiteral("--seed"), QStringLiteral("77"), QStringLiteral("--threads"),
                                 QStringLiteral("2")};
-    const Proc plain = runCli(common + QStringList{QStringLiteral("--csv"), dir.filePath("plain.csv"),
+    const Proc plain = runCli(common + QStringList{QStringLiteral("--xml"), dir.filePath("plain.xml"),
+                                                   QStringLiteral("--csv"), dir.filePath("plain.csv"),
                                                    QStringLiteral("--summary"), dir.filePath("plain.json")});
     if (plain.code != 0 && plain.err.contains(QStringLiteral("not implemented")))
         QSKIP("'run --runs N' is not implemented in this tree yet");
@@ -507,6 +518,7 @@ void TestCliShard::shardsAndMergeEqualPlainRun()
                                               QStringLiteral("12"), QStringLiteral("--seed"), QStringLiteral("77"),
                                               QStringLiteral("--threads"), QString::number(1 + k % 2),
                                               QStringLiteral("--csv"), QStringLiteral("ignored.csv"),
+                                              QStringLiteral("--xml"), QStringLiteral("ignored.xml"),
                                               QStringLiteral("--shard"), QStringLiteral("%1/%2").arg(k).arg(m),
                                               QStringLiteral("--out-shard"), f});
             QVERIFY2(p.code == 0, qPrintable(p.err));
@@ -515,10 +527,13 @@ void TestCliShard::shardsAndMergeEqualPlainRun()
         }
         const QString csv = dir.filePath(QStringLiteral("merged%1.csv").arg(m));
         const QString json = dir.filePath(QStringLiteral("merged%1.json").arg(m));
+        const QString xml = dir.filePath(QStringLiteral("merged%1.xml").arg(m));
         const Proc merge = runCli(QStringList{QStringLiteral("merge")} + shards +
-                                  QStringList{QStringLiteral("--csv"), csv, QStringLiteral("--summary"), json});
+                                  QStringList{QStringLiteral("--csv"), csv, QStringLiteral("--summary"), json,
+                                              QStringLiteral("--xml"), xml});
         QVERIFY2(merge.code == 0, qPrintable(merge.err));
         QVERIFY2(readAll(csv) == readAll(dir.filePath("plain.csv")), qPrintable(QStringLiteral("CSV, M = %1").arg(m)));
+        QVERIFY2(xmlRuns(xml) == xmlRuns(dir.filePath("plain.xml")), qPrintable(QStringLiteral("XML, M = %1").arg(m)));
         QCOMPARE(stableSummary(json), stableSummary(dir.filePath("plain.json")));
     }
 }
