@@ -193,6 +193,16 @@ double maxBodyRadius(const Rocket& r)
     return m;
 }
 
+double sweepAngleDeg(const TrapezoidalFinSet& f)
+{
+    return f.span > 0 ? std::atan2(f.sweepLength, f.span) * 180.0 / kPi : 0.0;
+}
+
+void setSweepAngleDeg(TrapezoidalFinSet& f, double angleDeg)
+{
+    f.sweepLength = f.span * std::tan(std::clamp(angleDeg, -89.9, 89.9) * kPi / 180.0);
+}
+
 bool finGeometry(const Component& c, FinGeometry* out)
 {
     FinGeometry g;

@@ -98,6 +98,22 @@ private slots:
         QVERIFY(unstable);
     }
 
+    void openRocketFile()
+    {
+        // Through the import engineer's .ork import (the CLI says so when
+        // the build has none: exit 2 with a message, never a crash).
+        const QString ork = QString(ROCKETSIM_TEST_DATA_DIR) + "/openrocket/A_simple_model_rocket.ork";
+        const Run r = runCli({"inspect", ork, "--json", "-"});
+        if (r.code == 2 && r.err.contains("not available")) QSKIP("no OpenRocket import in this build");
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        // 40 cm, 25 mm, stable with its default motor (A8-3).
+        QCOMPARE_LE(std::fabs(j["length_m"].toDouble() - 0.4), 1e-6);
+        QCOMPARE_LE(std::fabs(j["ref_diameter_m"].toDouble() - 0.025), 1e-6);
+        QVERIFY(j["margin_cal"].toDouble() > 1.0);
+        QVERIFY(j["motor"].toObject()["present"].toBool());
+    }
+
     void badInput()
     {
         QTemporaryDir dir;

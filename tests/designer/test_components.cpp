@@ -172,6 +172,10 @@ private slots:
         QVERIFY(std::fabs(gf.area - 0.0045) < 1e-9);
         QVERIFY(std::fabs(gf.macLength - 2.0 / 3 * (0.15 - 0.005 / 0.15)) < 1e-5);
         QVERIFY(!finGeometry(makeComponent(ComponentKind::BodyTube), &gf));
+        // Sweep as an angle: 45 deg = sweep length equal to the span.
+        setSweepAngleDeg(t, 45.0);
+        QVERIFY(std::fabs(t.sweepLength - 0.06) < 1e-12);
+        QVERIFY(std::fabs(sweepAngleDeg(t) - 45.0) < 1e-12);
     }
 };
 

@@ -39,6 +39,12 @@ double aftRadius(const Component& c);
 /// Inner radius available to children of a body/inner component (the wall's inner face).
 double innerRadius(const Component& c);
 
+/// Sweep of a trapezoidal fin's leading edge as an angle from the normal to
+/// the body, degrees (the model stores the sweep length).
+double sweepAngleDeg(const TrapezoidalFinSet& f);
+/// Set the sweep length from an angle in degrees (|angle| < 90).
+void setSweepAngleDeg(TrapezoidalFinSet& f, double angleDeg);
+
 /// Planform area (one fin), m^2, span (height), root chord and the
 /// mean-aerodynamic-chord data of a fin set.
 struct FinGeometry {
