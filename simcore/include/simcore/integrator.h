@@ -1,0 +1,421 @@
+#pragma once
+// Adaptive Dormand-Prince 5(4) integrator (Dormand & Prince 1980) with
+// FSAL, PI step-size control (Gustafsson; Hairer, Norsett & Wanner,
+// "Solving ODEs I", II.4 and the DOPRI5 code), the standard 4th-order
+// continuous extension for dense output (Hairer & Wanner / Shampine), and a
+// Brent root finder for event location on that dense output.
+//
+// The right-hand side is any callable `f(double t, const double* y,
+// double* dydt)`; it is a template parameter, so a step costs no virtual or
+// std::function call. Buffers are allocated by resize() only: stepping,
+// dense output and root finding never allocate.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace simcore {
+
+struct DormandPrinceOptions {
+    double relTol = 1e-8;
+    double absTol = 1e-6;
+    double maxStep = 0.0;      ///< 0 = unlimited
+    double safety = 0.9;
+    double minFactor = 0.2;    ///< smallest step ratio h_new/h
+    double maxFactor = 10.0;   ///< largest step ratio h_new/h
+    double beta = 0.04;        ///< PI controller memory (0 = classical I controller)
+    /// Components [0, errorComponents) enter the error norm; 0 = all. Lets a
+    /// caller integrate a monitored quantity (e.g. path length) without
+    /// letting it steer the step size.
+    std::size_t errorComponents = 0;
+    /// Step-size collapse: a step below minStepRel * max(1, |t|) fails.
+    double minStepRel = 1e-12;
+};
+
+enum class StepStatus {
+    Accepted,          ///< one step accepted; t() advanced
+    StepSizeCollapse,  ///< the step size fell below the floor (error never met)
+    NonFinite          ///< the state or its derivative stayed non-finite
+};
+
+class DormandPrince {
+public:
+    using Options = DormandPrinceOptions;
+
+    DormandPrince() = default;
+    explicit DormandPrince(std::size_t n, const Options& o = {}) : opt_(o) { resize(n); }
+
+    void setOptions(const Options& o) { opt_ = o; }
+    const Options& options() const { return opt_; }
+    Options& options() { return opt_; }
+
+    /// Set the state dimension. Allocates only when growing past the
+    /// largest dimension seen so far.
+    void resize(std::size_t n)
+    {
+        if (n > cap_) {
+            cap_ = n;
+            buf_.assign(cap_ * kBuffers, 0.0);
+        }
+        n_ = n;
+        for (int i = 0; i < kBuffers; ++i)
+            p_[i] = buf_.data() + static_cast<std::size_t>(i) * cap_;
+        denseReady_ = false;
+        started_ = false;
+    }
+    std::size_t size() const { return n_; }
+
+    /// Start, or restart after a discontinuity, at (t0, y0): evaluates f
+    /// once (the FSAL derivative) and chooses a step: hInit if > 0, else by
+    /// the Hairer-Wanner initial step estimate (one more evaluation).
+    template <class F>
+    void start(F& f, double t0, const double* y0, double hInit = 0.0)
+    {
+        t_ = t0;
+        std::copy(y0, y0 + n_, ymut());
+        f(t_, ymut(), k(0));
+        ++nEval_;
+        h_ = hInit > 0.0 ? hInit : initialStep(f);
+        if (opt_.maxStep > 0.0)
+            h_ = std::min(h_, opt_.maxStep);
+        facOld_ = 1e-4;
+        lastRejected_ = false;
+        denseReady_ = false;
+        started_ = true;
+        hLast_ = 0.0;
+        tPrev_ = t_;
+    }
+
+    /// Take one accepted step that does not pass tLimit (it is shortened
+    /// to end on tLimit exactly when it would). Rejected attempts are
+    /// retried internally with smaller steps.
+    template <class F>
+    StepStatus step(F& f, double tLimit = std::numeric_limits<double>::infinity())
+    {
+        bool nonFinite = false;
+        for (;;) {
+            double h = h_;
+            if (opt_.maxStep > 0.0)
+                h = std::min(h, opt_.maxStep);
+            bool hitsLimit = false;
+            if (t_ + h >= tLimit || t_ + 1.0000001 * h >= tLimit) {
+                h = tLimit - t_;
+                hitsLimit = true;
+            }
+            const double hMin = opt_.minStepRel * std::max(1.0, std::abs(t_));
+            if (!(h > 0.0) || (h < hMin && !hitsLimit) || h < 1e-3 * hMin)
+                return nonFinite ? StepStatus::NonFinite : StepStatus::StepSizeCollapse;
+
+            stages(f, h);
+            const double err = errorNorm(h);
+            if (!std::isfinite(err)) {
+                // Non-finite state or derivative: shrink hard and retry.
+                nonFinite = true;
+                ++nRejected_;
+                h_ = 0.1 * h;
+                lastRejected_ = true;
+                continue;
+            }
+            nonFinite = false;
+            const double expo1 = 0.2 - 0.75 * opt_.beta;
+            const double fac11 = std::pow(std::max(err, 1e-300), expo1);
+            if (err <= 1.0) {
+                double fac = fac11 / std::pow(facOld_, opt_.beta);
+                fac = std::clamp(fac / opt_.safety, 1.0 / opt_.maxFactor, 1.0 / opt_.minFactor);
+                double hNew = h / fac;
+                if (lastRejected_)
+                    hNew = std::min(hNew, h);
+                facOld_ = std::max(err, 1e-4);
+                accept(h, hitsLimit ? tLimit : t_ + h);
+                h_ = hNew;
+                lastRejected_ = false;
+                lastErr_ = err;
+                ++nAccepted_;
+                return StepStatus::Accepted;
+            }
+            ++nRejected_;
+            h_ = h / std::min(1.0 / opt_.minFactor, fac11 / opt_.safety);
+            lastRejected_ = true;
+        }
+    }
+
+    /// One step of exactly h with no error control (convergence studies);
+    /// dense output is valid afterwards.
+    template <class F>
+    void fixedStep(F& f, double h)
+    {
+        stages(f, h);
+        lastErr_ = errorNorm(h);
+        accept(h, t_ + h);
+        ++nAccepted_;
+    }
+
+    double t() const { return t_; }
+    const double* y() const { return p_[kY]; }
+    /// dy/dt at the current point (the FSAL derivative).
+    const double* dydt() const { return p_[kK0]; }
+    double tPrev() const { return tPrev_; }
+    const double* yPrev() const { return p_[kYPrev]; }
+    double hNext() const { return h_; }
+    void setHNext(double h) { h_ = h; }
+    double lastStep() const { return hLast_; }
+    double lastError() const { return lastErr_; }
+    bool started() const { return started_; }
+
+    /// Dense output at tq in [tPrev(), t()] (usable slightly outside).
+    void dense(double tq, double* out) const
+    {
+        prepareDense();
+        const double th = hLast_ > 0.0 ? (tq - tPrev_) / hLast_ : 1.0;
+        const double th1 = 1.0 - th;
+        const double* r1 = p_[kR1];
+        const double* r2 = p_[kR2];
+        const double* r3 = p_[kR3];
+        const double* r4 = p_[kR4];
+        const double* r5 = p_[kR5];
+        for (std::size_t i = 0; i < n_; ++i)
+            out[i] = r1[i] + th * (r2[i] + th1 * (r3[i] + th * (r4[i] + th1 * r5[i])));
+    }
+    /// One component of the dense output.
+    double denseComponent(double tq, std::size_t i) const
+    {
+        prepareDense();
+        const double th = hLast_ > 0.0 ? (tq - tPrev_) / hLast_ : 1.0;
+        const double th1 = 1.0 - th;
+        return p_[kR1][i] + th * (p_[kR2][i] + th1 * (p_[kR3][i] + th * (p_[kR4][i] + th1 * p_[kR5][i])));
+    }
+
+    long accepted() const { return nAccepted_; }
+    long rejected() const { return nRejected_; }
+    long evaluations() const { return nEval_; }
+    void resetCounters() { nAccepted_ = nRejected_ = nEval_ = 0; }
+
+private:
+    // Buffers: y, yPrev, yNew, k0..k6 (k0 = FSAL derivative at y), ytmp,
+    // dense coefficients r1..r5.
+    enum { kY = 0, kYPrev, kYNew, kK0, kK1, kK2, kK3, kK4, kK5, kK6, kTmp, kR1, kR2, kR3, kR4, kR5, kBuffers };
+
+    double* ymut() { return p_[kY]; }
+    double* k(int i) { return p_[kK0 + i]; }
+    const double* k(int i) const { return p_[kK0 + i]; }
+
+    template <class F>
+    double initialStep(F& f)
+    {
+        // Hairer, Norsett & Wanner, II.4 (the DOPRI5 code's hinit).
+        const double* y0 = p_[kY];
+        const double* f0 = k(0);
+        double dnf = 0.0, dny = 0.0;
+        const std::size_t ne = errN();
+        for (std::size_t i = 0; i < ne; ++i) {
+            const double sk = opt_.absTol + opt_.relTol * std::abs(y0[i]);
+            dnf += (f0[i] / sk) * (f0[i] / sk);
+            dny += (y0[i] / sk) * (y0[i] / sk);
+        }
+        double h = (dnf <= 1e-10 || dny <= 1e-10) ? 1e-6 : std::sqrt(dny / dnf) * 0.01;
+        if (opt_.maxStep > 0.0)
+            h = std::min(h, opt_.maxStep);
+        double* y1 = p_[kTmp];
+        for (std::size_t i = 0; i < n_; ++i)
+            y1[i] = y0[i] + h * f0[i];
+        double* f1 = k(1);
+        f(t_ + h, y1, f1);
+        ++nEval_;
+        double der2 = 0.0;
+        for (std::size_t i = 0; i < ne; ++i) {
+            const double sk = opt_.absTol + opt_.relTol * std::abs(y0[i]);
+            const double d = (f1[i] - f0[i]) / sk;
+            der2 += d * d;
+        }
+        der2 = std::sqrt(der2) / h;
+        if (!std::isfinite(der2))
+            return h * 1e-3;
+        const double der12 = std::max(std::abs(der2), std::sqrt(dnf));
+        const double h1 = der12 <= 1e-15 ? std::max(1e-6, std::abs(h) * 1e-3) : std::pow(0.01 / der12, 0.2);
+        double hOut = std::min(100.0 * h, h1);
+        if (opt_.maxStep > 0.0)
+            hOut = std::min(hOut, opt_.maxStep);
+        return hOut;
+    }
+
+    std::size_t errN() const { return opt_.errorComponents > 0 ? std::min(opt_.errorComponents, n_) : n_; }
+
+    template <class F>
+    void stages(F& f, double h)
+    {
+        static constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+        static constexpr double a21 = 1.0 / 5;
+        static constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+        static constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+        static constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+                                a54 = -212.0 / 729;
+        static constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                                a65 = -5103.0 / 18656;
+        static constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
+                                a76 = 11.0 / 84;
+        const std::size_t n = n_;
+        const double* y0 = p_[kY];
+        double* yt = p_[kTmp];
+        double* yn = p_[kYNew];
+        const double *k1 = k(0);
+        double *k2 = p_[kK1], *k3 = p_[kK2], *k4 = p_[kK3], *k5 = p_[kK4], *k6 = p_[kK5], *k7 = p_[kK6];
+        for (std::size_t i = 0; i < n; ++i)
+            yt[i] = y0[i] + h * a21 * k1[i];
+        f(t_ + c2 * h, yt, k2);
+        for (std::size_t i = 0; i < n; ++i)
+            yt[i] = y0[i] + h * (a31 * k1[i] + a32 * k2[i]);
+        f(t_ + c3 * h, yt, k3);
+        for (std::size_t i = 0; i < n; ++i)
+            yt[i] = y0[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
+        f(t_ + c4 * h, yt, k4);
+        for (std::size_t i = 0; i < n; ++i)
+            yt[i] = y0[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
+        f(t_ + c5 * h, yt, k5);
+        for (std::size_t i = 0; i < n; ++i)
+            yt[i] = y0[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
+        f(t_ + h, yt, k6);
+        for (std::size_t i = 0; i < n; ++i)
+            yn[i] = y0[i] + h * (a71 * k1[i] + a73 * k3[i] + a74 * k4[i] + a75 * k5[i] + a76 * k6[i]);
+        f(t_ + h, yn, k7);
+        nEval_ += 6;
+    }
+
+    double errorNorm(double h) const
+    {
+        static constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                                e6 = 22.0 / 525, e7 = -1.0 / 40;
+        const double* y0 = p_[kY];
+        const double* yn = p_[kYNew];
+        const double *k1 = k(0), *k3 = p_[kK2], *k4 = p_[kK3], *k5 = p_[kK4], *k6 = p_[kK5], *k7 = p_[kK6];
+        const std::size_t ne = errN();
+        double sum = 0.0;
+        for (std::size_t i = 0; i < ne; ++i) {
+            const double sk = opt_.absTol + opt_.relTol * std::max(std::abs(y0[i]), std::abs(yn[i]));
+            const double e = h * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]) / sk;
+            sum += e * e;
+        }
+        // The new state itself must be finite too (components outside the
+        // error norm included).
+        for (std::size_t i = ne; i < n_; ++i)
+            if (!std::isfinite(yn[i]) || !std::isfinite(k7[i]))
+                return std::numeric_limits<double>::quiet_NaN();
+        return std::sqrt(sum / static_cast<double>(ne));
+    }
+
+    void accept(double h, double tNew)
+    {
+        // y -> yPrev, yNew -> y; k6 (the derivative at yNew) becomes k0
+        // (FSAL); the old k0 is kept in the k6 slot for the dense output.
+        std::swap(p_[kYPrev], p_[kY]);
+        std::swap(p_[kY], p_[kYNew]);
+        std::swap(p_[kK0], p_[kK6]);
+        tPrev_ = t_;
+        t_ = tNew;
+        hLast_ = h;
+        denseReady_ = false;
+    }
+
+    void prepareDense() const
+    {
+        if (denseReady_)
+            return;
+        static constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                                d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                                d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+        const double h = hLast_;
+        const double* y0 = p_[kYPrev];
+        const double* y1 = p_[kY];
+        const double* k1 = p_[kK6]; // derivative at the step start (swapped)
+        const double* k7 = p_[kK0]; // derivative at the step end
+        const double *k3 = p_[kK2], *k4 = p_[kK3], *k5 = p_[kK4], *k6 = p_[kK5];
+        double *r1 = p_[kR1], *r2 = p_[kR2], *r3 = p_[kR3], *r4 = p_[kR4], *r5 = p_[kR5];
+        for (std::size_t i = 0; i < n_; ++i) {
+            const double dy = y1[i] - y0[i];
+            const double bspl = h * k1[i] - dy;
+            r1[i] = y0[i];
+            r2[i] = dy;
+            r3[i] = bspl;
+            r4[i] = dy - h * k7[i] - bspl;
+            r5[i] = h * (d1 * k1[i] + d3 * k3[i] + d4 * k4[i] + d5 * k5[i] + d6 * k6[i] + d7 * k7[i]);
+        }
+        denseReady_ = true;
+    }
+
+    Options opt_;
+    std::size_t n_ = 0, cap_ = 0;
+    std::vector<double> buf_;
+    double* p_[kBuffers] = {};
+    double t_ = 0.0, tPrev_ = 0.0, h_ = 0.0, hLast_ = 0.0, lastErr_ = 0.0, facOld_ = 1e-4;
+    bool lastRejected_ = false, started_ = false;
+    mutable bool denseReady_ = false;
+    long nAccepted_ = 0, nRejected_ = 0, nEval_ = 0;
+};
+
+/// Brent's method: a root of g in [a, b] given g(a) = ga and g(b) = gb of
+/// opposite signs (or one of them zero). Stops when the bracket is below
+/// tol (absolute) or g vanishes. Returns the end of the final bracket on
+/// the side of b's sign (so the "after" side of a crossing when b is the
+/// later time), which callers use to be sure an event has happened.
+template <class G>
+double brentRoot(G&& g, double a, double b, double ga, double gb, double tol, int maxIter = 200)
+{
+    if (ga == 0.0)
+        return a;
+    if (gb == 0.0)
+        return b;
+    const double signB = gb > 0.0 ? 1.0 : -1.0;
+    double c = a, gc = ga, d = b - a, e = d;
+    for (int it = 0; it < maxIter; ++it) {
+        if ((gb > 0.0) == (gc > 0.0)) {
+            c = a;
+            gc = ga;
+            d = e = b - a;
+        }
+        if (std::abs(gc) < std::abs(gb)) {
+            a = b; b = c; c = a;
+            ga = gb; gb = gc; gc = ga;
+        }
+        const double tol1 = 2.0 * std::numeric_limits<double>::epsilon() * std::abs(b) + 0.5 * tol;
+        const double xm = 0.5 * (c - b);
+        if (std::abs(xm) <= tol1 || gb == 0.0)
+            break;
+        if (std::abs(e) >= tol1 && std::abs(ga) > std::abs(gb)) {
+            const double s = gb / ga;
+            double p, q;
+            if (a == c) {
+                p = 2.0 * xm * s;
+                q = 1.0 - s;
+            } else {
+                const double qq = ga / gc, r = gb / gc;
+                p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if (p > 0.0)
+                q = -q;
+            p = std::abs(p);
+            if (2.0 * p < std::min(3.0 * xm * q - std::abs(tol1 * q), std::abs(e * q))) {
+                e = d;
+                d = p / q;
+            } else {
+                d = xm;
+                e = d;
+            }
+        } else {
+            d = xm;
+            e = d;
+        }
+        a = b;
+        ga = gb;
+        b += std::abs(d) > tol1 ? d : (xm > 0.0 ? tol1 : -tol1);
+        gb = g(b);
+    }
+    // b is the best estimate; c brackets it from the other side. Return
+    // the bracket end whose sign matches the original b (the "after" side).
+    if (gb == 0.0 || (gb > 0.0 ? 1.0 : -1.0) == signB)
+        return b;
+    return c;
+}
+
+} // namespace simcore

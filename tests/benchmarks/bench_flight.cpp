@@ -1,0 +1,94 @@
+// The flight core's speed on the original system's sample rocket
+// (tests/data/crs/SimulationInput.xml): one nominal flight, with and without
+// per-step samples, and 500 flights in a row on one core (the original core
+// took about 12 ms a flight, 6.2 s for a 500-run Monte Carlo).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <string>
+
+#include "simcore/crs_io.h"
+#include "simcore/flight.h"
+
+namespace {
+
+const simcore::SimulationCase& sampleCase()
+{
+    static const simcore::SimulationCase sc =
+        simcore::readSimulationInput(std::string(ROCKETSIM_TEST_DATA_DIR) + "/crs/SimulationInput.xml").sc;
+    return sc;
+}
+
+/// "per_flight": CPU seconds per flight (printed with its unit, e.g. 450u = 0.45 ms).
+void report(benchmark::State& state, double flightsPerIteration)
+{
+    state.counters["per_flight"] = benchmark::Counter(
+        flightsPerIteration, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// One nominal flight, events and summary only (what a Monte Carlo run records).
+void BM_SampleFlight(benchmark::State& state)
+{
+    simcore::SimulationCase sc = sampleCase();
+    sc.settings.recordSteps = false;
+    long steps = 0;
+    for (auto _ : state) {
+        simcore::FlightResult r = simcore::simulateFlight(sc);
+        steps = r.steps;
+        benchmark::DoNotOptimize(r.summary.apogee);
+    }
+    state.counters["steps"] = static_cast<double>(steps);
+    report(state, 1.0);
+}
+BENCHMARK(BM_SampleFlight)->Unit(benchmark::kMillisecond);
+
+// One nominal flight recording a sample at every accepted step.
+void BM_SampleFlightAllSteps(benchmark::State& state)
+{
+    simcore::SimulationCase sc = sampleCase();
+    sc.settings.recordSteps = true;
+    for (auto _ : state) {
+        simcore::FlightResult r = simcore::simulateFlight(sc);
+        benchmark::DoNotOptimize(r.bodies[0].samples.data());
+    }
+    report(state, 1.0);
+}
+BENCHMARK(BM_SampleFlightAllSteps)->Unit(benchmark::kMillisecond);
+
+// One nominal flight resampled every 0.5 s on the dense output.
+void BM_SampleFlightDenseOutput(benchmark::State& state)
+{
+    simcore::SimulationCase sc = sampleCase();
+    sc.settings.recordSteps = false;
+    sc.settings.outputInterval = 0.5;
+    for (auto _ : state) {
+        simcore::FlightResult r = simcore::simulateFlight(sc);
+        benchmark::DoNotOptimize(r.bodies[0].samples.data());
+    }
+    report(state, 1.0);
+}
+BENCHMARK(BM_SampleFlightDenseOutput)->Unit(benchmark::kMillisecond);
+
+// 500 flights sequentially on one core, each with its own small dispersion
+// (as a Monte Carlo run would), events and summary only.
+void BM_Sample500Flights(benchmark::State& state)
+{
+    simcore::SimulationCase sc = sampleCase();
+    sc.settings.recordSteps = false;
+    for (auto _ : state) {
+        double sum = 0.0;
+        for (int i = 0; i < 500; ++i) {
+            simcore::FlightOptions o;
+            o.dispersion.cdScale = 1.0 + 0.001 * (i % 21 - 10);
+            o.dispersion.declinationDeltaDeg = 0.01 * (i % 7);
+            sum += simcore::simulateFlight(sc, o).summary.apogee;
+        }
+        benchmark::DoNotOptimize(sum);
+    }
+    report(state, 500.0);
+}
+BENCHMARK(BM_Sample500Flights)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+} // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,263 @@
+// The Dormand-Prince 5(4) integrator on its own: order of convergence,
+// dense output, error control, FSAL bookkeeping, event location by Brent's
+// method on the dense output, and failure reporting.
+#include <QtTest>
+
+#include <cmath>
+#include <vector>
+
+#include "simcore/integrator.h"
+
+using namespace simcore;
+
+namespace {
+
+// y1' = y2, y2' = -y1 (harmonic oscillator) plus y3' = y3 cos t
+// (y3 = exp(sin t)): smooth, with exact solutions.
+struct Smooth {
+    long calls = 0;
+    void operator()(double t, const double* y, double* dy)
+    {
+        ++calls;
+        dy[0] = y[1];
+        dy[1] = -y[0];
+        dy[2] = y[2] * std::cos(t);
+    }
+    static void exact(double t, double* y)
+    {
+        y[0] = std::sin(t);
+        y[1] = std::cos(t);
+        y[2] = std::exp(std::sin(t));
+    }
+};
+
+double fixedStepError(int steps, double tEnd)
+{
+    Smooth f;
+    DormandPrince dp(3);
+    double y0[3];
+    Smooth::exact(0.0, y0);
+    dp.start(f, 0.0, y0, tEnd / steps);
+    const double h = tEnd / steps;
+    for (int i = 0; i < steps; ++i)
+        dp.fixedStep(f, h);
+    double ye[3];
+    Smooth::exact(dp.t(), ye);
+    double e = 0.0;
+    for (int i = 0; i < 3; ++i)
+        e = std::max(e, std::abs(dp.y()[i] - ye[i]));
+    return e;
+}
+
+double denseError(int steps, double tEnd)
+{
+    Smooth f;
+    DormandPrince dp(3);
+    double y0[3];
+    Smooth::exact(0.0, y0);
+    dp.start(f, 0.0, y0, tEnd / steps);
+    const double h = tEnd / steps;
+    double e = 0.0;
+    for (int i = 0; i < steps; ++i) {
+        dp.fixedStep(f, h);
+        // compare against the exact solution shifted by the step's own
+        // start error: measures the interpolant's local error
+        for (double th : {0.25, 0.5, 0.75}) {
+            const double tq = dp.tPrev() + th * h;
+            double yd[3], ye[3];
+            dp.dense(tq, yd);
+            Smooth::exact(tq, ye);
+            for (int k = 0; k < 3; ++k)
+                e = std::max(e, std::abs(yd[k] - ye[k]));
+        }
+    }
+    return e;
+}
+
+} // namespace
+
+class TestIntegrator : public QObject {
+    Q_OBJECT
+private slots:
+    void fifthOrderConvergence()
+    {
+        // halving the step divides the global error by ~2^5
+        const double e1 = fixedStepError(20, 6.0);
+        const double e2 = fixedStepError(40, 6.0);
+        const double e3 = fixedStepError(80, 6.0);
+        const double p1 = std::log2(e1 / e2), p2 = std::log2(e2 / e3);
+        qInfo("DP5 global errors %.3e %.3e %.3e, observed orders %.3f %.3f", e1, e2, e3, p1, p2);
+        QVERIFY2(p1 > 4.7 && p1 < 5.5, qPrintable(QString::number(p1)));
+        QVERIFY2(p2 > 4.7 && p2 < 5.5, qPrintable(QString::number(p2)));
+    }
+    void denseOutputOrder()
+    {
+        // the continuous extension is 4th order: error / 2^4 or better per halving
+        const double e1 = denseError(20, 6.0);
+        const double e2 = denseError(40, 6.0);
+        const double p = std::log2(e1 / e2);
+        qInfo("dense output errors %.3e %.3e, observed order %.3f", e1, e2, p);
+        QVERIFY2(p > 3.7, qPrintable(QString::number(p)));
+        // at the step ends the interpolant reproduces the step exactly
+        Smooth f;
+        DormandPrince dp(3);
+        double y0[3];
+        Smooth::exact(0.0, y0);
+        dp.start(f, 0.0, y0, 0.3);
+        dp.fixedStep(f, 0.3);
+        double a[3], b[3];
+        dp.dense(0.0, a);
+        dp.dense(0.3, b);
+        for (int k = 0; k < 3; ++k) {
+            QVERIFY(std::abs(a[k] - y0[k]) < 1e-15);
+            QVERIFY(std::abs(b[k] - dp.y()[k]) < 1e-15);
+            QCOMPARE(dp.denseComponent(0.3, static_cast<std::size_t>(k)), b[k]);
+        }
+    }
+    void adaptiveErrorControl()
+    {
+        // the global error follows the tolerance; tighter tolerance, more steps
+        double prevErr = 1.0;
+        long prevSteps = 0;
+        for (double tol : {1e-5, 1e-7, 1e-9, 1e-11}) {
+            Smooth f;
+            DormandPrinceOptions o;
+            o.relTol = tol;
+            o.absTol = tol;
+            DormandPrince dp(3, o);
+            double y0[3];
+            Smooth::exact(0.0, y0);
+            dp.start(f, 0.0, y0);
+            while (dp.t() < 20.0)
+                QCOMPARE(dp.step(f, 20.0), StepStatus::Accepted);
+            QCOMPARE(dp.t(), 20.0); // the last step ends on the limit exactly
+            double ye[3];
+            Smooth::exact(20.0, ye);
+            double e = 0.0;
+            for (int k = 0; k < 3; ++k)
+                e = std::max(e, std::abs(dp.y()[k] - ye[k]));
+            qInfo("tol %.0e: error %.3e in %ld steps (%ld rejected)", tol, e, dp.accepted(), dp.rejected());
+            QVERIFY(e < 200.0 * tol);
+            QVERIFY(e < prevErr);
+            QVERIFY(dp.accepted() > prevSteps);
+            // FSAL: six evaluations per attempted step, plus two to start
+            QCOMPARE(f.calls, 6 * (dp.accepted() + dp.rejected()) + 2);
+            QCOMPARE(dp.evaluations(), f.calls);
+            prevErr = e;
+            prevSteps = dp.accepted();
+        }
+    }
+    void stepsGrowLikeFifthRoot()
+    {
+        // steps ~ tol^(-1/5): 10^4 tighter tolerance -> ~10^0.8 = 6.3x steps
+        auto steps = [](double tol) {
+            Smooth f;
+            DormandPrinceOptions o;
+            o.relTol = tol;
+            o.absTol = tol;
+            DormandPrince dp(3, o);
+            double y0[3];
+            Smooth::exact(0.0, y0);
+            dp.start(f, 0.0, y0);
+            while (dp.t() < 50.0)
+                dp.step(f, 50.0);
+            return static_cast<double>(dp.accepted());
+        };
+        const double r = steps(1e-12) / steps(1e-8);
+        qInfo("step ratio for 1e4 tighter tolerance: %.2f (theory 6.31)", r);
+        QVERIFY(r > 4.5 && r < 8.5);
+    }
+    void eventLocationOnDenseOutput()
+    {
+        // free fall from 100 m with 10 m/s up: z = 100 + 10 t - g t^2 / 2
+        const double g = 9.80665;
+        auto f = [g](double, const double* y, double* dy) {
+            dy[0] = y[1];
+            dy[1] = -g;
+        };
+        DormandPrince dp(2);
+        const double y0[2] = {100.0, 10.0};
+        dp.start(f, 0.0, y0);
+        double tHit = -1.0, tTop = -1.0;
+        while (tHit < 0.0) {
+            QCOMPARE(dp.step(f, 100.0), StepStatus::Accepted);
+            const double* a = dp.yPrev();
+            const double* b = dp.y();
+            if (a[1] > 0.0 && b[1] <= 0.0)
+                tTop = brentRoot([&](double t) { return dp.denseComponent(t, 1); }, dp.tPrev(), dp.t(), a[1], b[1],
+                                 0.0);
+            if (a[0] > 0.0 && b[0] <= 0.0)
+                tHit = brentRoot([&](double t) { return dp.denseComponent(t, 0); }, dp.tPrev(), dp.t(), a[0], b[0],
+                                 0.0);
+        }
+        const double tTopExact = 10.0 / g;
+        const double tHitExact = (10.0 + std::sqrt(100.0 + 2.0 * g * 100.0)) / g;
+        QVERIFY(std::abs(tTop - tTopExact) < 1e-12);
+        QVERIFY(std::abs(tHit - tHitExact) < 1e-12);
+        QVERIFY(std::abs(dp.denseComponent(tHit, 0)) < 1e-10);
+        QVERIFY(dp.denseComponent(tHit, 0) <= 0.0); // the root is on the "after" side
+    }
+    void brentOnKnownFunctions()
+    {
+        const double r = brentRoot([](double x) { return std::cos(x) - x; }, 0.0, 1.0, 1.0, std::cos(1.0) - 1.0, 0.0);
+        QVERIFY(std::abs(r - 0.7390851332151607) < 1e-15);
+        const double c = brentRoot([](double x) { return x * x * x - 2.0; }, 0.0, 2.0, -2.0, 6.0, 1e-14);
+        QVERIFY(std::abs(c - std::cbrt(2.0)) < 1e-13);
+    }
+    void nonFiniteAndCollapse()
+    {
+        // a right-hand side that turns NaN beyond t = 1
+        auto bad = [](double t, const double* y, double* dy) {
+            dy[0] = t > 1.0 ? std::nan("") : y[0];
+        };
+        DormandPrince dp(1);
+        const double y0[1] = {1.0};
+        dp.start(bad, 0.0, y0, 0.1);
+        StepStatus st = StepStatus::Accepted;
+        int n = 0;
+        while (st == StepStatus::Accepted && n < 100000) {
+            st = dp.step(bad, 10.0);
+            ++n;
+        }
+        QCOMPARE(st, StepStatus::NonFinite);
+        QVERIFY(dp.t() <= 1.0 + 1e-9);
+        QVERIFY(n < 1000);
+
+        // y' = y^2 blows up at t = 1: the step size collapses before it
+        auto blow = [](double, const double* y, double* dy) { dy[0] = y[0] * y[0]; };
+        DormandPrince d2(1);
+        d2.start(blow, 0.0, y0);
+        st = StepStatus::Accepted;
+        n = 0;
+        while (st == StepStatus::Accepted && n < 1000000) {
+            st = d2.step(blow, 2.0);
+            ++n;
+        }
+        QVERIFY(st != StepStatus::Accepted);
+        QVERIFY(d2.t() < 1.0 + 1e-6); // the numerical singularity, within the tolerance of t = 1
+        QVERIFY(n < 100000);
+    }
+    void errorComponentsExcluded()
+    {
+        // a wildly varying monitored component does not steer the step
+        auto f = [](double t, const double* y, double* dy) {
+            dy[0] = -y[0];
+            dy[1] = std::sin(1000.0 * t);
+        };
+        DormandPrinceOptions o;
+        o.errorComponents = 1;
+        DormandPrince a(2, o), b(2);
+        const double y0[2] = {1.0, 0.0};
+        a.start(f, 0.0, y0);
+        b.start(f, 0.0, y0);
+        while (a.t() < 5.0)
+            a.step(f, 5.0);
+        while (b.t() < 5.0)
+            b.step(f, 5.0);
+        QVERIFY(a.accepted() * 5 < b.accepted());
+        QVERIFY(std::abs(a.y()[0] - std::exp(-5.0)) < 1e-5);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestIntegrator)
+#include "test_integrator.moc"
