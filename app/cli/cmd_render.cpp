@@ -17,7 +17,9 @@
 #include <QCoreApplication>
 #include <QString>
 
+#include "run_context.h"
 #include "simcore/csv.h"
+#include "simcore/montecarlo.h"
 #include "simcore/statistics.h"
 #include "simcore/voxel.h"
 #include "viz/offscreen.h"
@@ -32,8 +34,10 @@ namespace cli {
 namespace {
 
 const char* kUsage =
-    "Usage: rocketsim-cli render INPUT.csv --png OUT.png [options]\n"
-    "  INPUT.csv            a trajectory CSV export (the original's or ours)\n"
+    "Usage: rocketsim-cli render INPUT --png OUT.png [options]\n"
+    "  INPUT                a trajectory CSV export (the original's or ours), or a\n"
+    "                       simulation input (SimulationInput.xml, .rsim, .ork), which\n"
+    "                       is flown first: --ensemble N runs (default 100), --seed S\n"
     "  --png OUT.png        the image to write (required)\n"
     "  --size WxH           image size in pixels (default 1280x960)\n"
     "  --view iso|side|top  camera preset (default iso)\n"
@@ -136,13 +140,14 @@ int cmdRender(const Args& argv)
 #else
     const ParsedArgs a = parseArgs(argv,
                                    {"png", "size", "view", "compare", "block", "sigma", "runs", "color", "slice", "label",
-                                    "label-compare", "title", "keep-out", "benchmark", "replicate", "scale"},
+                                    "label-compare", "title", "keep-out", "benchmark", "replicate", "scale", "ensemble",
+                                    "seed"},
                                    {"help", "no-volume", "no-legend", "no-tracks"});
     if (a.has("help")) {
         std::fputs(kUsage, stdout);
         return 0;
     }
-    if (a.positional.size() != 1) throw UsageError(std::string("expected one INPUT.csv\n") + kUsage);
+    if (a.positional.size() != 1) throw UsageError(std::string("expected one INPUT\n") + kUsage);
     const std::string input = a.positional[0];
     const std::string png = a.get("png", "");
     if (png.empty() && !a.has("benchmark")) throw UsageError(std::string("--png OUT.png is required\n") + kUsage);
@@ -168,12 +173,30 @@ int cmdRender(const Args& argv)
     auto isCsv = [](const std::string& p) {
         return p.size() > 4 && (p.compare(p.size() - 4, 4, ".csv") == 0 || p.compare(p.size() - 4, 4, ".CSV") == 0);
     };
-    if (!isCsv(input))
-        throw UsageError("'" + input + "': render reads trajectory CSV files (write one with 'rocketsim-cli run INPUT --csv F.csv')");
-
-    // Bad input files throw simcore::InputError naming file, line and column;
-    // main() prints it and exits 2.
-    simcore::TrackSet set = simcore::readTrajectoryCsv(input);
+    // Bad input files throw (simcore::InputError naming file, line and
+    // column); main() prints the message and exits 2.
+    simcore::TrackSet set;
+    if (isCsv(input)) {
+        set = simcore::readTrajectoryCsv(input);
+    } else {
+        // A simulation input: fly an ensemble with the Monte Carlo engine
+        // (its own uncertainty file, else the paper's defaults).
+        const LoadedInput in = loadInput(input, 0);
+        const long n = a.getInt("ensemble", 100);
+        if (n < 1 || n > 100000) throw UsageError("--ensemble: expected 1..100000 runs");
+        const simcore::UncertaintySpec u = in.uncertaintyPath.empty() ? simcore::UncertaintySpec::paperDefaults()
+                                                                      : simcore::readUncertaintyFile(in.uncertaintyPath);
+        simcore::EnsembleOptions opt;
+        opt.runs = n;
+        opt.seed = static_cast<std::uint64_t>(a.getInt("seed", 1));
+        const simcore::EnsembleResult res = simcore::runMonteCarlo(in.sc, u, opt);
+        set = res.trackSet();
+        std::printf("flew %ld runs of %s (%ld failed) in %.1f s\n", res.completed, input.c_str(), res.failed, res.wallSeconds);
+        if (set.tracks.empty()) {
+            std::fprintf(stderr, "rocketsim-cli render: %s: no successful run to draw\n", input.c_str());
+            return 1;
+        }
+    }
     if (a.has("replicate")) set = replicate(set, a.getInt("replicate", 0));
     const QString labelA = QString::fromStdString(a.get("label", "A"));
     const QString labelB = QString::fromStdString(a.get("label-compare", "B"));
@@ -282,8 +305,8 @@ int cmdRender(const Args& argv)
         std::fprintf(stderr, "rocketsim-cli render: %s\n", err.toUtf8().constData());
         return 1;
     }
-    std::printf("wrote %s (%dx%d): %d runs, %zu drawn, sigma surface %ld triangles\n", png.c_str(), size.w, size.h,
-                scene.trackCount(), scene.shownRuns().size(), scene.sigmaSurfaceTriangles());
+    std::printf("wrote %s (%dx%d): %ld runs, %zu drawn, sigma surface %ld triangles\n", png.c_str(), size.w, size.h,
+                stA.count, scene.shownRuns().size(), scene.sigmaSurfaceTriangles());
     return 0;
 #endif
 }
