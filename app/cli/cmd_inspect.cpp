@@ -123,6 +123,7 @@ int cmdInspect(const Args& argv)
     std::vector<designer::DesignWarning> warns =
         designer::stabilityWarnings(s.margin, s.hasMotor ? s.thrustToWeight : -1.0, railExit);
     if (!s.hasMotor) warns.push_back({"no-motor", "no motor mounted: lift-off figures are without a motor"});
+    for (const std::string& w : designer::validateRocket(r)) warns.push_back({"design", w});
     for (const std::string& w : in.warnings) warns.push_back({"input", w});
 
     std::map<designer::ComponentId, const designer::ComponentMass*> massById;

@@ -193,6 +193,94 @@ double maxBodyRadius(const Rocket& r)
     return m;
 }
 
+namespace {
+/// Every double of a component's data, by name, for the sign/finite checks.
+template <class T> void numbersOf(const T&, std::vector<std::pair<const char*, double>>&) {}
+void numbersOf(const NoseCone& n, std::vector<std::pair<const char*, double>>& o)
+{
+    o.insert(o.end(), {{"length", n.length}, {"baseRadius", n.baseRadius}, {"thickness", n.thickness},
+                       {"shoulderLength", n.shoulderLength}, {"shoulderRadius", n.shoulderRadius}});
+}
+void numbersOf(const BodyTube& b, std::vector<std::pair<const char*, double>>& o)
+{
+    o.insert(o.end(), {{"length", b.length}, {"outerRadius", b.outerRadius}, {"thickness", b.thickness}});
+}
+void numbersOf(const Transition& t, std::vector<std::pair<const char*, double>>& o)
+{
+    o.insert(o.end(), {{"length", t.length}, {"foreRadius", t.foreRadius}, {"aftRadius", t.aftRadius},
+                       {"thickness", t.thickness}});
+}
+void numbersOf(const TrapezoidalFinSet& f, std::vector<std::pair<const char*, double>>& o)
+{
+    o.insert(o.end(), {{"rootChord", f.rootChord}, {"tipChord", f.tipChord}, {"span", f.span},
+                       {"thickness", f.fins.thickness}});
+}
+void numbersOf(const EllipticalFinSet& f, std::vector<std::pair<const char*, double>>& o)
+{
+    o.insert(o.end(), {{"rootChord", f.rootChord}, {"span", f.span}, {"thickness", f.fins.thickness}});
+}
+void numbersOf(const InnerTube& t, std::vector<std::pair<const char*, double>>& o)
+{
+    o.insert(o.end(), {{"length", t.length}, {"outerRadius", t.outerRadius}, {"thickness", t.thickness}});
+}
+void numbersOf(const Parachute& p, std::vector<std::pair<const char*, double>>& o)
+{
+    o.insert(o.end(), {{"diameter", p.diameter}, {"cd", p.cd}});
+}
+void numbersOf(const MassComponent& m, std::vector<std::pair<const char*, double>>& o)
+{
+    o.insert(o.end(), {{"mass", m.mass}, {"length", m.length}, {"radius", m.radius}});
+}
+
+void validateTree(const Component& c, std::vector<std::string>& out)
+{
+    const std::string who = std::string(kindName(c.kind())) + " '" + c.name + "'";
+    std::vector<std::pair<const char*, double>> nums;
+    std::visit([&](const auto& d) { numbersOf(d, nums); }, c.data);
+    nums.push_back({"placement offset", c.placement.offset});
+    nums.push_back({"material density", c.material.density});
+    if (c.massOverride.overrideMass) nums.push_back({"mass override", c.massOverride.mass});
+    for (const auto& [name, v] : nums) {
+        if (!std::isfinite(v)) out.push_back(who + ": " + name + " is not a finite number");
+        else if (v < 0 && std::string(name) != "placement offset") out.push_back(who + ": " + name + " is negative");
+    }
+    if (const MotorMount* mm = motorMountOf(c); mm && mm->isMotorMount) {
+        const simcore::MotorCurve& m = mm->motor.curve;
+        if (m.time.empty()) {
+            out.push_back(who + ": motor mount without a motor curve (" + mm->motor.manufacturer + " "
+                          + mm->motor.designation + ")");
+        } else {
+            const double inner = innerRadius(c);
+            if (m.diameter > 2.0 * inner + 1e-4)
+                out.push_back(who + ": the motor (" + std::to_string(m.diameter * 1000).substr(0, 5)
+                              + " mm) is wider than the mount's inner diameter");
+            if (m.dryMass < 0 || m.loadedMass < m.dryMass) out.push_back(who + ": motor masses are inconsistent");
+        }
+    }
+    for (const Component& ch : c.children) {
+        if (!canContain(c.kind(), ch.kind()))
+            out.push_back(std::string(kindName(ch.kind())) + " '" + ch.name + "' cannot be inside " + who);
+        validateTree(ch, out);
+    }
+}
+} // namespace
+
+std::vector<std::string> validateRocket(const Rocket& r)
+{
+    std::vector<std::string> out;
+    if (r.stages.empty()) out.push_back("the rocket has no stage");
+    for (const Stage& s : r.stages) {
+        if (s.components.empty()) out.push_back("stage '" + s.name + "' has no body component");
+        for (const Component& c : s.components) {
+            if (!canBeInStage(c.kind()))
+                out.push_back(std::string(kindName(c.kind())) + " '" + c.name + "' cannot be placed directly in a stage");
+            validateTree(c, out);
+        }
+    }
+    if (!r.stages.empty() && maxBodyRadius(r) <= 0) out.push_back("the body has no radius (no reference area)");
+    return out;
+}
+
 double sweepAngleDeg(const TrapezoidalFinSet& f)
 {
     return f.span > 0 ? std::atan2(f.sweepLength, f.span) * 180.0 / kPi : 0.0;

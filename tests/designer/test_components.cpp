@@ -9,6 +9,14 @@
 
 using namespace designer;
 
+namespace {
+std::string firstProblem(const Rocket& r)
+{
+    const auto p = validateRocket(r);
+    return p.empty() ? std::string("(none)") : p.front();
+}
+} // namespace
+
 class TestComponents : public QObject {
     Q_OBJECT
 private slots:
@@ -66,6 +74,31 @@ private slots:
         assignFreshIds(pasted, r);
         QVERIFY(pasted.id != tubeId && pasted.children[0].id != finId && pasted.children[0].id != pasted.id);
         QVERIFY(r.nextId > pasted.children[0].id);
+    }
+
+    void validation()
+    {
+        Rocket r = makeEmptyRocket();
+        QVERIFY(!validateRocket(r).empty());   // empty stage
+        Component tube = makeComponent(ComponentKind::BodyTube);
+        r.stages[0].components.push_back(tube);
+        QVERIFY2(validateRocket(r).empty(), firstProblem(r).c_str());
+        std::get<BodyTube>(r.stages[0].components[0].data).length = -0.1;
+        QVERIFY2(firstProblem(r).find("length is negative") != std::string::npos, firstProblem(r).c_str());
+        std::get<BodyTube>(r.stages[0].components[0].data).length = std::nan("");
+        QVERIFY(firstProblem(r).find("not a finite number") != std::string::npos);
+        std::get<BodyTube>(r.stages[0].components[0].data).length = 0.3;
+        r.stages[0].components[0].children.push_back(makeComponent(ComponentKind::BodyTube));
+        QVERIFY(firstProblem(r).find("cannot be inside") != std::string::npos);
+        r.stages[0].components[0].children.clear();
+        auto& mount = std::get<BodyTube>(r.stages[0].components[0].data).mount;
+        mount.isMotorMount = true;
+        QVERIFY(firstProblem(r).find("without a motor curve") != std::string::npos);
+        mount.motor.curve.time = {0, 1};
+        mount.motor.curve.thrust = {1, 0};
+        mount.motor.curve.diameter = 0.029;   // in a 25 mm tube
+        mount.motor.curve.loadedMass = 0.1;
+        QVERIFY(firstProblem(r).find("wider than the mount") != std::string::npos);
     }
 
     void layoutPositions()

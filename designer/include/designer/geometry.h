@@ -1,6 +1,7 @@
 #pragma once
 // Geometry of components: profile radius of nose cones and transitions,
 // resolved axial positions, volumes, wetted and planform areas.
+#include <string>
 #include <vector>
 
 #include "designer/components.h"
@@ -38,6 +39,14 @@ double foreRadius(const Component& c);
 double aftRadius(const Component& c);
 /// Inner radius available to children of a body/inner component (the wall's inner face).
 double innerRadius(const Component& c);
+
+/// Problems that make a design unflyable or its figures meaningless
+/// (empty stage, zero reference radius, negative or non-finite dimensions
+/// or masses, children where they may not be, a motor mount without a
+/// motor, a motor wider than its mount), one message per problem naming
+/// the component. Empty = valid. (Files are checked when read; this checks
+/// models built in code or by the GUI.)
+std::vector<std::string> validateRocket(const Rocket& r);
 
 /// Sweep of a trapezoidal fin's leading edge as an angle from the normal to
 /// the body, degrees (the model stores the sweep length).
