@@ -139,8 +139,6 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
     SimulationCase sc = scIn;
     const bool needSamples = opt.keepTracks || static_cast<bool>(opt.onFlight);
     sc.settings.recordSteps = needSamples;
-    if (needSamples && !opt.onFlight)
-        sc.settings.recordSteps = true;
     if (!needSamples)
         sc.settings.outputInterval = 0.0;
 
