@@ -20,17 +20,17 @@ namespace cli {
 
 namespace {
 
-void mergeUsage()
+void mergeUsage(std::FILE* to)
 {
-    std::fputs("Usage: rocketsim-cli merge SHARD... [--summary F.json] [--csv F] [--xml F] [--input PATH]\n"
+    std::fputs("Usage: rocketsim-cli merge SHARD... [--summary F.json] [--csv F] [--xml F] [--input PATH] [--quiet]\n"
                "  Join the shard files written by 'run ... --runs N --shard K/M --out-shard F'.\n"
                "  Every shard 1..M must be given once; they must come from the same input,\n"
                "  uncertainty, options, seed and N. The result equals the plain run's.\n"
                "  --input PATH  read the input from PATH instead of the path stored in the\n"
                "                shards (its digest must match)\n"
                "Exit status: 0 merged, 1 the ensemble is incomplete, 2 bad usage or a missing,\n"
-               "duplicated, damaged or mismatched shard (named on stderr).\n",
-               stderr);
+               "duplicated, damaged or mismatched shard (named on stderr). See docs/cluster.md.\n",
+               to);
 }
 
 // Clears the registered source however cmdMerge leaves.
@@ -45,12 +45,12 @@ int cmdMerge(const Args& argv)
 {
     for (const auto& a : argv)
         if (a == "--help" || a == "-h") {
-            mergeUsage();
+            mergeUsage(stdout);
             return 0;
         }
     const ParsedArgs args = parseArgs(argv, {"summary", "csv", "xml", "input", "threads"}, {"quiet"});
     if (args.positional.empty()) {
-        mergeUsage();
+        mergeUsage(stderr);
         return 2;
     }
 
