@@ -28,7 +28,7 @@ void mergeUsage(std::FILE* to)
                "  uncertainty, options, seed and N. The result equals the plain run's.\n"
                "  --input PATH  read the input from PATH instead of the path stored in the\n"
                "                shards (its digest must match)\n"
-               "Exit status: 0 merged, 1 the ensemble is incomplete, 2 bad usage or a missing,\n"
+               "Exit status: 0 merged, 1 every run of the ensemble failed, 2 bad usage or a missing,\n"
                "duplicated, damaged or mismatched shard (named on stderr). See docs/cluster.md.\n",
                to);
 }
