@@ -123,8 +123,7 @@ private:
     std::vector<Component> mSiblings;   // components a child adds beside itself (fin tab masses)
     struct StageOverride { int stage = 0; double mass = 0.0; int line = 0; };
     std::vector<StageOverride> mStageOverrides;
-    std::map<std::string, int> mFinishCount;   // finish name -> external components using it
-    std::map<std::string, int> mFinishLine;    // finish name -> line of its first use
+    std::map<std::string, int> mFinishCount;   // finish name -> components using it (the most used is the rocket's default)
     int mCurrentStage = 0;
 
     // ---- messages
@@ -314,7 +313,7 @@ void Importer::readCommon(const XMLElement* e, Component& c, const std::set<std:
         if (finishRoughness(fn) < 0.0) warn(e, f, "unknown finish '" + fn + "'");
         else {
             ++mFinishCount[fn];
-            mFinishLine.emplace(fn, f->GetLineNum());
+            c.surfaceRoughness = finishRoughness(fn);
         }
     }
     // Every property OpenRocket wrote that we neither use nor know to be
@@ -857,7 +856,6 @@ bool Importer::readPod(const XMLElement* e, Component& c, ComponentKind parentKi
     }
     const std::size_t mounts = mMounts.size(), deps = mDeployments.size(), pend = mPending.size();
     const auto finishes = mFinishCount;
-    const auto finishLines = mFinishLine;
     Rocket pod;
     pod.stages.emplace_back();
     int motors = 0;
@@ -872,7 +870,6 @@ bool Importer::readPod(const XMLElement* e, Component& c, ComponentKind parentKi
     mDeployments.resize(deps);
     mPending.resize(pend);
     mFinishCount = finishes;
-    mFinishLine = finishLines;
     const std::string name = text(e, "name");
     if (pod.stages[0].components.empty()) {
         warn(e, nullptr, "empty pod set: not imported");
@@ -1068,16 +1065,6 @@ void Importer::applyFinish()
     auto best = std::max_element(mFinishCount.begin(), mFinishCount.end(),
                                  [](const auto& a, const auto& b) { return a.second < b.second; });
     mOut.design.surfaceRoughness = finishRoughness(best->first);
-    if (mFinishCount.size() > 1) {
-        std::string list;
-        for (const auto& [f, n] : mFinishCount) list += (list.empty() ? "" : ", ") + f + " (" + std::to_string(n) + ")";
-        int line = 0;   // the first use of a finish other than the chosen one
-        for (const auto& [f, l] : mFinishLine)
-            if (f != best->first && (line == 0 || l < line)) line = l;
-        mOut.warnings.push_back(mFile + ":" + std::to_string(line) + ": components have different finishes [" + list +
-                                "]; one roughness for the whole rocket is supported: '" + best->first + "' (" +
-                                fmt(mOut.design.surfaceRoughness * 1e6) + " um) used");
-    }
 }
 
 void Importer::buildConfigurations(const XMLElement* rocket)

@@ -736,9 +736,24 @@ private slots:
         QCOMPARE(finishRoughness("smooth"), 20e-6);
         QCOMPARE(finishRoughness("polished"), 2e-6);
         QCOMPARE(finishRoughness("sandpaper"), -1.0);
-        // 4 rough parts and 1 unfinished: rough, with a warning
+        // 4 rough parts and 1 unfinished: each keeps its own, the rocket's default is the most used
         const OrkImport imp = importOrk(orkPath("3D_printable_nose_cone_and_fins.ork"), &mDb);
         QCOMPARE(imp.design.surfaceRoughness, 500e-6);
+        int rough = 0, unfinished = 0;
+        std::vector<const Component*> stack;
+        for (const auto& bc : imp.design.stages[0].components) stack.push_back(&bc);
+        while (!stack.empty()) {
+            const Component* c = stack.back();
+            stack.pop_back();
+            rough += c->surfaceRoughness == 500e-6;
+            unfinished += c->surfaceRoughness == 150e-6;
+            for (const auto& ch : c->children) stack.push_back(&ch);
+        }
+        QCOMPARE(rough, 4);
+        QCOMPARE(unfinished, 1);
+        const OrkImport simple = importOrk(orkPath("A_simple_model_rocket.ork"), &mDb);
+        QCOMPARE(simple.design.stages[0].components[0].surfaceRoughness, 60e-6);
+        QCOMPARE(simple.design.stages[0].components[1].children[0].surfaceRoughness, -1.0);   // a parachute has no finish
     }
 
     void missingFileIsAnError()
