@@ -362,25 +362,13 @@ double Polygon2D::area() const
     return 0.5 * s;
 }
 
-std::vector<Polygon2D> tubeSlice(const SigmaTube& tube, double h, double resolution)
+namespace {
+
+/// Boundary loops of the tube's slice at h over the box [lo, hi] using the
+/// segments `segs` only (marching squares), appended to `out`.
+void sliceGrid(const SigmaTube& tube, double h, const std::vector<int>& segs, Eigen::Vector2d lo, Eigen::Vector2d hi,
+               double resolution, std::vector<Polygon2D>& out)
 {
-    std::vector<Polygon2D> out;
-    if (tube.segments() < 1)
-        return out;
-    // Only segments whose box reaches h take part.
-    std::vector<int> segs;
-    Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
-    for (int j = 0; j < tube.segments(); ++j) {
-        Eigen::Vector3d a, b;
-        tube.segmentBounds(j, a, b);
-        if (h < a.z() || h > b.z())
-            continue;
-        segs.push_back(j);
-        lo = lo.cwiseMin(a.head<2>());
-        hi = hi.cwiseMax(b.head<2>());
-    }
-    if (segs.empty())
-        return out;
     const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
     const double r = resolution > 0.0 ? resolution : std::max(extent / 150.0, 1e-3);
     // One cell of margin so that every loop closes inside the grid.
@@ -462,6 +450,55 @@ std::vector<Polygon2D> tubeSlice(const SigmaTube& tube, double h, double resolut
         if (poly.vertices.size() >= 3)
             out.push_back(std::move(poly));
     }
+}
+
+} // namespace
+
+std::vector<Polygon2D> tubeSlice(const SigmaTube& tube, double h, double resolution)
+{
+    std::vector<Polygon2D> out;
+    if (tube.segments() < 1)
+        return out;
+    // Runs of consecutive segments whose box reaches h (ascent, descent, ...)
+    // each get a grid of their own, so a narrow ascent cross-section is
+    // resolved as finely as a wide descent one; runs whose boxes overlap
+    // share one grid (their union must be traced together).
+    struct Group {
+        std::vector<int> segs;
+        Eigen::Vector2d lo{1e300, 1e300}, hi{-1e300, -1e300};
+    };
+    std::vector<Group> groups;
+    int prev = -2;
+    for (int j = 0; j < tube.segments(); ++j) {
+        Eigen::Vector3d a, b;
+        tube.segmentBounds(j, a, b);
+        if (h < a.z() || h > b.z())
+            continue;
+        if (j != prev + 1 || groups.empty())
+            groups.emplace_back();
+        Group& g = groups.back();
+        g.segs.push_back(j);
+        g.lo = g.lo.cwiseMin(a.head<2>());
+        g.hi = g.hi.cwiseMax(b.head<2>());
+        prev = j;
+    }
+    auto overlap = [](const Group& x, const Group& y) {
+        return !(x.hi.x() < y.lo.x() || y.hi.x() < x.lo.x() || x.hi.y() < y.lo.y() || y.hi.y() < x.lo.y());
+    };
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (std::size_t i = 0; i < groups.size() && !merged; ++i)
+            for (std::size_t k = i + 1; k < groups.size() && !merged; ++k)
+                if (overlap(groups[i], groups[k])) {
+                    groups[i].segs.insert(groups[i].segs.end(), groups[k].segs.begin(), groups[k].segs.end());
+                    groups[i].lo = groups[i].lo.cwiseMin(groups[k].lo);
+                    groups[i].hi = groups[i].hi.cwiseMax(groups[k].hi);
+                    groups.erase(groups.begin() + static_cast<long>(k));
+                    merged = true;
+                }
+    }
+    for (const Group& g : groups)
+        sliceGrid(tube, h, g.segs, g.lo, g.hi, resolution, out);
     return out;
 }
 

@@ -191,6 +191,24 @@ private slots:
         QVERIFY(tubeSlice(t, 1200.0).empty());
     }
 
+    void sliceResolvesNarrowAscentAndWideDescent()
+    {
+        // Up a 1 m tube at x = 0, across the top, down a 50 m tube at x = 500:
+        // at 400 m two loops, each traced on its own grid.
+        TrajectoryStatistics st;
+        st.points = 4;
+        st.mean = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 1000), Eigen::Vector3d(500, 0, 1000),
+                   Eigen::Vector3d(500, 0, 0)};
+        const Eigen::Matrix3d narrow = Eigen::Matrix3d::Identity(), wide = Eigen::Matrix3d::Identity() * 2500.0;
+        st.covariance = {narrow, narrow, wide, wide};
+        const auto loops = tubeSlice(SigmaTube(st, 1.0), 400.0);
+        QCOMPARE(loops.size(), std::size_t(2));
+        std::vector<double> areas{std::fabs(loops[0].area()), std::fabs(loops[1].area())};
+        std::sort(areas.begin(), areas.end());
+        QVERIFY2(std::fabs(areas[0] / M_PI - 1.0) < 0.05, qPrintable(QString::number(areas[0])));
+        QVERIFY2(std::fabs(areas[1] / (M_PI * 2500.0) - 1.0) < 0.05, qPrintable(QString::number(areas[1])));
+    }
+
     void percentilesAndQuantities()
     {
         const QuantityStats q = quantityStats({5, 1, 4, 2, 3, std::nan("")});
