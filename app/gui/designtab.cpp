@@ -151,6 +151,17 @@ DesignTab::DesignTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
     connect(mSide, &SideView::componentClicked, this, &DesignTab::select);
     connect(mEditor, &PropertyEditor::chooseMotorRequested, this, &DesignTab::chooseMotor);
     connect(doc, &Document::rocketChanged, this, &DesignTab::refreshFigures);
+    connect(doc, &Document::documentReset, this, [this] {
+        // A new or opened document: start with its first body component selected.
+        const Rocket& r = mDoc->rocket().rocket;
+        for (const Stage& s : r.stages)
+            if (!s.components.empty()) {
+                mPendingSelection = 0;
+                select(s.components.size() > 1 ? s.components[1].id : s.components.front().id);
+                return;
+            }
+        mEditor->setComponent(0);
+    });
     mTree->expandAll();
     refreshFigures();
     updateActions();

@@ -69,6 +69,7 @@ int runApplication(QApplication& a)
     }
     if (!screenshot) {
         w.show();
+        QTimer::singleShot(0, &w, [&w] { w.offerRecovery(); });
         return a.exec();
     }
 

@@ -521,7 +521,7 @@ QString MainWindow::recoveryPath()
 
 void MainWindow::autosave()
 {
-    if (!mDoc->isModified())
+    if (!mDoc->isModified() || mDoc->rocket().useImportedTables)
         return;
     try {
         saveDesign(*mDoc, recoveryPath());
@@ -536,13 +536,20 @@ void MainWindow::offerRecovery()
     const QString rec = recoveryPath();
     if (!QFileInfo::exists(rec))
         return;
-    const auto answer = QMessageBox::question(this, tr("Recover unsaved work"),
-                                              tr("The program did not close normally last time. Restore the unsaved design?"));
+    const auto answer = property("noDialogs").toBool()
+        ? QMessageBox::Yes
+        : QMessageBox::question(this, tr("Recover unsaved work"),
+                                tr("The program did not close normally last time. Restore the unsaved design?"));
     if (answer == QMessageBox::Yes) {
-        if (openFile(rec)) {
-            mDoc->setFilePath(QSettings().value("recoveryOf").toString());
-            // Mark modified: the recovered state is not on disk under its name.
-            mDoc->setSite(mDoc->site(), tr("Recovered"));
+        try {
+            ProjectData p = loadProject(rec);
+            mDoc->reset(p.rocket, p.site, p.atmosphere, p.wind, p.uncertainty, p.scenarios,
+                        QSettings().value("recoveryOf").toString());
+            // The recovered state is not on disk under its own name.
+            mDoc->undoStack()->resetClean();
+            statusBar()->showMessage(tr("Recovered the unsaved design"), 5000);
+        } catch (const std::exception& e) {
+            showError(tr("Recover unsaved work"), tr("The recovery file cannot be read:\n%1").arg(QString::fromStdString(e.what())));
         }
     }
     QFile::remove(rec);

@@ -57,6 +57,11 @@ public:
     bool maybeSave();
     /// Path of the crash-recovery file.
     static QString recoveryPath();
+    /// If a recovery file exists (the last session crashed), offer to
+    /// restore it.
+    void offerRecovery();
+    /// Write the recovery file now if the document is modified.
+    void autosave();
 
 public slots:
     void newDocument();
@@ -87,8 +92,6 @@ private:
     void addRecent(const QString& path);
     void refreshRecentMenu();
     void showError(const QString& title, const QString& message);
-    void autosave();
-    void offerRecovery();
     bool enqueueRun(int scenario, bool ensemble);
     RunOutcomePtr currentOutcome(const QString& what);
 

@@ -3,7 +3,11 @@
 #include <QFileInfo>
 #include <stdexcept>
 
+#include <tinyxml2.h>
+
+#include "designer/design_file.h"
 #include "designer/ork_import.h"
+#include "fileio.h"
 #include "document.h"
 #include "simcore/crs_io.h"
 
@@ -55,9 +59,103 @@ ProjectData loadOrk(const QString& path)
     return p;
 }
 
+namespace {
+
+using Field = simcore::NormalInput simcore::UncertaintySpec::*;
+const std::pair<const char*, Field> kInputs[] = {
+    {"cd", &simcore::UncertaintySpec::cd},
+    {"cp", &simcore::UncertaintySpec::cp},
+    {"cn", &simcore::UncertaintySpec::cn},
+    {"firstChute", &simcore::UncertaintySpec::firstChute},
+    {"otherChutes", &simcore::UncertaintySpec::otherChutes},
+    {"thrust", &simcore::UncertaintySpec::thrust},
+    {"declinationDeg", &simcore::UncertaintySpec::declinationDeg},
+    {"azimuthDeg", &simcore::UncertaintySpec::azimuthDeg},
+    {"mass", &simcore::UncertaintySpec::mass},
+    {"windSpeed", &simcore::UncertaintySpec::windSpeed},
+    {"windDirectionDeg", &simcore::UncertaintySpec::windDirectionDeg},
+};
+
+bool sameInput(const simcore::NormalInput& a, const simcore::NormalInput& b)
+{
+    return a.sigma == b.sigma && a.truncated == b.truncated && a.bound == b.bound;
+}
+
+// The GUI's extras that the design file has no element for (the launch
+// site's geographic position, the ensemble's run count and seed) are kept
+// as extra attributes / an extra element, which the designer's reader
+// ignores: <LaunchSite latitudeDeg= longitudeDeg=> and <GuiEnsemble runs= seed=>.
+std::string addGuiExtras(const std::string& xml, const SiteSettings& site, const UncertaintySettings& u)
+{
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(xml.c_str()) != tinyxml2::XML_SUCCESS || !doc.RootElement())
+        return xml;
+    auto* root = doc.RootElement();
+    if (auto* ls = root->FirstChildElement("LaunchSite")) {
+        ls->SetAttribute("latitudeDeg", site.latitudeDeg);
+        ls->SetAttribute("longitudeDeg", site.longitudeDeg);
+    }
+    auto* e = doc.NewElement("GuiEnsemble");
+    e->SetAttribute("runs", u.runs);
+    e->SetAttribute("seed", std::to_string(u.seed).c_str());
+    root->InsertEndChild(e);
+    tinyxml2::XMLPrinter printer;
+    doc.Print(&printer);
+    return printer.CStr();
+}
+
+void readGuiExtras(const std::string& path, ProjectData& p)
+{
+    tinyxml2::XMLDocument doc;
+    if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS || !doc.RootElement())
+        return;
+    auto* root = doc.RootElement();
+    if (auto* ls = root->FirstChildElement("LaunchSite")) {
+        ls->QueryDoubleAttribute("latitudeDeg", &p.site.latitudeDeg);
+        ls->QueryDoubleAttribute("longitudeDeg", &p.site.longitudeDeg);
+    }
+    if (auto* e = root->FirstChildElement("GuiEnsemble")) {
+        int runs = p.uncertainty.runs;
+        e->QueryIntAttribute("runs", &runs);
+        p.uncertainty.runs = std::max(1, runs);
+        if (const char* seed = e->Attribute("seed"))
+            p.uncertainty.seed = QByteArray(seed).toULongLong();
+    }
+}
+
+} // namespace
+
 ProjectData loadDesign(const QString& path)
 {
-    throw std::runtime_error(path.toStdString() + ": reading design files (.rsim) is not available in this build yet");
+    const designer::Design d = designer::loadDesign(path.toStdString());
+    ProjectData p;
+    p.rocket.rocket = d.rocket;
+    p.site.site = d.site;
+    p.site.maxTime = d.settings.maxTime;
+    p.atmosphere = d.atmosphere;
+    p.wind = d.wind;
+    if (d.hasUncertainty)
+        p.uncertainty.spec = d.uncertainty;
+    if (d.windModel == designer::WindModelSource::None)
+        p.uncertainty.spec.wind.enabled = false;
+    readGuiExtras(path.toStdString(), p);
+    for (const designer::Scenario& s : d.scenarios) {
+        Scenario g;
+        g.name = QString::fromStdString(s.name);
+        g.overrideWind = s.overrideWind;
+        g.wind = s.wind;
+        g.parachuteFailure = s.parachuteFailure;
+        g.uncertainty = p.uncertainty;
+        g.overrideUncertainty = !s.inputOverrides.empty() || s.windModelScale >= 0.0;
+        for (const auto& [name, input] : s.inputOverrides)
+            for (const auto& [key, field] : kInputs)
+                if (name == key)
+                    g.uncertainty.spec.*field = input;
+        if (s.windModelScale >= 0.0)
+            g.uncertainty.spec.wind.scale = s.windModelScale;
+        p.scenarios.push_back(g);
+    }
+    return p;
 }
 
 ProjectData loadProject(const QString& path)
@@ -72,9 +170,41 @@ ProjectData loadProject(const QString& path)
     return loadDesign(path);
 }
 
-void saveDesign(const Document&, const QString& path)
+void saveDesign(const Document& doc, const QString& path)
 {
-    throw std::runtime_error(path.toStdString() + ": writing design files (.rsim) is not available in this build yet");
+    if (doc.rocket().useImportedTables)
+        throw std::runtime_error(path.toStdString()
+                                 + ": the vehicle tables imported from the original system are not a component design "
+                                   "and cannot be saved as a design file; export them as SimulationInput.xml instead");
+    designer::Design d;
+    d.rocket = doc.rocket().rocket;
+    d.site = doc.site().site;
+    d.atmosphere = doc.atmosphere();
+    d.wind = doc.wind();
+    d.settings.maxTime = doc.site().maxTime;
+    d.hasUncertainty = true;
+    d.uncertainty = doc.uncertainty().spec;
+    d.windModel = doc.uncertainty().spec.wind.enabled ? designer::WindModelSource::Paper : designer::WindModelSource::None;
+    const simcore::UncertaintySpec& base = doc.uncertainty().spec;
+    for (const Scenario& g : doc.scenarios()) {
+        designer::Scenario s;
+        s.name = g.name.toStdString();
+        s.overrideWind = g.overrideWind;
+        s.wind = g.wind;
+        s.parachuteFailure = g.parachuteFailure;
+        if (g.overrideUncertainty) {
+            for (const auto& [key, field] : kInputs)
+                if (!sameInput(g.uncertainty.spec.*field, base.*field))
+                    s.inputOverrides.emplace_back(key, g.uncertainty.spec.*field);
+            if (g.uncertainty.spec.wind.scale != base.wind.scale)
+                s.windModelScale = g.uncertainty.spec.wind.scale;
+        }
+        d.scenarios.push_back(std::move(s));
+    }
+    const std::string xml = addGuiExtras(designer::designToXml(d), doc.site(), doc.uncertainty());
+    // QSaveFile: written to a temporary and renamed on commit, so a full or
+    // read-only disk leaves the old file (and the document stays modified).
+    writeTextFile(path, QByteArray::fromStdString(xml));
 }
 
 QStringList exportSimulationInput(const Document& doc, const QString& path, bool monteCarlo)

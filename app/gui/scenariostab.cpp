@@ -167,7 +167,13 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
     connect(add, &QPushButton::clicked, this, [this] {
         auto list = mDoc->scenarios();
         Scenario s;
-        s.name = tr("Scenario %1").arg(list.size() + 1);
+        int n = int(list.size()) + 1;
+        auto taken = [&](const QString& name) {
+            return std::any_of(list.begin(), list.end(), [&](const Scenario& o) { return o.name == name; });
+        };
+        while (taken(tr("Scenario %1").arg(n)))
+            ++n;
+        s.name = tr("Scenario %1").arg(n);
         s.uncertainty = mDoc->uncertainty();
         list.push_back(s);
         mDoc->setScenarios(list, tr("Add scenario"));
@@ -180,6 +186,8 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
         auto list = mDoc->scenarios();
         Scenario s = list[i];
         s.name = tr("%1 (copy)").arg(s.name);
+        while (std::any_of(list.begin(), list.end(), [&](const Scenario& o) { return o.name == s.name; }))
+            s.name = tr("%1 (copy)").arg(s.name);
         list.insert(i + 1, s);
         mDoc->setScenarios(list, tr("Duplicate scenario"));
         mList->setCurrentRow(i + 1);
@@ -203,6 +211,12 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
         const QString n = mName->text().trimmed();
         if (currentIndex() < 0 || n.isEmpty() || n == mDoc->scenarios()[currentIndex()].name)
             return;
+        for (const Scenario& s : mDoc->scenarios())
+            if (s.name == n) {
+                QMessageBox::warning(this, tr("Rename scenario"), tr("There is already a scenario named '%1'.").arg(n));
+                refreshEditor();
+                return;
+            }
         editCurrent([n](Scenario& s) { s.name = n; }, tr("Rename scenario"));
     });
     connect(mOverrideWind, &QCheckBox::toggled, this, [this](bool on) {
@@ -356,7 +370,14 @@ void ScenariosTab::addPaperScenarios()
     thrust.overrideUncertainty = true;
     thrust.uncertainty = mDoc->uncertainty();
     thrust.uncertainty.spec.thrust.sigma = 0.05;
-    list << wind << chute << thrust;
+    // Names are unique within a design: skip the ones it already has.
+    for (const Scenario& s : {wind, chute, thrust}) {
+        const bool exists = std::any_of(list.begin(), list.end(), [&](const Scenario& o) { return o.name == s.name; });
+        if (!exists)
+            list << s;
+    }
+    if (list.size() == mDoc->scenarios().size())
+        return;
     mDoc->setScenarios(list, tr("Add the paper's scenarios"));
 }
 

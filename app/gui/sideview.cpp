@@ -125,11 +125,20 @@ void SideView::paintEvent(QPaintEvent*)
                 rOut = innerRadius(*pc.parent);
             if (rOut <= 0 && pc.parent)
                 rOut = 0.8 * innerRadius(*pc.parent);
-            if (c.kind() == ComponentKind::LaunchLug || c.kind() == ComponentKind::RailButton) {
+            if (c.kind() == ComponentKind::LaunchLug) {
                 const double br = pc.parent ? foreRadius(*pc.parent) : radius;
-                const double h = c.as<LaunchLug>() ? 2 * c.as<LaunchLug>()->outerRadius : 0.008;
+                const double h = 2 * c.as<LaunchLug>()->outerRadius;
                 p.setBrush(QColor(180, 180, 180));
                 p.drawRect(QRectF(QPointF(X(top), Y(br)), QPointF(X(top + std::max(len, 0.005)), Y(br + h))));
+                continue;
+            }
+            if (auto* rb = c.as<RailButton>()) {
+                const double br = pc.parent ? foreRadius(*pc.parent) : radius;
+                p.setBrush(QColor(180, 180, 180));
+                for (int i = 0; i < std::max(1, rb->count); ++i) {
+                    const double x = top + i * rb->spacing;
+                    p.drawRect(QRectF(QPointF(X(x), Y(br)), QPointF(X(x + rb->outerDiameter), Y(br + rb->height))));
+                }
                 continue;
             }
             QPen dash(sel ? selected : QColor(90, 90, 120), sel ? 2.0 : 1.0, Qt::DashLine);

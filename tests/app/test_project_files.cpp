@@ -1,0 +1,221 @@
+// GUI test: open the bundled example design, change conditions through the
+// widgets, save, reopen and compare; a save into a read-only directory
+// fails with a message naming the file and leaves the document modified;
+// the autosave recovery file is offered back; imports of the original's
+// SimulationInput.xml and of an OpenRocket file; KML export.
+#include <QtTest>
+
+#include <QApplication>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QSpinBox>
+
+#include "designer/design_file.h"
+#include "document.h"
+#include "exporters.h"
+#include "fileio.h"
+#include "guiapp.h"
+#include "launchtab.h"
+#include "mainwindow.h"
+#include "scenariostab.h"
+#include "uncertaintytab.h"
+
+using namespace app;
+
+class TestProjectFiles : public QObject {
+    Q_OBJECT
+    QString example() const { return QStringLiteral(ROCKETSIM_RESOURCES_DIR "/examples/example.rsim"); }
+
+    void type(QWidget* root, const char* name, double v)
+    {
+        auto* s = root->findChild<QDoubleSpinBox*>(name);
+        QVERIFY2(s, name);
+        s->setValue(v);
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QCoreApplication::setOrganizationName("RocketrySimulatorTest");
+        QStandardPaths::setTestModeEnabled(true);
+        QFile::remove(MainWindow::recoveryPath());
+    }
+
+    void saveAndReopen()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("copy.rsim");
+        MainWindow w;
+        w.setProperty("noDialogs", true);
+        QString error;
+        QVERIFY2(w.openFile(example(), &error), qPrintable(error));
+        Document* doc = w.document();
+        QVERIFY(!doc->isModified());
+        const auto rocket = doc->rocket().rocket;
+        type(w.launchTab(), "railDeclination", 7.5);
+        type(w.launchTab(), "railLength", 6.0);
+        type(w.launchTab(), "siteLatitude", 57.123456);
+        type(w.launchTab(), "siteLongitude", -4.5);
+        type(w.uncertaintyTab(), "sigmaThrust", 0.05);
+        w.uncertaintyTab()->findChild<QSpinBox*>("runs")->setValue(321);
+        w.scenariosTab()->addPaperScenarios();
+        QVERIFY(doc->isModified());
+        QVERIFY(w.windowTitle().contains("example.rsim"));
+        QVERIFY2(w.saveTo(path, &error), qPrintable(error));
+        QVERIFY(!doc->isModified());
+        QCOMPARE(doc->filePath(), path);
+
+        MainWindow w2;
+        w2.setProperty("noDialogs", true);
+        QVERIFY2(w2.openFile(path, &error), qPrintable(error));
+        Document* d2 = w2.document();
+        QVERIFY(d2->rocket().rocket == rocket);
+        QCOMPARE(d2->site().site.declinationDeg, 7.5);
+        QCOMPARE(d2->site().site.railLength, 6.0);
+        QCOMPARE(d2->site().latitudeDeg, 57.123456);
+        QCOMPARE(d2->site().longitudeDeg, -4.5);
+        QCOMPARE(d2->uncertainty().spec.thrust.sigma, 0.05);
+        QCOMPARE(d2->uncertainty().runs, 321);
+        // The example has three scenarios, one of them "Parachute failure":
+        // the paper's set adds the two it lacks.
+        QCOMPARE(doc->scenarios().size(), 5);
+        QCOMPARE(d2->scenarios().size(), 5);
+        for (int i = 0; i < 5; ++i) {
+            QCOMPARE(d2->scenarios()[i].name, doc->scenarios()[i].name);
+            QCOMPARE(d2->scenarios()[i].overrideWind, doc->scenarios()[i].overrideWind);
+            QCOMPARE(d2->scenarios()[i].parachuteFailure, doc->scenarios()[i].parachuteFailure);
+            QCOMPARE(d2->uncertaintyFor(i).spec.thrust.sigma, doc->uncertaintyFor(i).spec.thrust.sigma);
+            QCOMPARE(d2->uncertaintyFor(i).spec.cd.sigma, doc->uncertaintyFor(i).spec.cd.sigma);
+        }
+        const Scenario& south = d2->scenarios()[3];
+        QCOMPARE(south.name, QStringLiteral("Southerly wind"));
+        QVERIFY(south.overrideWind);
+        QCOMPARE(south.wind.name, std::string("wpSrtherly01"));
+        QCOMPARE(d2->scenarios()[4].name, QStringLiteral("Thrust 5 %"));
+        // The designer's own reader accepts the file (the GUI's extras are ignored).
+        const designer::Design back = designer::loadDesign(path.toStdString());
+        QCOMPARE(back.scenarios.size(), std::size_t(5));
+    }
+
+    void readOnlySaveKeepsModified()
+    {
+        QTemporaryDir dir;
+        QDir(dir.path()).mkdir("ro");
+        const QString ro = dir.filePath("ro");
+        QFile::setPermissions(ro, QFileDevice::ReadOwner | QFileDevice::ExeOwner);
+        if (QFileInfo(ro).isWritable())
+            QSKIP("running as a user who can write into read-only directories (root)");
+        MainWindow w;
+        w.setProperty("noDialogs", true);
+        QString error;
+        QVERIFY(w.openFile(example(), &error));
+        type(w.launchTab(), "railLength", 3.0);
+        const QString target = ro + "/x.rsim";
+        QVERIFY(!w.saveTo(target, &error));
+        QVERIFY2(error.contains("x.rsim"), qPrintable(error));
+        QVERIFY(w.document()->isModified());
+        QVERIFY(!QFile::exists(target));
+    }
+
+    void saveOverDirectoryFails()
+    {
+        // Works for root too: the target is a directory.
+        QTemporaryDir dir;
+        QDir(dir.path()).mkdir("taken.rsim");
+        MainWindow w;
+        w.setProperty("noDialogs", true);
+        QString error;
+        QVERIFY(w.openFile(example(), &error));
+        type(w.launchTab(), "railLength", 3.0);
+        QVERIFY(!w.saveTo(dir.filePath("taken.rsim"), &error));
+        QVERIFY2(error.contains("taken.rsim"), qPrintable(error));
+        QVERIFY(w.document()->isModified());
+    }
+
+    void recovery()
+    {
+        QFile::remove(MainWindow::recoveryPath());
+        {
+            MainWindow w;
+            w.setProperty("noDialogs", true);
+            QString error;
+            QVERIFY(w.openFile(example(), &error));
+            type(w.launchTab(), "railDeclination", 12.0);
+            w.autosave();
+            QVERIFY(QFile::exists(MainWindow::recoveryPath()));
+            // "Crash": the window goes without closeEvent.
+        }
+        MainWindow w;
+        w.setProperty("noDialogs", true);
+        w.offerRecovery();
+        QCOMPARE(w.document()->site().site.declinationDeg, 12.0);
+        QVERIFY(w.document()->isModified());
+        QCOMPARE(w.document()->filePath(), example());
+        QVERIFY(!QFile::exists(MainWindow::recoveryPath()));
+    }
+
+    void imports()
+    {
+        MainWindow w;
+        w.setProperty("noDialogs", true);
+        QString error;
+        QVERIFY2(w.openFile(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml", &error), qPrintable(error));
+        QVERIFY(w.document()->rocket().useImportedTables);
+        QVERIFY(w.document()->filePath().isEmpty()); // an import: Save asks for a name
+        QCOMPARE(w.document()->wind().altitude.size(), std::size_t(100));
+        // Imported tables cannot become a design file: a clear refusal.
+        QTemporaryDir dir;
+        QVERIFY(!w.saveTo(dir.filePath("t.rsim"), &error));
+        QVERIFY(error.contains("SimulationInput"));
+        QVERIFY2(w.openFile(ROCKETSIM_TEST_DATA_DIR "/openrocket/A_simple_model_rocket.ork", &error), qPrintable(error));
+        QVERIFY(!w.document()->rocket().useImportedTables);
+        QVERIFY(!w.document()->rocket().rocket.stages.front().components.empty());
+        // A missing file names itself.
+        QVERIFY(!w.openFile(dir.filePath("nothere.rsim"), &error));
+        QVERIFY(error.contains("nothere.rsim"));
+        // A malformed design names file and line.
+        QFile bad(dir.filePath("bad.rsim"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("<?xml version=\"1.0\"?>\n<RocketSimDesign version=\"1\">\n<Rocket>\n</RocketSimDesign>\n");
+        bad.close();
+        QVERIFY(!w.openFile(bad.fileName(), &error));
+        QVERIFY2(error.contains("bad.rsim"), qPrintable(error));
+    }
+
+    void kmlOfLandings()
+    {
+        KmlContent k;
+        k.name = "t";
+        k.latitudeDeg = 52.0;
+        k.longitudeDeg = 0.0;
+        k.ellipses = {{{100, 0}, {0, 100}, {-100, 0}, {0, -100}}};
+        k.meanTrajectory = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1000, 500)};
+        const QString kml = formatKml(k);
+        QVERIFY(kml.contains("<kml xmlns=\"http://www.opengis.net/kml/2.2\">"));
+        QVERIFY(kml.contains("Landing 1-sigma ellipse"));
+        // 1000 m north at 52 deg: the WGS84 meridian radius of curvature
+        // there is M = a (1 - e^2) / (1 - e^2 sin^2 52)^1.5 = 6 375 150 m,
+        // i.e. 0.0089874 deg of latitude per km.
+        double lat = 0, lon = 0;
+        localToGeodetic(52.0, 0.0, 0.0, 1000.0, &lat, &lon);
+        QVERIFY(std::abs(lat - 52.0 - 0.0089874) < 2e-7);
+        QCOMPARE(lon, 0.0);
+        localToGeodetic(52.0, 0.0, 1000.0, 0.0, &lat, &lon);
+        // East: N cos(phi) = 3 934 960 m (N the prime vertical radius) -> 0.0145607 deg.
+        QVERIFY(std::abs(lon - 0.0145607) < 2e-7);
+        // The mean trajectory's end point, 1000 m north, is in the file.
+        QVERIFY(kml.contains(QString::number(52.0 + 0.008987362, 'f', 8)));
+    }
+};
+
+int main(int argc, char** argv)
+{
+    if (qEnvironmentVariableIsEmpty("DISPLAY"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    app::prepareApplication();
+    QApplication a(argc, argv);
+    TestProjectFiles t;
+    return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_project_files.moc"
