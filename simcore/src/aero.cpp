@@ -10,7 +10,8 @@ namespace simcore {
 
 namespace {
 
-inline void axisHint(const std::vector<double>& a, double q, std::size_t& h, std::size_t& i, double& f)
+inline void axisHint(const std::vector<double>& a, const double* inv, double q, std::size_t& h, std::size_t& i,
+                     double& f)
 {
     const std::size_t n = a.size();
     if (n < 2 || q <= a.front()) {
@@ -30,7 +31,24 @@ inline void axisHint(const std::vector<double>& a, double q, std::size_t& h, std
         --k;
     h = k;
     i = k;
-    f = (q - a[k]) / (a[k + 1] - a[k]);
+    f = inv ? (q - a[k]) * inv[k] : (q - a[k]) / (a[k + 1] - a[k]);
+}
+
+/// Bilinear lookup with hints and optional precomputed inverse spacings.
+inline double bilinear(const Table2D& t, const double* invX, const double* invY, double xq, double yq,
+                       std::size_t* hx, std::size_t* hy)
+{
+    const std::size_t nx = t.x.size(), ny = t.y.size();
+    if (t.z.empty())
+        return 0.0;
+    std::size_t i = 0, j = 0;
+    double fx = 0.0, fy = 0.0;
+    axisHint(t.x, invX, xq, *hx, i, fx);
+    axisHint(t.y, invY, yq, *hy, j, fy);
+    const std::size_t i1 = nx > 1 ? i + 1 : i, j1 = ny > 1 ? j + 1 : j;
+    const double z00 = t.z[i * ny + j], z01 = t.z[i * ny + j1];
+    const double z10 = t.z[i1 * ny + j], z11 = t.z[i1 * ny + j1];
+    return (1 - fx) * ((1 - fy) * z00 + fy * z01) + fx * ((1 - fy) * z10 + fy * z11);
 }
 
 inline double eval1(const Table1D& t, double q, std::size_t& h)
@@ -42,17 +60,7 @@ inline double eval1(const Table1D& t, double q, std::size_t& h)
 
 double evalTable2D(const Table2D& t, double xq, double yq, std::size_t* hx, std::size_t* hy)
 {
-    const std::size_t nx = t.x.size(), ny = t.y.size();
-    if (t.z.empty())
-        return 0.0;
-    std::size_t i = 0, j = 0;
-    double fx = 0.0, fy = 0.0;
-    axisHint(t.x, xq, *hx, i, fx);
-    axisHint(t.y, yq, *hy, j, fy);
-    const std::size_t i1 = nx > 1 ? i + 1 : i, j1 = ny > 1 ? j + 1 : j;
-    const double z00 = t.z[i * ny + j], z01 = t.z[i * ny + j1];
-    const double z10 = t.z[i1 * ny + j], z11 = t.z[i1 * ny + j1];
-    return (1 - fx) * ((1 - fy) * z00 + fy * z01) + fx * ((1 - fy) * z10 + fy * z11);
+    return bilinear(t, nullptr, nullptr, xq, yq, hx, hy);
 }
 
 AeroModel::AeroModel(const BodyTables& b, const Dispersion& d)
@@ -67,6 +75,10 @@ AeroModel::AeroModel(const BodyTables& b, const Dispersion& d)
     // compressibility factor, as the original applied it to CN too; a CNa
     // tabulated against Mach is taken as already compressible.
     scalarCn_ = b.cnAlpha.size() == 1 && !machFactor_;
+    for (std::size_t i = 0; i + 1 < b.cdAlphaRe.x.size(); ++i)
+        invA_.push_back(1.0 / (b.cdAlphaRe.x[i + 1] - b.cdAlphaRe.x[i]));
+    for (std::size_t i = 0; i + 1 < b.cdAlphaRe.y.size(); ++i)
+        invR_.push_back(1.0 / (b.cdAlphaRe.y[i + 1] - b.cdAlphaRe.y[i]));
 }
 
 double AeroModel::axialCd(double alpha, double re, double mach, bool powered) const
@@ -74,7 +86,8 @@ double AeroModel::axialCd(double alpha, double re, double mach, bool powered) co
     const BodyTables& b = *b_;
     double cd;
     if (useAlphaRe_) {
-        cd = evalTable2D(b.cdAlphaRe, alpha, re, &hA_, &hR_);
+        cd = bilinear(b.cdAlphaRe, invA_.empty() ? nullptr : invA_.data(), invR_.empty() ? nullptr : invR_.data(),
+                      alpha, re, &hA_, &hR_);
         cd *= machFactor_ ? eval1(b.cdMachFactor, mach, hM1_) : originalCompressibility(mach);
     } else {
         const Table1D& t = (powered && !b.cdMachPowerOn.empty()) ? b.cdMachPowerOn : b.cdMach;

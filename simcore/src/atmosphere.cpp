@@ -88,6 +88,9 @@ AtmosphereState standardAtmosphere1976(double z)
 AtmosphereModel::AtmosphereModel(const AtmosphereSpec& spec, double siteAltitude)
     : spec_(&spec), table_(spec.kind == AtmosphereKind::Table), siteAltitude_(siteAltitude)
 {
+    if (table_)
+        for (std::size_t i = 0; i + 1 < spec.altitude.size(); ++i)
+            inv_.push_back(1.0 / (spec.altitude[i + 1] - spec.altitude[i]));
 }
 
 AtmosphereState AtmosphereModel::at(double z) const
@@ -110,7 +113,7 @@ AtmosphereState AtmosphereModel::at(double z) const
         while (i > 0 && z < alt[i])
             --i;
         hint_ = i;
-        const double f = (z - alt[i]) / (alt[i + 1] - alt[i]);
+        const double f = (z - alt[i]) * inv_[i];
         rho = spec_->density[i] + f * (spec_->density[i + 1] - spec_->density[i]);
         temp = spec_->temperature[i] + f * (spec_->temperature[i + 1] - spec_->temperature[i]);
     }

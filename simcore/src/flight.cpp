@@ -344,7 +344,7 @@ private:
     void updateStats(Body& b, double t, const double* y, const Diag& d);
     void fail(const std::string& reason, double t, const Body& b, const double* y);
     bool cancelled() const { return opt_.cancel && opt_.cancel->load(std::memory_order_relaxed); }
-    void noteCap();
+    void noteCap(const Body& b);
 
     const SimulationCase& sc_;
     const FlightOptions& opt_;
@@ -511,7 +511,7 @@ void FlightSim::fail(const std::string& reason, double t, const Body& b, const d
     addEvent(EventKind::Failure, t, b, y, reason);
 }
 
-void FlightSim::noteCap()
+void FlightSim::noteCap(const Body& b)
 {
     if (capNoted_ || capTime_ == kInf)
         return;
@@ -523,7 +523,7 @@ void FlightSim::noteCap()
     FlightEvent e;
     e.kind = EventKind::ThrustCapped;
     e.time = capTime_;
-    e.body = 0;
+    e.body = b.index;
     e.detail = os.str();
     res_.events.push_back(std::move(e));
 }
@@ -688,7 +688,7 @@ FlightSim::Outcome FlightSim::fly(Body& b, double t, State y, double tSep)
             return Outcome::Failed;
         }
         if (capTime_ != kInf)
-            noteCap();
+            noteCap(b);
         const double t0 = dp_.tPrev(), t1 = dp_.t();
         const double* y0 = dp_.yPrev();
         const double* y1 = dp_.y();

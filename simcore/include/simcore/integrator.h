@@ -81,6 +81,7 @@ public:
         if (opt_.maxStep > 0.0)
             h_ = std::min(h_, opt_.maxStep);
         facOld_ = 1e-4;
+        facOldPow_ = opt_.beta > 0.0 ? std::pow(facOld_, opt_.beta) : 1.0;
         lastRejected_ = false;
         denseReady_ = false;
         started_ = true;
@@ -122,12 +123,14 @@ public:
             const double expo1 = 0.2 - 0.75 * opt_.beta;
             const double fac11 = std::pow(std::max(err, 1e-300), expo1);
             if (err <= 1.0) {
-                double fac = fac11 / std::pow(facOld_, opt_.beta);
+                // PI control: h_new = h * safety * err^-expo1 * errOld^beta
+                double fac = fac11 / facOldPow_;
                 fac = std::clamp(fac / opt_.safety, 1.0 / opt_.maxFactor, 1.0 / opt_.minFactor);
                 double hNew = h / fac;
                 if (lastRejected_)
                     hNew = std::min(hNew, h);
                 facOld_ = std::max(err, 1e-4);
+                facOldPow_ = opt_.beta > 0.0 ? std::pow(facOld_, opt_.beta) : 1.0;
                 accept(h, hitsLimit ? tLimit : t_ + h);
                 h_ = hNew;
                 lastRejected_ = false;
@@ -347,7 +350,7 @@ private:
     std::size_t n_ = 0, cap_ = 0;
     std::vector<double> buf_;
     double* p_[kBuffers] = {};
-    double t_ = 0.0, tPrev_ = 0.0, h_ = 0.0, hLast_ = 0.0, lastErr_ = 0.0, facOld_ = 1e-4;
+    double t_ = 0.0, tPrev_ = 0.0, h_ = 0.0, hLast_ = 0.0, lastErr_ = 0.0, facOld_ = 1e-4, facOldPow_ = 1.0;
     bool lastRejected_ = false, started_ = false;
     mutable bool denseReady_ = false;
     long nAccepted_ = 0, nRejected_ = 0, nEval_ = 0;

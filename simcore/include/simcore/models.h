@@ -78,6 +78,7 @@ public:
 
 private:
     const AtmosphereSpec* spec_ = nullptr;
+    std::vector<double> inv_;   ///< 1 / (altitude[i+1] - altitude[i])
     bool table_ = false;
     double siteAltitude_ = 0.0;
     mutable std::size_t hint_ = 0;
@@ -154,6 +155,7 @@ public:
 
 private:
     const BodyTables* b_ = nullptr;
+    std::vector<double> invA_, invR_; ///< inverse spacings of the cdAlphaRe axes
     double cdScale_ = 1.0, cnScale_ = 1.0, cpScale_ = 1.0;
     double area_ = 0.0, length_ = 0.0, diameter_ = 0.0;
     bool useAlphaRe_ = false, scalarCn_ = false, machFactor_ = false;
