@@ -138,8 +138,12 @@ int cmdInspect(const Args& argv)
                 r.stages.size());
     std::fprintf(out, "Lift-off mass %.4f kg   CG %.4f m   CP %.4f m   CNa %.3f /rad   margin %.2f cal\n", s.mass, s.cg,
                 s.cp, s.cna, s.margin);
-    std::fprintf(out, "CD at Mach 0.3 (power off) %.4f  (friction %.4f, pressure %.4f, base %.4f)\n", s.cdMach03,
-                aero.cdFriction, aero.cdPressure, aero.cdBase);
+    if (r.dragOverride.enabled && !r.dragOverride.cdPowerOff.empty())
+        std::fprintf(out, "CD at Mach 0.3 (power off) %.4f  (measured drag curve %s; computed build-up %.4f)\n",
+                     s.cdMach03, r.dragOverride.source.c_str(), aero.cdFriction + aero.cdPressure + aero.cdBase);
+    else
+        std::fprintf(out, "CD at Mach 0.3 (power off) %.4f  (friction %.4f, pressure %.4f, base %.4f)\n", s.cdMach03,
+                     aero.cdFriction, aero.cdPressure, aero.cdBase);
     if (s.hasMotor)
         std::fprintf(out, "Motor: total impulse %.1f N s, burn %.2f s, peak %.1f N, average thrust/weight %.2f, "
                     "rail exit %.1f m/s (%.2f m rail)\n",
@@ -207,6 +211,7 @@ int cmdInspect(const Args& argv)
         j["cna"] = s.cna;
         j["margin_cal"] = s.margin;
         j["cd_mach03"] = s.cdMach03;
+        j["cd_source"] = r.dragOverride.enabled && !r.dragOverride.cdPowerOff.empty() ? "drag curve" : "computed";
         j["structure_mass_kg"] = mb.total.mass;
         simcore::Json m = simcore::Json::object();
         m["present"] = s.hasMotor;
