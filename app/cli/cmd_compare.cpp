@@ -60,13 +60,15 @@ void printComparisonTable(const std::string& title, const std::vector<simcore::V
 
 int cmdCompare(const Args& argv)
 {
-    const ParsedArgs args = parseArgs(argv, {"sigma", "blocks", "json", "points", "stage"}, {"help"});
+    const ParsedArgs args = parseArgs(argv, {"sigma", "blocks", "json", "points", "stage"}, {"help", "exact-hull"});
     if (args.has("help") || args.positional.size() != 2) {
         std::fputs("Usage: rocketsim-cli compare A.csv B.csv [--sigma K] [--blocks 100,50,20] [--json F]\n"
-                   "                     [--points M] [--stage NAME]\n"
+                   "                     [--points M] [--stage NAME] [--exact-hull]\n"
                    "  Voxel comparison of the K-sigma tubes (default K = 1) of two trajectory CSV exports\n"
                    "  (this program's or the original's rocket_trajectories.csv): cells added, removed and\n"
-                   "  unchanged as percentages of A's cells, per block size (the paper's Table 5).\n",
+                   "  unchanged as percentages of A's cells, per block size (the paper's Table 5).\n"
+                   "  --exact-hull tests cells against the exact convex hulls of consecutive ellipsoids\n"
+                   "  (about 100 times slower; the default swept test differs by ~0.02 % of cells).\n",
                    args.has("help") ? stdout : stderr);
         return args.has("help") ? 0 : 2;
     }
@@ -94,7 +96,9 @@ int cmdCompare(const Args& argv)
             return 2;
         }
     }
-    const auto rows = simcore::compareScenarios(st[0], st[1], k, blocks);
+    const simcore::TubeMembership mem =
+        args.has("exact-hull") ? simcore::TubeMembership::ConvexHull : simcore::TubeMembership::Swept;
+    const auto rows = simcore::compareScenarios(st[0], st[1], k, blocks, mem);
     char title[512];
     std::snprintf(title, sizeof title, "%g-sigma volume of %s (%ld tracks) versus %s (%ld tracks)", k,
                   args.positional[0].c_str(), st[0].count, args.positional[1].c_str(), st[1].count);
@@ -102,6 +106,7 @@ int cmdCompare(const Args& argv)
     if (auto p = args.get("json")) {
         simcore::Json j = simcore::comparisonJson(rows);
         j["sigma"] = k;
+        j["membership"] = args.has("exact-hull") ? "convex_hull" : "swept";
         j["a"] = args.positional[0];
         j["b"] = args.positional[1];
         j["a_tracks"] = st[0].count;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 
 namespace simcore {
 
@@ -210,7 +211,8 @@ Ellipsoid sigmaEllipsoid(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov
     return e;
 }
 
-SigmaTube::SigmaTube(const TrajectoryStatistics& st, double k) : mK(k)
+SigmaTube::SigmaTube(const TrajectoryStatistics& st, double k, TubeMembership membership)
+    : mK(k), mMembership(membership)
 {
     mCentre = st.mean;
     mCov = st.covariance;
@@ -232,7 +234,103 @@ SigmaTube::SigmaTube(const TrajectoryStatistics& st, double k) : mK(k)
         }
         mSegLo.push_back(lo);
         mSegHi.push_back(hi);
+        if (mMembership == TubeMembership::ConvexHull) {
+            const Eigen::Matrix3d& l0 = mChol[static_cast<std::size_t>(j)];
+            const Eigen::Matrix3d& l1 = mChol[static_cast<std::size_t>(j) + 1];
+            const Eigen::Matrix3d g = l1.triangularView<Eigen::Lower>().solve(l0);
+            Eigen::JacobiSVD<Eigen::Matrix3d> svd(g, Eigen::ComputeFullU);
+            mHullU.push_back(svd.matrixU());
+            mHullSigma.push_back(svd.singularValues());
+            mHullE.push_back(svd.matrixU().transpose()
+                             * l1.triangularView<Eigen::Lower>().solve(mCentre[j + 1] - mCentre[j]));
+            const double r0 = std::sqrt(mCov[j].eigenvalues().real().maxCoeff());
+            const double r1 = std::sqrt(mCov[j + 1].eigenvalues().real().maxCoeff());
+            mHullRadius.push_back(k * std::max(r0, r1));
+        }
     }
+}
+
+bool SigmaTube::hullContains(int j, const Eigen::Vector3d& p) const
+{
+    const std::size_t js = static_cast<std::size_t>(j);
+    const Eigen::Vector3d& c0 = mCentre[js];
+    const Eigen::Vector3d& c1 = mCentre[js + 1];
+    // Capsule pre-test: the hull lies within max radius of the segment.
+    const Eigen::Vector3d seg = c1 - c0;
+    const double len2 = seg.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((p - c0).dot(seg) / len2, 0.0, 1.0) : 0.0;
+    if ((p - (c0 + t * seg)).norm() > mHullRadius[js])
+        return false;
+    // For 0 < s < 1: p in (1-s) E0 + s E1  <=>  min over |u| <= 1 of
+    // |A u - b|^2 <= 1 with A = ((1-s)/s) G, b = L1^{-1} (p - c(s)) / (s k),
+    // G = L1^{-1} L0 = U S V^T. In U coordinates b -> beta = (a - s e) / (s k)
+    // with a = U^T L1^{-1} (p - c0): a trust-region problem in the SVD basis.
+    const Eigen::Matrix3d& l1 = mChol[js + 1];
+    const Eigen::Vector3d a = mHullU[js].transpose() * l1.triangularView<Eigen::Lower>().solve(p - c0);
+    const Eigen::Vector3d& e = mHullE[js];
+    const Eigen::Vector3d& sg = mHullSigma[js];
+    auto psi = [&](double s) {
+        const Eigen::Vector3d beta = (a - s * e) / (s * mK);
+        const Eigen::Vector3d sig = sg * ((1.0 - s) / s);
+        double n2 = 0.0;
+        for (int i = 0; i < 3; ++i)
+            n2 += (beta[i] / sig[i]) * (beta[i] / sig[i]);
+        if (n2 <= 1.0)
+            return 0.0; // A u = b solvable inside the ball
+        // |w(lambda)| = 1 with w_i = sig_i beta_i / (sig_i^2 + lambda): decreasing in lambda.
+        double lo = 0.0, hi = (sig.array() * beta.array()).matrix().norm();
+        for (int it = 0; it < 60; ++it) {
+            const double lam = 0.5 * (lo + hi);
+            double w2 = 0.0;
+            for (int i = 0; i < 3; ++i) {
+                const double w = sig[i] * beta[i] / (sig[i] * sig[i] + lam);
+                w2 += w * w;
+            }
+            (w2 > 1.0 ? lo : hi) = lam;
+        }
+        double q = 0.0;
+        for (int i = 0; i < 3; ++i) {
+            const double w = sig[i] * beta[i] / (sig[i] * sig[i] + hi);
+            q += (sig[i] * w - beta[i]) * (sig[i] * w - beta[i]);
+        }
+        return q;
+    };
+    constexpr int kScan = 16;
+    double best = 1e300;
+    int bi = 1;
+    for (int i = 1; i < kScan; ++i) {
+        const double v = psi(static_cast<double>(i) / kScan);
+        if (v <= 1.0)
+            return true;
+        if (v < best) {
+            best = v;
+            bi = i;
+        }
+    }
+    double lo = (bi - 1.0) / kScan, hi = (bi + 1.0) / kScan;
+    lo = std::max(lo, 1e-9);
+    hi = std::min(hi, 1.0 - 1e-9);
+    const double g = 0.6180339887498949;
+    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+    double f1 = psi(x1), f2 = psi(x2);
+    for (int it = 0; it < 30; ++it) {
+        if (std::min(f1, f2) <= 1.0)
+            return true;
+        if (f1 < f2) {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - g * (hi - lo);
+            f1 = psi(x1);
+        } else {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + g * (hi - lo);
+            f2 = psi(x2);
+        }
+    }
+    return std::min(f1, f2) <= 1.0;
 }
 
 namespace {
@@ -298,7 +396,11 @@ bool SigmaTube::segmentContains(int j, const Eigen::Vector3d& p) const
             f2 = q(x2);
         }
     }
-    return std::min(f1, f2) <= k2;
+    if (std::min(f1, f2) <= k2)
+        return true;
+    // The swept ellipsoid lies inside the hull; only the exact mode looks
+    // at what lies between the two.
+    return mMembership == TubeMembership::ConvexHull && hullContains(j, p);
 }
 
 bool SigmaTube::contains(const Eigen::Vector3d& p) const

@@ -122,9 +122,9 @@ VoxelComparison compareVoxels(const VoxelSet& a, const VoxelSet& b)
 }
 
 std::vector<VoxelComparison> compareScenarios(const TrajectoryStatistics& a, const TrajectoryStatistics& b, double k,
-                                              const std::vector<double>& blocks)
+                                              const std::vector<double>& blocks, TubeMembership membership)
 {
-    const SigmaTube ta(a, k), tb(b, k);
+    const SigmaTube ta(a, k, membership), tb(b, k, membership);
     std::vector<VoxelComparison> out;
     for (double bl : blocks)
         out.push_back(compareVoxels(voxelizeTube(ta, bl), voxelizeTube(tb, bl)));

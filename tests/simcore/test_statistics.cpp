@@ -174,6 +174,54 @@ private slots:
         QVERIFY(t3.contains(Eigen::Vector3d(500, 59, 0)));
     }
 
+    void exactConvexHullMembership()
+    {
+        // A flat ellipsoid along north at the origin and one along up 10 m
+        // east: the midpoint of their tips is in the hull, not in the swept set.
+        TrajectoryStatistics st;
+        st.points = 2;
+        st.mean = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 0, 0)};
+        st.covariance = {Eigen::Vector3d(1, 1e4, 1).asDiagonal(), Eigen::Vector3d(1, 1, 1e4).asDiagonal()};
+        const SigmaTube swept(st, 1.0), hull(st, 1.0, TubeMembership::ConvexHull);
+        const Eigen::Vector3d mid(5, 49.5, 49.5);
+        QVERIFY(!swept.contains(mid));
+        QVERIFY(hull.contains(mid));
+        QVERIFY(!hull.contains(Eigen::Vector3d(5, 60, 60)));   // y + z > 101: beyond any combination
+        QVERIFY(hull.contains(Eigen::Vector3d(5, 0, 0)));
+        QVERIFY(!hull.contains(Eigen::Vector3d(5, 0, 0) + Eigen::Vector3d(0, -70, -70)));
+        // Property: every convex combination of points of the two ellipsoids
+        // is inside; swept membership implies hull membership.
+        Rng rng(31, 0);
+        const Eigen::Matrix3d l0 = st.covariance[0].llt().matrixL(), l1 = st.covariance[1].llt().matrixL();
+        int sweptIn = 0;
+        for (int i = 0; i < 2000; ++i) {
+            Eigen::Vector3d u0(rng.normal(), rng.normal(), rng.normal()), u1(rng.normal(), rng.normal(), rng.normal());
+            u0 *= 0.999 * std::cbrt(rng.uniform()) / u0.norm();
+            u1 *= 0.999 * std::cbrt(rng.uniform()) / u1.norm();
+            const double s = rng.uniform();
+            const Eigen::Vector3d p = (1 - s) * (st.mean[0] + l0 * u0) + s * (st.mean[1] + l1 * u1);
+            QVERIFY2(hull.contains(p), qPrintable(QString("combination %1").arg(i)));
+            const Eigen::Vector3d q(10 * rng.uniform(), 120 * rng.uniform() - 60, 120 * rng.uniform() - 60);
+            if (swept.contains(q)) {
+                ++sweptIn;
+                QVERIFY(hull.contains(q));
+            }
+        }
+        QVERIFY(sweptIn > 10);
+        // Same-shape neighbours: the two memberships agree (the swept set is the hull).
+        TrajectoryStatistics round;
+        round.points = 2;
+        round.mean = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(100, 0, 0)};
+        round.covariance = {Eigen::Matrix3d::Identity() * 100.0, Eigen::Matrix3d::Identity() * 100.0};
+        const SigmaTube a(round, 1.0), b(round, 1.0, TubeMembership::ConvexHull);
+        for (int i = 0; i < 2000; ++i) {
+            const Eigen::Vector3d q(140 * rng.uniform() - 20, 30 * rng.uniform() - 15, 30 * rng.uniform() - 15);
+            const Eigen::Vector3d r = q - Eigen::Vector3d(std::clamp(q.x(), 0.0, 100.0), 0, 0);
+            if (std::fabs(r.norm() - 10.0) > 1e-6) // off the boundary
+                QCOMPARE(a.contains(q), b.contains(q));
+        }
+    }
+
     void sliceOfAVerticalTubeIsAnEllipse()
     {
         TrajectoryStatistics st;

@@ -110,6 +110,37 @@ private slots:
         QCOMPARE(far[0].removedPct, 100.0);
     }
 
+    void exactHullMatchesSweptForEqualShapes()
+    {
+        // Equal-shape neighbours: the swept set is the hull, so both
+        // memberships give the same cells (axes off the grid's symmetry, so
+        // that no cell centre lies exactly on a tube's surface).
+        const auto swept = compareScenarios(straightTube(50, 1000, 3.3, 501.7), straightTube(50, 1000, 53.3, 501.7), 1.0, {20});
+        const auto hull = compareScenarios(straightTube(50, 1000, 3.3, 501.7), straightTube(50, 1000, 53.3, 501.7), 1.0, {20},
+                                           TubeMembership::ConvexHull);
+        QCOMPARE(hull[0].first, swept[0].first);
+        QCOMPARE(hull[0].unchanged, swept[0].unchanged);
+        // A tube whose radius jumps 10 -> 60 between two points: spheres of
+        // linearly growing radius sweep exactly the tangent cone, so here
+        // too both agree, and both have the hull's exact volume.
+        TrajectoryStatistics st = straightTube(10, 100, 0, 0, 2);
+        st.covariance[1] = Eigen::Matrix3d::Identity() * 3600.0;
+        const VoxelSet vs = voxelizeTube(SigmaTube(st, 1.0), 4.0);
+        const VoxelSet vh = voxelizeTube(SigmaTube(st, 1.0, TubeMembership::ConvexHull), 4.0);
+        const VoxelComparison c = compareVoxels(vs, vh);
+        QCOMPARE(c.removed, 0L);
+        QVERIFY(c.added <= 2); // cells on the surface may flip
+        // Exact volume of the hull of two spheres (r 10 and 60, 100 apart):
+        // the tangent cone's frustum plus the two spherical caps outside it.
+        const double r0 = 10, r1 = 60, d = 100, sa = (r1 - r0) / d, ca = std::sqrt(1 - sa * sa);
+        const double x0 = -r0 * sa, x1 = d - r1 * sa;       // tangent circles' axial positions
+        const double a0 = r0 * ca, a1 = r1 * ca;            // and radii
+        const double frustum = M_PI * (x1 - x0) / 3.0 * (a0 * a0 + a0 * a1 + a1 * a1);
+        auto cap = [](double r, double h) { return M_PI * h * h * (3 * r - h) / 3.0; };
+        const double hullVolume = frustum + cap(r0, r0 + x0) + cap(r1, r1 - (x1 - d));
+        QVERIFY2(std::fabs(vh.volume() / hullVolume - 1.0) < 0.03, qPrintable(QString("%1 vs %2").arg(vh.volume()).arg(hullVolume)));
+    }
+
     void widerScenarioAddsCells()
     {
         // Same axis, radius 50 -> 60: nothing removed (up to the grid), 44 % added.

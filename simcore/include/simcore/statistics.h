@@ -92,16 +92,28 @@ struct Ellipsoid {
 };
 Ellipsoid sigmaEllipsoid(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov, double k);
 
-/// The k-sigma tube around the mean track. Membership (documented in
-/// docs/statistics.md): p is inside if, for some consecutive pair (j, j+1)
-/// and some s in [0, 1], it lies in the ellipsoid of centre
-/// (1-s) mu_j + s mu_{j+1} and Cholesky factor (1-s) L_j + s L_{j+1}, scaled
-/// by k. That swept ellipsoid is contained in the convex hull of the two
-/// ellipsoids and equals it when neighbouring ellipsoids have the same shape.
+/// How SigmaTube decides membership of a point (docs/statistics.md).
+enum class TubeMembership {
+    /// p is inside if, for some consecutive pair (j, j+1) and some s in
+    /// [0, 1], it lies in the ellipsoid of centre (1-s) mu_j + s mu_{j+1}
+    /// and Cholesky factor (1-s) L_j + s L_{j+1}, scaled by k. That swept
+    /// ellipsoid is contained in the convex hull of the two ellipsoids and
+    /// equals it when neighbouring ellipsoids have the same shape. Fast.
+    Swept,
+    /// The convex hull of each consecutive pair exactly: p is inside if it
+    /// lies in (1-s) E_j + s E_{j+1} (Minkowski sum) for some s, decided by
+    /// a trust-region solve per s and a search over s. Slower; a superset
+    /// of Swept.
+    ConvexHull
+};
+
+/// The k-sigma tube around the mean track: the union over consecutive
+/// points of their ellipsoids' hulls, tested as `membership` says.
 class SigmaTube {
 public:
     SigmaTube() = default;
-    SigmaTube(const TrajectoryStatistics& st, double k);
+    SigmaTube(const TrajectoryStatistics& st, double k, TubeMembership membership = TubeMembership::Swept);
+    TubeMembership membership() const { return mMembership; }
 
     bool contains(const Eigen::Vector3d& p) const;
     /// Membership against segment j only (points j, j+1).
@@ -114,8 +126,17 @@ public:
     Ellipsoid ellipsoid(int j) const;
 
 private:
+    bool hullContains(int j, const Eigen::Vector3d& p) const;
+
     double mK = 1.0;
+    TubeMembership mMembership = TubeMembership::Swept;
     std::vector<Eigen::Vector3d> mCentre;
+    /// Per segment, for the exact hull: SVD of G = L_{j+1}^{-1} L_j (U and
+    /// singular values), U^T L_{j+1}^{-1} (mu_{j+1} - mu_j), and the radius
+    /// of the largest end ellipsoid (capsule pre-test).
+    std::vector<Eigen::Matrix3d> mHullU;
+    std::vector<Eigen::Vector3d> mHullSigma, mHullE;
+    std::vector<double> mHullRadius;
     std::vector<Eigen::Matrix3d> mChol;    ///< lower Cholesky factors
     std::vector<Eigen::Matrix3d> mCov;
     std::vector<Eigen::Vector3d> mSegLo, mSegHi;

@@ -53,7 +53,8 @@ VoxelComparison compareVoxels(const VoxelSet& a, const VoxelSet& b);
 
 /// Table 5: the k-sigma tubes of A and B voxelised at each block size.
 std::vector<VoxelComparison> compareScenarios(const TrajectoryStatistics& a, const TrajectoryStatistics& b,
-                                              double k = 1.0, const std::vector<double>& blocks = {100, 50, 20});
+                                              double k = 1.0, const std::vector<double>& blocks = {100, 50, 20},
+                                              TubeMembership membership = TubeMembership::Swept);
 
 /// {"blocks": {"100": {"added_pct", "removed_pct", "unchanged_pct",
 /// "first_cells", "second_cells", "added", "removed", "unchanged"}, ...}}
