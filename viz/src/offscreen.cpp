@@ -97,6 +97,7 @@ double OffscreenView::timeFrame(double azimuthStepDeg, bool interactive)
     vtkCamera* cam = d->renderer->GetActiveCamera();
     cam->Azimuth(azimuthStepDeg);
     setInteractiveQuality(d->renderer, interactive);
+    d->props.setInteractive(interactive);
     d->props.adjustToCamera(cam);
     d->renderer->ResetCameraClippingRange();
     const auto t0 = std::chrono::steady_clock::now();
@@ -106,6 +107,7 @@ double OffscreenView::timeFrame(double azimuthStepDeg, bool interactive)
     d->window->WaitForCompletion();
     const auto t1 = std::chrono::steady_clock::now();
     setInteractiveQuality(d->renderer, false);
+    d->props.setInteractive(false);
     return std::chrono::duration<double, std::milli>(t1 - t0).count();
 }
 

@@ -137,7 +137,15 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* pd, const QColor& c, double widt
     return actor;
 }
 
-constexpr size_t kMaxDrawnPoints = 160;
+constexpr size_t kInteractiveTracks = 500;
+
+// Points drawn per track: at most 160, and about 300,000 in all for large
+// ensembles (llvmpipe's frame time grows with the vertex count), but never
+// fewer than 40.
+size_t maxDrawnPoints(size_t tracks)
+{
+    return std::clamp<size_t>(300000 / std::max<size_t>(tracks, 1), 40, 160);
+}
 
 // Tracks as one poly data: a line cell per track with cell data "run" (for
 // picking) and per-point colours.
@@ -153,14 +161,15 @@ vtkSmartPointer<vtkPolyData> tracksPolyData(const std::vector<simcore::Track>& t
     colours->SetNumberOfComponents(3);
     auto lut = makeLut(lo, hi);
     std::vector<const simcore::TrackPoint*> keep;
+    const size_t cap = maxDrawnPoints(tracks.size());
     for (const auto& t : tracks) {
         if (t.points.size() < 2) continue;
-        // Drawing needs no more than ~kMaxDrawnPoints per track (a few
-        // pixels apart at any figure size); phase changes and both ends are
-        // always kept, so colours switch where the phase does.
+        // Drawing needs few points per track (a few pixels apart at any
+        // figure size); phase changes and both ends are always kept, so
+        // colours switch where the phase does.
         keep.clear();
         const size_t n = t.points.size();
-        const size_t step = std::max<size_t>(1, (n + kMaxDrawnPoints - 1) / kMaxDrawnPoints);
+        const size_t step = std::max<size_t>(1, (n + cap - 1) / cap);
         for (size_t i = 0; i < n; ++i)
             if (i % step == 0 || i + 1 == n || t.points[i].phase != t.points[i - (i > 0)].phase
                 || (i + 1 < n && t.points[i + 1].phase != t.points[i].phase))
@@ -492,8 +501,8 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
     for (const auto* set : {&shown, &nominal})
         for (const auto& t : *set)
             for (const auto& q : t.points) phases.insert(q.phase);
-    if (!shown.empty()) {
-        auto pd = tracksPolyData(shown, colorMode, lo, hi);
+    auto trackActor = [&](const std::vector<simcore::Track>& tracks) {
+        auto pd = tracksPolyData(tracks, colorMode, lo, hi);
         auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
         mapper->SetInputData(pd);
         mapper->SetScalarModeToUsePointData();
@@ -504,7 +513,22 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         actor->GetProperty()->SetLineWidth(1.0f);
         actor->GetProperty()->LightingOff();
         add3d(actor);
+        return actor;
+    };
+    if (!shown.empty()) {
+        auto actor = trackActor(shown);
         vp.pickable.push_back(actor);
+        vp.tracksFull = actor;
+        // Level of detail for interactive frames of big ensembles: every
+        // k-th track, at most kInteractiveTracks (the still frame draws all).
+        if (shown.size() > kInteractiveTracks) {
+            std::vector<simcore::Track> lod;
+            const size_t k = (shown.size() + kInteractiveTracks - 1) / kInteractiveTracks;
+            for (size_t i = 0; i < shown.size(); i += k) lod.push_back(shown[i]);
+            auto lodActor = trackActor(lod);
+            lodActor->VisibilityOff();
+            vp.tracksLod = lodActor;
+        }
     }
     if (colorMode == ColorMode::Phase && (!shown.empty() || !nominal.empty())) {
         for (int p : phases)
@@ -771,6 +795,13 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         add(t);
     }
     return vp;
+}
+
+void ViewProps::setInteractive(bool on) const
+{
+    if (!tracksLod || !tracksFull) return;
+    tracksLod->SetVisibility(on);
+    tracksFull->SetVisibility(!on);
 }
 
 void ViewProps::adjustToCamera(vtkCamera* cam) const

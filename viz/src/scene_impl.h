@@ -22,6 +22,10 @@ struct ViewProps {
     std::vector<vtkActor*> pickable;           ///< trajectory actors (cell data "run")
     vtkCubeAxesActor* axes = nullptr;
     std::vector<vtkProp*> scaleBar;            ///< the ground scale bar and its label
+    vtkActor* tracksFull = nullptr;            ///< all drawn tracks
+    vtkActor* tracksLod = nullptr;             ///< a subset for interactive frames (big ensembles only)
+    /// Interactive frames show the subset of tracks, still frames all.
+    void setInteractive(bool on) const;
     /// Hide what the camera sees edge-on: an axis within 8 degrees of the
     /// view direction (its labels would pile up in one spot) and the scale
     /// bar when the ground is seen from less than 8 degrees above. Called

@@ -190,6 +190,7 @@ void ViewWidget::mousePressEvent(QMouseEvent* e)
     mButton = e->button();
     mDragged = false;
     setInteractiveQuality(d->renderer, true);
+    d->props.setInteractive(true);
 }
 
 void ViewWidget::mouseMoveEvent(QMouseEvent* e)
@@ -225,6 +226,7 @@ void ViewWidget::mouseReleaseEvent(QMouseEvent* e)
     mButton = Qt::NoButton;
     // The still frame after the drag: full quality.
     setInteractiveQuality(d->renderer, false);
+    d->props.setInteractive(false);
     update();
 }
 
