@@ -158,6 +158,40 @@ private slots:
         QCOMPARE(ts.tracks.front().run, 0);
     }
 
+    void failedRunsAreListedNotFatal()
+    {
+        // The nominal lands after 667.7 s: with MaxTimeSpan 670 s the runs
+        // that descend more slowly fail ("no landing"), the others do not.
+        QFile in(kSample);
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QByteArray xml = in.readAll();
+        QVERIFY(xml.contains("<MaxTimeSpan>2000</MaxTimeSpan>"));
+        const QString tight = mDir.filePath("tight.xml"), none = mDir.filePath("none.xml");
+        for (const auto& [path, span] : {std::pair{tight, QByteArray("670")}, std::pair{none, QByteArray("100")}}) {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(QByteArray(xml).replace("<MaxTimeSpan>2000</MaxTimeSpan>", "<MaxTimeSpan>" + span + "</MaxTimeSpan>"));
+        }
+        const QString json = mDir.filePath("tight.json");
+        Run r = cli({"run", tight, "--runs", "40", "--seed", "9", "--summary", json, "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        Json j = readJson(json);
+        const double failed = num(j, {"failed_count"});
+        QVERIFY2(failed > 0 && failed < 40, qPrintable(QString::number(failed)));
+        QCOMPARE(double(j.find("failed")->toArray().size()), failed);
+        for (const Json& f : j.find("failed")->toArray()) {
+            QVERIFY(f.find("run")->toNumber() > 0); // the nominal itself lands in time
+            QVERIFY(!f.find("reason")->toString().empty());
+        }
+        QCOMPARE(num(j, {"ensemble", "apogee_m", "count"}), 40.0 - failed);
+        // Every run failing is a run-time failure (exit 1), summary still written.
+        const QString json2 = mDir.filePath("none.json");
+        r = cli({"run", none, "--runs", "6", "--summary", json2, "--quiet"});
+        QCOMPARE(r.code, 1);
+        j = readJson(json2);
+        QCOMPARE(num(j, {"failed_count"}), 6.0);
+    }
+
     void uncertaintyFileAndErrors()
     {
         const QString json = mDir.filePath("u.json");
