@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <set>
 
 namespace designer {
 
@@ -190,9 +191,17 @@ void normaliseIds(Rocket& r)
         forEachComponent(s.components, [&](Component& c) { maxId = std::max(maxId, c.id); });
     }
     r.nextId = std::max(r.nextId, maxId + 1);
+    // Missing (0) and repeated ids get fresh ones; the first holder keeps its id.
+    std::set<ComponentId> seen;
+    auto fix = [&](ComponentId& id) {
+        if (id == 0 || !seen.insert(id).second) {
+            id = r.newId();
+            seen.insert(id);
+        }
+    };
     for (Stage& s : r.stages) {
-        if (s.id == 0) s.id = r.newId();
-        forEachComponent(s.components, [&](Component& c) { if (c.id == 0) c.id = r.newId(); });
+        fix(s.id);
+        forEachComponent(s.components, [&](Component& c) { fix(c.id); });
     }
 }
 

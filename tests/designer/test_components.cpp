@@ -69,6 +69,14 @@ private slots:
         QVERIFY(!(snapshot == r));
         QCOMPARE(std::get<TrapezoidalFinSet>(snapshot.stages[0].components[0].children[0].data).span, 0.03);
 
+        // Duplicated ids (a stage copied by hand) are repaired.
+        Rocket twice = r;
+        twice.stages.push_back(twice.stages[0]);
+        normaliseIds(twice);
+        QVERIFY(twice.stages[1].id != twice.stages[0].id);
+        QVERIFY(twice.stages[1].components[0].id != tubeId);
+        QCOMPARE(twice.stages[0].components[0].id, tubeId);
+
         // Paste: fresh ids, unique.
         Component pasted = r.stages[0].components[0];
         assignFreshIds(pasted, r);

@@ -77,6 +77,7 @@ private slots:
         QTest::addColumn<QString>("file");
         QTest::newRow("example") << "example.rsim";
         QTest::newRow("small") << "small_model_rocket.rsim";
+        QTest::newRow("two stage") << "two_stage_model_rocket.rsim";
     }
     void roundTripIsLossless()
     {

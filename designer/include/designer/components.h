@@ -384,8 +384,8 @@ bool isRecovery(ComponentKind k);       ///< Parachute, Streamer
 
 /// Give `c` and its subtree new ids from `rocket` (for pasted copies).
 void assignFreshIds(Component& c, Rocket& rocket);
-/// Give every stage/component of `rocket` an id if it has none (0), and
-/// make nextId larger than all ids.
+/// Give every stage/component of `rocket` an id if it has none (0) or
+/// repeats an earlier one, and make nextId larger than all ids.
 void normaliseIds(Rocket& rocket);
 
 /// Find by id anywhere in the rocket; nullptr if absent.
