@@ -728,6 +728,107 @@ private slots:
         QCOMPARE(tabs->placement.method, fins->placement.method);
     }
 
+
+    void everyComponentKind()
+    {
+        // One hand-written document with every component OpenRocket has and
+        // the values of each checked after the import.
+        const char* xml = R"(<?xml version='1.0' encoding='utf-8'?>
+<openrocket version="1.9" creator="hand">
+ <rocket><name>All parts</name>
+  <subcomponents>
+   <stage><name>Top</name>
+    <subcomponents>
+     <nosecone><name>N</name><length>0.2</length><shape>haack</shape><shapeparameter>0.333</shapeparameter><aftradius>0.03</aftradius><thickness>filled</thickness></nosecone>
+     <bodytube><name>B</name><length>0.5</length><radius>auto</radius><thickness>0.001</thickness><finish>smooth</finish>
+      <material type="bulk" density="1850.0">Fiberglass</material>
+      <subcomponents>
+       <ellipticalfinset><name>E</name><fincount>4</fincount><rootchord>0.08</rootchord><height>0.05</height><thickness>0.004</thickness><crosssection>airfoil</crosssection><cant>1.5</cant><axialoffset method="bottom">-0.01</axialoffset></ellipticalfinset>
+       <freeformfinset><name>F</name><fincount>3</fincount><thickness>0.003</thickness><finpoints><point x="0.0" y="0.0"/><point x="0.02" y="0.04"/><point x="0.06" y="0.04"/><point x="0.07" y="0.0"/></finpoints></freeformfinset>
+       <tubefinset><name>T</name><fincount>6</fincount><length>0.1</length><radius>auto</radius><thickness>0.0005</thickness></tubefinset>
+       <railbutton><name>R</name><instancecount>2</instancecount><instanceseparation>0.3</instanceseparation><outerdiameter>0.01</outerdiameter><height>0.008</height></railbutton>
+       <tubecoupler><name>C</name><axialoffset method="top">0.0</axialoffset><length>0.06</length><outerradius>auto</outerradius><thickness>0.001</thickness>
+        <subcomponents><bulkhead><name>K</name><length>0.003</length><outerradius>auto</outerradius><instancecount>2</instancecount><instanceseparation>0.05</instanceseparation></bulkhead></subcomponents>
+       </tubecoupler>
+       <streamer><name>S</name><striplength>1.0</striplength><stripwidth>0.1</stripwidth><cd>auto</cd><deployevent>altitude</deployevent><deployaltitude>150</deployaltitude><material type="surface" density="0.05">Mylar</material></streamer>
+       <parachute><name>P</name><diameter>0.6</diameter><cd>1.2</cd><deployevent>apogee</deployevent><deploydelay>2</deploydelay></parachute>
+       <innertube><name>MMT</name><axialoffset method="bottom">0.0</axialoffset><length>0.1</length><outerradius>0.0125</outerradius><thickness>0.001</thickness><clusterconfiguration>triangle</clusterconfiguration><clusterscale>1.5</clusterscale>
+        <motormount><ignitionevent>automatic</ignitionevent><ignitiondelay>0.5</ignitiondelay><overhang>0.01</overhang>
+         <motor configid="a"><manufacturer>Aerotech</manufacturer><designation>H128W</designation><diameter>0.029</diameter><length>0.195</length><delay>10</delay></motor>
+        </motormount>
+       </innertube>
+      </subcomponents>
+     </bodytube>
+     <transition><name>X</name><length>0.05</length><shape>ogive</shape><shapeparameter>0.5</shapeparameter><foreradius>auto</foreradius><aftradius>0.02</aftradius><thickness>0.002</thickness><aftshoulderlength>0.02</aftshoulderlength><aftshoulderradius>0.019</aftshoulderradius></transition>
+    </subcomponents>
+   </stage>
+  </subcomponents>
+  <motorconfiguration configid="a" default="true"/>
+ </rocket>
+</openrocket>)";
+        const OrkImport imp = importOrkData(xml, "all.ork", &mDb);
+        const auto& body = imp.design.stages.at(0).components;
+        QCOMPARE(body.size(), std::size_t(3));
+        const NoseCone* n = body[0].as<NoseCone>();
+        QCOMPARE(n->shape, NoseShape::Haack);
+        QCOMPARE(n->shapeParameter, 0.333);
+        QVERIFY(n->filled);
+        const BodyTube* b = body[1].as<BodyTube>();
+        QCOMPARE(b->outerRadius, 0.03);          // auto: from the nose cone before it
+        QCOMPARE(body[1].surfaceRoughness, 20e-6);
+        QCOMPARE(body[1].material.density, 1850.0);
+        QCOMPARE(body[2].as<Transition>()->foreRadius, 0.03);
+        QCOMPARE(body[2].as<Transition>()->shape, NoseShape::Ogive);
+        QCOMPARE(body[2].as<Transition>()->aftShoulderLength, 0.02);
+        const auto& ch = body[1].children;
+        auto find = [&](const char* name) -> const Component* {
+            for (const auto& c : ch) if (c.name == name) return &c;
+            return nullptr;
+        };
+        const auto* e = find("E")->as<EllipticalFinSet>();
+        QCOMPARE(e->fins.count, 4);
+        QCOMPARE(e->rootChord, 0.08);
+        QCOMPARE(e->span, 0.05);
+        QCOMPARE(e->fins.crossSection, FinCrossSection::Airfoil);
+        QCOMPARE(e->fins.cantDeg, 1.5);
+        QCOMPARE(find("E")->placement.offset, -0.01);
+        const auto* f = find("F")->as<FreeformFinSet>();
+        QCOMPARE(f->points.size(), std::size_t(4));
+        QCOMPARE(f->points[2].x, 0.06);
+        QCOMPARE(f->points[2].y, 0.04);
+        const auto* t = find("T")->as<TubeFinSet>();
+        QCOMPARE(t->count, 6);
+        QVERIFY(std::abs(t->outerRadius - 0.03) < 1e-12);   // six touching tubes around r = 0.03: r sin30/(1-sin30) = r
+        const auto* r = find("R")->as<RailButton>();
+        QCOMPARE(r->count, 2);
+        QCOMPARE(r->spacing, 0.3);
+        QCOMPARE(r->outerDiameter, 0.01);
+        const Component* coupler = find("C");
+        QCOMPARE(coupler->as<Coupler>()->outerRadius, 0.0);   // auto: fits the tube
+        QCOMPARE(coupler->children.size(), std::size_t(2));  // two bulkheads 50 mm apart
+        QCOMPARE(coupler->children[1].placement.offset - coupler->children[0].placement.offset, 0.05);
+        const auto* st = find("S")->as<Streamer>();
+        QCOMPARE(st->stripLength, 1.0);
+        QCOMPARE(st->cd, 0.0);                                // auto: estimated by the designer
+        QCOMPARE(st->deploy.event, DeployEvent::Altitude);
+        QCOMPARE(st->deploy.altitude, 150.0);
+        QCOMPARE(find("S")->material.density, 0.05);
+        const auto* p = find("P")->as<Parachute>();
+        QCOMPARE(p->cd, 1.2);
+        QCOMPARE(p->deploy.event, DeployEvent::Apogee);
+        QCOMPARE(p->deploy.delay, 2.0);
+        const auto* mmt = find("MMT")->as<InnerTube>();
+        QCOMPARE(mmt->cluster.count, 3);
+        QCOMPARE(mmt->cluster.spacing, 1.5 * 0.025);
+        QCOMPARE(mmt->mount.overhang, 0.01);
+        QCOMPARE(mmt->mount.ignitionDelay, 0.5);
+        QCOMPARE(QString::fromStdString(mmt->mount.motor.designation), QString("H128W"));
+        QCOMPARE(mmt->mount.motor.delay, 10.0);
+        QVERIFY(!mmt->mount.motor.curve.time.empty());          // "Aerotech" is AeroTech in the database
+        QVERIFY(!mmt->mount.motor.ejectionDeploys);             // nothing deploys at ejection
+        QCOMPARE(imp.configurations.at(0).name, std::string("H128W-10"));
+    }
+
     void finishes()
     {
         QCOMPARE(finishRoughness("rough"), 500e-6);
