@@ -332,7 +332,7 @@ private:
 
     Body makeBody(const BodyTables& tab, int index, double tOrigin, double tIgnition, double tCreate);
     void initChutes(Body& b, double tCreate);
-    Outcome fly(Body& b, double t, State y, double tSep);
+    Outcome fly(Body& b, double& t, State& y, double tSep);
     TrajectorySample makeSample(const Body& b, double t, const double* y, const Diag& d) const;
     TrajectorySample sampleAt(Body& b, double t, const double* y);
     void record(Body& b, double t, const double* y);
@@ -579,7 +579,7 @@ void FlightSim::reachApogee(Body& b, double t, State& y, bool& restart)
 
 // -------------------------------------------------------------------- fly
 
-FlightSim::Outcome FlightSim::fly(Body& b, double t, State y, double tSep)
+FlightSim::Outcome FlightSim::fly(Body& b, double& t, State& y, double tSep)
 {
     Rhs f{this, &b};
     const double maxTime = sc_.settings.maxTime;
@@ -725,6 +725,8 @@ FlightSim::Outcome FlightSim::fly(Body& b, double t, State y, double tSep)
             if (!b.apogee)
                 rootApo = root(y0[iz], y1[iz], [&](double tq) { return dp_.denseComponent(tq, iz); });
             rootLand = root(y0[2], y1[2], [&](double tq) { return dp_.denseComponent(tq, 2); });
+            if (!(y0[2] > 0.0) && y1[2] < y0[2])
+                rootLand = t0; // already on the ground and going down: land here
             if (b.apogee)
                 for (std::size_t i = 0; i < b.chutes.size(); ++i) {
                     if (b.chuteState[i] != ChuteState::Pending || b.chutes[i].trigger != DeployTrigger::Altitude)
@@ -892,17 +894,12 @@ FlightResult FlightSim::run()
         }
         const Outcome out = fly(stack, t, y, tSep);
         if (out != Outcome::Separated) {
-            if (out == Outcome::Landed && k + 1 < N) {
-                res_.warnings.push_back("stage " + std::to_string(k + 1) + " landed before its separation");
+            if (out == Outcome::Landed && k + 1 < N)
                 // the bodies that never separated keep empty tracks
-                for (int j = k + 1; j < N; ++j)
-                    res_.bodies[static_cast<std::size_t>(j)].samples = res_.bodies[0].samples;
-            }
+                res_.warnings.push_back("stage " + std::to_string(k + 1) + " landed before its separation");
             break;
         }
-        // ---- separation at dp_.t()
-        t = dp_.t();
-        std::copy(dp_.y(), dp_.y() + dp_.size(), y.begin());
+        // ---- separation at t, state y
         const Mode mode = stack.mode;
         const int ip = momentumIndex(mode);
         MassPoint ms;
@@ -1012,7 +1009,8 @@ FlightResult FlightSim::run()
     // the spent stages, each to the ground
     if (res_.status == FlightStatus::Ok)
         for (Pending& p : spent) {
-            const Outcome out = fly(p.body, p.t, p.y, kInf);
+            double ts = p.t;
+            const Outcome out = fly(p.body, ts, p.y, kInf);
             if (out == Outcome::Cancelled)
                 break;
         }
