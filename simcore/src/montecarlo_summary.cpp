@@ -23,6 +23,79 @@ Json quantityJson(const QuantityStats& q)
     return j;
 }
 
+/// Pearson correlation; NaN if either side has no spread.
+double correlation(const std::vector<double>& x, const std::vector<double>& y)
+{
+    const std::size_t n = x.size();
+    if (n < 3)
+        return std::nan("");
+    double mx = 0, my = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        mx += x[i];
+        my += y[i];
+    }
+    mx /= static_cast<double>(n);
+    my /= static_cast<double>(n);
+    double sxy = 0, sxx = 0, syy = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        sxy += (x[i] - mx) * (y[i] - my);
+        sxx += (x[i] - mx) * (x[i] - mx);
+        syy += (y[i] - my) * (y[i] - my);
+    }
+    if (sxx <= 0.0 || syy <= 0.0)
+        return std::nan("");
+    return sxy / std::sqrt(sxx * syy);
+}
+
+/// Correlation of each drawn scalar input with the main outcomes over the
+/// successful dispersed runs: which uncertainty drives what. Inputs that
+/// were not drawn (no spread) are left out.
+Json sensitivityJson(const EnsembleResult& r)
+{
+    struct In {
+        const char* name;
+        double SampledInputs::*field;
+    };
+    const In inputs[] = {{"cd", &SampledInputs::cd},
+                         {"cp", &SampledInputs::cp},
+                         {"cn", &SampledInputs::cn},
+                         {"first_chute", &SampledInputs::firstChute},
+                         {"other_chutes", &SampledInputs::otherChutes},
+                         {"thrust", &SampledInputs::thrust},
+                         {"mass", &SampledInputs::mass},
+                         {"declination_deg", &SampledInputs::declinationDeg},
+                         {"azimuth_deg", &SampledInputs::azimuthDeg},
+                         {"wind_speed", &SampledInputs::windSpeed},
+                         {"wind_direction_deg", &SampledInputs::windDirectionDeg}};
+    std::vector<const RunRecord*> use;
+    for (const RunRecord& rec : r.runs)
+        if (rec.ok() && rec.run != 0)
+            use.push_back(&rec);
+    std::vector<double> apogee, east, north, time;
+    for (const RunRecord* rec : use) {
+        apogee.push_back(rec->summary.apogee);
+        east.push_back(rec->summary.landingEast);
+        north.push_back(rec->summary.landingNorth);
+        time.push_back(rec->summary.landingTime);
+    }
+    Json out = Json::object();
+    for (const In& in : inputs) {
+        std::vector<double> x;
+        for (const RunRecord* rec : use)
+            x.push_back(rec->inputs.*(in.field));
+        const double ra = correlation(x, apogee);
+        if (!std::isfinite(ra))
+            continue;
+        Json o = Json::object();
+        o["apogee_m"] = ra;
+        o["landing_east_m"] = correlation(x, east);
+        o["landing_north_m"] = correlation(x, north);
+        o["landing_time_s"] = correlation(x, time);
+        out[in.name] = std::move(o);
+    }
+    return out;
+}
+
 } // namespace
 
 Json ensembleSummaryJson(const EnsembleResult& r)
@@ -76,6 +149,7 @@ Json ensembleSummaryJson(const EnsembleResult& r)
     }
     j["landing_ellipse"] = std::move(el);
     j["failed"] = std::move(failed);
+    j["sensitivity"] = sensitivityJson(r);
     return j;
 }
 

@@ -288,6 +288,30 @@ private slots:
         QVERIFY(t.points.back().altitude < 1.0);
     }
 
+    void summaryJsonStatisticsAndSensitivity()
+    {
+        EnsembleOptions o;
+        o.runs = 300;
+        o.flight = [](const SimulationCase& c, const FlightOptions& f) { return fakeFlight(c, f, 1.5); };
+        const EnsembleResult r = runMonteCarlo(SimulationCase{}, spec(), o);
+        const Json j = ensembleSummaryJson(r);
+        QCOMPARE(j.find("completed")->toNumber(), 300.0);
+        QCOMPARE(j.find("failed_count")->toNumber(), double(r.failed));
+        QCOMPARE(double(j.find("failed")->toArray().size()), double(r.failed));
+        // Apogee = 1000 thrust / cd: strongly anti-correlated with cd,
+        // positively with thrust; landing east = declination delta x 20 s.
+        const Json* sens = j.find("sensitivity");
+        QVERIFY(sens);
+        QVERIFY(sens->find("cd")->find("apogee_m")->toNumber() < -0.9);
+        QVERIFY(sens->find("thrust")->find("apogee_m")->toNumber() > 0.1);
+        QVERIFY(sens->find("declination_deg")->find("landing_east_m")->toNumber() > 0.999);
+        QVERIFY(!sens->find("mass")); // not drawn
+        const Json* ap = j.find("ensemble")->find("apogee_m");
+        QVERIFY(ap->find("p05")->toNumber() < ap->find("mean")->toNumber());
+        const Json* el = j.find("landing_ellipse");
+        QVERIFY(std::fabs(el->find("mean_north_m")->toNumber() - 40.0) < 1e-9); // every run lands 40 m north
+    }
+
     void siteOffsetAndOptions()
     {
         SimulationCase sc;

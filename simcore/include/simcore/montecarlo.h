@@ -92,8 +92,10 @@ Track compactTrack(const BodyResult& body, int run, int pointsPerPhase);
 /// landing_east_m, landing_north_m, landing_time_s: {mean, std, p05, p95,
 /// min, max, count}}, "landing_ellipse" {mean_east_m, mean_north_m,
 /// angle_deg, azimuth_deg, sigma1/2/3 {semi_major_m, semi_minor_m,
-/// probability}}, "failed" [{run, reason}]. Statistics use the Ok runs
-/// (nominal included).
+/// probability}}, "failed" [{run, reason}], "sensitivity" {input:
+/// {apogee_m, landing_east_m, landing_north_m, landing_time_s}: Pearson
+/// correlation of each drawn scalar input with the outcome over the Ok
+/// dispersed runs}. Statistics use the Ok runs (nominal included).
 Json ensembleSummaryJson(const EnsembleResult& r);
 
 /// Peak resident set size of this process so far, bytes (getrusage).
