@@ -155,7 +155,8 @@ int main(int argc, char** argv)
         std::fputs("test_view_widget needs an X server for OpenGL: run it under xvfb-run -a\n", stderr);
         return 1;
     }
-    ViewWidget::setDefaultSurfaceFormat();
+    // No setDefaultSurfaceFormat() here: the widget must ask for the
+    // context VTK needs by itself (as the desktop program relies on).
     QApplication app(argc, argv);
     TestViewWidget t;
     return QTest::qExec(&t, argc, argv);

@@ -55,7 +55,7 @@ namespace {
 class SceneCubeAxes : public vtkCubeAxesActor {
 public:
     static SceneCubeAxes* New();
-    vtkTypeMacro(SceneCubeAxes, vtkCubeAxesActor);
+    vtkTypeMacro(SceneCubeAxes, vtkCubeAxesActor)
     void setTitleOffsets2D(double vertical, double horizontal)
     {
         for (int i = 0; i < NUMBER_OF_ALIGNED_AXIS; ++i)

@@ -35,7 +35,9 @@ struct ViewWidget::Impl {
     bool initialised = false;
 };
 
-void ViewWidget::setDefaultSurfaceFormat()
+namespace {
+
+QSurfaceFormat vtkSurfaceFormat()
 {
     QSurfaceFormat f;
     f.setRenderableType(QSurfaceFormat::OpenGL);
@@ -45,13 +47,23 @@ void ViewWidget::setDefaultSurfaceFormat()
     f.setStencilBufferSize(8);
     f.setAlphaBufferSize(8);
     f.setSamples(0);
-    QSurfaceFormat::setDefaultFormat(f);
+    return f;
+}
+
+} // namespace
+
+void ViewWidget::setDefaultSurfaceFormat()
+{
+    QSurfaceFormat::setDefaultFormat(vtkSurfaceFormat());
 }
 
 ViewWidget::ViewWidget(QWidget* parent) : QOpenGLWidget(parent), d(std::make_unique<Impl>())
 {
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(false);
+    // The widget asks for the context VTK needs itself, so it works even if
+    // the application did not call setDefaultSurfaceFormat().
+    setFormat(vtkSurfaceFormat());
     d->window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
     d->window->SetReadyForRendering(false);
     d->window->SetFrameBlitModeToNoBlit();

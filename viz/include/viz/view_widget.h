@@ -3,8 +3,10 @@
 // render window (Debian's VTK Qt module is Qt 5 only). Mouse: left drag
 // orbits, middle drag (or shift+left) pans, wheel / right drag zooms, a
 // click without drag picks a trajectory. Keys: r reset, 1 side, 2 top,
-// 3 isometric. Call viz::ViewWidget::setDefaultSurfaceFormat() before the
-// QApplication is created.
+// 3 isometric. The widget requests the OpenGL 3.2 core context VTK needs
+// for itself; setDefaultSurfaceFormat() makes it the application default
+// (call it before the QApplication is created) when other GL widgets
+// should share it.
 #include <functional>
 #include <memory>
 
