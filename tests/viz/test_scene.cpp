@@ -1,0 +1,127 @@
+// Scene data without rendering: the deterministic trajectory subset, the
+// sigma surface's extent against the analytic radius, axis scaling and the
+// change counter the views rely on.
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+
+#include "viz/scene.h"
+
+using namespace viz;
+
+namespace {
+
+simcore::TrackSet fanOfTracks(int runs)
+{
+    simcore::TrackSet s;
+    for (int r = 0; r < runs; ++r) {
+        simcore::Track t;
+        t.run = r;
+        t.stage = "SingleStage";
+        for (int i = 0; i <= 20; ++i) {
+            simcore::TrackPoint p;
+            p.time = i;
+            p.east = r * 10.0 * i / 20.0;
+            p.north = 100.0 * i / 20.0;
+            p.altitude = 1000.0 * std::sin(M_PI * i / 20.0);
+            p.phase = i < 10 ? 0 : 1;
+            t.points.push_back(p);
+        }
+        s.tracks.push_back(t);
+    }
+    return s;
+}
+
+} // namespace
+
+class TestScene : public QObject {
+    Q_OBJECT
+private slots:
+    void subsetIsDeterministicAndKeepsTheNominal()
+    {
+        EnsembleScene a, b;
+        a.setTracks(fanOfTracks(100), 50);
+        b.setTracks(fanOfTracks(100), 50);
+        QCOMPARE(a.trackCount(), 100);
+        const auto runs = a.shownRuns();
+        QCOMPARE(runs.size(), size_t(50));
+        QCOMPARE(runs, b.shownRuns());
+        QVERIFY(std::binary_search(runs.begin(), runs.end(), 0));
+        // Evenly spread: both ends of the run range are represented.
+        QVERIFY(runs[1] <= 3);
+        QVERIFY(runs.back() >= 95);
+        EnsembleScene all;
+        all.setTracks(fanOfTracks(30), 0);
+        QCOMPARE(all.shownRuns().size(), size_t(30));
+        EnsembleScene few;
+        few.setTracks(fanOfTracks(5), 50);
+        QCOMPARE(few.shownRuns().size(), size_t(5));
+    }
+    void boundsCoverTracksAndGround()
+    {
+        EnsembleScene s;
+        s.setTracks(fanOfTracks(10), 50);
+        const auto b = s.bounds();
+        QCOMPARE(b[0], 0.0);
+        QCOMPARE(b[1], 90.0);   // run 9 ends 90 m east
+        QCOMPARE(b[3], 100.0);
+        QVERIFY(std::abs(b[5] - 1000.0) < 1e-9);
+        QCOMPARE(b[4], 0.0);
+    }
+    void sigmaSurfaceHasTheTubeRadius()
+    {
+        // Vertical tube, sigma 20 m, k = 2: surface radius 40 m.
+        SigmaTubeData d;
+        d.k = 2.0;
+        for (int i = 0; i <= 10; ++i) {
+            d.mean.emplace_back(0, 0, 100.0 * i);
+            d.covariance.push_back(Eigen::Matrix3d::Identity() * 400.0);
+        }
+        EnsembleScene s;
+        s.setShowLandingPoints(false);
+        s.setSigmaVolume(d, QColor(0, 0, 255), 0.3, 4.0);
+        QVERIFY(s.sigmaSurfaceTriangles() > 500);
+        const auto b = s.bounds();
+        // Within a grid cell (4 m) plus the 0.6-cell floor, smoothed.
+        QVERIFY2(std::abs(b[1] - 40.0) < 5.0, qPrintable(QString::number(b[1])));
+        QVERIFY2(std::abs(b[2] + 40.0) < 5.0, qPrintable(QString::number(b[2])));
+        QVERIFY2(std::abs(b[5] - 1040.0) < 5.0, qPrintable(QString::number(b[5])));
+        s.clearSigmaVolumes();
+        QCOMPARE(s.sigmaSurfaceTriangles(), 0L);
+    }
+    void axisScaling()
+    {
+        EnsembleScene s;
+        s.setTracks(fanOfTracks(10), 50); // 90 x 100 x 1000 m: tall
+        // Default: ground true, altitude compressed to 1.2 x the widest side.
+        Eigen::Vector3d sc = s.axisScale();
+        QCOMPARE(sc.x(), 1.0);
+        QCOMPARE(sc.y(), 1.0);
+        QVERIFY(std::abs(sc.z() - 1.2 * 100.0 / 1000.0) < 1e-9);
+        s.setAxisScaling(AxisScaling::TrueShape);
+        QCOMPARE(s.axisScale(), Eigen::Vector3d(1, 1, 1));
+        s.setAxisScaling(AxisScaling::FillCube);
+        sc = s.axisScale();
+        // Every axis drawn equally long: 90 sx = 100 sy = 1000 sz.
+        QVERIFY(std::abs(90 * sc.x() - 1000 * sc.z()) < 1e-6);
+        QVERIFY(std::abs(100 * sc.y() - 1000 * sc.z()) < 1e-6);
+    }
+    void revisionCountsDataChangesOnly()
+    {
+        EnsembleScene s;
+        const auto r0 = s.revision();
+        s.setTracks(fanOfTracks(3), 50);
+        QVERIFY(s.revision() > r0);
+        const auto r1 = s.revision();
+        s.orbit(10, 5);
+        s.zoom(1.5);
+        s.pan(0.1, 0.0);
+        QCOMPARE(s.revision(), r1); // camera moves need a frame, not new props
+        s.setColorMode(ColorMode::Time);
+        QVERIFY(s.revision() > r1);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestScene)
+#include "test_scene.moc"
