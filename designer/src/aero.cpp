@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <iterator>
 #include <map>
 #include <numbers>
 #include <cstdio>
@@ -16,33 +18,142 @@ constexpr double kSoundSpeed = 340.294;     // m/s, sea-level standard atmospher
 constexpr double kKinViscosity = 1.4607e-5; // m^2/s, same
 double sq(double v) { return v * v; }
 
-/// Slope dr/dx of a profile at its aft end (x = L), one-sided.
-double aftSlope(NoseShape shape, double param, double length, double r0, double r1)
+/// Piecewise-linear curve keyed by Mach, held constant outside its range.
+using MachCurve = std::map<double, double>;
+
+double evalCurve(const MachCurve& c, double m)
 {
-    const double h = length * 1e-4;
-    return (profileRadius(shape, param, length, r0, r1, length)
-            - profileRadius(shape, param, length, r0, r1, length - h)) / h;
+    if (c.empty()) return 0.0;
+    if (m <= c.begin()->first) return c.begin()->second;
+    if (m >= c.rbegin()->first) return c.rbegin()->second;
+    auto hi = c.lower_bound(m);
+    auto lo = std::prev(hi);
+    const double w = (m - lo->first) / (hi->first - lo->first);
+    return lo->second + w * (hi->second - lo->second);
+}
+
+MachCurve makeCurve(std::initializer_list<double> ms, std::initializer_list<double> cds)
+{
+    MachCurve c;
+    auto a = ms.begin();
+    for (auto b = cds.begin(); a != ms.end() && b != cds.end(); ++a, ++b) c[*a] = *b;
+    return c;
+}
+
+// Zero-lift pressure drag of noses of fineness 3 (NASA TR-R-100, the data
+// OpenRocket uses), against Mach.
+const MachCurve& ellipsoidData() { static const MachCurve c = makeCurve({1.2, 1.25, 1.3, 1.4, 1.6, 2.0, 2.4}, {0.110, 0.128, 0.140, 0.148, 0.152, 0.159, 0.162}); return c; }
+const MachCurve& power14Data() { static const MachCurve c = makeCurve({1.2, 1.3, 1.4, 1.6, 1.8, 2.2, 2.6, 3.0, 3.6}, {0.140, 0.156, 0.169, 0.192, 0.206, 0.227, 0.241, 0.249, 0.252}); return c; }
+const MachCurve& power12Data() { static const MachCurve c = makeCurve({0.925, 0.95, 1.0, 1.05, 1.1, 1.2, 1.3, 1.7, 2.0}, {0, 0.014, 0.050, 0.060, 0.059, 0.081, 0.084, 0.085, 0.078}); return c; }
+const MachCurve& power34Data() { static const MachCurve c = makeCurve({0.8, 0.9, 1.0, 1.06, 1.2, 1.4, 1.6, 2.0, 2.8, 3.4}, {0, 0.015, 0.078, 0.121, 0.110, 0.098, 0.090, 0.084, 0.078, 0.074}); return c; }
+const MachCurve& vonKarmanData() { static const MachCurve c = makeCurve({0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 2.0, 3.0}, {0, 0.010, 0.027, 0.055, 0.070, 0.081, 0.095, 0.097, 0.091, 0.083}); return c; }
+const MachCurve& lvHaackData() { static const MachCurve c = makeCurve({0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 2.0}, {0, 0.010, 0.024, 0.066, 0.084, 0.100, 0.114, 0.117, 0.113}); return c; }
+const MachCurve& parabolicData() { static const MachCurve c = makeCurve({0.95, 0.975, 1.0, 1.05, 1.1, 1.2, 1.4, 1.7}, {0, 0.016, 0.041, 0.092, 0.109, 0.119, 0.113, 0.108}); return c; }
+const MachCurve& parabolic12Data() { static const MachCurve c = makeCurve({0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.3, 1.5, 1.8}, {0, 0.016, 0.042, 0.100, 0.126, 0.125, 0.100, 0.090, 0.088}); return c; }
+const MachCurve& parabolic34Data() { static const MachCurve c = makeCurve({0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.7}, {0, 0.023, 0.073, 0.098, 0.107, 0.106, 0.089, 0.082}); return c; }
+const MachCurve& bluntData()
+{
+    static const MachCurve c = [] {
+        MachCurve b;
+        for (int i = 0; i * 0.05 < 3.0; ++i) b[i * 0.05] = stagnationDrag(i * 0.05);
+        return b;
+    }();
+    return c;
+}
+
+/// Cones and ogives: a cubic from M 1 to 1.3 matching values and slopes,
+/// the cone formula 2.1 sin^2(phi) + 0.5 sin(phi)/sqrt(M^2 - 1) above, both
+/// times the ogive factor 0.72 (p - 0.5)^2 + 0.82 (p = 0: cone).
+MachCurve ogiveCurve(double param, double sinphi)
+{
+    MachCurve c;
+    const double mul = 0.72 * sq(param - 0.5) + 0.82;
+    const double y0 = sinphi, y1 = 2.1 * sq(sinphi) + 0.6019 * sinphi;
+    const double d0 = 4.0 / (1.4 + 1.0) * (1.0 - 0.5 * sinphi), d1 = -1.1341 * sinphi;
+    const double h = 0.3;
+    for (int i = 0; i <= 15; ++i) {
+        const double m = 1.0 + 0.02 * i;
+        const double t = (m - 1.0) / h;
+        // Cubic Hermite basis.
+        const double v = (2 * t * t * t - 3 * t * t + 1) * y0 + (t * t * t - 2 * t * t + t) * h * d0
+                         + (-2 * t * t * t + 3 * t * t) * y1 + (t * t * t - t * t) * h * d1;
+        c[m] = mul * v;
+    }
+    for (double m = 1.32; m < 4.0; m += 0.02)
+        c[m] = mul * (2.1 * sq(sinphi) + 0.5 * sinphi / std::sqrt(m * m - 1.0));
+    return c;
+}
+
+MachCurve blendCurves(const MachCurve& a, const MachCurve& b, double p)
+{
+    MachCurve c;
+    for (const auto& [m, v] : a) c[m] = p * evalCurve(b, m) + (1 - p) * evalCurve(a, m);
+    for (const auto& [m, v] : b) c[m] = p * evalCurve(b, m) + (1 - p) * evalCurve(a, m);
+    return c;
 }
 
 /// Pressure drag of a forebody (nose cone or expanding transition) on its
-/// own frontal area (A_aft - A_fore). Subsonic: 0.8 sin^2 of the angle at
-/// the joint with the body (zero for tangent shapes); supersonic: the cone
-/// formula 2.1 sin^2(phi) + 0.5 sin(phi)/sqrt(M^2 - 1) with the equivalent
-/// half angle phi = atan((r1 - r0)/L); linear blend between M 0.8 and 1.3.
+/// own frontal area, OpenRocket's method: cones and ogives directly; the
+/// other shapes from the fineness-3 data (blended between the bounding
+/// parameter values) extrapolated to the fineness f as
+/// stag (cd3/stag)^(ln(f + 1)/ln 4); below the data, cd = a M^b + 0.8 sin^2(phi)
+/// with phi the angle at the joint with the body (zero for tangent shapes).
 double forebodyPressure(NoseShape shape, double param, double length, double r0, double r1, double mach)
 {
-    if (length <= 0) return stagnationDrag(mach);
-    const double joint = std::atan(std::max(0.0, aftSlope(shape, param, length, r0, r1)));
-    const double sub = 0.8 * sq(std::sin(joint));
-    auto super = [&](double m) {
-        const double phi = std::atan((r1 - r0) / length);
-        const double shapeFactor = shape == NoseShape::Haack ? 0.85 : 1.0;
-        return shapeFactor * (2.1 * sq(std::sin(phi)) + 0.5 * std::sin(phi) / std::sqrt(m * m - 1.0));
-    };
-    if (mach <= 0.8) return sub;
-    if (mach >= 1.3) return super(mach);
-    const double w = (mach - 0.8) / 0.5;
-    return (1 - w) * sub + w * super(1.3);
+    if (length <= 0.001) return stagnationDrag(mach);
+    const double dr = std::fabs(r1 - r0);
+    if (dr <= 0) return 0.0;
+    const double fineness = length / (2.0 * dr);
+    const double rJoint = profileRadius(shape, param, length, r0, r1, 0.99 * length);
+    double sinphi = (r1 - rJoint) / std::hypot(r1 - rJoint, 0.01 * length);
+    if (shape == NoseShape::Ogive && param == 1.0) sinphi = 0.0;
+    const double coneSin = 1.0 / std::sqrt(1.0 + 4.0 * fineness * fineness);
+
+    MachCurve curve;
+    const MachCurve* t1 = nullptr;
+    const MachCurve* t2 = nullptr;
+    double p = 0.0;
+    MachCurve cone, mixed;
+    switch (shape) {
+    case NoseShape::Conical: curve = ogiveCurve(0.0, sinphi); break;
+    case NoseShape::Ogive: curve = ogiveCurve(param, sinphi); break;
+    case NoseShape::Ellipsoid: t1 = &ellipsoidData(); break;
+    case NoseShape::PowerSeries:
+        if (param <= 0.25) { t1 = &bluntData(); t2 = &power14Data(); p = param * 4; }
+        else if (param <= 0.5) { t1 = &power14Data(); t2 = &power12Data(); p = (param - 0.25) * 4; }
+        else if (param <= 0.75) { t1 = &power12Data(); t2 = &power34Data(); p = (param - 0.5) * 4; }
+        else { cone = ogiveCurve(0.0, coneSin); t1 = &power34Data(); t2 = &cone; p = (param - 0.75) * 4; }
+        break;
+    case NoseShape::Parabolic:
+        if (param <= 0.5) { cone = ogiveCurve(0.0, coneSin); t1 = &cone; t2 = &parabolic12Data(); p = param * 2; }
+        else if (param <= 0.75) { t1 = &parabolic12Data(); t2 = &parabolic34Data(); p = (param - 0.5) * 4; }
+        else { t1 = &parabolic34Data(); t2 = &parabolicData(); p = (param - 0.75) * 4; }
+        break;
+    case NoseShape::Haack: t1 = &vonKarmanData(); t2 = &lvHaackData(); p = std::clamp(param * 3.0, 0.0, 1.0); break;
+    }
+    if (t1) {
+        if (t2) {
+            mixed = blendCurves(*t1, *t2, std::clamp(p, 0.0, 1.0));
+            t1 = &mixed;
+        }
+        const double k = std::log(fineness + 1.0) / std::log(4.0);
+        for (const auto& [m, v] : *t1) {
+            const double stag = evalCurve(bluntData(), m);
+            curve[m] = stag * std::pow(v / stag, k);
+        }
+    }
+    // Subsonic continuation below the first point.
+    if (!curve.empty()) {
+        const double mMin = curve.begin()->first, vMin = curve.begin()->second;
+        const double cd0 = 0.8 * sq(sinphi);
+        const double slope = (evalCurve(curve, mMin + 0.01) - vMin) / 0.01;
+        if (mach < mMin && vMin >= 0.001 && cd0 < vMin - 0.01 && slope > 0.01) {
+            const double b = mMin * slope / (vMin - cd0);
+            const double a = (vMin - cd0) / std::pow(mMin, b);
+            return a * std::pow(mach, b) + cd0;
+        }
+    }
+    return evalCurve(curve, mach);
 }
 
 /// Fraction of the MAC at which a fin's CP lies (0.25 subsonic, the

@@ -178,6 +178,42 @@ private slots:
         QVERIFY(ratio > 1.4);
     }
 
+    void nosePressureDrag()
+    {
+        // Nose 150 x 50 mm (fineness 3) on a tube: the nose's pressure drag
+        // on its own base area (= Aref) is the forebody coefficient.
+        auto noseCd = [](NoseShape shape, double param, double mach) {
+            Rocket r = simpleRocket();
+            auto& n = std::get<NoseCone>(r.stages[0].components[0].data);
+            n.shape = shape; n.shapeParameter = param; n.baseRadius = 0.025;
+            std::get<BodyTube>(r.stages[0].components[1].data).outerRadius = 0.025;
+            AeroConditions c;
+            c.mach = mach;
+            return computeAero(r, c).components[0].cdPressure;
+        };
+        // Cone above M 1.3: 2.1 sin^2(phi) + 0.5 sin(phi)/sqrt(M^2 - 1).
+        const double s = 0.025 / std::hypot(0.025, 0.15);
+        QCOMPARE_LE(std::fabs(noseCd(NoseShape::Conical, 0, 2.0) - (2.1 * s * s + 0.5 * s / std::sqrt(3.0))), 1e-9);
+        // Subsonic cone: between 0.8 sin^2(phi) (M 0) and its M 1 value sin(phi) x 0.82 ... 1.
+        const double sub = noseCd(NoseShape::Conical, 0, 0.5);
+        QVERIFY(sub > 0.8 * s * s - 1e-12 && sub < s);
+        QCOMPARE_LE(std::fabs(noseCd(NoseShape::Conical, 0, 0.0) - 0.8 * s * s), 1e-9);
+        // Von Karman at fineness 3: the NASA TR-R-100 data themselves.
+        QCOMPARE_LE(std::fabs(noseCd(NoseShape::Haack, 0, 1.2) - 0.081), 1e-9);
+        QCOMPARE_LE(std::fabs(noseCd(NoseShape::Haack, 0, 1.4) - 0.095), 1e-9);
+        QCOMPARE_LE(std::fabs(noseCd(NoseShape::Haack, 0, 0.5)), 1e-12);   // none subsonic
+        // Tangent ogive: no subsonic pressure drag (tangent to the body).
+        QCOMPARE_LE(std::fabs(noseCd(NoseShape::Ogive, 1.0, 0.6)), 1e-12);
+        // Every shape gives finite, non-negative values over the Mach range.
+        for (NoseShape sh : {NoseShape::Conical, NoseShape::Ogive, NoseShape::Ellipsoid, NoseShape::Parabolic,
+                             NoseShape::PowerSeries, NoseShape::Haack})
+            for (double p : {0.0, 0.3, 0.5, 0.8, 1.0})
+                for (double m : {0.0, 0.5, 0.95, 1.1, 1.5, 3.0}) {
+                    const double v = noseCd(sh, sh == NoseShape::Haack ? p / 3 : p, m);
+                    QVERIFY(std::isfinite(v) && v >= 0 && v < 2);
+                }
+    }
+
     void componentCdOverride()
     {
         Rocket r = simpleRocket();
