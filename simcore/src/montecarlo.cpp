@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
+#include <exception>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -153,6 +154,12 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
     std::atomic<long> done{0};
     std::mutex progressMutex;
 
+    // An exception outside the flight (the onFlight writer failing, memory)
+    // stops every worker and is rethrown to the caller after the join.
+    std::atomic<bool> aborted{false};
+    std::exception_ptr error;
+    std::mutex errorMutex;
+
     // Ordered streaming: results wait in `pending` until all earlier runs
     // have been emitted. A skipped run (cancelled) is an empty entry.
     const int window = std::max(1, opt.reorderWindow);
@@ -161,7 +168,9 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
     std::map<long, std::optional<std::pair<SampledInputs, FlightResult>>> pending;
     long nextEmit = first;
     auto emitReady = [&]() {
-        // caller holds streamMutex
+        // caller holds streamMutex; after a writer error nothing more is written
+        if (aborted.load())
+            return;
         for (auto it = pending.find(nextEmit); it != pending.end(); it = pending.find(nextEmit)) {
             if (it->second)
                 opt.onFlight(static_cast<int>(nextEmit), it->second->first, it->second->second);
@@ -171,9 +180,11 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
         streamCv.notify_all();
     };
 
-    auto cancelled = [&]() { return opt.cancel && opt.cancel->load(std::memory_order_relaxed); };
+    auto cancelled = [&]() {
+        return aborted.load(std::memory_order_relaxed) || (opt.cancel && opt.cancel->load(std::memory_order_relaxed));
+    };
 
-    auto worker = [&]() {
+    auto work = [&]() {
         for (;;) {
             const long i = first + nextRun.fetch_add(1);
             if (i >= last)
@@ -181,7 +192,9 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
             if (opt.onFlight) {
                 // Bounded window: do not run ahead of the writer.
                 std::unique_lock lk(streamMutex);
-                streamCv.wait(lk, [&] { return i - nextEmit < window; });
+                streamCv.wait(lk, [&] { return i - nextEmit < window || aborted.load(); });
+                if (aborted.load())
+                    return;
             }
             std::optional<std::pair<SampledInputs, FlightResult>> out;
             if (!cancelled()) {
@@ -243,6 +256,20 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
             }
         }
     };
+    auto worker = [&]() {
+        try {
+            work();
+        } catch (...) {
+            {
+                std::lock_guard lk(errorMutex);
+                if (!error)
+                    error = std::current_exception();
+            }
+            aborted = true;
+            std::lock_guard lk(streamMutex);
+            streamCv.notify_all();
+        }
+    };
 
     if (threads == 1)
         worker();
@@ -254,6 +281,8 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
         for (auto& th : pool)
             th.join();
     }
+    if (error)
+        std::rethrow_exception(error);
     if (opt.onFlight) {
         std::lock_guard lk(streamMutex);
         emitReady();

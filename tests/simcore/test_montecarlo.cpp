@@ -242,6 +242,28 @@ private slots:
             QVERIFY(r.runs[i].run > r.runs[i - 1].run);
     }
 
+    void writerErrorStopsTheEnsembleAndIsRethrown()
+    {
+        EnsembleOptions o;
+        o.runs = 500;
+        o.threads = 3;
+        o.reorderWindow = 4;
+        o.flight = [](const SimulationCase& c, const FlightOptions& f) { return fakeFlight(c, f, 1e9, 100); };
+        int written = 0;
+        o.onFlight = [&](int run, const SampledInputs&, const FlightResult&) {
+            if (run == 7)
+                throw std::runtime_error("disk full");
+            ++written;
+        };
+        try {
+            runMonteCarlo(SimulationCase{}, spec(), o);
+            QFAIL("no exception");
+        } catch (const std::runtime_error& e) {
+            QCOMPARE(std::string(e.what()), std::string("disk full"));
+        }
+        QCOMPARE(written, 7);
+    }
+
     void compactTracksKeepPhaseBoundaries()
     {
         FlightOptions fo;
