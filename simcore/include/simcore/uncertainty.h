@@ -56,7 +56,9 @@ struct StochasticWind {
     Eigen::VectorXd perturbation(const Eigen::VectorXd& n) const;
 };
 
-/// Everything uncertain in one ensemble. Defaults = the paper's values.
+/// Everything uncertain in one ensemble. A default-constructed spec has the
+/// paper's scalar values but no wind model (its matrices are empty); use
+/// paperDefaults() for the complete defaults including the original's wind.
 struct UncertaintySpec {
     std::string type = "Default";                 ///< the file's <Type>
     NormalInput cd{0.2};                          ///< drag coefficient, x   (file: CD)
