@@ -44,6 +44,8 @@ const char* kUsage =
     "  --compare OTHER.csv  compare with a second scenario: blocks added (green),\n"
     "                       removed (red), unchanged (blue) of the k-sigma regions\n"
     "  --block B            comparison block edge in m (default 20)\n"
+    "  --volumes            with --compare: draw both regions as translucent surfaces\n"
+    "                       (A blue, B red) instead of blocks\n"
     "  --sigma K            standard deviations of the region (default 1)\n"
     "  --runs N             trajectories drawn (default 50; 0 = all)\n"
     "  --color phase|time|altitude|run   trajectory colours (default phase)\n"
@@ -142,7 +144,7 @@ int cmdRender(const Args& argv)
                                    {"png", "size", "view", "compare", "block", "sigma", "runs", "color", "slice", "label",
                                     "label-compare", "title", "keep-out", "benchmark", "replicate", "scale", "ensemble",
                                     "seed"},
-                                   {"help", "no-volume", "no-legend", "no-tracks"});
+                                   {"help", "no-volume", "no-legend", "no-tracks", "volumes"});
     if (a.has("help")) {
         std::fputs(kUsage, stdout);
         return 0;
@@ -263,7 +265,13 @@ int cmdRender(const Args& argv)
         scene.addGroundPolygon(poly);
     }
     scene.setMeanTrajectory(stA.mean, compare ? QCoreApplication::translate("cli", "Mean (%1)").arg(labelA) : QString());
-    if (compare) {
+    if (compare && a.has("volumes")) {
+        // Both scenarios' regions as translucent surfaces instead of blocks.
+        const QString region = QCoreApplication::translate("cli", "%1-sigma region (%2)");
+        scene.setSigmaVolume(viz::tubeData(stA, k), QColor(50, 90, 210), 0.3, 0.0, region.arg(k).arg(labelA));
+        scene.setSecondSigmaVolume(viz::tubeData(stB, k), QColor(210, 40, 40), 0.3, 0.0, region.arg(k).arg(labelB));
+        scene.setMeanTrajectory(stA.mean, QCoreApplication::translate("cli", "Mean (%1)").arg(labelA));
+    } else if (compare) {
         const simcore::VoxelSet va = simcore::voxelizeTube(simcore::SigmaTube(stA, k), block);
         const simcore::VoxelSet vb = simcore::voxelizeTube(simcore::SigmaTube(stB, k), block);
         viz::ComparisonBlocks blocks = viz::comparisonBlocks(va, vb);

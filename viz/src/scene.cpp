@@ -669,7 +669,7 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         a->GetProperty()->SetAmbient(0.25);
         add3d(a);
         QString k = QString::number(sigmaK, 'g', 3);
-        entries.push_back({trScene("%1-sigma region").arg(k), s.colour, true});
+        entries.push_back({s.label.isEmpty() ? trScene("%1-sigma region").arg(k) : s.label, s.colour, true});
     }
 
     // Scale bar on the ground along the south edge, west end.
@@ -901,16 +901,20 @@ void EnsembleScene::setMeanTrajectory(const std::vector<Eigen::Vector3d>& mean, 
     d->touch();
 }
 
-void EnsembleScene::setSigmaVolume(const SigmaTubeData& tube, const QColor& colour, double opacity, double resolution)
+void EnsembleScene::setSigmaVolume(const SigmaTubeData& tube, const QColor& colour, double opacity, double resolution,
+                                   const QString& label)
 {
     d->buildSigma(0, tube, colour, opacity, resolution);
+    d->sigma[0].label = label;
     d->resetPending = true;
     d->touch();
 }
 
-void EnsembleScene::setSecondSigmaVolume(const SigmaTubeData& tube, const QColor& colour, double opacity, double resolution)
+void EnsembleScene::setSecondSigmaVolume(const SigmaTubeData& tube, const QColor& colour, double opacity,
+                                         double resolution, const QString& label)
 {
     d->buildSigma(1, tube, colour, opacity, resolution);
+    d->sigma[1].label = label;
     d->resetPending = true;
     d->touch();
 }

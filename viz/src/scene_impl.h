@@ -37,6 +37,7 @@ struct SigmaSurface {
     vtkSmartPointer<vtkPolyData> surface;
     QColor colour;
     double opacity = 0.3;
+    QString label;
 };
 
 struct EnsembleScene::Impl {

@@ -92,11 +92,12 @@ public:
     /// The k-sigma volume as a translucent surface (replaces any previous one).
     /// `resolution` is the field's grid spacing in m (0 = automatic, about
     /// 1/120 of the region's largest extent).
+    /// `label` names it in the legend (default "k-sigma region").
     void setSigmaVolume(const SigmaTubeData& tube, const QColor& colour = QColor(70, 130, 220), double opacity = 0.3,
-                        double resolution = 0.0);
+                        double resolution = 0.0, const QString& label = {});
     /// A second volume, e.g. of the other scenario (drawn in its colour).
     void setSecondSigmaVolume(const SigmaTubeData& tube, const QColor& colour, double opacity = 0.25,
-                              double resolution = 0.0);
+                              double resolution = 0.0, const QString& label = {});
     void clearSigmaVolumes();
     /// Triangles of the current sigma surfaces (0 when none); for tests.
     long sigmaSurfaceTriangles() const;
