@@ -114,6 +114,32 @@ private slots:
         QVERIFY(j["motor"].toObject()["present"].toBool());
     }
 
+    void inspectedDesignFlies()
+    {
+        // What inspect describes is what 'run' flies: the example design
+        // reaches about the original sample's apogee (2613 m with the
+        // original's own drag table; 2444 m with this project's drag
+        // build-up), lands under its 3 m canopy, and the scenario
+        // "Parachute failure" (--simulation 1) falls much faster.
+        QTemporaryDir dir;
+        const QString json = dir.filePath("run.json");
+        const Run r = runCli({"run", example("example.rsim"), "--runs", "1", "--summary", json, "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QFile f(json);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject n = QJsonDocument::fromJson(f.readAll()).object()["nominal"].toObject();
+        QVERIFY2(n["apogee_m"].toDouble() > 2200 && n["apogee_m"].toDouble() < 2700, qPrintable(QString::number(n["apogee_m"].toDouble())));
+        QVERIFY(n["landing_speed_mps"].toDouble() < 8.0);
+        const QString json2 = dir.filePath("fail.json");
+        const Run r2 = runCli({"run", example("example.rsim"), "--runs", "1", "--simulation", "1", "--summary", json2, "--quiet"});
+        QVERIFY2(r2.code == 0, qPrintable(r2.err));
+        QFile f2(json2);
+        QVERIFY(f2.open(QIODevice::ReadOnly));
+        const QJsonObject n2 = QJsonDocument::fromJson(f2.readAll()).object()["nominal"].toObject();
+        QVERIFY(n2["landing_speed_mps"].toDouble() > 3 * n["landing_speed_mps"].toDouble());
+        QVERIFY(n2["landing_time_s"].toDouble() < n["landing_time_s"].toDouble() / 3);
+    }
+
     void badInput()
     {
         QTemporaryDir dir;
