@@ -411,20 +411,29 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
                 ca.cdPressure = (le * sq(std::cos(leSweep)) + te) * frontal / aref;
             }
         } else if (const TubeFinSet* tf = c.as<TubeFinSet>()) {
-            // Approximation: each tube as a flat fin of its diameter in span.
+            // OpenRocket's tube fins: each tube a ring airfoil (Ribner 1947),
+            // CNa = 2 (A'/(1 + A')) pi^2 r_i L / Aref with A' = 2 (2 r_i / L)/pi,
+            // CP at the quarter chord (moving aft supersonically as for fins);
+            // friction on the exposed half of the outer surface less the body
+            // area the tubes mask; stagnation + base drag on the tube walls
+            // and on the interstices between tubes and body.
             relevant = true;
             const double bodyR = p.parent ? aftRadius(*p.parent) : 0.0;
-            const double span = 2.0 * tf->outerRadius, area = span * tf->length;
-            const double cna = finCnaSingle(mach, area, span, 0.0, aref) * finCountFactor(tf->count)
-                               * (1.0 + bodyR / (span + bodyR));
-            ca.cna = cna;
-            cnaMoment = cna * (p.top + tf->length * 0.25);
-            const double ri = std::max(0.0, tf->outerRadius - tf->thickness);
-            const double wet = 2.0 * kPi * (tf->outerRadius + ri) * tf->length * tf->count;
-            ca.cdFriction = cf * wet / aref;
-            const double ring = kPi * (sq(tf->outerRadius) - sq(ri)) * tf->count;
-            ca.cdPressure = stagnationDrag(mach) * ring / aref;
-            ca.cdBase = baseDrag(mach) * ring / aref;
+            const int n = std::max(1, tf->count);
+            const double ro = tf->outerRadius, ri = std::max(0.0, ro - tf->thickness), len = tf->length;
+            if (ri > 0 && len > 0) {
+                const double ar = 2.0 * ri / len;
+                const double arp = 2.0 * ar / kPi;
+                const double cna = n * 2.0 * (arp / (1.0 + arp)) * kPi * kPi * ri * len / aref;
+                ca.cna = cna;
+                cnaMoment = cna * (p.top + len * finCpFraction(mach, ar));
+            }
+            const double wetPerTube = std::max(0.0, len * kPi * ro - len * 2.0 * kPi * bodyR / n);
+            ca.cdFriction = cf * wetPerTube * n / aref;
+            const double ring = kPi * (sq(ro) - sq(ri)) * n;
+            const double interstice = std::max(0.0, kPi * sq(bodyR + ro) - n * kPi * sq(ro) / 2.0 - kPi * sq(bodyR));
+            ca.cdPressure = stagnationDrag(mach) * (ring + interstice) / aref;
+            ca.cdBase = baseDrag(mach) * (ring + interstice) / aref;
         } else if (const LaunchLug* l = c.as<LaunchLug>()) {
             relevant = true;
             const double ri = std::max(0.0, l->outerRadius - l->thickness);

@@ -214,6 +214,28 @@ private slots:
                 }
     }
 
+    void tubeFins()
+    {
+        // Six tubes 100 mm long, 12.5 mm outer / 12 mm inner radius, on the tube.
+        Rocket r = simpleRocket();
+        auto& tube = r.stages[0].components[1];
+        tube.children.clear();
+        Component tf = makeComponent(ComponentKind::TubeFinSet);
+        auto& t = std::get<TubeFinSet>(tf.data);
+        t.count = 6; t.length = 0.1; t.outerRadius = 0.0125; t.thickness = 0.0005;
+        tf.placement = {AxialMethod::Bottom, 0.0};
+        tube.children.push_back(tf);
+        AeroConditions c;
+        c.mach = 0.0;
+        const AeroResult a = computeAero(r, c);
+        // Ring airfoil by hand: A = 2 ri / L = 0.24, A' = 2A/pi.
+        const double ri = 0.012, L = 0.1, arp = 2 * 0.24 / kPi, aref = kPi * 0.0125 * 0.0125;
+        const double cna = 6 * 2 * (arp / (1 + arp)) * kPi * kPi * ri * L / aref;
+        QCOMPARE_LE(std::fabs(a.components[2].cna - cna), 1e-9 * cna);
+        QCOMPARE_LE(std::fabs(a.components[2].cp - (0.6 - L + 0.25 * L)), 1e-12);
+        QVERIFY(a.cp > 0.4);   // the tubes make it stable
+    }
+
     void componentCdOverride()
     {
         Rocket r = simpleRocket();
