@@ -1083,7 +1083,9 @@ void Importer::buildConfigurations(const XMLElement* rocket)
     }
     // Files that list motors without <motorconfiguration> elements (1.0-1.4)
     for (const auto& m : mMounts)
-        for (const auto& [cid, mo] : m.motors) {
+        for (const auto& entry : m.motors) {
+            // (not a structured binding: clang before 16 cannot capture one in a lambda)
+            const auto& cid = entry.first;
             const bool known = std::any_of(mOut.configurations.begin(), mOut.configurations.end(),
                                            [&](const OrkMotorConfiguration& c) { return c.id == cid; });
             if (!known) {
