@@ -306,8 +306,7 @@ void Importer::readCommon(const XMLElement* e, Component& c, const std::set<std:
     if (c.massOverride.overrideMass && c.massOverride.overrideCg && subMass != subCg)
         warn(e, child(e, "overridesubcomponentscg"),
              "mass and CG overrides differ in covering the subcomponents; both taken as covering them");
-    if (const XMLElement* cd = child(e, "overridecd"))
-        warn(e, cd, "drag coefficient override (" + trim(cd->GetText()) + ") is not supported: the computed drag is used");
+    if (child(e, "overridecd")) c.cdOverride = num(e, "overridecd", 0.0);
     if (const XMLElement* f = child(e, "finish")) {
         const std::string fn = lower(trim(f->GetText()));
         if (finishRoughness(fn) < 0.0) warn(e, f, "unknown finish '" + fn + "'");
@@ -836,6 +835,18 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
             }
             for (auto& sib : mSiblings) c.children.push_back(std::move(sib));
             mSiblings.clear();
+        }
+    }
+    // OpenRocket's "override for all subcomponents" of a drag override: the
+    // component's CD stands for its whole subtree, whose own drag is zero.
+    if (c.cdOverride >= 0.0 && boolean(e, "overridesubcomponentscd", false)) {
+        std::vector<Component*> stack;
+        for (auto& ch : c.children) stack.push_back(&ch);
+        while (!stack.empty()) {
+            Component* x = stack.back();
+            stack.pop_back();
+            x->cdOverride = 0.0;
+            for (auto& ch : x->children) stack.push_back(&ch);
         }
     }
     return true;

@@ -320,10 +320,14 @@ private slots:
         for (const auto& c : imp.configurations)
             for (const auto& m : c.motors) unresolved += m.resolved ? 0 : 1;
         QCOMPARE(unresolved, 1);
-        // the drag override of the "base drag hack" is reported, not dropped
-        bool cd = false;
-        for (const auto& w : imp.warnings) cd = cd || w.find("<overridecd>") != std::string::npos;
-        QVERIFY(cd);
+        // the drag override of the "base drag hack" transition: CD 0 (its
+        // subcomponents not covered)
+        const Component* hack = nullptr;
+        for (const auto& bc : imp.design.stages[0].components)
+            if (bc.as<Transition>()) hack = &bc;
+        QVERIFY(hack);
+        QCOMPARE(hack->cdOverride, 0.0);
+        QCOMPARE(imp.design.stages[0].components[0].cdOverride, -1.0);
     }
 
     void podsAreWarnings()
@@ -507,13 +511,19 @@ private slots:
         const std::string at = "<thickness>0.001</thickness>";
         text.replace(text.find(at), at.size(), at + "<wobble>3</wobble><overridecd>0.5</overridecd><overridemass>0.05</overridemass>");
         const OrkImport imp = importOrkData(text, "extra.ork", &mDb);
-        bool wobble = false, cd = false;
-        for (const auto& w : imp.warnings) {
+        bool wobble = false;
+        for (const auto& w : imp.warnings)
             wobble = wobble || (w.find("extra.ork:10: <bodytube> 'Tube' <wobble>") == 0 && w.find("not supported") != std::string::npos);
-            cd = cd || w.find("<overridecd>") != std::string::npos;
-        }
         QVERIFY(wobble);
-        QVERIFY(cd);
+        QCOMPARE(imp.design.stages[0].components[1].cdOverride, 0.5);
+        QCOMPARE(imp.design.stages[0].components[1].children[0].cdOverride, -1.0);
+        // covering the subcomponents: their own drag becomes 0
+        std::string cover = text;
+        cover.replace(cover.find("<overridecd>0.5</overridecd>"), 28,
+                      "<overridecd>0.5</overridecd><overridesubcomponentscd>true</overridesubcomponentscd>");
+        const OrkImport covered = importOrkData(cover, "cover.ork", &mDb);
+        QCOMPARE(covered.design.stages[0].components[1].cdOverride, 0.5);
+        QCOMPARE(covered.design.stages[0].components[1].children[0].cdOverride, 0.0);
         const Component& tube = imp.design.stages[0].components[1];
         QVERIFY(tube.massOverride.overrideMass);
         QCOMPARE(tube.massOverride.mass, 0.05);
