@@ -106,6 +106,27 @@ private slots:
         w.resetCamera();
         QCOMPARE(compareImages(b, w.grabFramebuffer()).rms, 0.0);
     }
+    void lifecycleWithoutShowing()
+    {
+        // Created and destroyed without ever being shown (no GL context),
+        // and a scene swapped while shown: no crash, the new scene is drawn.
+        { ViewWidget w; }
+        EnsembleScene a, b;
+        fillScene(a);
+        b.setTracks(referenceSet(), 5);
+        ViewWidget w;
+        w.setScene(&a);
+        w.resize(300, 200);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const QImage ia = w.grabFramebuffer();
+        w.setScene(&b);
+        const QImage ib = w.grabFramebuffer();
+        QVERIFY(compareImages(ia, ib).rms > 5.0);
+        w.setScene(nullptr);
+        (void)w.grabFramebuffer();
+        QCOMPARE(w.pickRun(QPoint(10, 10)), -1);
+    }
     void clickPicksATrajectory()
     {
         EnsembleScene scene;

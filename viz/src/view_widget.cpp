@@ -109,6 +109,10 @@ void ViewWidget::setScene(EnsembleScene* scene)
 {
     mScene = scene;
     d->builtRevision = 0;
+    if (!scene) {
+        d->renderer->RemoveAllViewProps();
+        d->props = {};
+    }
     update();
 }
 
