@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "run_context.h"
 #include "simcore/csv.h"
 #include "simcore/montecarlo.h"
+#include "simcore/output_xml.h"
 #include "simcore/statistics.h"
 #include "simcore/voxel.h"
 #include "viz/offscreen.h"
@@ -35,13 +37,14 @@ namespace {
 
 const char* kUsage =
     "Usage: rocketsim-cli render INPUT --png OUT.png [options]\n"
-    "  INPUT                a trajectory CSV export (the original's or ours), or a\n"
-    "                       simulation input (SimulationInput.xml, .rsim, .ork), which\n"
+    "  INPUT                a trajectory CSV export or a SimulationOutput.xml (the\n"
+    "                       original's or ours), or a simulation input\n"
+    "                       (SimulationInput.xml, .rsim, .ork), which\n"
     "                       is flown first: --ensemble N runs (default 100), --seed S\n"
     "  --png OUT.png        the image to write (required)\n"
     "  --size WxH           image size in pixels (default 1280x960)\n"
     "  --view iso|side|top  camera preset (default iso)\n"
-    "  --compare OTHER.csv  compare with a second scenario: blocks added (green),\n"
+    "  --compare OTHER      compare with a second scenario (CSV or output XML): blocks added (green),\n"
     "                       removed (red), unchanged (blue) of the k-sigma regions\n"
     "  --block B            comparison block edge in m (default 20)\n"
     "  --volumes            with --compare: draw both regions as translucent surfaces\n"
@@ -177,9 +180,17 @@ int cmdRender(const Args& argv)
     };
     // Bad input files throw (simcore::InputError naming file, line and
     // column); main() prints the message and exits 2.
+    // A SimulationOutput.xml holds trajectories too; a simulation input is flown.
+    auto isOutputXml = [](const std::string& p) {
+        std::ifstream f(p);
+        std::string head(4096, '\0');
+        f.read(head.data(), static_cast<std::streamsize>(head.size()));
+        head.resize(static_cast<size_t>(f.gcount()));
+        return head.find("<SimulationOutput") != std::string::npos || head.find("<Runs") != std::string::npos;
+    };
     simcore::TrackSet set;
-    if (isCsv(input)) {
-        set = simcore::readTrajectoryCsv(input);
+    if (isCsv(input) || isOutputXml(input)) {
+        set = simcore::readTrackFile(input);
     } else {
         // A simulation input: fly an ensemble with the Monte Carlo engine
         // (its own uncertainty file, else the paper's defaults).
@@ -208,7 +219,7 @@ int cmdRender(const Args& argv)
     simcore::TrajectoryStatistics stB;
     const bool compare = a.has("compare");
     if (compare) {
-        setB = simcore::readTrajectoryCsv(*a.get("compare"));
+        setB = simcore::readTrackFile(*a.get("compare"));
         stB = simcore::trajectoryStatistics(setB);
     }
 

@@ -49,6 +49,13 @@ private slots:
         QCOMPARE(QImage(path("a.png")).size(), QSize(320, 240));
         QVERIFY(r.out.contains("100 runs, 10 drawn"));
     }
+    void readsSimulationOutputXml()
+    {
+        const Run r = cli({QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationOutput-sample.xml"), "--png", path("x.png"),
+                           "--size", "320x240"});
+        QVERIFY2(r.status == 0, qPrintable(r.err));
+        QCOMPARE(QImage(path("x.png")).size(), QSize(320, 240));
+    }
     void comparisonPercentagesAddUp()
     {
         const Run r = cli({csv(), "--compare", csv(), "--block", "100", "--png", path("b.png"), "--size", "320x240"});
