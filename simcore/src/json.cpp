@@ -208,8 +208,18 @@ struct Parser {
                 case 'b': out += '\b'; break;
                 case 'f': out += '\f'; break;
                 case 'u': {
+                    // exactly four hex digits (std::stoul would throw
+                    // invalid_argument on "zzzz" and accept " +1f")
                     if (i + 4 > s.size()) fail("bad \\u escape");
-                    unsigned cp = static_cast<unsigned>(std::stoul(s.substr(i, 4), nullptr, 16));
+                    unsigned cp = 0;
+                    for (int k = 0; k < 4; ++k) {
+                        const char h = s[i + k];
+                        const int dgt = h >= '0' && h <= '9' ? h - '0'
+                                        : h >= 'a' && h <= 'f' ? h - 'a' + 10
+                                        : h >= 'A' && h <= 'F' ? h - 'A' + 10 : -1;
+                        if (dgt < 0) fail("bad \\u escape");
+                        cp = cp * 16 + static_cast<unsigned>(dgt);
+                    }
                     i += 4;
                     if (cp < 0x80) out += static_cast<char>(cp);
                     else if (cp < 0x800) { out += static_cast<char>(0xC0 | (cp >> 6)); out += static_cast<char>(0x80 | (cp & 0x3F)); }
