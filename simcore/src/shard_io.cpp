@@ -4,6 +4,7 @@
 #include <bit>
 #include <cstdlib>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -436,7 +437,9 @@ ShardHeader ShardHeader::fromJson(const Json& j, const std::string& source)
     };
     auto integer = [&](const std::string& key) -> long {
         const Json& v = member(key);
-        if (!v.isNumber() || v.toNumber() != static_cast<double>(static_cast<long>(v.toNumber())))
+        // range first: casting a double outside long's range is undefined
+        if (!v.isNumber() || !(std::abs(v.toNumber()) <= 9007199254740992.0) ||
+            v.toNumber() != std::trunc(v.toNumber()))
             fail(key, "expected an integer");
         return static_cast<long>(v.toNumber());
     };
