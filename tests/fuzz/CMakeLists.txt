@@ -9,3 +9,8 @@ foreach(src ${fuzz_sources})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   set_target_properties(${name} PROPERTIES AUTOMOC OFF)
 endforeach()
+
+# Writes valid shard / JSON seed inputs (scripts/fuzz.sh runs it).
+add_executable(make_shard_seeds make_shard_seeds.cpp)
+target_link_libraries(make_shard_seeds PRIVATE simcore)
+set_target_properties(make_shard_seeds PROPERTIES AUTOMOC OFF)
