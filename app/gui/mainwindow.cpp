@@ -148,7 +148,8 @@ void MainWindow::buildUi()
     // Rebuilt from scratch on a language switch: everything here is a view
     // of mDoc and mOutcomes.
     const int currentTab = mTabs ? mTabs->currentIndex() : 0;
-    menuBar()->clear();
+    // A fresh menu bar: the old one goes with its menus and actions.
+    setMenuBar(new QMenuBar);
     for (auto* tb : findChildren<QToolBar*>())
         delete tb;
     if (mTabs)
@@ -244,10 +245,10 @@ void MainWindow::buildMenus()
     add(file, tr("&Quit"), &QWidget::close, QKeySequence::Quit, tr("Leave the program"));
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = mDoc->undoStack()->createUndoAction(this, tr("&Undo"));
+    QAction* undo = mDoc->undoStack()->createUndoAction(menuBar(), tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
     undo->setObjectName("undoAction");
-    QAction* redo = mDoc->undoStack()->createRedoAction(this, tr("&Redo"));
+    QAction* redo = mDoc->undoStack()->createRedoAction(menuBar(), tr("&Redo"));
     redo->setShortcut(QKeySequence::Redo);
     redo->setObjectName("redoAction");
     edit->addAction(undo);

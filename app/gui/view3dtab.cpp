@@ -13,6 +13,7 @@
 #include "viz/statistics_adapter.h"
 #include "viz/offscreen.h"
 #include "viz/scene.h"
+#include "viz/view_widget.h"
 
 namespace app {
 
@@ -34,23 +35,35 @@ View3DTab::View3DTab(QWidget* parent) : QWidget(parent)
     mInfo = new QLabel(tr("Run a Monte Carlo ensemble to see its trajectories and 1-sigma region."));
     bar->addWidget(mInfo, 1);
     layout->addLayout(bar);
-    mView = new QLabel;
+    mView = new viz::ViewWidget;
     mView->setObjectName("view3d");
-    mView->setAlignment(Qt::AlignCenter);
     mView->setMinimumSize(320, 240);
-    mView->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);
-    mView->setToolTip(tr("Trajectories (50 shown), mean trajectory and the 1-sigma volume; east, north, altitude in metres"));
+    mView->setToolTip(tr("Trajectories (50 shown), mean trajectory and the 1-sigma volume; east, north, altitude in metres. "
+                         "Drag to orbit, wheel to zoom, click a trajectory to identify it; keys r, 1, 2, 3 reset the view"));
     layout->addWidget(mView, 1);
-    auto redraw = [this] {
-        mDirty = true;
-        if (isVisible())
-            render();
-    };
-    connect(mPreset, &QComboBox::currentIndexChanged, this, redraw);
-    connect(mColour, &QComboBox::currentIndexChanged, this, [this, redraw] {
+    mView->setRunDescriber([this](int run) -> QString {
+        if (!mOutcome || !mOutcome->ensemble)
+            return tr("Run %1").arg(run);
+        for (const auto& r : mOutcome->ensembleResult.runs)
+            if (r.run == run)
+                return tr("Run %1: apogee %2 m, landing %3 m east, %4 m north; thrust x%5, drag x%6")
+                    .arg(run)
+                    .arg(r.summary.apogee, 0, 'f', 0)
+                    .arg(r.summary.landingEast, 0, 'f', 0)
+                    .arg(r.summary.landingNorth, 0, 'f', 0)
+                    .arg(r.inputs.thrust, 0, 'f', 3)
+                    .arg(r.inputs.cd, 0, 'f', 3);
+        return tr("Run %1").arg(run);
+    });
+    connect(mPreset, &QComboBox::currentIndexChanged, this, [this](int i) {
         if (mScene)
+            mView->setView(viz::ViewPreset(i));
+    });
+    connect(mColour, &QComboBox::currentIndexChanged, this, [this] {
+        if (mScene) {
             mScene->setColorMode(viz::ColorMode(mColour->currentIndex()));
-        redraw();
+            mView->update();
+        }
     });
 }
 
@@ -64,7 +77,6 @@ void View3DTab::setOutcome(const RunOutcomePtr& o)
     if (mOutcome && mOutcome->ensemble && !o->ensemble)
         return;
     mOutcome = o;
-    mScene.reset();
     mDirty = true;
     if (isVisible())
         render();
@@ -72,7 +84,9 @@ void View3DTab::setOutcome(const RunOutcomePtr& o)
 
 void View3DTab::rebuildScene()
 {
-    mScene = std::make_unique<viz::EnsembleScene>();
+    auto scene = std::make_unique<viz::EnsembleScene>();
+    mView->setScene(scene.get());
+    mScene = std::move(scene);
     const RunOutcome& o = *mOutcome;
     simcore::TrackSet set;
     if (o.ensemble)
@@ -108,29 +122,25 @@ void View3DTab::rebuildScene()
 
 void View3DTab::render()
 {
-    if (!mOutcome) {
-        mView->setText(tr("No trajectories yet."));
+    if (!mOutcome)
         return;
-    }
     try {
-        if (!mScene)
+        if (mDirty || !mScene) {
             rebuildScene();
-        const QSize size = mView->size() * mView->devicePixelRatioF();
-        const QImage img = viz::renderToImage(*mScene, std::max(320, size.width()), std::max(240, size.height()),
-                                              viz::ViewPreset(mPreset->currentIndex()));
-        QPixmap pm = QPixmap::fromImage(img);
-        pm.setDevicePixelRatio(mView->devicePixelRatioF());
-        mView->setPixmap(pm);
+            mScene->setView(viz::ViewPreset(mPreset->currentIndex()));
+            mScene->resetCamera();
+        }
         mInfo->setText(tr("%1: %n trajectories", nullptr, mScene->trackCount()).arg(mOutcome->label));
         mDirty = false;
+        mView->update();
     } catch (const std::exception& e) {
-        mView->setText(tr("The 3-D view could not be rendered: %1").arg(QString::fromStdString(e.what())));
+        mInfo->setText(tr("The 3-D view could not be built: %1").arg(QString::fromStdString(e.what())));
     }
 }
 
-QImage View3DTab::image() const
+QImage View3DTab::image()
 {
-    return mView->pixmap().toImage();
+    return mView->grabFramebuffer();
 }
 
 void View3DTab::showEvent(QShowEvent* e)
@@ -138,17 +148,6 @@ void View3DTab::showEvent(QShowEvent* e)
     QWidget::showEvent(e);
     if (mDirty)
         QTimer::singleShot(0, this, &View3DTab::render);
-}
-
-void View3DTab::resizeEvent(QResizeEvent* e)
-{
-    QWidget::resizeEvent(e);
-    mDirty = true;
-    if (isVisible() && mOutcome)
-        QTimer::singleShot(100, this, [this] {
-            if (mDirty)
-                render();
-        });
 }
 
 } // namespace app

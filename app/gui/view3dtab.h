@@ -1,6 +1,7 @@
 #pragma once
 // 3-D view tab: the ensemble's trajectories, mean trajectory, sigma volume
-// and landing ellipses (viz::EnsembleScene), rendered by the viz module.
+// and landing ellipses (viz::EnsembleScene) in the viz module's interactive
+// OpenGL view (drag to orbit, wheel to zoom, click a trajectory to pick it).
 #include <QWidget>
 #include <memory>
 
@@ -12,6 +13,7 @@ class QSpinBox;
 
 namespace viz {
 class EnsembleScene;
+class ViewWidget;
 }
 
 namespace app {
@@ -23,14 +25,16 @@ public:
     ~View3DTab() override;
 
     void setOutcome(const RunOutcomePtr& o);
-    /// Render now (normally done when the tab is shown).
+    /// Build the scene of the current outcome (normally done when the tab
+    /// is shown) and repaint.
     void render();
-    QImage image() const;
-    QLabel* view() const { return mView; }
+    /// The view's current frame.
+    QImage image();
+    viz::ViewWidget* view() const { return mView; }
+    viz::EnsembleScene* scene() const { return mScene.get(); }
 
 protected:
     void showEvent(QShowEvent* e) override;
-    void resizeEvent(QResizeEvent* e) override;
 
 private:
     void rebuildScene();
@@ -38,7 +42,7 @@ private:
     std::unique_ptr<viz::EnsembleScene> mScene;
     QComboBox* mPreset;
     QComboBox* mColour;
-    QLabel* mView;
+    viz::ViewWidget* mView;
     QLabel* mInfo;
     bool mDirty = true;
 };

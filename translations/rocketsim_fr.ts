@@ -1,0 +1,2401 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="fr_FR">
+<context>
+    <name>app::ComponentTreeModel</name>
+    <message>
+        <source>Stage: holds nose cones, body tubes and transitions</source>
+        <translation>Étage : contient ogives, tubes de corps et transitions</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>Rename %1</source>
+        <translation>Renommer %1</translation>
+    </message>
+    <message>
+        <source>Move %1</source>
+        <translation>Déplacer %1</translation>
+    </message>
+</context>
+<context>
+    <name>app::DesignTab</name>
+    <message>
+        <source>Add component</source>
+        <translation>Ajouter un composant</translation>
+    </message>
+    <message>
+        <source>Add a component inside (or after) the selected one</source>
+        <translation>Ajouter un composant dans (ou après) le composant sélectionné</translation>
+    </message>
+    <message>
+        <source>Cu&amp;t component</source>
+        <translation>Co&amp;uper le composant</translation>
+    </message>
+    <message>
+        <source>Remove the selected component and keep a copy</source>
+        <translation>Retirer le composant sélectionné et en garder une copie</translation>
+    </message>
+    <message>
+        <source>&amp;Copy component</source>
+        <translation>&amp;Copier le composant</translation>
+    </message>
+    <message>
+        <source>Copy the selected component</source>
+        <translation>Copier le composant sélectionné</translation>
+    </message>
+    <message>
+        <source>&amp;Paste component</source>
+        <translation>Co&amp;ller le composant</translation>
+    </message>
+    <message>
+        <source>Paste into or after the selected component</source>
+        <translation>Coller dans ou après le composant sélectionné</translation>
+    </message>
+    <message>
+        <source>&amp;Delete component</source>
+        <translation>&amp;Supprimer le composant</translation>
+    </message>
+    <message>
+        <source>Remove the selected component</source>
+        <translation>Retirer le composant sélectionné</translation>
+    </message>
+    <message>
+        <source>Move &amp;up</source>
+        <translation>Monter</translation>
+    </message>
+    <message>
+        <source>Ctrl+Up</source>
+        <translation>Ctrl+Up</translation>
+    </message>
+    <message>
+        <source>Move the selected component up</source>
+        <translation>Monter le composant sélectionné</translation>
+    </message>
+    <message>
+        <source>Move do&amp;wn</source>
+        <translation>Descendre</translation>
+    </message>
+    <message>
+        <source>Ctrl+Down</source>
+        <translation>Ctrl+Down</translation>
+    </message>
+    <message>
+        <source>Move the selected component down</source>
+        <translation>Descendre le composant sélectionné</translation>
+    </message>
+    <message>
+        <source>Components of the rocket; drag to reorder, double-click to rename</source>
+        <translation>Composants de la fusée ; glisser pour réordonner, double-cliquer pour renommer</translation>
+    </message>
+    <message>
+        <source>Add %1</source>
+        <translation>Ajouter : %1</translation>
+    </message>
+    <message>
+        <source>Delete %1</source>
+        <translation>Supprimer %1</translation>
+    </message>
+    <message>
+        <source>Paste</source>
+        <translation>Coller</translation>
+    </message>
+    <message>
+        <source>A %1 cannot go here.</source>
+        <translation>Un(e) %1 ne peut pas aller ici.</translation>
+    </message>
+    <message>
+        <source>Paste %1</source>
+        <translation>Coller %1</translation>
+    </message>
+    <message>
+        <source>Move up</source>
+        <translation>Monter</translation>
+    </message>
+    <message>
+        <source>Move down</source>
+        <translation>Descendre</translation>
+    </message>
+    <message>
+        <source>Choose motor %1</source>
+        <translation>Choisir le moteur %1</translation>
+    </message>
+    <message>
+        <source>Vehicle tables imported from %1</source>
+        <translation>Tables du véhicule importées de %1</translation>
+    </message>
+    <message>
+        <source>Length %1 mm, diameter %2 mm — %3</source>
+        <translation>Longueur %1 mm, diamètre %2 mm — %3</translation>
+    </message>
+    <message>
+        <source>Mass %1 g · CG %2 mm · CP %3 mm · Stability %4 cal · Length %5 mm · Diameter %6 mm</source>
+        <translation>Masse %1 g · CG %2 mm · CP %3 mm · Stabilité %4 cal · Longueur %5 mm · Diamètre %6 mm</translation>
+    </message>
+</context>
+<context>
+    <name>app::Document</name>
+    <message>
+        <source>Untitled</source>
+        <translation>Sans titre</translation>
+    </message>
+</context>
+<context>
+    <name>app::LaunchTab</name>
+    <message>
+        <source>Launch site</source>
+        <translation>Site de lancement</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>Altitude of the launch site above sea level, metres</source>
+        <translation>Altitude du site de lancement au-dessus du niveau de la mer, mètres</translation>
+    </message>
+    <message>
+        <source>Eastings of the launch site, metres (offsets reported positions)</source>
+        <translation>Abscisse est du site de lancement, mètres (décale les positions rapportées)</translation>
+    </message>
+    <message>
+        <source>Northings of the launch site, metres (offsets reported positions)</source>
+        <translation>Ordonnée nord du site de lancement, mètres (décale les positions rapportées)</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source>Latitude of the launch site, degrees north (WGS84; for KML)</source>
+        <translation>Latitude du site de lancement, degrés nord (WGS84 ; pour le KML)</translation>
+    </message>
+    <message>
+        <source>Longitude of the launch site, degrees east (WGS84; for KML)</source>
+        <translation>Longitude du site de lancement, degrés est (WGS84 ; pour le KML)</translation>
+    </message>
+    <message>
+        <source>Altitude:</source>
+        <translation>Altitude :</translation>
+    </message>
+    <message>
+        <source>Eastings:</source>
+        <translation>Abscisse est :</translation>
+    </message>
+    <message>
+        <source>Northings:</source>
+        <translation>Ordonnée nord :</translation>
+    </message>
+    <message>
+        <source>Latitude:</source>
+        <translation>Latitude :</translation>
+    </message>
+    <message>
+        <source>Longitude:</source>
+        <translation>Longitude :</translation>
+    </message>
+    <message>
+        <source>Launch rail</source>
+        <translation>Rampe de lancement</translation>
+    </message>
+    <message>
+        <source>Length travelled along the rail before release, metres</source>
+        <translation>Distance parcourue le long de la rampe avant la libération, mètres</translation>
+    </message>
+    <message>
+        <source>Rail angle from the vertical, degrees</source>
+        <translation>Angle de la rampe par rapport à la verticale, degrés</translation>
+    </message>
+    <message>
+        <source>Launch direction, degrees from north towards east (0 = towards the north)</source>
+        <translation>Direction de lancement, degrés du nord vers l'est (0 = vers le nord)</translation>
+    </message>
+    <message>
+        <source>Rail length:</source>
+        <translation>Longueur de rampe :</translation>
+    </message>
+    <message>
+        <source>Declination:</source>
+        <translation>Inclinaison :</translation>
+    </message>
+    <message>
+        <source>Azimuth:</source>
+        <translation>Azimut :</translation>
+    </message>
+    <message>
+        <source>Atmosphere and simulation</source>
+        <translation>Atmosphère et simulation</translation>
+    </message>
+    <message>
+        <source>US Standard Atmosphere 1976</source>
+        <translation>Atmosphère standard américaine 1976</translation>
+    </message>
+    <message>
+        <source>Table from the wind profile (density, temperature)</source>
+        <translation>Table du profil de vent (masse volumique, température)</translation>
+    </message>
+    <message>
+        <source>Model of air density and temperature against altitude</source>
+        <translation>Modèle de la masse volumique et de la température de l'air selon l'altitude</translation>
+    </message>
+    <message>
+        <source>Atmosphere</source>
+        <translation>Atmosphère</translation>
+    </message>
+    <message>
+        <source>The wind profile has no density and temperature columns; load an original WindProfile file that has them (Rho, Theta).</source>
+        <translation>Le profil de vent n'a pas de colonnes de masse volumique et de température ; chargez un fichier WindProfile original qui les contient (Rho, Theta).</translation>
+    </message>
+    <message>
+        <source>Change atmosphere model</source>
+        <translation>Modifier le modèle d'atmosphère</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Longest flight time simulated, seconds</source>
+        <translation>Durée de vol simulée maximale, secondes</translation>
+    </message>
+    <message>
+        <source>Atmosphere:</source>
+        <translation>Atmosphère :</translation>
+    </message>
+    <message>
+        <source>Maximum time:</source>
+        <translation>Durée maximale :</translation>
+    </message>
+    <message>
+        <source>Wind profile</source>
+        <translation>Profil de vent</translation>
+    </message>
+    <message>
+        <source>Wind levels: double-click a cell to edit it</source>
+        <translation>Niveaux de vent : double-cliquez sur une cellule pour la modifier</translation>
+    </message>
+    <message>
+        <source>Add level</source>
+        <translation>Ajouter un niveau</translation>
+    </message>
+    <message>
+        <source>Insert a level after the selected one</source>
+        <translation>Insérer un niveau après le niveau sélectionné</translation>
+    </message>
+    <message>
+        <source>Remove level</source>
+        <translation>Retirer le niveau</translation>
+    </message>
+    <message>
+        <source>Load file…</source>
+        <translation>Charger un fichier…</translation>
+    </message>
+    <message>
+        <source>Load an original WindProfile XML file or a CSV file (altitude, east, north[, up])</source>
+        <translation>Charger un fichier WindProfile XML original ou un fichier CSV (altitude, est, nord[, vertical])</translation>
+    </message>
+    <message>
+        <source>Wind against altitude</source>
+        <translation>Vent selon l'altitude</translation>
+    </message>
+    <message>
+        <source>East</source>
+        <translation>Est</translation>
+    </message>
+    <message>
+        <source>North</source>
+        <translation>Nord</translation>
+    </message>
+    <message>
+        <source>Vertical</source>
+        <translation>Vertical</translation>
+    </message>
+    <message>
+        <source>Wind speed (m/s)</source>
+        <translation>Vitesse du vent (m/s)</translation>
+    </message>
+    <message>
+        <source>Altitude (m)</source>
+        <translation>Altitude (m)</translation>
+    </message>
+    <message>
+        <source>Change site altitude</source>
+        <translation>Modifier l'altitude du site</translation>
+    </message>
+    <message>
+        <source>Change site eastings</source>
+        <translation>Modifier l'abscisse est du site</translation>
+    </message>
+    <message>
+        <source>Change site northings</source>
+        <translation>Modifier l'ordonnée nord du site</translation>
+    </message>
+    <message>
+        <source>Change latitude</source>
+        <translation>Modifier la latitude</translation>
+    </message>
+    <message>
+        <source>Change longitude</source>
+        <translation>Modifier la longitude</translation>
+    </message>
+    <message>
+        <source>Change rail length</source>
+        <translation>Modifier la longueur de rampe</translation>
+    </message>
+    <message>
+        <source>Change declination</source>
+        <translation>Modifier l'inclinaison</translation>
+    </message>
+    <message>
+        <source>Change azimuth</source>
+        <translation>Modifier l'azimut</translation>
+    </message>
+    <message>
+        <source>Change maximum time</source>
+        <translation>Modifier la durée maximale</translation>
+    </message>
+    <message numerus="yes">
+        <source>Profile: %1 (%n level(s))</source>
+        <translation><numerusform>Profil : %1 (%n niveau)</numerusform><numerusform>Profil : %1 (%n niveaux)</numerusform></translation>
+    </message>
+    <message>
+        <source>unnamed</source>
+        <translation>sans nom</translation>
+    </message>
+    <message>
+        <source>Load wind profile %1</source>
+        <translation>Charger le profil de vent %1</translation>
+    </message>
+    <message>
+        <source>Load wind profile</source>
+        <translation>Charger un profil de vent</translation>
+    </message>
+    <message>
+        <source>Wind profiles (*.xml *.csv);;All files (*)</source>
+        <translation>Profils de vent (*.xml *.csv);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Cannot load %1:
+%2</source>
+        <translation>Impossible de charger %1 :
+%2</translation>
+    </message>
+</context>
+<context>
+    <name>app::MainWindow</name>
+    <message>
+        <source>Running %1…</source>
+        <translation>%1 en cours…</translation>
+    </message>
+    <message>
+        <source>Started %1</source>
+        <translation>%1 démarré</translation>
+    </message>
+    <message>
+        <source>%1 s left</source>
+        <translation>%1 s restantes</translation>
+    </message>
+    <message>
+        <source>estimating…</source>
+        <translation>estimation…</translation>
+    </message>
+    <message>
+        <source>%1 / %2 runs, %3 runs/s, %4</source>
+        <translation>%1 / %2 tirs, %3 tirs/s, %4</translation>
+    </message>
+    <message>
+        <source>%1 cancelled after %2 runs</source>
+        <translation>%1 annulé après %2 tirs</translation>
+    </message>
+    <message>
+        <source>%1 finished in %2 s</source>
+        <translation>%1 terminé en %2 s</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <source>Cancelled</source>
+        <translation>Annulé</translation>
+    </message>
+    <message>
+        <source>Run failed</source>
+        <translation>Échec de la simulation</translation>
+    </message>
+    <message>
+        <source>%1 could not be flown:
+%2</source>
+        <translation>%1 n'a pas pu être simulé :
+%2</translation>
+    </message>
+    <message>
+        <source>&amp;Design</source>
+        <translation>&amp;Conception</translation>
+    </message>
+    <message>
+        <source>&amp;Launch &amp;&amp; atmosphere</source>
+        <translation>&amp;Lancement &amp;&amp; atmosphère</translation>
+    </message>
+    <message>
+        <source>&amp;Uncertainty</source>
+        <translation>&amp;Incertitude</translation>
+    </message>
+    <message>
+        <source>S&amp;cenarios</source>
+        <translation>S&amp;cénarios</translation>
+    </message>
+    <message>
+        <source>&amp;Results</source>
+        <translation>&amp;Résultats</translation>
+    </message>
+    <message>
+        <source>&amp;3-D view</source>
+        <translation>Vue &amp;3D</translation>
+    </message>
+    <message>
+        <source>Components, properties, side view, mass, CG, CP and stability</source>
+        <translation>Composants, propriétés, vue de côté, masse, CG, CP et stabilité</translation>
+    </message>
+    <message>
+        <source>Launch site, rail, atmosphere and wind profile</source>
+        <translation>Site de lancement, rampe, atmosphère et profil de vent</translation>
+    </message>
+    <message>
+        <source>Stochastic inputs of the Monte Carlo ensemble</source>
+        <translation>Entrées stochastiques de l'ensemble de Monte-Carlo</translation>
+    </message>
+    <message>
+        <source>Named variations of the base case and their comparison</source>
+        <translation>Variantes nommées du cas de base et leur comparaison</translation>
+    </message>
+    <message>
+        <source>Charts, summary table and landing dispersion</source>
+        <translation>Graphiques, tableau récapitulatif et dispersion à l'atterrissage</translation>
+    </message>
+    <message>
+        <source>Trajectories and the sigma region in 3-D</source>
+        <translation>Trajectoires et région sigma en 3D</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Stop the run (finished runs are kept)</source>
+        <translation>Arrêter la simulation (les tirs terminés sont conservés)</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Fichier</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>&amp;Nouveau</translation>
+    </message>
+    <message>
+        <source>Start a new, empty design</source>
+        <translation>Commencer une nouvelle conception vide</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>&amp;Ouvrir…</translation>
+    </message>
+    <message>
+        <source>Open a design (.rsim), OpenRocket (.ork) or SimulationInput.xml file</source>
+        <translation>Ouvrir une conception (.rsim), un fichier OpenRocket (.ork) ou un SimulationInput.xml</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>Fichiers &amp;récents</translation>
+    </message>
+    <message>
+        <source>Import &amp;OpenRocket design…</source>
+        <translation>Importer une conception &amp;OpenRocket…</translation>
+    </message>
+    <message>
+        <source>Ctrl+I</source>
+        <translation>Ctrl+I</translation>
+    </message>
+    <message>
+        <source>Import an OpenRocket .ork file</source>
+        <translation>Importer un fichier OpenRocket .ork</translation>
+    </message>
+    <message>
+        <source>Import original &amp;SimulationInput.xml…</source>
+        <translation>Importer un &amp;SimulationInput.xml original…</translation>
+    </message>
+    <message>
+        <source>Import the vehicle tables and conditions of the original system</source>
+        <translation>Importer les tables du véhicule et les conditions du système original</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Enregistrer</translation>
+    </message>
+    <message>
+        <source>Save the design file</source>
+        <translation>Enregistrer le fichier de conception</translation>
+    </message>
+    <message>
+        <source>Save &amp;as…</source>
+        <translation>Enregistrer &amp;sous…</translation>
+    </message>
+    <message>
+        <source>Save the design under a new name</source>
+        <translation>Enregistrer la conception sous un nouveau nom</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>E&amp;xporter</translation>
+    </message>
+    <message>
+        <source>Original &amp;SimulationInput.xml…</source>
+        <translation>&amp;SimulationInput.xml original…</translation>
+    </message>
+    <message>
+        <source>Vehicle tables and conditions in the original system's format</source>
+        <translation>Tables du véhicule et conditions au format du système original</translation>
+    </message>
+    <message>
+        <source>Trajectories as &amp;CSV…</source>
+        <translation>Trajectoires en &amp;CSV…</translation>
+    </message>
+    <message>
+        <source>The paper's CSV columns, every run</source>
+        <translation>Les colonnes CSV de l'article, tous les tirs</translation>
+    </message>
+    <message>
+        <source>Original output &amp;XML…</source>
+        <translation>&amp;XML de sortie original…</translation>
+    </message>
+    <message>
+        <source>SimulationOutput.xml of the nominal flight or the ensemble</source>
+        <translation>SimulationOutput.xml du vol nominal ou de l'ensemble</translation>
+    </message>
+    <message>
+        <source>Summary &amp;JSON…</source>
+        <translation>Résumé &amp;JSON…</translation>
+    </message>
+    <message>
+        <source>Apogee, rail exit speed, landing statistics as JSON</source>
+        <translation>Apogée, vitesse en sortie de rampe, statistiques d'atterrissage en JSON</translation>
+    </message>
+    <message>
+        <source>&amp;KML for Google Earth…</source>
+        <translation>&amp;KML pour Google Earth…</translation>
+    </message>
+    <message>
+        <source>Landing ellipses and the mean trajectory</source>
+        <translation>Ellipses d'atterrissage et trajectoire moyenne</translation>
+    </message>
+    <message>
+        <source>&amp;PNG of the current view…</source>
+        <translation>&amp;PNG de la vue courante…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+E</source>
+        <translation>Ctrl+Shift+E</translation>
+    </message>
+    <message>
+        <source>Picture of the chart or view shown</source>
+        <translation>Image du graphique ou de la vue affichés</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
+    <message>
+        <source>Leave the program</source>
+        <translation>Quitter le programme</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>É&amp;dition</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rétablir</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Simulation</translation>
+    </message>
+    <message>
+        <source>&amp;Nominal flight</source>
+        <translation>Vol &amp;nominal</translation>
+    </message>
+    <message>
+        <source>Fly the base case once, without dispersion</source>
+        <translation>Simuler une fois le cas de base, sans dispersion</translation>
+    </message>
+    <message>
+        <source>&amp;Monte Carlo ensemble</source>
+        <translation>Ensemble de &amp;Monte-Carlo</translation>
+    </message>
+    <message>
+        <source>Fly the base case with the uncertainty tab's dispersions</source>
+        <translation>Simuler le cas de base avec les dispersions de l'onglet Incertitude</translation>
+    </message>
+    <message>
+        <source>Run &amp;all scenarios</source>
+        <translation>Simuler &amp;tous les scénarios</translation>
+    </message>
+    <message>
+        <source>Fly an ensemble of every scenario</source>
+        <translation>Simuler un ensemble pour chaque scénario</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <source>Ctrl+.</source>
+        <translation>Ctrl+.</translation>
+    </message>
+    <message>
+        <source>Stop the current run</source>
+        <translation>Arrêter la simulation en cours</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Affichage</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Langue</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Aide</translation>
+    </message>
+    <message>
+        <source>&amp;User guide</source>
+        <translation>&amp;Guide de l'utilisateur</translation>
+    </message>
+    <message>
+        <source>Cannot open %1</source>
+        <translation>Impossible d'ouvrir %1</translation>
+    </message>
+    <message>
+        <source>&amp;About</source>
+        <translation>À &amp;propos</translation>
+    </message>
+    <message>
+        <source>About Rocketry Simulator</source>
+        <translation>À propos du simulateur de fusées</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Rocketry Simulator&lt;/b&gt; %1&lt;br&gt;A six-degrees-of-freedom, stochastic rocket flight simulator after the Cambridge Rocketry Simulator v3.</source>
+        <translation>&lt;b&gt;Simulateur de fusées&lt;/b&gt; %1&lt;br&gt;Un simulateur de vol de fusée stochastique à six degrés de liberté, d'après le Cambridge Rocketry Simulator v3.</translation>
+    </message>
+    <message>
+        <source>Main</source>
+        <translation>Principale</translation>
+    </message>
+    <message>
+        <source>%1[*] – Rocketry Simulator</source>
+        <translation>%1[*] – Simulateur de fusées</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Langue</translation>
+    </message>
+    <message>
+        <source>The translation '%1' is not available.</source>
+        <translation>La traduction « %1 » n'est pas disponible.</translation>
+    </message>
+    <message>
+        <source>Language changed</source>
+        <translation>Langue modifiée</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Modifications non enregistrées</translation>
+    </message>
+    <message>
+        <source>%1 has unsaved changes. Save them?</source>
+        <translation>%1 contient des modifications non enregistrées. Les enregistrer ?</translation>
+    </message>
+    <message>
+        <source>New design</source>
+        <translation>Nouvelle conception</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 ouvert</translation>
+    </message>
+    <message numerus="yes">
+        <source>Opened %1 with %n warning(s)</source>
+        <translation><numerusform>%1 ouvert avec %n avertissement</numerusform><numerusform>%1 ouvert avec %n avertissements</numerusform></translation>
+    </message>
+    <message>
+        <source>Opened with warnings</source>
+        <translation>Ouvert avec des avertissements</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Ouvrir</translation>
+    </message>
+    <message>
+        <source>Cannot open %1:
+%2</source>
+        <translation>Impossible d'ouvrir %1 :
+%2</translation>
+    </message>
+    <message>
+        <source>All supported (*.rsim *.ork *.xml);;Designs (*.rsim);;OpenRocket (*.ork);;Original input (*.xml)</source>
+        <translation>Tous les formats pris en charge (*.rsim *.ork *.xml);;Conceptions (*.rsim);;OpenRocket (*.ork);;Entrée originale (*.xml)</translation>
+    </message>
+    <message>
+        <source>Import OpenRocket design</source>
+        <translation>Importer une conception OpenRocket</translation>
+    </message>
+    <message>
+        <source>OpenRocket (*.ork)</source>
+        <translation>OpenRocket (*.ork)</translation>
+    </message>
+    <message>
+        <source>Import original SimulationInput.xml</source>
+        <translation>Importer un SimulationInput.xml original</translation>
+    </message>
+    <message>
+        <source>Original input (*.xml)</source>
+        <translation>Entrée originale (*.xml)</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 enregistré</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>Enregistrer</translation>
+    </message>
+    <message>
+        <source>Cannot save %1:
+%2</source>
+        <translation>Impossible d'enregistrer %1 :
+%2</translation>
+    </message>
+    <message>
+        <source>Save design</source>
+        <translation>Enregistrer la conception</translation>
+    </message>
+    <message>
+        <source>Designs (*.rsim)</source>
+        <translation>Conceptions (*.rsim)</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Échec de l'enregistrement automatique : %1</translation>
+    </message>
+    <message>
+        <source>Recover unsaved work</source>
+        <translation>Récupérer le travail non enregistré</translation>
+    </message>
+    <message>
+        <source>The program did not close normally last time. Restore the unsaved design?</source>
+        <translation>Le programme ne s'est pas fermé normalement la dernière fois. Restaurer la conception non enregistrée ?</translation>
+    </message>
+    <message>
+        <source>Base case</source>
+        <translation>Cas de base</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Simulation</translation>
+    </message>
+    <message>
+        <source>The design cannot be flown:
+%1</source>
+        <translation>La conception ne peut pas être simulée :
+%1</translation>
+    </message>
+    <message>
+        <source>Scenarios</source>
+        <translation>Scénarios</translation>
+    </message>
+    <message>
+        <source>There are no scenarios: add some in the Scenarios tab.</source>
+        <translation>Il n'y a pas de scénario : ajoutez-en dans l'onglet Scénarios.</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>Annulation…</translation>
+    </message>
+    <message>
+        <source>There are no results to export: run a flight first.</source>
+        <translation>Aucun résultat à exporter : lancez d'abord un vol.</translation>
+    </message>
+    <message>
+        <source>Export SimulationInput.xml</source>
+        <translation>Exporter SimulationInput.xml</translation>
+    </message>
+    <message>
+        <source>XML (*.xml)</source>
+        <translation>XML (*.xml)</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 exporté</translation>
+    </message>
+    <message>
+        <source>Exported with approximations</source>
+        <translation>Exporté avec des approximations</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Exporter</translation>
+    </message>
+    <message>
+        <source>Cannot export %1:
+%2</source>
+        <translation>Impossible d'exporter %1 :
+%2</translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation>Exporter en CSV</translation>
+    </message>
+    <message>
+        <source>Export trajectories</source>
+        <translation>Exporter les trajectoires</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export XML</source>
+        <translation>Exporter en XML</translation>
+    </message>
+    <message>
+        <source>Export output XML</source>
+        <translation>Exporter le XML de sortie</translation>
+    </message>
+    <message>
+        <source>Export JSON</source>
+        <translation>Exporter en JSON</translation>
+    </message>
+    <message>
+        <source>Export summary</source>
+        <translation>Exporter le résumé</translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>Export KML</source>
+        <translation>Exporter en KML</translation>
+    </message>
+    <message>
+        <source>KML (*.kml)</source>
+        <translation>KML (*.kml)</translation>
+    </message>
+    <message>
+        <source>Export PNG</source>
+        <translation>Exporter en PNG</translation>
+    </message>
+    <message>
+        <source>PNG (*.png)</source>
+        <translation>PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Recovered the unsaved design</source>
+        <translation>Conception non enregistrée récupérée</translation>
+    </message>
+    <message>
+        <source>The recovery file cannot be read:
+%1</source>
+        <translation>Le fichier de récupération est illisible :
+%1</translation>
+    </message>
+</context>
+<context>
+    <name>app::MotorDialog</name>
+    <message>
+        <source>Choose a motor</source>
+        <translation>Choisir un moteur</translation>
+    </message>
+    <message>
+        <source>Search designation…</source>
+        <translation>Rechercher une désignation…</translation>
+    </message>
+    <message>
+        <source>Part of the designation, e.g. C6 or K660</source>
+        <translation>Partie de la désignation, p. ex. C6 ou K660</translation>
+    </message>
+    <message>
+        <source>Manufacturer</source>
+        <translation>Fabricant</translation>
+    </message>
+    <message>
+        <source>Motor diameter, mm</source>
+        <translation>Diamètre du moteur, mm</translation>
+    </message>
+    <message>
+        <source>Impulse class (NAR/CAR)</source>
+        <translation>Classe d'impulsion (NAR/CAR)</translation>
+    </message>
+    <message>
+        <source>All manufacturers</source>
+        <translation>Tous les fabricants</translation>
+    </message>
+    <message>
+        <source>All diameters</source>
+        <translation>Tous les diamètres</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>All classes</source>
+        <translation>Toutes les classes</translation>
+    </message>
+    <message>
+        <source>Designation</source>
+        <translation>Désignation</translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation>Classe</translation>
+    </message>
+    <message>
+        <source>Diameter (mm)</source>
+        <translation>Diamètre (mm)</translation>
+    </message>
+    <message>
+        <source>Total impulse (N s)</source>
+        <translation>Impulsion totale (N s)</translation>
+    </message>
+    <message>
+        <source>Burn time (s)</source>
+        <translation>Durée de combustion (s)</translation>
+    </message>
+    <message>
+        <source>Thrust curve</source>
+        <translation>Courbe de poussée</translation>
+    </message>
+    <message>
+        <source>No motor matches.</source>
+        <translation>Aucun moteur ne correspond.</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Temps (s)</translation>
+    </message>
+    <message>
+        <source>Thrust (N)</source>
+        <translation>Poussée (N)</translation>
+    </message>
+    <message>
+        <source>%1 %2: class %3, total impulse %4 N s, average thrust %5 N, burn time %6 s, loaded mass %7 g, propellant %8 g, %9 × %10 mm</source>
+        <translation>%1 %2 : classe %3, impulsion totale %4 N s, poussée moyenne %5 N, durée de combustion %6 s, masse chargée %7 g, propergol %8 g, %9 × %10 mm</translation>
+    </message>
+</context>
+<context>
+    <name>app::PropertyEditor</name>
+    <message>
+        <source>Nose cone</source>
+        <translation>Ogive</translation>
+    </message>
+    <message>
+        <source>Body tube</source>
+        <translation>Tube de corps</translation>
+    </message>
+    <message>
+        <source>Transition</source>
+        <translation>Transition</translation>
+    </message>
+    <message>
+        <source>Trapezoidal fin set</source>
+        <translation>Jeu d'ailerons trapézoïdaux</translation>
+    </message>
+    <message>
+        <source>Elliptical fin set</source>
+        <translation>Jeu d'ailerons elliptiques</translation>
+    </message>
+    <message>
+        <source>Freeform fin set</source>
+        <translation>Jeu d'ailerons de forme libre</translation>
+    </message>
+    <message>
+        <source>Tube fin set</source>
+        <translation>Jeu d'ailerons tubulaires</translation>
+    </message>
+    <message>
+        <source>Launch lug</source>
+        <translation>Tube de guidage</translation>
+    </message>
+    <message>
+        <source>Rail button</source>
+        <translation>Patin de rail</translation>
+    </message>
+    <message>
+        <source>Inner tube</source>
+        <translation>Tube intérieur</translation>
+    </message>
+    <message>
+        <source>Coupler</source>
+        <translation>Manchon</translation>
+    </message>
+    <message>
+        <source>Centring ring</source>
+        <translation>Bague de centrage</translation>
+    </message>
+    <message>
+        <source>Bulkhead</source>
+        <translation>Cloison</translation>
+    </message>
+    <message>
+        <source>Engine block</source>
+        <translation>Butée moteur</translation>
+    </message>
+    <message>
+        <source>Parachute</source>
+        <translation>Parachute</translation>
+    </message>
+    <message>
+        <source>Streamer</source>
+        <translation>Banderole</translation>
+    </message>
+    <message>
+        <source>Shock cord</source>
+        <translation>Corde amortisseur</translation>
+    </message>
+    <message>
+        <source>Mass component</source>
+        <translation>Masse ponctuelle</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>Change %1</source>
+        <translation>Modifier : %1</translation>
+    </message>
+    <message>
+        <source>Select a component to edit its properties.</source>
+        <translation>Sélectionnez un composant pour modifier ses propriétés.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <source>g</source>
+        <translation>g</translation>
+    </message>
+    <message>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <source>Name of the component</source>
+        <translation>Nom du composant</translation>
+    </message>
+    <message>
+        <source>Rename component</source>
+        <translation>Renommer le composant</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Nom :</translation>
+    </message>
+    <message>
+        <source>Position relative to</source>
+        <translation>Position par rapport à</translation>
+    </message>
+    <message>
+        <source>Top of the parent</source>
+        <translation>Haut du parent</translation>
+    </message>
+    <message>
+        <source>Middle of the parent</source>
+        <translation>Milieu du parent</translation>
+    </message>
+    <message>
+        <source>Bottom of the parent</source>
+        <translation>Bas du parent</translation>
+    </message>
+    <message>
+        <source>After the previous</source>
+        <translation>Après le précédent</translation>
+    </message>
+    <message>
+        <source>Nose tip (absolute)</source>
+        <translation>Pointe de l'ogive (absolu)</translation>
+    </message>
+    <message>
+        <source>How the offset is measured</source>
+        <translation>Comment le décalage est mesuré</translation>
+    </message>
+    <message>
+        <source>Offset</source>
+        <translation>Décalage</translation>
+    </message>
+    <message>
+        <source>Axial offset, aft positive</source>
+        <translation>Décalage axial, positif vers l'arrière</translation>
+    </message>
+    <message>
+        <source>Material (density)</source>
+        <translation>Matériau (masse volumique)</translation>
+    </message>
+    <message>
+        <source>kg/m³</source>
+        <translation>kg/m³</translation>
+    </message>
+    <message>
+        <source>kg/m²</source>
+        <translation>kg/m²</translation>
+    </message>
+    <message>
+        <source>kg/m</source>
+        <translation>kg/m</translation>
+    </message>
+    <message>
+        <source>%1 (%2 %3)</source>
+        <translation>%1 (%2 %3)</translation>
+    </message>
+    <message>
+        <source>Change material</source>
+        <translation>Modifier le matériau</translation>
+    </message>
+    <message>
+        <source>Material:</source>
+        <translation>Matériau :</translation>
+    </message>
+    <message>
+        <source>Conical</source>
+        <translation>Conique</translation>
+    </message>
+    <message>
+        <source>Ogive</source>
+        <translation>Ogive</translation>
+    </message>
+    <message>
+        <source>Ellipsoid</source>
+        <translation>Ellipsoïde</translation>
+    </message>
+    <message>
+        <source>Parabolic</source>
+        <translation>Parabolique</translation>
+    </message>
+    <message>
+        <source>Power series</source>
+        <translation>Série de puissance</translation>
+    </message>
+    <message>
+        <source>Haack</source>
+        <translation>Haack</translation>
+    </message>
+    <message>
+        <source>At apogee</source>
+        <translation>À l'apogée</translation>
+    </message>
+    <message>
+        <source>At altitude</source>
+        <translation>À l'altitude</translation>
+    </message>
+    <message>
+        <source>Delay after apogee</source>
+        <translation>Délai après l'apogée</translation>
+    </message>
+    <message>
+        <source>Motor ejection</source>
+        <translation>Éjection du moteur</translation>
+    </message>
+    <message>
+        <source>Never</source>
+        <translation>Jamais</translation>
+    </message>
+    <message>
+        <source>Shape</source>
+        <translation>Forme</translation>
+    </message>
+    <message>
+        <source>Profile of the nose cone</source>
+        <translation>Profil de l'ogive</translation>
+    </message>
+    <message>
+        <source>Shape parameter</source>
+        <translation>Paramètre de forme</translation>
+    </message>
+    <message>
+        <source>Shape parameter (0..1)</source>
+        <translation>Paramètre de forme (0..1)</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Longueur</translation>
+    </message>
+    <message>
+        <source>Length of the nose cone</source>
+        <translation>Longueur de l'ogive</translation>
+    </message>
+    <message>
+        <source>Base radius</source>
+        <translation>Rayon de base</translation>
+    </message>
+    <message>
+        <source>Radius at the aft end</source>
+        <translation>Rayon à l'extrémité arrière</translation>
+    </message>
+    <message>
+        <source>Wall thickness</source>
+        <translation>Épaisseur de paroi</translation>
+    </message>
+    <message>
+        <source>Shoulder length</source>
+        <translation>Longueur d'épaulement</translation>
+    </message>
+    <message>
+        <source>Length of the shoulder</source>
+        <translation>Longueur de l'épaulement</translation>
+    </message>
+    <message>
+        <source>Length of the tube</source>
+        <translation>Longueur du tube</translation>
+    </message>
+    <message>
+        <source>Outer radius</source>
+        <translation>Rayon extérieur</translation>
+    </message>
+    <message>
+        <source>Outer radius of the tube</source>
+        <translation>Rayon extérieur du tube</translation>
+    </message>
+    <message>
+        <source>Profile of the transition</source>
+        <translation>Profil de la transition</translation>
+    </message>
+    <message>
+        <source>Length of the transition</source>
+        <translation>Longueur de la transition</translation>
+    </message>
+    <message>
+        <source>Fore radius</source>
+        <translation>Rayon avant</translation>
+    </message>
+    <message>
+        <source>Radius at the fore end</source>
+        <translation>Rayon à l'extrémité avant</translation>
+    </message>
+    <message>
+        <source>Aft radius</source>
+        <translation>Rayon arrière</translation>
+    </message>
+    <message>
+        <source>Number of fins</source>
+        <translation>Nombre d'ailerons</translation>
+    </message>
+    <message>
+        <source>Fins in the set</source>
+        <translation>Ailerons du jeu</translation>
+    </message>
+    <message>
+        <source>Root chord</source>
+        <translation>Corde d'emplanture</translation>
+    </message>
+    <message>
+        <source>Chord at the body</source>
+        <translation>Corde à l'emplanture</translation>
+    </message>
+    <message>
+        <source>Tip chord</source>
+        <translation>Corde au saumon</translation>
+    </message>
+    <message>
+        <source>Chord at the tip</source>
+        <translation>Corde au saumon</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Hauteur</translation>
+    </message>
+    <message>
+        <source>Span of one fin, root to tip</source>
+        <translation>Envergure d'un aileron, de l'emplanture au saumon</translation>
+    </message>
+    <message>
+        <source>Sweep length</source>
+        <translation>Longueur de flèche</translation>
+    </message>
+    <message>
+        <source>Root leading edge to tip leading edge, aft positive</source>
+        <translation>Du bord d'attaque à l'emplanture au bord d'attaque au saumon, positif vers l'arrière</translation>
+    </message>
+    <message>
+        <source>Thickness</source>
+        <translation>Épaisseur</translation>
+    </message>
+    <message>
+        <source>Fin thickness</source>
+        <translation>Épaisseur des ailerons</translation>
+    </message>
+    <message>
+        <source>Cant</source>
+        <translation>Calage</translation>
+    </message>
+    <message>
+        <source>Cant angle of the fins</source>
+        <translation>Angle de calage des ailerons</translation>
+    </message>
+    <message>
+        <source>Tubes in the set</source>
+        <translation>Tubes du jeu</translation>
+    </message>
+    <message>
+        <source>Length of the tubes</source>
+        <translation>Longueur des tubes</translation>
+    </message>
+    <message>
+        <source>Outer radius of the tubes</source>
+        <translation>Rayon extérieur des tubes</translation>
+    </message>
+    <message>
+        <source>Length of the lug</source>
+        <translation>Longueur du tube de guidage</translation>
+    </message>
+    <message>
+        <source>Outer radius of the lug</source>
+        <translation>Rayon extérieur du tube de guidage</translation>
+    </message>
+    <message>
+        <source>Axial length</source>
+        <translation>Longueur axiale</translation>
+    </message>
+    <message>
+        <source>Diameter</source>
+        <translation>Diamètre</translation>
+    </message>
+    <message>
+        <source>Canopy diameter</source>
+        <translation>Diamètre de la voilure</translation>
+    </message>
+    <message>
+        <source>Drag coefficient</source>
+        <translation>Coefficient de traînée</translation>
+    </message>
+    <message>
+        <source>Drag coefficient on the canopy area</source>
+        <translation>Coefficient de traînée rapporté à la surface de la voilure</translation>
+    </message>
+    <message>
+        <source>Deploys</source>
+        <translation>Se déploie</translation>
+    </message>
+    <message>
+        <source>When the canopy opens</source>
+        <translation>Quand la voilure s'ouvre</translation>
+    </message>
+    <message>
+        <source>Deployment altitude</source>
+        <translation>Altitude de déploiement</translation>
+    </message>
+    <message>
+        <source>Altitude above the launch site (for 'At altitude')</source>
+        <translation>Altitude au-dessus du site de lancement (pour « À l'altitude »)</translation>
+    </message>
+    <message>
+        <source>Deployment delay</source>
+        <translation>Délai de déploiement</translation>
+    </message>
+    <message>
+        <source>Delay after the event</source>
+        <translation>Délai après l'événement</translation>
+    </message>
+    <message>
+        <source>Strip length</source>
+        <translation>Longueur de la bande</translation>
+    </message>
+    <message>
+        <source>Length of the strip</source>
+        <translation>Longueur de la bande</translation>
+    </message>
+    <message>
+        <source>Strip width</source>
+        <translation>Largeur de la bande</translation>
+    </message>
+    <message>
+        <source>Width of the strip</source>
+        <translation>Largeur de la bande</translation>
+    </message>
+    <message>
+        <source>Mass</source>
+        <translation>Masse</translation>
+    </message>
+    <message>
+        <source>Mass of the component</source>
+        <translation>Masse du composant</translation>
+    </message>
+    <message>
+        <source>Axial extent</source>
+        <translation>Étendue axiale</translation>
+    </message>
+    <message>
+        <source>Cord length</source>
+        <translation>Longueur de la corde</translation>
+    </message>
+    <message>
+        <source>Length of the cord</source>
+        <translation>Longueur de la corde</translation>
+    </message>
+    <message>
+        <source>Motor mount</source>
+        <translation>Support moteur</translation>
+    </message>
+    <message>
+        <source>This tube holds a motor</source>
+        <translation>Ce tube contient un moteur</translation>
+    </message>
+    <message>
+        <source>Choose motor…</source>
+        <translation>Choisir un moteur…</translation>
+    </message>
+    <message>
+        <source>Pick a motor from the motor database</source>
+        <translation>Choisir un moteur dans la base de moteurs</translation>
+    </message>
+    <message>
+        <source>(no motor)</source>
+        <translation>(pas de moteur)</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>Motor:</source>
+        <translation>Moteur :</translation>
+    </message>
+    <message>
+        <source>Ejection delay</source>
+        <translation>Délai d'éjection</translation>
+    </message>
+    <message>
+        <source>Ejection charge delay after burnout (negative = plugged)</source>
+        <translation>Délai de la charge d'éjection après l'extinction (négatif = bouché)</translation>
+    </message>
+    <message>
+        <source>Motor overhang</source>
+        <translation>Dépassement du moteur</translation>
+    </message>
+    <message>
+        <source>Length the motor sticks out of the aft end</source>
+        <translation>Longueur dont le moteur dépasse à l'arrière</translation>
+    </message>
+    <message>
+        <source>Override mass</source>
+        <translation>Imposer la masse</translation>
+    </message>
+    <message>
+        <source>Use the mass below instead of the computed one</source>
+        <translation>Utiliser la masse ci-dessous au lieu de la masse calculée</translation>
+    </message>
+    <message>
+        <source>Mass override</source>
+        <translation>Masse imposée</translation>
+    </message>
+    <message>
+        <source>Mass used when the override is on</source>
+        <translation>Masse utilisée quand la valeur imposée est active</translation>
+    </message>
+</context>
+<context>
+    <name>app::ResultsTab</name>
+    <message>
+        <source>Results of:</source>
+        <translation>Résultats de :</translation>
+    </message>
+    <message>
+        <source>Which run's results to show</source>
+        <translation>Quels résultats afficher</translation>
+    </message>
+    <message>
+        <source>No results yet: run a nominal flight (F5) or a Monte Carlo ensemble (F6).</source>
+        <translation>Pas encore de résultats : lancez un vol nominal (F5) ou un ensemble de Monte-Carlo (F6).</translation>
+    </message>
+    <message>
+        <source>Nominal</source>
+        <translation>Nominal</translation>
+    </message>
+    <message>
+        <source>Mean</source>
+        <translation>Moyenne</translation>
+    </message>
+    <message>
+        <source>Sigma</source>
+        <translation>Sigma</translation>
+    </message>
+    <message>
+        <source>Altitude</source>
+        <translation>Altitude</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Vitesse</translation>
+    </message>
+    <message>
+        <source>Acceleration</source>
+        <translation>Accélération</translation>
+    </message>
+    <message>
+        <source>Angle of attack</source>
+        <translation>Incidence</translation>
+    </message>
+    <message>
+        <source>Stability</source>
+        <translation>Stabilité</translation>
+    </message>
+    <message>
+        <source>Landing points</source>
+        <translation>Points d'atterrissage</translation>
+    </message>
+    <message>
+        <source>Landing</source>
+        <translation>Atterrissage</translation>
+    </message>
+    <message>
+        <source>%1 (ensemble)</source>
+        <translation>%1 (ensemble)</translation>
+    </message>
+    <message>
+        <source>%1 (nominal)</source>
+        <translation>%1 (nominal)</translation>
+    </message>
+    <message>
+        <source>Apogee</source>
+        <translation>Apogée</translation>
+    </message>
+    <message>
+        <source>Time to apogee</source>
+        <translation>Temps jusqu'à l'apogée</translation>
+    </message>
+    <message>
+        <source>Rail exit speed</source>
+        <translation>Vitesse en sortie de rampe</translation>
+    </message>
+    <message>
+        <source>Maximum speed</source>
+        <translation>Vitesse maximale</translation>
+    </message>
+    <message>
+        <source>Maximum Mach</source>
+        <translation>Mach maximal</translation>
+    </message>
+    <message>
+        <source>Maximum acceleration</source>
+        <translation>Accélération maximale</translation>
+    </message>
+    <message>
+        <source>Landing east</source>
+        <translation>Atterrissage est</translation>
+    </message>
+    <message>
+        <source>Landing north</source>
+        <translation>Atterrissage nord</translation>
+    </message>
+    <message>
+        <source>Landing distance</source>
+        <translation>Distance d'atterrissage</translation>
+    </message>
+    <message>
+        <source>Landing time</source>
+        <translation>Instant d'atterrissage</translation>
+    </message>
+    <message>
+        <source>Landing speed</source>
+        <translation>Vitesse d'atterrissage</translation>
+    </message>
+    <message>
+        <source>Minimum stability</source>
+        <translation>Stabilité minimale</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <source>m/s</source>
+        <translation>m/s</translation>
+    </message>
+    <message>
+        <source>-</source>
+        <translation>-</translation>
+    </message>
+    <message>
+        <source>m/s²</source>
+        <translation>m/s²</translation>
+    </message>
+    <message>
+        <source>cal</source>
+        <translation>cal</translation>
+    </message>
+    <message>
+        <source>%1: %2 of %3 runs completed, %4 failed%5, %6 s</source>
+        <translation>%1 : %2 tirs sur %3 terminés, %4 en échec%5, %6 s</translation>
+    </message>
+    <message>
+        <source> (cancelled)</source>
+        <translation> (annulé)</translation>
+    </message>
+    <message>
+        <source>%1: nominal flight, apogee %2 m at %3 s, %4 steps</source>
+        <translation>%1 : vol nominal, apogée %2 m à %3 s, %4 pas</translation>
+    </message>
+    <message>
+        <source>Altitude (m)</source>
+        <translation>Altitude (m)</translation>
+    </message>
+    <message>
+        <source>Speed (m/s)</source>
+        <translation>Vitesse (m/s)</translation>
+    </message>
+    <message>
+        <source>Acceleration (m/s²)</source>
+        <translation>Accélération (m/s²)</translation>
+    </message>
+    <message>
+        <source>Angle of attack (°)</source>
+        <translation>Incidence (°)</translation>
+    </message>
+    <message>
+        <source>Stability (cal)</source>
+        <translation>Stabilité (cal)</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Temps (s)</translation>
+    </message>
+    <message>
+        <source>Ensemble mean ± 1σ</source>
+        <translation>Moyenne de l'ensemble ± 1σ</translation>
+    </message>
+    <message>
+        <source>East (m)</source>
+        <translation>Est (m)</translation>
+    </message>
+    <message>
+        <source>North (m)</source>
+        <translation>Nord (m)</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Tirs</translation>
+    </message>
+    <message>
+        <source>%1σ ellipse</source>
+        <translation>Ellipse à %1σ</translation>
+    </message>
+    <message>
+        <source>Launch site</source>
+        <translation>Site de lancement</translation>
+    </message>
+</context>
+<context>
+    <name>app::ScenariosTab</name>
+    <message>
+        <source>Variations of the base case</source>
+        <translation>Variantes du cas de base</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Ajouter</translation>
+    </message>
+    <message>
+        <source>Add a scenario equal to the base case</source>
+        <translation>Ajouter un scénario identique au cas de base</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Dupliquer</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Retirer</translation>
+    </message>
+    <message>
+        <source>Add the paper's scenarios</source>
+        <translation>Ajouter les scénarios de l'article</translation>
+    </message>
+    <message>
+        <source>Southerly wind, parachute failure and a 5 % thrust variation, as in the paper</source>
+        <translation>Vent du sud, défaillance du parachute et variation de poussée de 5 %, comme dans l'article</translation>
+    </message>
+    <message>
+        <source>Run selected</source>
+        <translation>Simuler la sélection</translation>
+    </message>
+    <message>
+        <source>Fly a Monte Carlo ensemble of the selected scenario</source>
+        <translation>Simuler un ensemble de Monte-Carlo du scénario sélectionné</translation>
+    </message>
+    <message>
+        <source>Run all</source>
+        <translation>Tout simuler</translation>
+    </message>
+    <message>
+        <source>Fly an ensemble of every scenario, one after the other (F7)</source>
+        <translation>Simuler un ensemble pour chaque scénario, l'un après l'autre (F7)</translation>
+    </message>
+    <message>
+        <source>Name of the scenario</source>
+        <translation>Nom du scénario</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Nom :</translation>
+    </message>
+    <message>
+        <source>Use its own wind profile</source>
+        <translation>Utiliser son propre profil de vent</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>Choisir…</translation>
+    </message>
+    <message>
+        <source>A built-in profile of the original system or a file (XML or CSV)</source>
+        <translation>Un profil intégré du système original ou un fichier (XML ou CSV)</translation>
+    </message>
+    <message>
+        <source>Wind:</source>
+        <translation>Vent :</translation>
+    </message>
+    <message>
+        <source>No parachute opens (ballistic descent)</source>
+        <translation>Aucun parachute ne s'ouvre (descente balistique)</translation>
+    </message>
+    <message>
+        <source>Recovery:</source>
+        <translation>Récupération :</translation>
+    </message>
+    <message>
+        <source>Use its own uncertainty (below)</source>
+        <translation>Utiliser sa propre incertitude (ci-dessous)</translation>
+    </message>
+    <message>
+        <source>Uncertainty:</source>
+        <translation>Incertitude :</translation>
+    </message>
+    <message>
+        <source>Comparison with the base case (1-sigma region, paper Table 5)</source>
+        <translation>Comparaison avec le cas de base (région à 1 sigma, tableau 5 de l'article)</translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <translation>Comparer</translation>
+    </message>
+    <message>
+        <source>Compare the 1-sigma regions of every scenario's ensemble with the base case's</source>
+        <translation>Comparer les régions à 1 sigma de l'ensemble de chaque scénario avec celle du cas de base</translation>
+    </message>
+    <message>
+        <source>Run an ensemble of the base case (F6) and of the scenarios, then compare.</source>
+        <translation>Simulez un ensemble du cas de base (F6) et des scénarios, puis comparez.</translation>
+    </message>
+    <message>
+        <source>Scenario</source>
+        <translation>Scénario</translation>
+    </message>
+    <message>
+        <source>Block (m)</source>
+        <translation>Bloc (m)</translation>
+    </message>
+    <message>
+        <source>Added</source>
+        <translation>Ajoutés</translation>
+    </message>
+    <message>
+        <source>Removed</source>
+        <translation>Retirés</translation>
+    </message>
+    <message>
+        <source>Unchanged</source>
+        <translation>Inchangés</translation>
+    </message>
+    <message>
+        <source>Scenario %1</source>
+        <translation>Scénario %1</translation>
+    </message>
+    <message>
+        <source>Add scenario</source>
+        <translation>Ajouter un scénario</translation>
+    </message>
+    <message>
+        <source>%1 (copy)</source>
+        <translation>%1 (copie)</translation>
+    </message>
+    <message>
+        <source>Duplicate scenario</source>
+        <translation>Dupliquer le scénario</translation>
+    </message>
+    <message>
+        <source>Remove scenario</source>
+        <translation>Retirer le scénario</translation>
+    </message>
+    <message>
+        <source>Rename scenario</source>
+        <translation>Renommer le scénario</translation>
+    </message>
+    <message>
+        <source>Change scenario wind</source>
+        <translation>Modifier le vent du scénario</translation>
+    </message>
+    <message>
+        <source>From file…</source>
+        <translation>Depuis un fichier…</translation>
+    </message>
+    <message>
+        <source>Scenario wind profile</source>
+        <translation>Profil de vent du scénario</translation>
+    </message>
+    <message>
+        <source>Wind profiles (*.xml *.csv)</source>
+        <translation>Profils de vent (*.xml *.csv)</translation>
+    </message>
+    <message>
+        <source>Wind profile</source>
+        <translation>Profil de vent</translation>
+    </message>
+    <message>
+        <source>Change parachute failure</source>
+        <translation>Modifier la défaillance du parachute</translation>
+    </message>
+    <message>
+        <source>Change scenario uncertainty</source>
+        <translation>Modifier l'incertitude du scénario</translation>
+    </message>
+    <message>
+        <source>Comparison failed: %1</source>
+        <translation>Échec de la comparaison : %1</translation>
+    </message>
+    <message>
+        <source>Percentages of the base case's blocks inside its 1-sigma region (removed + unchanged = 100 %).</source>
+        <translation>Pourcentages des blocs dans la région à 1 sigma du cas de base (retirés + inchangés = 100 %).</translation>
+    </message>
+    <message>
+        <source>(base case's)</source>
+        <translation>(celui du cas de base)</translation>
+    </message>
+    <message>
+        <source>Southerly wind</source>
+        <translation>Vent du sud</translation>
+    </message>
+    <message>
+        <source>Parachute failure</source>
+        <translation>Défaillance du parachute</translation>
+    </message>
+    <message>
+        <source>Thrust 5 %</source>
+        <translation>Poussée 5 %</translation>
+    </message>
+    <message>
+        <source>Needs an ensemble of the base case and of at least one scenario.</source>
+        <translation>Nécessite un ensemble du cas de base et d'au moins un scénario.</translation>
+    </message>
+    <message>
+        <source>Comparing…</source>
+        <translation>Comparaison…</translation>
+    </message>
+    <message>
+        <source>There is already a scenario named '%1'.</source>
+        <translation>Un scénario nommé « %1 » existe déjà.</translation>
+    </message>
+</context>
+<context>
+    <name>app::SideView</name>
+    <message>
+        <source>Side view: blue circle = centre of gravity, red circle = centre of pressure</source>
+        <translation>Vue de côté : cercle bleu = centre de gravité, cercle rouge = centre de poussée</translation>
+    </message>
+    <message>
+        <source>Vehicle tables imported from %1 (no component design)</source>
+        <translation>Tables du véhicule importées de %1 (pas de conception par composants)</translation>
+    </message>
+    <message>
+        <source>Empty design: add a nose cone and a body tube.</source>
+        <translation>Conception vide : ajoutez une ogive et un tube de corps.</translation>
+    </message>
+    <message>
+        <source>CG %1 mm</source>
+        <translation>CG %1 mm</translation>
+    </message>
+    <message>
+        <source>CP %1 mm</source>
+        <translation>CP %1 mm</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+</context>
+<context>
+    <name>app::SimulationRunner</name>
+    <message>
+        <source>Cancelled</source>
+        <translation>Annulé</translation>
+    </message>
+    <message>
+        <source>The flight failed: %1</source>
+        <translation>Le vol a échoué : %1</translation>
+    </message>
+</context>
+<context>
+    <name>app::UncertaintyEditor</name>
+    <message>
+        <source>Stochastic inputs (normal distributions)</source>
+        <translation>Entrées stochastiques (lois normales)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Input&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Entrée&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Sigma&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Sigma&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Truncated&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Tronquée&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Bound&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Borne&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Applied as&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Appliqué par&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>multiplication, mean 1</source>
+        <translation>multiplication, moyenne 1</translation>
+    </message>
+    <message>
+        <source>addition, mean 0</source>
+        <translation>addition, moyenne 0</translation>
+    </message>
+    <message>
+        <source>Drag coefficient</source>
+        <translation>Coefficient de traînée</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the drag coefficient factor (fraction; 0.2 = 20 %)</source>
+        <translation>Écart type du facteur du coefficient de traînée (fraction ; 0,2 = 20 %)</translation>
+    </message>
+    <message>
+        <source>Centre of pressure</source>
+        <translation>Centre de poussée</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the centre of pressure factor (fraction)</source>
+        <translation>Écart type du facteur du centre de poussée (fraction)</translation>
+    </message>
+    <message>
+        <source>Normal coefficient</source>
+        <translation>Coefficient de force normale</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the normal-force coefficient factor (fraction)</source>
+        <translation>Écart type du facteur du coefficient de force normale (fraction)</translation>
+    </message>
+    <message>
+        <source>First parachute drag</source>
+        <translation>Traînée du premier parachute</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the first canopy's CdA factor (fraction)</source>
+        <translation>Écart type du facteur CdA de la première voilure (fraction)</translation>
+    </message>
+    <message>
+        <source>Other parachutes drag</source>
+        <translation>Traînée des autres parachutes</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the other canopies' CdA factor (fraction)</source>
+        <translation>Écart type du facteur CdA des autres voilures (fraction)</translation>
+    </message>
+    <message>
+        <source>Thrust curve</source>
+        <translation>Courbe de poussée</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the whole thrust curve factor (fraction; 0.05 = 5 %)</source>
+        <translation>Écart type du facteur de toute la courbe de poussée (fraction ; 0,05 = 5 %)</translation>
+    </message>
+    <message>
+        <source>Mass</source>
+        <translation>Masse</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the launch mass and inertia factor (fraction)</source>
+        <translation>Écart type du facteur de masse et d'inertie au lancement (fraction)</translation>
+    </message>
+    <message>
+        <source>Declination (°)</source>
+        <translation>Inclinaison (°)</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the rail declination, degrees</source>
+        <translation>Écart type de l'inclinaison de la rampe, degrés</translation>
+    </message>
+    <message>
+        <source>Azimuth (°)</source>
+        <translation>Azimut (°)</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the rail azimuth, degrees</source>
+        <translation>Écart type de l'azimut de la rampe, degrés</translation>
+    </message>
+    <message>
+        <source>Wind speed</source>
+        <translation>Vitesse du vent</translation>
+    </message>
+    <message>
+        <source>Standard deviation of a factor on the whole wind profile (fraction)</source>
+        <translation>Écart type d'un facteur appliqué à tout le profil de vent (fraction)</translation>
+    </message>
+    <message>
+        <source>Wind direction (°)</source>
+        <translation>Direction du vent (°)</translation>
+    </message>
+    <message>
+        <source>Standard deviation of a rotation of the whole wind profile, degrees</source>
+        <translation>Écart type d'une rotation de tout le profil de vent, degrés</translation>
+    </message>
+    <message>
+        <source>Stochastic wind model</source>
+        <translation>Modèle de vent stochastique</translation>
+    </message>
+    <message>
+        <source>Perturb the wind profile with the original's Gaussian-basis wind model</source>
+        <translation>Perturber le profil de vent avec le modèle de vent à bases gaussiennes de l'original</translation>
+    </message>
+    <message>
+        <source>W'(h) = PHI(h)(Mu + E sqrt(Lambda) n) per horizontal axis, added to the profile</source>
+        <translation>W'(h) = PHI(h)(Mu + E sqrt(Lambda) n) par axe horizontal, ajouté au profil</translation>
+    </message>
+    <message>
+        <source>Multiplies the whole wind perturbation (1 = the original)</source>
+        <translation>Multiplie toute la perturbation du vent (1 = l'original)</translation>
+    </message>
+    <message>
+        <source>Scale:</source>
+        <translation>Échelle :</translation>
+    </message>
+    <message>
+        <source>Enable wind model</source>
+        <translation>Activer le modèle de vent</translation>
+    </message>
+    <message>
+        <source>Disable wind model</source>
+        <translation>Désactiver le modèle de vent</translation>
+    </message>
+    <message>
+        <source>Change wind model scale</source>
+        <translation>Modifier l'échelle du modèle de vent</translation>
+    </message>
+    <message>
+        <source>Ensemble</source>
+        <translation>Ensemble</translation>
+    </message>
+    <message>
+        <source>Number of Monte Carlo runs (the nominal flight comes in addition)</source>
+        <translation>Nombre de tirs de Monte-Carlo (le vol nominal s'y ajoute)</translation>
+    </message>
+    <message>
+        <source>Master seed: the same seed gives the same ensemble</source>
+        <translation>Graine maîtresse : la même graine donne le même ensemble</translation>
+    </message>
+    <message>
+        <source>Runs:</source>
+        <translation>Tirs :</translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation>Graine :</translation>
+    </message>
+    <message>
+        <source>Change number of runs</source>
+        <translation>Modifier le nombre de tirs</translation>
+    </message>
+    <message>
+        <source>Change seed</source>
+        <translation>Modifier la graine</translation>
+    </message>
+    <message>
+        <source>Reject draws further than the bound from the mean</source>
+        <translation>Rejeter les tirages plus éloignés de la moyenne que la borne</translation>
+    </message>
+    <message>
+        <source> σ</source>
+        <translation> σ</translation>
+    </message>
+    <message>
+        <source>Truncation bound, in standard deviations</source>
+        <translation>Borne de troncature, en écarts types</translation>
+    </message>
+    <message>
+        <source>Change sigma of %1</source>
+        <translation>Modifier le sigma de %1</translation>
+    </message>
+    <message>
+        <source>Change truncation of %1</source>
+        <translation>Modifier la troncature de %1</translation>
+    </message>
+    <message>
+        <source>Change bound of %1</source>
+        <translation>Modifier la borne de %1</translation>
+    </message>
+</context>
+<context>
+    <name>app::UncertaintyTab</name>
+    <message>
+        <source>Load uncertainty file…</source>
+        <translation>Charger un fichier d'incertitude…</translation>
+    </message>
+    <message>
+        <source>Read an original Uncertainty.xml file</source>
+        <translation>Lire un fichier Uncertainty.xml original</translation>
+    </message>
+    <message>
+        <source>Save uncertainty file…</source>
+        <translation>Enregistrer le fichier d'incertitude…</translation>
+    </message>
+    <message>
+        <source>Paper defaults</source>
+        <translation>Valeurs de l'article</translation>
+    </message>
+    <message>
+        <source>Restore the values of the paper's Table 4</source>
+        <translation>Rétablir les valeurs du tableau 4 de l'article</translation>
+    </message>
+    <message>
+        <source>Load uncertainty file</source>
+        <translation>Charger un fichier d'incertitude</translation>
+    </message>
+    <message>
+        <source>Uncertainty files (*.xml);;All files (*)</source>
+        <translation>Fichiers d'incertitude (*.xml);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Cannot load %1:
+%2</source>
+        <translation>Impossible de charger %1 :
+%2</translation>
+    </message>
+    <message>
+        <source>Save uncertainty file</source>
+        <translation>Enregistrer le fichier d'incertitude</translation>
+    </message>
+    <message>
+        <source>Uncertainty files (*.xml)</source>
+        <translation>Fichiers d'incertitude (*.xml)</translation>
+    </message>
+    <message>
+        <source>Cannot save %1:
+%2</source>
+        <translation>Impossible d'enregistrer %1 :
+%2</translation>
+    </message>
+    <message>
+        <source>Restore paper defaults</source>
+        <translation>Rétablir les valeurs de l'article</translation>
+    </message>
+</context>
+<context>
+    <name>app::VehicleBuilder</name>
+    <message>
+        <source>add a nose cone and a body tube</source>
+        <translation>ajoutez une ogive et un tube de corps</translation>
+    </message>
+    <message>
+        <source>no mass or no lift</source>
+        <translation>pas de masse ou pas de portance</translation>
+    </message>
+</context>
+<context>
+    <name>app::View3DTab</name>
+    <message>
+        <source>View:</source>
+        <translation>Vue :</translation>
+    </message>
+    <message>
+        <source>Isometric</source>
+        <translation>Isométrique</translation>
+    </message>
+    <message>
+        <source>Side (looking west)</source>
+        <translation>Côté (vers l'ouest)</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>Dessus</translation>
+    </message>
+    <message>
+        <source>Camera position</source>
+        <translation>Position de la caméra</translation>
+    </message>
+    <message>
+        <source>Colour by:</source>
+        <translation>Couleur selon :</translation>
+    </message>
+    <message>
+        <source>Flight phase</source>
+        <translation>Phase de vol</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Temps</translation>
+    </message>
+    <message>
+        <source>Altitude</source>
+        <translation>Altitude</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Simulation</translation>
+    </message>
+    <message>
+        <source>Run a Monte Carlo ensemble to see its trajectories and 1-sigma region.</source>
+        <translation>Lancez un ensemble de Monte-Carlo pour voir ses trajectoires et sa région à 1 sigma.</translation>
+    </message>
+    <message>
+        <source>Trajectories (50 shown), mean trajectory and the 1-sigma volume; east, north, altitude in metres</source>
+        <translation>Trajectoires (50 affichées), trajectoire moyenne et volume à 1 sigma ; est, nord, altitude en mètres</translation>
+    </message>
+    <message>
+        <source>Mean trajectory</source>
+        <translation>Trajectoire moyenne</translation>
+    </message>
+    <message>
+        <source>No sigma volume: %1</source>
+        <translation>Pas de volume sigma : %1</translation>
+    </message>
+    <message>
+        <source>%1-sigma landing ellipse</source>
+        <translation>Ellipse d'atterrissage à %1 sigma</translation>
+    </message>
+    <message>
+        <source>No trajectories yet.</source>
+        <translation>Pas encore de trajectoires.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n trajectories</source>
+        <translation><numerusform>%1 : %n trajectoire</numerusform><numerusform>%1 : %n trajectoires</numerusform></translation>
+    </message>
+    <message>
+        <source>The 3-D view could not be rendered: %1</source>
+        <translation>La vue 3D n'a pas pu être rendue : %1</translation>
+    </message>
+</context>
+<context>
+    <name>app::WindTableModel</name>
+    <message>
+        <source>Edit wind level</source>
+        <translation>Modifier un niveau de vent</translation>
+    </message>
+    <message>
+        <source>Altitude (m)</source>
+        <translation>Altitude (m)</translation>
+    </message>
+    <message>
+        <source>East (m/s)</source>
+        <translation>Est (m/s)</translation>
+    </message>
+    <message>
+        <source>North (m/s)</source>
+        <translation>Nord (m/s)</translation>
+    </message>
+    <message>
+        <source>Vertical (m/s)</source>
+        <translation>Vertical (m/s)</translation>
+    </message>
+    <message>
+        <source>Altitude above the launch site, metres</source>
+        <translation>Altitude au-dessus du site de lancement, mètres</translation>
+    </message>
+    <message>
+        <source>Eastward component of the vector the wind blows FROM, m/s</source>
+        <translation>Composante est du vecteur D'OÙ souffle le vent, m/s</translation>
+    </message>
+    <message>
+        <source>Northward component of the vector the wind blows FROM, m/s</source>
+        <translation>Composante nord du vecteur D'OÙ souffle le vent, m/s</translation>
+    </message>
+    <message>
+        <source>Vertical component, m/s</source>
+        <translation>Composante verticale, m/s</translation>
+    </message>
+    <message>
+        <source>Add wind level</source>
+        <translation>Ajouter un niveau de vent</translation>
+    </message>
+    <message>
+        <source>Remove wind level</source>
+        <translation>Retirer un niveau de vent</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>Rocketry Simulator desktop program</source>
+        <translation>Simulateur de fusées (programme de bureau)</translation>
+    </message>
+    <message>
+        <source>Render the window to OUT.png and exit.</source>
+        <translation>Rendre la fenêtre dans OUT.png et quitter.</translation>
+    </message>
+    <message>
+        <source>Tab to show: design, launch, uncertainty, scenarios, results, 3d.</source>
+        <translation>Onglet à afficher : design, launch, uncertainty, scenarios, results, 3d.</translation>
+    </message>
+    <message>
+        <source>Window size for the screenshot.</source>
+        <translation>Taille de la fenêtre pour la capture.</translation>
+    </message>
+    <message>
+        <source>Before the screenshot: nominal, ensemble or scenarios.</source>
+        <translation>Avant la capture : nominal, ensemble ou scenarios.</translation>
+    </message>
+    <message>
+        <source>Runs of the ensemble (overrides the design's).</source>
+        <translation>Nombre de tirs de l'ensemble (remplace celui de la conception).</translation>
+    </message>
+    <message>
+        <source>User interface language: en, de, fr.</source>
+        <translation>Langue de l'interface : en, de, fr.</translation>
+    </message>
+    <message>
+        <source>Design (.rsim), OpenRocket (.ork) or SimulationInput.xml to open.</source>
+        <translation>Conception (.rsim), fichier OpenRocket (.ork) ou SimulationInput.xml à ouvrir.</translation>
+    </message>
+</context>
+</TS>
