@@ -126,9 +126,10 @@ Json ensembleSummaryJson(const EnsembleResult& r)
     e["landing_east_m"] = quantityJson(quantityStats(east));
     e["landing_north_m"] = quantityJson(quantityStats(north));
     e["landing_time_s"] = quantityJson(quantityStats(time));
+    const LandingStatistics ls = landingStatistics(land);
+    e["landing_range_m"] = quantityJson(ls.range); // distance from the launch site
     j["ensemble"] = std::move(e);
 
-    const LandingStatistics ls = landingStatistics(land);
     Json el = Json::object();
     el["count"] = ls.count;
     el["mean_east_m"] = ls.mean.x();

@@ -330,6 +330,8 @@ private slots:
         QVERIFY(!sens->find("mass")); // not drawn
         const Json* ap = j.find("ensemble")->find("apogee_m");
         QVERIFY(ap->find("p05")->toNumber() < ap->find("mean")->toNumber());
+        const Json* range = j.find("ensemble")->find("landing_range_m");
+        QVERIFY(range && range->find("min")->toNumber() >= 40.0 - 1e-9); // 40 m north plus the east drift
         const Json* el = j.find("landing_ellipse");
         QVERIFY(std::fabs(el->find("mean_north_m")->toNumber() - 40.0) < 1e-9); // every run lands 40 m north
     }

@@ -89,7 +89,8 @@ Track compactTrack(const BodyResult& body, int run, int pointsPerPhase);
 
 /// The ensemble part of the CLI's JSON summary (keys in docs/statistics.md):
 /// "completed", "failed_count", "cancelled", "ensemble" {apogee_m,
-/// landing_east_m, landing_north_m, landing_time_s: {mean, std, p05, p95,
+/// landing_east_m, landing_north_m, landing_time_s, landing_range_m (from
+/// the launch site): {mean, std, p05, p50, p95,
 /// min, max, count}}, "landing_ellipse" {mean_east_m, mean_north_m,
 /// angle_deg, azimuth_deg, sigma1/2/3 {semi_major_m, semi_minor_m,
 /// probability}}, "failed" [{run, reason}], "sensitivity" {input:
