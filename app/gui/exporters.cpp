@@ -126,10 +126,10 @@ void writeWidgetPng(QWidget* w, const QString& path)
     if (!w)
         throw std::runtime_error(path.toStdString() + ": nothing to export");
     QImage img;
+    // A GL view alone: its framebuffer; anything else (a window holding a
+    // GL view included: Qt composes it in) through QWidget::grab.
     if (auto* gl = qobject_cast<QOpenGLWidget*>(w))
         img = gl->grabFramebuffer();
-    else if (auto* gl2 = w->findChild<QOpenGLWidget*>(); gl2 && gl2->isVisible())
-        img = gl2->grabFramebuffer();
     else
         img = w->grab().toImage();
     if (img.isNull())

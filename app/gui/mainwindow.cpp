@@ -35,6 +35,7 @@
 #include "sideview.h"
 #include "uncertaintytab.h"
 #include "view3dtab.h"
+#include "viz/view_widget.h"
 
 namespace app {
 
@@ -674,6 +675,8 @@ void MainWindow::exportPng()
         target = mResults->currentChartWidget();
     else if (target == mDesign)
         target = mDesign->sideView();
+    else if (target == mView3D && static_cast<View3DTab*>(mView3D)->view())
+        target = static_cast<View3DTab*>(mView3D)->view();
     const QString path = QFileDialog::getSaveFileName(this, tr("Export PNG"), QStringLiteral("view.png"), tr("PNG (*.png)"));
     runExport(this, tr("Export PNG"), path, [&] { writeWidgetPng(target, path); });
 }

@@ -35,12 +35,35 @@ View3DTab::View3DTab(QWidget* parent) : QWidget(parent)
     mInfo = new QLabel(tr("Run a Monte Carlo ensemble to see its trajectories and 1-sigma region."));
     bar->addWidget(mInfo, 1);
     layout->addLayout(bar);
+    // The OpenGL view is created when the tab is first shown: a QOpenGLWidget
+    // in a window switches the whole window to GL composition, which
+    // platforms without GL (offscreen, CI) cannot do.
+    mViewLayout = layout;
+    connect(mPreset, &QComboBox::currentIndexChanged, this, [this](int i) {
+        if (mScene && mView)
+            mView->setView(viz::ViewPreset(i));
+    });
+    connect(mColour, &QComboBox::currentIndexChanged, this, [this] {
+        if (mScene) {
+            mScene->setColorMode(viz::ColorMode(mColour->currentIndex()));
+            if (mView)
+                mView->update();
+        }
+    });
+}
+
+View3DTab::~View3DTab() = default;
+
+void View3DTab::ensureView()
+{
+    if (mView)
+        return;
     mView = new viz::ViewWidget;
     mView->setObjectName("view3d");
     mView->setMinimumSize(320, 240);
     mView->setToolTip(tr("Trajectories (50 shown), mean trajectory and the 1-sigma volume; east, north, altitude in metres. "
                          "Drag to orbit, wheel to zoom, click a trajectory to identify it; keys r, 1, 2, 3 reset the view"));
-    layout->addWidget(mView, 1);
+    mViewLayout->addWidget(mView, 1);
     mView->setRunDescriber([this](int run) -> QString {
         if (!mOutcome || !mOutcome->ensemble)
             return tr("Run %1").arg(run);
@@ -55,19 +78,9 @@ View3DTab::View3DTab(QWidget* parent) : QWidget(parent)
                     .arg(r.inputs.cd, 0, 'f', 3);
         return tr("Run %1").arg(run);
     });
-    connect(mPreset, &QComboBox::currentIndexChanged, this, [this](int i) {
-        if (mScene)
-            mView->setView(viz::ViewPreset(i));
-    });
-    connect(mColour, &QComboBox::currentIndexChanged, this, [this] {
-        if (mScene) {
-            mScene->setColorMode(viz::ColorMode(mColour->currentIndex()));
-            mView->update();
-        }
-    });
+    if (mScene)
+        mView->setScene(mScene.get());
 }
-
-View3DTab::~View3DTab() = default;
 
 void View3DTab::setOutcome(const RunOutcomePtr& o)
 {
@@ -85,6 +98,7 @@ void View3DTab::setOutcome(const RunOutcomePtr& o)
 void View3DTab::rebuildScene()
 {
     auto scene = std::make_unique<viz::EnsembleScene>();
+    ensureView();
     mView->setScene(scene.get());
     mScene = std::move(scene);
     const RunOutcome& o = *mOutcome;
@@ -140,12 +154,14 @@ void View3DTab::render()
 
 QImage View3DTab::image()
 {
+    ensureView();
     return mView->grabFramebuffer();
 }
 
 void View3DTab::showEvent(QShowEvent* e)
 {
     QWidget::showEvent(e);
+    ensureView();
     if (mDirty)
         QTimer::singleShot(0, this, &View3DTab::render);
 }

@@ -10,6 +10,7 @@
 class QComboBox;
 class QLabel;
 class QSpinBox;
+class QVBoxLayout;
 
 namespace viz {
 class EnsembleScene;
@@ -38,11 +39,13 @@ protected:
 
 private:
     void rebuildScene();
+    void ensureView();
     RunOutcomePtr mOutcome;
     std::unique_ptr<viz::EnsembleScene> mScene;
     QComboBox* mPreset;
     QComboBox* mColour;
-    viz::ViewWidget* mView;
+    viz::ViewWidget* mView = nullptr;
+    QVBoxLayout* mViewLayout = nullptr;
     QLabel* mInfo;
     bool mDirty = true;
 };
