@@ -98,14 +98,16 @@ int cmdStudy(const Args& argv)
     const ParsedArgs args = parseArgs(argv,
                                       {"runs", "seed", "threads", "input", "resources", "wind-standard", "wind-strong",
                                        "uncertainty", "sigma", "blocks", "points"},
-                                      {"help", "quiet"});
+                                      {"help", "quiet", "independent-seeds"});
     if (args.has("help") || args.positional.size() != 1) {
         std::fputs(
             "Usage: rocketsim-cli study DIR [--runs N] [--seed S] [--threads T] [--sigma K] [--blocks 100,50,20]\n"
             "                           [--input SimulationInput.xml] [--uncertainty F] [--resources DIR]\n"
             "  The paper's study (section III): standard conditions (declination 10 deg, azimuth 0, light\n"
             "  northerly wind wpNtherly01, parachute at 750 m), strong southerly wind (wpSrtherly01),\n"
-            "  parachute failure (ballistic), thrust sigma 5 %; N runs each (default 500), same seed.\n"
+            "  parachute failure (ballistic), thrust sigma 5 %; N runs each (default 500), same seed\n"
+            "  (common random numbers) unless --independent-seeds. Default uncertainty: the original's\n"
+            "  Uncertainty-no-declination-thrust.xml, as the paper's scenarios used.\n"
             "  Writes DIR/standard.csv, wind.csv, parachute_failure.csv, thrust.csv and DIR/comparison.json.\n",
             args.has("help") ? stdout : stderr);
         return args.has("help") ? 0 : 2;
@@ -156,8 +158,14 @@ int cmdStudy(const Args& argv)
         const simcore::WindProfile wStd = simcore::readWindProfile(windStd);
         const simcore::WindProfile wStrong = simcore::readWindProfile(windStrong);
         simcore::applyWindProfile(base, wStd, false);
-        const simcore::UncertaintySpec u = args.has("uncertainty") ? simcore::readUncertaintyFile(*args.get("uncertainty"))
-                                                                   : simcore::UncertaintySpec::paperDefaults();
+        // The paper's scenarios were flown with the original's
+        // Uncertainty-no-declination-thrust.xml (Table 4's sigmas with the
+        // declination and thrust draws off): with it the wind and parachute
+        // rows of Table 5 come out within a few points of the paper's, with
+        // the full Table 4 defaults the standard tube is wider and they do not.
+        const std::string uPath =
+            args.get("uncertainty", (findResources(args) / "study" / "Uncertainty-no-declination-thrust.xml").string());
+        const simcore::UncertaintySpec u = simcore::readUncertaintyFile(uPath);
 
         sc[0] = {"standard", "standard conditions", base, u, {}, {}};
         sc[1] = {"wind", "strong southerly wind", base, u, {}, {}};
@@ -178,13 +186,17 @@ int cmdStudy(const Args& argv)
         return 2;
     }
 
-    for (Scenario& s : sc) {
+    const bool independent = args.has("independent-seeds");
+    for (std::size_t si = 0; si < sc.size(); ++si) {
+        Scenario& s = sc[si];
         const std::string csvPath = (dir / (s.name + ".csv")).string();
         simcore::TrajectoryCsvWriter csv(csvPath);
         simcore::TrackSet tracks;
         simcore::EnsembleOptions opt;
         opt.runs = runs;
-        opt.seed = static_cast<std::uint64_t>(seed);
+        // Independent seeds reproduce the original's situation (every scenario
+        // drew afresh), which adds Monte Carlo noise to every Table 5 row.
+        opt.seed = static_cast<std::uint64_t>(seed) + (independent ? 7919u * si : 0u);
         opt.threads = static_cast<int>(threads);
         opt.keepTracks = false;
         // The statistics use exactly the tracks written to the CSV, so that
