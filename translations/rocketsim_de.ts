@@ -2288,10 +2288,6 @@
         <translation>Ein Monte-Carlo-Ensemble fliegen, um seine Bahnen und seinen 1-Sigma-Bereich zu sehen.</translation>
     </message>
     <message>
-        <source>Trajectories (50 shown), mean trajectory and the 1-sigma volume; east, north, altitude in metres</source>
-        <translation>Bahnen (50 gezeigt), mittlere Bahn und das 1-Sigma-Volumen; Ost, Nord, Höhe in Metern</translation>
-    </message>
-    <message>
         <source>Mean trajectory</source>
         <translation>Mittlere Bahn</translation>
     </message>
@@ -2303,17 +2299,25 @@
         <source>%1-sigma landing ellipse</source>
         <translation>%1-Sigma-Landeellipse</translation>
     </message>
-    <message>
-        <source>No trajectories yet.</source>
-        <translation>Noch keine Bahnen.</translation>
-    </message>
     <message numerus="yes">
         <source>%1: %n trajectories</source>
         <translation><numerusform>%1: %n Bahn</numerusform><numerusform>%1: %n Bahnen</numerusform></translation>
     </message>
     <message>
-        <source>The 3-D view could not be rendered: %1</source>
-        <translation>Die 3-D-Ansicht konnte nicht gezeichnet werden: %1</translation>
+        <source>Trajectories (50 shown), mean trajectory and the 1-sigma volume; east, north, altitude in metres. Drag to orbit, wheel to zoom, click a trajectory to identify it; keys r, 1, 2, 3 reset the view</source>
+        <translation>Bahnen (50 gezeigt), mittlere Bahn und das 1-Sigma-Volumen; Ost, Nord, Höhe in Metern. Ziehen zum Drehen, Mausrad zum Zoomen, Klick auf eine Bahn zeigt sie an; Tasten r, 1, 2, 3 setzen die Ansicht zurück</translation>
+    </message>
+    <message>
+        <source>Run %1</source>
+        <translation>Lauf %1</translation>
+    </message>
+    <message>
+        <source>Run %1: apogee %2 m, landing %3 m east, %4 m north; thrust x%5, drag x%6</source>
+        <translation>Lauf %1: Gipfelhöhe %2 m, Landung %3 m Ost, %4 m Nord; Schub x%5, Widerstand x%6</translation>
+    </message>
+    <message>
+        <source>The 3-D view could not be built: %1</source>
+        <translation>Die 3-D-Ansicht konnte nicht aufgebaut werden: %1</translation>
     </message>
 </context>
 <context>
@@ -2396,6 +2400,10 @@
     <message>
         <source>Design (.rsim), OpenRocket (.ork) or SimulationInput.xml to open.</source>
         <translation>Zu öffnender Entwurf (.rsim), OpenRocket-Datei (.ork) oder SimulationInput.xml.</translation>
+    </message>
+    <message>
+        <source>Results chart to show: altitude, speed, acceleration, aoa, stability, landing.</source>
+        <translation>Anzuzeigendes Ergebnisdiagramm: altitude, speed, acceleration, aoa, stability, landing.</translation>
     </message>
 </context>
 </TS>

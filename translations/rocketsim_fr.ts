@@ -2288,10 +2288,6 @@
         <translation>Lancez un ensemble de Monte-Carlo pour voir ses trajectoires et sa région à 1 sigma.</translation>
     </message>
     <message>
-        <source>Trajectories (50 shown), mean trajectory and the 1-sigma volume; east, north, altitude in metres</source>
-        <translation>Trajectoires (50 affichées), trajectoire moyenne et volume à 1 sigma ; est, nord, altitude en mètres</translation>
-    </message>
-    <message>
         <source>Mean trajectory</source>
         <translation>Trajectoire moyenne</translation>
     </message>
@@ -2303,17 +2299,25 @@
         <source>%1-sigma landing ellipse</source>
         <translation>Ellipse d'atterrissage à %1 sigma</translation>
     </message>
-    <message>
-        <source>No trajectories yet.</source>
-        <translation>Pas encore de trajectoires.</translation>
-    </message>
     <message numerus="yes">
         <source>%1: %n trajectories</source>
         <translation><numerusform>%1 : %n trajectoire</numerusform><numerusform>%1 : %n trajectoires</numerusform></translation>
     </message>
     <message>
-        <source>The 3-D view could not be rendered: %1</source>
-        <translation>La vue 3D n'a pas pu être rendue : %1</translation>
+        <source>Trajectories (50 shown), mean trajectory and the 1-sigma volume; east, north, altitude in metres. Drag to orbit, wheel to zoom, click a trajectory to identify it; keys r, 1, 2, 3 reset the view</source>
+        <translation>Trajectoires (50 affichées), trajectoire moyenne et volume à 1 sigma ; est, nord, altitude en mètres. Glisser pour tourner, molette pour zoomer, cliquer sur une trajectoire pour l'identifier ; touches r, 1, 2, 3 pour réinitialiser la vue</translation>
+    </message>
+    <message>
+        <source>Run %1</source>
+        <translation>Tir %1</translation>
+    </message>
+    <message>
+        <source>Run %1: apogee %2 m, landing %3 m east, %4 m north; thrust x%5, drag x%6</source>
+        <translation>Tir %1 : apogée %2 m, atterrissage %3 m est, %4 m nord ; poussée x%5, traînée x%6</translation>
+    </message>
+    <message>
+        <source>The 3-D view could not be built: %1</source>
+        <translation>La vue 3D n'a pas pu être construite : %1</translation>
     </message>
 </context>
 <context>
@@ -2396,6 +2400,10 @@
     <message>
         <source>Design (.rsim), OpenRocket (.ork) or SimulationInput.xml to open.</source>
         <translation>Conception (.rsim), fichier OpenRocket (.ork) ou SimulationInput.xml à ouvrir.</translation>
+    </message>
+    <message>
+        <source>Results chart to show: altitude, speed, acceleration, aoa, stability, landing.</source>
+        <translation>Graphique de résultats à afficher : altitude, speed, acceleration, aoa, stability, landing.</translation>
     </message>
 </context>
 </TS>

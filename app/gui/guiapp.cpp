@@ -14,6 +14,7 @@
 #include "document.h"
 #include "exporters.h"
 #include "mainwindow.h"
+#include "resultstab.h"
 #include "runner.h"
 #include "scenariostab.h"
 #include "view3dtab.h"
@@ -46,8 +47,9 @@ int runApplication(QApplication& a)
     QCommandLineOption size("size", QCoreApplication::translate("main", "Window size for the screenshot."), "WxH", "1280x820");
     QCommandLineOption run("run", QCoreApplication::translate("main", "Before the screenshot: nominal, ensemble or scenarios."), "WHAT");
     QCommandLineOption runs("runs", QCoreApplication::translate("main", "Runs of the ensemble (overrides the design's)."), "N");
+    QCommandLineOption chart("chart", QCoreApplication::translate("main", "Results chart to show: altitude, speed, acceleration, aoa, stability, landing."), "NAME");
     QCommandLineOption lang("language", QCoreApplication::translate("main", "User interface language: en, de, fr."), "CODE");
-    p.addOptions({shot, tab, size, run, runs, lang});
+    p.addOptions({shot, tab, size, run, runs, chart, lang});
     p.addPositionalArgument("file", QCoreApplication::translate("main", "Design (.rsim), OpenRocket (.ork) or SimulationInput.xml to open."));
     p.process(a);
 
@@ -116,6 +118,14 @@ int runApplication(QApplication& a)
     if (p.isSet(tab) && !w.selectTab(p.value(tab))) {
         std::fprintf(stderr, "rocketsim: unknown tab '%s'\n", qPrintable(p.value(tab)));
         return 2;
+    }
+    if (p.isSet(chart)) {
+        const int i = QStringList{"altitude", "speed", "acceleration", "aoa", "stability", "landing"}.indexOf(p.value(chart));
+        if (i < 0) {
+            std::fprintf(stderr, "rocketsim: unknown chart '%s'\n", qPrintable(p.value(chart)));
+            return 2;
+        }
+        w.resultsTab()->chartTabs()->setCurrentIndex(i);
     }
     for (int i = 0; i < 10; ++i) {
         QCoreApplication::processEvents();

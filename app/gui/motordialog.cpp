@@ -80,6 +80,7 @@ MotorDialog::MotorDialog(const designer::MotorDatabase& db, QWidget* parent) : Q
     mTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
     mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     mTable->verticalHeader()->hide();
+    mTable->verticalHeader()->setDefaultSectionSize(mTable->fontMetrics().height() + 8);
     split->addWidget(mTable);
     auto* right = new QWidget;
     auto* rightLayout = new QVBoxLayout(right);

@@ -82,6 +82,7 @@ ResultsTab::ResultsTab(QWidget* parent) : QWidget(parent)
     mSummary->setEditTriggers(QAbstractItemView::NoEditTriggers);
     mSummary->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     mSummary->setMinimumWidth(380);
+    mSummary->verticalHeader()->setDefaultSectionSize(mSummary->fontMetrics().height() + 8);
     split->addWidget(mSummary);
 
     mCharts = new QTabWidget;

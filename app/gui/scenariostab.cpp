@@ -158,10 +158,15 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
     mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     mTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
     mTable->setMinimumHeight(180);
+    mTable->verticalHeader()->setDefaultSectionSize(mTable->fontMetrics().height() + 8);
     cmpLayout->addWidget(mTable);
-    edLayout->addWidget(cmpBox);
     scroll->setWidget(mEditorBox);
-    split->addWidget(scroll);
+    auto* right = new QSplitter(Qt::Vertical);
+    right->addWidget(scroll);
+    right->addWidget(cmpBox);
+    right->setStretchFactor(0, 3);
+    right->setStretchFactor(1, 2);
+    split->addWidget(right);
     split->setStretchFactor(1, 1);
 
     connect(add, &QPushButton::clicked, this, [this] {
@@ -294,6 +299,8 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
         mCompareInfo->setText(tr("Percentages of the base case's blocks inside its 1-sigma region (removed + unchanged = 100 %)."));
     });
     connect(doc, &Document::scenariosChanged, this, &ScenariosTab::refreshList);
+    // Scenarios without their own uncertainty show (and fly) the base case's.
+    connect(doc, &Document::uncertaintyChanged, this, &ScenariosTab::refreshEditor);
     refreshList();
 }
 
