@@ -134,6 +134,26 @@
         <source>Mass %1 g · CG %2 mm · CP %3 mm · Stability %4 cal · Length %5 mm · Diameter %6 mm</source>
         <translation>Masse %1 g · SP %2 mm · DP %3 mm · Stabilität %4 Kal · Länge %5 mm · Durchmesser %6 mm</translation>
     </message>
+    <message>
+        <source>Add &amp;stage</source>
+        <translation>&amp;Stufe hinzufügen</translation>
+    </message>
+    <message>
+        <source>Add a stage below the others: a booster that burns first</source>
+        <translation>Eine Stufe unter den anderen hinzufügen: ein Booster, der zuerst brennt</translation>
+    </message>
+    <message>
+        <source>Booster %1</source>
+        <translation>Booster %1</translation>
+    </message>
+    <message>
+        <source>Add stage</source>
+        <translation>Stufe hinzufügen</translation>
+    </message>
+    <message>
+        <source>Delete stage %1</source>
+        <translation>Stufe %1 löschen</translation>
+    </message>
 </context>
 <context>
     <name>app::Document</name>
@@ -1522,6 +1542,70 @@
     <message>
         <source>Mass used when the override is on</source>
         <translation>Masse, die bei eingeschalteter Vorgabe verwendet wird</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Stage %1 of %2&lt;/b&gt; (stage 1 is the top stage, the last one burns first)</source>
+        <translation>&lt;b&gt;Stufe %1 von %2&lt;/b&gt; (Stufe 1 ist die oberste, die letzte brennt zuerst)</translation>
+    </message>
+    <message>
+        <source>Name of the stage</source>
+        <translation>Name der Stufe</translation>
+    </message>
+    <message>
+        <source>Rename stage</source>
+        <translation>Stufe umbenennen</translation>
+    </message>
+    <message>
+        <source>At burnout</source>
+        <translation>Bei Brennschluss</translation>
+    </message>
+    <message>
+        <source>At motor ejection</source>
+        <translation>Bei der Ausstoßladung des Motors</translation>
+    </message>
+    <message>
+        <source>At a time after ignition</source>
+        <translation>Zu einer Zeit nach der Zündung</translation>
+    </message>
+    <message>
+        <source>When this stage separates from the one above</source>
+        <translation>Wann sich diese Stufe von der darüber trennt</translation>
+    </message>
+    <message>
+        <source>Change separation</source>
+        <translation>Trennung ändern</translation>
+    </message>
+    <message>
+        <source>Separation:</source>
+        <translation>Trennung:</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Delay after the separation event (after ignition for 'At a time'), seconds</source>
+        <translation>Verzögerung nach dem Trennereignis (nach der Zündung für „Zu einer Zeit“), Sekunden</translation>
+    </message>
+    <message>
+        <source>Change separation delay</source>
+        <translation>Trennverzögerung ändern</translation>
+    </message>
+    <message>
+        <source>Separation delay:</source>
+        <translation>Trennverzögerung:</translation>
+    </message>
+    <message>
+        <source>Delay from the separation of the stage below to this stage's ignition, seconds</source>
+        <translation>Verzögerung von der Trennung der unteren Stufe bis zur Zündung dieser Stufe, Sekunden</translation>
+    </message>
+    <message>
+        <source>Change ignition delay</source>
+        <translation>Zündverzögerung ändern</translation>
+    </message>
+    <message>
+        <source>Ignition delay:</source>
+        <translation>Zündverzögerung:</translation>
     </message>
 </context>
 <context>

@@ -134,6 +134,26 @@
         <source>Mass %1 g · CG %2 mm · CP %3 mm · Stability %4 cal · Length %5 mm · Diameter %6 mm</source>
         <translation>Masse %1 g · CG %2 mm · CP %3 mm · Stabilité %4 cal · Longueur %5 mm · Diamètre %6 mm</translation>
     </message>
+    <message>
+        <source>Add &amp;stage</source>
+        <translation>Ajouter un é&amp;tage</translation>
+    </message>
+    <message>
+        <source>Add a stage below the others: a booster that burns first</source>
+        <translation>Ajouter un étage sous les autres : un propulseur qui brûle en premier</translation>
+    </message>
+    <message>
+        <source>Booster %1</source>
+        <translation>Propulseur %1</translation>
+    </message>
+    <message>
+        <source>Add stage</source>
+        <translation>Ajouter un étage</translation>
+    </message>
+    <message>
+        <source>Delete stage %1</source>
+        <translation>Supprimer l'étage %1</translation>
+    </message>
 </context>
 <context>
     <name>app::Document</name>
@@ -1522,6 +1542,70 @@
     <message>
         <source>Mass used when the override is on</source>
         <translation>Masse utilisée quand la valeur imposée est active</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Stage %1 of %2&lt;/b&gt; (stage 1 is the top stage, the last one burns first)</source>
+        <translation>&lt;b&gt;Étage %1 sur %2&lt;/b&gt; (l'étage 1 est celui du haut, le dernier brûle en premier)</translation>
+    </message>
+    <message>
+        <source>Name of the stage</source>
+        <translation>Nom de l'étage</translation>
+    </message>
+    <message>
+        <source>Rename stage</source>
+        <translation>Renommer l'étage</translation>
+    </message>
+    <message>
+        <source>At burnout</source>
+        <translation>À l'extinction</translation>
+    </message>
+    <message>
+        <source>At motor ejection</source>
+        <translation>À l'éjection du moteur</translation>
+    </message>
+    <message>
+        <source>At a time after ignition</source>
+        <translation>À un instant après l'allumage</translation>
+    </message>
+    <message>
+        <source>When this stage separates from the one above</source>
+        <translation>Quand cet étage se sépare de celui du dessus</translation>
+    </message>
+    <message>
+        <source>Change separation</source>
+        <translation>Modifier la séparation</translation>
+    </message>
+    <message>
+        <source>Separation:</source>
+        <translation>Séparation :</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Delay after the separation event (after ignition for 'At a time'), seconds</source>
+        <translation>Délai après l'événement de séparation (après l'allumage pour « À un instant »), secondes</translation>
+    </message>
+    <message>
+        <source>Change separation delay</source>
+        <translation>Modifier le délai de séparation</translation>
+    </message>
+    <message>
+        <source>Separation delay:</source>
+        <translation>Délai de séparation :</translation>
+    </message>
+    <message>
+        <source>Delay from the separation of the stage below to this stage's ignition, seconds</source>
+        <translation>Délai entre la séparation de l'étage inférieur et l'allumage de cet étage, secondes</translation>
+    </message>
+    <message>
+        <source>Change ignition delay</source>
+        <translation>Modifier le délai d'allumage</translation>
+    </message>
+    <message>
+        <source>Ignition delay:</source>
+        <translation>Délai d'allumage :</translation>
     </message>
 </context>
 <context>

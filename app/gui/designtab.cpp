@@ -88,7 +88,8 @@ DesignTab::DesignTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
     mRemove = makeAction(tr("&Delete component"), QKeySequence::Delete, tr("Remove the selected component"), "removeComponent", &DesignTab::removeSelected);
     mUp = makeAction(tr("Move &up"), QKeySequence(tr("Ctrl+Up")), tr("Move the selected component up"), "moveUp", [this] { moveSelected(-1); });
     mDown = makeAction(tr("Move do&wn"), QKeySequence(tr("Ctrl+Down")), tr("Move the selected component down"), "moveDown", [this] { moveSelected(1); });
-    for (QAction* a : {mRemove, mUp, mDown}) {
+    mAddStage = makeAction(tr("Add &stage"), QKeySequence(), tr("Add a stage below the others: a booster that burns first"), "addStage", &DesignTab::addStage);
+    for (QAction* a : {mAddStage, mRemove, mUp, mDown}) {
         auto* b = new QToolButton;
         b->setDefaultAction(a);
         bar->addWidget(b);
@@ -185,7 +186,8 @@ void DesignTab::updateActions()
 {
     const ComponentId id = selectedId();
     const bool comp = id && !isStage(mDoc->rocket().rocket, id);
-    mRemove->setEnabled(comp);
+    const bool removableStage = id && isStage(mDoc->rocket().rocket, id) && mDoc->rocket().rocket.stages.size() > 1;
+    mRemove->setEnabled(comp || removableStage);
     mCopy->setEnabled(comp);
     mCut->setEnabled(comp);
     mUp->setEnabled(comp);
@@ -213,11 +215,34 @@ ComponentId DesignTab::addComponent(ComponentKind kind)
     return id;
 }
 
+void DesignTab::addStage()
+{
+    RocketDesign d = mDoc->rocket();
+    d.useImportedTables = false;
+    Stage s;
+    s.id = d.rocket.newId();
+    s.name = tr("Booster %1").arg(d.rocket.stages.size()).toStdString();
+    const ComponentId id = s.id;
+    d.rocket.stages.push_back(std::move(s));
+    mPendingSelection = id;
+    mDoc->setRocket(d, tr("Add stage"));
+}
+
 void DesignTab::removeSelected()
 {
     const ComponentId id = selectedId();
     RocketDesign d = mDoc->rocket();
-    if (!id || isStage(d.rocket, id))
+    if (id && isStage(d.rocket, id)) {
+        if (d.rocket.stages.size() < 2)
+            return; // a rocket keeps at least one stage
+        auto it = std::find_if(d.rocket.stages.begin(), d.rocket.stages.end(), [id](const Stage& s) { return s.id == id; });
+        const QString name = QString::fromStdString(it->name);
+        d.rocket.stages.erase(it);
+        mPendingSelection = d.rocket.stages.front().id;
+        mDoc->setRocket(d, tr("Delete stage %1").arg(name));
+        return;
+    }
+    if (!id)
         return;
     const ComponentId parent = parentOf(d.rocket, id);
     auto taken = takeComponent(d.rocket, id);

@@ -43,6 +43,8 @@ public:
 
 public slots:
     void removeSelected();
+    /// Add a stage below the others (it burns first) and select it.
+    void addStage();
     void copySelected();
     void cutSelected();
     void paste();
@@ -64,7 +66,7 @@ private:
     QLabel* mFiguresLabel;
     QMenu* mAddMenu;
     QList<QAction*> mEditActions;
-    QAction *mRemove, *mCopy, *mCut, *mPaste, *mUp, *mDown;
+    QAction *mRemove, *mCopy, *mCut, *mPaste, *mUp, *mDown, *mAddStage;
     DesignFigures mFigures;
     designer::ComponentId mPendingSelection = 0;
     static std::optional<designer::Component> sClipboard;

@@ -53,6 +53,43 @@ void writeOutputXml(const RunOutcome& o, const QString& path)
     simcore::SimulationOutputWriter w(path.toStdString(), opt);
     w.begin();
     w.addRun(0, o.nominal);
+    if (o.ensemble) {
+        // The other runs from what the engine kept of them: the compact
+        // tracks (positions and phases per body), the events and the summary.
+        for (const auto& r : o.ensembleResult.runs) {
+            if (r.run == 0)
+                continue;
+            simcore::FlightResult f;
+            f.status = r.status;
+            f.failureReason = r.failureReason;
+            f.events = r.events;
+            f.summary = r.summary;
+            for (const simcore::Track& t : r.tracks) {
+                simcore::BodyResult b;
+                b.name = t.stage;
+                for (const auto& p : t.points) {
+                    simcore::TrajectorySample sm;
+                    sm.time = p.time;
+                    sm.position = Eigen::Vector3d(p.east, p.north, p.altitude);
+                    sm.distance = p.distance;
+                    sm.phase = p.phase;
+                    if (b.samples.empty() || p.altitude > b.apogeeAltitude) {
+                        b.apogeeAltitude = p.altitude;
+                        b.apogeeTime = p.time;
+                        b.apogeePosition = sm.position;
+                    }
+                    b.samples.push_back(sm);
+                }
+                if (!b.samples.empty()) {
+                    b.landed = r.ok();
+                    b.landingTime = b.samples.back().time;
+                    b.landingPosition = b.samples.back().position;
+                }
+                f.bodies.push_back(std::move(b));
+            }
+            w.addRun(r.run, f);
+        }
+    }
     w.finish();
 }
 

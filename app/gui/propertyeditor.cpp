@@ -9,6 +9,7 @@
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "designer/geometry.h"
@@ -55,7 +56,11 @@ PropertyEditor::PropertyEditor(Document* doc, QWidget* parent) : QWidget(parent)
     layout->addWidget(holder);
     layout->addStretch(1);
     connect(doc, &Document::rocketChanged, this, [this] {
-        if (!findComponent(mDoc->rocket().rocket, mId))
+        const Rocket& r = mDoc->rocket().rocket;
+        const bool stage = std::any_of(r.stages.begin(), r.stages.end(), [this](const Stage& st) { return st.id == mId; });
+        if (stage) // a stage's fields are few: rebuild, after the edit that caused it has returned
+            QMetaObject::invokeMethod(this, [this] { rebuild(); }, Qt::QueuedConnection);
+        else if (!findComponent(r, mId))
             setComponent(0);
         else
             refreshValues();
@@ -85,6 +90,78 @@ void PropertyEditor::edit(const std::function<void(Component&)>& change, const Q
         return;
     // Merge consecutive edits of the same field of the same component.
     mDoc->setRocket(d, text, int(mId % 1000) * 100 + field + 1);
+}
+
+void PropertyEditor::editStage(const std::function<void(Stage&)>& change, const QString& text, int field)
+{
+    if (mRebuilding)
+        return;
+    RocketDesign d = mDoc->rocket();
+    for (Stage& st : d.rocket.stages)
+        if (st.id == mId) {
+            const Stage before = st;
+            change(st);
+            if (st == before)
+                return;
+            mDoc->setRocket(d, text, int(mId % 1000) * 100 + 90 + field);
+            return;
+        }
+}
+
+void PropertyEditor::buildStageEditor(const Stage& stage)
+{
+    const Rocket& r = mDoc->rocket().rocket;
+    int index = 0;
+    while (r.stages[std::size_t(index)].id != stage.id)
+        ++index;
+    const bool top = index == 0, bottom = index + 1 == int(r.stages.size());
+    mTitle->setText(tr("<b>Stage %1 of %2</b> (stage 1 is the top stage, the last one burns first)").arg(index + 1).arg(r.stages.size()));
+    auto* name = new QLineEdit(QString::fromStdString(stage.name));
+    name->setObjectName("stageName");
+    name->setToolTip(tr("Name of the stage"));
+    connect(name, &QLineEdit::editingFinished, this, [this, name] {
+        const std::string n = name->text().trimmed().toStdString();
+        if (!n.empty())
+            editStage([&](Stage& st) { st.name = n; }, tr("Rename stage"), 0);
+    });
+    mForm->addRow(tr("Name:"), name);
+    if (!top) {
+        auto* ev = new QComboBox;
+        ev->setObjectName("stageSeparation");
+        ev->addItems({tr("At burnout"), tr("At motor ejection"), tr("At a time after ignition"), tr("Never")});
+        ev->setToolTip(tr("When this stage separates from the one above"));
+        ev->setCurrentIndex(int(stage.separationEvent));
+        connect(ev, &QComboBox::activated, this, [this](int i) {
+            editStage([i](Stage& st) { st.separationEvent = SeparationEvent(i); }, tr("Change separation"), 1);
+        });
+        mForm->addRow(tr("Separation:"), ev);
+        auto* delay = new QDoubleSpinBox;
+        delay->setObjectName("stageSeparationDelay");
+        delay->setRange(0, 600);
+        delay->setDecimals(2);
+        delay->setSuffix(tr(" s"));
+        delay->setToolTip(tr("Delay after the separation event (after ignition for 'At a time'), seconds"));
+        delay->setKeyboardTracking(false);
+        delay->setValue(stage.separationDelay);
+        connect(delay, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+            editStage([v](Stage& st) { st.separationDelay = v; }, tr("Change separation delay"), 2);
+        });
+        mForm->addRow(tr("Separation delay:"), delay);
+    }
+    if (!bottom) {
+        auto* ign = new QDoubleSpinBox;
+        ign->setObjectName("stageIgnitionDelay");
+        ign->setRange(0, 600);
+        ign->setDecimals(2);
+        ign->setSuffix(tr(" s"));
+        ign->setToolTip(tr("Delay from the separation of the stage below to this stage's ignition, seconds"));
+        ign->setKeyboardTracking(false);
+        ign->setValue(stage.ignitionDelay);
+        connect(ign, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+            editStage([v](Stage& st) { st.ignitionDelay = v; }, tr("Change ignition delay"), 3);
+        });
+        mForm->addRow(tr("Ignition delay:"), ign);
+    }
 }
 
 void PropertyEditor::addNumber(const QString& objectName, const QString& label, const QString& unit, double scale,
@@ -164,6 +241,12 @@ void PropertyEditor::rebuild()
         mForm->removeRow(0);
     mRefreshers.clear();
     mFieldCount = 0;
+    for (const Stage& st : mDoc->rocket().rocket.stages)
+        if (st.id == mId) {
+            buildStageEditor(st);
+            mRebuilding = false;
+            return;
+        }
     const Component* comp = findComponent(mDoc->rocket().rocket, mId);
     if (!comp) {
         mTitle->setText(tr("Select a component to edit its properties."));

@@ -31,6 +31,8 @@ signals:
 
 private:
     void rebuild();
+    void buildStageEditor(const designer::Stage& stage);
+    void editStage(const std::function<void(designer::Stage&)>& change, const QString& text, int field);
     void refreshValues();
     /// Apply `change` to a copy of the component and push it.
     void edit(const std::function<void(designer::Component&)>& change, const QString& text, int field);

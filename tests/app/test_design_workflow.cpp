@@ -197,6 +197,38 @@ private slots:
         QVERIFY(doc->isModified());
     }
 
+    void stages()
+    {
+        MainWindow w;
+        w.setProperty("noDialogs", true);
+        w.show();
+        DesignTab* d = w.designTab();
+        Document* doc = w.document();
+        d->findChild<QAction*>("addStage")->trigger();
+        QCOMPARE(doc->rocket().rocket.stages.size(), std::size_t(2));
+        const designer::ComponentId booster = doc->rocket().rocket.stages.back().id;
+        QCOMPARE(d->selectedId(), booster);
+        QTRY_VERIFY(d->propertyEditor()->findChild<QDoubleSpinBox*>("stageSeparationDelay"));
+        // The bottom stage has no ignition delay (it burns first); the top one no separation.
+        QVERIFY(!d->propertyEditor()->findChild<QDoubleSpinBox*>("stageIgnitionDelay"));
+        auto* sep = d->propertyEditor()->findChild<QDoubleSpinBox*>("stageSeparationDelay");
+        sep->setValue(1.5);
+        QCOMPARE(doc->rocket().rocket.stages.back().separationDelay, 1.5);
+        // A body tube added with the booster selected goes into the booster.
+        const designer::ComponentId tube = d->addComponent(designer::ComponentKind::BodyTube);
+        QVERIFY(tube);
+        QCOMPARE(doc->rocket().rocket.stages.back().components.size(), std::size_t(1));
+        QCOMPARE(doc->rocket().rocket.stages.back().components.front().id, tube);
+        // Delete the stage, then undo everything.
+        d->select(booster);
+        d->findChild<QAction*>("removeComponent")->trigger();
+        QCOMPARE(doc->rocket().rocket.stages.size(), std::size_t(1));
+        while (doc->undoStack()->canUndo())
+            doc->undoStack()->undo();
+        QCOMPARE(doc->rocket().rocket.stages.size(), std::size_t(1));
+        QVERIFY(doc->rocket().rocket == designer::makeEmptyRocket());
+    }
+
     void dragAndDropRules()
     {
         Document doc;

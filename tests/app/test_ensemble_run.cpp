@@ -21,6 +21,7 @@
 #include "runner.h"
 #include "simcore/csv.h"
 #include "simcore/json.h"
+#include "simcore/output_xml.h"
 #include "uncertaintytab.h"
 
 using namespace app;
@@ -89,6 +90,17 @@ private slots:
         writeTrajectoryCsv(*o, csv);
         const simcore::TrackSet back = simcore::readTrajectoryCsv(csv.toStdString());
         QCOMPARE(int(back.tracks.size()), 51);
+        // The output XML holds every run (Number = run + 1), readable back.
+        const QString xml = dir.filePath("out.xml");
+        writeOutputXml(*o, xml);
+        const simcore::SimulationOutput out = simcore::readSimulationOutput(xml.toStdString());
+        QCOMPARE(int(out.runs.size()), 51);
+        QCOMPARE(out.runs.front().number, 1);
+        QCOMPARE(out.runs.back().number, 51);
+        // Run 7's landing in the file is the engine's record of it.
+        const auto& rec = o->ensembleResult.runs[7];
+        QCOMPARE(rec.run, 7);
+        QVERIFY(std::abs(out.runs[7].bodies.front().landing.x() - rec.tracks.front().points.back().east) < 1e-6);
         const auto json = simcore::Json::parse(summaryJson(*o).toStdString());
         QCOMPARE(json.find("runsCompleted")->toNumber(), 51.0);
         QCOMPARE(json.find("nominal")->find("apogee_m")->toNumber(), apogee.nominal);
