@@ -197,8 +197,7 @@ int cmdRender(const Args& argv)
         const LoadedInput in = loadInput(input, 0);
         const long n = a.getInt("ensemble", 100);
         if (n < 1 || n > 100000) throw UsageError("--ensemble: expected 1..100000 runs");
-        const simcore::UncertaintySpec u = in.uncertaintyPath.empty() ? simcore::UncertaintySpec::paperDefaults()
-                                                                      : simcore::readUncertaintyFile(in.uncertaintyPath);
+        const simcore::UncertaintySpec u = ensembleUncertainty(in, a, nullptr);
         simcore::EnsembleOptions opt;
         opt.runs = n;
         opt.seed = static_cast<std::uint64_t>(a.getInt("seed", 1));

@@ -43,8 +43,7 @@ struct SignalGuard {
 
 } // namespace
 
-/// The uncertainty an ensemble uses: --uncertainty FILE, else the input's own
-/// file, else the paper's defaults (Table 4 plus the original's wind model).
+// Declared in run_context.h.
 simcore::UncertaintySpec ensembleUncertainty(const LoadedInput& in, const ParsedArgs& args, std::string* source)
 {
     std::string path = args.get("uncertainty", in.uncertaintyPath);
@@ -52,6 +51,14 @@ simcore::UncertaintySpec ensembleUncertainty(const LoadedInput& in, const Parsed
         if (source)
             *source = path;
         return simcore::readUncertaintyFile(path);
+    }
+    if (in.uncertainty) {
+        if (source) {
+            // Appended piecewise: GCC 12 gives a false -Wrestrict on "a" + s + "b".
+            *source = "design (";
+            source->append(in.path).append(")");
+        }
+        return *in.uncertainty;
     }
     if (source)
         *source = "default (paper Table 4 + original wind model)";

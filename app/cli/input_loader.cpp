@@ -1,19 +1,13 @@
 // Loading any supported input of 'run' into a SimulationCase.
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
-#include <filesystem>
 #include <stdexcept>
-#include <vector>
-
-#include <unistd.h>
 #include <string>
+#include <vector>
 
 #include "run_context.h"
 #include "designer/design_file.h"
-#if __has_include("designer/ork_case.h")
 #include "designer/ork_case.h"
-#endif
 #include "simcore/crs_io.h"
 #include "simcore/input_error.h"
 #include "simcore/uncertainty.h"
@@ -59,35 +53,16 @@ LoadedInput loadInput(const std::string& path, int simulation)
         } catch (const std::invalid_argument& e) {
             throw simcore::InputError(path, 0, "Rocket", e.what());
         }
-        // The design's own uncertainty (with the scenario's overrides) reaches
-        // the Monte Carlo branch as an uncertainty file of this process,
-        // removed at exit; --uncertainty still takes precedence.
-        if (d.hasUncertainty || scenario >= 0) {
-            struct TempFiles {
-                std::vector<std::string> paths;
-                ~TempFiles() { for (const std::string& p : paths) std::remove(p.c_str()); }
-            };
-            static TempFiles temps;
-            const std::string tmp = (std::filesystem::temp_directory_path() /
-                                     ("rocketsim-" + std::to_string(::getpid()) + "-design-uncertainty-" +
-                                      std::to_string(temps.paths.size()) + ".xml")).string();
-            simcore::writeUncertaintyFile(d.uncertaintyFor(scenario), tmp);
-            temps.paths.push_back(tmp);
-            in.uncertaintyPath = tmp;
-        }
+        if (d.hasUncertainty || scenario >= 0)
+            in.uncertainty = d.uncertaintyFor(scenario);
         return in;
     }
     if (ext == ".ork") {
-#if __has_include("designer/ork_case.h")
-        // OpenRocket branch: the import engineer's loadOrkCase.
         designer::OrkCase oc = designer::loadOrkCase(path, simulation);
         in.kind = "ork";
         in.sc = std::move(oc.simulation);
         in.warnings = std::move(oc.warnings);
         return in;
-#else
-        throw simcore::InputError(path, 0, "", "OpenRocket (.ork) import is not available in this build");
-#endif
     }
 
     // Everything else must be the original system's SimulationInput.xml

@@ -2,12 +2,14 @@
 // What the 'run' command shares between its parts: loading any supported
 // input into a SimulationCase (input_loader.cpp), the nominal JSON summary
 // (summary_json.cpp) and the Monte Carlo branch (ensemble_cli.cpp).
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "args.h"
 #include "simcore/flight.h"
 #include "simcore/json.h"
+#include "simcore/uncertainty.h"
 
 namespace cli {
 
@@ -19,7 +21,10 @@ struct LoadedInput {
     bool monteCarlo = false;       ///< the input itself asks for a Monte Carlo ensemble
     long iterations = 1;           ///< the input's NumberOfIterations (Monte functions)
     bool shortData = true;         ///< CRS ShortData: short or long output XML
-    std::string uncertaintyPath;   ///< uncertainty file to use ("" = the design's own or the defaults)
+    std::string uncertaintyPath;   ///< uncertainty file to use (--uncertainty); "" = none given
+    /// The input's own uncertainty settings (a design file's, with the
+    /// chosen scenario's overrides); used when no file is given.
+    std::optional<simcore::UncertaintySpec> uncertainty;
     std::vector<std::string> warnings;
 };
 
@@ -31,6 +36,11 @@ LoadedInput loadInput(const std::string& path, int simulation);
 
 /// The "nominal" object of the JSON summary (keys in docs/cli.md).
 simcore::Json nominalSummary(const simcore::FlightResult& r);
+
+/// The uncertainty an ensemble of `in` uses: --uncertainty FILE, else
+/// in.uncertaintyPath, else the input's own settings, else the paper's
+/// defaults. `source` (optional) receives a description for the summary.
+simcore::UncertaintySpec ensembleUncertainty(const LoadedInput& in, const ParsedArgs& args, std::string* source);
 
 /// The Monte Carlo branch of 'run': fly `runs` runs of `in` with the parsed
 /// options (--runs --seed --threads --xml --csv --summary --uncertainty),
