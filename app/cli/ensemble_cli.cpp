@@ -190,7 +190,7 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
     // all asked for, the summary goes to standard output, like a single run.
     std::string summaryPath = args.get("summary", "");
     if (summaryPath.empty() && !args.has("csv") && !args.has("xml"))
-        summaryPath = "-";
+        summaryPath.assign(1, '-'); // (not = "-": GCC 12 false -Wrestrict)
     const bool toStdout = summaryPath == "-" || summaryPath == "/dev/stdout";
     if (toStdout) {
         const std::string text = j.dump(2) + "\n";
