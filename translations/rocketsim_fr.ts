@@ -501,7 +501,7 @@
     </message>
     <message>
         <source>Cancel</source>
-        <translation>Annuler</translation>
+        <translation>Interrompre</translation>
     </message>
     <message>
         <source>Stop the run (finished runs are kept)</source>
@@ -673,7 +673,7 @@
     </message>
     <message>
         <source>&amp;Cancel</source>
-        <translation>&amp;Annuler</translation>
+        <translation>&amp;Interrompre</translation>
     </message>
     <message>
         <source>Ctrl+.</source>

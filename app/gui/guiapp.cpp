@@ -57,7 +57,7 @@ int runApplication(QApplication& a)
     installLanguage(code);
     MainWindow w;
     if (p.isSet(lang))
-        w.setLanguage(code);
+        w.setLanguage(code, !p.isSet(shot)); // a screenshot's language is not remembered
     const bool screenshot = p.isSet(shot);
     if (screenshot)
         w.setProperty("noDialogs", true);

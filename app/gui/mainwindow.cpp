@@ -326,14 +326,15 @@ bool MainWindow::selectTab(const QString& name)
     return true;
 }
 
-void MainWindow::setLanguage(const QString& code)
+void MainWindow::setLanguage(const QString& code, bool remember)
 {
     if (!installLanguage(code)) {
         showError(tr("Language"), tr("The translation '%1' is not available.").arg(code));
         return;
     }
     mLanguage = code;
-    QSettings().setValue("language", code);
+    if (remember)
+        QSettings().setValue("language", code);
     buildUi();
     statusBar()->showMessage(tr("Language changed"), 3000);
 }

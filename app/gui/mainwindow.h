@@ -51,7 +51,7 @@ public:
     bool selectTab(const QString& name);
     /// Switch the user interface language ("en", "de", "fr"): installs the
     /// translator, rebuilds the widgets, remembers the choice.
-    void setLanguage(const QString& code);
+    void setLanguage(const QString& code, bool remember = true);
     QString language() const { return mLanguage; }
     /// Ask to save unsaved changes; false if the user cancels.
     bool maybeSave();

@@ -81,7 +81,7 @@ ResultsTab::ResultsTab(QWidget* parent) : QWidget(parent)
     }
     mSummary->setEditTriggers(QAbstractItemView::NoEditTriggers);
     mSummary->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    mSummary->setMinimumWidth(380);
+    mSummary->setMinimumWidth(460);
     mSummary->verticalHeader()->setDefaultSectionSize(mSummary->fontMetrics().height() + 8);
     split->addWidget(mSummary);
 

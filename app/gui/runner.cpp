@@ -26,6 +26,7 @@ public:
         const auto& s = f.bodies.front().samples;
         if (s.size() < 2)
             return;
+        ++mRuns;
         std::size_t j = 0;
         const double tEnd = s.back().time;
         for (std::size_t k = 0;; ++k) {
@@ -64,8 +65,10 @@ public:
         EnsembleBands b;
         BandSeries* out[5] = {&b.altitude, &b.speed, &b.acceleration, &b.angleOfAttack, &b.stability};
         for (std::size_t k = 0; k < mCount.size(); ++k) {
-            if (mCount[k] < 2)
-                continue; // a band needs two runs
+            // A band needs two runs, and once most runs have landed the few
+            // left in the air say little about the ensemble: stop at 10 %.
+            if (mCount[k] < 2 || mCount[k] < mRuns / 10)
+                continue;
             const double n = mCount[k];
             for (int q = 0; q < 5; ++q) {
                 const double m = mSum[q][k] / n;
@@ -79,6 +82,7 @@ public:
 
 private:
     double mDt;
+    long mRuns = 0;
     std::vector<long> mCount;
     std::vector<double> mSum[5], mSq[5];
 };
