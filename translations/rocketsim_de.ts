@@ -2403,6 +2403,34 @@
         <source>The 3-D view could not be built: %1</source>
         <translation>Die 3-D-Ansicht konnte nicht aufgebaut werden: %1</translation>
     </message>
+    <message>
+        <source>Show:</source>
+        <translation>Zeigen:</translation>
+    </message>
+    <message>
+        <source>Which ensemble to show</source>
+        <translation>Welches Ensemble gezeigt wird</translation>
+    </message>
+    <message>
+        <source>Compare with the base case</source>
+        <translation>Mit dem Basisfall vergleichen</translation>
+    </message>
+    <message>
+        <source>Blocks of 50 m inside the 1-sigma regions: green only in this scenario, red only in the base case, blue in both (paper Figure 7)</source>
+        <translation>Blöcke von 50 m in den 1-Sigma-Bereichen: grün nur in diesem Szenario, rot nur im Basisfall, blau in beiden (Abbildung 7 des Artikels)</translation>
+    </message>
+    <message>
+        <source>Only in %1</source>
+        <translation>Nur in %1</translation>
+    </message>
+    <message>
+        <source>In both</source>
+        <translation>In beiden</translation>
+    </message>
+    <message>
+        <source>No comparison: %1</source>
+        <translation>Kein Vergleich: %1</translation>
+    </message>
 </context>
 <context>
     <name>app::WindTableModel</name>
@@ -2488,6 +2516,10 @@
     <message>
         <source>Results chart to show: altitude, speed, acceleration, aoa, stability, landing.</source>
         <translation>Anzuzeigendes Ergebnisdiagramm: altitude, speed, acceleration, aoa, stability, landing.</translation>
+    </message>
+    <message>
+        <source>3-D tab: show the comparison of the shown scenario with the base case.</source>
+        <translation>3-D-Registerkarte: den Vergleich des gezeigten Szenarios mit dem Basisfall zeigen.</translation>
     </message>
 </context>
 </TS>

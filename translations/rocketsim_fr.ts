@@ -2403,6 +2403,34 @@
         <source>The 3-D view could not be built: %1</source>
         <translation>La vue 3D n'a pas pu être construite : %1</translation>
     </message>
+    <message>
+        <source>Show:</source>
+        <translation>Afficher :</translation>
+    </message>
+    <message>
+        <source>Which ensemble to show</source>
+        <translation>Quel ensemble afficher</translation>
+    </message>
+    <message>
+        <source>Compare with the base case</source>
+        <translation>Comparer avec le cas de base</translation>
+    </message>
+    <message>
+        <source>Blocks of 50 m inside the 1-sigma regions: green only in this scenario, red only in the base case, blue in both (paper Figure 7)</source>
+        <translation>Blocs de 50 m dans les régions à 1 sigma : verts seulement dans ce scénario, rouges seulement dans le cas de base, bleus dans les deux (figure 7 de l'article)</translation>
+    </message>
+    <message>
+        <source>Only in %1</source>
+        <translation>Seulement dans %1</translation>
+    </message>
+    <message>
+        <source>In both</source>
+        <translation>Dans les deux</translation>
+    </message>
+    <message>
+        <source>No comparison: %1</source>
+        <translation>Pas de comparaison : %1</translation>
+    </message>
 </context>
 <context>
     <name>app::WindTableModel</name>
@@ -2488,6 +2516,10 @@
     <message>
         <source>Results chart to show: altitude, speed, acceleration, aoa, stability, landing.</source>
         <translation>Graphique de résultats à afficher : altitude, speed, acceleration, aoa, stability, landing.</translation>
+    </message>
+    <message>
+        <source>3-D tab: show the comparison of the shown scenario with the base case.</source>
+        <translation>Onglet 3D : afficher la comparaison du scénario affiché avec le cas de base.</translation>
     </message>
 </context>
 </TS>

@@ -176,9 +176,12 @@ simcore::SimulationCase Document::simulationCase(int scenario) const
 
 UncertaintySettings Document::uncertaintyFor(int scenario) const
 {
+    // A scenario may have its own stochastic inputs; the number of runs and
+    // the seed are the base case's (the design file keeps one of each).
+    UncertaintySettings u = mUncertainty;
     if (scenario >= 0 && scenario < mScenarios.size() && mScenarios[scenario].overrideUncertainty)
-        return mScenarios[scenario].uncertainty;
-    return mUncertainty;
+        u.spec = mScenarios[scenario].uncertainty.spec;
+    return u;
 }
 
 } // namespace app

@@ -1,6 +1,7 @@
 #include "guiapp.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
@@ -48,8 +49,9 @@ int runApplication(QApplication& a)
     QCommandLineOption run("run", QCoreApplication::translate("main", "Before the screenshot: nominal, ensemble or scenarios."), "WHAT");
     QCommandLineOption runs("runs", QCoreApplication::translate("main", "Runs of the ensemble (overrides the design's)."), "N");
     QCommandLineOption chart("chart", QCoreApplication::translate("main", "Results chart to show: altitude, speed, acceleration, aoa, stability, landing."), "NAME");
+    QCommandLineOption compare("compare", QCoreApplication::translate("main", "3-D tab: show the comparison of the shown scenario with the base case."));
     QCommandLineOption lang("language", QCoreApplication::translate("main", "User interface language: en, de, fr."), "CODE");
-    p.addOptions({shot, tab, size, run, runs, chart, lang});
+    p.addOptions({shot, tab, size, run, runs, chart, compare, lang});
     p.addPositionalArgument("file", QCoreApplication::translate("main", "Design (.rsim), OpenRocket (.ork) or SimulationInput.xml to open."));
     p.process(a);
 
@@ -127,6 +129,9 @@ int runApplication(QApplication& a)
         }
         w.resultsTab()->chartTabs()->setCurrentIndex(i);
     }
+    if (p.isSet(compare))
+        if (auto* box = w.findChild<QCheckBox*>("view3dCompare"))
+            box->setChecked(true);
     for (int i = 0; i < 10; ++i) {
         QCoreApplication::processEvents();
     }

@@ -1,6 +1,8 @@
 #include "view3dtab.h"
 
+#include <QCheckBox>
 #include <QComboBox>
+#include <QSignalBlocker>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -10,6 +12,7 @@
 
 #include "simcore/csv.h"
 #include "simcore/statistics.h"
+#include "simcore/voxel.h"
 #include "viz/statistics_adapter.h"
 #include "viz/offscreen.h"
 #include "viz/scene.h"
@@ -32,6 +35,30 @@ View3DTab::View3DTab(QWidget* parent) : QWidget(parent)
     mColour->setObjectName("colourMode");
     mColour->addItems({tr("Flight phase"), tr("Time"), tr("Altitude"), tr("Run")});
     bar->addWidget(mColour);
+    bar->addWidget(new QLabel(tr("Show:")));
+    mWhich = new QComboBox;
+    mWhich->setObjectName("view3dWhich");
+    mWhich->setToolTip(tr("Which ensemble to show"));
+    mWhich->setMinimumWidth(160);
+    bar->addWidget(mWhich);
+    mCompare = new QCheckBox(tr("Compare with the base case"));
+    mCompare->setObjectName("view3dCompare");
+    mCompare->setToolTip(tr("Blocks of 50 m inside the 1-sigma regions: green only in this scenario, red only in the base case, "
+                            "blue in both (paper Figure 7)"));
+    bar->addWidget(mCompare);
+    connect(mWhich, &QComboBox::activated, this, [this](int i) {
+        if (i >= 0 && i < mEnsembles.size()) {
+            mOutcome = mEnsembles[i];
+            mDirty = true;
+            if (isVisible())
+                render();
+        }
+    });
+    connect(mCompare, &QCheckBox::toggled, this, [this] {
+        mDirty = true;
+        if (isVisible())
+            render();
+    });
     mInfo = new QLabel(tr("Run a Monte Carlo ensemble to see its trajectories and 1-sigma region."));
     bar->addWidget(mInfo, 1);
     layout->addLayout(bar);
@@ -87,12 +114,41 @@ void View3DTab::setOutcome(const RunOutcomePtr& o)
     if (!o)
         return;
     // The 3-D view shows ensembles; a nominal flight is shown until one exists.
-    if (mOutcome && mOutcome->ensemble && !o->ensemble)
+    if (o->ensemble) {
+        bool replaced = false;
+        for (auto& e : mEnsembles)
+            if (e->label == o->label) {
+                e = o;
+                replaced = true;
+            }
+        if (!replaced)
+            mEnsembles.push_back(o);
+        refreshChoices();
+    } else if (mOutcome && mOutcome->ensemble) {
         return;
+    }
     mOutcome = o;
+    if (o->ensemble)
+        mWhich->setCurrentIndex(int(std::find(mEnsembles.begin(), mEnsembles.end(), o) - mEnsembles.begin()));
     mDirty = true;
     if (isVisible())
         render();
+}
+
+void View3DTab::refreshChoices()
+{
+    const QSignalBlocker block(mWhich);
+    mWhich->clear();
+    for (const auto& e : mEnsembles)
+        mWhich->addItem(e->label);
+}
+
+RunOutcomePtr View3DTab::baseEnsemble() const
+{
+    for (const auto& e : mEnsembles)
+        if (e->scenario < 0)
+            return e;
+    return nullptr;
 }
 
 void View3DTab::rebuildScene()
@@ -130,6 +186,27 @@ void View3DTab::rebuildScene()
             g.label = tr("%1-sigma landing ellipse").arg(k);
             if (!g.points.empty())
                 mScene->addGroundOutline(g);
+        }
+    }
+    const RunOutcomePtr base = baseEnsemble();
+    mCompare->setEnabled(o.ensemble && o.scenario >= 0 && base);
+    if (mCompare->isEnabled() && mCompare->isChecked()) {
+        try {
+            // The paper's Figure 7: the scenario's blocks against the base case's.
+            const auto sa = simcore::trajectoryStatistics(base->ensembleResult.trackSet());
+            const auto sb = simcore::trajectoryStatistics(set);
+            const double block = 50.0;
+            const auto va = simcore::voxelizeTube(simcore::SigmaTube(sa, 1.0), block);
+            const auto vb = simcore::voxelizeTube(simcore::SigmaTube(sb, 1.0), block);
+            viz::ComparisonBlocks cb = viz::comparisonBlocks(va, vb);
+            cb.addedLabel = tr("Only in %1").arg(o.label);
+            cb.removedLabel = tr("Only in %1").arg(base->label);
+            cb.unchangedLabel = tr("In both");
+            mScene->clearSigmaVolumes();
+            mScene->setComparison(cb);
+            mScene->setMeanTrajectory(sb.mean, tr("Mean trajectory"));
+        } catch (const std::exception& e) {
+            mInfo->setText(tr("No comparison: %1").arg(QString::fromStdString(e.what())));
         }
     }
 }

@@ -7,6 +7,7 @@
 
 #include "runner.h"
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QSpinBox;
@@ -40,7 +41,12 @@ protected:
 private:
     void rebuildScene();
     void ensureView();
+    RunOutcomePtr baseEnsemble() const;
+    void refreshChoices();
     RunOutcomePtr mOutcome;
+    QVector<RunOutcomePtr> mEnsembles; ///< latest ensemble of the base case and of each scenario
+    QComboBox* mWhich;
+    QCheckBox* mCompare;
     std::unique_ptr<viz::EnsembleScene> mScene;
     QComboBox* mPreset;
     QComboBox* mColour;
