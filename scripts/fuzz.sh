@@ -68,6 +68,8 @@ seed() {
     fuzz_shard) find "$build/seeds/fuzz_shard" -type f ;;
     fuzz_json) find "$build/seeds/fuzz_json" -type f ;;
   esac
+  # hand-written samples where tests/data has none (tests/fuzz/seeds/<target>/)
+  [ -d "$here/tests/fuzz/seeds/$t" ] && find "$here/tests/fuzz/seeds/$t" -type f
   [ -d "$here/tests/fuzz/regressions/$t" ] && find "$here/tests/fuzz/regressions/$t" -type f
   return 0
 }
