@@ -99,6 +99,7 @@ ResultsTab::ResultsTab(QWidget* parent) : QWidget(parent)
     split->setStretchFactor(1, 1);
 
     connect(mWhich, &QComboBox::currentIndexChanged, this, &ResultsTab::showOutcome);
+    connect(mLanding->chart(), &QChart::plotAreaChanged, this, &ResultsTab::equaliseLandingAxes);
 }
 
 void ResultsTab::addOutcome(const RunOutcomePtr& o)
@@ -388,10 +389,25 @@ void ResultsTab::fillLanding(const RunOutcome& o)
     site->append(0, 0);
     attach(site);
     // Same scale on both axes so the ellipses are not distorted.
-    const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
-    const double half = 0.55 * std::max(hi[0] - lo[0], hi[1] - lo[1]);
-    ax->setRange(cx - half, cx + half);
-    ay->setRange(cy - half, cy + half);
+    mLandCx = 0.5 * (lo[0] + hi[0]);
+    mLandCy = 0.5 * (lo[1] + hi[1]);
+    mLandHalf = 0.55 * std::max(hi[0] - lo[0], hi[1] - lo[1]);
+    equaliseLandingAxes();
+}
+
+void ResultsTab::equaliseLandingAxes()
+{
+    QChart* chart = mLanding->chart();
+    const auto hx = chart->axes(Qt::Horizontal), vy = chart->axes(Qt::Vertical);
+    if (hx.isEmpty() || vy.isEmpty())
+        return;
+    const QRectF area = chart->plotArea();
+    const double aspect = area.height() > 1 ? area.width() / area.height() : 1.0;
+    const double hxHalf = mLandHalf * std::max(1.0, aspect), hyHalf = mLandHalf * std::max(1.0, 1.0 / aspect);
+    // Setting the ranges can move the plot area (label widths): guard re-entry.
+    const QSignalBlocker block(chart);
+    static_cast<QValueAxis*>(hx.front())->setRange(mLandCx - hxHalf, mLandCx + hxHalf);
+    static_cast<QValueAxis*>(vy.front())->setRange(mLandCy - hyHalf, mLandCy + hyHalf);
 }
 
 } // namespace app

@@ -52,6 +52,9 @@ private:
     void fillSummary(const RunOutcome& o);
     void fillTimeCharts(const RunOutcome& o);
     void fillLanding(const RunOutcome& o);
+    /// Same metres per pixel on both axes of the landing chart.
+    void equaliseLandingAxes();
+    double mLandCx = 0.0, mLandCy = 0.0, mLandHalf = 10.0;
 
     QVector<RunOutcomePtr> mOutcomes;
     QComboBox* mWhich;
