@@ -191,11 +191,22 @@ private slots:
         QVERIFY(r.bodies[0].samples.back().position.z() > r.summary.apogee * 0.5);
     }
 
+    void singularMassStopsWithReason_data()
+    {
+        QTest::addColumn<double>("mass");
+        QTest::addColumn<QString>("reason");
+        // 1e200 m/s^2 overflows within a step; 1e30 m/s^2 stays finite but
+        // needs steps far below the floor
+        QTest::newRow("1e-200 kg") << 1e-200 << "non-finite state or forces at t = ";
+        QTest::newRow("1e-30 kg") << 1e-30 << "step size collapse at t = ";
+    }
     void singularMassStopsWithReason()
     {
-        // After burnout the mass table drops to 1e-200 kg (positive, so it
-        // passes validation): drag over that mass is ~1e200 m/s^2, the
-        // state must either overflow or need steps of ~1e-100 s. Either way
+        QFETCH(double, mass);
+        QFETCH(QString, reason);
+        // After burnout the mass table drops to a tiny positive mass (so it
+        // passes validation): drag over that mass is ~1e200 (or 1e30) m/s^2,
+        // the state must either overflow or need vanishing steps. Either way
         // the flight stops with a reason naming the time, within the step
         // budget, and nothing non-finite is recorded.
         SimulationCase sc = sampleCase();
@@ -203,10 +214,10 @@ private slots:
         const double tb = b.time.back();
         b.time.push_back(tb + 0.5);
         b.thrust.push_back(0.0);
-        b.mass.push_back(1e-200);
+        b.mass.push_back(mass);
         for (std::vector<double>* v : {&b.ixx, &b.iyy, &b.izz, &b.ixy, &b.ixz, &b.iyz})
             if (!v->empty())
-                v->push_back(v->back() * 1e-200);
+                v->push_back(v->back() * mass);
         b.cg.push_back(b.cg.back());
         if (!b.jetDamping.empty())
             b.jetDamping.push_back(0.0);
@@ -222,8 +233,8 @@ private slots:
               r.rejectedSteps);
         QCOMPARE(int(r.status), int(FlightStatus::Failed));
         const QString why = QString::fromStdString(r.failureReason);
-        QVERIFY2(why.contains("non-finite") || why.contains("step size collapse") || why.contains("step budget"),
-                 r.failureReason.c_str());
+        QVERIFY2(why.contains(reason), r.failureReason.c_str());
+        QVERIFY(why.contains("(SingleStage)"));
         QVERIFY(r.steps + r.rejectedSteps <= 5'000'001);
         QVERIFY(allSamplesFinite(r));
         QCOMPARE(countEvents(r, EventKind::Failure), 1);
