@@ -1,6 +1,9 @@
 #include "args.h"
 
+#include <algorithm>
+
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 
 namespace cli {
@@ -42,6 +45,33 @@ double ParsedArgs::getDouble(const std::string& name, double def) const
     if (v->empty() || *end != '\0')
         throw UsageError("--" + name + ": expected a number, got '" + *v + "'");
     return r;
+}
+
+std::vector<std::vector<std::pair<double, double>>> parsePolygons(const std::string& option, const std::string& value)
+{
+    std::vector<std::vector<std::pair<double, double>>> polygons(1);
+    std::size_t pos = 0;
+    while (pos <= value.size()) {
+        const std::size_t end = std::min(value.find_first_of(";|", pos), value.size());
+        const std::string pair = value.substr(pos, end - pos);
+        const auto comma = pair.find(',');
+        if (comma == std::string::npos)
+            throw UsageError("--" + option + ": expected E,N;E,N;E,N (several polygons separated by '|'), got '" + value + "'");
+        char* e1 = nullptr;
+        char* e2 = nullptr;
+        const double e = std::strtod(pair.c_str(), &e1);
+        const double n = std::strtod(pair.c_str() + comma + 1, &e2);
+        if (e1 != pair.c_str() + comma || *e2 != '\0' || comma + 1 == pair.size() || !std::isfinite(e) || !std::isfinite(n))
+            throw UsageError("--" + option + ": '" + pair + "' is not E,N in metres");
+        polygons.back().emplace_back(e, n);
+        if (end < value.size() && value[end] == '|')
+            polygons.emplace_back();
+        pos = end + 1;
+    }
+    for (const auto& p : polygons)
+        if (p.size() < 3)
+            throw UsageError("--" + option + ": a polygon needs at least 3 vertices");
+    return polygons;
 }
 
 ParsedArgs parseArgs(const std::vector<std::string>& args, const std::set<std::string>& valueOptions,

@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cli {
@@ -27,6 +28,11 @@ struct ParsedArgs {
     long getInt(const std::string& name, long def) const;
     double getDouble(const std::string& name, double def) const;
 };
+
+/// Ground polygons given on the command line: "E,N;E,N;E,N" (metres from
+/// the launch site), several separated by '|'. Throws UsageError naming
+/// `option` for a malformed list or a polygon of fewer than 3 vertices.
+std::vector<std::vector<std::pair<double, double>>> parsePolygons(const std::string& option, const std::string& value);
 
 /// valueOptions take a value ("--runs 10" or "--runs=10"); flagOptions do not.
 ParsedArgs parseArgs(const std::vector<std::string>& args, const std::set<std::string>& valueOptions,

@@ -58,7 +58,7 @@ const char* kUsage =
     "  --title TEXT         title drawn on the image\n"
     "  --scale auto|true|cube  axis scaling: auto compresses a tall scene's altitude,\n"
     "                       true keeps metres equal, cube fills a box (as the paper)\n"
-    "  --keep-out E,N;E,N;E,N...          a keep-out polygon on the ground (m)\n"
+    "  --keep-out E,N;E,N;E,N[|...]       keep-out polygons on the ground (m)\n"
     "  --no-volume --no-legend --no-tracks   leave parts out\n"
     "  --benchmark FRAMES   time FRAMES frames with the camera orbiting, interactive\n"
     "                       (as while dragging) and still (as exported); print the\n"
@@ -82,28 +82,6 @@ Size parseSize(const std::string& s)
     if (*end != '\0' || z.w < 16 || z.h < 16 || z.w > 8192 || z.h > 8192)
         throw UsageError("--size: expected WxH with 16..8192 pixels per side, got '" + s + "'");
     return z;
-}
-
-std::vector<Eigen::Vector2d> parsePolygon(const std::string& s)
-{
-    std::vector<Eigen::Vector2d> out;
-    size_t pos = 0;
-    while (pos <= s.size()) {
-        const size_t semi = std::min(s.find(';', pos), s.size());
-        const std::string pair = s.substr(pos, semi - pos);
-        const auto comma = pair.find(',');
-        char* e1 = nullptr;
-        char* e2 = nullptr;
-        if (comma == std::string::npos) throw UsageError("--keep-out: expected E,N;E,N;E,N, got '" + s + "'");
-        const double e = std::strtod(pair.c_str(), &e1);
-        const double n = std::strtod(pair.c_str() + comma + 1, &e2);
-        if (e1 != pair.c_str() + comma || *e2 != '\0' || !std::isfinite(e) || !std::isfinite(n))
-            throw UsageError("--keep-out: '" + pair + "' is not E,N in metres");
-        out.emplace_back(e, n);
-        pos = semi + 1;
-    }
-    if (out.size() < 3) throw UsageError("--keep-out: a polygon needs at least 3 vertices");
-    return out;
 }
 
 // Benchmark input: grow the ensemble to n runs by copying runs with a
@@ -269,10 +247,13 @@ int cmdRender(const Args& argv)
         scene.addGroundOutline(o);
     }
     if (a.has("keep-out")) {
-        viz::GroundPolygon poly;
-        poly.vertices = parsePolygon(*a.get("keep-out"));
-        poly.label = QCoreApplication::translate("cli", "Keep-out zone");
-        scene.addGroundPolygon(poly);
+        for (const auto& zone : parsePolygons("keep-out", *a.get("keep-out"))) {
+            viz::GroundPolygon poly;
+            for (const auto& [e, n] : zone)
+                poly.vertices.emplace_back(e, n);
+            poly.label = QCoreApplication::translate("cli", "Keep-out zone");
+            scene.addGroundPolygon(poly);
+        }
     }
     scene.setMeanTrajectory(stA.mean, compare ? QCoreApplication::translate("cli", "Mean (%1)").arg(labelA) : QString());
     if (compare && a.has("volumes")) {

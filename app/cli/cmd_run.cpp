@@ -103,7 +103,9 @@ int cmdRun(const Args& args)
     const ParsedArgs a = parseArgs(args,
                                    {"runs", "seed", "threads", "xml", "csv", "summary", "uncertainty", "wind", "simulation",
                                     // the ensemble's distribution over processes (shard_distribution.h)
-                                    "shard", "out-shard"},
+                                    "shard", "out-shard",
+                                    // ground polygons for the landing probabilities (ensembles)
+                                    "keep-out", "recovery-area"},
                                    {"long", "help", "quiet"});
     if (a.has("help")) {
         std::fputs(kRunUsage, stdout);

@@ -1,6 +1,7 @@
 // The Monte Carlo branch of 'run' (cli::runEnsemble): fly the ensemble on
 // all cores, stream the per-step files if asked, write the JSON summary.
 #include <atomic>
+#include <optional>
 #include <csignal>
 #include <cstdio>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "simcore/csv.h"
 #include "simcore/montecarlo.h"
 #include "simcore/output_xml.h"
+#include "simcore/statistics.h"
 #include "simcore/uncertainty.h"
 
 namespace cli {
@@ -40,6 +42,55 @@ struct SignalGuard {
         std::signal(SIGTERM, oldTerm);
     }
 };
+
+/// Probabilities (Wilson 95 % intervals) of landing inside each --keep-out
+/// polygon, inside any, and outside the --recovery-area polygon, from the
+/// top body's landing points of the successful runs (metres from the site).
+simcore::Json safetySummary(const simcore::EnsembleResult& res, const ParsedArgs& args)
+{
+    auto toPolygon = [](const std::vector<std::pair<double, double>>& pts) {
+        simcore::Polygon2D p;
+        for (const auto& [e, n] : pts)
+            p.vertices.emplace_back(e, n);
+        return p;
+    };
+    std::vector<simcore::Polygon2D> zones;
+    if (auto v = args.get("keep-out"))
+        for (const auto& z : parsePolygons("keep-out", *v))
+            zones.push_back(toPolygon(z));
+    std::optional<simcore::Polygon2D> recovery;
+    if (auto v = args.get("recovery-area")) {
+        const auto polys = parsePolygons("recovery-area", *v);
+        if (polys.size() != 1)
+            throw UsageError("--recovery-area: give exactly one polygon");
+        recovery = toPolygon(polys.front());
+    }
+    std::vector<Eigen::Vector2d> landings;
+    for (const simcore::RunRecord& r : res.runs)
+        if (r.ok())
+            landings.emplace_back(r.summary.landingEast, r.summary.landingNorth);
+    const simcore::SafetyReport rep = simcore::safetyReport(landings, zones, recovery ? &*recovery : nullptr);
+    auto estimate = [](const simcore::ProbabilityEstimate& p) {
+        simcore::Json o = simcore::Json::object();
+        o["hits"] = p.hits;
+        o["total"] = p.total;
+        o["p"] = p.p;
+        o["ci_low"] = p.low;
+        o["ci_high"] = p.high;
+        o["confidence"] = p.confidence;
+        return o;
+    };
+    simcore::Json j = simcore::Json::object();
+    simcore::Json inside = simcore::Json::array();
+    for (const auto& p : rep.insideZone)
+        inside.push(estimate(p));
+    j["inside_keep_out"] = std::move(inside);
+    if (!zones.empty())
+        j["inside_any_keep_out"] = estimate(rep.insideAnyZone);
+    if (recovery)
+        j["outside_recovery_area"] = estimate(rep.outsideRecovery);
+    return j;
+}
 
 } // namespace
 
@@ -75,6 +126,10 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
     const long threads = args.getInt("threads", 0);
     if (threads < 0)
         throw UsageError("--threads: must not be negative");
+    // Bad polygons are usage errors before any run is flown.
+    for (const char* o : {"keep-out", "recovery-area"})
+        if (auto v = args.get(o))
+            (void)parsePolygons(o, *v);
 
     std::string source;
     const simcore::UncertaintySpec u = ensembleUncertainty(in, args, &source);
@@ -182,6 +237,8 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
     site["north_m"] = in.sc.site.north;
     site["altitude_m"] = in.sc.site.altitude;
     j["site"] = std::move(site);
+    if (args.has("keep-out") || args.has("recovery-area"))
+        j["safety"] = safetySummary(res, args);
     simcore::Json warnings = simcore::Json::array();
     for (const std::string& w : in.warnings)
         warnings.push(w);
