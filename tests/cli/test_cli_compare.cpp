@@ -3,42 +3,19 @@
 // original's export, and bad input.
 #include <QtTest>
 
+#include "cli_runner.h"
+
 #include "simcore/csv.h"
 #include "simcore/json.h"
 #include "simcore/statistics.h"
 #include "simcore/voxel.h"
 
 using namespace simcore;
+using namespace clitest;
 
 namespace {
 
 const QString kOriginal = QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/rocket_trajectories.csv");
-
-struct Run {
-    int code = -1;
-    QString out, err;
-};
-
-Run cli(const QStringList& args)
-{
-    QProcess p;
-    p.start(QStringLiteral(ROCKETSIM_CLI), args);
-    Run r;
-    if (!p.waitForFinished(300000))
-        return r;
-    r.code = p.exitCode();
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
-
-Json readJson(const QString& path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return Json();
-    return Json::parse(f.readAll().toStdString());
-}
 
 } // namespace
 

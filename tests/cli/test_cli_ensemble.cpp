@@ -3,6 +3,8 @@
 // across thread counts, the streamed CSV / XML, the uncertainty file.
 #include <QtTest>
 
+#include "cli_runner.h"
+
 #include <set>
 
 #include "simcore/csv.h"
@@ -10,36 +12,11 @@
 #include "simcore/output_xml.h"
 
 using namespace simcore;
+using namespace clitest;
 
 namespace {
 
 const QString kSample = QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml");
-
-struct Run {
-    int code = -1;
-    QString out, err;
-};
-
-Run cli(const QStringList& args)
-{
-    QProcess p;
-    p.start(QStringLiteral(ROCKETSIM_CLI), args);
-    Run r;
-    if (!p.waitForFinished(600000))
-        return r;
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
-
-Json readJson(const QString& path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return Json();
-    return Json::parse(f.readAll().toStdString());
-}
 
 double num(const Json& j, std::initializer_list<const char*> path)
 {

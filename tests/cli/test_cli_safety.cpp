@@ -3,22 +3,12 @@
 // known (one holding every landing, one holding none).
 #include <QtTest>
 
+#include "cli_runner.h"
 #include "simcore/json.h"
 
+using namespace clitest;
+
 namespace {
-
-struct Result {
-    int exitCode = -1;
-    QByteArray out, err;
-};
-
-Result runCli(const QStringList& args)
-{
-    QProcess p;
-    p.start(QStringLiteral(ROCKETSIM_CLI), args);
-    p.waitForFinished(300000);
-    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
 
 const QString kInput = QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml");
 
@@ -31,11 +21,11 @@ private slots:
     {
         // The sample lands within a few km of the site: a 100 km square holds
         // every landing, a square 50 km away none.
-        const Result r = runCli({"run", kInput, "--runs", "30", "--seed", "2", "--quiet", "--summary", "-",
+        const Run r = cli({"run", kInput, "--runs", "30", "--seed", "2", "--quiet", "--summary", "-",
                                  "--keep-out", "-50000,-50000;50000,-50000;50000,50000;-50000,50000|"
                                                "50000,50000;51000,50000;51000,51000",
                                  "--recovery-area", "-50000,-50000;50000,-50000;50000,50000;-50000,50000"});
-        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(r.code, 0);
         const simcore::Json j = simcore::Json::parse(r.out.toStdString());
         const simcore::Json* safety = j.find("safety");
         QVERIFY(safety);
@@ -55,8 +45,8 @@ private slots:
     {
         QTemporaryDir dir;
         const QString summary = dir.filePath("s.json");
-        const Result r = runCli({"run", kInput, "--runs", "5", "--quiet", "--summary", summary, "--keep-out", "1,2;3"});
-        QCOMPARE(r.exitCode, 2);
+        const Run r = cli({"run", kInput, "--runs", "5", "--quiet", "--summary", summary, "--keep-out", "1,2;3"});
+        QCOMPARE(r.code, 2);
         QVERIFY(r.err.contains("--keep-out"));
         QVERIFY(!QFile::exists(summary));
     }

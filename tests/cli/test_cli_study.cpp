@@ -3,38 +3,15 @@
 // written CSVs, and the scenarios' physics (parachute failure lands sooner).
 #include <QtTest>
 
+#include "cli_runner.h"
+
 #include "simcore/csv.h"
 #include "simcore/json.h"
 
 using namespace simcore;
+using namespace clitest;
 
 namespace {
-
-struct Run {
-    int code = -1;
-    QString out, err;
-};
-
-Run cli(const QStringList& args)
-{
-    QProcess p;
-    p.start(QStringLiteral(ROCKETSIM_CLI), args);
-    Run r;
-    if (!p.waitForFinished(900000))
-        return r;
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
-
-Json readJson(const QString& path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return Json();
-    return Json::parse(f.readAll().toStdString());
-}
 
 } // namespace
 
