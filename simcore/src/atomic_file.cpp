@@ -5,13 +5,34 @@
 #include <cstring>
 #include <stdexcept>
 
+#include <climits>
+#include <cstdlib>
+
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace simcore {
 
 AtomicFile::AtomicFile(std::string path) : mPath(std::move(path))
 {
+    struct stat st {};
+    std::string target = mPath;
+    if (::stat(mPath.c_str(), &st) == 0) {
+        if (!S_ISREG(st.st_mode)) {
+            // A device or pipe: there is nothing to keep intact, and a rename
+            // would put a regular file in its place.
+            mDirect = true;
+            mOut.open(mPath, std::ios::out | std::ios::binary);
+            if (!mOut.is_open())
+                throw std::runtime_error(mPath + ": cannot open for writing: " + std::strerror(errno));
+            return;
+        }
+        char real[PATH_MAX];
+        if (::realpath(mPath.c_str(), real))
+            target = real;
+    }
+    mPath = target;
     mTmp = mPath + ".tmp-" + std::to_string(::getpid());
     mOut.open(mTmp, std::ios::out | std::ios::trunc | std::ios::binary);
     if (!mOut.is_open())
@@ -28,7 +49,8 @@ void AtomicFile::discard()
 {
     if (mOut.is_open())
         mOut.close();
-    std::remove(mTmp.c_str());
+    if (!mDirect)
+        std::remove(mTmp.c_str());
     mDone = true;
 }
 
@@ -39,6 +61,12 @@ void AtomicFile::commit()
     mOut.flush();
     const bool ok = static_cast<bool>(mOut);
     mOut.close();
+    if (mDirect) {
+        mDone = true;
+        if (!ok)
+            throw std::runtime_error(mPath + ": write failed");
+        return;
+    }
     if (!ok) {
         discard();
         throw std::runtime_error(mPath + ": write failed (disk full or read-only?)");

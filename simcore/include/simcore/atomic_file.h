@@ -2,6 +2,9 @@
 // Atomic file output: data goes to a temporary file beside the target and
 // is renamed over it only on commit(), so a failed or interrupted write
 // never leaves a partial file (and never destroys the previous one).
+// A target that exists and is not a regular file (/dev/null, /dev/stdout,
+// a FIFO) is written directly: renaming over it would replace the device.
+// A symbolic link is followed, so the file it points to is replaced.
 #include <fstream>
 #include <string>
 
@@ -26,6 +29,7 @@ private:
     std::string mPath, mTmp;
     std::ofstream mOut;
     bool mDone = false;
+    bool mDirect = false;   ///< special file: written in place, no rename
 };
 
 /// Write `content` to `path` atomically; throws std::runtime_error on failure.
