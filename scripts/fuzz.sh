@@ -30,6 +30,9 @@ if [ ${#need[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${need[@]}"
 fi
 
+if [ ${#targets[@]} -eq 0 ]; then
+  mapfile -t targets < <(cd "$here/tests/fuzz" && ls fuzz_*.cpp | sed 's/\.cpp$//')
+fi
 if [ -z "${FUZZ_NO_BUILD:-}" ]; then
 CC=clang CXX=clang++ cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DROCKETSIM_FUZZ=ON -DROCKETSIM_BUILD_TESTS=OFF -DROCKETSIM_BUILD_GUI=OFF \
@@ -37,9 +40,6 @@ CC=clang CXX=clang++ cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Re
   -DCMAKE_CXX_FLAGS="-fno-sanitize-recover=undefined" >/dev/null
 # (UBSan findings abort, so libFuzzer keeps them as crashes instead of
 # printing a line and going on.)
-if [ ${#targets[@]} -eq 0 ]; then
-  mapfile -t targets < <(cd "$here/tests/fuzz" && ls fuzz_*.cpp | sed 's/\.cpp$//')
-fi
 cmake --build "$build" --target "${targets[@]}" make_shard_seeds -j"${FUZZ_JOBS:-2}"
 # Shard files and their JSON headers have no real samples in tests/data:
 # write a small valid one with the current format.
