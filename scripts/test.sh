@@ -26,7 +26,7 @@ cmake --build "$asan" -j"$(nproc)"
 supp=""
 [ -f "$here/tests/lsan.supp" ] && supp=":suppressions=$here/tests/lsan.supp"
 (cd "$asan" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 LSAN_OPTIONS="print_suppressions=0$supp" \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 LSAN_OPTIONS="print_suppressions=0:fast_unwind_on_malloc=0$supp" \
   ctest --output-on-failure -j2 -L 'simcore|designer|cli')
 
 echo "== Fuzz targets (short run on the seed corpora)"

@@ -4,7 +4,6 @@
 // exact phase ends, sampling modes, and a windy flight.
 #include <QtTest>
 
-#include <chrono>
 #include <cmath>
 
 #include "simcore/crs_io.h"
@@ -172,18 +171,17 @@ private slots:
         QVERIFY(maxAoa > 1e-3);
         QVERIFY(r.summary.apogee < 2613.04 * 1.01);
     }
-    void sampleFlightIsFast()
+    void sampleFlightWorkIsBounded()
     {
         SimulationCase sc = sampleCase();
         sc.settings.recordSteps = false;
-        simulateFlight(sc);
-        const int n = 50;
-        const auto t0 = std::chrono::steady_clock::now();
-        for (int i = 0; i < n; ++i)
-            simulateFlight(sc);
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / n;
-        qInfo("%.3f ms per nominal flight of the sample (events only)", ms);
-        QVERIFY(ms < 20.0); // generous: sanitizer and debug builds run this too
+        // Speed itself is measured by tests/benchmarks/bench_flight (wall
+        // clock is noisy on shared machines); here the work is bounded: the
+        // canopy descent must not need more steps than its stability limit.
+        const FlightResult r = simulateFlight(sc);
+        qInfo("%ld accepted and %ld rejected steps for the sample", r.steps, r.rejectedSteps);
+        QVERIFY(r.steps < 3000);
+        QVERIFY(r.rejectedSteps < r.steps / 5);
     }
 };
 

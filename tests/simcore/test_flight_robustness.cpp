@@ -4,7 +4,6 @@
 #include <QtTest>
 
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -66,11 +65,6 @@ int countEvents(const FlightResult& r, EventKind k)
     for (const FlightEvent& e : r.events)
         n += e.kind == k;
     return n;
-}
-
-double seconds(std::chrono::steady_clock::time_point t0)
-{
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 } // namespace
@@ -186,9 +180,8 @@ private slots:
         SimulationCase sc = makeCase(makeBody());
         sc.vehicle.stages[0].stack.parachutes[0].cdA = 500.0;
         sc.settings.maxTime = 60.0;
-        const auto t0 = std::chrono::steady_clock::now();
         const FlightResult r = simulateFlight(sc);
-        QVERIFY(seconds(t0) < 2.0);
+        QVERIFY2(r.steps + r.rejectedSteps < 200000, "stopped after a bounded amount of work");
         QCOMPARE(r.status, FlightStatus::Failed);
         QVERIFY(QString::fromStdString(r.failureReason).contains("no landing before the maximum time of 60 s"));
         QCOMPARE(countEvents(r, EventKind::Failure), 1);
@@ -199,9 +192,8 @@ private slots:
     {
         // thrust below the weight: held on the pad, then a failure at burnout
         SimulationCase sc = makeCase(makeBody(5.0, 30.0, 2.0));
-        const auto t0 = std::chrono::steady_clock::now();
         const FlightResult r = simulateFlight(sc);
-        QVERIFY(seconds(t0) < 1.0);
+        QVERIFY2(r.steps + r.rejectedSteps < 200000, "stopped after a bounded amount of work");
         QCOMPARE(r.status, FlightStatus::Failed);
         QVERIFY(QString::fromStdString(r.failureReason).contains("did not leave the launch rail"));
         for (const TrajectorySample& s : r.bodies[0].samples)
@@ -212,14 +204,13 @@ private slots:
         // an absurd (finite) drag coefficient makes the forces overflow
         SimulationCase sc = makeCase(makeBody());
         sc.vehicle.stages[0].stack.cdMach = Table1D::constant(1e305);
-        const auto t0 = std::chrono::steady_clock::now();
         FlightResult r;
         try {
             r = simulateFlight(sc);
         } catch (...) {
             QFAIL("simulateFlight threw for a physical failure");
         }
-        QVERIFY(seconds(t0) < 2.0);
+        QVERIFY2(r.steps + r.rejectedSteps < 200000, "stopped after a bounded amount of work");
         QCOMPARE(r.status, FlightStatus::Failed);
         QVERIFY(!r.failureReason.empty());
         qInfo("reason: %s", r.failureReason.c_str());
@@ -271,9 +262,8 @@ private slots:
         sc.wind.east = {5.0, 15.0, 25.0};
         sc.wind.north = {0.0, -5.0, 5.0};
         sc.wind.up = {0.0, 0.0, 0.0};
-        const auto t0 = std::chrono::steady_clock::now();
         const FlightResult r = simulateFlight(sc);
-        QVERIFY(seconds(t0) < 5.0);
+        QVERIFY2(r.steps + r.rejectedSteps < 200000, "stopped after a bounded amount of work");
         QCOMPARE(r.status, FlightStatus::Ok);
         QVERIFY(r.bodies[0].landed);
     }
