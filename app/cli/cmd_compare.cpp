@@ -83,11 +83,24 @@ int cmdCompare(const Args& argv)
     al.stage = args.get("stage", "");
 
     simcore::TrajectoryStatistics st[2];
+    simcore::Json clusters[2];
     for (int i = 0; i < 2; ++i) {
         const std::string& path = args.positional[static_cast<std::size_t>(i)];
         try {
             const simcore::TrackSet set = simcore::readTrajectoryCsv(path);
-            st[i] = simcore::trajectoryStatistics(set, al);
+            const simcore::AlignedEnsemble aligned = simcore::alignTracks(set, al);
+            st[i] = simcore::computeStatistics(aligned);
+            // The paper's caveat: a single tube misrepresents an ensemble
+            // that splits into path families; say so and give the families.
+            const simcore::ClusterResult cl = simcore::findClusters(aligned);
+            clusters[i] = simcore::Json::array();
+            for (const simcore::Cluster& c : cl.clusters)
+                clusters[i].push(static_cast<long>(c.runs.size()));
+            if (cl.multiModal())
+                std::fprintf(stderr,
+                             "rocketsim-cli compare: %s splits into %zu path families (runs per family in the JSON "
+                             "'clusters'); one sigma tube misrepresents it\n",
+                             path.c_str(), cl.clusters.size());
         } catch (const simcore::InputError& e) {
             std::fprintf(stderr, "rocketsim-cli compare: %s\n", e.what());
             return 2;
@@ -111,6 +124,8 @@ int cmdCompare(const Args& argv)
         j["b"] = args.positional[1];
         j["a_tracks"] = st[0].count;
         j["b_tracks"] = st[1].count;
+        j["a_clusters"] = clusters[0];
+        j["b_clusters"] = clusters[1];
         simcore::writeFileAtomic(*p, j.dump(2) + "\n");
     }
     return 0;

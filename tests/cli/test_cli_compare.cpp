@@ -88,6 +88,35 @@ private slots:
         }
     }
 
+    void splitEnsembleIsReportedAsClusters()
+    {
+        // Two path families, 12 runs each: one flies 300 m east, one 300 m
+        // west, with a metre of spread inside each family.
+        QString csv = "INDEX,ID_STR,ID_STAGE_STR,TIME_SECONDS_DOUBLE,EASTINGS_METERS_DOUBLE,NORTHINGS_METERS_DOUBLE,"
+                      "ALTITUDE_METERS_DOUBLE,DISTANCE_METERS_DOUBLE,EVENT_INT\n";
+        int index = 0;
+        for (int run = 0; run < 24; ++run) {
+            const double side = run % 2 ? -1.0 : 1.0, jitter = 0.1 * (run / 2);
+            for (int k = 0; k <= 20; ++k) {
+                const double t = k, east = side * 15.0 * t + jitter * t / 20.0;
+                const double alt = 100.0 * t - 5.0 * t * t;
+                csv += QString("%1,%2,SingleStage,%3,%4,%5,%6,0,0\n").arg(index++).arg(run).arg(t).arg(east).arg(jitter).arg(alt);
+            }
+        }
+        const QString path = mDir.filePath("split.csv"), json = mDir.filePath("split.json");
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(csv.toUtf8());
+        f.close();
+        const Run r = cli({"compare", path, path, "--json", json});
+        QCOMPARE(r.code, 0);
+        QVERIFY2(r.err.contains("path families"), qPrintable(r.err));
+        const Json j = readJson(json);
+        const auto& a = j.find("a_clusters")->toArray();
+        QCOMPARE(a.size(), std::size_t(2));
+        QCOMPARE(a[0].toNumber(), 12.0);
+        QCOMPARE(a[1].toNumber(), 12.0);
+    }
     void badInput()
     {
         Run r = cli({"compare", kOriginal});
