@@ -568,7 +568,13 @@ Component readComponent(const Reader& r, const tinyxml2::XMLElement* e)
     ComponentKind kind;
     if (!kindFromName(e->Name(), &kind)) r.fail(e, std::string("unknown component <") + e->Name() + ">");
     Component c = makeComponent(kind);
-    c.id = static_cast<ComponentId>(r.number(e, "id", Check::NonNeg, false, 0));
+    // Range-check before converting: a double beyond the integer type is
+    // undefined behaviour (found by fuzz_design). Ids are whole numbers
+    // below 2^53, where doubles still hold every integer.
+    const double id = r.number(e, "id", Check::NonNeg, false, 0);
+    if (id >= 9007199254740992.0 || id != std::floor(id))
+        r.fail(e, "attribute 'id' must be a whole number below 2^53");
+    c.id = static_cast<ComponentId>(id);
     c.name = r.str(e, "name", false, kindLabel(kind));
     c.surfaceRoughness = r.number(e, "surfaceRoughness", Check::NonNeg, false, -1.0);
     c.cdOverride = r.number(e, "cdOverride", Check::NonNeg, false, -1.0);
