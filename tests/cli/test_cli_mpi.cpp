@@ -4,20 +4,18 @@
 // run needs no mpirun; a failing rank is reported with its runs.
 #include <QtTest>
 
+#include "cli_runner.h"
+
 #include <fstream>
 #include <sstream>
 
 #include <unistd.h>
 
-namespace {
+using clitest::readAll;
+using clitest::stableSummary;
+using clitest::xmlRuns;
 
-std::string readAll(const QString& path)
-{
-    std::ifstream in(path.toStdString(), std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+namespace {
 
 struct Proc {
     int code = -1;
@@ -72,31 +70,6 @@ QStringList mpirunPrefix(int np)
     if (::geteuid() == 0)
         a.prepend(QStringLiteral("--allow-run-as-root"));
     return a;
-}
-
-std::string stableSummary(const QString& path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return "<missing " + path.toStdString() + ">";
-    const QString text = QString::fromUtf8(f.readAll());
-    QStringList kept;
-    static const QRegularExpression volatileKey(
-        QStringLiteral("^\\s*\"(threads|wall_s|runs_per_s)\"\\s*:"));
-    for (const QString& line : text.split(QLatin1Char('\n')))
-        if (!volatileKey.match(line).hasMatch())
-            kept << line;
-    return kept.join(QLatin1Char('\n')).toStdString();
-}
-
-/// The <Run> elements of an output XML (its prolog holds a time stamp).
-std::string xmlRuns(const QString& path)
-{
-    const std::string s = readAll(path);
-    const auto a = s.find("<Runs>"), b = s.rfind("</Runs>");
-    if (a == std::string::npos || b == std::string::npos)
-        return "<no runs in " + path.toStdString() + ">";
-    return s.substr(a, b - a);
 }
 
 } // namespace

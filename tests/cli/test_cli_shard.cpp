@@ -3,6 +3,8 @@
 // 'run --shard K/M' + 'merge' against the plain run.
 #include <QtTest>
 
+#include "cli_runner.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -19,6 +21,10 @@
 #include "simcore/uncertainty.h"
 
 using namespace simcore;
+
+using clitest::readAll;
+using clitest::stableSummary;
+using clitest::xmlRuns;
 
 namespace {
 
@@ -56,14 +62,6 @@ RunRecord sampleRecord(int run)
 bool sameBits(double a, double b)
 {
     return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
-std::string readAll(const QString& path)
-{
-    std::ifstream in(path.toStdString(), std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
 }
 
 void writeText(const QString& path, const std::string& text)
@@ -104,33 +102,6 @@ Proc runCli(const QStringList& args, const QString& workDir = QString())
     r.out = QString::fromUtf8(p.readAllStandardOutput());
     r.err = QString::fromUtf8(p.readAllStandardError());
     return r;
-}
-
-/// The summary JSON with the wall-clock and machine-dependent fields
-/// removed (they legitimately differ between two identical runs).
-std::string stableSummary(const QString& path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return "<missing " + path.toStdString() + ">";
-    const QString text = QString::fromUtf8(f.readAll());
-    QStringList kept;
-    static const QRegularExpression volatileKey(
-        QStringLiteral("^\\s*\"(threads|wall_s|runs_per_s)\"\\s*:"));
-    for (const QString& line : text.split(QLatin1Char('\n')))
-        if (!volatileKey.match(line).hasMatch())
-            kept << line;
-    return kept.join(QLatin1Char('\n')).toStdString();
-}
-
-/// The <Run> elements of an output XML (its prolog holds a time stamp).
-std::string xmlRuns(const QString& path)
-{
-    const std::string s = readAll(path);
-    const auto a = s.find("<Runs>"), b = s.rfind("</Runs>");
-    if (a == std::string::npos || b == std::string::npos)
-        return "<no runs in " + path.toStdString() + ">";
-    return s.substr(a, b - a);
 }
 
 } // namespace
