@@ -1,10 +1,13 @@
 #include "fileio.h"
 
 #include <QSaveFile>
+#include <algorithm>
+#include <functional>
 #include <QTextStream>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "simcore/wind_io.h"
 
@@ -84,13 +87,44 @@ QString formatKml(const KmlContent& k)
     return out;
 }
 
+namespace {
+std::function<void(qint64, qint64)> gWriteProgressHook;
+}
+
+void setWriteProgressHook(std::function<void(qint64 written, qint64 total)> hook)
+{
+    gWriteProgressHook = std::move(hook);
+}
+
 void writeTextFile(const QString& path, const QByteArray& content)
 {
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly))
         throw std::runtime_error(path.toStdString() + ": cannot open for writing: " + f.errorString().toStdString());
-    if (f.write(content) != content.size())
-        throw std::runtime_error(path.toStdString() + ": write failed: " + f.errorString().toStdString());
+    // In chunks, so that a write error (a full disk) stops at the chunk it
+    // happens in; the target is untouched until commit() renames the
+    // temporary over it.
+    constexpr qint64 kChunk = 64 * 1024;
+    qint64 written = 0;
+    do {
+        const qint64 n = std::min(kChunk, qint64(content.size()) - written);
+        if (n > 0 && f.write(content.constData() + written, n) != n)
+            throw std::runtime_error(path.toStdString() + ": write failed: " + f.errorString().toStdString());
+        written += std::max<qint64>(n, 0);
+        if (gWriteProgressHook) {
+            f.flush();
+            gWriteProgressHook(written, content.size());
+        }
+    } while (written < content.size());
+    // QSaveFile (Qt 6.4) reports a short write at flush time as success:
+    // with a full disk or a file-size limit commit() would rename a
+    // truncated file over the good one. Check what reached the file first.
+    if (!f.flush() || f.size() != qint64(content.size())) {
+        const qint64 onDisk = f.size();
+        f.cancelWriting();
+        throw std::runtime_error(path.toStdString() + ": write failed (disk full?): " + std::to_string(onDisk) + " of "
+                                 + std::to_string(content.size()) + " bytes written; the file was not replaced");
+    }
     if (!f.commit())
         throw std::runtime_error(path.toStdString() + ": cannot save: " + f.errorString().toStdString());
 }

@@ -3,6 +3,7 @@
 // profiles, KML of the landing ellipses and the mean trajectory, the
 // summary JSON. Errors are thrown as std::runtime_error naming the file.
 #include <QString>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -31,5 +32,9 @@ struct KmlContent {
 QString formatKml(const KmlContent& k);
 /// Write atomically (QSaveFile); throws std::runtime_error on failure.
 void writeTextFile(const QString& path, const QByteArray& content);
+/// Tests only: called by writeTextFile after each chunk reaches the
+/// temporary file, before the rename (crash-during-save tests kill the
+/// process from here). An empty function removes the hook.
+void setWriteProgressHook(std::function<void(qint64 written, qint64 total)> hook);
 
 } // namespace app
