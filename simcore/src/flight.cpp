@@ -107,6 +107,7 @@ public:
         dp_.setOptions(o);
         dp_.resize(kN6);
         cap_ = st.thrustToWeightCap;
+        velocityForm_ = st.massFlow == MassFlowForm::Velocity;
         const double decl = (sc.site.declinationDeg + disp_.declinationDeltaDeg) * std::numbers::pi / 180.0;
         const double az = (sc.site.azimuthDeg + disp_.azimuthDeltaDeg) * std::numbers::pi / 180.0;
         rail_ = Eigen::Vector3d(std::sin(decl) * std::sin(az), std::sin(decl) * std::cos(az), std::cos(decl));
@@ -170,9 +171,12 @@ public:
         dy[1] = vpos * u.y();
         dy[2] = vpos * u.z();
         dy[3] = dy[4] = dy[5] = dy[6] = 0.0;
-        dy[iP6] = fu * u.x();
-        dy[iP6 + 1] = fu * u.y();
-        dy[iP6 + 2] = fu * u.z();
+        // Momentum form: dP/dt = F. Velocity form: m dv/dt = F, i.e.
+        // dP/dt = F + (dm/dt) v (the ejected mass takes its momentum along).
+        const double dpu = fu + (velocityForm_ ? mp.massRate * vu : 0.0);
+        dy[iP6] = dpu * u.x();
+        dy[iP6 + 1] = dpu * u.y();
+        dy[iP6 + 2] = dpu * u.z();
         dy[iL6] = dy[iL6 + 1] = dy[iL6 + 2] = 0.0;
         dy[iS6] = vpos;
         d_.thrust = thrust;
@@ -183,7 +187,7 @@ public:
         d_.aoa = 0.0;
         d_.cg = mp.cg;
         d_.cp = b.aero.cp(mach);
-        d_.accel = (fu - mp.massRate * vu) / m * u;
+        d_.accel = (dpu - mp.massRate * vu) / m * u;
         d_.omegaBody.setZero();
     }
 
@@ -253,6 +257,7 @@ public:
         dy[iQ + 1] = 0.5 * (qw * wb.x() + qy * wb.z() - qz * wb.y());
         dy[iQ + 2] = 0.5 * (qw * wb.y() + qz * wb.x() - qx * wb.z());
         dy[iQ + 3] = 0.5 * (qw * wb.z() + qx * wb.y() - qy * wb.x());
+        if (velocityForm_) F += mp.massRate * v; // dP/dt = F + (dm/dt) v: m dv/dt = F
         dy[iP6] = F.x();
         dy[iP6 + 1] = F.y();
         dy[iP6 + 2] = F.z();
@@ -295,6 +300,7 @@ public:
         if (thrust > 0.0)
             F += thrust * (b.held * Eigen::Vector3d::UnitZ());
         F.z() -= m * g;
+        if (velocityForm_) F += mp.massRate * v;
         dy[0] = v.x();
         dy[1] = v.y();
         dy[2] = v.z();
@@ -354,6 +360,7 @@ private:
     DormandPrince dp_;
     DormandPrince aux_; // re-integration of a step up to an event
     double cap_ = 250.0;
+    bool velocityForm_ = false;    // MassFlowForm::Velocity
     double capTime_ = kInf, capRatio_ = 0.0;
     bool capNoted_ = false;
     Eigen::Vector3d rail_;

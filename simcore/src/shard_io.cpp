@@ -230,6 +230,9 @@ std::string caseDigest(const SimulationCase& sc)
         w.f64(v);
     w.u8(f.ballisticFailure ? 1 : 0);
     w.u8(f.recordSteps ? 1 : 0);
+    // Only the non-default form is hashed, so that cases of the original's
+    // form keep the hash they had before the setting existed.
+    if (f.massFlow != MassFlowForm::Momentum) w.u8(static_cast<std::uint8_t>(f.massFlow));
     return hex64(fnv1a64(w.data()));
 }
 

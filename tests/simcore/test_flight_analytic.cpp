@@ -214,6 +214,35 @@ private slots:
         QVERIFY(std::abs(ex->position.z() - L * c) < 1e-9);
         QVERIFY(std::abs(ex->position.y()) < 1e-9); // azimuth 90: towards east
     }
+    void massFlowFormsAtBurnout()
+    {
+        // vertical, drag-free, constant thrust T while the mass falls
+        // linearly from m0 to m1 over tb. Velocity form (m dv/dt = T - m g):
+        // the rocket equation v1 = (T tb / (m0 - m1)) ln(m0 / m1) - g tb.
+        // Momentum form (d(m v)/dt = T - m g): m1 v1 = T tb - g tb (m0 + m1) / 2.
+        // (g falls by ~2e-5 over the burn's 70-110 m; the closed forms take g0.)
+        const double T = 400.0, m0 = 10.0, m1 = 6.0, tb = 2.0;
+        BodyTables b = makeBody(m0, T, tb);
+        b.mass = {m0, m1, m1};
+        const double g = kStandardGravity;
+        const double expected[2] = {(T * tb - g * tb * (m0 + m1) / 2.0) / m1,
+                                    T * tb / (m0 - m1) * std::log(m0 / m1) - g * tb};
+        for (int form = 0; form < 2; ++form) {
+            SimulationCase sc = makeCase(b, 0.01, 0.0, 0.0);
+            sc.settings.massFlow = form == 0 ? MassFlowForm::Momentum : MassFlowForm::Velocity;
+            const FlightResult r = simulateFlight(sc);
+            QCOMPARE(r.status, FlightStatus::Ok);
+            const TrajectorySample* at = nullptr;
+            for (const TrajectorySample& s : r.bodies[0].samples)
+                if (!at || std::abs(s.time - tb) < std::abs(at->time - tb)) at = &s;
+            QVERIFY(at && std::abs(at->time - tb) < 1e-9); // a table node ends a step
+            const double v1 = at->velocity.z();
+            qInfo("%s form: speed at burnout %.6f m/s, closed form %.6f m/s", form == 0 ? "momentum" : "velocity", v1,
+                  expected[form]);
+            QVERIFY2(std::abs(v1 - expected[form]) < 1e-4 * expected[form], qPrintable(QString::number(v1)));
+        }
+        QVERIFY(expected[0] > expected[1] + 20.0); // the two forms are told apart
+    }
     void padHoldUntilThrustExceedsWeight()
     {
         // thrust ramps from 0 to 200 N over 2 s: a 10 kg rocket waits on the

@@ -131,6 +131,20 @@ struct Vehicle {
     std::vector<Stage> stages;        ///< at least one
 };
 
+/// How a mass that changes during the burn enters the translational motion.
+enum class MassFlowForm {
+    /// dP/dt = F with P = m v (the original core's form): the ejected mass
+    /// leaves without momentum, so m dv/dt = F - (dm/dt) v and the falling
+    /// mass adds a forward force |dm/dt| v. The original's reference results
+    /// (and the thrust tables written for it) carry this term.
+    Momentum,
+    /// m dv/dt = F: the thrust of the curve is the whole reaction of the
+    /// exhaust and the propellant leaves at the rocket's own velocity (the
+    /// rocket equation for a measured static thrust curve, as OpenRocket and
+    /// RASAero fly).
+    Velocity
+};
+
 struct FlightSettings {
     double maxTime = 2000.0;          ///< s, simulation stops with a failure after this
     bool ballisticFailure = false;    ///< no canopy opens (the original's BallisticFailure)
@@ -142,6 +156,10 @@ struct FlightSettings {
     /// summary and resampled output at `outputInterval`).
     bool recordSteps = true;
     double outputInterval = 0.0;      ///< s; > 0 records dense output at this spacing instead of steps
+    /// Translational equation during the burn (see MassFlowForm). Momentum
+    /// for the original system's inputs; the designer's own motors (measured
+    /// static thrust curves) fly with Velocity.
+    MassFlowForm massFlow = MassFlowForm::Momentum;
 };
 
 struct SimulationCase {
