@@ -18,6 +18,11 @@ OrkCase makeOrkCase(OrkImport imp, const std::string& name, int simulationIndex)
     oc.simulationIndex = simulationIndex;
     oc.configurationIndex = imp.defaultConfiguration;
     simcore::SimulationCase& sc = oc.simulation;
+    // The motors are measured static thrust curves, so the propellant leaves
+    // with the rocket's velocity and m dv/dt = F (OpenRocket's equation). The
+    // flight core's default, the original's dP/dt = F, would add |dm/dt| v of
+    // forward force during the burn: +8 m/s at a C6's burnout, +7 % apogee.
+    sc.settings.massFlow = simcore::MassFlowForm::Velocity;
     if (simulationIndex > 0) {
         const OrkSimulation& s = imp.simulations[static_cast<std::size_t>(simulationIndex - 1)];
         oc.simulationName = s.name;

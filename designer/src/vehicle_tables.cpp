@@ -209,7 +209,7 @@ simcore::BodyTables buildBodyTables(const Rocket& r, int bottomStage, bool spent
     bt.cnAlpha = simcore::Table1D(opt.machs, cna);
     bt.cp = simcore::Table1D(opt.machs, cp);
     bt.cdMach = simcore::Table1D(opt.machs, cdOff);
-    if (!burning.empty()) bt.cdMachPowerOn = simcore::Table1D(opt.machs, cdOn);
+    if (!burning.empty() && opt.powerOnBaseDrag) bt.cdMachPowerOn = simcore::Table1D(opt.machs, cdOn);
     bt.cdAlphaGain = kAlphaDragGain;
     bt.pitchDamping = simcore::Table1D(opt.machs, damp);
     bt.refLength = ref.refLength;

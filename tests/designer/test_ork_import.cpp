@@ -666,29 +666,45 @@ private slots:
         // OpenRocket's own results for this file's five simulations (its
         // stored flight data, removed from our copy; see
         // docs/openrocket-import.md): apogee 50.59, 135.07, 278.66 (delay
-        // too short: the chute opens on the way up), 316.58, 319.75 m.
+        // too short: the chute opens on the way up), 316.58, 319.75 m; for
+        // C6-5 max speed 95.28 m/s and apogee at 7.26 s.
         const double orApogee[] = {50.59, 135.07, 278.66, 316.58, 319.75};
         std::vector<double> apogees;
         for (int k = 1; k <= 5; ++k) {
             const OrkCase c = loadOrkCase(orkPath("A_simple_model_rocket.ork"), k, &mDb);
+            QVERIFY(c.simulation.settings.massFlow == simcore::MassFlowForm::Velocity);
             const simcore::FlightResult r = simcore::simulateFlight(c.simulation);
             QCOMPARE(r.status, simcore::FlightStatus::Ok);
             const double dev = (r.summary.apogee - orApogee[k - 1]) / orApogee[k - 1] * 100.0;
-            qInfo("simulation %d (%s): apogee %.2f m at %.2f s (OpenRocket %.2f m, %+.1f %%), max speed %.2f m/s, "
+            qInfo("simulation %d (%s): apogee %.2f m at %.2f s (OpenRocket %.2f m, %+.2f %%), max speed %.2f m/s, "
                   "rail exit %.2f m/s, landing %.1f s",
                   k, c.import.configurations[c.configurationIndex].name.c_str(), r.summary.apogee, r.summary.apogeeTime,
                   orApogee[k - 1], dev, r.summary.maxSpeed, r.summary.railExitSpeed, r.summary.landingTime);
-            // Measured +4.4 % (A8) to +7.8 % (C6-7) with the designer's drag
-            // and the flight core of 05:50 UTC (A8 was -0.3 % before the
-            // drag tables' Reynolds floor). The C6 curve bundled here gives
-            // more impulse than OpenRocket's (docs/openrocket-import.md).
-            QVERIFY2(std::abs(dev) < 10.0, qPrintable(QString("deviation %1 %").arg(dev)));
+            // Measured +0.23 % (A8) to +0.84 % (C6-5) at 08:30 UTC: the
+            // same motors (OpenRocket's digests match the bundled curves),
+            // m dv/dt = F as OpenRocket, our power-on base drag.
+            QVERIFY2(std::abs(dev) < 1.5, qPrintable(QString("deviation %1 %").arg(dev)));
             QVERIFY(r.summary.landingTime > r.summary.apogeeTime);
+            if (k == 4) {
+                QVERIFY2(std::abs(r.summary.maxSpeed / 95.28 - 1.0) < 0.02, qPrintable(QString::number(r.summary.maxSpeed)));
+                QVERIFY2(std::abs(r.summary.apogeeTime / 7.26 - 1.0) < 0.02, qPrintable(QString::number(r.summary.apogeeTime)));
+            }
             apogees.push_back(r.summary.apogee);
         }
         // more impulse, higher; a longer delay does not cut the climb short
         QVERIFY(apogees[0] < apogees[1] && apogees[1] < apogees[2] && apogees[2] < apogees[3]);
         QVERIFY(apogees[3] <= apogees[4] + 1e-6);
+
+        // What the gap of +7.4 % was: the original core's momentum form
+        // (dP/dt = F) lets the burnt propellant push the rocket with
+        // |dm/dt| v, 8 m/s more at the C6's burnout.
+        OrkCase c = loadOrkCase(orkPath("A_simple_model_rocket.ork"), 4, &mDb);
+        c.simulation.settings.massFlow = simcore::MassFlowForm::Momentum;
+        const simcore::FlightResult m = simcore::simulateFlight(c.simulation);
+        QCOMPARE(m.status, simcore::FlightStatus::Ok);
+        qInfo("C6-5 in the momentum form: apogee %.2f m, max speed %.2f m/s", m.summary.apogee, m.summary.maxSpeed);
+        QVERIFY(m.summary.apogee > 1.05 * orApogee[3]);
+        QVERIFY(m.summary.maxSpeed > 100.0); // against 96.7 m/s in the velocity form
     }
 
 

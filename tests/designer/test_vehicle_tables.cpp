@@ -64,6 +64,13 @@ private slots:
         QVERIFY(std::fabs(t.cp.eval(0.3) - computeAero(d.rocket, c).cp) < 1e-12);
         QVERIFY(!t.cdMachPowerOn.empty());
         QVERIFY(t.cdMachPowerOn.eval(0.3) < t.cdMach.eval(0.3));   // jet fills part of the base
+        // Without the power-on base drag (OpenRocket's model) there is no
+        // power-on table and the power-off drag is unchanged.
+        VehicleTableOptions noJet;
+        noJet.powerOnBaseDrag = false;
+        const simcore::BodyTables tNoJet = buildVehicle(d.rocket, noJet).stages[0].stack;
+        QVERIFY(tNoJet.cdMachPowerOn.empty());
+        QCOMPARE(tNoJet.cdMach.eval(0.3), t.cdMach.eval(0.3));
         QVERIFY(t.cdMach.eval(1.1) > t.cdMach.eval(0.5));          // transonic rise
         QVERIFY(std::fabs(t.refDiameter - 0.11) < 1e-12);
         QVERIFY(std::fabs(t.refArea - M_PI * 0.055 * 0.055) < 1e-12);

@@ -21,6 +21,11 @@ struct VehicleTableOptions {
                               1.05, 1.1, 1.2, 1.3, 1.5, 1.75, 2.0, 2.5, 3.0};
     /// At least this many time points through each burn (curve points are kept).
     int minBurnPoints = 60;
+    /// While a motor burns, the part of the base its nozzle exit covers has
+    /// no base drag (the exhaust fills the wake there): the power-on table
+    /// `cdMachPowerOn`. false: the base drag is the same with the motor
+    /// burning (OpenRocket's model), no power-on table.
+    bool powerOnBaseDrag = true;
 };
 
 /// The tables of one body: the stages [0, bottomStage] of the design flying
