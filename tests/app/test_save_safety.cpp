@@ -47,6 +47,15 @@ QByteArray readBytes(const QString& path)
 
 QString example() { return QStringLiteral(ROCKETSIM_RESOURCES_DIR "/examples/example.rsim"); }
 
+/// A writable copy of the example design at `target`; its bytes.
+QByteArray placeExample(const QString& target)
+{
+    if (!QFile::copy(example(), target))
+        return QByteArray();
+    QFile::setPermissions(target, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    return readBytes(target);
+}
+
 // The child: edit, autosave, then die during the save of `target`.
 int crashChild(const QString& target)
 {
@@ -92,9 +101,7 @@ private slots:
     {
         QTemporaryDir dir;
         const QString target = dir.filePath("design.rsim");
-        QVERIFY(QFile::copy(example(), target));
-        QFile::setPermissions(target, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
-        const QByteArray before = readBytes(target);
+        const QByteArray before = placeExample(target);
         QVERIFY(!before.isEmpty());
         const double declBefore = designer::loadDesign(target.toStdString()).site.declinationDeg;
         QVERIFY(declBefore != kEditedDeclination);
@@ -141,9 +148,8 @@ private slots:
         // full disk fails them with ENOSPC, for root too.
         QTemporaryDir dir;
         const QString target = dir.filePath("design.rsim");
-        QVERIFY(QFile::copy(example(), target));
-        QFile::setPermissions(target, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
-        const QByteArray before = readBytes(target);
+        const QByteArray before = placeExample(target);
+        QVERIFY(!before.isEmpty());
         MainWindow w;
         w.setProperty("noDialogs", true);
         QString error;
