@@ -775,6 +775,10 @@ std::string designToXml(const Design& d)
     w.attr("thrustToWeightCap", d.settings.thrustToWeightCap);
     w.attr("recordSteps", d.settings.recordSteps);
     w.attr("outputInterval", d.settings.outputInterval);
+    // Only the non-default form is written: a file without the attribute
+    // flies m dv/dt = F (so the bundled and older files stay canonical).
+    if (d.settings.massFlow != designFlightSettings().massFlow)
+        w.attr("massFlow", massFlowFormName(d.settings.massFlow));
     w.close();
 
     if (d.hasUncertainty) {
@@ -908,6 +912,12 @@ Design parseDesign(const std::string& text, const std::string& fileName)
         d.settings.thrustToWeightCap = r.number(fs, "thrustToWeightCap", Check::Pos, false, d.settings.thrustToWeightCap);
         d.settings.recordSteps = r.boolean(fs, "recordSteps", false, true);
         d.settings.outputInterval = r.number(fs, "outputInterval", Check::NonNeg, false, 0);
+        // Absent (files written before the attribute existed): velocity,
+        // the design default; such files are flown with m dv/dt = F now.
+        const std::string mf = r.str(fs, "massFlow", false, massFlowFormName(simcore::MassFlowForm::Velocity));
+        const auto form = massFlowFormFromName(mf);
+        if (!form) r.fail(fs, "attribute 'massFlow': unknown value '" + mf + "' (expected velocity or momentum)");
+        d.settings.massFlow = *form;
     }
     if (auto* ue = r.child(root, "Uncertainty", false)) {
         d.hasUncertainty = true;
@@ -974,6 +984,25 @@ void saveDesign(const Design& d, const std::string& path)
     simcore::writeFileAtomic(path, designToXml(d));
 }
 
+const char* massFlowFormName(simcore::MassFlowForm form)
+{
+    return form == simcore::MassFlowForm::Momentum ? "momentum" : "velocity";
+}
+
+std::optional<simcore::MassFlowForm> massFlowFormFromName(const std::string& name)
+{
+    if (name == "velocity") return simcore::MassFlowForm::Velocity;
+    if (name == "momentum") return simcore::MassFlowForm::Momentum;
+    return std::nullopt;
+}
+
+simcore::FlightSettings designFlightSettings()
+{
+    simcore::FlightSettings s;
+    s.massFlow = simcore::MassFlowForm::Velocity;
+    return s;
+}
+
 int Design::findScenario(const std::string& name) const
 {
     for (std::size_t i = 0; i < scenarios.size(); ++i)
@@ -1037,6 +1066,12 @@ simcore::SimulationInput toSimulationInput(const Design& d, bool monteCarlo, lon
     }
     in.iterations = iterations;
     in.shortData = true;
+    // The format has no such setting and its reader gives dP/dt = F, so the
+    // export read back flies a higher burn than the design (+7 % apogee on
+    // an Estes C6); say so rather than change its meaning silently.
+    if (warnings && in.sc.settings.massFlow == simcore::MassFlowForm::Velocity)
+        warnings->push_back("the original's SimulationInput.xml has no mass-flow setting: read back, it flies "
+                            "dP/dt = F (the original's form), the design m dv/dt = F");
     return in;
 }
 

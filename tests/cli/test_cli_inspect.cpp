@@ -116,10 +116,12 @@ private slots:
 
     void inspectedDesignFlies()
     {
-        // What inspect describes is what 'run' flies: the example design
-        // reaches about the original sample's apogee (2613 m with the
-        // original's own drag table; 2444 m with this project's drag
-        // build-up), lands under its 3 m canopy, and the scenario
+        // What inspect describes is what 'run' flies: the example design,
+        // the original sample's size on a K570, reaches 2272.81 m with
+        // this project's drag build-up and m dv/dt = F (measured 08:33 UTC;
+        // 2444.38 m in the original's momentum form, which designs flew
+        // before; the sample itself 2613 m with the original's own drag
+        // table), lands under its 3 m canopy, and the scenario
         // "Parachute failure" (--simulation 1) falls much faster.
         QTemporaryDir dir;
         const QString json = dir.filePath("run.json");
@@ -128,7 +130,7 @@ private slots:
         QFile f(json);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject n = QJsonDocument::fromJson(f.readAll()).object()["nominal"].toObject();
-        QVERIFY2(n["apogee_m"].toDouble() > 2200 && n["apogee_m"].toDouble() < 2700, qPrintable(QString::number(n["apogee_m"].toDouble())));
+        QVERIFY2(std::abs(n["apogee_m"].toDouble() - 2272.811) < 0.1, qPrintable(QString::number(n["apogee_m"].toDouble(), 'f', 3)));
         QVERIFY(n["landing_speed_mps"].toDouble() < 8.0);
         const QString json2 = dir.filePath("fail.json");
         const Run r2 = runCli({"run", example("example.rsim"), "--runs", "1", "--simulation", "1", "--summary", json2, "--quiet"});

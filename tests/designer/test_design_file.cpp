@@ -8,6 +8,7 @@
 
 #include "designer/design_file.h"
 #include "designer/geometry.h"
+#include "simcore/flight.h"
 #include "simcore/input_error.h"
 
 using namespace designer;
@@ -173,6 +174,8 @@ private slots:
         QTest::newRow("wrong version") << "version=\"1\"" << "version=\"7\"" << "unsupported design file version 7";
         QTest::newRow("malformed") << "</RocketSimDesign>" << "" << "malformed XML";
         QTest::newRow("negative mass") << "loadedMass=\"0.0243\"" << "loadedMass=\"-1\"" << "must be positive";
+        QTest::newRow("bad mass flow") << "outputInterval=\"0\"" << "outputInterval=\"0\" massFlow=\"Velocity\""
+                                       << "FlightSettings>: attribute 'massFlow': unknown value 'Velocity' (expected velocity or momentum)";
     }
     void badInputNamesFileLineElement()
     {
@@ -242,8 +245,8 @@ private slots:
     void exportAsOriginalSimulationInput()
     {
         const Design d = loadDesign(example("example.rsim"));
-        std::vector<std::string> warnings;
-        const simcore::SimulationInput si = toSimulationInput(d, true, 50, -1, &warnings);
+        std::vector<std::string> warnings, designWarnings;
+        const simcore::SimulationInput si = toSimulationInput(d, true, 50, -1, &designWarnings);
         QVERIFY(si.function == simcore::CrsFunction::OneStageMonte);
         QCOMPARE(si.iterations, 50L);
         const std::string xml = simcore::formatSimulationInput(si, &warnings);
@@ -256,6 +259,66 @@ private slots:
         QCOMPARE(b.parachutes.size(), std::size_t(1));
         QVERIFY(std::fabs(b.parachutes[0].cdA - a.parachutes[0].cdA) < 1e-12);
         QVERIFY(!warnings.empty());   // Mach-dependent CN/CP and drag are approximated, and said so
+        // The format cannot say m dv/dt = F: its reader gives dP/dt = F, and
+        // the export says that it changes the burn.
+        QVERIFY(back.sc.settings.massFlow == simcore::MassFlowForm::Momentum);
+        QCOMPARE(designWarnings.size(), std::size_t(1));
+        QVERIFY2(designWarnings[0].find("no mass-flow setting") != std::string::npos, designWarnings[0].c_str());
+    }
+
+    void massFlowDefaultsToVelocityAndRoundTrips()
+    {
+        // A design flies m dv/dt = F: in code, from a file written before
+        // the attribute existed (all the bundled ones), and in its case.
+        QVERIFY(Design{}.settings.massFlow == simcore::MassFlowForm::Velocity);
+        const std::string path = example("small_model_rocket.rsim");
+        QVERIFY(readAll(path).find("massFlow") == std::string::npos);
+        Design d = loadDesign(path);
+        QVERIFY(d.settings.massFlow == simcore::MassFlowForm::Velocity);
+        QVERIFY(d.simulationCase().settings.massFlow == simcore::MassFlowForm::Velocity);
+        QVERIFY(d.simulationCase(0).settings.massFlow == simcore::MassFlowForm::Velocity);
+        // The default is not written (the bundled files stay canonical) ...
+        QVERIFY(designToXml(d).find("massFlow") == std::string::npos);
+        // ... the momentum form is, and survives load -> save -> load.
+        d.settings.massFlow = simcore::MassFlowForm::Momentum;
+        QTemporaryDir dir;
+        const std::string p1 = dir.filePath("one.rsim").toStdString();
+        const std::string p2 = dir.filePath("two.rsim").toStdString();
+        saveDesign(d, p1);
+        QVERIFY2(readAll(p1).find("outputInterval=\"0\" massFlow=\"momentum\"/>") != std::string::npos, readAll(p1).c_str());
+        const Design b = loadDesign(p1);
+        QVERIFY(b.settings.massFlow == simcore::MassFlowForm::Momentum);
+        QVERIFY(b.simulationCase().settings.massFlow == simcore::MassFlowForm::Momentum);
+        saveDesign(b, p2);
+        QCOMPARE(readAll(p2), readAll(p1));
+        QVERIFY(sameDesign(d, b));
+        // an explicit "velocity" reads as the default
+        const Design v = parseDesign(mutated("outputInterval=\"0\"", "outputInterval=\"0\" massFlow=\"velocity\""), "v.rsim");
+        QVERIFY(v.settings.massFlow == simcore::MassFlowForm::Velocity);
+        QVERIFY(massFlowFormFromName("momentum") == simcore::MassFlowForm::Momentum);
+        QVERIFY(!massFlowFormFromName("Momentum"));
+    }
+
+    void exampleFliesTheVelocityForm()
+    {
+        // The bundled example (a Cesaroni K570, 1.03 kg of propellant)
+        // flown both ways: the momentum form's |dm/dt| v pushes it higher.
+        // Measured (release build, 08:33 UTC): 2272.81 m in the velocity
+        // form, 2444.38 m in the momentum form (what the design flew until
+        // designs took the velocity form: +7.5 %); max speed 257.7 against
+        // 276.7 m/s.
+        const Design d = loadDesign(example("example.rsim"));
+        simcore::SimulationCase sc = d.simulationCase();
+        QVERIFY(sc.settings.massFlow == simcore::MassFlowForm::Velocity);
+        const simcore::FlightResult v = simcore::simulateFlight(sc);
+        sc.settings.massFlow = simcore::MassFlowForm::Momentum;
+        const simcore::FlightResult m = simcore::simulateFlight(sc);
+        QCOMPARE(v.status, simcore::FlightStatus::Ok);
+        QCOMPARE(m.status, simcore::FlightStatus::Ok);
+        qInfo("example.rsim: apogee %.2f m (velocity form), %.2f m (momentum form); max speed %.2f / %.2f m/s",
+              v.summary.apogee, m.summary.apogee, v.summary.maxSpeed, m.summary.maxSpeed);
+        QVERIFY2(std::abs(v.summary.apogee - 2272.811) < 0.1, qPrintable(QString::number(v.summary.apogee, 'f', 3)));
+        QVERIFY2(std::abs(m.summary.apogee - 2444.379) < 0.1, qPrintable(QString::number(m.summary.apogee, 'f', 3)));
     }
 
     void simulationCaseFromDesign()

@@ -7,6 +7,7 @@
 //
 // Saving is atomic and lossless: load -> save -> load gives the same model
 // and the same bytes (numbers are written in their shortest exact form).
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,12 +43,29 @@ struct Scenario {
     bool operator==(const Scenario&) const;
 };
 
+/// "velocity" (m dv/dt = F) or "momentum" (dP/dt = F): the names of
+/// simcore::MassFlowForm in the design file and on the command line.
+const char* massFlowFormName(simcore::MassFlowForm form);
+/// The form named `name` (exactly as massFlowFormName writes it); nullopt
+/// for anything else.
+std::optional<simcore::MassFlowForm> massFlowFormFromName(const std::string& name);
+
+/// The flight settings of a design: the flight core's defaults, except that
+/// the burn is flown with m dv/dt = F (MassFlowForm::Velocity). A design's
+/// motors are measured static thrust curves, whose thrust is the whole
+/// reaction of the exhaust; the core's default dP/dt = F (the original's)
+/// would add a forward force |dm/dt| v during the burn (+7 % apogee on an
+/// Estes C6). Only the original's SimulationInput.xml keeps dP/dt = F.
+simcore::FlightSettings designFlightSettings();
+
 struct Design {
     Rocket rocket;
     simcore::LaunchSite site;
     simcore::AtmosphereSpec atmosphere;
     simcore::WindProfile wind;
-    simcore::FlightSettings settings;
+    /// massFlow: Velocity unless the file says otherwise (files without the
+    /// attribute, older than it, fly Velocity too).
+    simcore::FlightSettings settings = designFlightSettings();
     /// Uncertainty (the stochastic wind matrices are not stored in the file:
     /// they come from `windModel`).
     bool hasUncertainty = false;
