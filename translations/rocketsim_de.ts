@@ -402,6 +402,33 @@
         <translation>%1 kann nicht geladen werden:
 %2</translation>
     </message>
+    <message>
+        <source>m dv/dt = F (rocket equation)</source>
+        <translation>m dv/dt = F (Raketengleichung)</translation>
+    </message>
+    <message>
+        <source>dP/dt = F (original system)</source>
+        <translation>dP/dt = F (Originalsystem)</translation>
+    </message>
+    <message>
+        <source>How the falling mass enters the motion while the motor burns: m dv/dt = F for measured static thrust curves, as OpenRocket; dP/dt = F adds a forward force |dm/dt| v, as the original system did. Tables imported from the original system always fly dP/dt = F.</source>
+        <translation>Wie die abnehmende Masse während des Brennens in die Bewegung eingeht: m dv/dt = F für gemessene statische Schubkurven, wie OpenRocket; dP/dt = F fügt eine Vorwärtskraft |dm/dt| v hinzu, wie das Originalsystem. Aus dem Originalsystem importierte Tabellen fliegen immer mit dP/dt = F.</translation>
+    </message>
+    <message>
+        <source>Change mass flow</source>
+        <translation>Massenstrom ändern</translation>
+    </message>
+    <message>
+        <source>Mass flow:</source>
+        <translation>Massenstrom:</translation>
+    </message>
+</context>
+<context>
+    <name>app::ProjectIO</name>
+    <message>
+        <source>The original's SimulationInput.xml has no mass-flow setting: read back, it flies dP/dt = F (the original's form), the design m dv/dt = F.</source>
+        <translation>Die SimulationInput.xml des Originals hat keine Massenstrom-Einstellung: wieder eingelesen fliegt sie mit dP/dt = F (der Form des Originals), der Entwurf mit m dv/dt = F.</translation>
+    </message>
 </context>
 <context>
     <name>app::MainWindow</name>

@@ -402,6 +402,33 @@
         <translation>Impossible de charger %1 :
 %2</translation>
     </message>
+    <message>
+        <source>m dv/dt = F (rocket equation)</source>
+        <translation>m dv/dt = F (équation de la fusée)</translation>
+    </message>
+    <message>
+        <source>dP/dt = F (original system)</source>
+        <translation>dP/dt = F (système original)</translation>
+    </message>
+    <message>
+        <source>How the falling mass enters the motion while the motor burns: m dv/dt = F for measured static thrust curves, as OpenRocket; dP/dt = F adds a forward force |dm/dt| v, as the original system did. Tables imported from the original system always fly dP/dt = F.</source>
+        <translation>Comment la masse qui diminue entre dans le mouvement pendant la combustion : m dv/dt = F pour des courbes de poussée statiques mesurées, comme OpenRocket ; dP/dt = F ajoute une force vers l'avant |dm/dt| v, comme le faisait le système original. Les tables importées du système original volent toujours avec dP/dt = F.</translation>
+    </message>
+    <message>
+        <source>Change mass flow</source>
+        <translation>Modifier le débit massique</translation>
+    </message>
+    <message>
+        <source>Mass flow:</source>
+        <translation>Débit massique :</translation>
+    </message>
+</context>
+<context>
+    <name>app::ProjectIO</name>
+    <message>
+        <source>The original's SimulationInput.xml has no mass-flow setting: read back, it flies dP/dt = F (the original's form), the design m dv/dt = F.</source>
+        <translation>Le SimulationInput.xml de l'original n'a pas de réglage de débit massique : relu, il vole avec dP/dt = F (la forme de l'original), la conception avec m dv/dt = F.</translation>
+    </message>
 </context>
 <context>
     <name>app::MainWindow</name>

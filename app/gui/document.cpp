@@ -165,6 +165,11 @@ simcore::SimulationCase Document::simulationCase(int scenario) const
     sc.atmosphere = mAtmosphere;
     sc.wind = mWind;
     sc.settings.maxTime = mSite.maxTime;
+    // The original system's tables mean what its core made of them, dP/dt = F
+    // (the regression against its sample holds in that form); a component
+    // design's motors are static thrust curves, flown with m dv/dt = F
+    // unless the design file chose the momentum form.
+    sc.settings.massFlow = mRocket.useImportedTables ? simcore::MassFlowForm::Momentum : mSite.massFlow;
     if (scenario >= 0 && scenario < mScenarios.size()) {
         const Scenario& s = mScenarios[scenario];
         if (s.overrideWind)

@@ -96,8 +96,29 @@ LaunchTab::LaunchTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
         mDoc->setAtmosphere(a, tr("Change atmosphere model"));
     });
     mMaxTime = addSpin("maxTime", 10, 100000, 0, tr(" s"), tr("Longest flight time simulated, seconds"), KMaxTime, 100);
+    // The burn's translational equation (simcore::MassFlowForm), saved in
+    // the design file: a component design's motors are measured static
+    // thrust curves, so m dv/dt = F by default. Imported tables of the
+    // original system always fly its dP/dt = F (Document::simulationCase),
+    // so the choice is disabled for them.
+    mMassFlow = new QComboBox;
+    mMassFlow->setObjectName("massFlow");
+    mMassFlow->addItem(tr("m dv/dt = F (rocket equation)"), int(simcore::MassFlowForm::Velocity));
+    mMassFlow->addItem(tr("dP/dt = F (original system)"), int(simcore::MassFlowForm::Momentum));
+    mMassFlow->setToolTip(tr("How the falling mass enters the motion while the motor burns: m dv/dt = F for measured "
+                             "static thrust curves, as OpenRocket; dP/dt = F adds a forward force |dm/dt| v, as the "
+                             "original system did. Tables imported from the original system always fly dP/dt = F."));
+    connect(mMassFlow, &QComboBox::activated, this, [this](int i) {
+        SiteSettings s = mDoc->site();
+        const auto form = static_cast<simcore::MassFlowForm>(mMassFlow->itemData(i).toInt());
+        if (form == s.massFlow)
+            return;
+        s.massFlow = form;
+        mDoc->setSite(s, tr("Change mass flow"));
+    });
     atmForm->addRow(tr("Atmosphere:"), mAtmosphere);
     atmForm->addRow(tr("Maximum time:"), mMaxTime);
+    atmForm->addRow(tr("Mass flow:"), mMassFlow);
     left->addWidget(atmBox);
     left->addStretch(1);
 
@@ -166,6 +187,7 @@ LaunchTab::LaunchTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
     layout->addWidget(windBox, 1);
 
     connect(doc, &Document::siteChanged, this, &LaunchTab::refreshSite);
+    connect(doc, &Document::rocketChanged, this, &LaunchTab::refreshSite); // imported tables or components
     connect(doc, &Document::atmosphereChanged, this, &LaunchTab::refreshAtmosphere);
     connect(doc, &Document::windChanged, this, &LaunchTab::refreshChart);
     refreshSite();
@@ -223,6 +245,11 @@ void LaunchTab::refreshSite()
     set(mDeclination, s.site.declinationDeg);
     set(mAzimuth, s.site.azimuthDeg);
     set(mMaxTime, s.maxTime);
+    const QSignalBlocker block(mMassFlow);
+    const bool imported = mDoc->rocket().useImportedTables;
+    const auto shown = imported ? simcore::MassFlowForm::Momentum : s.massFlow;
+    mMassFlow->setCurrentIndex(mMassFlow->findData(int(shown)));
+    mMassFlow->setEnabled(!imported);
 }
 
 void LaunchTab::refreshAtmosphere()

@@ -45,6 +45,7 @@ private:
     QDoubleSpinBox *mAltitude, *mEast, *mNorth, *mLatitude, *mLongitude, *mRail, *mDeclination, *mAzimuth,
         *mMaxTime;
     QComboBox* mAtmosphere;
+    QComboBox* mMassFlow;   ///< SiteSettings::massFlow
     QTableView* mWindTable;
     WindTableModel* mWindModel;
     QChartView* mChartView;

@@ -16,6 +16,11 @@ struct SiteSettings {
     double latitudeDeg = 52.2053;   ///< WGS84 latitude of the rail, degrees north
     double longitudeDeg = 0.1218;   ///< WGS84 longitude, degrees east
     double maxTime = 2000.0;        ///< s, flight abandoned after this
+    /// The burn's translational equation of a component design (the design
+    /// file's FlightSettings massFlow): m dv/dt = F unless the file says
+    /// momentum. Tables imported from a SimulationInput.xml always fly the
+    /// original's dP/dt = F (Document::simulationCase).
+    simcore::MassFlowForm massFlow = simcore::MassFlowForm::Velocity;
 };
 
 /// Every stochastic input of the Monte Carlo ensemble (simcore's spec:

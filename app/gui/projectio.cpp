@@ -1,5 +1,6 @@
 #include "projectio.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 #include <stdexcept>
 
@@ -132,6 +133,7 @@ ProjectData loadDesign(const QString& path)
     p.rocket.rocket = d.rocket;
     p.site.site = d.site;
     p.site.maxTime = d.settings.maxTime;
+    p.site.massFlow = d.settings.massFlow;
     p.atmosphere = d.atmosphere;
     p.wind = d.wind;
     if (d.hasUncertainty)
@@ -182,6 +184,7 @@ void saveDesign(const Document& doc, const QString& path)
     d.atmosphere = doc.atmosphere();
     d.wind = doc.wind();
     d.settings.maxTime = doc.site().maxTime;
+    d.settings.massFlow = doc.site().massFlow;
     d.hasUncertainty = true;
     d.uncertainty = doc.uncertainty().spec;
     d.windModel = doc.uncertainty().spec.wind.enabled ? designer::WindModelSource::Paper : designer::WindModelSource::None;
@@ -219,6 +222,12 @@ QStringList exportSimulationInput(const Document& doc, const QString& path, bool
     QStringList out;
     for (const auto& w : simcore::writeSimulationInput(path.toStdString(), in))
         out << QString::fromStdString(w);
+    // The format has no mass-flow setting and its reader gives dP/dt = F:
+    // read back, the export flies a higher burn than the design.
+    if (in.sc.settings.massFlow == simcore::MassFlowForm::Velocity)
+        out << QCoreApplication::translate("app::ProjectIO",
+                                           "The original's SimulationInput.xml has no mass-flow setting: read back, it "
+                                           "flies dP/dt = F (the original's form), the design m dv/dt = F.");
     return out;
 }
 

@@ -6,6 +6,7 @@
 #include <QtTest>
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QSpinBox>
@@ -17,6 +18,7 @@
 #include "guiapp.h"
 #include "launchtab.h"
 #include "mainwindow.h"
+#include "projectio.h"
 #include "scenariostab.h"
 #include "uncertaintytab.h"
 
@@ -180,6 +182,59 @@ private slots:
         bad.close();
         QVERIFY(!w.openFile(bad.fileName(), &error));
         QVERIFY2(error.contains("bad.rsim"), qPrintable(error));
+    }
+
+    void massFlowFollowsTheInput()
+    {
+        // The desktop program flies what rocketsim-cli flies: a design (and
+        // an OpenRocket import) m dv/dt = F, the original's tables dP/dt = F.
+        MainWindow w;
+        w.setProperty("noDialogs", true);
+        QString error;
+        auto* combo = w.launchTab()->findChild<QComboBox*>("massFlow");
+        QVERIFY(combo);
+        QVERIFY2(w.openFile(example(), &error), qPrintable(error));
+        QVERIFY(w.document()->simulationCase().settings.massFlow == simcore::MassFlowForm::Velocity);
+        QVERIFY(w.document()->simulationCase(0).settings.massFlow == simcore::MassFlowForm::Velocity);
+        QVERIFY(combo->isEnabled());
+        QCOMPARE(combo->currentData().toInt(), int(simcore::MassFlowForm::Velocity));
+        {
+            // The original's format cannot carry it, and the export says so.
+            QTemporaryDir out;
+            const QStringList warnings = exportSimulationInput(*w.document(), out.filePath("SimulationInput.xml"), false);
+            QVERIFY2(warnings.filter("no mass-flow setting").size() == 1, qPrintable(warnings.join('\n')));
+        }
+
+        // Chosen in the launch tab: undoable, saved, read back.
+        const int momentum = combo->findData(int(simcore::MassFlowForm::Momentum));
+        QVERIFY(momentum >= 0);
+        combo->setCurrentIndex(momentum);
+        emit combo->activated(momentum);
+        QVERIFY(w.document()->site().massFlow == simcore::MassFlowForm::Momentum);
+        QVERIFY(w.document()->simulationCase().settings.massFlow == simcore::MassFlowForm::Momentum);
+        QVERIFY(w.document()->isModified());
+        QTemporaryDir dir;
+        const QString path = dir.filePath("momentum.rsim");
+        QVERIFY2(w.saveTo(path, &error), qPrintable(error));
+        QVERIFY(designer::loadDesign(path.toStdString()).settings.massFlow == simcore::MassFlowForm::Momentum);
+        MainWindow w2;
+        w2.setProperty("noDialogs", true);
+        QVERIFY2(w2.openFile(path, &error), qPrintable(error));
+        QVERIFY(w2.document()->simulationCase().settings.massFlow == simcore::MassFlowForm::Momentum);
+        QCOMPARE(w2.launchTab()->findChild<QComboBox*>("massFlow")->currentData().toInt(), int(simcore::MassFlowForm::Momentum));
+        w.document()->undoStack()->undo();
+        QVERIFY(w.document()->site().massFlow == simcore::MassFlowForm::Velocity);
+        QCOMPARE(combo->currentData().toInt(), int(simcore::MassFlowForm::Velocity));
+
+        // The original's SimulationInput.xml: its own form, not to be chosen.
+        QVERIFY2(w.openFile(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml", &error), qPrintable(error));
+        QVERIFY(w.document()->simulationCase().settings.massFlow == simcore::MassFlowForm::Momentum);
+        QVERIFY(!combo->isEnabled());
+        QCOMPARE(combo->currentData().toInt(), int(simcore::MassFlowForm::Momentum));
+        // An OpenRocket import is a design: the rocket equation, as loadOrkCase.
+        QVERIFY2(w.openFile(ROCKETSIM_TEST_DATA_DIR "/openrocket/A_simple_model_rocket.ork", &error), qPrintable(error));
+        QVERIFY(w.document()->simulationCase().settings.massFlow == simcore::MassFlowForm::Velocity);
+        QVERIFY(combo->isEnabled());
     }
 
     void kmlOfLandings()
