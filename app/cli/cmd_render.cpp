@@ -41,6 +41,8 @@ const char* kUsage =
     "                       original's or ours), or a simulation input\n"
     "                       (SimulationInput.xml, .rsim, .ork), which\n"
     "                       is flown first: --ensemble N runs (default 100), --seed S\n"
+    "                       --mass-flow velocity|momentum (default: momentum for a\n"
+    "                       SimulationInput.xml, velocity for .rsim and .ork; see 'run')\n"
     "  --png OUT.png        the image to write (required)\n"
     "  --size WxH           image size in pixels (default 1280x960)\n"
     "  --view iso|side|top  camera preset (default iso)\n"
@@ -124,7 +126,7 @@ int cmdRender(const Args& argv)
     const ParsedArgs a = parseArgs(argv,
                                    {"png", "size", "view", "compare", "block", "sigma", "runs", "color", "slice", "label",
                                     "label-compare", "title", "keep-out", "benchmark", "replicate", "scale", "ensemble",
-                                    "seed"},
+                                    "seed", "mass-flow"},
                                    {"help", "no-volume", "no-legend", "no-tracks", "volumes"});
     if (a.has("help")) {
         std::fputs(kUsage, stdout);
@@ -152,6 +154,7 @@ int cmdRender(const Args& argv)
     else if (c == "altitude") colour = viz::ColorMode::Altitude;
     else if (c == "run") colour = viz::ColorMode::Run;
     else if (c != "phase") throw UsageError("--color: expected phase, time, altitude or run, got '" + c + "'");
+    (void)massFlowOption(a); // checked before any input is read
 
     auto isCsv = [](const std::string& p) {
         return p.size() > 4 && (p.compare(p.size() - 4, 4, ".csv") == 0 || p.compare(p.size() - 4, 4, ".CSV") == 0);
@@ -172,7 +175,8 @@ int cmdRender(const Args& argv)
     } else {
         // A simulation input: fly an ensemble with the Monte Carlo engine
         // (its own uncertainty file, else the paper's defaults).
-        const LoadedInput in = loadInput(input, 0);
+        LoadedInput in = loadInput(input, 0);
+        applyMassFlowOption(a, in);
         const long n = a.getInt("ensemble", 100);
         if (n < 1 || n > 100000) throw UsageError("--ensemble: expected 1..100000 runs");
         const simcore::UncertaintySpec u = ensembleUncertainty(in, a, nullptr);

@@ -23,7 +23,8 @@ namespace {
 
 const char* kRunUsage =
     "Usage: rocketsim-cli run INPUT [options]\n"
-    "  INPUT                 SimulationInput.xml (the original system's input file)\n"
+    "  INPUT                 SimulationInput.xml (the original system's input file), a design\n"
+    "                        file (.rsim) or an OpenRocket file (.ork)\n"
     "  --runs N              1 = the nominal flight alone; N > 1 = Monte Carlo ensemble of N runs\n"
     "                        (run 0 is the nominal). Default: the input's Function and\n"
     "                        NumberOfIterations\n"
@@ -35,6 +36,9 @@ const char* kRunUsage =
     "  --uncertainty F       uncertainty XML for the ensemble (default: the original's defaults)\n"
     "  --wind F              replace the input's wind profile (WindProfile XML or wind CSV)\n"
     "  --simulation K        stored simulation of an OpenRocket input (1-based)\n"
+    "  --mass-flow velocity|momentum   the burn's equation: velocity = m dv/dt = F (default for\n"
+    "                        .rsim and .ork), momentum = dP/dt = F (default for SimulationInput.xml,\n"
+    "                        the original core's; adds |dm/dt| v of thrust during the burn)\n"
     "  --long                long-form output XML (velocities, attitude, forces per sample)\n"
     "  --quiet               no progress or result lines on stderr\n"
     "  --shard K/M --out-shard F   fly slice K of M of the ensemble into a shard file (see 'merge')\n"
@@ -101,7 +105,7 @@ int inputError(const std::string& what)
 int cmdRun(const Args& args)
 {
     const ParsedArgs a = parseArgs(args,
-                                   {"runs", "seed", "threads", "xml", "csv", "summary", "uncertainty", "wind", "simulation",
+                                   {"runs", "seed", "threads", "xml", "csv", "summary", "uncertainty", "wind", "simulation", "mass-flow",
                                     // the ensemble's distribution over processes (shard_distribution.h)
                                     "shard", "out-shard",
                                     // ground polygons for the landing probabilities (ensembles)
@@ -126,6 +130,7 @@ int cmdRun(const Args& args)
     if (a.has("threads") && a.getInt("threads", 0) < 0)
         throw UsageError("--threads: expected a number >= 0");
     (void)a.getInt("seed", 0); // checked here so that a bad seed is a usage error for every branch
+    (void)massFlowOption(a);   // likewise, before the input is read
 
     // --- input ---
     LoadedInput in;
@@ -139,6 +144,7 @@ int cmdRun(const Args& args)
             simcore::applyWindProfile(in.sc, wind, false);
             in.warnings.push_back("wind profile replaced by " + *w);
         }
+        applyMassFlowOption(a, in);
     } catch (const simcore::InputError& e) {
         return inputError(e.what());
     } catch (const std::runtime_error& e) {
@@ -172,6 +178,7 @@ int cmdRun(const Args& args)
     summary["input"] = in.path;
     summary["kind"] = in.kind;
     summary["function"] = in.function;
+    summary["mass_flow"] = massFlowName(in.sc.settings.massFlow);
     summary["runs"] = 1;
     summary["status"] = r.status == simcore::FlightStatus::Ok ? "ok" : "failed";
     simcore::Json site = simcore::Json::object();

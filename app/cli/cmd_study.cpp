@@ -97,17 +97,20 @@ int cmdStudy(const Args& argv)
 {
     const ParsedArgs args = parseArgs(argv,
                                       {"runs", "seed", "threads", "input", "resources", "wind-standard", "wind-strong",
-                                       "uncertainty", "sigma", "blocks", "points"},
+                                       "uncertainty", "sigma", "blocks", "points", "mass-flow"},
                                       {"help", "quiet", "independent-seeds"});
     if (args.has("help") || args.positional.size() != 1) {
         std::fputs(
             "Usage: rocketsim-cli study DIR [--runs N] [--seed S] [--threads T] [--sigma K] [--blocks 100,50,20]\n"
             "                           [--input SimulationInput.xml] [--uncertainty F] [--resources DIR]\n"
+            "                           [--mass-flow velocity|momentum]\n"
             "  The paper's study (section III): standard conditions (declination 10 deg, azimuth 0, light\n"
             "  northerly wind wpNtherly01, parachute at 750 m), strong southerly wind (wpSrtherly01),\n"
             "  parachute failure (ballistic), thrust sigma 5 %; N runs each (default 500), same seed\n"
             "  (common random numbers) unless --independent-seeds. Default uncertainty: the original's\n"
             "  Uncertainty-no-declination-thrust.xml, as the paper's scenarios used.\n"
+            "  --input may be a design (.rsim) or OpenRocket file (.ork): flown with m dv/dt = F, a\n"
+            "  SimulationInput.xml with the original's dP/dt = F; --mass-flow overrides either.\n"
             "  Writes DIR/standard.csv, wind.csv, parachute_failure.csv, thrust.csv and DIR/comparison.json.\n",
             args.has("help") ? stdout : stderr);
         return args.has("help") ? 0 : 2;
@@ -128,6 +131,7 @@ int cmdStudy(const Args& argv)
     simcore::AlignmentOptions al;
     al.points = static_cast<int>(args.getInt("points", 100));
     const bool quiet = args.has("quiet");
+    (void)massFlowOption(args); // a bad value is a usage error before anything is read
 
     std::vector<Scenario> sc(4);
     try {
@@ -142,7 +146,8 @@ int cmdStudy(const Args& argv)
             windStd = args.get("wind-standard", (res / "study" / "Atmospheres" / "wpNtherly01.xml").string());
             windStrong = args.get("wind-strong", (res / "study" / "Atmospheres" / "wpSrtherly01.xml").string());
         }
-        const LoadedInput in = loadInput(input, 0);
+        LoadedInput in = loadInput(input, 0);
+        applyMassFlowOption(args, in);
         simcore::SimulationCase base = in.sc;
         // The paper's standard launch: 10 deg from vertical towards the north,
         // the canopy opening at 750 m on the way down instead of at apogee.

@@ -226,6 +226,7 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
     j["seed"] = static_cast<double>(opt.seed);
     j["threads"] = res.threads;
     j["uncertainty"] = source;
+    j["mass_flow"] = massFlowName(in.sc.settings.massFlow);
     j["nominal"] = nominalSummary(nominal);
     const simcore::Json e = simcore::ensembleSummaryJson(res);
     for (const auto& [k, v] : e.toObject())

@@ -37,7 +37,8 @@ LoadedInput loadInput(const std::string& path, int simulation)
 
     if (ext == ".rsim") {
         // Design branch (designer engineer): the design's own site, wind,
-        // atmosphere and settings; `simulation` K > 0 picks scenario K.
+        // atmosphere and settings (the burn in m dv/dt = F unless the file
+        // says momentum); `simulation` K > 0 picks scenario K.
         const designer::Design d = designer::loadDesign(path);
         in.kind = "design";
         int scenario = -1;
@@ -67,6 +68,8 @@ LoadedInput loadInput(const std::string& path, int simulation)
 
     // Everything else must be the original system's SimulationInput.xml
     // (the reader checks the root element and names the file otherwise).
+    // Its tables fly dP/dt = F (the reader's FlightSettings default), what
+    // the original core made of them.
     const simcore::SimulationInput si = simcore::readSimulationInput(path);
     in.kind = "crs";
     in.sc = si.sc;
@@ -77,6 +80,32 @@ LoadedInput loadInput(const std::string& path, int simulation)
     if (simulation > 0)
         in.warnings.push_back("--simulation applies to OpenRocket inputs only; ignored for " + path);
     return in;
+}
+
+std::optional<simcore::MassFlowForm> massFlowOption(const ParsedArgs& args)
+{
+    const auto v = args.get("mass-flow");
+    if (!v)
+        return std::nullopt;
+    const auto form = designer::massFlowFormFromName(*v);
+    if (!form)
+        throw UsageError("--mass-flow: expected velocity or momentum, got '" + *v + "'");
+    return form;
+}
+
+void applyMassFlowOption(const ParsedArgs& args, LoadedInput& in)
+{
+    const auto form = massFlowOption(args);
+    if (!form || *form == in.sc.settings.massFlow)
+        return;
+    in.warnings.push_back(std::string("mass flow: ") + massFlowName(*form) + " (--mass-flow) instead of the input's " +
+                          massFlowName(in.sc.settings.massFlow));
+    in.sc.settings.massFlow = *form;
+}
+
+const char* massFlowName(simcore::MassFlowForm form)
+{
+    return designer::massFlowFormName(form);
 }
 
 } // namespace cli

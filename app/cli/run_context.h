@@ -34,6 +34,21 @@ struct LoadedInput {
 /// std::runtime_error) naming the file, line and element.
 LoadedInput loadInput(const std::string& path, int simulation);
 
+/// --mass-flow velocity|momentum: the burn's translational equation
+/// (simcore::MassFlowForm) flown instead of the input's own (a
+/// SimulationInput.xml: momentum, dP/dt = F as the original core; a design
+/// or OpenRocket file: its setting, velocity unless a design says
+/// otherwise). nullopt without the option; throws UsageError naming the
+/// option for any other value.
+std::optional<simcore::MassFlowForm> massFlowOption(const ParsedArgs& args);
+
+/// Apply --mass-flow (if given) to `in`'s case, with a warning when it
+/// changes the input's form.
+void applyMassFlowOption(const ParsedArgs& args, LoadedInput& in);
+
+/// "velocity" or "momentum": the summary's `mass_flow`.
+const char* massFlowName(simcore::MassFlowForm form);
+
 /// The "nominal" object of the JSON summary (keys in docs/cli.md).
 simcore::Json nominalSummary(const simcore::FlightResult& r);
 

@@ -79,6 +79,71 @@ private slots:
         QVERIFY(r.out.contains("--summary"));
     }
 
+    void massFlowFollowsTheInput_data()
+    {
+        // Each input's own form, and --mass-flow overriding it. Measured
+        // with the release build at 08:33 UTC: the sample 2604.61 m as
+        // before (the original's core: 2613.04 m), 2442.02 m in the velocity
+        // form; example.rsim 2272.81 m (2444.38 m in the momentum form it
+        // flew until designs took the velocity form); the OpenRocket file's
+        // simulation 4 (C6-5) 319.23 m (OpenRocket 316.58 m), 340.00 m.
+        QTest::addColumn<QString>("input");
+        QTest::addColumn<QString>("option");
+        QTest::addColumn<QString>("form");
+        QTest::addColumn<double>("apogee");
+        const QString design = QStringLiteral(ROCKETSIM_RESOURCES_DIR "/examples/example.rsim");
+        const QString ork = QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/openrocket/A_simple_model_rocket.ork");
+        QTest::newRow("SimulationInput.xml") << kSample << "" << "momentum" << 2604.607;
+        QTest::newRow("SimulationInput.xml, velocity") << kSample << "velocity" << "velocity" << 2442.023;
+        QTest::newRow("design") << design << "" << "velocity" << 2272.811;
+        QTest::newRow("design, momentum") << design << "momentum" << "momentum" << 2444.379;
+        QTest::newRow("OpenRocket") << ork << "" << "velocity" << 319.232;
+        QTest::newRow("OpenRocket, momentum") << ork << "momentum" << "momentum" << 340.004;
+    }
+    void massFlowFollowsTheInput()
+    {
+        QFETCH(QString, input);
+        QFETCH(QString, option);
+        QFETCH(QString, form);
+        QFETCH(double, apogee);
+        QTemporaryDir dir;
+        const QString json = dir.filePath("x.json");
+        QStringList args{input, "--runs", "1", "--summary", json, "--quiet"};
+        if (input.endsWith(".ork"))
+            args << "--simulation" << "4";
+        if (!option.isEmpty())
+            args << "--mass-flow" << option;
+        const Result r = runCli(args);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject s = QJsonDocument::fromJson(readAll(json)).object();
+        QCOMPARE(s["mass_flow"].toString(), form);
+        const double got = s["nominal"].toObject()["apogee_m"].toDouble();
+        QVERIFY2(std::abs(got - apogee) < 0.1, qPrintable(QString::number(got, 'f', 3)));
+        // An override that changes the input's form is reported.
+        bool said = false;
+        for (const QJsonValue& w : s["warnings"].toArray())
+            said = said || w.toString().contains("(--mass-flow) instead of the input's");
+        QCOMPARE(said, !option.isEmpty());
+    }
+
+    void massFlowBadValueAndEnsemble()
+    {
+        QTemporaryDir dir;
+        const QString json = dir.filePath("x.json");
+        const Result bad = runCli({kSample, "--runs", "1", "--summary", json, "--mass-flow", "Velocity"});
+        QCOMPARE(bad.exitCode, 2);
+        QVERIFY2(bad.err.contains("--mass-flow: expected velocity or momentum, got 'Velocity'"), bad.err.constData());
+        QVERIFY(!QFile::exists(json));
+        QVERIFY(runCli({"--help"}).out.contains("--mass-flow velocity|momentum"));
+        // An ensemble's summary names the form too, and flies it.
+        const Result e = runCli({kSample, "--runs", "3", "--summary", json, "--quiet", "--mass-flow", "velocity"});
+        QVERIFY2(e.exitCode == 0, e.err.constData());
+        const QJsonObject s = QJsonDocument::fromJson(readAll(json)).object();
+        QCOMPARE(s["mass_flow"].toString(), QString("velocity"));
+        const double nominal = s["nominal"].toObject()["apogee_m"].toDouble();
+        QVERIFY2(std::abs(nominal - 2442.023) < 0.1, qPrintable(QString::number(nominal, 'f', 3)));
+    }
+
     void nominalSampleWithAllOutputs()
     {
         QTemporaryDir dir;

@@ -90,6 +90,12 @@ private slots:
         const Run r = cli({"study", mDir.filePath("y"), "--resources", mDir.filePath("nowhere"), "--runs", "4"});
         QCOMPARE(r.code, 2);
         QVERIFY2(r.err.contains("nowhere") || r.err.contains("SimulationInput"), qPrintable(r.err));
+        // A bad --mass-flow is a usage error before anything is flown or written.
+        const Run m = cli({"study", mDir.filePath("z"), "--runs", "4", "--mass-flow", "impulse"});
+        QCOMPARE(m.code, 2);
+        QVERIFY2(m.err.contains("--mass-flow") && m.err.contains("'impulse'"), qPrintable(m.err));
+        QVERIFY(!QFileInfo::exists(mDir.filePath("z")));
+        QVERIFY(cli({"study", "--help"}).out.contains("--mass-flow velocity|momentum"));
     }
 };
 
