@@ -125,6 +125,17 @@ public:
         if (check == Check::Pos && d <= 0) fail(e, std::string("attribute '") + name + "': must be positive (" + v + ")");
         return d;
     }
+    /// A component / stage id or id counter. Range-checked before the
+    /// conversion: a double beyond the integer type is undefined behaviour
+    /// (found by fuzz_design, twice). Ids are whole numbers below 2^53,
+    /// where doubles still hold every integer.
+    ComponentId id(const tinyxml2::XMLElement* e, const char* name, double def) const
+    {
+        const double v = number(e, name, Check::NonNeg, false, def);
+        if (v >= 9007199254740992.0 || v != std::floor(v))
+            fail(e, std::string("attribute '") + name + "' must be a whole number below 2^53");
+        return static_cast<ComponentId>(v);
+    }
     int integer(const tinyxml2::XMLElement* e, const char* name, int minValue, bool required, int def) const
     {
         const char* v = e->Attribute(name);
@@ -568,13 +579,7 @@ Component readComponent(const Reader& r, const tinyxml2::XMLElement* e)
     ComponentKind kind;
     if (!kindFromName(e->Name(), &kind)) r.fail(e, std::string("unknown component <") + e->Name() + ">");
     Component c = makeComponent(kind);
-    // Range-check before converting: a double beyond the integer type is
-    // undefined behaviour (found by fuzz_design). Ids are whole numbers
-    // below 2^53, where doubles still hold every integer.
-    const double id = r.number(e, "id", Check::NonNeg, false, 0);
-    if (id >= 9007199254740992.0 || id != std::floor(id))
-        r.fail(e, "attribute 'id' must be a whole number below 2^53");
-    c.id = static_cast<ComponentId>(id);
+    c.id = r.id(e, "id", 0);
     c.name = r.str(e, "name", false, kindLabel(kind));
     c.surfaceRoughness = r.number(e, "surfaceRoughness", Check::NonNeg, false, -1.0);
     c.cdOverride = r.number(e, "cdOverride", Check::NonNeg, false, -1.0);
@@ -838,7 +843,7 @@ Design parseDesign(const std::string& text, const std::string& fileName)
     rk.name = r.str(re, "name");
     rk.designer = r.str(re, "designer");
     rk.surfaceRoughness = r.number(re, "surfaceRoughness", Check::NonNeg, false, 60e-6);
-    rk.nextId = static_cast<ComponentId>(r.number(re, "nextId", Check::NonNeg, false, 1));
+    rk.nextId = r.id(re, "nextId", 1);
     if (auto* cm = r.child(re, "Comment", false)) rk.comment = cm->GetText() ? cm->GetText() : "";
     if (auto* dc = r.child(re, "DragCurve", false)) {
         rk.dragOverride.enabled = r.boolean(dc, "enabled", false, true);
@@ -860,7 +865,7 @@ Design parseDesign(const std::string& text, const std::string& fileName)
     }
     for (auto* se = re->FirstChildElement("Stage"); se; se = se->NextSiblingElement("Stage")) {
         Stage s;
-        s.id = static_cast<ComponentId>(r.number(se, "id", Check::NonNeg, false, 0));
+        s.id = r.id(se, "id", 0);
         s.name = r.str(se, "name", false, "Stage");
         ReadIO io{r, se};
         io.choice("separation", s.separationEvent, kSeparations);
