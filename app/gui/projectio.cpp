@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QFileInfo>
+#include <cmath>
 #include <stdexcept>
 
 #include <tinyxml2.h>
@@ -111,14 +112,31 @@ void readGuiExtras(const std::string& path, ProjectData& p)
     if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS || !doc.RootElement())
         return;
     auto* root = doc.RootElement();
+    // The designer's reader has checked everything else; these attributes
+    // are the GUI's own, so they get the same treatment here: a value out
+    // of range is an error naming the file, line and attribute.
+    auto bad = [&](const tinyxml2::XMLElement* e, const char* attr, const std::string& why) {
+        throw std::runtime_error(path + ":" + std::to_string(e->GetLineNum()) + ": element <" + e->Name()
+                                 + ">: attribute '" + attr + "' " + why);
+    };
+    auto angle = [&](const tinyxml2::XMLElement* e, const char* attr, double limit, double* out) {
+        if (!e->Attribute(attr))
+            return;
+        double v = 0.0;
+        if (e->QueryDoubleAttribute(attr, &v) != tinyxml2::XML_SUCCESS || !std::isfinite(v) || std::abs(v) > limit)
+            bad(e, attr, "must be a number from -" + std::to_string(int(limit)) + " to " + std::to_string(int(limit)));
+        *out = v;
+    };
     if (auto* ls = root->FirstChildElement("LaunchSite")) {
-        ls->QueryDoubleAttribute("latitudeDeg", &p.site.latitudeDeg);
-        ls->QueryDoubleAttribute("longitudeDeg", &p.site.longitudeDeg);
+        angle(ls, "latitudeDeg", 90.0, &p.site.latitudeDeg);
+        angle(ls, "longitudeDeg", 180.0, &p.site.longitudeDeg);
     }
     if (auto* e = root->FirstChildElement("GuiEnsemble")) {
         int runs = p.uncertainty.runs;
-        e->QueryIntAttribute("runs", &runs);
-        p.uncertainty.runs = std::max(1, runs);
+        if (e->Attribute("runs")
+            && (e->QueryIntAttribute("runs", &runs) != tinyxml2::XML_SUCCESS || runs < 1 || runs > 1000000))
+            bad(e, "runs", "must be a whole number from 1 to 1000000");
+        p.uncertainty.runs = runs;
         if (const char* seed = e->Attribute("seed"))
             p.uncertainty.seed = QByteArray(seed).toULongLong();
     }

@@ -184,6 +184,44 @@ private slots:
         QVERIFY2(error.contains("bad.rsim"), qPrintable(error));
     }
 
+    void badGuiExtrasNamed_data()
+    {
+        QTest::addColumn<QString>("from");
+        QTest::addColumn<QString>("to");
+        QTest::addColumn<QString>("attribute");
+        QTest::newRow("latitude NaN") << "<LaunchSite " << "<LaunchSite latitudeDeg=\"nan\" " << "latitudeDeg";
+        QTest::newRow("longitude 200") << "<LaunchSite " << "<LaunchSite longitudeDeg=\"200\" " << "longitudeDeg";
+        QTest::newRow("runs 0") << "</RocketSimDesign>" << "<GuiEnsemble runs=\"0\"/></RocketSimDesign>" << "runs";
+        QTest::newRow("runs huge") << "</RocketSimDesign>" << "<GuiEnsemble runs=\"99999999999\"/></RocketSimDesign>"
+                                   << "runs";
+    }
+    void badGuiExtrasNamed()
+    {
+        // The desktop program's own attributes of a design file are checked
+        // like the designer's: file, line, element and attribute named, and
+        // the open document is kept.
+        QFETCH(QString, from);
+        QFETCH(QString, to);
+        QFETCH(QString, attribute);
+        QFile src(example());
+        QVERIFY(src.open(QIODevice::ReadOnly));
+        QString text = QString::fromUtf8(src.readAll());
+        QVERIFY(text.contains(from));
+        text.replace(text.indexOf(from), from.size(), to);
+        QTemporaryDir dir;
+        QFile bad(dir.filePath("extras.rsim"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write(text.toUtf8());
+        bad.close();
+        MainWindow w;
+        w.setProperty("noDialogs", true);
+        QString error;
+        QVERIFY(w.openFile(example(), &error));
+        QVERIFY(!w.openFile(bad.fileName(), &error));
+        QVERIFY2(error.contains("extras.rsim:") && error.contains("'" + attribute + "'"), qPrintable(error));
+        QCOMPARE(w.document()->filePath(), example());
+    }
+
     void massFlowFollowsTheInput()
     {
         // The desktop program flies what rocketsim-cli flies: a design (and
