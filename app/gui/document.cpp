@@ -52,7 +52,12 @@ Document::Document(QObject* parent) : QObject(parent)
 
 Document::~Document()
 {
-    // Commands hold a Document*; clear them before the members go.
+    // A dying document tells nobody: clearing the stack changes its clean
+    // state, and the owner (the main window, already past its own
+    // destructor when Qt deletes its children) must not get a
+    // modifiedChanged it would handle as a whole MainWindow (UBSan found
+    // that). Commands hold a Document*; clear them before the members go.
+    blockSignals(true);
     mUndo.clear();
 }
 
