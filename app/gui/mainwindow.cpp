@@ -202,7 +202,7 @@ void MainWindow::buildUi()
     mCancelButton->setToolTip(tr("Stop the run (finished runs are kept)"));
     mCancelButton->setVisible(mRunner->isRunning());
     connect(mCancelButton, &QPushButton::clicked, this, &MainWindow::cancelRun);
-    mFigures = new QLabel;
+    mFigures = new QLabel(this); // hidden, kept for its text: owned by the window
     mFigures->setObjectName("statusFigures");
     mFigures->setVisible(false); // the design tab shows the figures; the status bar keeps messages
     statusBar()->addPermanentWidget(mProgressLabel);

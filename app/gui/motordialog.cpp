@@ -1,5 +1,7 @@
 #include "motordialog.h"
 
+#include "chartutil.h"
+
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
@@ -168,9 +170,7 @@ void MotorDialog::applyFilter()
 void MotorDialog::showCurve()
 {
     QChart* chart = mChart->chart();
-    chart->removeAllSeries();
-    for (auto* a : chart->axes())
-        chart->removeAxis(a);
+    clearChart(chart);
     const designer::MotorEntry* m = selected();
     if (!m) {
         mDetails->setText(tr("No motor matches."));

@@ -1,5 +1,7 @@
 #include "resultstab.h"
 
+#include "chartutil.h"
+
 #include <QAreaSeries>
 #include <QChart>
 #include <QChartView>
@@ -255,9 +257,7 @@ void ResultsTab::fillTimeCharts(const RunOutcome& o)
     const auto* body = o.nominal.bodies.empty() ? nullptr : &o.nominal.bodies.front();
     for (int i = 0; i < 5; ++i) {
         QChart* chart = mTime[i]->chart();
-        chart->removeAllSeries();
-        for (auto* a : chart->axes())
-            chart->removeAxis(a);
+        clearChart(chart);
         auto* tx = new QValueAxis;
         tx->setTitleText(tr("Time (s)"));
         auto* ty = new QValueAxis;
@@ -277,6 +277,10 @@ void ResultsTab::fillTimeCharts(const RunOutcome& o)
                 tmax = std::max(tmax, b.time[k]);
             }
             auto* area = new QAreaSeries(upper, lower);
+            // The area series does not own its boundary lines: parent them so
+            // that removeAllSeries() deletes them with it.
+            upper->setParent(area);
+            lower->setParent(area);
             area->setName(tr("Ensemble mean ± 1σ"));
             area->setColor(QColor(70, 130, 220, 80));
             area->setBorderColor(QColor(70, 130, 220, 140));
@@ -323,9 +327,7 @@ void ResultsTab::fillTimeCharts(const RunOutcome& o)
 void ResultsTab::fillLanding(const RunOutcome& o)
 {
     QChart* chart = mLanding->chart();
-    chart->removeAllSeries();
-    for (auto* a : chart->axes())
-        chart->removeAxis(a);
+    clearChart(chart);
     auto* ax = new QValueAxis;
     ax->setTitleText(tr("East (m)"));
     auto* ay = new QValueAxis;
