@@ -2,8 +2,8 @@
 # Sets up, builds and runs the whole test suite:
 #   1. the Release build, every CTest program (GUI and rendering tests under
 #      a virtual X server);
-#   2. the non-graphical suite (labels simcore, designer, cli) once more,
-#      built with AddressSanitizer + UndefinedBehaviorSanitizer;
+#   2. the whole suite once more, built with AddressSanitizer +
+#      UndefinedBehaviorSanitizer (GUI and rendering tests under xvfb too);
 #   3. a short run of every libFuzzer target on its seed corpus.
 # Stages 2 and 3 can be skipped with ROCKETSIM_QUICK=1 (for local runs).
 set -euo pipefail
@@ -24,17 +24,27 @@ if [ "${ROCKETSIM_QUICK:-0}" = "1" ]; then
   exit 0
 fi
 
-echo "== AddressSanitizer + UndefinedBehaviorSanitizer test suite (simcore, designer, cli)"
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer test suite"
 asan="$here/build-asan"
 cmake -S "$here" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROCKETSIM_SANITIZE=ON \
-  -DROCKETSIM_BUILD_GUI=OFF -DROCKETSIM_BUILD_VIZ=OFF -DROCKETSIM_BUILD_BENCHMARKS=OFF >/dev/null
+  -DROCKETSIM_BUILD_GUI=ON -DROCKETSIM_BUILD_VIZ=ON -DROCKETSIM_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$asan" -j"$(nproc)"
-supp=""
-[ -f "$here/tests/lsan.supp" ] && supp=":suppressions=$here/tests/lsan.supp"
-(cd "$asan" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 LSAN_OPTIONS="print_suppressions=0:fast_unwind_on_malloc=0$supp" \
+supp=":suppressions=$here/tests/lsan.supp"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# The non-graphical tests with the full unwinder (Open MPI has no frame
+# pointers; see tests/lsan.supp).
+(cd "$asan" && LSAN_OPTIONS="print_suppressions=0:fast_unwind_on_malloc=0$supp" \
   ctest --output-on-failure -j2 -L 'simcore|designer|cli') | tee "$log"
 n_asan=$(passed)
+# The GUI and rendering tests with the fast unwinder (the full one makes
+# Mesa's shader compiler crawl) and libraries kept loaded, so that leaks are
+# attributable (tests/support/no_dlclose.cpp; ASan must then accept a
+# preloaded library ahead of its runtime).
+(cd "$asan" && xvfb-run -a -s "-screen 0 1920x1080x24" env \
+  LD_PRELOAD="$asan/tests/librocketsim_no_dlclose.so" ASAN_OPTIONS="$ASAN_OPTIONS:verify_asan_link_order=0" \
+  LSAN_OPTIONS="print_suppressions=0$supp" ctest --output-on-failure -j2 -L 'viz|app') | tee "$log"
+n_asan=$((n_asan + $(passed)))
+unset ASAN_OPTIONS UBSAN_OPTIONS
 
 echo "== Fuzz targets (short run on the seed corpora)"
 "$here/scripts/fuzz.sh" --runs 2000

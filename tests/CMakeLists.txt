@@ -30,6 +30,12 @@ if(ROCKETSIM_BUILD_GUI AND TARGET rocketsim_gui_lib)
   rocketsim_add_module_tests(app LIBS rocketsim_gui_lib)
 endif()
 
+# Sanitizer build: a preload library that keeps dlopen'ed libraries loaded,
+# for the leak check of the viz and app tests (see support/no_dlclose.cpp).
+if(ROCKETSIM_SANITIZE)
+  add_library(rocketsim_no_dlclose SHARED support/no_dlclose.cpp)
+endif()
+
 if(ROCKETSIM_BUILD_BENCHMARKS AND benchmark_FOUND)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/bench_*.cpp)
   foreach(src ${bench_sources})
