@@ -29,7 +29,8 @@ const char* kInspectUsage =
     "Usage: rocketsim-cli inspect DESIGN [--json F] [--simulation K]\n"
     "  DESIGN            a design file (.rsim) or an OpenRocket file (.ork)\n"
     "  --json F          also write the figures as JSON ('-' = standard output)\n"
-    "  --simulation K    OpenRocket: the stored simulation whose motors and rail to use (1-based)\n"
+    "  --simulation K    OpenRocket: the stored simulation whose motors and rail to use (1-based;\n"
+    "                    default 0 = the file's default motor configuration, as OpenRocket shows it)\n"
     "  --crs-xml F       .rsim: also write the design as the original system's SimulationInput.xml\n"
     "Prints the lift-off mass, CG, CP and CNa (Mach 0.3), the static margin, CD at\n"
     "Mach 0.3 (power off), the motor, and per-component mass, CG and CP.\n"
@@ -96,7 +97,9 @@ int cmdInspect(const Args& argv)
         return 2;
     }
     const std::string path = args.positional[0];
-    const long sim = args.getInt("simulation", 1);
+    // 0: an OpenRocket file's default motor configuration, the one its
+    // design window shows (stored simulations may fly other motors).
+    const long sim = args.getInt("simulation", 0);
     if (sim < 0) throw UsageError("--simulation: must not be negative");
 
     Loaded in;

@@ -107,11 +107,23 @@ private slots:
         if (r.code == 2 && r.err.contains("not available")) QSKIP("no OpenRocket import in this build");
         QVERIFY2(r.code == 0, qPrintable(r.err));
         const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
-        // 40 cm, 25 mm, stable with its default motor (A8-3).
+        // 40 cm, 25 mm, with the file's default configuration (C6-5): the
+        // figures by OpenRocket's method (docs/openrocket-import.md: 71.32 g,
+        // CG 0.2599 m, CP 0.3198 m, 2.39 calibres).
         QCOMPARE_LE(std::fabs(j["length_m"].toDouble() - 0.4), 1e-6);
         QCOMPARE_LE(std::fabs(j["ref_diameter_m"].toDouble() - 0.025), 1e-6);
-        QVERIFY(j["margin_cal"].toDouble() > 1.0);
+        QCOMPARE_LE(std::fabs(j["mass_kg"].toDouble() - 0.07132), 1e-5);
+        QCOMPARE_LE(std::fabs(j["cg_m"].toDouble() - 0.2599), 1e-4);
+        QCOMPARE_LE(std::fabs(j["cp_m"].toDouble() - 0.3198), 1e-4);
+        QCOMPARE_LE(std::fabs(j["margin_cal"].toDouble() - 2.39), 0.01);
         QVERIFY(j["motor"].toObject()["present"].toBool());
+        QCOMPARE_LE(std::fabs(j["motor"].toObject()["total_impulse_ns"].toDouble() - 8.82), 0.01);
+        // --simulation 1 flies the A8-3: a lighter motor
+        const Run a8 = runCli({"inspect", ork, "--json", "-", "--simulation", "1"});
+        QVERIFY2(a8.code == 0, qPrintable(a8.err));
+        const QJsonObject ja = QJsonDocument::fromJson(a8.out.toUtf8()).object();
+        QVERIFY(ja["mass_kg"].toDouble() < j["mass_kg"].toDouble() - 0.005);
+        QCOMPARE_LE(std::fabs(ja["motor"].toObject()["total_impulse_ns"].toDouble() - 2.32), 0.05);
     }
 
     void inspectedDesignFlies()
