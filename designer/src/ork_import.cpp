@@ -66,7 +66,7 @@ std::string lower(std::string s)
     return s;
 }
 
-/// A value that may read "auto" or "auto <resolved value>".
+/// A value that may read "auto" or "auto <value when saved>".
 struct AutoNum {
     bool present = false;
     bool isAuto = false;
@@ -103,6 +103,7 @@ struct SeparationRecord {
 struct PendingAuto {
     ComponentId id = 0;
     bool fore = false, aft = false, radius = false;
+    bool stored = false;   ///< "auto <value>": the value stands if no neighbour resolves it
     int line = 0;
 };
 
@@ -509,7 +510,8 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
         d.shapeParameter = num(e, "shapeparameter", d.shape == NoseShape::Ogive ? 1.0 : 0.0, false);
         const AutoNum r = autoNum(e, "aftradius");
         if (r.hasValue) d.baseRadius = r.value;
-        pend.aft = r.isAuto && !r.hasValue;
+        pend.aft = r.isAuto;
+        pend.stored = pend.stored || (r.isAuto && r.hasValue);
         d.shoulderRadius = num(e, "aftshoulderradius", 0.0);
         d.shoulderLength = num(e, "aftshoulderlength", 0.0);
         d.shoulderThickness = num(e, "aftshoulderthickness", d.shoulderThickness);
@@ -545,7 +547,8 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
         AutoNum r = autoNum(e, "radius");
         if (!r.present) r = autoNum(e, "outerradius");
         if (r.hasValue) d.outerRadius = r.value;
-        pend.radius = r.isAuto && !r.hasValue;
+        pend.radius = r.isAuto;
+        pend.stored = pend.stored || (r.isAuto && r.hasValue);
         d.filled = boolean(e, "filled", false);
         d.thickness = thickness(e, d.thickness, &d.filled);
         if (const XMLElement* mm = child(e, "motormount")) readMotorMount(e, mm, d.mount, c.id, text(e, "name"));
@@ -572,8 +575,9 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
         const AutoNum fr = autoNum(e, "foreradius"), ar = autoNum(e, "aftradius");
         if (fr.hasValue) d.foreRadius = fr.value;
         if (ar.hasValue) d.aftRadius = ar.value;
-        pend.fore = fr.isAuto && !fr.hasValue;
-        pend.aft = ar.isAuto && !ar.hasValue;
+        pend.fore = fr.isAuto;
+        pend.aft = ar.isAuto;
+        pend.stored = pend.stored || (fr.isAuto && fr.hasValue) || (ar.isAuto && ar.hasValue);
         d.foreShoulderRadius = num(e, "foreshoulderradius", 0.0);
         d.foreShoulderLength = num(e, "foreshoulderlength", 0.0);
         d.foreShoulderThickness = num(e, "foreshoulderthickness", d.foreShoulderThickness);
@@ -986,7 +990,14 @@ void Importer::resolveAutoRadii()
         *r = foreRadius(*c);
         return c->kind() != ComponentKind::NoseCone;
     };
-    // a few passes resolve chains of automatic radii
+    // An automatic radius follows its neighbours whenever OpenRocket loads
+    // the file; the number written after "auto" is only what the saving
+    // program had at that moment, and can be stale (Dual parachute
+    // deployment: "auto 0.025", OpenRocket's default radius, between a nose
+    // cone and tubes of 28.3 mm, with the nose's 27.3 mm coupler inside it).
+    // So every automatic value is resolved from the neighbours, the saved
+    // number standing only where none resolves it.
+    // A few passes resolve chains of automatic radii.
     for (int pass = 0; pass < 4 && !pending.empty(); ++pass) {
         for (int i = 0; i < static_cast<int>(body.size()); ++i) {
             Component* c = body[i];
@@ -1020,6 +1031,7 @@ void Importer::resolveAutoRadii()
                     pending.erase(ch.id);
                 }
     for (const auto& [id, p] : pending) {
+        if (p.stored) continue; // "auto <value>" with no neighbour: the saved value stands
         const Component* c = findComponent(mOut.design, id);
         mOut.warnings.push_back(mFile + ":" + std::to_string(p.line) + ": '" + (c ? c->name : std::string("?")) +
                                 "': automatic radius without a neighbour to take it from: the default is used");

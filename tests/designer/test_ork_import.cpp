@@ -708,6 +708,46 @@ private slots:
     }
 
 
+    void staleAutomaticRadiusFollowsNeighbours()
+    {
+        // "auto <value>" carries what the saving program had; OpenRocket
+        // re-resolves automatic radii from the neighbours when it loads. The
+        // Dual parachute example saved its first tube as "auto 0.025" (the
+        // default radius) between a 28.321 mm nose and 28.321 mm tubes, with
+        // the nose's 27.305 mm coupler inside it.
+        const OrkImport dual = importOrk(orkPath("Dual_parachute_deployment.ork"), &mDb);
+        const auto& body = dual.design.stages[0].components;
+        const BodyTube* first = body.at(1).as<BodyTube>();
+        QVERIFY(first);
+        QCOMPARE(first->outerRadius, 0.028321);
+        const NoseCone* nose = body.at(0).as<NoseCone>();
+        QVERIFY(nose);
+        QCOMPARE(nose->baseRadius, 0.028321);
+        // With no neighbour to follow, the saved value stands, silently.
+        std::string text = kMinimal;
+        const std::string tail = R"(<transition><name>Tail</name><length>0.05</length><foreradius>auto</foreradius><aftradius>0.015</aftradius></transition>)";
+        text.replace(text.find(tail), tail.size(), "");
+        const auto tube = text.find("<bodytube>");
+        QVERIFY(tube != std::string::npos);
+        const auto radius = text.find("<radius>", tube);
+        const auto radiusEnd = text.find("</radius>", radius);
+        QVERIFY(radius != std::string::npos && radiusEnd != std::string::npos);
+        text.replace(radius, radiusEnd + 9 - radius, "<radius>auto 0.0207</radius>");
+        const auto nc = text.find("<nosecone>");
+        if (nc != std::string::npos) {
+            const auto ncEnd = text.find("</nosecone>", nc);
+            text.erase(nc, ncEnd + 11 - nc);
+        }
+        const OrkImport alone = importOrkData(text, "alone.ork", &mDb);
+        const BodyTube* t = nullptr;
+        for (const auto& c : alone.design.stages[0].components)
+            if (!t) t = c.as<BodyTube>();
+        QVERIFY(t);
+        QCOMPARE(t->outerRadius, 0.0207);
+        for (const auto& w : alone.warnings)
+            QVERIFY2(w.find("automatic radius without a neighbour") == std::string::npos, w.c_str());
+    }
+
     void stageOverrideAndFlippedNose()
     {
         // the Dual parachute example overrides its stage mass: 1.3607771088 kg
