@@ -10,6 +10,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "designer/design_file.h"
 #include "run_context.h"
 #include "simcore/atomic_file.h"
 #include "simcore/csv.h"
@@ -178,7 +179,7 @@ int cmdRun(const Args& args)
     summary["input"] = in.path;
     summary["kind"] = in.kind;
     summary["function"] = in.function;
-    summary["mass_flow"] = massFlowName(in.sc.settings.massFlow);
+    summary["mass_flow"] = designer::massFlowFormName(in.sc.settings.massFlow);
     summary["runs"] = 1;
     summary["status"] = r.status == simcore::FlightStatus::Ok ? "ok" : "failed";
     simcore::Json site = simcore::Json::object();

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "designer/design_file.h"
 #include "run_context.h"
 #include "shard_distribution.h"
 #include "simcore/atomic_file.h"
@@ -226,7 +227,7 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
     j["seed"] = static_cast<double>(opt.seed);
     j["threads"] = res.threads;
     j["uncertainty"] = source;
-    j["mass_flow"] = massFlowName(in.sc.settings.massFlow);
+    j["mass_flow"] = designer::massFlowFormName(in.sc.settings.massFlow);
     j["nominal"] = nominalSummary(nominal);
     const simcore::Json e = simcore::ensembleSummaryJson(res);
     for (const auto& [k, v] : e.toObject())

@@ -98,14 +98,9 @@ void applyMassFlowOption(const ParsedArgs& args, LoadedInput& in)
     const auto form = massFlowOption(args);
     if (!form || *form == in.sc.settings.massFlow)
         return;
-    in.warnings.push_back(std::string("mass flow: ") + massFlowName(*form) + " (--mass-flow) instead of the input's " +
-                          massFlowName(in.sc.settings.massFlow));
+    in.warnings.push_back(std::string("mass flow: ") + designer::massFlowFormName(*form) + " (--mass-flow) instead of the input's " +
+                          designer::massFlowFormName(in.sc.settings.massFlow));
     in.sc.settings.massFlow = *form;
-}
-
-const char* massFlowName(simcore::MassFlowForm form)
-{
-    return designer::massFlowFormName(form);
 }
 
 } // namespace cli

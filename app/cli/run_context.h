@@ -46,9 +46,6 @@ std::optional<simcore::MassFlowForm> massFlowOption(const ParsedArgs& args);
 /// changes the input's form.
 void applyMassFlowOption(const ParsedArgs& args, LoadedInput& in);
 
-/// "velocity" or "momentum": the summary's `mass_flow`.
-const char* massFlowName(simcore::MassFlowForm form);
-
 /// The "nominal" object of the JSON summary (keys in docs/cli.md).
 simcore::Json nominalSummary(const simcore::FlightResult& r);
 
