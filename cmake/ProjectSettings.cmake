@@ -8,6 +8,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# ccache, when installed, makes rebuilds after a branch switch cheap.
+find_program(ROCKETSIM_CCACHE ccache)
+if(ROCKETSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${ROCKETSIM_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${ROCKETSIM_CCACHE})
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports false -Wmaybe-uninitialized inside std::variant moves.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

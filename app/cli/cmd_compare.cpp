@@ -9,11 +9,11 @@
 
 #include "args.h"
 #include "commands.h"
-#include "simcore/atomic_file.h"
-#include "simcore/csv.h"
-#include "simcore/input_error.h"
-#include "simcore/statistics.h"
-#include "simcore/voxel.h"
+#include "simcore/core/atomic_file.h"
+#include "simcore/formats/csv.h"
+#include "simcore/core/input_error.h"
+#include "simcore/statistics/statistics.h"
+#include "simcore/statistics/voxel.h"
 
 namespace cli {
 

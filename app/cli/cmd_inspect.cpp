@@ -7,17 +7,17 @@
 
 #include "args.h"
 #include "commands.h"
-#include "designer/aero.h"
-#include "designer/design_file.h"
-#include "designer/geometry.h"
-#include "designer/mass.h"
-#include "designer/vehicle_tables.h"
-#include "simcore/atomic_file.h"
-#include "simcore/crs_io.h"
-#include "simcore/input_error.h"
-#include "simcore/json.h"
-#if __has_include("designer/ork_case.h")
-#include "designer/ork_case.h"
+#include "designer/physics/aero.h"
+#include "designer/formats/design_file.h"
+#include "designer/physics/geometry.h"
+#include "designer/physics/mass.h"
+#include "designer/physics/vehicle_tables.h"
+#include "simcore/core/atomic_file.h"
+#include "simcore/formats/crs_io.h"
+#include "simcore/core/input_error.h"
+#include "simcore/core/json.h"
+#if __has_include("designer/formats/ork_case.h")
+#include "designer/formats/ork_case.h"
 #define ROCKETSIM_INSPECT_ORK 1
 #endif
 

@@ -14,7 +14,7 @@
 #include "commands.h"
 #include "run_context.h"
 #include "shard_distribution.h"
-#include "simcore/shard_io.h"
+#include "simcore/formats/shard_io.h"
 
 namespace cli {
 

@@ -19,11 +19,11 @@
 #include <QString>
 
 #include "run_context.h"
-#include "simcore/csv.h"
-#include "simcore/montecarlo.h"
-#include "simcore/output_xml.h"
-#include "simcore/statistics.h"
-#include "simcore/voxel.h"
+#include "simcore/formats/csv.h"
+#include "simcore/ensemble/montecarlo.h"
+#include "simcore/formats/output_xml.h"
+#include "simcore/statistics/statistics.h"
+#include "simcore/statistics/voxel.h"
 #include "viz/offscreen.h"
 #include "viz/scene.h"
 #include "viz/slice_chart.h"

@@ -10,13 +10,13 @@
 
 #include "args.h"
 #include "commands.h"
-#include "designer/design_file.h"
+#include "designer/formats/design_file.h"
 #include "run_context.h"
-#include "simcore/atomic_file.h"
-#include "simcore/csv.h"
-#include "simcore/input_error.h"
-#include "simcore/output_xml.h"
-#include "simcore/wind_io.h"
+#include "simcore/core/atomic_file.h"
+#include "simcore/formats/csv.h"
+#include "simcore/core/input_error.h"
+#include "simcore/formats/output_xml.h"
+#include "simcore/formats/wind_io.h"
 
 namespace cli {
 

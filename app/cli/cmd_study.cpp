@@ -15,13 +15,13 @@
 #include "args.h"
 #include "commands.h"
 #include "run_context.h"
-#include "simcore/atomic_file.h"
-#include "simcore/csv.h"
-#include "simcore/input_error.h"
-#include "simcore/montecarlo.h"
-#include "simcore/statistics.h"
-#include "simcore/voxel.h"
-#include "simcore/wind_io.h"
+#include "simcore/core/atomic_file.h"
+#include "simcore/formats/csv.h"
+#include "simcore/core/input_error.h"
+#include "simcore/ensemble/montecarlo.h"
+#include "simcore/statistics/statistics.h"
+#include "simcore/statistics/voxel.h"
+#include "simcore/formats/wind_io.h"
 
 namespace cli {
 

@@ -7,15 +7,15 @@
 #include <memory>
 #include <string>
 
-#include "designer/design_file.h"
+#include "designer/formats/design_file.h"
 #include "run_context.h"
 #include "shard_distribution.h"
-#include "simcore/atomic_file.h"
-#include "simcore/csv.h"
-#include "simcore/montecarlo.h"
-#include "simcore/output_xml.h"
-#include "simcore/statistics.h"
-#include "simcore/uncertainty.h"
+#include "simcore/core/atomic_file.h"
+#include "simcore/formats/csv.h"
+#include "simcore/ensemble/montecarlo.h"
+#include "simcore/formats/output_xml.h"
+#include "simcore/statistics/statistics.h"
+#include "simcore/ensemble/uncertainty.h"
 
 namespace cli {
 

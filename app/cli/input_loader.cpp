@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "run_context.h"
-#include "designer/design_file.h"
-#include "designer/ork_case.h"
-#include "simcore/crs_io.h"
-#include "simcore/input_error.h"
-#include "simcore/uncertainty.h"
+#include "designer/formats/design_file.h"
+#include "designer/formats/ork_case.h"
+#include "simcore/formats/crs_io.h"
+#include "simcore/core/input_error.h"
+#include "simcore/ensemble/uncertainty.h"
 
 namespace cli {
 

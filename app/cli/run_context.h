@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "args.h"
-#include "simcore/flight.h"
-#include "simcore/json.h"
-#include "simcore/uncertainty.h"
+#include "simcore/flight/flight.h"
+#include "simcore/core/json.h"
+#include "simcore/ensemble/uncertainty.h"
 
 namespace cli {
 

@@ -12,9 +12,9 @@
 #include <unistd.h>
 
 #include "mpi_session.h"
-#include "simcore/atomic_file.h"
-#include "simcore/csv.h"
-#include "simcore/input_error.h"
+#include "simcore/core/atomic_file.h"
+#include "simcore/formats/csv.h"
+#include "simcore/core/input_error.h"
 
 namespace cli {
 

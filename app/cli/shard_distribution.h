@@ -25,9 +25,9 @@
 
 #include "args.h"
 #include "shard_plan.h"
-#include "simcore/atomic_file.h"
-#include "simcore/montecarlo.h"
-#include "simcore/shard_io.h"
+#include "simcore/core/atomic_file.h"
+#include "simcore/ensemble/montecarlo.h"
+#include "simcore/formats/shard_io.h"
 
 namespace cli {
 

@@ -5,7 +5,7 @@
 // document edit.
 #include <QAbstractItemModel>
 
-#include "designer/components.h"
+#include "designer/model/components.h"
 
 namespace app {
 

@@ -13,8 +13,8 @@
 #include <QVBoxLayout>
 
 #include "componenttreemodel.h"
-#include "designer/motor.h"
-#include "designer/motor_database.h"
+#include "designer/motors/motor.h"
+#include "designer/motors/motor_database.h"
 #include "document.h"
 #include "motordialog.h"
 #include "propertyeditor.h"

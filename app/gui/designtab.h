@@ -6,7 +6,7 @@
 #include <QWidget>
 #include <optional>
 
-#include "designer/components.h"
+#include "designer/model/components.h"
 #include "vehiclebuilder.h"
 
 class QAction;

@@ -10,10 +10,10 @@
 
 #include "fileio.h"
 #include "resultstab.h"
-#include "simcore/csv.h"
-#include "simcore/json.h"
-#include "simcore/output_xml.h"
-#include "simcore/statistics.h"
+#include "simcore/formats/csv.h"
+#include "simcore/core/json.h"
+#include "simcore/formats/output_xml.h"
+#include "simcore/statistics/statistics.h"
 #include "viz/sigma_tube.h"
 
 namespace app {

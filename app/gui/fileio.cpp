@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "simcore/wind_io.h"
+#include "simcore/formats/wind_io.h"
 
 namespace app {
 

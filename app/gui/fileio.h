@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "simcore/vehicle.h"
+#include "simcore/flight/vehicle.h"
 
 namespace app {
 

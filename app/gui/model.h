@@ -4,8 +4,8 @@
 #include <QString>
 #include <QVector>
 
-#include "simcore/uncertainty.h"
-#include "simcore/vehicle.h"
+#include "simcore/ensemble/uncertainty.h"
+#include "simcore/flight/vehicle.h"
 
 namespace app {
 

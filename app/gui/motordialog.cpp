@@ -18,7 +18,7 @@
 #include <cmath>
 #include <set>
 
-#include "designer/motor.h"
+#include "designer/motors/motor.h"
 
 namespace app {
 

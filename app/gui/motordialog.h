@@ -4,7 +4,7 @@
 // thrust-curve preview chart.
 #include <QDialog>
 
-#include "designer/motor_database.h"
+#include "designer/motors/motor_database.h"
 
 class QComboBox;
 class QLineEdit;

@@ -7,11 +7,11 @@
 
 #include <tinyxml2.h>
 
-#include "designer/design_file.h"
-#include "designer/ork_import.h"
+#include "designer/formats/design_file.h"
+#include "designer/formats/ork_import.h"
 #include "fileio.h"
 #include "document.h"
-#include "simcore/crs_io.h"
+#include "simcore/formats/crs_io.h"
 
 namespace app {
 

@@ -12,7 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "designer/geometry.h"
+#include "designer/physics/geometry.h"
 #include "document.h"
 
 namespace app {

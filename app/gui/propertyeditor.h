@@ -7,7 +7,7 @@
 #include <QWidget>
 #include <functional>
 
-#include "designer/components.h"
+#include "designer/model/components.h"
 
 class QFormLayout;
 class QLabel;

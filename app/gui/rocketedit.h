@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "designer/components.h"
+#include "designer/model/components.h"
 
 namespace app {
 

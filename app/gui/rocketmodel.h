@@ -2,10 +2,10 @@
 // The vehicle part of the document: a component design (designer::Rocket)
 // or, for files imported from the original system, its ready-made vehicle
 // tables.
-#include "designer/components.h"
+#include "designer/model/components.h"
 #include <QString>
 
-#include "simcore/vehicle.h"
+#include "simcore/flight/vehicle.h"
 
 namespace app {
 

@@ -12,8 +12,8 @@
 #include <memory>
 
 #include "model.h"
-#include "simcore/flight.h"
-#include "simcore/montecarlo.h"
+#include "simcore/flight/flight.h"
+#include "simcore/ensemble/montecarlo.h"
 
 namespace app {
 

@@ -24,10 +24,10 @@
 
 #include "document.h"
 #include "fileio.h"
-#include "simcore/wind_io.h"
+#include "simcore/formats/wind_io.h"
 #include "uncertaintytab.h"
-#include "simcore/statistics.h"
-#include "simcore/voxel.h"
+#include "simcore/statistics/statistics.h"
+#include "simcore/statistics/voxel.h"
 
 static void initGuiResources() { Q_INIT_RESOURCE(gui); }
 

@@ -5,7 +5,7 @@
 #include <QPainterPath>
 #include <cmath>
 
-#include "designer/geometry.h"
+#include "designer/physics/geometry.h"
 #include "document.h"
 
 namespace app {

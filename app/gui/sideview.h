@@ -4,7 +4,7 @@
 // component highlighted, and the CG and CP markers.
 #include <QWidget>
 
-#include "designer/components.h"
+#include "designer/model/components.h"
 #include "vehiclebuilder.h"
 
 namespace app {

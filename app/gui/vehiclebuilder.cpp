@@ -4,10 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "designer/aero.h"
-#include "designer/geometry.h"
-#include "designer/mass.h"
-#include "designer/vehicle_tables.h"
+#include "designer/physics/aero.h"
+#include "designer/physics/geometry.h"
+#include "designer/physics/mass.h"
+#include "designer/physics/vehicle_tables.h"
 
 namespace app {
 

@@ -5,7 +5,7 @@
 #include <QString>
 
 #include "rocketmodel.h"
-#include "simcore/vehicle.h"
+#include "simcore/flight/vehicle.h"
 
 namespace app {
 

@@ -10,9 +10,9 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
-#include "simcore/csv.h"
-#include "simcore/statistics.h"
-#include "simcore/voxel.h"
+#include "simcore/formats/csv.h"
+#include "simcore/statistics/statistics.h"
+#include "simcore/statistics/voxel.h"
 #include "viz/statistics_adapter.h"
 #include "viz/offscreen.h"
 #include "viz/scene.h"

@@ -18,7 +18,7 @@
 #include <QUndoStack>
 
 #include "componenttreemodel.h"
-#include "designer/vehicle_tables.h"
+#include "designer/physics/vehicle_tables.h"
 #include "designtab.h"
 #include "document.h"
 #include "guiapp.h"

@@ -19,9 +19,9 @@
 #include "mainwindow.h"
 #include "resultstab.h"
 #include "runner.h"
-#include "simcore/csv.h"
-#include "simcore/json.h"
-#include "simcore/output_xml.h"
+#include "simcore/formats/csv.h"
+#include "simcore/core/json.h"
+#include "simcore/formats/output_xml.h"
 #include "uncertaintytab.h"
 
 using namespace app;

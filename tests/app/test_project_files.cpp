@@ -11,7 +11,7 @@
 #include <QFile>
 #include <QSpinBox>
 
-#include "designer/design_file.h"
+#include "designer/formats/design_file.h"
 #include "document.h"
 #include "exporters.h"
 #include "fileio.h"

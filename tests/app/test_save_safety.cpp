@@ -21,7 +21,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include "designer/design_file.h"
+#include "designer/formats/design_file.h"
 #include "document.h"
 #include "fileio.h"
 #include "launchtab.h"

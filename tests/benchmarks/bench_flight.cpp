@@ -7,8 +7,8 @@
 #include <chrono>
 #include <string>
 
-#include "simcore/crs_io.h"
-#include "simcore/flight.h"
+#include "simcore/formats/crs_io.h"
+#include "simcore/flight/flight.h"
 
 namespace {
 

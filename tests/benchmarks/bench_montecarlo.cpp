@@ -6,8 +6,8 @@
 //   bench_montecarlo --benchmark_filter=100k     (minutes; reports peak RSS)
 #include <benchmark/benchmark.h>
 
-#include "simcore/crs_io.h"
-#include "simcore/montecarlo.h"
+#include "simcore/formats/crs_io.h"
+#include "simcore/ensemble/montecarlo.h"
 
 using namespace simcore;
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "shard_distribution.h"
-#include "simcore/montecarlo.h"
-#include "simcore/shard_io.h"
+#include "simcore/ensemble/montecarlo.h"
+#include "simcore/formats/shard_io.h"
 
 namespace {
 

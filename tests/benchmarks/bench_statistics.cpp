@@ -4,10 +4,10 @@
 //   bench_statistics
 #include <benchmark/benchmark.h>
 
-#include "simcore/csv.h"
-#include "simcore/rng.h"
-#include "simcore/statistics.h"
-#include "simcore/voxel.h"
+#include "simcore/formats/csv.h"
+#include "simcore/core/rng.h"
+#include "simcore/statistics/statistics.h"
+#include "simcore/statistics/voxel.h"
 
 using namespace simcore;
 

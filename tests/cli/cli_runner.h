@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "simcore/json.h"
+#include "simcore/core/json.h"
 
 namespace clitest {
 

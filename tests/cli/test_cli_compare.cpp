@@ -5,10 +5,10 @@
 
 #include "cli_runner.h"
 
-#include "simcore/csv.h"
-#include "simcore/json.h"
-#include "simcore/statistics.h"
-#include "simcore/voxel.h"
+#include "simcore/formats/csv.h"
+#include "simcore/core/json.h"
+#include "simcore/statistics/statistics.h"
+#include "simcore/statistics/voxel.h"
 
 using namespace simcore;
 using namespace clitest;

@@ -7,9 +7,9 @@
 
 #include <set>
 
-#include "simcore/csv.h"
-#include "simcore/json.h"
-#include "simcore/output_xml.h"
+#include "simcore/formats/csv.h"
+#include "simcore/core/json.h"
+#include "simcore/formats/output_xml.h"
 
 using namespace simcore;
 using namespace clitest;

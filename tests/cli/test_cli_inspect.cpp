@@ -8,8 +8,8 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
-#include "designer/design_file.h"
-#include "designer/vehicle_tables.h"
+#include "designer/formats/design_file.h"
+#include "designer/physics/vehicle_tables.h"
 
 namespace {
 QString example(const char* name) { return QString(ROCKETSIM_RESOURCES_DIR) + "/examples/" + name; }

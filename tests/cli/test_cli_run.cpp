@@ -14,8 +14,8 @@
 
 #include <set>
 
-#include "simcore/csv.h"
-#include "simcore/output_xml.h"
+#include "simcore/formats/csv.h"
+#include "simcore/formats/output_xml.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <QtTest>
 
 #include "cli_runner.h"
-#include "simcore/json.h"
+#include "simcore/core/json.h"
 
 using namespace clitest;
 

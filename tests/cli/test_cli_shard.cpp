@@ -15,10 +15,10 @@
 #include "args.h"
 #include "shard_distribution.h"
 #include "shard_plan.h"
-#include "simcore/input_error.h"
-#include "simcore/montecarlo.h"
-#include "simcore/shard_io.h"
-#include "simcore/uncertainty.h"
+#include "simcore/core/input_error.h"
+#include "simcore/ensemble/montecarlo.h"
+#include "simcore/formats/shard_io.h"
+#include "simcore/ensemble/uncertainty.h"
 
 using namespace simcore;
 

@@ -5,8 +5,8 @@
 
 #include "cli_runner.h"
 
-#include "simcore/csv.h"
-#include "simcore/json.h"
+#include "simcore/formats/csv.h"
+#include "simcore/core/json.h"
 
 using namespace simcore;
 using namespace clitest;

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "designer/aero.h"
-#include "designer/components.h"
-#include "designer/geometry.h"
+#include "designer/physics/aero.h"
+#include "designer/model/components.h"
+#include "designer/physics/geometry.h"
 
 using namespace designer;
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "designer/components.h"
-#include "designer/geometry.h"
+#include "designer/model/components.h"
+#include "designer/physics/geometry.h"
 
 using namespace designer;
 

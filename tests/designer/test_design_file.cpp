@@ -6,10 +6,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "designer/design_file.h"
-#include "designer/geometry.h"
-#include "simcore/flight.h"
-#include "simcore/input_error.h"
+#include "designer/formats/design_file.h"
+#include "designer/physics/geometry.h"
+#include "simcore/flight/flight.h"
+#include "simcore/core/input_error.h"
 
 using namespace designer;
 

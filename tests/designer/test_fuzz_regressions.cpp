@@ -2,7 +2,7 @@
 // must give a clean error naming the problem, never undefined behaviour.
 #include <QtTest>
 
-#include "designer/design_file.h"
+#include "designer/formats/design_file.h"
 
 namespace {
 

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "designer/components.h"
-#include "designer/mass.h"
-#include "designer/motor.h"
+#include "designer/model/components.h"
+#include "designer/physics/mass.h"
+#include "designer/motors/motor.h"
 
 using namespace designer;
 

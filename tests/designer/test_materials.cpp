@@ -3,9 +3,9 @@
 // follows its material.
 #include <QtTest>
 
-#include "designer/components.h"
-#include "designer/mass.h"
-#include "designer/material.h"
+#include "designer/model/components.h"
+#include "designer/physics/mass.h"
+#include "designer/model/material.h"
 
 using namespace designer;
 

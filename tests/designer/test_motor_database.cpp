@@ -7,8 +7,8 @@
 #include <set>
 #include <string>
 
-#include "designer/motor.h"
-#include "designer/motor_database.h"
+#include "designer/motors/motor.h"
+#include "designer/motors/motor_database.h"
 
 using namespace designer;
 

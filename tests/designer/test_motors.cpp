@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "designer/motor.h"
+#include "designer/motors/motor.h"
 
 using namespace designer;
 

@@ -11,14 +11,14 @@
 
 #include <zlib.h>
 
-#include "designer/components.h"
-#include "designer/mass.h"
-#include "designer/motor_database.h"
-#include "designer/ork_case.h"
-#include "designer/vehicle_tables.h"
-#include "designer/ork_import.h"
-#include "designer/zip_reader.h"
-#include "simcore/flight.h"
+#include "designer/model/components.h"
+#include "designer/physics/mass.h"
+#include "designer/motors/motor_database.h"
+#include "designer/formats/ork_case.h"
+#include "designer/physics/vehicle_tables.h"
+#include "designer/formats/ork_import.h"
+#include "designer/formats/zip_reader.h"
+#include "simcore/flight/flight.h"
 
 using namespace designer;
 

@@ -2,10 +2,10 @@
 // marginal, thrust-to-weight, rail exit speed).
 #include <QtTest>
 
-#include "designer/aero.h"
-#include "designer/design_file.h"
-#include "designer/mass.h"
-#include "designer/vehicle_tables.h"
+#include "designer/physics/aero.h"
+#include "designer/formats/design_file.h"
+#include "designer/physics/mass.h"
+#include "designer/physics/vehicle_tables.h"
 
 using namespace designer;
 

@@ -5,12 +5,12 @@
 
 #include <cmath>
 
-#include "designer/aero.h"
-#include "designer/design_file.h"
-#include "designer/mass.h"
-#include "designer/motor.h"
-#include "designer/vehicle_tables.h"
-#include "simcore/input_error.h"
+#include "designer/physics/aero.h"
+#include "designer/formats/design_file.h"
+#include "designer/physics/mass.h"
+#include "designer/motors/motor.h"
+#include "designer/physics/vehicle_tables.h"
+#include "simcore/core/input_error.h"
 
 using namespace designer;
 

@@ -1,5 +1,5 @@
 // libFuzzer target: the project's design file (.rsim). See tests/fuzz/README.md.
-#include "designer/design_file.h"
+#include "designer/formats/design_file.h"
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

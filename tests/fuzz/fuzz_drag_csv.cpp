@@ -3,7 +3,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "designer/vehicle_tables.h"
+#include "designer/physics/vehicle_tables.h"
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

@@ -1,7 +1,7 @@
 // libFuzzer target: the JSON reader (shard headers, MPI rank headers). See
 // tests/fuzz/README.md.
-#include "simcore/json.h"
-#include "simcore/shard_io.h"
+#include "simcore/core/json.h"
+#include "simcore/formats/shard_io.h"
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

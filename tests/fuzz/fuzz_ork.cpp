@@ -1,6 +1,6 @@
 // libFuzzer target: OpenRocket .ork import (zip, gzip or plain XML, told
 // apart by their magic bytes). See tests/fuzz/README.md.
-#include "designer/ork_import.h"
+#include "designer/formats/ork_import.h"
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

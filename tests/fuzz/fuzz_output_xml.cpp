@@ -1,5 +1,5 @@
 // libFuzzer target: the output_xml reader. See tests/fuzz/README.md.
-#include "simcore/output_xml.h"
+#include "simcore/formats/output_xml.h"
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

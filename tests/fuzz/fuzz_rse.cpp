@@ -1,5 +1,5 @@
 // libFuzzer target: the rse reader. See tests/fuzz/README.md.
-#include "designer/motor.h"
+#include "designer/motors/motor.h"
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "simcore/shard_io.h"
+#include "simcore/formats/shard_io.h"
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

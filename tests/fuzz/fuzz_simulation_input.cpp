@@ -1,5 +1,5 @@
 // libFuzzer target: the simulation_input reader. See tests/fuzz/README.md.
-#include "simcore/crs_io.h"
+#include "simcore/formats/crs_io.h"
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

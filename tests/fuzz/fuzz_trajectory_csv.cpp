@@ -1,5 +1,5 @@
 // libFuzzer target: the trajectory_csv reader. See tests/fuzz/README.md.
-#include "simcore/csv.h"
+#include "simcore/formats/csv.h"
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

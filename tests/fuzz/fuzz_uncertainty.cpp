@@ -1,5 +1,5 @@
 // libFuzzer target: the uncertainty reader. See tests/fuzz/README.md.
-#include "simcore/uncertainty.h"
+#include "simcore/ensemble/uncertainty.h"
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

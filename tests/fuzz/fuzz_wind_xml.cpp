@@ -1,5 +1,5 @@
 // libFuzzer target: the wind_xml reader. See tests/fuzz/README.md.
-#include "simcore/wind_io.h"
+#include "simcore/formats/wind_io.h"
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "simcore/shard_io.h"
+#include "simcore/formats/shard_io.h"
 
 using namespace simcore;
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "simcore/models.h"
+#include "simcore/flight/models.h"
 
 using namespace simcore;
 

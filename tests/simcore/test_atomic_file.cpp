@@ -5,7 +5,7 @@
 
 #include <sys/stat.h>
 
-#include "simcore/atomic_file.h"
+#include "simcore/core/atomic_file.h"
 
 using namespace simcore;
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "simcore/rng.h"
-#include "simcore/statistics.h"
+#include "simcore/core/rng.h"
+#include "simcore/statistics/statistics.h"
 
 using namespace simcore;
 

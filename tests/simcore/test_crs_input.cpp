@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "simcore/crs_io.h"
+#include "simcore/formats/crs_io.h"
 
 using namespace simcore;
 

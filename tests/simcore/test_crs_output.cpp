@@ -9,8 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "simcore/csv.h"
-#include "simcore/output_xml.h"
+#include "simcore/formats/csv.h"
+#include "simcore/formats/output_xml.h"
 
 using namespace simcore;
 

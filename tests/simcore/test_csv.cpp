@@ -10,7 +10,7 @@
 #include <set>
 #include <sstream>
 
-#include "simcore/csv.h"
+#include "simcore/formats/csv.h"
 
 using namespace simcore;
 

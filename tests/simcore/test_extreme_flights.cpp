@@ -12,9 +12,9 @@
 #include <cmath>
 #include <limits>
 
-#include "simcore/crs_io.h"
-#include "simcore/flight.h"
-#include "simcore/integrator.h"
+#include "simcore/formats/crs_io.h"
+#include "simcore/flight/flight.h"
+#include "simcore/flight/integrator.h"
 
 using namespace simcore;
 

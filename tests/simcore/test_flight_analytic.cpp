@@ -7,8 +7,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "simcore/flight.h"
-#include "simcore/models.h"
+#include "simcore/flight/flight.h"
+#include "simcore/flight/models.h"
 
 using namespace simcore;
 

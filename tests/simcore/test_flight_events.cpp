@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "simcore/crs_io.h"
-#include "simcore/flight.h"
-#include "simcore/wind_io.h"
+#include "simcore/formats/crs_io.h"
+#include "simcore/flight/flight.h"
+#include "simcore/formats/wind_io.h"
 
 using namespace simcore;
 

@@ -8,7 +8,7 @@
 #include <limits>
 #include <numbers>
 
-#include "simcore/flight.h"
+#include "simcore/flight/flight.h"
 
 using namespace simcore;
 

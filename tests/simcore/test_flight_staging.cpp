@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "simcore/flight.h"
+#include "simcore/flight/flight.h"
 
 using namespace simcore;
 

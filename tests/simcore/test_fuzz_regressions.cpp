@@ -8,13 +8,13 @@
 #include <functional>
 #include <string>
 
-#include "simcore/crs_io.h"
-#include "simcore/csv.h"
-#include "simcore/json.h"
-#include "simcore/output_xml.h"
-#include "simcore/shard_io.h"
-#include "simcore/uncertainty.h"
-#include "simcore/wind_io.h"
+#include "simcore/formats/crs_io.h"
+#include "simcore/formats/csv.h"
+#include "simcore/core/json.h"
+#include "simcore/formats/output_xml.h"
+#include "simcore/formats/shard_io.h"
+#include "simcore/ensemble/uncertainty.h"
+#include "simcore/formats/wind_io.h"
 
 using namespace simcore;
 

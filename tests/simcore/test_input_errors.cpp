@@ -5,11 +5,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "simcore/crs_io.h"
-#include "simcore/csv.h"
-#include "simcore/listparse.h"
-#include "simcore/output_xml.h"
-#include "simcore/wind_io.h"
+#include "simcore/formats/crs_io.h"
+#include "simcore/formats/csv.h"
+#include "simcore/core/listparse.h"
+#include "simcore/formats/output_xml.h"
+#include "simcore/formats/wind_io.h"
 
 using namespace simcore;
 

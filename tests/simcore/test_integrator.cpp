@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "simcore/integrator.h"
+#include "simcore/flight/integrator.h"
 
 using namespace simcore;
 

@@ -9,9 +9,9 @@
 #include <mutex>
 #include <thread>
 
-#include "simcore/crs_io.h"
-#include "simcore/montecarlo.h"
-#include "simcore/rng.h"
+#include "simcore/formats/crs_io.h"
+#include "simcore/ensemble/montecarlo.h"
+#include "simcore/core/rng.h"
 
 using namespace simcore;
 

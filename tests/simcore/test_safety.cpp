@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "simcore/statistics.h"
+#include "simcore/statistics/statistics.h"
 
 using namespace simcore;
 

@@ -9,9 +9,9 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
-#include "simcore/csv.h"
-#include "simcore/rng.h"
-#include "simcore/statistics.h"
+#include "simcore/formats/csv.h"
+#include "simcore/core/rng.h"
+#include "simcore/statistics/statistics.h"
 
 using namespace simcore;
 

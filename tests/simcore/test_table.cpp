@@ -1,8 +1,8 @@
 // Unit tests of the interpolation tables against hand-computed values.
 #include <QtTest>
 
-#include "simcore/json.h"
-#include "simcore/table.h"
+#include "simcore/core/json.h"
+#include "simcore/core/table.h"
 
 using namespace simcore;
 

@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "simcore/input_error.h"
-#include "simcore/rng.h"
-#include "simcore/uncertainty.h"
+#include "simcore/core/input_error.h"
+#include "simcore/core/rng.h"
+#include "simcore/ensemble/uncertainty.h"
 
 using namespace simcore;
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "simcore/voxel.h"
+#include "simcore/statistics/voxel.h"
 
 using namespace simcore;
 

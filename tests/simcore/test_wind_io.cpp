@@ -8,8 +8,8 @@
 #include <cmath>
 #include <fstream>
 
-#include "simcore/crs_io.h"
-#include "simcore/wind_io.h"
+#include "simcore/formats/crs_io.h"
+#include "simcore/formats/wind_io.h"
 
 using namespace simcore;
 

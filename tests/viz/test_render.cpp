@@ -20,9 +20,9 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "simcore/csv.h"
-#include "simcore/statistics.h"
-#include "simcore/voxel.h"
+#include "simcore/formats/csv.h"
+#include "simcore/statistics/statistics.h"
+#include "simcore/statistics/voxel.h"
 #include "viz/offscreen.h"
 #include "viz/scene.h"
 #include "viz/slice_chart.h"

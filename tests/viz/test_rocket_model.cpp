@@ -8,7 +8,7 @@
 
 #include <cstdlib>
 
-#include "designer/components.h"
+#include "designer/model/components.h"
 #include "viz/offscreen.h"
 #include "viz/scene.h"
 

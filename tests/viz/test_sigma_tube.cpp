@@ -7,7 +7,7 @@
 
 #include <Eigen/LU>
 
-#include "simcore/statistics.h"
+#include "simcore/statistics/statistics.h"
 #include "viz/sigma_tube.h"
 
 using namespace viz;

@@ -8,8 +8,8 @@
 
 #include <cstdlib>
 
-#include "simcore/csv.h"
-#include "simcore/statistics.h"
+#include "simcore/formats/csv.h"
+#include "simcore/statistics/statistics.h"
 #include "viz/offscreen.h"
 #include "viz/scene.h"
 #include "viz/statistics_adapter.h"

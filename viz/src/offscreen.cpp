@@ -19,7 +19,7 @@
 
 #include "render_setup.h"
 #include "scene_impl.h"
-#include "simcore/atomic_file.h"
+#include "simcore/core/atomic_file.h"
 
 namespace viz {
 

@@ -14,8 +14,8 @@
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
 
-#include "designer/components.h"
-#include "designer/geometry.h"
+#include "designer/model/components.h"
+#include "designer/physics/geometry.h"
 #include "scene_impl.h"
 
 namespace viz {

@@ -16,7 +16,7 @@
 #include <QColor>
 #include <QString>
 
-#include "simcore/ensemble.h"
+#include "simcore/ensemble/ensemble.h"
 #include "viz/sigma_tube.h"
 
 namespace designer { struct Rocket; }

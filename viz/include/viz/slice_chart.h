@@ -11,7 +11,7 @@
 #include <QImage>
 #include <QString>
 
-#include "simcore/statistics.h"
+#include "simcore/statistics/statistics.h"
 
 namespace viz {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Turning simcore's trajectory statistics into scene input (plain data).
-#include "simcore/statistics.h"
-#include "simcore/voxel.h"
+#include "simcore/statistics/statistics.h"
+#include "simcore/statistics/voxel.h"
 #include "viz/scene.h"
 #include "viz/sigma_tube.h"
 

@@ -1,0 +1,1089 @@
+#include "designer/formats/design_file.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <tinyxml2.h>
+
+#include "designer/physics/vehicle_tables.h"
+#include "simcore/core/atomic_file.h"
+#include "simcore/core/input_error.h"
+
+namespace designer {
+
+namespace {
+
+// ------------------------------------------------------------ writing
+
+std::string num(double v)
+{
+    // Shortest representation that reads back to the same double.
+    char buf[64];
+    auto res = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, res.ptr);
+}
+
+std::string escape(const std::string& s)
+{
+    std::string o;
+    for (char c : s) {
+        switch (c) {
+        case '&': o += "&amp;"; break;
+        case '<': o += "&lt;"; break;
+        case '>': o += "&gt;"; break;
+        case '"': o += "&quot;"; break;
+        case '\n': o += "&#10;"; break;
+        case '\t': o += "&#9;"; break;
+        case '\r': o += "&#13;"; break;
+        default: o += c;
+        }
+    }
+    return o;
+}
+
+class Writer {
+public:
+    void open(const std::string& tag) { flushOpen(); indent(); mOut += "<" + tag; mPending = true; mStack.push_back(tag); mHasChildren.push_back(false); }
+    void attr(const std::string& name, const std::string& value) { mOut += " " + name + "=\"" + escape(value) + "\""; }
+    void attr(const std::string& name, double v) { attr(name, num(v)); }
+    void attr(const std::string& name, int v) { attr(name, std::to_string(v)); }
+    void attr(const std::string& name, bool v) { attr(name, std::string(v ? "true" : "false")); }
+    void attr(const std::string& name, const char* v) { attr(name, std::string(v)); }
+    void close()
+    {
+        const std::string tag = mStack.back();
+        const bool children = mHasChildren.back();
+        mStack.pop_back();
+        mHasChildren.pop_back();
+        if (mPending) { mOut += "/>\n"; mPending = false; return; }
+        if (children) indent();
+        mOut += "</" + tag + ">\n";
+    }
+    void text(const std::string& tag, const std::string& body)
+    {
+        if (body.empty()) return;
+        open(tag);
+        mOut += ">" + escape(body) + "</" + tag + ">\n";
+        mPending = false;
+        mStack.pop_back();
+        mHasChildren.pop_back();
+    }
+    std::string str() const { return mOut; }
+
+private:
+    void flushOpen()
+    {
+        if (mPending) { mOut += ">\n"; mPending = false; }
+        if (!mHasChildren.empty()) mHasChildren.back() = true;
+    }
+    void indent() { mOut.append(mStack.size() * 2, ' '); }
+    std::string mOut = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    std::vector<std::string> mStack;
+    std::vector<bool> mHasChildren;
+    bool mPending = false;
+};
+
+// ------------------------------------------------------------ reading
+
+enum class Check { Any, NonNeg, Pos };
+
+class Reader {
+public:
+    explicit Reader(std::string file) : mFile(std::move(file)) {}
+    [[noreturn]] void fail(const tinyxml2::XMLElement* e, const std::string& msg) const
+    {
+        throw simcore::InputError(mFile, e ? e->GetLineNum() : 0, e ? e->Name() : "", msg);
+    }
+    bool has(const tinyxml2::XMLElement* e, const char* name) const { return e->Attribute(name) != nullptr; }
+    std::string str(const tinyxml2::XMLElement* e, const char* name, bool required = false, const std::string& def = "") const
+    {
+        const char* v = e->Attribute(name);
+        if (!v) {
+            if (required) fail(e, std::string("missing attribute '") + name + "'");
+            return def;
+        }
+        return v;
+    }
+    double number(const tinyxml2::XMLElement* e, const char* name, Check check, bool required, double def) const
+    {
+        const char* v = e->Attribute(name);
+        if (!v) {
+            if (required) fail(e, std::string("missing attribute '") + name + "'");
+            return def;
+        }
+        char* end = nullptr;
+        const double d = std::strtod(v, &end);
+        if (end == v || *end != '\0') fail(e, std::string("attribute '") + name + "': not a number: '" + v + "'");
+        if (!std::isfinite(d)) fail(e, std::string("attribute '") + name + "': must be finite");
+        if (check == Check::NonNeg && d < 0) fail(e, std::string("attribute '") + name + "': must not be negative (" + v + ")");
+        if (check == Check::Pos && d <= 0) fail(e, std::string("attribute '") + name + "': must be positive (" + v + ")");
+        return d;
+    }
+    /// A component / stage id or id counter. Range-checked before the
+    /// conversion: a double beyond the integer type is undefined behaviour
+    /// (found by fuzz_design, twice). Ids are whole numbers below 2^53,
+    /// where doubles still hold every integer.
+    ComponentId id(const tinyxml2::XMLElement* e, const char* name, double def) const
+    {
+        const double v = number(e, name, Check::NonNeg, false, def);
+        if (v >= 9007199254740992.0 || v != std::floor(v))
+            fail(e, std::string("attribute '") + name + "' must be a whole number below 2^53");
+        return static_cast<ComponentId>(v);
+    }
+    int integer(const tinyxml2::XMLElement* e, const char* name, int minValue, bool required, int def) const
+    {
+        const char* v = e->Attribute(name);
+        if (!v) {
+            if (required) fail(e, std::string("missing attribute '") + name + "'");
+            return def;
+        }
+        char* end = nullptr;
+        const long l = std::strtol(v, &end, 10);
+        if (end == v || *end != '\0') fail(e, std::string("attribute '") + name + "': not an integer: '" + v + "'");
+        if (l < minValue || l > 1000000) fail(e, std::string("attribute '") + name + "': out of range (" + v + ")");
+        return static_cast<int>(l);
+    }
+    bool boolean(const tinyxml2::XMLElement* e, const char* name, bool required, bool def) const
+    {
+        const char* v = e->Attribute(name);
+        if (!v) {
+            if (required) fail(e, std::string("missing attribute '") + name + "'");
+            return def;
+        }
+        const std::string s = v;
+        if (s == "true" || s == "1") return true;
+        if (s == "false" || s == "0") return false;
+        fail(e, std::string("attribute '") + name + "': expected true or false, got '" + s + "'");
+    }
+    const tinyxml2::XMLElement* child(const tinyxml2::XMLElement* e, const char* name, bool required) const
+    {
+        const tinyxml2::XMLElement* c = e->FirstChildElement(name);
+        if (!c && required) fail(e, std::string("missing element <") + name + ">");
+        return c;
+    }
+    const std::string& file() const { return mFile; }
+
+private:
+    std::string mFile;
+};
+
+// ------------------------------------------------- field descriptions
+// One description per struct serves both directions: `io` is a WriteIO or
+// a ReadIO.
+
+struct WriteIO {
+    Writer& w;
+    void num(const char* n, double& v, Check = Check::Any) { w.attr(n, v); }
+    void integer(const char* n, int& v, int = 0) { w.attr(n, v); }
+    void flag(const char* n, bool& v) { w.attr(n, v); }
+    void text(const char* n, std::string& v) { w.attr(n, v); }
+    template <class E, std::size_t N> void choice(const char* n, E& v, const char* const (&names)[N])
+    {
+        w.attr(n, names[static_cast<int>(v)]);
+    }
+};
+
+struct ReadIO {
+    const Reader& r;
+    const tinyxml2::XMLElement* e;
+    void num(const char* n, double& v, Check c = Check::Any) { v = r.number(e, n, c, true, 0.0); }
+    void integer(const char* n, int& v, int minValue = 0) { v = r.integer(e, n, minValue, true, 0); }
+    void flag(const char* n, bool& v) { v = r.boolean(e, n, true, false); }
+    void text(const char* n, std::string& v) { v = r.str(e, n, false, ""); }
+    template <class E, std::size_t N> void choice(const char* n, E& v, const char* const (&names)[N])
+    {
+        const std::string s = r.str(e, n, true);
+        for (std::size_t i = 0; i < N; ++i)
+            if (s == names[i]) { v = static_cast<E>(i); return; }
+        std::string all;
+        for (std::size_t i = 0; i < N; ++i) all += (i ? ", " : "") + std::string(names[i]);
+        r.fail(e, std::string("attribute '") + n + "': unknown value '" + s + "' (expected one of " + all + ")");
+    }
+};
+
+const char* const kShapes[] = {"conical", "ogive", "ellipsoid", "parabolic", "power", "haack"};
+const char* const kCrossSections[] = {"square", "rounded", "airfoil"};
+const char* const kMethods[] = {"top", "middle", "bottom", "after", "absolute"};
+const char* const kDeployEvents[] = {"apogee", "altitude", "apogeedelay", "ejection", "never"};
+const char* const kSeparations[] = {"burnout", "ejection", "time", "never"};
+const char* const kMaterialTypes[] = {"bulk", "surface", "line"};
+
+template <class IO> void fields(IO& io, NoseCone& n)
+{
+    io.choice("shape", n.shape, kShapes);
+    io.num("shapeParameter", n.shapeParameter);
+    io.num("length", n.length, Check::NonNeg);
+    io.num("baseRadius", n.baseRadius, Check::NonNeg);
+    io.num("thickness", n.thickness, Check::NonNeg);
+    io.flag("filled", n.filled);
+    io.num("shoulderLength", n.shoulderLength, Check::NonNeg);
+    io.num("shoulderRadius", n.shoulderRadius, Check::NonNeg);
+    io.num("shoulderThickness", n.shoulderThickness, Check::NonNeg);
+    io.flag("shoulderCapped", n.shoulderCapped);
+}
+template <class IO> void fields(IO& io, BodyTube& b)
+{
+    io.num("length", b.length, Check::NonNeg);
+    io.num("outerRadius", b.outerRadius, Check::NonNeg);
+    io.num("thickness", b.thickness, Check::NonNeg);
+    io.flag("filled", b.filled);
+}
+template <class IO> void fields(IO& io, Transition& t)
+{
+    io.choice("shape", t.shape, kShapes);
+    io.num("shapeParameter", t.shapeParameter);
+    io.num("length", t.length, Check::NonNeg);
+    io.num("foreRadius", t.foreRadius, Check::NonNeg);
+    io.num("aftRadius", t.aftRadius, Check::NonNeg);
+    io.num("thickness", t.thickness, Check::NonNeg);
+    io.flag("filled", t.filled);
+    io.num("foreShoulderLength", t.foreShoulderLength, Check::NonNeg);
+    io.num("foreShoulderRadius", t.foreShoulderRadius, Check::NonNeg);
+    io.num("foreShoulderThickness", t.foreShoulderThickness, Check::NonNeg);
+    io.num("aftShoulderLength", t.aftShoulderLength, Check::NonNeg);
+    io.num("aftShoulderRadius", t.aftShoulderRadius, Check::NonNeg);
+    io.num("aftShoulderThickness", t.aftShoulderThickness, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, FinCommon& f)
+{
+    io.integer("count", f.count, 1);
+    io.num("thickness", f.thickness, Check::NonNeg);
+    io.choice("crossSection", f.crossSection, kCrossSections);
+    io.num("cantDeg", f.cantDeg);
+    io.num("rotationDeg", f.rotationDeg);
+    io.num("filletRadius", f.filletRadius, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, TrapezoidalFinSet& f)
+{
+    fields(io, f.fins);
+    io.num("rootChord", f.rootChord, Check::NonNeg);
+    io.num("tipChord", f.tipChord, Check::NonNeg);
+    io.num("span", f.span, Check::NonNeg);
+    io.num("sweepLength", f.sweepLength);
+}
+template <class IO> void fields(IO& io, EllipticalFinSet& f)
+{
+    fields(io, f.fins);
+    io.num("rootChord", f.rootChord, Check::NonNeg);
+    io.num("span", f.span, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, FreeformFinSet& f) { fields(io, f.fins); }
+template <class IO> void fields(IO& io, TubeFinSet& t)
+{
+    io.integer("count", t.count, 1);
+    io.num("length", t.length, Check::NonNeg);
+    io.num("outerRadius", t.outerRadius, Check::NonNeg);
+    io.num("thickness", t.thickness, Check::NonNeg);
+    io.num("rotationDeg", t.rotationDeg);
+}
+template <class IO> void fields(IO& io, LaunchLug& l)
+{
+    io.num("length", l.length, Check::NonNeg);
+    io.num("outerRadius", l.outerRadius, Check::NonNeg);
+    io.num("thickness", l.thickness, Check::NonNeg);
+    io.num("angleDeg", l.angleDeg);
+}
+template <class IO> void fields(IO& io, RailButton& b)
+{
+    io.integer("count", b.count, 1);
+    io.num("spacing", b.spacing, Check::NonNeg);
+    io.num("outerDiameter", b.outerDiameter, Check::NonNeg);
+    io.num("height", b.height, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, InnerTube& t)
+{
+    io.num("length", t.length, Check::NonNeg);
+    io.num("outerRadius", t.outerRadius, Check::NonNeg);
+    io.num("thickness", t.thickness, Check::NonNeg);
+    io.num("radialOffset", t.radialOffset, Check::NonNeg);
+    io.integer("clusterCount", t.cluster.count, 1);
+    io.num("clusterSpacing", t.cluster.spacing, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, Coupler& c)
+{
+    io.num("length", c.length, Check::NonNeg);
+    io.num("outerRadius", c.outerRadius, Check::NonNeg);
+    io.num("thickness", c.thickness, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, CenteringRing& c)
+{
+    io.num("length", c.length, Check::NonNeg);
+    io.num("outerRadius", c.outerRadius, Check::NonNeg);
+    io.num("innerRadius", c.innerRadius, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, Bulkhead& b)
+{
+    io.num("length", b.length, Check::NonNeg);
+    io.num("outerRadius", b.outerRadius, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, EngineBlock& b)
+{
+    io.num("length", b.length, Check::NonNeg);
+    io.num("outerRadius", b.outerRadius, Check::NonNeg);
+    io.num("thickness", b.thickness, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, Parachute& p)
+{
+    io.num("diameter", p.diameter, Check::NonNeg);
+    io.num("cd", p.cd, Check::NonNeg);
+    io.num("packedLength", p.packedLength, Check::NonNeg);
+    io.num("packedRadius", p.packedRadius, Check::NonNeg);
+    io.integer("lineCount", p.lineCount, 0);
+    io.num("lineLength", p.lineLength, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, Streamer& s)
+{
+    io.num("stripLength", s.stripLength, Check::NonNeg);
+    io.num("stripWidth", s.stripWidth, Check::NonNeg);
+    io.num("cd", s.cd, Check::NonNeg);
+    io.num("packedLength", s.packedLength, Check::NonNeg);
+    io.num("packedRadius", s.packedRadius, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, ShockCord& s)
+{
+    io.num("cordLength", s.cordLength, Check::NonNeg);
+    io.num("packedLength", s.packedLength, Check::NonNeg);
+    io.num("packedRadius", s.packedRadius, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, MassComponent& m)
+{
+    io.num("mass", m.mass, Check::NonNeg);
+    io.num("length", m.length, Check::NonNeg);
+    io.num("radius", m.radius, Check::NonNeg);
+    io.num("radialPosition", m.radialPosition, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, Deployment& d)
+{
+    io.choice("event", d.event, kDeployEvents);
+    io.num("altitude", d.altitude);
+    io.num("delay", d.delay, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, Material& m)
+{
+    io.text("name", m.name);
+    io.choice("type", m.type, kMaterialTypes);
+    io.num("density", m.density, Check::NonNeg);
+}
+template <class IO> void fields(IO& io, MotorMount& m)
+{
+    io.num("overhang", m.overhang);
+    io.num("ignitionDelay", m.ignitionDelay, Check::NonNeg);
+    io.text("manufacturer", m.motor.manufacturer);
+    io.text("designation", m.motor.designation);
+    io.num("delay", m.motor.delay);
+    io.flag("ejectionDeploys", m.motor.ejectionDeploys);
+}
+template <class IO> void fields(IO& io, simcore::NormalInput& n)
+{
+    io.num("sigma", n.sigma, Check::NonNeg);
+    io.flag("truncated", n.truncated);
+    io.num("bound", n.bound, Check::Pos);
+}
+
+// ------------------------------------------------------------ writer
+
+void writeMaterial(Writer& w, const char* tag, Material m)
+{
+    w.open(tag);
+    WriteIO io{w};
+    fields(io, m);
+    w.close();
+}
+
+void writeWindLevels(Writer& w, const simcore::WindProfile& wp)
+{
+    const bool rho = wp.density.size() == wp.altitude.size() && !wp.density.empty();
+    const bool temp = wp.temperature.size() == wp.altitude.size() && !wp.temperature.empty();
+    for (std::size_t i = 0; i < wp.altitude.size(); ++i) {
+        w.open("Level");
+        w.attr("altitude", wp.altitude[i]);
+        w.attr("east", i < wp.east.size() ? wp.east[i] : 0.0);
+        w.attr("north", i < wp.north.size() ? wp.north[i] : 0.0);
+        w.attr("up", i < wp.up.size() ? wp.up[i] : 0.0);
+        if (rho) w.attr("density", wp.density[i]);
+        if (temp) w.attr("temperature", wp.temperature[i]);
+        w.close();
+    }
+}
+
+void writeComponent(Writer& w, const Component& c)
+{
+    w.open(kindName(c.kind()));
+    w.attr("id", std::to_string(c.id));
+    w.attr("name", c.name);
+    if (c.surfaceRoughness >= 0) w.attr("surfaceRoughness", c.surfaceRoughness);
+    if (c.cdOverride >= 0) w.attr("cdOverride", c.cdOverride);
+    std::visit([&](const auto& d) {
+        auto copy = d;
+        WriteIO io{w};
+        fields(io, copy);
+    }, c.data);
+    w.open("Placement");
+    w.attr("method", kMethods[static_cast<int>(c.placement.method)]);
+    w.attr("offset", c.placement.offset);
+    w.close();
+    writeMaterial(w, "Material", c.material);
+    const MassOverride& o = c.massOverride;
+    if (o.overrideMass || o.overrideCg || o.includesChildren) {
+        w.open("MassOverride");
+        if (o.overrideMass) w.attr("mass", o.mass);
+        if (o.overrideCg) w.attr("cg", o.cg);
+        w.attr("includesChildren", o.includesChildren);
+        w.close();
+    }
+    if (const MotorMount* mm = motorMountOf(c); mm && mm->isMotorMount) {
+        w.open("MotorMount");
+        MotorMount copy = *mm;
+        WriteIO io{w};
+        fields(io, copy);
+        const simcore::MotorCurve& m = mm->motor.curve;
+        if (!m.time.empty()) {
+            w.open("Curve");
+            w.attr("name", m.name);
+            w.attr("manufacturer", m.manufacturer);
+            w.attr("length", m.length);
+            w.attr("diameter", m.diameter);
+            w.attr("loadedMass", m.loadedMass);
+            w.attr("dryMass", m.dryMass);
+            std::string delays;
+            for (double dl : m.delays) delays += (delays.empty() ? "" : " ") + num(dl);
+            w.attr("delays", delays);
+            w.attr("source", m.sourceFile);
+            for (std::size_t i = 0; i < m.time.size(); ++i) {
+                w.open("Point");
+                w.attr("t", m.time[i]);
+                w.attr("thrust", i < m.thrust.size() ? m.thrust[i] : 0.0);
+                w.close();
+            }
+            w.close();
+        }
+        w.close();
+    }
+    if (const FinCommon* fc = [&]() -> const FinCommon* {
+            if (auto* t = c.as<TrapezoidalFinSet>()) return &t->fins;
+            if (auto* e = c.as<EllipticalFinSet>()) return &e->fins;
+            if (auto* f = c.as<FreeformFinSet>()) return &f->fins;
+            return nullptr;
+        }(); fc && !fc->filletMaterial.name.empty())
+        writeMaterial(w, "FilletMaterial", fc->filletMaterial);
+    if (const FreeformFinSet* ff = c.as<FreeformFinSet>()) {
+        for (const FinPoint& p : ff->points) {
+            w.open("FinPoint");
+            w.attr("x", p.x);
+            w.attr("y", p.y);
+            w.close();
+        }
+    }
+    if (const Parachute* p = c.as<Parachute>()) {
+        Deployment d = p->deploy;
+        w.open("Deploy");
+        WriteIO io{w};
+        fields(io, d);
+        w.close();
+        writeMaterial(w, "LineMaterial", p->lineMaterial);
+    }
+    if (const Streamer* s = c.as<Streamer>()) {
+        Deployment d = s->deploy;
+        w.open("Deploy");
+        WriteIO io{w};
+        fields(io, d);
+        w.close();
+    }
+    w.text("Comment", c.comment);
+    for (const Component& ch : c.children) writeComponent(w, ch);
+    w.close();
+}
+
+void writeInputs(Writer& w, const std::vector<std::pair<std::string, simcore::NormalInput>>& inputs)
+{
+    for (const auto& [name, in] : inputs) {
+        w.open("Input");
+        w.attr("name", name);
+        simcore::NormalInput copy = in;
+        WriteIO io{w};
+        fields(io, copy);
+        w.close();
+    }
+}
+
+std::vector<std::pair<std::string, simcore::NormalInput*>> uncertaintyInputs(simcore::UncertaintySpec& u)
+{
+    return {{"cd", &u.cd}, {"cp", &u.cp}, {"cn", &u.cn}, {"firstChute", &u.firstChute},
+            {"otherChutes", &u.otherChutes}, {"thrust", &u.thrust}, {"declinationDeg", &u.declinationDeg},
+            {"azimuthDeg", &u.azimuthDeg}, {"mass", &u.mass}, {"windSpeed", &u.windSpeed},
+            {"windDirectionDeg", &u.windDirectionDeg}};
+}
+
+std::string joinNumbers(const std::vector<double>& v)
+{
+    std::string s;
+    for (double d : v) s += (s.empty() ? "" : " ") + num(d);
+    return s;
+}
+
+const char* const kWindModels[] = {"paper", "none", "file"};
+
+// ------------------------------------------------------------ reader
+
+std::vector<double> parseNumberList(const Reader& r, const tinyxml2::XMLElement* e, const char* attr)
+{
+    std::vector<double> out;
+    std::istringstream in(r.str(e, attr));
+    std::string tok;
+    while (in >> tok) {
+        char* end = nullptr;
+        const double d = std::strtod(tok.c_str(), &end);
+        if (end == tok.c_str() || *end != '\0' || !std::isfinite(d))
+            r.fail(e, std::string("attribute '") + attr + "': not a number: '" + tok + "'");
+        out.push_back(d);
+    }
+    return out;
+}
+
+Material readMaterial(const Reader& r, const tinyxml2::XMLElement* e)
+{
+    Material m;
+    ReadIO io{r, e};
+    fields(io, m);
+    return m;
+}
+
+simcore::WindProfile readWind(const Reader& r, const tinyxml2::XMLElement* e)
+{
+    simcore::WindProfile wp;
+    wp.name = r.str(e, "name");
+    bool anyRho = false, anyTemp = false, allRho = true, allTemp = true;
+    for (auto* l = e->FirstChildElement("Level"); l; l = l->NextSiblingElement("Level")) {
+        const double h = r.number(l, "altitude", Check::Any, true, 0);
+        if (!wp.altitude.empty() && h <= wp.altitude.back()) r.fail(l, "wind levels must have increasing altitudes");
+        wp.altitude.push_back(h);
+        wp.east.push_back(r.number(l, "east", Check::Any, true, 0));
+        wp.north.push_back(r.number(l, "north", Check::Any, true, 0));
+        wp.up.push_back(r.number(l, "up", Check::Any, false, 0));
+        if (r.has(l, "density")) { anyRho = true; wp.density.push_back(r.number(l, "density", Check::Pos, true, 0)); } else allRho = false;
+        if (r.has(l, "temperature")) { anyTemp = true; wp.temperature.push_back(r.number(l, "temperature", Check::Pos, true, 0)); } else allTemp = false;
+    }
+    if (anyRho && !allRho) r.fail(e, "attribute 'density' given on some wind levels only");
+    if (anyTemp && !allTemp) r.fail(e, "attribute 'temperature' given on some wind levels only");
+    return wp;
+}
+
+Component readComponent(const Reader& r, const tinyxml2::XMLElement* e)
+{
+    ComponentKind kind;
+    if (!kindFromName(e->Name(), &kind)) r.fail(e, std::string("unknown component <") + e->Name() + ">");
+    Component c = makeComponent(kind);
+    c.id = r.id(e, "id", 0);
+    c.name = r.str(e, "name", false, kindLabel(kind));
+    c.surfaceRoughness = r.number(e, "surfaceRoughness", Check::NonNeg, false, -1.0);
+    c.cdOverride = r.number(e, "cdOverride", Check::NonNeg, false, -1.0);
+    std::visit([&](auto& d) {
+        ReadIO io{r, e};
+        fields(io, d);
+    }, c.data);
+    if (auto* p = r.child(e, "Placement", true)) {
+        ReadIO io{r, p};
+        io.choice("method", c.placement.method, kMethods);
+        c.placement.offset = r.number(p, "offset", Check::Any, true, 0);
+    }
+    c.material = readMaterial(r, r.child(e, "Material", true));
+    if (auto* o = r.child(e, "MassOverride", false)) {
+        c.massOverride.overrideMass = r.has(o, "mass");
+        c.massOverride.mass = r.number(o, "mass", Check::NonNeg, false, 0);
+        c.massOverride.overrideCg = r.has(o, "cg");
+        c.massOverride.cg = r.number(o, "cg", Check::Any, false, 0);
+        c.massOverride.includesChildren = r.boolean(o, "includesChildren", false, false);
+    }
+    if (auto* mmEl = r.child(e, "MotorMount", false)) {
+        MotorMount* mm = motorMountOf(c);
+        if (!mm) r.fail(mmEl, std::string("a <") + e->Name() + "> cannot be a motor mount");
+        mm->isMotorMount = true;
+        ReadIO io{r, mmEl};
+        fields(io, *mm);
+        if (auto* cv = r.child(mmEl, "Curve", false)) {
+            simcore::MotorCurve& m = mm->motor.curve;
+            m.name = r.str(cv, "name");
+            m.manufacturer = r.str(cv, "manufacturer");
+            m.length = r.number(cv, "length", Check::Pos, true, 0);
+            m.diameter = r.number(cv, "diameter", Check::Pos, true, 0);
+            m.loadedMass = r.number(cv, "loadedMass", Check::Pos, true, 0);
+            m.dryMass = r.number(cv, "dryMass", Check::NonNeg, true, 0);
+            if (m.dryMass > m.loadedMass) r.fail(cv, "dryMass exceeds loadedMass");
+            m.delays = parseNumberList(r, cv, "delays");
+            m.sourceFile = r.str(cv, "source");
+            for (auto* p = cv->FirstChildElement("Point"); p; p = p->NextSiblingElement("Point")) {
+                const double t = r.number(p, "t", Check::NonNeg, true, 0);
+                if (!m.time.empty() && t <= m.time.back()) r.fail(p, "thrust curve times must increase");
+                m.time.push_back(t);
+                m.thrust.push_back(r.number(p, "thrust", Check::NonNeg, true, 0));
+            }
+            if (m.time.size() < 2) r.fail(cv, "a thrust curve needs at least two points");
+        }
+    }
+    FinCommon* fc = nullptr;
+    if (auto* t = c.as<TrapezoidalFinSet>()) fc = &t->fins;
+    if (auto* el = c.as<EllipticalFinSet>()) fc = &el->fins;
+    if (auto* f = c.as<FreeformFinSet>()) fc = &f->fins;
+    if (fc) {
+        if (auto* fm = r.child(e, "FilletMaterial", false)) fc->filletMaterial = readMaterial(r, fm);
+        else fc->filletMaterial = Material{};
+    }
+    if (FreeformFinSet* ff = c.as<FreeformFinSet>()) {
+        ff->points.clear();
+        for (auto* p = e->FirstChildElement("FinPoint"); p; p = p->NextSiblingElement("FinPoint"))
+            ff->points.push_back({r.number(p, "x", Check::Any, true, 0), r.number(p, "y", Check::NonNeg, true, 0)});
+        if (ff->points.size() < 3) r.fail(e, "a freeform fin needs at least three <FinPoint> elements");
+    }
+    if (Parachute* p = c.as<Parachute>()) {
+        ReadIO io{r, r.child(e, "Deploy", true)};
+        fields(io, p->deploy);
+        p->lineMaterial = readMaterial(r, r.child(e, "LineMaterial", true));
+    }
+    if (Streamer* s = c.as<Streamer>()) {
+        ReadIO io{r, r.child(e, "Deploy", true)};
+        fields(io, s->deploy);
+    }
+    if (auto* cm = r.child(e, "Comment", false)) c.comment = cm->GetText() ? cm->GetText() : "";
+    static const std::vector<std::string> kNonComponents = {
+        "Placement", "Material", "MassOverride", "MotorMount", "FilletMaterial", "FinPoint", "Deploy",
+        "LineMaterial", "Comment"};
+    for (auto* ch = e->FirstChildElement(); ch; ch = ch->NextSiblingElement()) {
+        if (std::find(kNonComponents.begin(), kNonComponents.end(), ch->Name()) != kNonComponents.end()) continue;
+        ComponentKind ck;
+        if (!kindFromName(ch->Name(), &ck)) r.fail(ch, std::string("unknown component <") + ch->Name() + ">");
+        if (!canContain(kind, ck))
+            r.fail(ch, std::string("a <") + ch->Name() + "> cannot be placed inside a <" + e->Name() + ">");
+        c.children.push_back(readComponent(r, ch));
+    }
+    return c;
+}
+
+std::vector<std::pair<std::string, simcore::NormalInput>> readInputs(const Reader& r, const tinyxml2::XMLElement* e)
+{
+    static const char* const kNames[] = {"cd", "cp", "cn", "firstChute", "otherChutes", "thrust", "declinationDeg",
+                                         "azimuthDeg", "mass", "windSpeed", "windDirectionDeg"};
+    std::vector<std::pair<std::string, simcore::NormalInput>> out;
+    for (auto* in = e->FirstChildElement("Input"); in; in = in->NextSiblingElement("Input")) {
+        const std::string name = r.str(in, "name", true);
+        if (std::find(std::begin(kNames), std::end(kNames), name) == std::end(kNames))
+            r.fail(in, "unknown uncertainty input '" + name + "'");
+        simcore::NormalInput n;
+        ReadIO io{r, in};
+        fields(io, n);
+        out.push_back({name, n});
+    }
+    return out;
+}
+
+} // namespace
+
+bool Scenario::operator==(const Scenario& o) const
+{
+    auto sameWind = [](const simcore::WindProfile& a, const simcore::WindProfile& b) {
+        return a.name == b.name && a.altitude == b.altitude && a.east == b.east && a.north == b.north
+            && a.up == b.up && a.density == b.density && a.temperature == b.temperature;
+    };
+    if (inputOverrides.size() != o.inputOverrides.size()) return false;
+    for (std::size_t i = 0; i < inputOverrides.size(); ++i) {
+        const auto& a = inputOverrides[i];
+        const auto& b = o.inputOverrides[i];
+        if (a.first != b.first || a.second.sigma != b.second.sigma || a.second.truncated != b.second.truncated
+            || a.second.bound != b.second.bound)
+            return false;
+    }
+    return name == o.name && comment == o.comment && overrideWind == o.overrideWind
+        && (!overrideWind || sameWind(wind, o.wind)) && parachuteFailure == o.parachuteFailure
+        && overrideChuteFailure == o.overrideChuteFailure && chuteFailureProbability == o.chuteFailureProbability
+        && windModelScale == o.windModelScale;
+}
+
+std::string designToXml(const Design& d)
+{
+    Writer w;
+    w.open("RocketSimDesign");
+    w.attr("version", 1);
+    const Rocket& r = d.rocket;
+    w.open("Rocket");
+    w.attr("name", r.name);
+    w.attr("designer", r.designer);
+    w.attr("surfaceRoughness", r.surfaceRoughness);
+    w.attr("nextId", std::to_string(r.nextId));
+    w.text("Comment", r.comment);
+    if (r.dragOverride.enabled || !r.dragOverride.cdPowerOff.empty()) {
+        w.open("DragCurve");
+        w.attr("enabled", r.dragOverride.enabled);
+        w.attr("source", r.dragOverride.source);
+        auto table = [&](const char* tag, const simcore::Table1D& t) {
+            if (t.empty()) return;
+            w.open(tag);
+            for (std::size_t i = 0; i < t.size(); ++i) {
+                w.open("Point");
+                w.attr("mach", t.x[i]);
+                w.attr("cd", t.y[i]);
+                w.close();
+            }
+            w.close();
+        };
+        table("PowerOff", r.dragOverride.cdPowerOff);
+        table("PowerOn", r.dragOverride.cdPowerOn);
+        w.close();
+    }
+    for (const Stage& s : r.stages) {
+        w.open("Stage");
+        w.attr("id", std::to_string(s.id));
+        w.attr("name", s.name);
+        w.attr("separation", kSeparations[static_cast<int>(s.separationEvent)]);
+        w.attr("separationDelay", s.separationDelay);
+        w.attr("ignitionDelay", s.ignitionDelay);
+        for (const Component& c : s.components) writeComponent(w, c);
+        w.close();
+    }
+    w.close();  // Rocket
+
+    w.open("LaunchSite");
+    w.attr("east", d.site.east);
+    w.attr("north", d.site.north);
+    w.attr("altitude", d.site.altitude);
+    w.attr("railLength", d.site.railLength);
+    w.attr("azimuthDeg", d.site.azimuthDeg);
+    w.attr("declinationDeg", d.site.declinationDeg);
+    w.close();
+
+    w.open("Atmosphere");
+    w.attr("model", d.atmosphere.kind == simcore::AtmosphereKind::Table ? "table" : "standard1976");
+    for (std::size_t i = 0; i < d.atmosphere.altitude.size(); ++i) {
+        w.open("Level");
+        w.attr("altitude", d.atmosphere.altitude[i]);
+        w.attr("density", i < d.atmosphere.density.size() ? d.atmosphere.density[i] : 0.0);
+        w.attr("temperature", i < d.atmosphere.temperature.size() ? d.atmosphere.temperature[i] : 0.0);
+        w.close();
+    }
+    w.close();
+
+    w.open("Wind");
+    w.attr("name", d.wind.name);
+    writeWindLevels(w, d.wind);
+    w.close();
+
+    w.open("FlightSettings");
+    w.attr("maxTime", d.settings.maxTime);
+    w.attr("ballisticFailure", d.settings.ballisticFailure);
+    w.attr("relTol", d.settings.relTol);
+    w.attr("absTol", d.settings.absTol);
+    w.attr("maxStep", d.settings.maxStep);
+    w.attr("thrustToWeightCap", d.settings.thrustToWeightCap);
+    w.attr("recordSteps", d.settings.recordSteps);
+    w.attr("outputInterval", d.settings.outputInterval);
+    // Only the non-default form is written: a file without the attribute
+    // flies m dv/dt = F (so the bundled and older files stay canonical).
+    if (d.settings.massFlow != designFlightSettings().massFlow)
+        w.attr("massFlow", massFlowFormName(d.settings.massFlow));
+    w.close();
+
+    if (d.hasUncertainty) {
+        simcore::UncertaintySpec u = d.uncertainty;
+        w.open("Uncertainty");
+        w.attr("type", u.type);
+        w.attr("windModel", kWindModels[static_cast<int>(d.windModel)]);
+        if (d.windModel == WindModelSource::File) w.attr("windModelFile", d.windModelFile);
+        w.attr("windModelScale", u.wind.scale);
+        w.attr("chuteFailureProbability", joinNumbers(u.chuteFailureProbability));
+        std::vector<std::pair<std::string, simcore::NormalInput>> ins;
+        for (auto& [name, p] : uncertaintyInputs(u)) ins.push_back({name, *p});
+        writeInputs(w, ins);
+        w.close();
+    }
+
+    if (!d.scenarios.empty()) {
+        w.open("Scenarios");
+        for (const Scenario& s : d.scenarios) {
+            w.open("Scenario");
+            w.attr("name", s.name);
+            w.attr("parachuteFailure", s.parachuteFailure);
+            if (s.windModelScale >= 0) w.attr("windModelScale", s.windModelScale);
+            if (s.overrideChuteFailure) w.attr("chuteFailureProbability", joinNumbers(s.chuteFailureProbability));
+            w.text("Comment", s.comment);
+            if (s.overrideWind) {
+                w.open("Wind");
+                w.attr("name", s.wind.name);
+                writeWindLevels(w, s.wind);
+                w.close();
+            }
+            writeInputs(w, s.inputOverrides);
+            w.close();
+        }
+        w.close();
+    }
+    w.close();
+    return w.str();
+}
+
+Design parseDesign(const std::string& text, const std::string& fileName)
+{
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+        throw simcore::InputError(fileName, doc.ErrorLineNum(), "", std::string("malformed XML: ") + doc.ErrorStr());
+    const Reader r(fileName);
+    const tinyxml2::XMLElement* root = doc.RootElement();
+    if (!root || std::string(root->Name()) != "RocketSimDesign")
+        r.fail(root, "not a RocketSim design file (root element must be <RocketSimDesign>)");
+    const int version = r.integer(root, "version", 1, true, 1);
+    if (version != 1) r.fail(root, "unsupported design file version " + std::to_string(version) + " (this program reads version 1)");
+
+    Design d;
+    d.fileName = fileName;
+    const tinyxml2::XMLElement* re = r.child(root, "Rocket", true);
+    Rocket& rk = d.rocket;
+    rk.name = r.str(re, "name");
+    rk.designer = r.str(re, "designer");
+    rk.surfaceRoughness = r.number(re, "surfaceRoughness", Check::NonNeg, false, 60e-6);
+    rk.nextId = r.id(re, "nextId", 1);
+    if (auto* cm = r.child(re, "Comment", false)) rk.comment = cm->GetText() ? cm->GetText() : "";
+    if (auto* dc = r.child(re, "DragCurve", false)) {
+        rk.dragOverride.enabled = r.boolean(dc, "enabled", false, true);
+        rk.dragOverride.source = r.str(dc, "source");
+        auto table = [&](const char* tag, simcore::Table1D& t) {
+            auto* te = r.child(dc, tag, false);
+            if (!te) return;
+            for (auto* p = te->FirstChildElement("Point"); p; p = p->NextSiblingElement("Point")) {
+                const double m = r.number(p, "mach", Check::NonNeg, true, 0);
+                if (!t.x.empty() && m <= t.x.back()) r.fail(p, "drag curve Mach numbers must increase");
+                t.x.push_back(m);
+                t.y.push_back(r.number(p, "cd", Check::NonNeg, true, 0));
+            }
+            if (t.x.empty()) r.fail(te, "a drag curve needs at least one <Point>");
+        };
+        table("PowerOff", rk.dragOverride.cdPowerOff);
+        table("PowerOn", rk.dragOverride.cdPowerOn);
+        if (rk.dragOverride.enabled && rk.dragOverride.cdPowerOff.empty()) r.fail(dc, "missing element <PowerOff>");
+    }
+    for (auto* se = re->FirstChildElement("Stage"); se; se = se->NextSiblingElement("Stage")) {
+        Stage s;
+        s.id = r.id(se, "id", 0);
+        s.name = r.str(se, "name", false, "Stage");
+        ReadIO io{r, se};
+        io.choice("separation", s.separationEvent, kSeparations);
+        s.separationDelay = r.number(se, "separationDelay", Check::NonNeg, false, 0);
+        s.ignitionDelay = r.number(se, "ignitionDelay", Check::NonNeg, false, 0);
+        for (auto* ce = se->FirstChildElement(); ce; ce = ce->NextSiblingElement()) {
+            ComponentKind k;
+            if (!kindFromName(ce->Name(), &k)) r.fail(ce, std::string("unknown component <") + ce->Name() + ">");
+            if (!canBeInStage(k)) r.fail(ce, std::string("a <") + ce->Name() + "> cannot be placed directly in a stage (only nose cones, body tubes and transitions)");
+            s.components.push_back(readComponent(r, ce));
+        }
+        rk.stages.push_back(std::move(s));
+    }
+    if (rk.stages.empty()) r.fail(re, "a rocket needs at least one <Stage>");
+    normaliseIds(rk);
+
+    if (auto* ls = r.child(root, "LaunchSite", false)) {
+        d.site.east = r.number(ls, "east", Check::Any, false, 0);
+        d.site.north = r.number(ls, "north", Check::Any, false, 0);
+        d.site.altitude = r.number(ls, "altitude", Check::Any, false, 0);
+        d.site.railLength = r.number(ls, "railLength", Check::NonNeg, false, 1.0);
+        d.site.azimuthDeg = r.number(ls, "azimuthDeg", Check::Any, false, 0);
+        d.site.declinationDeg = r.number(ls, "declinationDeg", Check::Any, false, 0);
+        if (d.site.declinationDeg < 0 || d.site.declinationDeg >= 90) r.fail(ls, "attribute 'declinationDeg': must be in [0, 90)");
+    }
+    if (auto* at = r.child(root, "Atmosphere", false)) {
+        const std::string model = r.str(at, "model", false, "standard1976");
+        if (model == "table") {
+            d.atmosphere.kind = simcore::AtmosphereKind::Table;
+            for (auto* l = at->FirstChildElement("Level"); l; l = l->NextSiblingElement("Level")) {
+                const double h = r.number(l, "altitude", Check::Any, true, 0);
+                if (!d.atmosphere.altitude.empty() && h <= d.atmosphere.altitude.back()) r.fail(l, "atmosphere levels must have increasing altitudes");
+                d.atmosphere.altitude.push_back(h);
+                d.atmosphere.density.push_back(r.number(l, "density", Check::Pos, true, 0));
+                d.atmosphere.temperature.push_back(r.number(l, "temperature", Check::Pos, true, 0));
+            }
+            if (d.atmosphere.altitude.empty()) r.fail(at, "a table atmosphere needs <Level> elements");
+        } else if (model != "standard1976") {
+            r.fail(at, "attribute 'model': unknown value '" + model + "' (expected standard1976 or table)");
+        }
+    }
+    if (auto* we = r.child(root, "Wind", false)) d.wind = readWind(r, we);
+    if (auto* fs = r.child(root, "FlightSettings", false)) {
+        d.settings.maxTime = r.number(fs, "maxTime", Check::Pos, false, d.settings.maxTime);
+        d.settings.ballisticFailure = r.boolean(fs, "ballisticFailure", false, false);
+        d.settings.relTol = r.number(fs, "relTol", Check::Pos, false, d.settings.relTol);
+        d.settings.absTol = r.number(fs, "absTol", Check::Pos, false, d.settings.absTol);
+        d.settings.maxStep = r.number(fs, "maxStep", Check::NonNeg, false, d.settings.maxStep);
+        d.settings.thrustToWeightCap = r.number(fs, "thrustToWeightCap", Check::Pos, false, d.settings.thrustToWeightCap);
+        d.settings.recordSteps = r.boolean(fs, "recordSteps", false, true);
+        d.settings.outputInterval = r.number(fs, "outputInterval", Check::NonNeg, false, 0);
+        // Absent (files written before the attribute existed): velocity,
+        // the design default; such files are flown with m dv/dt = F now.
+        const std::string mf = r.str(fs, "massFlow", false, massFlowFormName(simcore::MassFlowForm::Velocity));
+        const auto form = massFlowFormFromName(mf);
+        if (!form) r.fail(fs, "attribute 'massFlow': unknown value '" + mf + "' (expected velocity or momentum)");
+        d.settings.massFlow = *form;
+    }
+    if (auto* ue = r.child(root, "Uncertainty", false)) {
+        d.hasUncertainty = true;
+        const std::string wm = r.str(ue, "windModel", false, "paper");
+        if (wm == "paper") d.windModel = WindModelSource::Paper;
+        else if (wm == "none") d.windModel = WindModelSource::None;
+        else if (wm == "file") d.windModel = WindModelSource::File;
+        else r.fail(ue, "attribute 'windModel': unknown value '" + wm + "' (expected paper, none or file)");
+        d.windModelFile = r.str(ue, "windModelFile");
+        simcore::UncertaintySpec u = simcore::UncertaintySpec::paperDefaults();
+        if (d.windModel == WindModelSource::None) {
+            u.wind = simcore::StochasticWind{};
+            u.wind.enabled = false;
+        } else if (d.windModel == WindModelSource::File) {
+            if (d.windModelFile.empty()) r.fail(ue, "missing attribute 'windModelFile'");
+            std::filesystem::path p(d.windModelFile);
+            if (p.is_relative()) p = std::filesystem::path(fileName).parent_path() / p;
+            u.wind = simcore::readUncertaintyFile(p.string()).wind;
+        }
+        u.type = r.str(ue, "type", false, "Default");
+        u.wind.scale = r.number(ue, "windModelScale", Check::NonNeg, false, 1.0);
+        u.chuteFailureProbability = parseNumberList(r, ue, "chuteFailureProbability");
+        for (double p : u.chuteFailureProbability)
+            if (p < 0 || p > 1) r.fail(ue, "attribute 'chuteFailureProbability': probabilities must be in [0, 1]");
+        auto targets = uncertaintyInputs(u);
+        for (auto& [name, val] : readInputs(r, ue))
+            for (auto& [tn, tp] : targets)
+                if (tn == name) *tp = val;
+        d.uncertainty = u;
+    }
+    if (auto* sc = r.child(root, "Scenarios", false)) {
+        for (auto* s = sc->FirstChildElement("Scenario"); s; s = s->NextSiblingElement("Scenario")) {
+            Scenario x;
+            x.name = r.str(s, "name", true);
+            if (x.name.empty()) r.fail(s, "attribute 'name': must not be empty");
+            if (d.findScenario(x.name) >= 0) r.fail(s, "duplicate scenario name '" + x.name + "'");
+            x.parachuteFailure = r.boolean(s, "parachuteFailure", false, false);
+            x.windModelScale = r.number(s, "windModelScale", Check::NonNeg, false, -1.0);
+            x.overrideChuteFailure = r.has(s, "chuteFailureProbability");
+            x.chuteFailureProbability = parseNumberList(r, s, "chuteFailureProbability");
+            if (auto* cm = r.child(s, "Comment", false)) x.comment = cm->GetText() ? cm->GetText() : "";
+            if (auto* we = r.child(s, "Wind", false)) {
+                x.overrideWind = true;
+                x.wind = readWind(r, we);
+            }
+            x.inputOverrides = readInputs(r, s);
+            d.scenarios.push_back(std::move(x));
+        }
+    }
+    return d;
+}
+
+Design loadDesign(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw simcore::InputError(path, 0, "", "cannot open the design file");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return parseDesign(ss.str(), path);
+}
+
+void saveDesign(const Design& d, const std::string& path)
+{
+    simcore::writeFileAtomic(path, designToXml(d));
+}
+
+const char* massFlowFormName(simcore::MassFlowForm form)
+{
+    return form == simcore::MassFlowForm::Momentum ? "momentum" : "velocity";
+}
+
+std::optional<simcore::MassFlowForm> massFlowFormFromName(const std::string& name)
+{
+    if (name == "velocity") return simcore::MassFlowForm::Velocity;
+    if (name == "momentum") return simcore::MassFlowForm::Momentum;
+    return std::nullopt;
+}
+
+simcore::FlightSettings designFlightSettings()
+{
+    simcore::FlightSettings s;
+    s.massFlow = simcore::MassFlowForm::Velocity;
+    return s;
+}
+
+int Design::findScenario(const std::string& name) const
+{
+    for (std::size_t i = 0; i < scenarios.size(); ++i)
+        if (scenarios[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+simcore::SimulationCase Design::simulationCase(int scenario, std::vector<std::string>* warnings) const
+{
+    simcore::SimulationCase sc;
+    sc.vehicle = buildVehicle(rocket, {}, warnings);
+    sc.site = site;
+    sc.atmosphere = atmosphere;
+    sc.wind = wind;
+    sc.settings = settings;
+    if (scenario >= 0 && scenario < static_cast<int>(scenarios.size())) {
+        const Scenario& s = scenarios[scenario];
+        if (s.overrideWind) sc.wind = s.wind;
+        if (s.parachuteFailure) sc.settings.ballisticFailure = true;
+    }
+    return sc;
+}
+
+simcore::UncertaintySpec Design::uncertaintyFor(int scenario) const
+{
+    simcore::UncertaintySpec u = hasUncertainty ? uncertainty : simcore::UncertaintySpec::paperDefaults();
+    if (scenario >= 0 && scenario < static_cast<int>(scenarios.size())) {
+        const Scenario& s = scenarios[scenario];
+        auto targets = uncertaintyInputs(u);
+        for (const auto& [name, val] : s.inputOverrides)
+            for (auto& [tn, tp] : targets)
+                if (tn == name) *tp = val;
+        if (s.overrideChuteFailure) u.chuteFailureProbability = s.chuteFailureProbability;
+        if (s.windModelScale >= 0) u.wind.scale = s.windModelScale;
+    }
+    return u;
+}
+
+bool sameDesign(const Design& a, const Design& b)
+{
+    // Everything the file holds is compared through its canonical text,
+    // plus the component model itself.
+    return a.rocket == b.rocket && a.scenarios == b.scenarios && designToXml(a) == designToXml(b);
+}
+
+simcore::SimulationInput toSimulationInput(const Design& d, bool monteCarlo, long iterations, int scenario,
+                                           std::vector<std::string>* warnings)
+{
+    simcore::SimulationInput in;
+    in.sc = d.simulationCase(scenario, warnings);
+    const std::size_t n = in.sc.vehicle.stages.size();
+    if (n > 2) throw std::invalid_argument("the original's SimulationInput.xml holds at most two stages (design has " + std::to_string(n) + ")");
+    if (n == 2) {
+        // The original's layout: body 0 continues as the upper stage.
+        in.sc.vehicle.stages[0].stack.name = "UpperStage";
+        in.sc.vehicle.stages[0].spent.name = "Booster";
+        in.sc.vehicle.stages[1].stack.name = "UpperStage";
+        in.function = monteCarlo ? simcore::CrsFunction::TwoStageMonte : simcore::CrsFunction::TwoStageFlight;
+    } else {
+        in.function = monteCarlo ? simcore::CrsFunction::OneStageMonte : simcore::CrsFunction::OneStageFlight;
+    }
+    in.iterations = iterations;
+    in.shortData = true;
+    // The format has no such setting and its reader gives dP/dt = F, so the
+    // export read back flies a higher burn than the design (+7 % apogee on
+    // an Estes C6); say so rather than change its meaning silently.
+    if (warnings && in.sc.settings.massFlow == simcore::MassFlowForm::Velocity)
+        warnings->push_back("the original's SimulationInput.xml has no mass-flow setting: read back, it flies "
+                            "dP/dt = F (the original's form), the design m dv/dt = F");
+    return in;
+}
+
+std::string examplesDirectory()
+{
+    if (const char* env = std::getenv("ROCKETSIM_RESOURCES_DIR")) return std::string(env) + "/examples";
+    return std::string(ROCKETSIM_RESOURCES_DIR) + "/examples";
+}
+
+} // namespace designer

@@ -1,0 +1,105 @@
+#pragma once
+// The Monte Carlo engine: N flights of one SimulationCase with dispersed
+// inputs, on a thread pool. Run 0 is the nominal flight (no dispersion).
+// Each run draws from its own generator seeded from (master seed, run), so
+// the ensemble is bit-identical for any thread count and scheduling.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "simcore/ensemble/ensemble.h"
+#include "simcore/flight/flight.h"
+#include "simcore/core/json.h"
+#include "simcore/ensemble/uncertainty.h"
+
+namespace simcore {
+
+/// What is kept of one run (small: no per-step samples).
+struct RunRecord {
+    int run = 0;
+    FlightStatus status = FlightStatus::Ok;
+    std::string failureReason;          ///< set when status == Failed
+    SampledInputs inputs;               ///< the draws (wind offset vectors cleared to save memory)
+    FlightSummary summary;
+    std::vector<FlightEvent> events;
+    /// One compact track per body (ID_STAGE_STR = body name), resampled
+    /// with `EnsembleOptions::pointsPerPhase` points per flight phase
+    /// (phase boundaries included); empty if keepTracks is false.
+    std::vector<Track> tracks;
+    bool ok() const { return status == FlightStatus::Ok; }
+};
+
+/// Function that flies one case (default simulateFlight); replaceable for
+/// tests and for other cores.
+using FlightFunction = std::function<FlightResult(const SimulationCase&, const FlightOptions&)>;
+
+struct EnsembleOptions {
+    long runs = 100;                    ///< total runs including the nominal run 0
+    /// Fly only runs [runBegin, runEnd) of the `runs` (runEnd < 0: to the
+    /// end), each with the same draws as in the whole ensemble: the slice of
+    /// an MPI rank or a shard. onFlight then starts at run runBegin.
+    long runBegin = 0, runEnd = -1;
+    std::uint64_t seed = 1;             ///< master seed
+    int threads = 0;                    ///< 0 = all hardware threads
+    bool keepTracks = true;             ///< keep the compact resampled tracks for the statistics
+    int pointsPerPhase = 40;            ///< points kept per flight phase and body (>= 2)
+    /// Progress: (runs finished, total). Called from worker threads, serialised.
+    std::function<void(long done, long total)> progress;
+    /// Set to true (from any thread) to stop: finished runs are kept.
+    const std::atomic<bool>* cancel = nullptr;
+    /// If set, every run's full FlightResult is passed here in run order
+    /// (0, 1, 2, ...), serialised, even with many threads; out-of-order runs
+    /// wait in a window of at most `reorderWindow` results (workers block when
+    /// it is full). The flight then records every integrator step.
+    std::function<void(int run, const SampledInputs& inputs, const FlightResult& flight)> onFlight;
+    int reorderWindow = 64;
+    FlightFunction flight;              ///< empty = simulateFlight
+};
+
+struct EnsembleResult {
+    std::vector<RunRecord> runs;        ///< the finished runs, in run order (gaps only if cancelled)
+    long requested = 0;                 ///< runs asked for
+    long completed = 0;                 ///< runs finished (Ok or Failed)
+    long failed = 0;                    ///< runs with status Failed
+    bool cancelled = false;             ///< stopped before all runs finished
+    std::uint64_t seed = 0;
+    int threads = 1;                    ///< threads actually used
+    double wallSeconds = 0.0;
+
+    /// The kept tracks of all successful runs (nominal first), for the
+    /// statistics; failed runs are excluded.
+    TrackSet trackSet() const;
+    const RunRecord* nominal() const { return !runs.empty() && runs.front().run == 0 ? &runs.front() : nullptr; }
+};
+
+/// Fly the ensemble. Never throws for a failing run (it is recorded with its
+/// reason); throws std::invalid_argument for bad options (runs < 1).
+EnsembleResult runMonteCarlo(const SimulationCase& sc, const UncertaintySpec& u, const EnsembleOptions& opt);
+
+/// The inputs run `run` of an ensemble with master seed `seed` flies with
+/// (run 0: nominal, no dispersion).
+SampledInputs sampleRunInputs(const UncertaintySpec& u, const SimulationCase& sc, std::uint64_t seed, long run);
+
+/// Resample one body's samples to a compact track: `pointsPerPhase` points
+/// evenly spaced in time within each phase (runs of equal `phase`),
+/// boundaries included.
+Track compactTrack(const BodyResult& body, int run, int pointsPerPhase);
+
+/// The ensemble part of the CLI's JSON summary (keys in docs/statistics.md):
+/// "completed", "failed_count", "cancelled", "ensemble" {apogee_m,
+/// landing_east_m, landing_north_m, landing_time_s, landing_range_m (from
+/// the launch site): {mean, std, p05, p50, p95,
+/// min, max, count}}, "landing_ellipse" {mean_east_m, mean_north_m,
+/// angle_deg, azimuth_deg, sigma1/2/3 {semi_major_m, semi_minor_m,
+/// probability}}, "failed" [{run, reason}], "sensitivity" {input:
+/// {apogee_m, landing_east_m, landing_north_m, landing_time_s}: Pearson
+/// correlation of each drawn scalar input with the outcome over the Ok
+/// dispersed runs}. Statistics use the Ok runs (nominal included).
+Json ensembleSummaryJson(const EnsembleResult& r);
+
+/// Peak resident set size of this process so far, bytes (getrusage).
+long long peakRssBytes();
+
+} // namespace simcore

@@ -1,0 +1,1077 @@
+// The deterministic 6-DOF flight: launch rail, powered and coasting 6-DOF
+// flight, canopy descent as a 3-DOF point mass, serial staging, with every
+// event located on the Dormand-Prince dense output. docs/physics.md gives
+// the frames, state, equations and event logic.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "simcore/flight/flight.h"
+#include "simcore/flight/integrator.h"
+#include "simcore/flight/models.h"
+
+namespace simcore {
+
+const char* eventName(EventKind k)
+{
+    switch (k) {
+    case EventKind::Launch: return "Launch";
+    case EventKind::RailExit: return "RailExit";
+    case EventKind::Burnout: return "Burnout";
+    case EventKind::Separation: return "Separation";
+    case EventKind::Ignition: return "Ignition";
+    case EventKind::Apogee: return "Apogee";
+    case EventKind::Deployment: return "Deployment";
+    case EventKind::Landing: return "Landing";
+    case EventKind::ThrustCapped: return "ThrustCapped";
+    case EventKind::Failure: return "Failure";
+    }
+    return "Unknown";
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+enum class Mode { Rail, Free, Chute };
+
+// State layouts. 6-DOF (rail and free flight): position (ENU, m), attitude
+// quaternion body->world (w, x, y, z), linear momentum (world, kg m/s),
+// angular momentum about the CG (world, kg m^2/s), path length (m).
+// 3-DOF (under canopy): position, linear momentum, path length.
+constexpr int kN6 = 14, kN3 = 7;
+constexpr int iQ = 3, iP6 = 7, iL6 = 10, iS6 = 13;
+constexpr int iP3 = 3, iS3 = 6;
+
+using State = std::array<double, kN6>;
+
+int dim(Mode m) { return m == Mode::Chute ? kN3 : kN6; }
+int momentumIndex(Mode m) { return m == Mode::Chute ? iP3 : iP6; }
+int distanceIndex(Mode m) { return m == Mode::Chute ? iS3 : iS6; }
+
+enum class ChuteState { Pending, Open, Failed };
+
+/// Quantities of the last force evaluation (for samples and statistics).
+struct Diag {
+    double thrust = 0.0, drag = 0.0, normal = 0.0, mass = 0.0;
+    double mach = 0.0, aoa = 0.0, cp = 0.0, cg = 0.0;
+    Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+    Eigen::Vector3d omegaBody = Eigen::Vector3d::Zero();
+};
+
+/// One flying body: a stage stack or a spent stage.
+struct Body {
+    int index = 0;                 // into FlightResult::bodies
+    MassModel mass;
+    AeroModel aero;
+    std::vector<Parachute> chutes;
+    double tOrigin = 0.0;          // absolute time of table time 0
+    double tIgnition = 0.0;        // thrust is zero (tables held at 0) before this
+    double burnoutAbs = -1.0;      // absolute burnout time (< 0: no motor)
+    bool ignited = true, burnoutDone = false;
+    bool ignitionEvent = false;    // emit an Ignition event when the motor lights
+    std::vector<double> nodesAbs;  // table nodes during the burn (absolute)
+    std::size_t nextNode = 0;
+    Mode mode = Mode::Free;
+    int phase = 0;
+    bool apogee = false;
+    Eigen::Quaterniond held = Eigen::Quaterniond::Identity(); // attitude kept under canopy
+    double chuteCdA = 0.0;
+    int chutesOpened = 0;
+    std::vector<ChuteState> chuteState;
+    std::vector<double> chuteTimer; // absolute deployment time (inf = none)
+    double nextOutput = 0.0;        // next dense-output sample time
+    long outputIndex = 0;
+    bool isTop = false;             // belongs to the chain that ends as body 0
+};
+
+class FlightSim {
+public:
+    FlightSim(const SimulationCase& sc, const FlightOptions& opt)
+        : sc_(sc), opt_(opt), disp_(opt.dispersion), atmo_(sc.atmosphere, sc.site.altitude),
+          wind_(sc.wind, opt.dispersion)
+    {
+        const auto& st = sc.settings;
+        DormandPrince::Options o;
+        o.relTol = st.relTol;
+        o.absTol = st.absTol;
+        o.maxStep = st.maxStep;
+        dp_.setOptions(o);
+        dp_.resize(kN6);
+        cap_ = st.thrustToWeightCap;
+        velocityForm_ = st.massFlow == MassFlowForm::Velocity;
+        const double decl = (sc.site.declinationDeg + disp_.declinationDeltaDeg) * std::numbers::pi / 180.0;
+        const double az = (sc.site.azimuthDeg + disp_.azimuthDeltaDeg) * std::numbers::pi / 180.0;
+        rail_ = Eigen::Vector3d(std::sin(decl) * std::sin(az), std::sin(decl) * std::cos(az), std::cos(decl));
+        railLength_ = std::max(sc.site.railLength, 1e-9);
+        q0_ = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), rail_);
+        q0_.normalize();
+        interval_ = st.outputInterval > 0.0 ? st.outputInterval : 0.0;
+        recordSteps_ = interval_ <= 0.0 && st.recordSteps;
+    }
+
+    FlightResult run();
+
+    // ---------------------------------------------------------- dynamics
+    void massAt(const Body& b, double t, MassPoint& mp) const
+    {
+        if (t < b.tIgnition) {
+            b.mass.eval(0.0, mp);
+            mp.thrust = 0.0;
+            mp.massRate = 0.0;
+            return;
+        }
+        const double tt = t - b.tOrigin;
+        b.mass.eval(tt, mp);
+        if (b.mass.burnout() >= 0.0 && tt > b.mass.burnout())
+            mp.thrust = 0.0;
+    }
+
+    double cappedThrust(double thrust, double m, double g, double t)
+    {
+        const double lim = cap_ * m * g;
+        if (thrust > lim) {
+            capTime_ = std::min(capTime_, t);
+            capRatio_ = std::max(capRatio_, thrust / (m * g));
+            return lim;
+        }
+        return thrust;
+    }
+
+    void derivRail(const Body& b, double t, const double* y, double* dy)
+    {
+        MassPoint mp;
+        massAt(b, t, mp);
+        const double m = mp.mass;
+        const Eigen::Vector3d& u = rail_;
+        const double pu = y[iP6] * u.x() + y[iP6 + 1] * u.y() + y[iP6 + 2] * u.z();
+        const double vu = pu / m;
+        const double z = y[2];
+        const double g = gravityAt(sc_.site.altitude + z);
+        const AtmosphereState a = atmo_.at(z);
+        const double thrust = cappedThrust(mp.thrust, m, g, t);
+        const double V = std::abs(vu); // no wind on the rail (as the original)
+        const double mach = V / a.speedOfSound;
+        const double re = a.density * V * b.aero.refLength() / a.viscosity;
+        const double cd = b.aero.axialCd(0.0, re, mach, thrust > 0.0);
+        const double drag = cd * 0.5 * a.density * V * V * b.aero.refArea();
+        double fu = thrust - (vu > 0.0 ? drag : (vu < 0.0 ? -drag : 0.0)) - m * g * u.z();
+        if (pu <= 0.0 && fu < 0.0)
+            fu = 0.0; // held by the launcher: no sliding back
+        const double vpos = std::max(vu, 0.0);
+        dy[0] = vpos * u.x();
+        dy[1] = vpos * u.y();
+        dy[2] = vpos * u.z();
+        dy[3] = dy[4] = dy[5] = dy[6] = 0.0;
+        // Momentum form: dP/dt = F. Velocity form: m dv/dt = F, i.e.
+        // dP/dt = F + (dm/dt) v (the ejected mass takes its momentum along).
+        const double dpu = fu + (velocityForm_ ? mp.massRate * vu : 0.0);
+        dy[iP6] = dpu * u.x();
+        dy[iP6 + 1] = dpu * u.y();
+        dy[iP6 + 2] = dpu * u.z();
+        dy[iL6] = dy[iL6 + 1] = dy[iL6 + 2] = 0.0;
+        dy[iS6] = vpos;
+        d_.thrust = thrust;
+        d_.drag = drag;
+        d_.normal = 0.0;
+        d_.mass = m;
+        d_.mach = mach;
+        d_.aoa = 0.0;
+        d_.cg = mp.cg;
+        d_.cp = b.aero.cp(mach);
+        d_.accel = (dpu - mp.massRate * vu) / m * u;
+        d_.omegaBody.setZero();
+    }
+
+    void derivFree(const Body& b, double t, const double* y, double* dy)
+    {
+        MassPoint mp;
+        massAt(b, t, mp);
+        const double m = mp.mass;
+        const Eigen::Vector3d P(y[iP6], y[iP6 + 1], y[iP6 + 2]);
+        const Eigen::Vector3d L(y[iL6], y[iL6 + 1], y[iL6 + 2]);
+        const double qw = y[iQ], qx = y[iQ + 1], qy = y[iQ + 2], qz = y[iQ + 3];
+        const double qn = std::sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
+        const Eigen::Quaterniond qu(qw / qn, qx / qn, qy / qn, qz / qn);
+        const Eigen::Matrix3d R = qu.toRotationMatrix();
+        const Eigen::Vector3d ra = R.col(2);
+        const Eigen::Vector3d v = P / m;
+        const double z = y[2];
+        const double g = gravityAt(sc_.site.altitude + z);
+        const AtmosphereState a = atmo_.at(z);
+        const Eigen::Vector3d vr = v + wind_.at(z); // air-relative (wind is a FROM-vector)
+        const double V = vr.norm();
+        const double thrust = cappedThrust(mp.thrust, m, g, t);
+        const double mach = V / a.speedOfSound;
+        const double re = a.density * V * b.aero.refLength() / a.viscosity;
+        const double vax = vr.dot(ra);
+        const Eigen::Vector3d vperp = vr - vax * ra;
+        const double alpha = std::atan2(vperp.norm(), vax);
+        const double cd = b.aero.axialCd(alpha, re, mach, thrust > 0.0);
+        const double qdyn = 0.5 * a.density * V * V;
+        const double A = b.aero.refArea();
+        const double axial = cd * qdyn * A;
+        Eigen::Vector3d F = (thrust - (vax > 0.0 ? axial : (vax < 0.0 ? -axial : 0.0))) * ra;
+
+        // Angular velocity from the angular momentum: w_b = I^-1 R^T L.
+        const Eigen::Vector3d Lb = R.transpose() * L;
+        Eigen::Vector3d wb;
+        if (!b.mass.hasProducts()) {
+            wb = Eigen::Vector3d(Lb.x() / mp.ixx, Lb.y() / mp.iyy, Lb.z() / mp.izz);
+        } else {
+            Eigen::Matrix3d I;
+            I << mp.ixx, mp.ixy, mp.ixz, mp.ixy, mp.iyy, mp.iyz, mp.ixz, mp.iyz, mp.izz;
+            wb = I.inverse() * Lb;
+        }
+        const Eigen::Vector3d ww = R * wb;
+
+        // Normal force at the CP from the local flow there (rotation
+        // included: the original's aerodynamic pitch damping).
+        const double xcp = b.aero.cp(mach);
+        const Eigen::Vector3d rcp = -(xcp - mp.cg) * ra;
+        const Eigen::Vector3d vcp = vr + ww.cross(rcp);
+        const Eigen::Vector3d vcpPerp = vcp - vcp.dot(ra) * ra;
+        const double cna = b.aero.normalSlope(mach);
+        const Eigen::Vector3d FN = -(cna * 0.5 * a.density * A * vcp.norm()) * vcpPerp;
+        F += FN;
+        F.z() -= m * g;
+        Eigen::Vector3d tau = rcp.cross(FN);
+        const Eigen::Vector3d wperp = ww - ww.dot(ra) * ra;
+        tau -= mp.jetDamping * wperp;
+        const double cmq = b.aero.pitchDamping(mach);
+        if (cmq > 0.0)
+            tau -= (cmq * 0.25 * a.density * V * A * b.aero.refLength() * b.aero.refLength()) * wperp;
+
+        dy[0] = v.x();
+        dy[1] = v.y();
+        dy[2] = v.z();
+        dy[iQ] = -0.5 * (qx * wb.x() + qy * wb.y() + qz * wb.z());
+        dy[iQ + 1] = 0.5 * (qw * wb.x() + qy * wb.z() - qz * wb.y());
+        dy[iQ + 2] = 0.5 * (qw * wb.y() + qz * wb.x() - qx * wb.z());
+        dy[iQ + 3] = 0.5 * (qw * wb.z() + qx * wb.y() - qy * wb.x());
+        if (velocityForm_) F += mp.massRate * v; // dP/dt = F + (dm/dt) v: m dv/dt = F
+        dy[iP6] = F.x();
+        dy[iP6 + 1] = F.y();
+        dy[iP6 + 2] = F.z();
+        dy[iL6] = tau.x();
+        dy[iL6 + 1] = tau.y();
+        dy[iL6 + 2] = tau.z();
+        dy[iS6] = v.norm();
+        d_.thrust = thrust;
+        d_.drag = axial;
+        d_.normal = FN.norm();
+        d_.mass = m;
+        d_.mach = mach;
+        d_.aoa = alpha;
+        d_.cg = mp.cg;
+        d_.cp = xcp;
+        d_.accel = (F - mp.massRate * v) / m;
+        d_.omegaBody = wb;
+    }
+
+    void derivChute(const Body& b, double t, const double* y, double* dy)
+    {
+        MassPoint mp;
+        massAt(b, t, mp);
+        const double m = mp.mass;
+        const Eigen::Vector3d P(y[iP3], y[iP3 + 1], y[iP3 + 2]);
+        const Eigen::Vector3d v = P / m;
+        const double z = y[2];
+        const double g = gravityAt(sc_.site.altitude + z);
+        const AtmosphereState a = atmo_.at(z);
+        const Eigen::Vector3d vr = v + wind_.at(z);
+        const double V = vr.norm();
+        const double mach = V / a.speedOfSound;
+        const double re = a.density * V * b.aero.refLength() / a.viscosity;
+        const double thrust = cappedThrust(mp.thrust, m, g, t);
+        // Body drag at zero angle of attack plus every open canopy, along
+        // the relative wind (3-DOF point mass, as the original).
+        const double cdBody = b.aero.axialCd(0.0, re, mach, thrust > 0.0);
+        const double k = 0.5 * a.density * V * (b.chuteCdA + cdBody * b.aero.refArea());
+        Eigen::Vector3d F = -k * vr;
+        if (thrust > 0.0)
+            F += thrust * (b.held * Eigen::Vector3d::UnitZ());
+        F.z() -= m * g;
+        if (velocityForm_) F += mp.massRate * v;
+        dy[0] = v.x();
+        dy[1] = v.y();
+        dy[2] = v.z();
+        dy[iP3] = F.x();
+        dy[iP3 + 1] = F.y();
+        dy[iP3 + 2] = F.z();
+        dy[iS3] = v.norm();
+        d_.thrust = thrust;
+        d_.drag = k * V;
+        d_.normal = 0.0;
+        d_.mass = m;
+        d_.mach = mach;
+        d_.aoa = 0.0;
+        d_.cg = mp.cg;
+        d_.cp = b.aero.cp(mach);
+        d_.accel = (F - mp.massRate * v) / m;
+        d_.omegaBody.setZero();
+    }
+
+    struct Rhs {
+        FlightSim* s;
+        const Body* b;
+        void operator()(double t, const double* y, double* dy) const
+        {
+            switch (b->mode) {
+            case Mode::Rail: s->derivRail(*b, t, y, dy); break;
+            case Mode::Free: s->derivFree(*b, t, y, dy); break;
+            case Mode::Chute: s->derivChute(*b, t, y, dy); break;
+            }
+        }
+    };
+
+private:
+    enum class Outcome { Landed, Separated, Failed, Cancelled };
+
+    Body makeBody(const BodyTables& tab, int index, double tOrigin, double tIgnition, double tCreate);
+    void initChutes(Body& b, double tCreate);
+    Outcome fly(Body& b, double& t, State& y, double tSep);
+    TrajectorySample makeSample(const Body& b, double t, const double* y, const Diag& d) const;
+    TrajectorySample sampleAt(Body& b, double t, const double* y);
+    void record(Body& b, double t, const double* y);
+    Outcome land(Body& b, double t, State& y);
+    void recordSample(Body& b, const TrajectorySample& s);
+    void addEvent(EventKind k, double t, const Body& b, const double* y, const std::string& detail = {});
+    void deploy(Body& b, std::size_t i, double t, State& y, bool& restart);
+    void reachApogee(Body& b, double t, State& y, bool& restart);
+    void updateStats(Body& b, double t, const double* y, const Diag& d);
+    void fail(const std::string& reason, double t, const Body& b, const double* y);
+    bool cancelled() const { return opt_.cancel && opt_.cancel->load(std::memory_order_relaxed); }
+    void noteCap(const Body& b);
+
+    const SimulationCase& sc_;
+    const FlightOptions& opt_;
+    const Dispersion& disp_;
+    AtmosphereModel atmo_;
+    WindModel wind_;
+    DormandPrince dp_;
+    DormandPrince aux_; // re-integration of a step up to an event
+    double cap_ = 250.0;
+    bool velocityForm_ = false;    // MassFlowForm::Velocity
+    double capTime_ = kInf, capRatio_ = 0.0;
+    bool capNoted_ = false;
+    Eigen::Vector3d rail_;
+    double railLength_ = 1.0;
+    Eigen::Quaterniond q0_;
+    double interval_ = 0.0;
+    bool recordSteps_ = true;
+    Diag d_;
+    FlightResult res_;
+    long stepBudget_ = 5'000'000;
+    bool railExitSeen_ = false;
+    double railExitTime_ = 0.0;
+    bool stabilitySeen_ = false;
+    double minStability_ = 0.0;
+};
+
+// ------------------------------------------------------------------ bodies
+
+Body FlightSim::makeBody(const BodyTables& tab, int index, double tOrigin, double tIgnition, double tCreate)
+{
+    Body b;
+    b.index = index;
+    b.mass = MassModel(tab, disp_.thrustScale, disp_.massScale);
+    b.aero = AeroModel(tab, disp_);
+    b.chutes = tab.parachutes;
+    b.tOrigin = tOrigin;
+    b.tIgnition = tIgnition;
+    b.ignited = tCreate >= tIgnition;
+    const double bo = b.mass.burnout();
+    b.burnoutAbs = bo >= 0.0 ? tOrigin + bo : -1.0;
+    b.burnoutDone = b.burnoutAbs < 0.0 || b.burnoutAbs <= tCreate;
+    if (b.burnoutAbs >= 0.0)
+        for (double n : b.mass.nodes())
+            if (n > 0.0 && n <= bo)
+                b.nodesAbs.push_back(tOrigin + n);
+    while (b.nextNode < b.nodesAbs.size() && b.nodesAbs[b.nextNode] <= tCreate)
+        ++b.nextNode;
+    initChutes(b, tCreate);
+    return b;
+}
+
+void FlightSim::initChutes(Body& b, double tCreate)
+{
+    b.chuteState.assign(b.chutes.size(), ChuteState::Pending);
+    b.chuteTimer.assign(b.chutes.size(), kInf);
+    for (std::size_t i = 0; i < b.chutes.size(); ++i) {
+        const Parachute& p = b.chutes[i];
+        const bool failed = sc_.settings.ballisticFailure || (i < 32 && (disp_.failedChuteMask >> i) & 1u) ||
+                            p.trigger == DeployTrigger::Never;
+        if (failed) {
+            b.chuteState[i] = ChuteState::Failed;
+            continue;
+        }
+        if (p.trigger == DeployTrigger::BurnoutDelay) {
+            const double base = b.burnoutAbs >= 0.0 ? b.burnoutAbs : b.tOrigin;
+            b.chuteTimer[i] = std::max(base + std::max(p.delay, 0.0), tCreate);
+        }
+    }
+}
+
+// ----------------------------------------------------------------- records
+
+TrajectorySample FlightSim::sampleAt(Body& b, double t, const double* y)
+{
+    double dy[kN6];
+    Rhs f{this, &b};
+    const double ct = capTime_, cr = capRatio_;
+    f(t, y, dy);
+    capTime_ = ct; // a diagnostic evaluation does not count as capping
+    capRatio_ = cr;
+    return makeSample(b, t, y, d_);
+}
+
+TrajectorySample FlightSim::makeSample(const Body& b, double t, const double* y, const Diag& d) const
+{
+    TrajectorySample s;
+    s.time = t;
+    s.position = Eigen::Vector3d(y[0], y[1], y[2]);
+    const int ip = momentumIndex(b.mode);
+    s.velocity = Eigen::Vector3d(y[ip], y[ip + 1], y[ip + 2]) / d.mass;
+    if (b.mode == Mode::Chute) {
+        s.attitude = b.held;
+    } else {
+        s.attitude = Eigen::Quaterniond(y[iQ], y[iQ + 1], y[iQ + 2], y[iQ + 3]).normalized();
+    }
+    s.omega = d.omegaBody;
+    s.acceleration = d.accel;
+    s.mach = d.mach;
+    s.angleOfAttack = d.aoa;
+    s.thrust = d.thrust;
+    s.drag = d.drag;
+    s.normalForce = d.normal;
+    s.mass = d.mass;
+    const double dref = b.aero.refDiameter();
+    s.stabilityCal = dref > 0.0 ? (d.cp - d.cg) / dref : 0.0;
+    s.distance = y[distanceIndex(b.mode)];
+    s.phase = b.phase;
+    return s;
+}
+
+void FlightSim::recordSample(Body& b, const TrajectorySample& s)
+{
+    auto& v = res_.bodies[static_cast<std::size_t>(b.index)].samples;
+    if (!v.empty() && v.back().time == s.time && v.back().phase == s.phase)
+        v.back() = s;
+    else
+        v.push_back(s);
+}
+
+void FlightSim::record(Body& b, double t, const double* y)
+{
+    TrajectorySample s = sampleAt(b, t, y);
+    updateStats(b, t, y, d_);
+    recordSample(b, s);
+}
+
+void FlightSim::addEvent(EventKind k, double t, const Body& b, const double* y, const std::string& detail)
+{
+    FlightEvent e;
+    e.kind = k;
+    e.time = t;
+    e.body = b.index;
+    e.detail = detail;
+    if (y)
+        e.position = Eigen::Vector3d(y[0], y[1], y[2]);
+    res_.events.push_back(std::move(e));
+}
+
+void FlightSim::updateStats(Body& b, double t, const double* y, const Diag& d)
+{
+    if (!b.isTop)
+        return;
+    FlightSummary& s = res_.summary;
+    const int ip = momentumIndex(b.mode);
+    const double speed = Eigen::Vector3d(y[ip], y[ip + 1], y[ip + 2]).norm() / d.mass;
+    s.maxSpeed = std::max(s.maxSpeed, speed);
+    s.maxMach = std::max(s.maxMach, d.mach);
+    s.maxAcceleration = std::max(s.maxAcceleration, d.accel.norm());
+    if (b.mode == Mode::Free && railExitSeen_ && t >= railExitTime_ && d.thrust > 0.0) {
+        const double dref = b.aero.refDiameter();
+        if (dref > 0.0) {
+            const double sc = (d.cp - d.cg) / dref;
+            minStability_ = stabilitySeen_ ? std::min(minStability_, sc) : sc;
+            stabilitySeen_ = true;
+        }
+    }
+}
+
+void FlightSim::fail(const std::string& reason, double t, const Body& b, const double* y)
+{
+    if (res_.status == FlightStatus::Ok) {
+        res_.status = FlightStatus::Failed;
+        res_.failureReason = reason;
+    }
+    addEvent(EventKind::Failure, t, b, y, reason);
+}
+
+void FlightSim::noteCap(const Body& b)
+{
+    if (capNoted_ || capTime_ == kInf)
+        return;
+    capNoted_ = true;
+    std::ostringstream os;
+    os << "thrust capped at " << cap_ << " x weight (thrust-to-weight ratio up to " << capRatio_ << ", first at t = "
+       << capTime_ << " s)";
+    res_.warnings.push_back(os.str());
+    FlightEvent e;
+    e.kind = EventKind::ThrustCapped;
+    e.time = capTime_;
+    e.body = b.index;
+    e.detail = os.str();
+    res_.events.push_back(std::move(e));
+}
+
+// ------------------------------------------------------------------ events
+
+void FlightSim::deploy(Body& b, std::size_t i, double t, State& y, bool& restart)
+{
+    if (b.chuteState[i] != ChuteState::Pending)
+        return;
+    b.chuteState[i] = ChuteState::Open;
+    const double scale = b.chutesOpened == 0 ? disp_.firstChuteScale : disp_.otherChuteScale;
+    b.chuteCdA += b.chutes[i].cdA * scale;
+    ++b.chutesOpened;
+    ++b.phase;
+    if (b.mode != Mode::Chute) {
+        // 6-DOF -> 3-DOF: keep position, momentum, path length.
+        b.held = Eigen::Quaterniond(y[iQ], y[iQ + 1], y[iQ + 2], y[iQ + 3]).normalized();
+        State z{};
+        z[0] = y[0]; z[1] = y[1]; z[2] = y[2];
+        z[iP3] = y[iP6]; z[iP3 + 1] = y[iP6 + 1]; z[iP3 + 2] = y[iP6 + 2];
+        z[iS3] = y[iS6];
+        y = z;
+        b.mode = Mode::Chute;
+    }
+    restart = true;
+    addEvent(EventKind::Deployment, t, b, y.data(), b.chutes[i].name);
+    record(b, t, y.data());
+}
+
+void FlightSim::reachApogee(Body& b, double t, State& y, bool& restart)
+{
+    b.apogee = true;
+    ++b.phase;
+    BodyResult& br = res_.bodies[static_cast<std::size_t>(b.index)];
+    br.apogeeAltitude = y[2];
+    br.apogeeTime = t;
+    br.apogeePosition = Eigen::Vector3d(y[0], y[1], y[2]);
+    addEvent(EventKind::Apogee, t, b, y.data());
+    record(b, t, y.data());
+    restart = true;
+    for (std::size_t i = 0; i < b.chutes.size(); ++i) {
+        if (b.chuteState[i] != ChuteState::Pending)
+            continue;
+        const Parachute& p = b.chutes[i];
+        if (p.trigger == DeployTrigger::Apogee || (p.trigger == DeployTrigger::Altitude && p.altitude >= y[2]) ||
+            (p.trigger == DeployTrigger::ApogeeDelay && p.delay <= 0.0))
+            deploy(b, i, t, y, restart);
+        else if (p.trigger == DeployTrigger::ApogeeDelay)
+            b.chuteTimer[i] = t + p.delay;
+    }
+}
+
+// -------------------------------------------------------------------- fly
+
+FlightSim::Outcome FlightSim::fly(Body& b, double& t, State& y, double tSep)
+{
+    Rhs f{this, &b};
+    const double maxTime = sc_.settings.maxTime;
+    const std::string& name = res_.bodies[static_cast<std::size_t>(b.index)].name;
+    bool restart = true;
+
+    for (;;) {
+        if (cancelled()) {
+            if (res_.status == FlightStatus::Ok) {
+                res_.status = FlightStatus::Cancelled;
+                res_.failureReason = "cancelled";
+            }
+            return Outcome::Cancelled;
+        }
+        const double eps = 1e-12 * std::max(1.0, std::abs(t));
+
+        // ---- time events due now
+        if (!b.ignited && t >= b.tIgnition - eps) {
+            b.ignited = true;
+            restart = true;
+            if (b.ignitionEvent) {
+                addEvent(EventKind::Ignition, t, b, y.data(), name);
+                record(b, t, y.data());
+            }
+        }
+        while (b.nextNode < b.nodesAbs.size() && b.nodesAbs[b.nextNode] <= t + eps)
+            ++b.nextNode;
+        if (!b.burnoutDone && t >= b.burnoutAbs - eps) {
+            b.burnoutDone = true;
+            restart = true;
+            addEvent(EventKind::Burnout, t, b, y.data(), name);
+            record(b, t, y.data());
+            if (b.isTop)
+                res_.summary.burnoutTime = t;
+        }
+        for (std::size_t i = 0; i < b.chutes.size(); ++i)
+            if (b.chuteState[i] == ChuteState::Pending && b.chuteTimer[i] <= t + eps)
+                deploy(b, i, t, y, restart);
+        if (t >= tSep - eps)
+            return Outcome::Separated;
+        if (t >= maxTime - eps) {
+            std::ostringstream os;
+            os << "no landing before the maximum time of " << maxTime << " s (" << name << ")";
+            fail(os.str(), t, b, y.data());
+            return Outcome::Failed;
+        }
+        if (b.mode == Mode::Rail && b.burnoutDone && t > b.tIgnition && y[iP6] * rail_.x() + y[iP6 + 1] * rail_.y() +
+                                                                      y[iP6 + 2] * rail_.z() <= 0.0) {
+            fail("the rocket did not leave the launch rail (thrust never exceeded the weight component along it)", t,
+                 b, y.data());
+            return Outcome::Failed;
+        }
+
+        // ---- next time stop
+        double tStop = std::min(tSep, maxTime);
+        if (!b.ignited)
+            tStop = std::min(tStop, b.tIgnition);
+        if (!b.burnoutDone)
+            tStop = std::min(tStop, b.burnoutAbs);
+        if (b.nextNode < b.nodesAbs.size())
+            tStop = std::min(tStop, b.nodesAbs[b.nextNode]);
+        for (std::size_t i = 0; i < b.chutes.size(); ++i)
+            if (b.chuteState[i] == ChuteState::Pending)
+                tStop = std::min(tStop, b.chuteTimer[i]);
+
+        if (restart) {
+            const std::size_t n = static_cast<std::size_t>(dim(b.mode));
+            if (dp_.size() != n)
+                dp_.resize(n);
+            dp_.options().errorComponents = n - 1; // path length does not steer the step
+            if (b.mode != Mode::Chute) {
+                // keep the quaternion on the unit sphere at every restart
+                const double qn =
+                    std::sqrt(y[iQ] * y[iQ] + y[iQ + 1] * y[iQ + 1] + y[iQ + 2] * y[iQ + 2] + y[iQ + 3] * y[iQ + 3]);
+                for (int k = 0; k < 4; ++k)
+                    y[iQ + k] /= qn;
+            }
+            dp_.start(f, t, y.data());
+            restart = false;
+        }
+        if (tStop - t <= eps) {
+            // cannot happen (every stop due now was consumed above); guard
+            // against an endless loop all the same
+            t = tStop;
+            restart = true;
+            continue;
+        }
+
+        // ---- one step
+        if (res_.steps + res_.rejectedSteps > stepBudget_) {
+            fail("integrator step budget exhausted", t, b, y.data());
+            return Outcome::Failed;
+        }
+        const long acc0 = dp_.accepted(), rej0 = dp_.rejected();
+        capTime_ = kInf;
+        const StepStatus st = dp_.step(f, tStop);
+        res_.steps += dp_.accepted() - acc0;
+        res_.rejectedSteps += dp_.rejected() - rej0;
+        if (st != StepStatus::Accepted) {
+            std::ostringstream os;
+            if (st == StepStatus::NonFinite)
+                os << "non-finite state or forces at t = " << t << " s (" << name << ")";
+            else
+                os << "step size collapse at t = " << t << " s (" << name << ")";
+            fail(os.str(), t, b, y.data());
+            return Outcome::Failed;
+        }
+        if (capTime_ != kInf)
+            noteCap(b);
+        const double t0 = dp_.tPrev(), t1 = dp_.t();
+        const double* y0 = dp_.yPrev();
+        const double* y1 = dp_.y();
+        const std::size_t n = dp_.size();
+        for (std::size_t i = 0; i < n; ++i)
+            if (!std::isfinite(y1[i])) {
+                std::ostringstream os;
+                os << "non-finite state at t = " << t1 << " s (" << name << ")";
+                fail(os.str(), t0, b, y0);
+                return Outcome::Failed;
+            }
+
+        // ---- state events in (t0, t1]: the earliest root of any event
+        // function g (an event happens when g goes from > 0 to <= 0), by
+        // Brent's method on the dense output.
+        const Diag dEnd = d_; // the FSAL evaluation at (t1, y1)
+        auto root = [&](double g0, double g1, auto&& g) -> double {
+            if (!(g0 > 0.0 && g1 <= 0.0))
+                return kInf;
+            return brentRoot(g, t0, t1, g0, g1, 0.0);
+        };
+        const int ip = momentumIndex(b.mode);
+        auto railG = [&](const double* s) {
+            return railLength_ - (s[0] * rail_.x() + s[1] * rail_.y() + s[2] * rail_.z());
+        };
+        double rootRail = kInf, rootApo = kInf, rootLand = kInf, rootAlt = kInf;
+        if (b.mode == Mode::Rail) {
+            rootRail = root(railG(y0), railG(y1), [&](double tq) {
+                const double s[3] = {dp_.denseComponent(tq, 0), dp_.denseComponent(tq, 1), dp_.denseComponent(tq, 2)};
+                return railG(s);
+            });
+        } else {
+            const std::size_t iz = static_cast<std::size_t>(ip + 2);
+            if (!b.apogee)
+                rootApo = root(y0[iz], y1[iz], [&](double tq) { return dp_.denseComponent(tq, iz); });
+            rootLand = root(y0[2], y1[2], [&](double tq) { return dp_.denseComponent(tq, 2); });
+            if (!(y0[2] > 0.0) && y1[2] < y0[2])
+                rootLand = t0; // already on the ground and going down: land here
+            if (b.apogee)
+                for (std::size_t i = 0; i < b.chutes.size(); ++i) {
+                    if (b.chuteState[i] != ChuteState::Pending || b.chutes[i].trigger != DeployTrigger::Altitude)
+                        continue;
+                    const double h = b.chutes[i].altitude;
+                    rootAlt = std::min(rootAlt, root(y0[2] - h, y1[2] - h, [&](double tq) { return dp_.denseComponent(tq, 2) - h; }));
+                }
+        }
+        const double tEv = std::min({rootRail, rootApo, rootLand, rootAlt});
+        const double tEnd = std::min(tEv, t1);
+
+        // ---- dense-output samples up to the event (or the step end)
+        if (interval_ > 0.0) {
+            while (b.nextOutput <= tEnd && (b.nextOutput < tEnd || tEv == kInf)) {
+                if (b.nextOutput > t0) {
+                    State ys{};
+                    dp_.dense(b.nextOutput, ys.data());
+                    record(b, b.nextOutput, ys.data());
+                }
+                ++b.outputIndex;
+                b.nextOutput = static_cast<double>(b.outputIndex) * interval_;
+            }
+        }
+
+        if (tEv == kInf) {
+            // no state event: the step stands
+            std::copy(y1, y1 + n, y.begin());
+            t = t1;
+            // sample and statistics from the FSAL evaluation at the step end
+            updateStats(b, t, y.data(), dEnd);
+            if (recordSteps_)
+                recordSample(b, makeSample(b, t, y.data(), dEnd));
+            continue;
+        }
+
+        // ---- state event(s) at tEv
+        State ye{};
+        dp_.dense(tEv, ye.data());
+        if (tEv > t0) {
+            // The path length's integrand |v| has a kink where the speed
+            // passes through zero (the apogee of a vertical flight), so the
+            // step's dense output is not accurate for it beyond the event:
+            // integrate it anew over [t0, tEv] with one step.
+            aux_.resize(n);
+            aux_.options() = dp_.options();
+            aux_.start(f, t0, y0, tEv - t0);
+            aux_.fixedStep(f, tEv - t0);
+            const int is = distanceIndex(b.mode);
+            ye[is] = aux_.y()[is];
+        }
+        t = tEv;
+        y = ye;
+        const double tolEv = 1e-12 * std::max(1.0, std::abs(tEv));
+        if (b.mode == Mode::Rail) {
+            if (std::abs(rootRail - tEv) <= tolEv) {
+                b.mode = Mode::Free;
+                restart = true;
+                railExitSeen_ = true;
+                railExitTime_ = t;
+                const double speed = Eigen::Vector3d(y[iP6], y[iP6 + 1], y[iP6 + 2]).norm();
+                MassPoint mp;
+                massAt(b, t, mp);
+                if (b.isTop) {
+                    res_.summary.railExitTime = t;
+                    res_.summary.railExitSpeed = speed / mp.mass;
+                }
+                addEvent(EventKind::RailExit, t, b, y.data());
+                record(b, t, y.data());
+                if (y[iP6 + 2] <= 0.0 && !b.apogee)
+                    reachApogee(b, t, y, restart);
+                if (y[2] <= 0.0 && y[iP6 + 2] <= 0.0) {
+                    // a horizontal rail: on the ground as it leaves
+                    y[2] = 0.0;
+                    return land(b, t, y);
+                }
+            }
+            continue;
+        }
+        if (!b.apogee && std::abs(rootApo - tEv) <= tolEv) {
+            y[ip + 2] = std::min(y[ip + 2], 0.0);
+            reachApogee(b, t, y, restart);
+        }
+        if (b.apogee)
+            for (std::size_t i = 0; i < b.chutes.size(); ++i) {
+                if (b.chuteState[i] != ChuteState::Pending || b.chutes[i].trigger != DeployTrigger::Altitude)
+                    continue;
+                if (y[2] <= b.chutes[i].altitude + 1e-9)
+                    deploy(b, i, t, y, restart);
+            }
+        if (std::abs(rootLand - tEv) <= tolEv || y[2] <= 0.0) {
+            if (std::abs(y[2]) < 1e-9)
+                y[2] = 0.0; // the root's residual (~1e-12 m): the ground is z = 0
+            return land(b, t, y);
+        }
+        restart = true;
+    }
+}
+
+FlightSim::Outcome FlightSim::land(Body& b, double t, State& y)
+{
+    BodyResult& br = res_.bodies[static_cast<std::size_t>(b.index)];
+    const int ip = momentumIndex(b.mode);
+    MassPoint mp;
+    massAt(b, t, mp);
+    const Eigen::Vector3d v = Eigen::Vector3d(y[ip], y[ip + 1], y[ip + 2]) / mp.mass;
+    br.landed = true;
+    br.landingTime = t;
+    br.landingPosition = Eigen::Vector3d(y[0], y[1], y[2]);
+    br.landingSpeed = v.norm();
+    addEvent(EventKind::Landing, t, b, y.data());
+    record(b, t, y.data());
+    return Outcome::Landed;
+}
+
+// -------------------------------------------------------------------- run
+
+FlightResult FlightSim::run()
+{
+    const auto& stages = sc_.vehicle.stages;
+    const int N = static_cast<int>(stages.size());
+    res_.bodies.resize(static_cast<std::size_t>(N));
+    if (N == 1) {
+        res_.bodies[0].name = "SingleStage";
+    } else {
+        res_.bodies[0].name =
+            stages[N - 1].stack.name.empty() ? "Stage" + std::to_string(N) : stages[N - 1].stack.name;
+        for (int k = 0; k + 1 < N; ++k)
+            res_.bodies[static_cast<std::size_t>(k + 1)].name =
+                stages[k].spent.name.empty() ? "Stage" + std::to_string(k + 1) : stages[k].spent.name;
+    }
+
+    struct Pending {
+        Body body;
+        double t;
+        State y;
+    };
+    std::vector<Pending> spent;
+
+    Body stack = makeBody(stages[0].stack, 0, 0.0, 0.0, 0.0);
+    stack.isTop = true;
+    stack.mode = Mode::Rail;
+    State y{};
+    y[iQ] = q0_.w();
+    y[iQ + 1] = q0_.x();
+    y[iQ + 2] = q0_.y();
+    y[iQ + 3] = q0_.z();
+    double t = 0.0;
+    stack.nextOutput = 0.0;
+    addEvent(EventKind::Launch, 0.0, stack, y.data());
+    record(stack, 0.0, y.data());
+    if (interval_ > 0.0) {
+        stack.outputIndex = 1;
+        stack.nextOutput = interval_;
+    }
+
+    for (int k = 0; k < N; ++k) {
+        const Stage& sg = stages[static_cast<std::size_t>(k)];
+        double tSep = kInf;
+        if (k + 1 < N) {
+            if (sg.separationTime >= 0.0)
+                tSep = stack.tOrigin + sg.separationTime;
+            else
+                tSep = stack.burnoutAbs >= 0.0 ? stack.burnoutAbs : stack.tOrigin;
+            tSep = std::max(tSep, t);
+        }
+        const Outcome out = fly(stack, t, y, tSep);
+        if (out != Outcome::Separated) {
+            if (out == Outcome::Landed && k + 1 < N)
+                // the bodies that never separated keep empty tracks
+                res_.warnings.push_back("stage " + std::to_string(k + 1) + " landed before its separation");
+            break;
+        }
+        // ---- separation at t, state y
+        const Mode mode = stack.mode;
+        const int ip = momentumIndex(mode);
+        MassPoint ms;
+        massAt(stack, t, ms);
+        const Eigen::Vector3d v = Eigen::Vector3d(y[ip], y[ip + 1], y[ip + 2]) / ms.mass;
+        Eigen::Vector3d ww = Eigen::Vector3d::Zero();
+        Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+        if (mode != Mode::Chute) {
+            const Eigen::Quaterniond q = Eigen::Quaterniond(y[iQ], y[iQ + 1], y[iQ + 2], y[iQ + 3]).normalized();
+            R = q.toRotationMatrix();
+            Eigen::Matrix3d I;
+            I << ms.ixx, ms.ixy, ms.ixz, ms.ixy, ms.iyy, ms.iyz, ms.ixz, ms.iyz, ms.izz;
+            ww = R * (I.inverse() * (R.transpose() * Eigen::Vector3d(y[iL6], y[iL6 + 1], y[iL6 + 2])));
+        }
+        const Stage& next = stages[static_cast<std::size_t>(k + 1)];
+        const double tIgn = t + std::max(0.0, sg.ignitionDelay);
+
+        // the spent stage
+        Body sp;
+        if (!sg.spent.time.empty()) {
+            sp = makeBody(sg.spent, k + 1, stack.tOrigin, stack.tOrigin, t);
+        } else {
+            MassPoint m0;
+            MassModel nm(next.stack, disp_.thrustScale, disp_.massScale);
+            nm.eval(0.0, m0);
+            MassPoint p = ms;
+            p.mass = ms.mass - m0.mass;
+            if (!(p.mass > 0.0)) {
+                p.mass = std::max(1e-3 * ms.mass, 1e-6);
+                res_.warnings.push_back("stage " + std::to_string(k + 1) +
+                                        ": derived spent-stage mass is not positive (stack " +
+                                        std::to_string(ms.mass) + " kg, next stack " + std::to_string(m0.mass) +
+                                        " kg); clamped to " + std::to_string(p.mass) + " kg");
+            }
+            const double r = p.mass / ms.mass;
+            p.ixx *= r; p.iyy *= r; p.izz *= r; p.ixy *= r; p.ixz *= r; p.iyz *= r;
+            p.thrust = 0.0;
+            p.jetDamping = 0.0;
+            sp.index = k + 1;
+            sp.mass = MassModel::constant(p);
+            sp.aero = AeroModel(sg.stack, disp_);
+            sp.tOrigin = stack.tOrigin;
+            sp.tIgnition = stack.tOrigin;
+            sp.ignited = true;
+            sp.burnoutAbs = -1.0;
+            sp.burnoutDone = true;
+            initChutes(sp, t);
+        }
+        sp.mode = mode;
+        sp.phase = stack.phase + 1;
+        sp.apogee = stack.apogee;
+        sp.held = stack.held;
+        sp.isTop = false;
+        State ys = y;
+        {
+            MassPoint mp;
+            massAt(sp, t, mp);
+            for (int i = 0; i < 3; ++i)
+                ys[ip + i] = mp.mass * v[i];
+            if (mode != Mode::Chute) {
+                Eigen::Matrix3d I;
+                I << mp.ixx, mp.ixy, mp.ixz, mp.ixy, mp.iyy, mp.iyz, mp.ixz, mp.iyz, mp.izz;
+                const Eigen::Vector3d Ls = R * (I * (R.transpose() * ww));
+                for (int i = 0; i < 3; ++i)
+                    ys[iL6 + i] = Ls[i];
+            }
+        }
+        if (interval_ > 0.0) {
+            sp.outputIndex = stack.outputIndex;
+            sp.nextOutput = stack.nextOutput;
+        }
+        res_.bodies[static_cast<std::size_t>(k + 1)].samples = res_.bodies[0].samples;
+
+        // the next stack
+        Body up = makeBody(next.stack, 0, tIgn, tIgn, t);
+        up.ignitionEvent = true;
+        up.ignited = false; // the Ignition event comes at tIgn, even with no delay
+        up.isTop = true;
+        up.mode = mode;
+        up.phase = stack.phase + 1;
+        up.apogee = stack.apogee;
+        up.held = stack.held;
+        up.outputIndex = stack.outputIndex;
+        up.nextOutput = stack.nextOutput;
+        {
+            MassPoint mp;
+            massAt(up, t, mp);
+            for (int i = 0; i < 3; ++i)
+                y[ip + i] = mp.mass * v[i];
+            if (mode != Mode::Chute) {
+                Eigen::Matrix3d I;
+                I << mp.ixx, mp.ixy, mp.ixz, mp.ixy, mp.iyy, mp.iyz, mp.ixz, mp.iyz, mp.izz;
+                const Eigen::Vector3d Lu = R * (I * (R.transpose() * ww));
+                for (int i = 0; i < 3; ++i)
+                    y[iL6 + i] = Lu[i];
+            }
+        }
+        const std::string& spName = res_.bodies[static_cast<std::size_t>(k + 1)].name;
+        addEvent(EventKind::Separation, t, up, y.data(), spName);
+        addEvent(EventKind::Separation, t, sp, ys.data(), spName);
+        record(up, t, y.data());
+        record(sp, t, ys.data());
+        spent.push_back({std::move(sp), t, ys});
+        stack = std::move(up);
+    }
+
+    // the spent stages, each to the ground
+    if (res_.status == FlightStatus::Ok)
+        for (Pending& p : spent) {
+            double ts = p.t;
+            const Outcome out = fly(p.body, ts, p.y, kInf);
+            if (out == Outcome::Cancelled)
+                break;
+        }
+
+    // summary: the top stage
+    const BodyResult& top = res_.bodies[0];
+    FlightSummary& s = res_.summary;
+    s.apogee = top.apogeeAltitude;
+    s.apogeeTime = top.apogeeTime;
+    if (top.landed) {
+        s.landingEast = top.landingPosition.x();
+        s.landingNorth = top.landingPosition.y();
+        s.landingTime = top.landingTime;
+        s.landingSpeed = top.landingSpeed;
+    }
+    s.minStabilityCal = stabilitySeen_ ? minStability_ : 0.0;
+    std::stable_sort(res_.events.begin(), res_.events.end(),
+                     [](const FlightEvent& a, const FlightEvent& b) { return a.time < b.time; });
+    return std::move(res_);
+}
+
+} // namespace
+
+FlightResult simulateFlight(const SimulationCase& sc, const FlightOptions& opt)
+{
+    std::vector<std::string> problems = validateCase(sc);
+    // the dispersion is part of the problem too
+    const Dispersion& d = opt.dispersion;
+    auto finite = [](double v) { return std::isfinite(v); };
+    const double scales[] = {d.cdScale, d.cpScale, d.cnScale, d.firstChuteScale, d.otherChuteScale,
+                             d.thrustScale, d.massScale, d.declinationDeltaDeg, d.azimuthDeltaDeg};
+    for (double v : scales)
+        if (!finite(v)) {
+            problems.push_back("dispersion: a scale or angle is not finite");
+            break;
+        }
+    if (!(d.massScale > 0.0))
+        problems.push_back("dispersion: massScale must be positive");
+    if (!d.windOffsetAltitude.empty() && (d.windOffsetEast.size() != d.windOffsetAltitude.size() ||
+                                          d.windOffsetNorth.size() != d.windOffsetAltitude.size()))
+        problems.push_back("dispersion: windOffsetEast/windOffsetNorth sizes differ from windOffsetAltitude");
+    for (std::size_t i = 1; i < d.windOffsetAltitude.size(); ++i)
+        if (!(d.windOffsetAltitude[i] > d.windOffsetAltitude[i - 1])) {
+            problems.push_back("dispersion: windOffsetAltitude is not strictly increasing");
+            break;
+        }
+    if (!problems.empty()) {
+        std::string msg;
+        for (std::size_t i = 0; i < problems.size(); ++i)
+            msg += (i ? "; " : "") + problems[i];
+        throw std::invalid_argument(msg);
+    }
+    FlightSim sim(sc, opt);
+    return sim.run();
+}
+
+} // namespace simcore
