@@ -56,12 +56,14 @@ std::vector<std::vector<std::pair<double, double>>> parsePolygons(const std::str
         const std::string pair = value.substr(pos, end - pos);
         const auto comma = pair.find(',');
         if (comma == std::string::npos)
-            throw UsageError("--" + option + ": expected E,N;E,N;E,N (several polygons separated by '|'), got '" + value + "'");
+            throw UsageError(
+                "--" + option + ": expected E,N;E,N;E,N (several polygons separated by '|'), got '" + value + "'");
         char* e1 = nullptr;
         char* e2 = nullptr;
         const double e = std::strtod(pair.c_str(), &e1);
         const double n = std::strtod(pair.c_str() + comma + 1, &e2);
-        if (e1 != pair.c_str() + comma || *e2 != '\0' || comma + 1 == pair.size() || !std::isfinite(e) || !std::isfinite(n))
+        if (e1 != pair.c_str() + comma || *e2 != '\0' || comma + 1 == pair.size() || !std::isfinite(e) ||
+            !std::isfinite(n))
             throw UsageError("--" + option + ": '" + pair + "' is not E,N in metres");
         polygons.back().emplace_back(e, n);
         if (end < value.size() && value[end] == '|')
@@ -75,7 +77,7 @@ std::vector<std::vector<std::pair<double, double>>> parsePolygons(const std::str
 }
 
 ParsedArgs parseArgs(const std::vector<std::string>& args, const std::set<std::string>& valueOptions,
-                     const std::set<std::string>& flagOptions)
+    const std::set<std::string>& flagOptions)
 {
     ParsedArgs p;
     for (std::size_t i = 0; i < args.size(); ++i) {

@@ -36,6 +36,6 @@ std::vector<std::vector<std::pair<double, double>>> parsePolygons(const std::str
 
 /// valueOptions take a value ("--runs 10" or "--runs=10"); flagOptions do not.
 ParsedArgs parseArgs(const std::vector<std::string>& args, const std::set<std::string>& valueOptions,
-                     const std::set<std::string>& flagOptions = {});
+    const std::set<std::string>& flagOptions = {});
 
 } // namespace cli

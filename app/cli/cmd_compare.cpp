@@ -27,7 +27,8 @@ std::vector<double> parseBlockList(const std::string& text)
         char* end = nullptr;
         const double v = std::strtod(tok.c_str(), &end);
         if (tok.empty() || *end != '\0' || !(v > 0.0) || v > 1e5)
-            throw UsageError("--blocks: expected positive block sizes in metres separated by commas, got '" + text + "'");
+            throw UsageError(
+                "--blocks: expected positive block sizes in metres separated by commas, got '" + text + "'");
         out.push_back(v);
     }
     if (out.empty())
@@ -37,12 +38,12 @@ std::vector<double> parseBlockList(const std::string& text)
 
 /// Print Table 5 rows; `paper` (optional, same length) adds the paper's values.
 void printComparisonTable(const std::string& title, const std::vector<simcore::VoxelComparison>& rows,
-                          const std::vector<std::array<double, 3>>* paper)
+    const std::vector<std::array<double, 3>>* paper)
 {
     std::printf("%s\n", title.c_str());
     if (paper)
         std::printf("  %-17s %9s %9s %9s   | paper: %7s %7s %7s\n", "block [m^3]", "added", "removed", "unchanged",
-                    "added", "removed", "unch.");
+            "added", "removed", "unch.");
     else
         std::printf("  %-17s %9s %9s %9s   %s\n", "block [m^3]", "added", "removed", "unchanged", "cells (A, B)");
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -51,10 +52,10 @@ void printComparisonTable(const std::string& title, const std::vector<simcore::V
         std::snprintf(b, sizeof b, "%g x %g x %g", c.block, c.block, c.block);
         if (paper && i < paper->size())
             std::printf("  %-17s %8.1f%% %8.1f%% %8.1f%%   |        %6.1f%% %6.1f%% %6.1f%%\n", b, c.addedPct,
-                        c.removedPct, c.unchangedPct, (*paper)[i][0], (*paper)[i][1], (*paper)[i][2]);
+                c.removedPct, c.unchangedPct, (*paper)[i][0], (*paper)[i][1], (*paper)[i][2]);
         else
             std::printf("  %-17s %8.1f%% %8.1f%% %8.1f%%   (%ld, %ld)\n", b, c.addedPct, c.removedPct, c.unchangedPct,
-                        c.first, c.second);
+                c.first, c.second);
     }
 }
 
@@ -69,7 +70,7 @@ int cmdCompare(const Args& argv)
                    "  unchanged as percentages of A's cells, per block size (the paper's Table 5).\n"
                    "  --exact-hull tests cells against the exact convex hulls of consecutive ellipsoids\n"
                    "  (about 100 times slower; the default swept test differs by ~0.02 % of cells).\n",
-                   args.has("help") ? stdout : stderr);
+            args.has("help") ? stdout : stderr);
         return args.has("help") ? 0 : 2;
     }
     const double k = args.getDouble("sigma", 1.0);
@@ -98,9 +99,9 @@ int cmdCompare(const Args& argv)
                 clusters[i].push(static_cast<long>(c.runs.size()));
             if (cl.multiModal())
                 std::fprintf(stderr,
-                             "rocketsim-cli compare: %s splits into %zu path families (runs per family in the JSON "
-                             "'clusters'); one sigma tube misrepresents it\n",
-                             path.c_str(), cl.clusters.size());
+                    "rocketsim-cli compare: %s splits into %zu path families (runs per family in the JSON "
+                    "'clusters'); one sigma tube misrepresents it\n",
+                    path.c_str(), cl.clusters.size());
         } catch (const simcore::InputError& e) {
             std::fprintf(stderr, "rocketsim-cli compare: %s\n", e.what());
             return 2;
@@ -114,7 +115,7 @@ int cmdCompare(const Args& argv)
     const auto rows = simcore::compareScenarios(st[0], st[1], k, blocks, mem);
     char title[512];
     std::snprintf(title, sizeof title, "%g-sigma volume of %s (%ld tracks) versus %s (%ld tracks)", k,
-                  args.positional[0].c_str(), st[0].count, args.positional[1].c_str(), st[1].count);
+        args.positional[0].c_str(), st[0].count, args.positional[1].c_str(), st[1].count);
     printComparisonTable(title, rows, nullptr);
     if (auto p = args.get("json")) {
         simcore::Json j = simcore::comparisonJson(rows);

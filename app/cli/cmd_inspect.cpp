@@ -40,15 +40,17 @@ std::string lowerExtension(const std::string& path)
 {
     const auto slash = path.find_last_of('/');
     const auto dot = path.find_last_of('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+        return "";
     std::string e = path.substr(dot);
-    for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (char& c : e)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return e;
 }
 
 struct Loaded {
     designer::Rocket rocket;
-    designer::Design design;   ///< .rsim only
+    designer::Design design; ///< .rsim only
     bool isDesign = false;
     double railLength = 1.0;
     double declinationDeg = 0.0;
@@ -100,7 +102,8 @@ int cmdInspect(const Args& argv)
     // 0: an OpenRocket file's default motor configuration, the one its
     // design window shows (stored simulations may fly other motors).
     const long sim = args.getInt("simulation", 0);
-    if (sim < 0) throw UsageError("--simulation: must not be negative");
+    if (sim < 0)
+        throw UsageError("--simulation: must not be negative");
 
     Loaded in;
     try {
@@ -125,32 +128,38 @@ int cmdInspect(const Args& argv)
     const double railExit = s.hasMotor ? designer::railExitSpeed(r, in.railLength, in.declinationDeg) : -1.0;
     std::vector<designer::DesignWarning> warns =
         designer::stabilityWarnings(s.margin, s.hasMotor ? s.thrustToWeight : -1.0, railExit);
-    if (!s.hasMotor) warns.push_back({"no-motor", "no motor mounted: lift-off figures are without a motor"});
-    for (const std::string& w : designer::validateRocket(r)) warns.push_back({"design", w});
-    for (const std::string& w : in.warnings) warns.push_back({"input", w});
+    if (!s.hasMotor)
+        warns.push_back({"no-motor", "no motor mounted: lift-off figures are without a motor"});
+    for (const std::string& w : designer::validateRocket(r))
+        warns.push_back({"design", w});
+    for (const std::string& w : in.warnings)
+        warns.push_back({"input", w});
 
     std::map<designer::ComponentId, const designer::ComponentMass*> massById;
-    for (const designer::ComponentMass& c : mb.components) massById[c.id] = &c;
+    for (const designer::ComponentMass& c : mb.components)
+        massById[c.id] = &c;
     std::map<designer::ComponentId, const designer::ComponentAero*> aeroById;
-    for (const designer::ComponentAero& c : aero.components) aeroById[c.id] = &c;
+    for (const designer::ComponentAero& c : aero.components)
+        aeroById[c.id] = &c;
 
     // With the JSON on standard output the table goes to standard error.
     std::FILE* out = args.get("json", "") == "-" ? stderr : stdout;
     std::fprintf(out, "Design: %s (%s)\n", r.name.c_str(), path.c_str());
     std::fprintf(out, "Length %.4f m, reference diameter %.1f mm, %zu stage(s)\n", s.length, s.refDiameter * 1000.0,
-                r.stages.size());
+        r.stages.size());
     std::fprintf(out, "Lift-off mass %.4f kg   CG %.4f m   CP %.4f m   CNa %.3f /rad   margin %.2f cal\n", s.mass, s.cg,
-                s.cp, s.cna, s.margin);
+        s.cp, s.cna, s.margin);
     if (r.dragOverride.enabled && !r.dragOverride.cdPowerOff.empty())
         std::fprintf(out, "CD at Mach 0.3 (power off) %.4f  (measured drag curve %s; computed build-up %.4f)\n",
-                     s.cdMach03, r.dragOverride.source.c_str(), aero.cdFriction + aero.cdPressure + aero.cdBase);
+            s.cdMach03, r.dragOverride.source.c_str(), aero.cdFriction + aero.cdPressure + aero.cdBase);
     else
         std::fprintf(out, "CD at Mach 0.3 (power off) %.4f  (friction %.4f, pressure %.4f, base %.4f)\n", s.cdMach03,
-                     aero.cdFriction, aero.cdPressure, aero.cdBase);
+            aero.cdFriction, aero.cdPressure, aero.cdBase);
     if (s.hasMotor)
-        std::fprintf(out, "Motor: total impulse %.1f N s, burn %.2f s, peak %.1f N, average thrust/weight %.2f, "
-                    "rail exit %.1f m/s (%.2f m rail)\n",
-                    s.totalImpulse, s.burnTime, s.maxThrust, s.thrustToWeight, railExit, in.railLength);
+        std::fprintf(out,
+            "Motor: total impulse %.1f N s, burn %.2f s, peak %.1f N, average thrust/weight %.2f, "
+            "rail exit %.1f m/s (%.2f m rail)\n",
+            s.totalImpulse, s.burnTime, s.maxThrust, s.thrustToWeight, railExit, in.railLength);
     std::fprintf(out, "\n%-28s %-18s %10s %9s %9s %9s\n", "component", "kind", "mass kg", "cg m", "cp m", "CNa");
 
     simcore::Json comps = simcore::Json::array();
@@ -163,8 +172,10 @@ int cmdInspect(const Args& argv)
         const bool hasCp = ai != aeroById.end() && ai->second->cna != 0.0;
         const std::string label = std::string(2 * p.depth, ' ') + c.name;
         std::fprintf(out, "%-28s %-18s %10.4f %9.4f ", label.c_str(), designer::kindName(c.kind()), mass, cg);
-        if (hasCp) std::fprintf(out, "%9.4f %9.3f\n", ai->second->cp, ai->second->cna);
-        else std::fprintf(out, "%9s %9s\n", "-", "-");
+        if (hasCp)
+            std::fprintf(out, "%9.4f %9.3f\n", ai->second->cp, ai->second->cna);
+        else
+            std::fprintf(out, "%9s %9s\n", "-", "-");
         simcore::Json j = simcore::Json::object();
         j["id"] = static_cast<unsigned long>(c.id);
         j["name"] = c.name;
@@ -179,7 +190,8 @@ int cmdInspect(const Args& argv)
         comps.push(std::move(j));
     }
     simcore::Json jw = simcore::Json::array();
-    if (!warns.empty()) std::fprintf(out, "\nWarnings:\n");
+    if (!warns.empty())
+        std::fprintf(out, "\nWarnings:\n");
     for (const designer::DesignWarning& w : warns) {
         std::fprintf(out, "  %s\n", w.message.c_str());
         simcore::Json j = simcore::Json::object();
@@ -189,12 +201,15 @@ int cmdInspect(const Args& argv)
     }
 
     if (auto crsPath = args.get("crs-xml")) {
-        if (!in.isDesign) throw UsageError("--crs-xml: only for design files (.rsim)");
+        if (!in.isDesign)
+            throw UsageError("--crs-xml: only for design files (.rsim)");
         try {
             std::vector<std::string> w;
             const simcore::SimulationInput si = designer::toSimulationInput(in.design, false, 1, -1, &w);
-            for (const std::string& x : simcore::writeSimulationInput(*crsPath, si)) w.push_back(x);
-            for (const std::string& x : w) std::fprintf(stderr, "rocketsim-cli inspect: --crs-xml: %s\n", x.c_str());
+            for (const std::string& x : simcore::writeSimulationInput(*crsPath, si))
+                w.push_back(x);
+            for (const std::string& x : w)
+                std::fprintf(stderr, "rocketsim-cli inspect: --crs-xml: %s\n", x.c_str());
         } catch (const std::exception& e) {
             std::fprintf(stderr, "rocketsim-cli inspect: %s\n", e.what());
             return 2;

@@ -30,7 +30,7 @@ void mergeUsage(std::FILE* to)
                "                shards (its digest must match)\n"
                "Exit status: 0 merged, 1 every run of the ensemble failed, 2 bad usage or a missing,\n"
                "duplicated, damaged or mismatched shard (named on stderr). See docs/cluster.md.\n",
-               to);
+        to);
 }
 
 // Clears the registered source however cmdMerge leaves.
@@ -103,7 +103,7 @@ int cmdMerge(const Args& argv)
         const simcore::Json* in = h.context.find("input");
         if (!in || !in->isString() || in->toString().empty()) {
             std::fprintf(stderr, "rocketsim-cli merge: %s: the shard does not name its input; give --input\n",
-                         source.shards.front().path.c_str());
+                source.shards.front().path.c_str());
             return 2;
         }
         inputPath = in->toString();

@@ -77,9 +77,11 @@ Size parseSize(const std::string& s)
     Size z;
     const auto x = s.find('x');
     char* end = nullptr;
-    if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + s + "'");
+    if (x == std::string::npos)
+        throw UsageError("--size: expected WxH, got '" + s + "'");
     z.w = static_cast<int>(std::strtol(s.c_str(), &end, 10));
-    if (end != s.c_str() + x) throw UsageError("--size: expected WxH, got '" + s + "'");
+    if (end != s.c_str() + x)
+        throw UsageError("--size: expected WxH, got '" + s + "'");
     z.h = static_cast<int>(std::strtol(s.c_str() + x + 1, &end, 10));
     if (*end != '\0' || z.w < 16 || z.h < 16 || z.w > 8192 || z.h > 8192)
         throw UsageError("--size: expected WxH with 16..8192 pixels per side, got '" + s + "'");
@@ -93,7 +95,8 @@ simcore::TrackSet replicate(const simcore::TrackSet& in, long n)
 {
     simcore::TrackSet out = in;
     int nextRun = 0;
-    for (const auto& t : in.tracks) nextRun = std::max(nextRun, t.run + 1);
+    for (const auto& t : in.tracks)
+        nextRun = std::max(nextRun, t.run + 1);
     const size_t base = in.tracks.size();
     for (long i = 0; static_cast<long>(out.tracks.size()) < n && base > 0; ++i) {
         simcore::Track t = in.tracks[static_cast<size_t>(i) % base];
@@ -108,10 +111,7 @@ simcore::TrackSet replicate(const simcore::TrackSet& in, long n)
     return out;
 }
 
-std::vector<Eigen::Vector2d> landings(const simcore::TrackSet& set)
-{
-    return simcore::landingPoints(set);
-}
+std::vector<Eigen::Vector2d> landings(const simcore::TrackSet& set) { return simcore::landingPoints(set); }
 
 } // namespace
 #endif
@@ -124,36 +124,47 @@ int cmdRender(const Args& argv)
     return 2;
 #else
     const ParsedArgs a = parseArgs(argv,
-                                   {"png", "size", "view", "compare", "block", "sigma", "runs", "color", "slice", "label",
-                                    "label-compare", "title", "keep-out", "benchmark", "replicate", "scale", "ensemble",
-                                    "seed", "mass-flow"},
-                                   {"help", "no-volume", "no-legend", "no-tracks", "volumes"});
+        {"png", "size", "view", "compare", "block", "sigma", "runs", "color", "slice", "label", "label-compare",
+            "title", "keep-out", "benchmark", "replicate", "scale", "ensemble", "seed", "mass-flow"},
+        {"help", "no-volume", "no-legend", "no-tracks", "volumes"});
     if (a.has("help")) {
         std::fputs(kUsage, stdout);
         return 0;
     }
-    if (a.positional.size() != 1) throw UsageError(std::string("expected one INPUT\n") + kUsage);
+    if (a.positional.size() != 1)
+        throw UsageError(std::string("expected one INPUT\n") + kUsage);
     const std::string input = a.positional[0];
     const std::string png = a.get("png", "");
-    if (png.empty() && !a.has("benchmark")) throw UsageError(std::string("--png OUT.png is required\n") + kUsage);
+    if (png.empty() && !a.has("benchmark"))
+        throw UsageError(std::string("--png OUT.png is required\n") + kUsage);
     const Size size = a.has("size") ? parseSize(*a.get("size")) : Size{};
     const double k = a.getDouble("sigma", 1.0);
-    if (!(k > 0 && k <= 10)) throw UsageError("--sigma: expected a number of standard deviations in (0, 10]");
+    if (!(k > 0 && k <= 10))
+        throw UsageError("--sigma: expected a number of standard deviations in (0, 10]");
     const double block = a.getDouble("block", 20.0);
-    if (!(block > 0)) throw UsageError("--block: expected a positive block size in m");
+    if (!(block > 0))
+        throw UsageError("--block: expected a positive block size in m");
     const long runs = a.getInt("runs", 50);
-    if (runs < 0) throw UsageError("--runs: expected 0 (all) or a positive number");
+    if (runs < 0)
+        throw UsageError("--runs: expected 0 (all) or a positive number");
     viz::ViewPreset view = viz::ViewPreset::Isometric;
     const std::string v = a.get("view", "iso");
-    if (v == "side") view = viz::ViewPreset::Side;
-    else if (v == "top") view = viz::ViewPreset::Top;
-    else if (v != "iso" && v != "isometric") throw UsageError("--view: expected iso, side or top, got '" + v + "'");
+    if (v == "side")
+        view = viz::ViewPreset::Side;
+    else if (v == "top")
+        view = viz::ViewPreset::Top;
+    else if (v != "iso" && v != "isometric")
+        throw UsageError("--view: expected iso, side or top, got '" + v + "'");
     viz::ColorMode colour = viz::ColorMode::Phase;
     const std::string c = a.get("color", "phase");
-    if (c == "time") colour = viz::ColorMode::Time;
-    else if (c == "altitude") colour = viz::ColorMode::Altitude;
-    else if (c == "run") colour = viz::ColorMode::Run;
-    else if (c != "phase") throw UsageError("--color: expected phase, time, altitude or run, got '" + c + "'");
+    if (c == "time")
+        colour = viz::ColorMode::Time;
+    else if (c == "altitude")
+        colour = viz::ColorMode::Altitude;
+    else if (c == "run")
+        colour = viz::ColorMode::Run;
+    else if (c != "phase")
+        throw UsageError("--color: expected phase, time, altitude or run, got '" + c + "'");
     (void)massFlowOption(a); // checked before any input is read
 
     auto isCsv = [](const std::string& p) {
@@ -178,20 +189,23 @@ int cmdRender(const Args& argv)
         LoadedInput in = loadInput(input, 0);
         applyMassFlowOption(a, in);
         const long n = a.getInt("ensemble", 100);
-        if (n < 1 || n > 100000) throw UsageError("--ensemble: expected 1..100000 runs");
+        if (n < 1 || n > 100000)
+            throw UsageError("--ensemble: expected 1..100000 runs");
         const simcore::UncertaintySpec u = ensembleUncertainty(in, a, nullptr);
         simcore::EnsembleOptions opt;
         opt.runs = n;
         opt.seed = static_cast<std::uint64_t>(a.getInt("seed", 1));
         const simcore::EnsembleResult res = simcore::runMonteCarlo(in.sc, u, opt);
         set = res.trackSet();
-        std::printf("flew %ld runs of %s (%ld failed) in %.1f s\n", res.completed, input.c_str(), res.failed, res.wallSeconds);
+        std::printf(
+            "flew %ld runs of %s (%ld failed) in %.1f s\n", res.completed, input.c_str(), res.failed, res.wallSeconds);
         if (set.tracks.empty()) {
             std::fprintf(stderr, "rocketsim-cli render: %s: no successful run to draw\n", input.c_str());
             return 1;
         }
     }
-    if (a.has("replicate")) set = replicate(set, a.getInt("replicate", 0));
+    if (a.has("replicate"))
+        set = replicate(set, a.getInt("replicate", 0));
     const QString labelA = QString::fromStdString(a.get("label", "A"));
     const QString labelB = QString::fromStdString(a.get("label-compare", "B"));
 
@@ -209,37 +223,45 @@ int cmdRender(const Args& argv)
     int qargc = 1;
     char qname[] = "rocketsim-cli";
     char* qargv[] = {qname, nullptr};
-    if (!std::getenv("DISPLAY") && !std::getenv("QT_QPA_PLATFORM")) setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    if (!std::getenv("DISPLAY") && !std::getenv("QT_QPA_PLATFORM"))
+        setenv("QT_QPA_PLATFORM", "offscreen", 1);
     std::unique_ptr<QApplication> app;
-    if (!QCoreApplication::instance()) app = std::make_unique<QApplication>(qargc, qargv);
+    if (!QCoreApplication::instance())
+        app = std::make_unique<QApplication>(qargc, qargv);
 
     QString err;
     if (a.has("slice")) {
         const double alt = a.getDouble("slice", 0.0);
         std::vector<viz::SliceScenario> sc;
         sc.push_back(viz::sliceScenario(stA, k, alt, labelA, QColor(50, 90, 210)));
-        if (compare) sc.push_back(viz::sliceScenario(stB, k, alt, labelB, QColor(210, 40, 40)));
-        const QString title = a.has("title") ? QString::fromStdString(*a.get("title"))
-                                             : QCoreApplication::translate("cli", "%1-sigma region at %2 m altitude")
-                                                   .arg(k).arg(alt);
+        if (compare)
+            sc.push_back(viz::sliceScenario(stB, k, alt, labelB, QColor(210, 40, 40)));
+        const QString title = a.has("title")
+            ? QString::fromStdString(*a.get("title"))
+            : QCoreApplication::translate("cli", "%1-sigma region at %2 m altitude").arg(k).arg(alt);
         const QImage img = viz::renderSliceChart(title, sc, size.w, size.h);
         if (!viz::writePng(img, QString::fromStdString(png), &err)) {
             std::fprintf(stderr, "rocketsim-cli render: %s\n", err.toUtf8().constData());
             return 1;
         }
         for (size_t i = 0; i < sc.size(); ++i)
-            std::printf("%s: %zu outline loop(s) at %.1f m\n", sc[i].label.toUtf8().constData(), sc[i].outline.size(), alt);
+            std::printf(
+                "%s: %zu outline loop(s) at %.1f m\n", sc[i].label.toUtf8().constData(), sc[i].outline.size(), alt);
         std::printf("wrote %s (%dx%d)\n", png.c_str(), size.w, size.h);
         return 0;
     }
 
     viz::EnsembleScene scene;
     scene.setColorMode(colour);
-    if (!a.has("no-tracks")) scene.setTracks(set, static_cast<int>(runs));
+    if (!a.has("no-tracks"))
+        scene.setTracks(set, static_cast<int>(runs));
     const std::string scaling = a.get("scale", "auto");
-    if (scaling == "true") scene.setAxisScaling(viz::AxisScaling::TrueShape);
-    else if (scaling == "cube") scene.setAxisScaling(viz::AxisScaling::FillCube);
-    else if (scaling != "auto") throw UsageError("--scale: expected auto, true or cube, got '" + scaling + "'");
+    if (scaling == "true")
+        scene.setAxisScaling(viz::AxisScaling::TrueShape);
+    else if (scaling == "cube")
+        scene.setAxisScaling(viz::AxisScaling::FillCube);
+    else if (scaling != "auto")
+        throw UsageError("--scale: expected auto, true or cube, got '" + scaling + "'");
     const auto land = landings(set);
     scene.setLandingPoints(land);
     if (land.size() >= 2) {
@@ -259,7 +281,8 @@ int cmdRender(const Args& argv)
             scene.addGroundPolygon(poly);
         }
     }
-    scene.setMeanTrajectory(stA.mean, compare ? QCoreApplication::translate("cli", "Mean (%1)").arg(labelA) : QString());
+    scene.setMeanTrajectory(
+        stA.mean, compare ? QCoreApplication::translate("cli", "Mean (%1)").arg(labelA) : QString());
     if (compare && a.has("volumes")) {
         // Both scenarios' regions as translucent surfaces instead of blocks.
         const QString region = QCoreApplication::translate("cli", "%1-sigma region (%2)");
@@ -271,37 +294,44 @@ int cmdRender(const Args& argv)
         const simcore::VoxelSet vb = simcore::voxelizeTube(simcore::SigmaTube(stB, k), block);
         viz::ComparisonBlocks blocks = viz::comparisonBlocks(va, vb);
         const simcore::VoxelComparison cmp = simcore::compareVoxels(va, vb);
-        blocks.addedLabel = QCoreApplication::translate("cli", "Added (%1 only): %2%").arg(labelB).arg(cmp.addedPct, 0, 'f', 1);
-        blocks.removedLabel = QCoreApplication::translate("cli", "Removed (%1 only): %2%").arg(labelA).arg(cmp.removedPct, 0, 'f', 1);
+        blocks.addedLabel =
+            QCoreApplication::translate("cli", "Added (%1 only): %2%").arg(labelB).arg(cmp.addedPct, 0, 'f', 1);
+        blocks.removedLabel =
+            QCoreApplication::translate("cli", "Removed (%1 only): %2%").arg(labelA).arg(cmp.removedPct, 0, 'f', 1);
         blocks.unchangedLabel = QCoreApplication::translate("cli", "Unchanged: %1%").arg(cmp.unchangedPct, 0, 'f', 1);
         scene.setComparison(blocks);
-        std::printf("blocks of %.0f m: A %ld, B %ld; added %.1f%%, removed %.1f%%, unchanged %.1f%%\n", block, cmp.first,
-                    cmp.second, cmp.addedPct, cmp.removedPct, cmp.unchangedPct);
+        std::printf("blocks of %.0f m: A %ld, B %ld; added %.1f%%, removed %.1f%%, unchanged %.1f%%\n", block,
+            cmp.first, cmp.second, cmp.addedPct, cmp.removedPct, cmp.unchangedPct);
     } else if (!a.has("no-volume")) {
         scene.setSigmaVolume(viz::tubeData(stA, k));
     }
     scene.setShowLegend(!a.has("no-legend"));
-    if (a.has("title")) scene.setTitle(QString::fromStdString(*a.get("title")));
+    if (a.has("title"))
+        scene.setTitle(QString::fromStdString(*a.get("title")));
     scene.setView(view);
 
     if (a.has("benchmark")) {
         const long frames = a.getInt("benchmark", 20);
-        if (frames < 1) throw UsageError("--benchmark: expected a number of frames >= 1");
+        if (frames < 1)
+            throw UsageError("--benchmark: expected a number of frames >= 1");
         viz::OffscreenView ov(scene, size.w, size.h);
-        ov.render();                          // builds the props, first upload
+        ov.render(); // builds the props, first upload
         auto measure = [&](bool interactive) {
             std::vector<double> ms;
-            for (long i = 0; i < frames; ++i) ms.push_back(ov.timeFrame(2.0, interactive));
+            for (long i = 0; i < frames; ++i)
+                ms.push_back(ov.timeFrame(2.0, interactive));
             std::sort(ms.begin(), ms.end());
             return ms;
         };
         const auto inter = measure(true), still = measure(false);
-        std::printf("{\"trajectories_in_ensemble\": %d, \"trajectories_drawn\": %zu, \"sigma_triangles\": %ld, "
-                    "\"size\": \"%dx%d\", \"frames\": %ld, \"interactive_median_ms\": %.2f, \"interactive_min_ms\": %.2f, "
-                    "\"still_median_ms\": %.2f, \"still_min_ms\": %.2f}\n",
-                    scene.trackCount(), scene.shownRuns().size(), scene.sigmaSurfaceTriangles(), size.w, size.h, frames,
-                    inter[inter.size() / 2], inter.front(), still[still.size() / 2], still.front());
-        if (png.empty()) return 0;
+        std::printf(
+            "{\"trajectories_in_ensemble\": %d, \"trajectories_drawn\": %zu, \"sigma_triangles\": %ld, "
+            "\"size\": \"%dx%d\", \"frames\": %ld, \"interactive_median_ms\": %.2f, \"interactive_min_ms\": %.2f, "
+            "\"still_median_ms\": %.2f, \"still_min_ms\": %.2f}\n",
+            scene.trackCount(), scene.shownRuns().size(), scene.sigmaSurfaceTriangles(), size.w, size.h, frames,
+            inter[inter.size() / 2], inter.front(), still[still.size() / 2], still.front());
+        if (png.empty())
+            return 0;
     }
 
     if (!viz::renderToPng(scene, QString::fromStdString(png), size.w, size.h, view, &err)) {
@@ -309,7 +339,7 @@ int cmdRender(const Args& argv)
         return 1;
     }
     std::printf("wrote %s (%dx%d): %ld runs, %zu drawn, sigma surface %ld triangles\n", png.c_str(), size.w, size.h,
-                stA.count, scene.shownRuns().size(), scene.sigmaSurfaceTriangles());
+        stA.count, scene.shownRuns().size(), scene.sigmaSurfaceTriangles());
     return 0;
 #endif
 }

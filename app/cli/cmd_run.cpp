@@ -45,10 +45,7 @@ const char* kRunUsage =
     "  --shard K/M --out-shard F   fly slice K of M of the ensemble into a shard file (see 'merge')\n"
     "Exit status: 0 success, 1 the flight failed, 2 bad usage or bad input.\n";
 
-bool isStdout(const std::string& path)
-{
-    return path == "-" || path == "/dev/stdout";
-}
+bool isStdout(const std::string& path) { return path == "-" || path == "/dev/stdout"; }
 
 // An output destination: standard output, a device (written directly) or
 // a regular file (written atomically).
@@ -106,12 +103,12 @@ int inputError(const std::string& what)
 int cmdRun(const Args& args)
 {
     const ParsedArgs a = parseArgs(args,
-                                   {"runs", "seed", "threads", "xml", "csv", "summary", "uncertainty", "wind", "simulation", "mass-flow",
-                                    // the ensemble's distribution over processes (shard_distribution.h)
-                                    "shard", "out-shard",
-                                    // ground polygons for the landing probabilities (ensembles)
-                                    "keep-out", "recovery-area"},
-                                   {"long", "help", "quiet"});
+        {"runs", "seed", "threads", "xml", "csv", "summary", "uncertainty", "wind", "simulation", "mass-flow",
+            // the ensemble's distribution over processes (shard_distribution.h)
+            "shard", "out-shard",
+            // ground polygons for the landing probabilities (ensembles)
+            "keep-out", "recovery-area"},
+        {"long", "help", "quiet"});
     if (a.has("help")) {
         std::fputs(kRunUsage, stdout);
         return 0;
@@ -201,7 +198,8 @@ int cmdRun(const Args& args)
         summaryPath = "-"; // nothing asked for: show the summary
 
     if (r.status != simcore::FlightStatus::Ok) {
-        std::fprintf(stderr, "rocketsim-cli run: %s: the flight failed: %s\n", in.path.c_str(), r.failureReason.c_str());
+        std::fprintf(
+            stderr, "rocketsim-cli run: %s: the flight failed: %s\n", in.path.c_str(), r.failureReason.c_str());
         if (summaryPath) {
             Output out(*summaryPath);
             out.write(summaryText);
@@ -218,9 +216,9 @@ int cmdRun(const Args& args)
         if (xmlPath) {
             simcore::OutputXmlOptions opt;
             opt.longForm = !in.shortData;
-            opt.function = !in.function.empty()            ? in.function
-                           : in.sc.vehicle.stages.size() > 1 ? "TwoStageFlight"
-                                                              : "OneStageFlight";
+            opt.function = !in.function.empty()   ? in.function
+                : in.sc.vehicle.stages.size() > 1 ? "TwoStageFlight"
+                                                  : "OneStageFlight";
             opt.siteEast = in.sc.site.east;
             opt.siteNorth = in.sc.site.north;
             xml = std::make_unique<simcore::SimulationOutputWriter>(*xmlPath, opt);
@@ -245,9 +243,11 @@ int cmdRun(const Args& args)
         return inputError(e.what());
     }
     if (!a.has("quiet"))
-        std::fprintf(stderr, "rocketsim-cli run: nominal flight: apogee %.2f m at %.2f s, landing at %.1f s, %.1f m east, %.1f m north\n",
-                 r.summary.apogee, r.summary.apogeeTime, r.summary.landingTime, r.summary.landingEast,
-                 r.summary.landingNorth);
+        std::fprintf(stderr,
+            "rocketsim-cli run: nominal flight: apogee %.2f m at %.2f s, landing at %.1f s, %.1f m east, %.1f m "
+            "north\n",
+            r.summary.apogee, r.summary.apogeeTime, r.summary.landingTime, r.summary.landingEast,
+            r.summary.landingNorth);
     return 0;
 }
 

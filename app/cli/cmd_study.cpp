@@ -28,7 +28,7 @@ namespace cli {
 // From cmd_compare.cpp.
 std::vector<double> parseBlockList(const std::string& text);
 void printComparisonTable(const std::string& title, const std::vector<simcore::VoxelComparison>& rows,
-                          const std::vector<std::array<double, 3>>* paper);
+    const std::vector<std::array<double, 3>>* paper);
 
 namespace {
 
@@ -59,7 +59,7 @@ fs::path findResources(const ParsedArgs& args)
         if (fs::exists(c / "study" / "SimulationInput.xml"))
             return c;
     throw simcore::InputError("resources/study/SimulationInput.xml", 0, "",
-                              "bundled study files not found (use --resources DIR or --input F with --wind-standard/--wind-strong)");
+        "bundled study files not found (use --resources DIR or --input F with --wind-standard/--wind-strong)");
 }
 
 // Table 5 of the paper: added, removed, unchanged (%) at 100, 50, 20 m.
@@ -96,9 +96,9 @@ struct Scenario {
 int cmdStudy(const Args& argv)
 {
     const ParsedArgs args = parseArgs(argv,
-                                      {"runs", "seed", "threads", "input", "resources", "wind-standard", "wind-strong",
-                                       "uncertainty", "sigma", "blocks", "points", "mass-flow"},
-                                      {"help", "quiet", "independent-seeds"});
+        {"runs", "seed", "threads", "input", "resources", "wind-standard", "wind-strong", "uncertainty", "sigma",
+            "blocks", "points", "mass-flow"},
+        {"help", "quiet", "independent-seeds"});
     if (args.has("help") || args.positional.size() != 1) {
         std::fputs(
             "Usage: rocketsim-cli study DIR [--runs N] [--seed S] [--threads T] [--sigma K] [--blocks 100,50,20]\n"
@@ -229,12 +229,13 @@ int cmdStudy(const Args& argv)
             sizes.push(static_cast<long>(c.runs.size()));
         s.summary["clusters"] = std::move(sizes);
         if (cl.multiModal())
-            std::fprintf(stderr, "rocketsim-cli study: %s: the ensemble splits into %zu path families; one sigma tube "
-                                 "misrepresents it\n",
-                         s.name.c_str(), cl.clusters.size());
+            std::fprintf(stderr,
+                "rocketsim-cli study: %s: the ensemble splits into %zu path families; one sigma tube "
+                "misrepresents it\n",
+                s.name.c_str(), cl.clusters.size());
         if (!quiet)
             std::printf("%-20s %ld runs (%ld failed) in %.1f s -> %s\n", s.name.c_str(), r.completed, r.failed,
-                        r.wallSeconds, csvPath.c_str());
+                r.wallSeconds, csvPath.c_str());
     }
 
     simcore::Json out = simcore::Json::object();
@@ -250,8 +251,8 @@ int cmdStudy(const Args& argv)
         const auto rows = simcore::compareScenarios(sc[0].stats, sc[static_cast<std::size_t>(i)].stats, k, blocks);
         out[sc[static_cast<std::size_t>(i)].name] = simcore::comparisonJson(rows);
         paperAll[sc[static_cast<std::size_t>(i)].name] = paperJson(*paper[i]);
-        printComparisonTable("versus the " + sc[static_cast<std::size_t>(i)].label, rows,
-                             paperBlocks ? paper[i] : nullptr);
+        printComparisonTable(
+            "versus the " + sc[static_cast<std::size_t>(i)].label, rows, paperBlocks ? paper[i] : nullptr);
     }
     out["scenarios"] = std::move(scen);
     out["paper"] = std::move(paperAll);

@@ -10,11 +10,11 @@ namespace cli {
 
 using Args = std::vector<std::string>;
 
-int cmdRun(const Args& args);      // cmd_run.cpp
-int cmdInspect(const Args& args);  // cmd_inspect.cpp
-int cmdCompare(const Args& args);  // cmd_compare.cpp
-int cmdStudy(const Args& args);    // cmd_study.cpp
-int cmdRender(const Args& args);   // cmd_render.cpp
-int cmdMerge(const Args& args);    // cmd_merge.cpp
+int cmdRun(const Args& args);     // cmd_run.cpp
+int cmdInspect(const Args& args); // cmd_inspect.cpp
+int cmdCompare(const Args& args); // cmd_compare.cpp
+int cmdStudy(const Args& args);   // cmd_study.cpp
+int cmdRender(const Args& args);  // cmd_render.cpp
+int cmdMerge(const Args& args);   // cmd_merge.cpp
 
 } // namespace cli

@@ -157,8 +157,8 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
     if (!xmlPath.empty()) {
         simcore::OutputXmlOptions xo;
         xo.longForm = !in.shortData;
-        xo.function = in.function.empty() ? (in.sc.vehicle.stages.size() > 1 ? "TwoStageMonte" : "OneStageMonte")
-                                          : in.function;
+        xo.function =
+            in.function.empty() ? (in.sc.vehicle.stages.size() > 1 ? "TwoStageMonte" : "OneStageMonte") : in.function;
         xo.siteEast = in.sc.site.east;
         xo.siteNorth = in.sc.site.north;
         xml = std::make_unique<simcore::SimulationOutputWriter>(xmlPath, xo);
@@ -263,17 +263,18 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
     const simcore::Json& el = *j.find("landing_ellipse");
     if (quiet)
         return res.cancelled ? 1 : (res.failed == res.completed ? 1 : 0);
-    std::fprintf(human, "ensemble: %ld of %ld runs (%ld failed%s), seed %llu, %d threads, %.2f s\n", res.completed, runs,
-                res.failed, res.cancelled ? ", cancelled" : "", static_cast<unsigned long long>(opt.seed), res.threads,
-                res.wallSeconds);
+    std::fprintf(human, "ensemble: %ld of %ld runs (%ld failed%s), seed %llu, %d threads, %.2f s\n", res.completed,
+        runs, res.failed, res.cancelled ? ", cancelled" : "", static_cast<unsigned long long>(opt.seed), res.threads,
+        res.wallSeconds);
     if (ap.find("mean")->isNumber())
         std::fprintf(human, "apogee: mean %.1f m, std %.1f m, 5-95 %% [%.1f, %.1f] m\n", ap.find("mean")->toNumber(),
-                    ap.find("std")->toNumber(), ap.find("p05")->toNumber(), ap.find("p95")->toNumber());
+            ap.find("std")->toNumber(), ap.find("p05")->toNumber(), ap.find("p95")->toNumber());
     if (const simcore::Json* s1 = el.find("sigma1"))
-        std::fprintf(human, "landing: mean (%.1f E, %.1f N) m, 1-sigma ellipse %.1f x %.1f m, major axis at %.1f deg from east\n",
-                    el.find("mean_east_m")->toNumber(), el.find("mean_north_m")->toNumber(),
-                    s1->find("semi_major_m")->toNumber(), s1->find("semi_minor_m")->toNumber(),
-                    el.find("angle_deg")->toNumber());
+        std::fprintf(human,
+            "landing: mean (%.1f E, %.1f N) m, 1-sigma ellipse %.1f x %.1f m, major axis at %.1f deg from east\n",
+            el.find("mean_east_m")->toNumber(), el.find("mean_north_m")->toNumber(),
+            s1->find("semi_major_m")->toNumber(), s1->find("semi_minor_m")->toNumber(),
+            el.find("angle_deg")->toNumber());
     if (res.cancelled)
         return 1;
     return res.failed == res.completed ? 1 : 0;

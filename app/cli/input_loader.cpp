@@ -45,8 +45,8 @@ LoadedInput loadInput(const std::string& path, int simulation)
         if (simulation > 0) {
             if (simulation > static_cast<int>(d.scenarios.size()))
                 throw simcore::InputError(path, 0, "Scenarios",
-                                          "--simulation " + std::to_string(simulation) + ": the design has " +
-                                              std::to_string(d.scenarios.size()) + " scenario(s)");
+                    "--simulation " + std::to_string(simulation) + ": the design has " +
+                        std::to_string(d.scenarios.size()) + " scenario(s)");
             scenario = simulation - 1;
         }
         try {
@@ -98,8 +98,8 @@ void applyMassFlowOption(const ParsedArgs& args, LoadedInput& in)
     const auto form = massFlowOption(args);
     if (!form || *form == in.sc.settings.massFlow)
         return;
-    in.warnings.push_back(std::string("mass flow: ") + designer::massFlowFormName(*form) + " (--mass-flow) instead of the input's " +
-                          designer::massFlowFormName(in.sc.settings.massFlow));
+    in.warnings.push_back(std::string("mass flow: ") + designer::massFlowFormName(*form) +
+        " (--mass-flow) instead of the input's " + designer::massFlowFormName(in.sc.settings.massFlow));
     in.sc.settings.massFlow = *form;
 }
 

@@ -34,12 +34,18 @@ int main(int argc, char** argv)
     const std::string cmd = argv[1];
     std::vector<std::string> args(argv + 2, argv + argc);
     try {
-        if (cmd == "run") return cli::cmdRun(args);
-        if (cmd == "inspect") return cli::cmdInspect(args);
-        if (cmd == "compare") return cli::cmdCompare(args);
-        if (cmd == "study") return cli::cmdStudy(args);
-        if (cmd == "render") return cli::cmdRender(args);
-        if (cmd == "merge") return cli::cmdMerge(args);
+        if (cmd == "run")
+            return cli::cmdRun(args);
+        if (cmd == "inspect")
+            return cli::cmdInspect(args);
+        if (cmd == "compare")
+            return cli::cmdCompare(args);
+        if (cmd == "study")
+            return cli::cmdStudy(args);
+        if (cmd == "render")
+            return cli::cmdRender(args);
+        if (cmd == "merge")
+            return cli::cmdMerge(args);
         if (cmd == "--help" || cmd == "-h" || cmd == "help") {
             usage();
             return 0;

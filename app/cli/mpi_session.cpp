@@ -89,8 +89,8 @@ void check(int rc, const char* what, int peer)
     char msg[MPI_MAX_ERROR_STRING];
     int len = 0;
     MPI_Error_string(rc, msg, &len);
-    throw std::runtime_error(std::string(what) + " (peer rank " + std::to_string(peer) + "): " +
-                             std::string(msg, static_cast<std::size_t>(len)));
+    throw std::runtime_error(std::string(what) + " (peer rank " + std::to_string(peer) +
+        "): " + std::string(msg, static_cast<std::size_t>(len)));
 }
 } // namespace
 #endif
@@ -107,8 +107,8 @@ void MpiSession::send(int dest, int tag, std::string_view data)
     const std::size_t chunk = chunkBytes();
     for (std::size_t off = 0; off < data.size(); off += chunk) {
         const std::size_t len = std::min(chunk, data.size() - off);
-        check(MPI_Send(data.data() + off, static_cast<int>(len), MPI_BYTE, dest, tag, MPI_COMM_WORLD), "MPI_Send",
-              dest);
+        check(
+            MPI_Send(data.data() + off, static_cast<int>(len), MPI_BYTE, dest, tag, MPI_COMM_WORLD), "MPI_Send", dest);
     }
 #else
     (void)dest;
@@ -133,12 +133,12 @@ std::string MpiSession::receive(int source, int tag)
         const std::size_t room = std::min<std::size_t>(data.size() - off, std::size_t(1) << 30);
         MPI_Status status;
         check(MPI_Recv(data.data() + off, static_cast<int>(room), MPI_BYTE, source, tag, MPI_COMM_WORLD, &status),
-              "MPI_Recv", source);
+            "MPI_Recv", source);
         int got = 0;
         MPI_Get_count(&status, MPI_BYTE, &got);
         if (got <= 0)
             throw std::runtime_error("MPI_Recv (peer rank " + std::to_string(source) + "): empty chunk inside a " +
-                                     std::to_string(n) + "-byte message");
+                std::to_string(n) + "-byte message");
         off += static_cast<std::size_t>(got);
     }
     return data;

@@ -15,13 +15,13 @@ namespace cli {
 
 struct LoadedInput {
     std::string path;
-    std::string kind;              ///< "crs" (SimulationInput.xml), "design" (.rsim), "ork"
-    simcore::SimulationCase sc;    ///< the nominal case
-    std::string function;          ///< CRS Function (OneStageFlight, ...); "" for designs
-    bool monteCarlo = false;       ///< the input itself asks for a Monte Carlo ensemble
-    long iterations = 1;           ///< the input's NumberOfIterations (Monte functions)
-    bool shortData = true;         ///< CRS ShortData: short or long output XML
-    std::string uncertaintyPath;   ///< uncertainty file to use (--uncertainty); "" = none given
+    std::string kind;            ///< "crs" (SimulationInput.xml), "design" (.rsim), "ork"
+    simcore::SimulationCase sc;  ///< the nominal case
+    std::string function;        ///< CRS Function (OneStageFlight, ...); "" for designs
+    bool monteCarlo = false;     ///< the input itself asks for a Monte Carlo ensemble
+    long iterations = 1;         ///< the input's NumberOfIterations (Monte functions)
+    bool shortData = true;       ///< CRS ShortData: short or long output XML
+    std::string uncertaintyPath; ///< uncertainty file to use (--uncertainty); "" = none given
     /// The input's own uncertainty settings (a design file's, with the
     /// chosen scenario's overrides); used when no file is given.
     std::optional<simcore::UncertaintySpec> uncertainty;

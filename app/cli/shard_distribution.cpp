@@ -41,10 +41,9 @@ std::string partDirectory()
 
 std::string partPath(const std::string& kind, int rank)
 {
-    static const long stamp =
-        static_cast<long>(std::chrono::steady_clock::now().time_since_epoch().count() & 0xffffff);
+    static const long stamp = static_cast<long>(std::chrono::steady_clock::now().time_since_epoch().count() & 0xffffff);
     return partDirectory() + "/rocketsim-part-" + std::to_string(::getpid()) + "-" + std::to_string(stamp) + "-r" +
-           std::to_string(rank) + "." + kind;
+        std::to_string(rank) + "." + kind;
 }
 
 void appendLong(std::string& out, long v)
@@ -75,8 +74,8 @@ std::string optionsDigest(const ParsedArgs& args)
     // std::map / std::set iterate sorted: the text is canonical.
     // Left out: what cannot change a run, what has its own check (runs,
     // seed; the uncertainty and wind by the content digests).
-    static const std::set<std::string> ignored = {"shard", "out-shard", "threads", "csv",         "xml",  "summary",
-                                                  "runs",  "seed",      "uncertainty", "wind", "quiet", "help"};
+    static const std::set<std::string> ignored = {"shard", "out-shard", "threads", "csv", "xml", "summary", "runs",
+        "seed", "uncertainty", "wind", "quiet", "help"};
     std::string text;
     for (const auto& [k, v] : args.values)
         if (!ignored.count(k))
@@ -228,10 +227,7 @@ namespace {
 MergeSource* gMergeSource = nullptr;
 } // namespace
 
-void setMergeSource(MergeSource* source)
-{
-    gMergeSource = source;
-}
+void setMergeSource(MergeSource* source) { gMergeSource = source; }
 
 std::vector<std::string> checkShards(std::vector<simcore::ShardFile>& shards, bool needCsv, bool needXml)
 {
@@ -243,7 +239,7 @@ std::vector<std::string> checkShards(std::vector<simcore::ShardFile>& shards, bo
     auto differs = [&](const simcore::ShardFile& f, const std::string& what, const std::string& a,
                        const std::string& b) {
         problems.push_back(f.path + ": different " + what + " (" + a + ") from " + ref.path + " (" + b +
-                           "): not shards of the same ensemble");
+            "): not shards of the same ensemble");
     };
     bool sameEnsemble = true;
     for (const simcore::ShardFile& f : shards) {
@@ -253,7 +249,7 @@ std::vector<std::string> checkShards(std::vector<simcore::ShardFile>& shards, bo
             differs(f, "input file", "digest " + h.inputDigest, "digest " + r.inputDigest);
         if (h.caseDigest != r.caseDigest)
             differs(f, "flown case (a motor, wind or atmosphere file the input refers to, or --wind?)",
-                    "digest " + h.caseDigest, "digest " + r.caseDigest);
+                "digest " + h.caseDigest, "digest " + r.caseDigest);
         if (h.uncertaintyDigest != r.uncertaintyDigest)
             differs(f, "uncertainty", "digest " + h.uncertaintyDigest, "digest " + r.uncertaintyDigest);
         if (h.optionsDigest != r.optionsDigest)
@@ -287,10 +283,10 @@ std::vector<std::string> checkShards(std::vector<simcore::ShardFile>& shards, bo
         const RunSlice s = sliceOf(h.runs, m, h.shardIndex - 1);
         if (h.runBegin != s.begin || h.runEnd != s.end)
             problems.push_back(f.path + ": " + name + " holds runs [" + std::to_string(h.runBegin) + ", " +
-                               std::to_string(h.runEnd) + "), expected " + describeSlice(s));
+                std::to_string(h.runEnd) + "), expected " + describeSlice(s));
         if (h.cancelled || h.completed != s.size())
             problems.push_back(f.path + ": " + name + " is incomplete: " + std::to_string(s.size() - h.completed) +
-                               " of its " + describeSlice(s) + " were not flown (cancelled)");
+                " of its " + describeSlice(s) + " were not flown (cancelled)");
         if (needCsv && !h.hasCsv)
             problems.push_back(f.path + ": " + name + " holds no trajectory rows (its run had no --csv)");
         if (needXml && !h.hasXml)
@@ -299,7 +295,7 @@ std::vector<std::string> checkShards(std::vector<simcore::ShardFile>& shards, bo
     for (int k = 1; k <= m; ++k)
         if (!byIndex[static_cast<std::size_t>(k)])
             problems.push_back("missing shard " + std::to_string(k) + "/" + std::to_string(m) + " (" +
-                               describeSlice(sliceOf(r.runs, m, k - 1)) + ") of the ensemble of " + ref.path);
+                describeSlice(sliceOf(r.runs, m, k - 1)) + ") of the ensemble of " + ref.path);
     return problems;
 }
 
@@ -327,7 +323,7 @@ EnsembleDistribution EnsembleDistribution::fromArgs(const ParsedArgs& args, long
             throw UsageError("--out-shard needs a file name");
         if (spec.count > runs)
             throw UsageError("--shard " + std::to_string(spec.index) + "/" + std::to_string(spec.count) +
-                             ": more shards than runs (" + std::to_string(runs) + ")");
+                ": more shards than runs (" + std::to_string(runs) + ")");
     } else if (launchedByMpi()) {
 #if !defined(ROCKETSIM_HAVE_MPI)
         // P copies of the whole ensemble writing the same files would be
@@ -349,9 +345,18 @@ EnsembleDistribution EnsembleDistribution::fromArgs(const ParsedArgs& args, long
 }
 
 EnsembleDistribution::EnsembleDistribution(EnsembleDistribution&& o) noexcept
-    : mMode(o.mMode), mRuns(o.mRuns), mRank(o.mRank), mParts(o.mParts), mSlice(o.mSlice),
-      mOutShard(std::move(o.mOutShard)), mCsvFinal(std::move(o.mCsvFinal)), mXmlFinal(std::move(o.mXmlFinal)),
-      mCsvPart(std::move(o.mCsvPart)), mXmlPart(std::move(o.mXmlPart)), mStart(o.mStart), mFinished(o.mFinished),
+    : mMode(o.mMode),
+      mRuns(o.mRuns),
+      mRank(o.mRank),
+      mParts(o.mParts),
+      mSlice(o.mSlice),
+      mOutShard(std::move(o.mOutShard)),
+      mCsvFinal(std::move(o.mCsvFinal)),
+      mXmlFinal(std::move(o.mXmlFinal)),
+      mCsvPart(std::move(o.mCsvPart)),
+      mXmlPart(std::move(o.mXmlPart)),
+      mStart(o.mStart),
+      mFinished(o.mFinished),
       mExitCode(o.mExitCode)
 {
     o.mMoved = true;
@@ -373,7 +378,7 @@ EnsembleDistribution::~EnsembleDistribution()
         // The error is printed by main() after the unwinding; the session
         // then aborts the job instead of waiting for the other ranks.
         std::fprintf(stderr, "rocketsim-cli run: MPI rank 0 (%s) failed; the job will be aborted\n",
-                     describeSlice(mSlice).c_str());
+            describeSlice(mSlice).c_str());
         mpi.abortAtExit(2);
         return;
     }
@@ -426,9 +431,9 @@ bool EnsembleDistribution::finish(simcore::EnsembleResult& result, const Ensembl
         mFinished = true;
         return true;
     }
-    const bool r = mMode == Mode::Mpi     ? finishMpi(result, id)
-                   : mMode == Mode::Shard ? finishShard(result, id)
-                                          : finishMerge(result, id);
+    const bool r = mMode == Mode::Mpi ? finishMpi(result, id)
+        : mMode == Mode::Shard        ? finishShard(result, id)
+                                      : finishMerge(result, id);
     mFinished = true;
     removeParts();
     return r;
@@ -437,7 +442,7 @@ bool EnsembleDistribution::finish(simcore::EnsembleResult& result, const Ensembl
 namespace {
 
 simcore::ShardHeader headerFor(const simcore::EnsembleResult& res, const EnsembleIdentity& id, long runs,
-                               const RunSlice& slice, int index, int count)
+    const RunSlice& slice, int index, int count)
 {
     simcore::ShardHeader h;
     h.inputDigest = id.inputPath.empty() ? std::string() : simcore::fileDigest(id.inputPath);
@@ -484,12 +489,11 @@ bool EnsembleDistribution::finishShard(simcore::EnsembleResult& result, const En
     }
     simcore::writeShardFile(mOutShard, h, result.runs, csv, xml);
     if (!(id.args && id.args->has("quiet")))
-        std::fprintf(stderr, "rocketsim-cli run: shard %d/%d (%s, %ld finished, %ld failed) written to %s\n",
-                     mRank + 1, mParts, describeSlice(mSlice).c_str(), result.completed, result.failed,
-                     mOutShard.c_str());
+        std::fprintf(stderr, "rocketsim-cli run: shard %d/%d (%s, %ld finished, %ld failed) written to %s\n", mRank + 1,
+            mParts, describeSlice(mSlice).c_str(), result.completed, result.failed, mOutShard.c_str());
     if (result.cancelled) {
         std::fprintf(stderr, "rocketsim-cli run: shard %d/%d was cancelled: %ld of its %ld runs are missing\n",
-                     mRank + 1, mParts, mSlice.size() - result.completed, mSlice.size());
+            mRank + 1, mParts, mSlice.size() - result.completed, mSlice.size());
         mExitCode = 1;
     }
     return false;
@@ -505,14 +509,14 @@ bool EnsembleDistribution::finishMerge(simcore::EnsembleResult& result, const En
     std::vector<std::string> problems;
     if (now.inputDigest != first.header.inputDigest)
         problems.push_back(id.inputPath + ": changed since the shards were flown (digest " + now.inputDigest +
-                           ", shards " + first.header.inputDigest + ")");
+            ", shards " + first.header.inputDigest + ")");
     if (now.caseDigest != first.header.caseDigest)
         problems.push_back(id.inputPath + ": now loads a different case than the shards flew (digest " +
-                           now.caseDigest + ", shards " + first.header.caseDigest +
-                           "): has a motor, wind or atmosphere file it refers to changed?");
+            now.caseDigest + ", shards " + first.header.caseDigest +
+            "): has a motor, wind or atmosphere file it refers to changed?");
     if (now.uncertaintyDigest != first.header.uncertaintyDigest)
         problems.push_back(id.inputPath + ": the uncertainty now read differs from the shards' (digest " +
-                           now.uncertaintyDigest + ", shards " + first.header.uncertaintyDigest + ")");
+            now.uncertaintyDigest + ", shards " + first.header.uncertaintyDigest + ")");
     if (!problems.empty()) {
         for (const auto& p : problems)
             std::fprintf(stderr, "rocketsim-cli merge: %s\n", p.c_str());
@@ -523,14 +527,14 @@ bool EnsembleDistribution::finishMerge(simcore::EnsembleResult& result, const En
     std::unique_ptr<CsvJoiner> csvOut;
     std::unique_ptr<XmlJoiner> xmlOut;
     if (!mCsvFinal.empty())
-        csvOut = std::make_unique<CsvJoiner>(mCsvFinal, first.header.context.find("csvHeader")
-                                                            ? first.header.context.find("csvHeader")->toString()
-                                                            : std::string(simcore::kTrajectoryCsvHeader));
+        csvOut = std::make_unique<CsvJoiner>(mCsvFinal,
+            first.header.context.find("csvHeader") ? first.header.context.find("csvHeader")->toString()
+                                                   : std::string(simcore::kTrajectoryCsvHeader));
     if (!mXmlFinal.empty()) {
         const simcore::Json* pro = first.header.context.find("xmlProlog");
         const simcore::Json* epi = first.header.context.find("xmlEpilog");
-        xmlOut = std::make_unique<XmlJoiner>(mXmlFinal, pro ? pro->toString() : std::string(),
-                                             epi ? epi->toString() : std::string());
+        xmlOut = std::make_unique<XmlJoiner>(
+            mXmlFinal, pro ? pro->toString() : std::string(), epi ? epi->toString() : std::string());
     }
     result.runs.clear();
     result.completed = result.failed = 0;
@@ -595,8 +599,9 @@ bool EnsembleDistribution::finishMpi(simcore::EnsembleResult& result, const Ense
         }
         auto stream = [&](const simcore::FileRange& range, int tag) {
             // Chunks of a quarter of a message: each is sent in one piece.
-            simcore::streamFileRange(range, [&](std::string_view c) { mpi.send(0, tag, c); },
-                                     std::max<std::size_t>(1, MpiSession::chunkBytes() / 4));
+            simcore::streamFileRange(
+                range, [&](std::string_view c) { mpi.send(0, tag, c); },
+                std::max<std::size_t>(1, MpiSession::chunkBytes() / 4));
             mpi.send(0, tag, std::string_view());
         };
         try {
@@ -606,7 +611,7 @@ bool EnsembleDistribution::finishMpi(simcore::EnsembleResult& result, const Ense
                 stream(xml.runs, kTagXml);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "rocketsim-cli run: MPI rank %d (%s): sending the trajectories failed: %s\n", mRank,
-                         describeSlice(mSlice).c_str(), e.what());
+                describeSlice(mSlice).c_str(), e.what());
             mpi.abort(2);
         }
         return false;
@@ -652,13 +657,13 @@ bool EnsembleDistribution::finishMpi(simcore::EnsembleResult& result, const Ense
             simcore::deserialiseRunRecords(rd.str(), "MPI rank " + std::to_string(r) + " records");
         if (h.runBegin != s.begin || h.runEnd != s.end)
             failures.push_back("MPI rank " + std::to_string(r) + " flew runs [" + std::to_string(h.runBegin) + ", " +
-                               std::to_string(h.runEnd) + ") instead of " + describeSlice(s));
+                std::to_string(h.runEnd) + ") instead of " + describeSlice(s));
         if (h.cancelled) {
             // As in a single process: the finished runs are kept and the
             // summary says "cancelled"; the gap is named here.
             cancelled = true;
             std::fprintf(stderr, "rocketsim-cli run: MPI rank %d (%s) was cancelled after %ld of its runs\n", r,
-                         describeSlice(s).c_str(), h.completed);
+                describeSlice(s).c_str(), h.completed);
         }
         for (auto& rec : recs)
             result.runs.push_back(std::move(rec));
@@ -699,11 +704,11 @@ bool EnsembleDistribution::finishMpi(simcore::EnsembleResult& result, const Ense
         // spends here beyond its own block (scripts/bench-mpi.sh).
         const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - reduce0).count();
         std::fprintf(stderr,
-                     "rocketsim-cli run: MPI reduction on rank 0: %.6f s (%.6f s of it waiting for ranks to finish "
-                     "their blocks) for %ld runs from %d ranks, %llu bytes received, %.1f us per run excluding the "
-                     "wait\n",
-                     sec, waitSec, mRuns, mParts, static_cast<unsigned long long>(bytesIn),
-                     mRuns > 0 ? (sec - waitSec) * 1e6 / mRuns : 0.0);
+            "rocketsim-cli run: MPI reduction on rank 0: %.6f s (%.6f s of it waiting for ranks to finish "
+            "their blocks) for %ld runs from %d ranks, %llu bytes received, %.1f us per run excluding the "
+            "wait\n",
+            sec, waitSec, mRuns, mParts, static_cast<unsigned long long>(bytesIn),
+            mRuns > 0 ? (sec - waitSec) * 1e6 / mRuns : 0.0);
     }
     return true;
 }

@@ -33,10 +33,10 @@ namespace cli {
 
 /// What has to agree between the processes of one ensemble.
 struct EnsembleIdentity {
-    std::string inputPath;          ///< the INPUT of 'run'
+    std::string inputPath;                       ///< the INPUT of 'run'
     const simcore::SimulationCase* sc = nullptr; ///< the loaded case (digested: caseDigest)
-    std::string uncertaintyXml;     ///< the effective uncertainty (simcore::uncertaintyToXml)
-    const ParsedArgs* args = nullptr; ///< the run's options (stored in shards for merge)
+    std::string uncertaintyXml;                  ///< the effective uncertainty (simcore::uncertaintyToXml)
+    const ParsedArgs* args = nullptr;            ///< the run's options (stored in shards for merge)
 };
 
 /// Options of 'run' that belong to this part ("shard", "out-shard").
@@ -122,9 +122,9 @@ std::string optionsDigest(const ParsedArgs& args);
 
 /// A part file of a trajectory CSV: its header line and its rows.
 struct CsvPart {
-    std::string header;             ///< first line, without the newline
-    simcore::FileRange rows;        ///< the rest
-    long rowCount = 0;              ///< lines in `rows` (counted when split)
+    std::string header;      ///< first line, without the newline
+    simcore::FileRange rows; ///< the rest
+    long rowCount = 0;       ///< lines in `rows` (counted when split)
 };
 /// Split a CSV part written by simcore::TrajectoryCsvWriter.
 CsvPart splitCsvPart(const std::string& path);

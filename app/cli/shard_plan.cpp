@@ -73,7 +73,7 @@ ShardSpec parseShardSpec(const std::string& text)
         throw UsageError("--shard: the shard count M must be between 1 and 1000000, got " + std::to_string(count));
     if (index < 1 || index > count)
         throw UsageError("--shard: the shard number K must be between 1 and M = " + std::to_string(count) +
-                         " (K counts from 1), got " + std::to_string(index));
+            " (K counts from 1), got " + std::to_string(index));
     spec.index = static_cast<int>(index);
     spec.count = static_cast<int>(count);
     return spec;

@@ -9,7 +9,7 @@
 namespace cli {
 
 struct RunSlice {
-    long begin = 0, end = 0;    ///< runs [begin, end)
+    long begin = 0, end = 0; ///< runs [begin, end)
     long size() const { return end - begin; }
 };
 
@@ -20,8 +20,8 @@ RunSlice sliceOf(long runs, int parts, int index);
 std::string describeSlice(const RunSlice& s);
 
 struct ShardSpec {
-    int index = 1;              ///< K, 1-based
-    int count = 1;              ///< M
+    int index = 1; ///< K, 1-based
+    int count = 1; ///< M
 };
 
 /// Parse "K/M" (1 <= K <= M), or "slurm" / "slurm/M": K from

@@ -8,9 +8,12 @@ namespace {
 const char* statusName(simcore::FlightStatus s)
 {
     switch (s) {
-    case simcore::FlightStatus::Ok: return "ok";
-    case simcore::FlightStatus::Failed: return "failed";
-    case simcore::FlightStatus::Cancelled: return "cancelled";
+    case simcore::FlightStatus::Ok:
+        return "ok";
+    case simcore::FlightStatus::Failed:
+        return "failed";
+    case simcore::FlightStatus::Cancelled:
+        return "cancelled";
     }
     return "failed";
 }
@@ -60,8 +63,8 @@ simcore::Json nominalSummary(const simcore::FlightResult& r)
         o["name"] = simcore::eventName(e.kind);
         o["time_s"] = e.time;
         o["body"] = e.body >= 0 && static_cast<std::size_t>(e.body) < r.bodies.size()
-                        ? Json(r.bodies[static_cast<std::size_t>(e.body)].name)
-                        : Json(static_cast<long>(e.body));
+            ? Json(r.bodies[static_cast<std::size_t>(e.body)].name)
+            : Json(static_cast<long>(e.body));
         if (!e.detail.empty())
             o["detail"] = e.detail;
         o["altitude_m"] = e.position.z();

@@ -60,10 +60,7 @@ int ComponentTreeModel::rowCount(const QModelIndex& parent) const
     return list ? int(list->size()) : 0;
 }
 
-int ComponentTreeModel::columnCount(const QModelIndex&) const
-{
-    return 1;
-}
+int ComponentTreeModel::columnCount(const QModelIndex&) const { return 1; }
 
 QVariant ComponentTreeModel::data(const QModelIndex& index, int role) const
 {
@@ -85,7 +82,8 @@ QVariant ComponentTreeModel::data(const QModelIndex& index, int role) const
     case Qt::EditRole:
         return QString::fromStdString(c->name);
     case Qt::ToolTipRole:
-        return tr("%1 (%2)").arg(QString::fromStdString(c->name), QCoreApplication::translate("designer", designer::kindLabel(c->kind())));
+        return tr("%1 (%2)").arg(
+            QString::fromStdString(c->name), QCoreApplication::translate("designer", designer::kindLabel(c->kind())));
     default:
         return {};
     }
@@ -120,15 +118,9 @@ Qt::ItemFlags ComponentTreeModel::flags(const QModelIndex& index) const
     return f;
 }
 
-Qt::DropActions ComponentTreeModel::supportedDropActions() const
-{
-    return Qt::MoveAction;
-}
+Qt::DropActions ComponentTreeModel::supportedDropActions() const { return Qt::MoveAction; }
 
-QStringList ComponentTreeModel::mimeTypes() const
-{
-    return {QString::fromLatin1(kMime)};
-}
+QStringList ComponentTreeModel::mimeTypes() const { return {QString::fromLatin1(kMime)}; }
 
 QMimeData* ComponentTreeModel::mimeData(const QModelIndexList& indexes) const
 {
@@ -139,7 +131,8 @@ QMimeData* ComponentTreeModel::mimeData(const QModelIndexList& indexes) const
     return m;
 }
 
-bool ComponentTreeModel::canDropMimeData(const QMimeData* data, Qt::DropAction, int, int, const QModelIndex& parent) const
+bool ComponentTreeModel::canDropMimeData(
+    const QMimeData* data, Qt::DropAction, int, int, const QModelIndex& parent) const
 {
     if (!data || !data->hasFormat(QString::fromLatin1(kMime)) || !parent.isValid())
         return false;
@@ -148,8 +141,8 @@ bool ComponentTreeModel::canDropMimeData(const QMimeData* data, Qt::DropAction, 
     return c && canHold(mDoc->rocket().rocket, idOf(parent), c->kind());
 }
 
-bool ComponentTreeModel::dropMimeData(const QMimeData* data, Qt::DropAction action, int row, int column,
-                                      const QModelIndex& parent)
+bool ComponentTreeModel::dropMimeData(
+    const QMimeData* data, Qt::DropAction action, int row, int column, const QModelIndex& parent)
 {
     if (!canDropMimeData(data, action, row, column, parent))
         return false;

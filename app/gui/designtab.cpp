@@ -47,11 +47,10 @@ DesignTab::DesignTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
     mAddMenu = new QMenu(addButton);
     addButton->setMenu(mAddMenu);
     const ComponentKind kinds[] = {ComponentKind::NoseCone, ComponentKind::BodyTube, ComponentKind::Transition,
-                                   ComponentKind::TrapezoidalFinSet, ComponentKind::EllipticalFinSet, ComponentKind::TubeFinSet,
-                                   ComponentKind::LaunchLug, ComponentKind::RailButton, ComponentKind::InnerTube,
-                                   ComponentKind::Coupler, ComponentKind::CenteringRing, ComponentKind::Bulkhead,
-                                   ComponentKind::EngineBlock, ComponentKind::Parachute, ComponentKind::Streamer,
-                                   ComponentKind::ShockCord, ComponentKind::MassComponent};
+        ComponentKind::TrapezoidalFinSet, ComponentKind::EllipticalFinSet, ComponentKind::TubeFinSet,
+        ComponentKind::LaunchLug, ComponentKind::RailButton, ComponentKind::InnerTube, ComponentKind::Coupler,
+        ComponentKind::CenteringRing, ComponentKind::Bulkhead, ComponentKind::EngineBlock, ComponentKind::Parachute,
+        ComponentKind::Streamer, ComponentKind::ShockCord, ComponentKind::MassComponent};
     for (ComponentKind k : kinds) {
         QAction* a = mAddMenu->addAction(kindDisplayName(k));
         a->setObjectName(QStringLiteral("add_") + QString::fromLatin1(kindName(k)));
@@ -70,7 +69,8 @@ DesignTab::DesignTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
         }
     });
     bar->addWidget(addButton);
-    auto makeAction = [this](const QString& text, const QKeySequence& key, const QString& tip, const QString& name, auto slot) {
+    auto makeAction = [this](const QString& text, const QKeySequence& key, const QString& tip, const QString& name,
+                          auto slot) {
         auto* a = new QAction(text, this);
         a->setShortcut(key);
         a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
@@ -82,13 +82,20 @@ DesignTab::DesignTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
         mEditActions << a;
         return a;
     };
-    mCut = makeAction(tr("Cu&t component"), QKeySequence::Cut, tr("Remove the selected component and keep a copy"), "cutComponent", &DesignTab::cutSelected);
-    mCopy = makeAction(tr("&Copy component"), QKeySequence::Copy, tr("Copy the selected component"), "copyComponent", &DesignTab::copySelected);
-    mPaste = makeAction(tr("&Paste component"), QKeySequence::Paste, tr("Paste into or after the selected component"), "pasteComponent", &DesignTab::paste);
-    mRemove = makeAction(tr("&Delete component"), QKeySequence::Delete, tr("Remove the selected component"), "removeComponent", &DesignTab::removeSelected);
-    mUp = makeAction(tr("Move &up"), QKeySequence(tr("Ctrl+Up")), tr("Move the selected component up"), "moveUp", [this] { moveSelected(-1); });
-    mDown = makeAction(tr("Move do&wn"), QKeySequence(tr("Ctrl+Down")), tr("Move the selected component down"), "moveDown", [this] { moveSelected(1); });
-    mAddStage = makeAction(tr("Add &stage"), QKeySequence(), tr("Add a stage below the others: a booster that burns first"), "addStage", &DesignTab::addStage);
+    mCut = makeAction(tr("Cu&t component"), QKeySequence::Cut, tr("Remove the selected component and keep a copy"),
+        "cutComponent", &DesignTab::cutSelected);
+    mCopy = makeAction(tr("&Copy component"), QKeySequence::Copy, tr("Copy the selected component"), "copyComponent",
+        &DesignTab::copySelected);
+    mPaste = makeAction(tr("&Paste component"), QKeySequence::Paste, tr("Paste into or after the selected component"),
+        "pasteComponent", &DesignTab::paste);
+    mRemove = makeAction(tr("&Delete component"), QKeySequence::Delete, tr("Remove the selected component"),
+        "removeComponent", &DesignTab::removeSelected);
+    mUp = makeAction(tr("Move &up"), QKeySequence(tr("Ctrl+Up")), tr("Move the selected component up"), "moveUp",
+        [this] { moveSelected(-1); });
+    mDown = makeAction(tr("Move do&wn"), QKeySequence(tr("Ctrl+Down")), tr("Move the selected component down"),
+        "moveDown", [this] { moveSelected(1); });
+    mAddStage = makeAction(tr("Add &stage"), QKeySequence(),
+        tr("Add a stage below the others: a booster that burns first"), "addStage", &DesignTab::addStage);
     for (QAction* a : {mAddStage, mRemove, mUp, mDown}) {
         auto* b = new QToolButton;
         b->setDefaultAction(a);
@@ -168,10 +175,7 @@ DesignTab::DesignTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
     updateActions();
 }
 
-ComponentId DesignTab::selectedId() const
-{
-    return mModel->idOf(mTree->currentIndex());
-}
+ComponentId DesignTab::selectedId() const { return mModel->idOf(mTree->currentIndex()); }
 
 void DesignTab::select(ComponentId id)
 {
@@ -235,7 +239,8 @@ void DesignTab::removeSelected()
     if (id && isStage(d.rocket, id)) {
         if (d.rocket.stages.size() < 2)
             return; // a rocket keeps at least one stage
-        auto it = std::find_if(d.rocket.stages.begin(), d.rocket.stages.end(), [id](const Stage& s) { return s.id == id; });
+        auto it =
+            std::find_if(d.rocket.stages.begin(), d.rocket.stages.end(), [id](const Stage& s) { return s.id == id; });
         const QString name = QString::fromStdString(it->name);
         d.rocket.stages.erase(it);
         mPendingSelection = d.rocket.stages.front().id;
@@ -314,7 +319,7 @@ void DesignTab::chooseMotor(ComponentId mountId)
     const MotorMount* mount = motorMountOf(*c);
     if (!mount->motor.designation.empty())
         dlg.selectByName(QString::fromStdString(mount->motor.manufacturer),
-                         QString::fromStdString(stripDelaySuffix(mount->motor.designation)));
+            QString::fromStdString(stripDelaySuffix(mount->motor.designation)));
     if (dlg.exec() != QDialog::Accepted || !dlg.selected())
         return;
     const MotorEntry& m = *dlg.selected();
@@ -357,7 +362,10 @@ void DesignTab::refreshFigures()
     QString coloured = text;
     if (mFigures.valid)
         coloured = QStringLiteral("<span style='color:%1'>%2</span>")
-                       .arg(mFigures.margin < 0 ? "#c00000" : mFigures.margin < 1 ? "#c07000" : "#006000", text.toHtmlEscaped());
+                       .arg(mFigures.margin < 0      ? "#c00000"
+                               : mFigures.margin < 1 ? "#c07000"
+                                                     : "#006000",
+                           text.toHtmlEscaped());
     mFiguresLabel->setText(coloured);
     emit figuresChanged(text);
 }

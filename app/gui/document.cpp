@@ -12,8 +12,7 @@ namespace {
 
 /// Snapshot command: holds the part's value before and after the edit and
 /// re-applies either through the document's apply function.
-template <class T>
-class SetPartCommand : public QUndoCommand {
+template <class T> class SetPartCommand : public QUndoCommand {
 public:
     using Apply = void (Document::*)(const T&);
     SetPartCommand(Document* doc, Apply apply, T before, T after, const QString& text, int id)
@@ -75,13 +74,13 @@ void Document::setWind(const simcore::WindProfile& w, const QString& text, int k
 }
 void Document::setUncertainty(const UncertaintySettings& u, const QString& text, int key)
 {
-    mUndo.push(new SetPartCommand<UncertaintySettings>(this, &Document::applyUncertainty, mUncertainty, u, text,
-                                                       mergeId(4, key)));
+    mUndo.push(new SetPartCommand<UncertaintySettings>(
+        this, &Document::applyUncertainty, mUncertainty, u, text, mergeId(4, key)));
 }
 void Document::setScenarios(const QVector<Scenario>& s, const QString& text, int key)
 {
-    mUndo.push(new SetPartCommand<QVector<Scenario>>(this, &Document::applyScenarios, mScenarios, s, text,
-                                                     mergeId(5, key)));
+    mUndo.push(
+        new SetPartCommand<QVector<Scenario>>(this, &Document::applyScenarios, mScenarios, s, text, mergeId(5, key)));
 }
 void Document::setRocket(const RocketDesign& r, const QString& text, int key)
 {
@@ -133,14 +132,11 @@ void Document::setFilePath(const QString& path)
     emit filePathChanged(path);
 }
 
-QString Document::displayName() const
-{
-    return mFilePath.isEmpty() ? tr("Untitled") : QFileInfo(mFilePath).fileName();
-}
+QString Document::displayName() const { return mFilePath.isEmpty() ? tr("Untitled") : QFileInfo(mFilePath).fileName(); }
 
 void Document::reset(const RocketDesign& rocket, const SiteSettings& site, const simcore::AtmosphereSpec& atm,
-                     const simcore::WindProfile& wind, const UncertaintySettings& unc,
-                     const QVector<Scenario>& scenarios, const QString& path)
+    const simcore::WindProfile& wind, const UncertaintySettings& unc, const QVector<Scenario>& scenarios,
+    const QString& path)
 {
     mUndo.clear();
     mRocket = rocket;

@@ -55,8 +55,8 @@ public:
     /// Replace everything (new document or a loaded file); clears the undo
     /// stack and marks the document clean.
     void reset(const RocketDesign& rocket, const SiteSettings& site, const simcore::AtmosphereSpec& atm,
-               const simcore::WindProfile& wind, const UncertaintySettings& unc, const QVector<Scenario>& scenarios,
-               const QString& path);
+        const simcore::WindProfile& wind, const UncertaintySettings& unc, const QVector<Scenario>& scenarios,
+        const QString& path);
 
     /// The nominal simulation case of the base scenario (or of `scenario`
     /// if >= 0). Throws std::runtime_error with the reason when the design

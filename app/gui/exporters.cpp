@@ -106,9 +106,9 @@ QByteArray summaryJson(const RunOutcome& o)
         root["cancelled"] = o.ensembleResult.cancelled;
         root["seed"] = static_cast<double>(o.ensembleResult.seed);
     }
-    const char* keys[] = {"apogee_m", "apogeeTime_s", "railExitSpeed_mps", "maxSpeed_mps", "maxMach", "maxAcceleration_mps2",
-                          "landingEast_m", "landingNorth_m", "landingDistance_m", "landingTime_s", "landingSpeed_mps",
-                          "minStability_cal"};
+    const char* keys[] = {"apogee_m", "apogeeTime_s", "railExitSpeed_mps", "maxSpeed_mps", "maxMach",
+        "maxAcceleration_mps2", "landingEast_m", "landingNorth_m", "landingDistance_m", "landingTime_s",
+        "landingSpeed_mps", "minStability_cal"};
     Json nominal = Json::object(), mean = Json::object(), sigma = Json::object();
     for (int q = 0; q < ResultsTab::QuantityCount; ++q) {
         const auto s = ResultsTab::statistic(o, ResultsTab::Quantity(q));
@@ -126,10 +126,7 @@ QByteArray summaryJson(const RunOutcome& o)
     return QByteArray::fromStdString(root.dump(2) + "\n");
 }
 
-void writeSummaryJson(const RunOutcome& o, const QString& path)
-{
-    writeTextFile(path, summaryJson(o));
-}
+void writeSummaryJson(const RunOutcome& o, const QString& path) { writeTextFile(path, summaryJson(o)); }
 
 void writeKml(const RunOutcome& o, const SiteSettings& site, const QString& path)
 {

@@ -43,16 +43,22 @@ QString formatKml(const KmlContent& k)
     auto coord = [&](double e, double n, double alt) {
         double lat = 0, lon = 0;
         localToGeodetic(k.latitudeDeg, k.longitudeDeg, e, n, &lat, &lon);
-        s << QString::number(lon, 'f', 8) << ',' << QString::number(lat, 'f', 8) << ','
-          << QString::number(alt, 'f', 1) << ' ';
+        s << QString::number(lon, 'f', 8) << ',' << QString::number(lat, 'f', 8) << ',' << QString::number(alt, 'f', 1)
+          << ' ';
     };
     s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n"
       << "<name>" << k.name.toHtmlEscaped() << "</name>\n"
       << "<Style id=\"track\"><LineStyle><color>ff0000ff</color><width>3</width></LineStyle></Style>\n"
-      << "<Style id=\"e1\"><LineStyle><color>ff00ff00</color><width>2</width></LineStyle><PolyStyle><color>4000ff00</color></PolyStyle></Style>\n"
-      << "<Style id=\"e2\"><LineStyle><color>ff00ffff</color><width>2</width></LineStyle><PolyStyle><color>3000ffff</color></PolyStyle></Style>\n"
-      << "<Style id=\"e3\"><LineStyle><color>ff0000ff</color><width>2</width></LineStyle><PolyStyle><color>200000ff</color></PolyStyle></Style>\n";
+      << "<Style "
+         "id=\"e1\"><LineStyle><color>ff00ff00</color><width>2</width></LineStyle><PolyStyle><color>4000ff00</color></"
+         "PolyStyle></Style>\n"
+      << "<Style "
+         "id=\"e2\"><LineStyle><color>ff00ffff</color><width>2</width></LineStyle><PolyStyle><color>3000ffff</color></"
+         "PolyStyle></Style>\n"
+      << "<Style "
+         "id=\"e3\"><LineStyle><color>ff0000ff</color><width>2</width></LineStyle><PolyStyle><color>200000ff</color></"
+         "PolyStyle></Style>\n";
     s << "<Placemark><name>Launch site</name><Point><coordinates>";
     coord(0, 0, k.siteAltitude);
     s << "</coordinates></Point></Placemark>\n";
@@ -66,7 +72,8 @@ QString formatKml(const KmlContent& k)
     for (std::size_t i = 0; i < k.ellipses.size(); ++i) {
         if (k.ellipses[i].empty())
             continue;
-        s << "<Placemark><name>Landing " << (i + 1) << "-sigma ellipse</name><styleUrl>#e" << std::min<std::size_t>(i + 1, 3)
+        s << "<Placemark><name>Landing " << (i + 1) << "-sigma ellipse</name><styleUrl>#e"
+          << std::min<std::size_t>(i + 1, 3)
           << "</styleUrl><Polygon><altitudeMode>clampToGround</altitudeMode><outerBoundaryIs><LinearRing><coordinates>";
         for (const auto& p : k.ellipses[i])
             coord(p.x(), p.y(), k.siteAltitude);
@@ -122,8 +129,8 @@ void writeTextFile(const QString& path, const QByteArray& content)
     if (!f.flush() || f.size() != qint64(content.size())) {
         const qint64 onDisk = f.size();
         f.cancelWriting();
-        throw std::runtime_error(path.toStdString() + ": write failed (disk full?): " + std::to_string(onDisk) + " of "
-                                 + std::to_string(content.size()) + " bytes written; the file was not replaced");
+        throw std::runtime_error(path.toStdString() + ": write failed (disk full?): " + std::to_string(onDisk) +
+            " of " + std::to_string(content.size()) + " bytes written; the file was not replaced");
     }
     if (!f.commit())
         throw std::runtime_error(path.toStdString() + ": cannot save: " + f.errorString().toStdString());

@@ -26,7 +26,7 @@ struct KmlContent {
     std::vector<Eigen::Vector3d> meanTrajectory;
     /// Landing ellipses (k = 1, 2, 3), east/north m from the launch site.
     std::vector<std::vector<Eigen::Vector2d>> ellipses;
-    std::vector<Eigen::Vector2d> landings;   ///< individual landing points
+    std::vector<Eigen::Vector2d> landings; ///< individual landing points
 };
 /// KML 2.2 text.
 QString formatKml(const KmlContent& k);

@@ -43,16 +43,28 @@ int runApplication(QApplication& a)
     p.setApplicationDescription(QCoreApplication::translate("main", "Rocketry Simulator desktop program"));
     p.addHelpOption();
     p.addVersionOption();
-    QCommandLineOption shot("screenshot", QCoreApplication::translate("main", "Render the window to OUT.png and exit."), "OUT.png");
-    QCommandLineOption tab("tab", QCoreApplication::translate("main", "Tab to show: design, launch, uncertainty, scenarios, results, 3d."), "NAME");
-    QCommandLineOption size("size", QCoreApplication::translate("main", "Window size for the screenshot."), "WxH", "1280x820");
-    QCommandLineOption run("run", QCoreApplication::translate("main", "Before the screenshot: nominal, ensemble or scenarios."), "WHAT");
-    QCommandLineOption runs("runs", QCoreApplication::translate("main", "Runs of the ensemble (overrides the design's)."), "N");
-    QCommandLineOption chart("chart", QCoreApplication::translate("main", "Results chart to show: altitude, speed, acceleration, aoa, stability, landing."), "NAME");
-    QCommandLineOption compare("compare", QCoreApplication::translate("main", "3-D tab: show the comparison of the shown scenario with the base case."));
-    QCommandLineOption lang("language", QCoreApplication::translate("main", "User interface language: en, de, fr."), "CODE");
+    QCommandLineOption shot(
+        "screenshot", QCoreApplication::translate("main", "Render the window to OUT.png and exit."), "OUT.png");
+    QCommandLineOption tab("tab",
+        QCoreApplication::translate("main", "Tab to show: design, launch, uncertainty, scenarios, results, 3d."),
+        "NAME");
+    QCommandLineOption size(
+        "size", QCoreApplication::translate("main", "Window size for the screenshot."), "WxH", "1280x820");
+    QCommandLineOption run(
+        "run", QCoreApplication::translate("main", "Before the screenshot: nominal, ensemble or scenarios."), "WHAT");
+    QCommandLineOption runs(
+        "runs", QCoreApplication::translate("main", "Runs of the ensemble (overrides the design's)."), "N");
+    QCommandLineOption chart("chart",
+        QCoreApplication::translate(
+            "main", "Results chart to show: altitude, speed, acceleration, aoa, stability, landing."),
+        "NAME");
+    QCommandLineOption compare("compare",
+        QCoreApplication::translate("main", "3-D tab: show the comparison of the shown scenario with the base case."));
+    QCommandLineOption lang(
+        "language", QCoreApplication::translate("main", "User interface language: en, de, fr."), "CODE");
     p.addOptions({shot, tab, size, run, runs, chart, compare, lang});
-    p.addPositionalArgument("file", QCoreApplication::translate("main", "Design (.rsim), OpenRocket (.ork) or SimulationInput.xml to open."));
+    p.addPositionalArgument("file",
+        QCoreApplication::translate("main", "Design (.rsim), OpenRocket (.ork) or SimulationInput.xml to open."));
     p.process(a);
 
     const QString code = p.isSet(lang) ? p.value(lang) : QSettings().value("language", "en").toString();
@@ -122,7 +134,8 @@ int runApplication(QApplication& a)
         return 2;
     }
     if (p.isSet(chart)) {
-        const int i = QStringList{"altitude", "speed", "acceleration", "aoa", "stability", "landing"}.indexOf(p.value(chart));
+        const int i =
+            QStringList{"altitude", "speed", "acceleration", "aoa", "stability", "landing"}.indexOf(p.value(chart));
         if (i < 0) {
             std::fprintf(stderr, "rocketsim: unknown chart '%s'\n", qPrintable(p.value(chart)));
             return 2;

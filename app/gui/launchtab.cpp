@@ -38,16 +38,16 @@ LaunchTab::LaunchTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
 
     auto* siteBox = new QGroupBox(tr("Launch site"));
     auto* siteForm = new QFormLayout(siteBox);
-    mAltitude = addSpin("siteAltitude", -500, 9000, 1, tr(" m"), tr("Altitude of the launch site above sea level, metres"),
-                        KAltitude, 10);
-    mEast = addSpin("siteEast", -1e7, 1e7, 1, tr(" m"), tr("Eastings of the launch site, metres (offsets reported positions)"),
-                    KEast, 10);
+    mAltitude = addSpin("siteAltitude", -500, 9000, 1, tr(" m"),
+        tr("Altitude of the launch site above sea level, metres"), KAltitude, 10);
+    mEast = addSpin("siteEast", -1e7, 1e7, 1, tr(" m"),
+        tr("Eastings of the launch site, metres (offsets reported positions)"), KEast, 10);
     mNorth = addSpin("siteNorth", -1e7, 1e7, 1, tr(" m"),
-                     tr("Northings of the launch site, metres (offsets reported positions)"), KNorth, 10);
-    mLatitude = addSpin("siteLatitude", -90, 90, 6, tr(" °"), tr("Latitude of the launch site, degrees north (WGS84; for KML)"),
-                        KLatitude, 0.001);
+        tr("Northings of the launch site, metres (offsets reported positions)"), KNorth, 10);
+    mLatitude = addSpin("siteLatitude", -90, 90, 6, tr(" °"),
+        tr("Latitude of the launch site, degrees north (WGS84; for KML)"), KLatitude, 0.001);
     mLongitude = addSpin("siteLongitude", -180, 180, 6, tr(" °"),
-                         tr("Longitude of the launch site, degrees east (WGS84; for KML)"), KLongitude, 0.001);
+        tr("Longitude of the launch site, degrees east (WGS84; for KML)"), KLongitude, 0.001);
     siteForm->addRow(tr("Altitude:"), mAltitude);
     siteForm->addRow(tr("Eastings:"), mEast);
     siteForm->addRow(tr("Northings:"), mNorth);
@@ -57,12 +57,12 @@ LaunchTab::LaunchTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
 
     auto* railBox = new QGroupBox(tr("Launch rail"));
     auto* railForm = new QFormLayout(railBox);
-    mRail = addSpin("railLength", 0, 100, 2, tr(" m"), tr("Length travelled along the rail before release, metres"), KRail,
-                    0.1);
-    mDeclination = addSpin("railDeclination", 0, 89, 2, tr(" °"), tr("Rail angle from the vertical, degrees"),
-                           KDeclination, 0.5);
+    mRail = addSpin(
+        "railLength", 0, 100, 2, tr(" m"), tr("Length travelled along the rail before release, metres"), KRail, 0.1);
+    mDeclination =
+        addSpin("railDeclination", 0, 89, 2, tr(" °"), tr("Rail angle from the vertical, degrees"), KDeclination, 0.5);
     mAzimuth = addSpin("railAzimuth", -360, 360, 2, tr(" °"),
-                       tr("Launch direction, degrees from north towards east (0 = towards the north)"), KAzimuth, 1);
+        tr("Launch direction, degrees from north towards east (0 = towards the north)"), KAzimuth, 1);
     railForm->addRow(tr("Rail length:"), mRail);
     railForm->addRow(tr("Declination:"), mDeclination);
     railForm->addRow(tr("Azimuth:"), mAzimuth);
@@ -81,10 +81,11 @@ LaunchTab::LaunchTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
             a = simcore::AtmosphereSpec{};
         } else {
             const auto& w = mDoc->wind();
-            if (w.density.size() != w.altitude.size() || w.temperature.size() != w.altitude.size() || w.altitude.empty()) {
+            if (w.density.size() != w.altitude.size() || w.temperature.size() != w.altitude.size() ||
+                w.altitude.empty()) {
                 QMessageBox::warning(this, tr("Atmosphere"),
-                                     tr("The wind profile has no density and temperature columns; "
-                                        "load an original WindProfile file that has them (Rho, Theta)."));
+                    tr("The wind profile has no density and temperature columns; "
+                       "load an original WindProfile file that has them (Rho, Theta)."));
                 refreshAtmosphere();
                 return;
             }
@@ -195,8 +196,8 @@ LaunchTab::LaunchTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
     refreshChart();
 }
 
-QDoubleSpinBox* LaunchTab::addSpin(const QString& objectName, double min, double max, int decimals, const QString& suffix,
-                                   const QString& tip, int key, double step)
+QDoubleSpinBox* LaunchTab::addSpin(const QString& objectName, double min, double max, int decimals,
+    const QString& suffix, const QString& tip, int key, double step)
 {
     auto* s = new QDoubleSpinBox;
     s->setObjectName(objectName);
@@ -216,15 +217,42 @@ void LaunchTab::siteFieldEdited(int key, double v)
     SiteSettings s = mDoc->site();
     QString text;
     switch (key) {
-    case KAltitude: s.site.altitude = v; text = tr("Change site altitude"); break;
-    case KEast: s.site.east = v; text = tr("Change site eastings"); break;
-    case KNorth: s.site.north = v; text = tr("Change site northings"); break;
-    case KLatitude: s.latitudeDeg = v; text = tr("Change latitude"); break;
-    case KLongitude: s.longitudeDeg = v; text = tr("Change longitude"); break;
-    case KRail: s.site.railLength = v; text = tr("Change rail length"); break;
-    case KDeclination: s.site.declinationDeg = v; text = tr("Change declination"); break;
-    case KAzimuth: s.site.azimuthDeg = v; text = tr("Change azimuth"); break;
-    case KMaxTime: s.maxTime = v; text = tr("Change maximum time"); break;
+    case KAltitude:
+        s.site.altitude = v;
+        text = tr("Change site altitude");
+        break;
+    case KEast:
+        s.site.east = v;
+        text = tr("Change site eastings");
+        break;
+    case KNorth:
+        s.site.north = v;
+        text = tr("Change site northings");
+        break;
+    case KLatitude:
+        s.latitudeDeg = v;
+        text = tr("Change latitude");
+        break;
+    case KLongitude:
+        s.longitudeDeg = v;
+        text = tr("Change longitude");
+        break;
+    case KRail:
+        s.site.railLength = v;
+        text = tr("Change rail length");
+        break;
+    case KDeclination:
+        s.site.declinationDeg = v;
+        text = tr("Change declination");
+        break;
+    case KAzimuth:
+        s.site.azimuthDeg = v;
+        text = tr("Change azimuth");
+        break;
+    case KMaxTime:
+        s.maxTime = v;
+        text = tr("Change maximum time");
+        break;
     }
     mDoc->setSite(s, text, key);
 }
@@ -300,8 +328,8 @@ bool LaunchTab::loadWindFile(const QString& path, QString* error)
 
 void LaunchTab::chooseWindFile()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load wind profile"), QString(),
-                                                      tr("Wind profiles (*.xml *.csv);;All files (*)"));
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Load wind profile"), QString(), tr("Wind profiles (*.xml *.csv);;All files (*)"));
     if (path.isEmpty())
         return;
     QString error;

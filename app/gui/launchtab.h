@@ -38,14 +38,13 @@ private:
     void refreshAtmosphere();
     void refreshChart();
     QDoubleSpinBox* addSpin(const QString& objectName, double min, double max, int decimals, const QString& suffix,
-                            const QString& tip, int key, double step = 1.0);
+        const QString& tip, int key, double step = 1.0);
     void siteFieldEdited(int key, double value);
 
     Document* mDoc;
-    QDoubleSpinBox *mAltitude, *mEast, *mNorth, *mLatitude, *mLongitude, *mRail, *mDeclination, *mAzimuth,
-        *mMaxTime;
+    QDoubleSpinBox *mAltitude, *mEast, *mNorth, *mLatitude, *mLongitude, *mRail, *mDeclination, *mAzimuth, *mMaxTime;
     QComboBox* mAtmosphere;
-    QComboBox* mMassFlow;   ///< SiteSettings::massFlow
+    QComboBox* mMassFlow; ///< SiteSettings::massFlow
     QTableView* mWindTable;
     WindTableModel* mWindModel;
     QChartView* mChartView;

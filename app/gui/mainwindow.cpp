@@ -113,9 +113,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         if (mView3D)
             static_cast<View3DTab*>(mView3D)->setOutcome(o);
         statusBar()->showMessage(o->ensemble && o->ensembleResult.cancelled
-                                     ? tr("%1 cancelled after %2 runs").arg(o->label).arg(o->ensembleResult.completed)
-                                     : tr("%1 finished in %2 s").arg(o->label).arg(o->wallSeconds, 0, 'f', 1),
-                                 8000);
+                ? tr("%1 cancelled after %2 runs").arg(o->label).arg(o->ensembleResult.completed)
+                : tr("%1 finished in %2 s").arg(o->label).arg(o->wallSeconds, 0, 'f', 1),
+            8000);
     });
     connect(mRunner, &SimulationRunner::jobFailed, this, [this](const QString& label, const QString& reason) {
         statusBar()->showMessage(tr("%1: %2").arg(label, reason), 8000);
@@ -139,10 +139,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     mAutosave->start();
 }
 
-MainWindow::~MainWindow()
-{
-    mRunner->cancel();
-}
+MainWindow::~MainWindow() { mRunner->cancel(); }
 
 void MainWindow::buildUi()
 {
@@ -227,21 +224,28 @@ void MainWindow::buildMenus()
         return a;
     };
     add(file, tr("&New"), &MainWindow::newDocument, QKeySequence::New, tr("Start a new, empty design"));
-    add(file, tr("&Open…"), &MainWindow::open, QKeySequence::Open, tr("Open a design (.rsim), OpenRocket (.ork) or SimulationInput.xml file"));
+    add(file, tr("&Open…"), &MainWindow::open, QKeySequence::Open,
+        tr("Open a design (.rsim), OpenRocket (.ork) or SimulationInput.xml file"));
     mRecentMenu = file->addMenu(tr("Open &recent"));
     refreshRecentMenu();
-    add(file, tr("Import &OpenRocket design…"), &MainWindow::importOrk, QKeySequence(tr("Ctrl+I")), tr("Import an OpenRocket .ork file"));
-    add(file, tr("Import original &SimulationInput.xml…"), &MainWindow::importCrs, {}, tr("Import the vehicle tables and conditions of the original system"));
+    add(file, tr("Import &OpenRocket design…"), &MainWindow::importOrk, QKeySequence(tr("Ctrl+I")),
+        tr("Import an OpenRocket .ork file"));
+    add(file, tr("Import original &SimulationInput.xml…"), &MainWindow::importCrs, {},
+        tr("Import the vehicle tables and conditions of the original system"));
     file->addSeparator();
     add(file, tr("&Save"), &MainWindow::save, QKeySequence::Save, tr("Save the design file"));
     add(file, tr("Save &as…"), &MainWindow::saveAs, QKeySequence::SaveAs, tr("Save the design under a new name"));
     QMenu* exp = file->addMenu(tr("&Export"));
-    add(exp, tr("Original &SimulationInput.xml…"), &MainWindow::exportSimulationInput, {}, tr("Vehicle tables and conditions in the original system's format"));
+    add(exp, tr("Original &SimulationInput.xml…"), &MainWindow::exportSimulationInput, {},
+        tr("Vehicle tables and conditions in the original system's format"));
     add(exp, tr("Trajectories as &CSV…"), &MainWindow::exportCsv, {}, tr("The paper's CSV columns, every run"));
-    add(exp, tr("Original output &XML…"), &MainWindow::exportOutputXml, {}, tr("SimulationOutput.xml of the nominal flight or the ensemble"));
-    add(exp, tr("Summary &JSON…"), &MainWindow::exportSummaryJson, {}, tr("Apogee, rail exit speed, landing statistics as JSON"));
+    add(exp, tr("Original output &XML…"), &MainWindow::exportOutputXml, {},
+        tr("SimulationOutput.xml of the nominal flight or the ensemble"));
+    add(exp, tr("Summary &JSON…"), &MainWindow::exportSummaryJson, {},
+        tr("Apogee, rail exit speed, landing statistics as JSON"));
     add(exp, tr("&KML for Google Earth…"), &MainWindow::exportKml, {}, tr("Landing ellipses and the mean trajectory"));
-    add(exp, tr("&PNG of the current view…"), &MainWindow::exportPng, QKeySequence(tr("Ctrl+Shift+E")), tr("Picture of the chart or view shown"));
+    add(exp, tr("&PNG of the current view…"), &MainWindow::exportPng, QKeySequence(tr("Ctrl+Shift+E")),
+        tr("Picture of the chart or view shown"));
     file->addSeparator();
     add(file, tr("&Quit"), &QWidget::close, QKeySequence::Quit, tr("Leave the program"));
 
@@ -259,10 +263,14 @@ void MainWindow::buildMenus()
         edit->addAction(a);
 
     QMenu* run = menuBar()->addMenu(tr("&Run"));
-    QAction* nominal = add(run, tr("&Nominal flight"), &MainWindow::runNominal, QKeySequence(Qt::Key_F5), tr("Fly the base case once, without dispersion"));
-    QAction* mc = add(run, tr("&Monte Carlo ensemble"), &MainWindow::runEnsemble, QKeySequence(Qt::Key_F6), tr("Fly the base case with the uncertainty tab's dispersions"));
-    add(run, tr("Run &all scenarios"), &MainWindow::runAllScenarios, QKeySequence(Qt::Key_F7), tr("Fly an ensemble of every scenario"));
-    QAction* cancel = add(run, tr("&Cancel"), &MainWindow::cancelRun, QKeySequence(tr("Ctrl+.")), tr("Stop the current run"));
+    QAction* nominal = add(run, tr("&Nominal flight"), &MainWindow::runNominal, QKeySequence(Qt::Key_F5),
+        tr("Fly the base case once, without dispersion"));
+    QAction* mc = add(run, tr("&Monte Carlo ensemble"), &MainWindow::runEnsemble, QKeySequence(Qt::Key_F6),
+        tr("Fly the base case with the uncertainty tab's dispersions"));
+    add(run, tr("Run &all scenarios"), &MainWindow::runAllScenarios, QKeySequence(Qt::Key_F7),
+        tr("Fly an ensemble of every scenario"));
+    QAction* cancel =
+        add(run, tr("&Cancel"), &MainWindow::cancelRun, QKeySequence(tr("Ctrl+.")), tr("Stop the current run"));
     cancel->setObjectName("cancelAction");
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -274,8 +282,8 @@ void MainWindow::buildMenus()
     view->addSeparator();
     QMenu* lang = view->addMenu(tr("&Language"));
     auto* group = new QActionGroup(lang);
-    const std::pair<QString, QString> langs[] = {{"en", QStringLiteral("English")}, {"de", QStringLiteral("Deutsch")},
-                                                 {"fr", QStringLiteral("Français")}};
+    const std::pair<QString, QString> langs[] = {
+        {"en", QStringLiteral("English")}, {"de", QStringLiteral("Deutsch")}, {"fr", QStringLiteral("Français")}};
     for (const auto& [code, name] : langs) {
         QAction* a = lang->addAction(name);
         a->setCheckable(true);
@@ -287,16 +295,19 @@ void MainWindow::buildMenus()
     }
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
-    add(help, tr("&User guide"), [this] {
-        const QString guide = QStringLiteral(ROCKETSIM_RESOURCES_DIR "/../docs/user-guide.md");
-        if (!QDesktopServices::openUrl(QUrl::fromLocalFile(QFileInfo(guide).absoluteFilePath())))
-            statusBar()->showMessage(tr("Cannot open %1").arg(guide), 5000);
-    }, QKeySequence::HelpContents);
+    add(
+        help, tr("&User guide"),
+        [this] {
+            const QString guide = QStringLiteral(ROCKETSIM_RESOURCES_DIR "/../docs/user-guide.md");
+            if (!QDesktopServices::openUrl(QUrl::fromLocalFile(QFileInfo(guide).absoluteFilePath())))
+                statusBar()->showMessage(tr("Cannot open %1").arg(guide), 5000);
+        },
+        QKeySequence::HelpContents);
     add(help, tr("&About"), [this] {
         QMessageBox::about(this, tr("About Rocketry Simulator"),
-                           tr("<b>Rocketry Simulator</b> %1<br>A six-degrees-of-freedom, stochastic rocket flight "
-                              "simulator after the Cambridge Rocketry Simulator v3.")
-                               .arg(QCoreApplication::applicationVersion()));
+            tr("<b>Rocketry Simulator</b> %1<br>A six-degrees-of-freedom, stochastic rocket flight "
+               "simulator after the Cambridge Rocketry Simulator v3.")
+                .arg(QCoreApplication::applicationVersion()));
     });
 
     auto* tb = addToolBar(tr("Main"));
@@ -354,8 +365,8 @@ bool MainWindow::maybeSave()
     if (!mDoc->isModified())
         return true;
     const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
-                                             tr("%1 has unsaved changes. Save them?").arg(mDoc->displayName()),
-                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+        tr("%1 has unsaved changes. Save them?").arg(mDoc->displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
     if (answer == QMessageBox::Save)
         return save();
     return answer == QMessageBox::Discard;
@@ -393,9 +404,10 @@ bool MainWindow::openFile(const QString& path, QString* error)
         mResults->clear();
         if (p.keepPath)
             addRecent(path);
-        statusBar()->showMessage(p.warnings.isEmpty() ? tr("Opened %1").arg(path)
-                                                      : tr("Opened %1 with %n warning(s)", nullptr, int(p.warnings.size())).arg(path),
-                                 5000);
+        statusBar()->showMessage(p.warnings.isEmpty()
+                ? tr("Opened %1").arg(path)
+                : tr("Opened %1 with %n warning(s)", nullptr, int(p.warnings.size())).arg(path),
+            5000);
         if (!p.warnings.isEmpty() && !property("noDialogs").toBool())
             QMessageBox::information(this, tr("Opened with warnings"), p.warnings.join(QLatin1Char('\n')));
         return true;
@@ -413,8 +425,7 @@ void MainWindow::open()
 {
     if (!maybeSave())
         return;
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Open"), QSettings().value("lastDir").toString(),
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open"), QSettings().value("lastDir").toString(),
         tr("All supported (*.rsim *.ork *.xml);;Designs (*.rsim);;OpenRocket (*.ork);;Original input (*.xml)"));
     if (path.isEmpty())
         return;
@@ -426,8 +437,8 @@ void MainWindow::importOrk()
 {
     if (!maybeSave())
         return;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Import OpenRocket design"), QSettings().value("lastDir").toString(),
-                                                      tr("OpenRocket (*.ork)"));
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Import OpenRocket design"), QSettings().value("lastDir").toString(), tr("OpenRocket (*.ork)"));
     if (!path.isEmpty())
         openFile(path);
 }
@@ -437,7 +448,7 @@ void MainWindow::importCrs()
     if (!maybeSave())
         return;
     const QString path = QFileDialog::getOpenFileName(this, tr("Import original SimulationInput.xml"),
-                                                      QSettings().value("lastDir").toString(), tr("Original input (*.xml)"));
+        QSettings().value("lastDir").toString(), tr("Original input (*.xml)"));
     if (!path.isEmpty())
         openFile(path);
 }
@@ -474,7 +485,8 @@ bool MainWindow::saveAs()
 {
     QString suggestion = mDoc->filePath();
     if (suggestion.isEmpty())
-        suggestion = QDir(QSettings().value("lastDir").toString()).filePath(QString::fromStdString(mDoc->rocket().rocket.name) + ".rsim");
+        suggestion = QDir(QSettings().value("lastDir").toString())
+                         .filePath(QString::fromStdString(mDoc->rocket().rocket.name) + ".rsim");
     QString path = QFileDialog::getSaveFileName(this, tr("Save design"), suggestion, tr("Designs (*.rsim)"));
     if (path.isEmpty())
         return false;
@@ -542,17 +554,18 @@ void MainWindow::offerRecovery()
     const auto answer = property("noDialogs").toBool()
         ? QMessageBox::Yes
         : QMessageBox::question(this, tr("Recover unsaved work"),
-                                tr("The program did not close normally last time. Restore the unsaved design?"));
+              tr("The program did not close normally last time. Restore the unsaved design?"));
     if (answer == QMessageBox::Yes) {
         try {
             ProjectData p = loadProject(rec);
             mDoc->reset(p.rocket, p.site, p.atmosphere, p.wind, p.uncertainty, p.scenarios,
-                        QSettings().value("recoveryOf").toString());
+                QSettings().value("recoveryOf").toString());
             // The recovered state is not on disk under its own name.
             mDoc->undoStack()->resetClean();
             statusBar()->showMessage(tr("Recovered the unsaved design"), 5000);
         } catch (const std::exception& e) {
-            showError(tr("Recover unsaved work"), tr("The recovery file cannot be read:\n%1").arg(QString::fromStdString(e.what())));
+            showError(tr("Recover unsaved work"),
+                tr("The recovery file cannot be read:\n%1").arg(QString::fromStdString(e.what())));
         }
     }
     QFile::remove(rec);
@@ -604,8 +617,8 @@ RunOutcomePtr MainWindow::currentOutcome(const QString& what)
 
 void MainWindow::exportSimulationInput()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export SimulationInput.xml"), QStringLiteral("SimulationInput.xml"),
-                                                      tr("XML (*.xml)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export SimulationInput.xml"), QStringLiteral("SimulationInput.xml"), tr("XML (*.xml)"));
     if (path.isEmpty())
         return;
     try {
@@ -619,8 +632,7 @@ void MainWindow::exportSimulationInput()
 }
 
 namespace {
-template <class F>
-void runExport(MainWindow* w, const QString& title, const QString& path, F&& fn)
+template <class F> void runExport(MainWindow* w, const QString& title, const QString& path, F&& fn)
 {
     if (path.isEmpty())
         return;
@@ -628,7 +640,8 @@ void runExport(MainWindow* w, const QString& title, const QString& path, F&& fn)
         fn();
         w->statusBar()->showMessage(MainWindow::tr("Exported %1").arg(path), 4000);
     } catch (const std::exception& e) {
-        QMessageBox::critical(w, title, MainWindow::tr("Cannot export %1:\n%2").arg(path, QString::fromStdString(e.what())));
+        QMessageBox::critical(
+            w, title, MainWindow::tr("Cannot export %1:\n%2").arg(path, QString::fromStdString(e.what())));
     }
 }
 } // namespace
@@ -638,7 +651,8 @@ void MainWindow::exportCsv()
     auto o = currentOutcome(tr("Export CSV"));
     if (!o)
         return;
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export trajectories"), QStringLiteral("rocket_trajectories.csv"), tr("CSV (*.csv)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export trajectories"), QStringLiteral("rocket_trajectories.csv"), tr("CSV (*.csv)"));
     runExport(this, tr("Export CSV"), path, [&] { writeTrajectoryCsv(*o, path); });
 }
 
@@ -647,7 +661,8 @@ void MainWindow::exportOutputXml()
     auto o = currentOutcome(tr("Export XML"));
     if (!o)
         return;
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export output XML"), QStringLiteral("SimulationOutput.xml"), tr("XML (*.xml)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export output XML"), QStringLiteral("SimulationOutput.xml"), tr("XML (*.xml)"));
     runExport(this, tr("Export XML"), path, [&] { writeOutputXml(*o, path); });
 }
 
@@ -656,7 +671,8 @@ void MainWindow::exportSummaryJson()
     auto o = currentOutcome(tr("Export JSON"));
     if (!o)
         return;
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export summary"), QStringLiteral("summary.json"), tr("JSON (*.json)"));
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export summary"), QStringLiteral("summary.json"), tr("JSON (*.json)"));
     runExport(this, tr("Export JSON"), path, [&] { writeSummaryJson(*o, path); });
 }
 
@@ -665,7 +681,8 @@ void MainWindow::exportKml()
     auto o = currentOutcome(tr("Export KML"));
     if (!o)
         return;
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export KML"), QStringLiteral("landing.kml"), tr("KML (*.kml)"));
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export KML"), QStringLiteral("landing.kml"), tr("KML (*.kml)"));
     runExport(this, tr("Export KML"), path, [&] { writeKml(*o, mDoc->site(), path); });
 }
 
@@ -678,7 +695,8 @@ void MainWindow::exportPng()
         target = mDesign->sideView();
     else if (target == mView3D && static_cast<View3DTab*>(mView3D)->view())
         target = static_cast<View3DTab*>(mView3D)->view();
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export PNG"), QStringLiteral("view.png"), tr("PNG (*.png)"));
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export PNG"), QStringLiteral("view.png"), tr("PNG (*.png)"));
     runExport(this, tr("Export PNG"), path, [&] { writeWidgetPng(target, path); });
 }
 

@@ -4,8 +4,8 @@ namespace app {
 
 bool sameWind(const simcore::WindProfile& a, const simcore::WindProfile& b)
 {
-    return a.name == b.name && a.altitude == b.altitude && a.east == b.east && a.north == b.north && a.up == b.up
-        && a.density == b.density && a.temperature == b.temperature;
+    return a.name == b.name && a.altitude == b.altitude && a.east == b.east && a.north == b.north && a.up == b.up &&
+        a.density == b.density && a.temperature == b.temperature;
 }
 
 bool sameAtmosphere(const simcore::AtmosphereSpec& a, const simcore::AtmosphereSpec& b)

@@ -13,9 +13,9 @@ namespace app {
 /// that KML export needs.
 struct SiteSettings {
     simcore::LaunchSite site{0.0, 0.0, 0.0, 5.0, 0.0, 10.0};
-    double latitudeDeg = 52.2053;   ///< WGS84 latitude of the rail, degrees north
-    double longitudeDeg = 0.1218;   ///< WGS84 longitude, degrees east
-    double maxTime = 2000.0;        ///< s, flight abandoned after this
+    double latitudeDeg = 52.2053; ///< WGS84 latitude of the rail, degrees north
+    double longitudeDeg = 0.1218; ///< WGS84 longitude, degrees east
+    double maxTime = 2000.0;      ///< s, flight abandoned after this
     /// The burn's translational equation of a component design (the design
     /// file's FlightSettings massFlow): m dv/dt = F unless the file says
     /// momentum. Tables imported from a SimulationInput.xml always fly the
@@ -34,9 +34,9 @@ struct UncertaintySettings {
 /// A named variation of the base case.
 struct Scenario {
     QString name;
-    bool overrideWind = false;       ///< fly `wind` instead of the base profile
+    bool overrideWind = false; ///< fly `wind` instead of the base profile
     simcore::WindProfile wind;
-    bool parachuteFailure = false;   ///< no canopy opens (ballistic)
+    bool parachuteFailure = false; ///< no canopy opens (ballistic)
     bool overrideUncertainty = false;
     UncertaintySettings uncertainty;
 };

@@ -76,7 +76,7 @@ MotorDialog::MotorDialog(const designer::MotorDatabase& db, QWidget* parent) : Q
     mTable = new QTableWidget(0, 6);
     mTable->setObjectName("motorTable");
     mTable->setHorizontalHeaderLabels({tr("Manufacturer"), tr("Designation"), tr("Class"), tr("Diameter (mm)"),
-                                       tr("Total impulse (N s)"), tr("Burn time (s)")});
+        tr("Total impulse (N s)"), tr("Burn time (s)")});
     mTable->setSelectionBehavior(QAbstractItemView::SelectRows);
     mTable->setSelectionMode(QAbstractItemView::SingleSelection);
     mTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -114,10 +114,7 @@ MotorDialog::MotorDialog(const designer::MotorDatabase& db, QWidget* parent) : Q
     applyFilter();
 }
 
-int MotorDialog::visibleCount() const
-{
-    return int(mShown.size());
-}
+int MotorDialog::visibleCount() const { return int(mShown.size()); }
 
 const designer::MotorEntry* MotorDialog::selected() const
 {
@@ -128,8 +125,9 @@ const designer::MotorEntry* MotorDialog::selected() const
 void MotorDialog::selectByName(const QString& manufacturer, const QString& name)
 {
     for (std::size_t i = 0; i < mShown.size(); ++i)
-        if (QString::fromStdString(mShown[i]->commonName).compare(name, Qt::CaseInsensitive) == 0
-            && (manufacturer.isEmpty() || QString::fromStdString(mShown[i]->manufacturer).compare(manufacturer, Qt::CaseInsensitive) == 0)) {
+        if (QString::fromStdString(mShown[i]->commonName).compare(name, Qt::CaseInsensitive) == 0 &&
+            (manufacturer.isEmpty() ||
+                QString::fromStdString(mShown[i]->manufacturer).compare(manufacturer, Qt::CaseInsensitive) == 0)) {
             mTable->selectRow(int(i));
             return;
         }
@@ -147,8 +145,8 @@ void MotorDialog::applyFilter()
     const QString text = mSearch->text().trimmed();
     mShown.clear();
     for (const auto* m : mDb.search(q))
-        if (text.isEmpty() || QString::fromStdString(m->curve.designation).contains(text, Qt::CaseInsensitive)
-            || QString::fromStdString(m->commonName).contains(text, Qt::CaseInsensitive))
+        if (text.isEmpty() || QString::fromStdString(m->curve.designation).contains(text, Qt::CaseInsensitive) ||
+            QString::fromStdString(m->commonName).contains(text, Qt::CaseInsensitive))
             mShown.push_back(m);
     mTable->setSortingEnabled(false);
     mTable->setRowCount(int(mShown.size()));
@@ -197,7 +195,7 @@ void MotorDialog::showCurve()
     mDetails->setText(tr("%1 %2: class %3, total impulse %4 N s, average thrust %5 N, burn time %6 s, "
                          "loaded mass %7 g, propellant %8 g, %9 × %10 mm")
                           .arg(QString::fromStdString(m->manufacturer), QString::fromStdString(m->curve.designation),
-                               QString::fromStdString(m->impulseClass))
+                              QString::fromStdString(m->impulseClass))
                           .arg(m->totalImpulse, 0, 'f', 1)
                           .arg(m->averageThrust, 0, 'f', 1)
                           .arg(m->burnTime, 0, 'f', 2)

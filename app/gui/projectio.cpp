@@ -116,8 +116,8 @@ void readGuiExtras(const std::string& path, ProjectData& p)
     // are the GUI's own, so they get the same treatment here: a value out
     // of range is an error naming the file, line and attribute.
     auto bad = [&](const tinyxml2::XMLElement* e, const char* attr, const std::string& why) {
-        throw std::runtime_error(path + ":" + std::to_string(e->GetLineNum()) + ": element <" + e->Name()
-                                 + ">: attribute '" + attr + "' " + why);
+        throw std::runtime_error(path + ":" + std::to_string(e->GetLineNum()) + ": element <" + e->Name() +
+            ">: attribute '" + attr + "' " + why);
     };
     auto angle = [&](const tinyxml2::XMLElement* e, const char* attr, double limit, double* out) {
         if (!e->Attribute(attr))
@@ -133,8 +133,8 @@ void readGuiExtras(const std::string& path, ProjectData& p)
     }
     if (auto* e = root->FirstChildElement("GuiEnsemble")) {
         int runs = p.uncertainty.runs;
-        if (e->Attribute("runs")
-            && (e->QueryIntAttribute("runs", &runs) != tinyxml2::XML_SUCCESS || runs < 1 || runs > 1000000))
+        if (e->Attribute("runs") &&
+            (e->QueryIntAttribute("runs", &runs) != tinyxml2::XML_SUCCESS || runs < 1 || runs > 1000000))
             bad(e, "runs", "must be a whole number from 1 to 1000000");
         p.uncertainty.runs = runs;
         if (const char* seed = e->Attribute("seed"))
@@ -193,9 +193,9 @@ ProjectData loadProject(const QString& path)
 void saveDesign(const Document& doc, const QString& path)
 {
     if (doc.rocket().useImportedTables)
-        throw std::runtime_error(path.toStdString()
-                                 + ": the vehicle tables imported from the original system are not a component design "
-                                   "and cannot be saved as a design file; export them as SimulationInput.xml instead");
+        throw std::runtime_error(path.toStdString() +
+            ": the vehicle tables imported from the original system are not a component design "
+            "and cannot be saved as a design file; export them as SimulationInput.xml instead");
     designer::Design d;
     d.rocket = doc.rocket().rocket;
     d.site = doc.site().site;
@@ -205,7 +205,8 @@ void saveDesign(const Document& doc, const QString& path)
     d.settings.massFlow = doc.site().massFlow;
     d.hasUncertainty = true;
     d.uncertainty = doc.uncertainty().spec;
-    d.windModel = doc.uncertainty().spec.wind.enabled ? designer::WindModelSource::Paper : designer::WindModelSource::None;
+    d.windModel =
+        doc.uncertainty().spec.wind.enabled ? designer::WindModelSource::Paper : designer::WindModelSource::None;
     const simcore::UncertaintySpec& base = doc.uncertainty().spec;
     for (const Scenario& g : doc.scenarios()) {
         designer::Scenario s;
@@ -244,8 +245,8 @@ QStringList exportSimulationInput(const Document& doc, const QString& path, bool
     // read back, the export flies a higher burn than the design.
     if (in.sc.settings.massFlow == simcore::MassFlowForm::Velocity)
         out << QCoreApplication::translate("app::ProjectIO",
-                                           "The original's SimulationInput.xml has no mass-flow setting: read back, it "
-                                           "flies dP/dt = F (the original's form), the design m dv/dt = F.");
+            "The original's SimulationInput.xml has no mass-flow setting: read back, it "
+            "flies dP/dt = F (the original's form), the design m dv/dt = F.");
     return out;
 }
 

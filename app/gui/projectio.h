@@ -23,7 +23,7 @@ struct ProjectData {
     UncertaintySettings uncertainty;
     QVector<Scenario> scenarios;
     QStringList warnings;
-    bool keepPath = true;          ///< false for imports (Save asks for a new name)
+    bool keepPath = true; ///< false for imports (Save asks for a new name)
 };
 
 /// Any supported file, chosen by extension (.rsim, .ork, .xml).

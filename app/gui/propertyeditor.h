@@ -37,12 +37,12 @@ private:
     /// Apply `change` to a copy of the component and push it.
     void edit(const std::function<void(designer::Component&)>& change, const QString& text, int field);
     void addNumber(const QString& objectName, const QString& label, const QString& unit, double scale, double min,
-                   double max, int decimals, const QString& tip, std::function<double(const designer::Component&)> get,
-                   std::function<void(designer::Component&, double)> set);
+        double max, int decimals, const QString& tip, std::function<double(const designer::Component&)> get,
+        std::function<void(designer::Component&, double)> set);
     void addChoice(const QString& objectName, const QString& label, const QStringList& options, const QString& tip,
-                   std::function<int(const designer::Component&)> get, std::function<void(designer::Component&, int)> set);
+        std::function<int(const designer::Component&)> get, std::function<void(designer::Component&, int)> set);
     void addCheck(const QString& objectName, const QString& label, const QString& tip,
-                  std::function<bool(const designer::Component&)> get, std::function<void(designer::Component&, bool)> set);
+        std::function<bool(const designer::Component&)> get, std::function<void(designer::Component&, bool)> set);
 
     Document* mDoc;
     designer::ComponentId mId = 0;

@@ -39,19 +39,32 @@ QChartView* makeChartView(const QString& name, const QString& title)
 double summaryValue(const simcore::FlightSummary& s, ResultsTab::Quantity q)
 {
     switch (q) {
-    case ResultsTab::Apogee: return s.apogee;
-    case ResultsTab::ApogeeTime: return s.apogeeTime;
-    case ResultsTab::RailExitSpeed: return s.railExitSpeed;
-    case ResultsTab::MaxSpeed: return s.maxSpeed;
-    case ResultsTab::MaxMach: return s.maxMach;
-    case ResultsTab::MaxAcceleration: return s.maxAcceleration;
-    case ResultsTab::LandingEast: return s.landingEast;
-    case ResultsTab::LandingNorth: return s.landingNorth;
-    case ResultsTab::LandingDistance: return std::hypot(s.landingEast, s.landingNorth);
-    case ResultsTab::LandingTime: return s.landingTime;
-    case ResultsTab::LandingSpeed: return s.landingSpeed;
-    case ResultsTab::MinStability: return s.minStabilityCal;
-    default: return 0.0;
+    case ResultsTab::Apogee:
+        return s.apogee;
+    case ResultsTab::ApogeeTime:
+        return s.apogeeTime;
+    case ResultsTab::RailExitSpeed:
+        return s.railExitSpeed;
+    case ResultsTab::MaxSpeed:
+        return s.maxSpeed;
+    case ResultsTab::MaxMach:
+        return s.maxMach;
+    case ResultsTab::MaxAcceleration:
+        return s.maxAcceleration;
+    case ResultsTab::LandingEast:
+        return s.landingEast;
+    case ResultsTab::LandingNorth:
+        return s.landingNorth;
+    case ResultsTab::LandingDistance:
+        return std::hypot(s.landingEast, s.landingNorth);
+    case ResultsTab::LandingTime:
+        return s.landingTime;
+    case ResultsTab::LandingSpeed:
+        return s.landingSpeed;
+    case ResultsTab::MinStability:
+        return s.minStabilityCal;
+    default:
+        return 0.0;
     }
 }
 
@@ -78,7 +91,8 @@ ResultsTab::ResultsTab(QWidget* parent) : QWidget(parent)
     mSummary->setObjectName("summaryTable");
     mSummary->setHorizontalHeaderLabels({tr("Nominal"), tr("Mean"), tr("Sigma")});
     for (int q = 0; q < QuantityCount; ++q) {
-        auto* h = new QTableWidgetItem(quantityName(Quantity(q)) + QStringLiteral(" (") + quantityUnit(Quantity(q)) + QLatin1Char(')'));
+        auto* h = new QTableWidgetItem(
+            quantityName(Quantity(q)) + QStringLiteral(" (") + quantityUnit(Quantity(q)) + QLatin1Char(')'));
         mSummary->setVerticalHeaderItem(q, h);
     }
     mSummary->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -141,40 +155,63 @@ RunOutcomePtr ResultsTab::current() const
     return i >= 0 && i < mOutcomes.size() ? mOutcomes[i] : nullptr;
 }
 
-QWidget* ResultsTab::currentChartWidget() const
-{
-    return mCharts->currentWidget();
-}
+QWidget* ResultsTab::currentChartWidget() const { return mCharts->currentWidget(); }
 
 QString ResultsTab::quantityName(Quantity q)
 {
     switch (q) {
-    case Apogee: return tr("Apogee");
-    case ApogeeTime: return tr("Time to apogee");
-    case RailExitSpeed: return tr("Rail exit speed");
-    case MaxSpeed: return tr("Maximum speed");
-    case MaxMach: return tr("Maximum Mach");
-    case MaxAcceleration: return tr("Maximum acceleration");
-    case LandingEast: return tr("Landing east");
-    case LandingNorth: return tr("Landing north");
-    case LandingDistance: return tr("Landing distance");
-    case LandingTime: return tr("Landing time");
-    case LandingSpeed: return tr("Landing speed");
-    case MinStability: return tr("Minimum stability");
-    default: return {};
+    case Apogee:
+        return tr("Apogee");
+    case ApogeeTime:
+        return tr("Time to apogee");
+    case RailExitSpeed:
+        return tr("Rail exit speed");
+    case MaxSpeed:
+        return tr("Maximum speed");
+    case MaxMach:
+        return tr("Maximum Mach");
+    case MaxAcceleration:
+        return tr("Maximum acceleration");
+    case LandingEast:
+        return tr("Landing east");
+    case LandingNorth:
+        return tr("Landing north");
+    case LandingDistance:
+        return tr("Landing distance");
+    case LandingTime:
+        return tr("Landing time");
+    case LandingSpeed:
+        return tr("Landing speed");
+    case MinStability:
+        return tr("Minimum stability");
+    default:
+        return {};
     }
 }
 
 QString ResultsTab::quantityUnit(Quantity q)
 {
     switch (q) {
-    case Apogee: case LandingEast: case LandingNorth: case LandingDistance: return tr("m");
-    case ApogeeTime: case LandingTime: return tr("s");
-    case RailExitSpeed: case MaxSpeed: case LandingSpeed: return tr("m/s");
-    case MaxMach: return tr("-");
-    case MaxAcceleration: return tr("m/s²");
-    case MinStability: return tr("cal");
-    default: return {};
+    case Apogee:
+    case LandingEast:
+    case LandingNorth:
+    case LandingDistance:
+        return tr("m");
+    case ApogeeTime:
+    case LandingTime:
+        return tr("s");
+    case RailExitSpeed:
+    case MaxSpeed:
+    case LandingSpeed:
+        return tr("m/s");
+    case MaxMach:
+        return tr("-");
+    case MaxAcceleration:
+        return tr("m/s²");
+    case MinStability:
+        return tr("cal");
+    default:
+        return {};
     }
 }
 
@@ -251,9 +288,9 @@ void ResultsTab::fillSummary(const RunOutcome& o)
 void ResultsTab::fillTimeCharts(const RunOutcome& o)
 {
     const QString yTitles[5] = {tr("Altitude (m)"), tr("Speed (m/s)"), tr("Acceleration (m/s²)"),
-                                tr("Angle of attack (°)"), tr("Stability (cal)")};
-    const BandSeries* bands[5] = {&o.bands.altitude, &o.bands.speed, &o.bands.acceleration, &o.bands.angleOfAttack,
-                                  &o.bands.stability};
+        tr("Angle of attack (°)"), tr("Stability (cal)")};
+    const BandSeries* bands[5] = {
+        &o.bands.altitude, &o.bands.speed, &o.bands.acceleration, &o.bands.angleOfAttack, &o.bands.stability};
     const auto* body = o.nominal.bodies.empty() ? nullptr : &o.nominal.bodies.front();
     for (int i = 0; i < 5; ++i) {
         QChart* chart = mTime[i]->chart();
@@ -299,11 +336,21 @@ void ResultsTab::fillTimeCharts(const RunOutcome& o)
                 const auto& s = body->samples[k];
                 double v = 0;
                 switch (i) {
-                case 0: v = s.position.z(); break;
-                case 1: v = s.velocity.norm(); break;
-                case 2: v = s.acceleration.norm(); break;
-                case 3: v = s.angleOfAttack * 180.0 / std::numbers::pi; break;
-                case 4: v = s.stabilityCal; break;
+                case 0:
+                    v = s.position.z();
+                    break;
+                case 1:
+                    v = s.velocity.norm();
+                    break;
+                case 2:
+                    v = s.acceleration.norm();
+                    break;
+                case 3:
+                    v = s.angleOfAttack * 180.0 / std::numbers::pi;
+                    break;
+                case 4:
+                    v = s.stabilityCal;
+                    break;
                 }
                 if (!std::isfinite(v))
                     continue;

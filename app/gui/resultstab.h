@@ -38,8 +38,21 @@ public:
         double nominal = 0.0, mean = 0.0, sigma = 0.0;
         int n = 0;
     };
-    enum Quantity { Apogee, ApogeeTime, RailExitSpeed, MaxSpeed, MaxMach, MaxAcceleration, LandingEast, LandingNorth,
-                    LandingDistance, LandingTime, LandingSpeed, MinStability, QuantityCount };
+    enum Quantity {
+        Apogee,
+        ApogeeTime,
+        RailExitSpeed,
+        MaxSpeed,
+        MaxMach,
+        MaxAcceleration,
+        LandingEast,
+        LandingNorth,
+        LandingDistance,
+        LandingTime,
+        LandingSpeed,
+        MinStability,
+        QuantityCount
+    };
     static Stat statistic(const RunOutcome& o, Quantity q);
     static QString quantityName(Quantity q);
     static QString quantityUnit(Quantity q);

@@ -20,11 +20,11 @@ bool inSubtree(const Component& c, ComponentId id)
     return false;
 }
 
-template <class F>
-bool visitLists(Rocket& r, F&& f)
+template <class F> bool visitLists(Rocket& r, F&& f)
 {
     // f(list, ownerId) for every child list; stop when f returns true.
-    std::function<bool(std::vector<Component>&, ComponentId)> walk = [&](std::vector<Component>& list, ComponentId owner) {
+    std::function<bool(std::vector<Component>&, ComponentId)> walk = [&](std::vector<Component>& list,
+                                                                         ComponentId owner) {
         if (f(list, owner))
             return true;
         for (Component& c : list)

@@ -30,7 +30,7 @@ bool moveComponent(designer::Rocket& r, designer::ComponentId id, designer::Comp
 /// Where a new component of `kind` goes when `selected` is selected: the
 /// selection itself if it can hold it, else its parent (after it), else the
 /// first stage. Returns {parent, row}; parent 0 = nowhere.
-std::pair<designer::ComponentId, int> placeFor(const designer::Rocket& r, designer::ComponentId selected,
-                                               designer::ComponentKind kind);
+std::pair<designer::ComponentId, int> placeFor(
+    const designer::Rocket& r, designer::ComponentId selected, designer::ComponentKind kind);
 
 } // namespace app

@@ -15,7 +15,7 @@ struct RocketDesign {
     /// are flown instead of the (then usually empty) component design.
     bool useImportedTables = false;
     simcore::Vehicle importedVehicle;
-    QString importedFrom;          ///< file the tables came from
+    QString importedFrom; ///< file the tables came from
 };
 
 } // namespace app

@@ -41,8 +41,9 @@ public:
             const double w = span > 0 ? std::clamp((t - a.time) / span, 0.0, 1.0) : 0.0;
             auto lerp = [w](double x, double y) { return x + w * (y - x); };
             double v[5] = {lerp(a.position.z(), b.position.z()), lerp(a.velocity.norm(), b.velocity.norm()),
-                           lerp(a.acceleration.norm(), b.acceleration.norm()),
-                           lerp(a.angleOfAttack, b.angleOfAttack) * 180.0 / std::numbers::pi, lerp(a.stabilityCal, b.stabilityCal)};
+                lerp(a.acceleration.norm(), b.acceleration.norm()),
+                lerp(a.angleOfAttack, b.angleOfAttack) * 180.0 / std::numbers::pi,
+                lerp(a.stabilityCal, b.stabilityCal)};
             if (mCount.size() <= k) {
                 mCount.resize(k + 1, 0);
                 for (int q = 0; q < 5; ++q) {
@@ -103,8 +104,8 @@ SimulationRunner::~SimulationRunner()
     QThreadPool::globalInstance()->waitForDone();
 }
 
-void SimulationRunner::enqueue(const simcore::SimulationCase& sc, const UncertaintySettings& u, bool ensemble,
-                               const QString& label, int scenario)
+void SimulationRunner::enqueue(
+    const simcore::SimulationCase& sc, const UncertaintySettings& u, bool ensemble, const QString& label, int scenario)
 {
     mQueue.push_back(Job{sc, u, ensemble, label, scenario});
     if (!mRunning)
@@ -187,7 +188,8 @@ void SimulationRunner::startNext()
             if (out->nominal.status == simcore::FlightStatus::Cancelled)
                 error = SimulationRunner::tr("Cancelled");
             else if (!job.ensemble && out->nominal.status == simcore::FlightStatus::Failed)
-                error = SimulationRunner::tr("The flight failed: %1").arg(QString::fromStdString(out->nominal.failureReason));
+                error = SimulationRunner::tr("The flight failed: %1")
+                            .arg(QString::fromStdString(out->nominal.failureReason));
             if (error.isEmpty() && job.ensemble) {
                 const double landing = out->nominal.summary.landingTime > 0 ? out->nominal.summary.landingTime : 600.0;
                 BandAccumulator acc(std::max(0.05, landing / 300.0));
@@ -205,7 +207,8 @@ void SimulationRunner::startNext()
                     *last = now;
                     post([done, tot](SimulationRunner* r) { r->reportProgress(done, tot); });
                 };
-                eo.onFlight = [&acc](int, const simcore::SampledInputs&, const simcore::FlightResult& f) { acc.add(f); };
+                eo.onFlight = [&acc](
+                                  int, const simcore::SampledInputs&, const simcore::FlightResult& f) { acc.add(f); };
                 out->ensembleResult = simcore::runMonteCarlo(job.sc, job.u.spec, eo);
                 out->bands = acc.finish();
             } else if (error.isEmpty()) {

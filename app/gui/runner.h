@@ -31,14 +31,14 @@ struct EnsembleBands {
 
 /// The outcome of one job.
 struct RunOutcome {
-    QString label;                     ///< "Base case", a scenario's name
-    int scenario = -1;                 ///< -1 = base case
+    QString label;     ///< "Base case", a scenario's name
+    int scenario = -1; ///< -1 = base case
     bool ensemble = false;
-    simcore::SimulationCase sc;        ///< what was flown (nominal)
+    simcore::SimulationCase sc; ///< what was flown (nominal)
     UncertaintySettings uncertainty;
-    simcore::FlightResult nominal;     ///< full nominal flight
+    simcore::FlightResult nominal;          ///< full nominal flight
     simcore::EnsembleResult ensembleResult; ///< only if ensemble
-    EnsembleBands bands;               ///< only if ensemble
+    EnsembleBands bands;                    ///< only if ensemble
     double wallSeconds = 0.0;
 };
 using RunOutcomePtr = std::shared_ptr<const RunOutcome>;
@@ -53,7 +53,7 @@ public:
     /// Queue a nominal flight (ensemble = false) or an ensemble of
     /// u.runs runs plus the nominal run.
     void enqueue(const simcore::SimulationCase& sc, const UncertaintySettings& u, bool ensemble, const QString& label,
-                 int scenario);
+        int scenario);
     /// Threads used by the ensemble (0 = all cores).
     void setThreads(int t) { mThreads = t; }
     /// Block until the queue is empty (for tests and --screenshot).

@@ -36,7 +36,7 @@ namespace app {
 QStringList builtinWindProfiles()
 {
     return {"wpNtherly01", "wpNtherly02", "wpSrtherly01", "wpSrtherly02", "wpNWsterly", "wpNWsterly02", "wpSWsterly01",
-            "wpSWsterly02"};
+        "wpSWsterly02"};
 }
 
 simcore::WindProfile builtinWindProfile(const QString& name)
@@ -48,8 +48,8 @@ simcore::WindProfile builtinWindProfile(const QString& name)
     return simcore::parseWindProfileXml(f.readAll().toStdString(), name.toStdString() + ".xml");
 }
 
-QVector<ComparisonRow> compareOutcomes(const RunOutcome& base, const RunOutcome& other, const QVector<double>& blocks,
-                                       double k)
+QVector<ComparisonRow> compareOutcomes(
+    const RunOutcome& base, const RunOutcome& other, const QVector<double>& blocks, double k)
 {
     const auto sa = simcore::trajectoryStatistics(base.ensembleResult.trackSet());
     const auto sb = simcore::trajectoryStatistics(other.ensembleResult.trackSet());
@@ -245,8 +245,8 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
         try {
             simcore::WindProfile w;
             if (chosen == file) {
-                const QString path = QFileDialog::getOpenFileName(this, tr("Scenario wind profile"), QString(),
-                                                                  tr("Wind profiles (*.xml *.csv)"));
+                const QString path = QFileDialog::getOpenFileName(
+                    this, tr("Scenario wind profile"), QString(), tr("Wind profiles (*.xml *.csv)"));
                 if (path.isEmpty())
                     return;
                 w = readWindFile(path);
@@ -269,14 +269,15 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
     connect(mOverrideUncertainty, &QCheckBox::toggled, this, [this](bool on) {
         editCurrent([on](Scenario& s) { s.overrideUncertainty = on; }, tr("Change scenario uncertainty"));
     });
-    connect(mUncertainty, &UncertaintyEditor::edited, this, [this](const UncertaintySettings& u, const QString& text, int key) {
-        editCurrent(
-            [u](Scenario& s) {
-                s.uncertainty = u;
-                s.overrideUncertainty = true;
-            },
-            text, key);
-    });
+    connect(mUncertainty, &UncertaintyEditor::edited, this,
+        [this](const UncertaintySettings& u, const QString& text, int key) {
+            editCurrent(
+                [u](Scenario& s) {
+                    s.uncertainty = u;
+                    s.overrideUncertainty = true;
+                },
+                text, key);
+        });
     connect(compareButton, &QPushButton::clicked, this, [this] { compare(false); });
     connect(&mWatcher, &QFutureWatcher<QVector<ComparisonRow>>::finished, this, [this] {
         QVector<ComparisonRow> rows;
@@ -296,7 +297,8 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
             mTable->setItem(i, 3, new QTableWidgetItem(pct(r.removed)));
             mTable->setItem(i, 4, new QTableWidgetItem(pct(r.unchanged)));
         }
-        mCompareInfo->setText(tr("Percentages of the base case's blocks inside its 1-sigma region (removed + unchanged = 100 %)."));
+        mCompareInfo->setText(
+            tr("Percentages of the base case's blocks inside its 1-sigma region (removed + unchanged = 100 %)."));
     });
     connect(doc, &Document::scenariosChanged, this, &ScenariosTab::refreshList);
     // Scenarios without their own uncertainty show (and fly) the base case's.
@@ -338,7 +340,8 @@ void ScenariosTab::refreshEditor()
 {
     const int i = currentIndex();
     const bool has = i >= 0;
-    for (QWidget* w : std::initializer_list<QWidget*>{mName, mOverrideWind, mWindButton, mChuteFailure, mOverrideUncertainty, mUncertainty})
+    for (QWidget* w : std::initializer_list<QWidget*>{
+             mName, mOverrideWind, mWindButton, mChuteFailure, mOverrideUncertainty, mUncertainty})
         w->setEnabled(has);
     if (!has) {
         mName->clear();
@@ -349,8 +352,9 @@ void ScenariosTab::refreshEditor()
     const QSignalBlocker b1(mName), b2(mOverrideWind), b3(mChuteFailure), b4(mOverrideUncertainty);
     mName->setText(s.name);
     mOverrideWind->setChecked(s.overrideWind);
-    mWindLabel->setText(s.overrideWind ? QString::fromStdString(s.wind.name.empty() ? std::string("custom") : s.wind.name)
-                                       : tr("(base case's)"));
+    mWindLabel->setText(s.overrideWind
+            ? QString::fromStdString(s.wind.name.empty() ? std::string("custom") : s.wind.name)
+            : tr("(base case's)"));
     mChuteFailure->setChecked(s.parachuteFailure);
     mOverrideUncertainty->setChecked(s.overrideUncertainty);
     mUncertainty->setValue(s.overrideUncertainty ? s.uncertainty : mDoc->uncertainty());

@@ -31,8 +31,8 @@ struct ComparisonRow {
 
 /// Compare two ensembles' 1-sigma regions (k = sigma) at the block sizes.
 /// Throws std::exception if a model cannot be fitted.
-QVector<ComparisonRow> compareOutcomes(const RunOutcome& base, const RunOutcome& other, const QVector<double>& blocks,
-                                       double k = 1.0);
+QVector<ComparisonRow> compareOutcomes(
+    const RunOutcome& base, const RunOutcome& other, const QVector<double>& blocks, double k = 1.0);
 
 /// The built-in wind profiles of the original system (resource names,
 /// e.g. "wpSrtherly01"), and reading one.

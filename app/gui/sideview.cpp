@@ -43,9 +43,9 @@ void SideView::paintEvent(QPaintEvent*)
     if (length <= 0.0 || radius <= 0.0) {
         p.setPen(palette().color(QPalette::PlaceholderText));
         p.drawText(rect(), Qt::AlignCenter,
-                   mDoc->rocket().useImportedTables
-                       ? tr("Vehicle tables imported from %1 (no component design)").arg(mDoc->rocket().importedFrom)
-                       : tr("Empty design: add a nose cone and a body tube."));
+            mDoc->rocket().useImportedTables
+                ? tr("Vehicle tables imported from %1 (no component design)").arg(mDoc->rocket().importedFrom)
+                : tr("Empty design: add a nose cone and a body tube."));
         return;
     }
     const auto placed = layoutRocket(r);
@@ -100,17 +100,20 @@ void SideView::paintEvent(QPaintEvent*)
             if (auto* t = c.as<TrapezoidalFinSet>()) {
                 for (int side : {1, -1}) {
                     QPolygonF poly;
-                    poly << QPointF(X(top), Y(side * rootR)) << QPointF(X(top + t->sweepLength), Y(side * (rootR + t->span)))
+                    poly << QPointF(X(top), Y(side * rootR))
+                         << QPointF(X(top + t->sweepLength), Y(side * (rootR + t->span)))
                          << QPointF(X(top + t->sweepLength + t->tipChord), Y(side * (rootR + t->span)))
                          << QPointF(X(top + t->rootChord), Y(side * rootR));
                     p.drawPolygon(poly);
                 }
             } else if (finGeometry(c, &fg)) {
                 for (int side : {1, -1})
-                    p.drawRect(QRectF(QPointF(X(top), Y(side * rootR)), QPointF(X(top + fg.rootChord), Y(side * (rootR + fg.span)))));
+                    p.drawRect(QRectF(
+                        QPointF(X(top), Y(side * rootR)), QPointF(X(top + fg.rootChord), Y(side * (rootR + fg.span)))));
             } else if (auto* tf = c.as<TubeFinSet>()) {
                 for (int side : {1, -1})
-                    p.drawRect(QRectF(QPointF(X(top), Y(side * rootR)), QPointF(X(top + tf->length), Y(side * (rootR + 2 * tf->outerRadius)))));
+                    p.drawRect(QRectF(QPointF(X(top), Y(side * rootR)),
+                        QPointF(X(top + tf->length), Y(side * (rootR + 2 * tf->outerRadius)))));
             }
         } else {
             // Internal components and recovery: dashed outlines.
@@ -186,8 +189,9 @@ void SideView::mousePressEvent(QMouseEvent* e)
     for (const auto& pc : layoutRocket(r)) {
         if (x < pc.top || x > pc.top + pc.length)
             continue;
-        const double rad = isExternalBody(pc.component->kind()) ? std::max(foreRadius(*pc.component), aftRadius(*pc.component))
-                                                                 : maxBodyRadius(r) * 2;
+        const double rad = isExternalBody(pc.component->kind())
+            ? std::max(foreRadius(*pc.component), aftRadius(*pc.component))
+            : maxBodyRadius(r) * 2;
         if (y <= rad && pc.depth >= bestDepth) {
             best = pc.component->id;
             bestDepth = pc.depth;

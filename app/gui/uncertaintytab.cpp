@@ -34,17 +34,28 @@ UncertaintyEditor::UncertaintyEditor(QWidget* parent) : QWidget(parent)
     const QString x = tr("multiplication, mean 1");
     const QString plus = tr("addition, mean 0");
     int r = 1;
-    addRow(grid, r++, "sigmaCd", tr("Drag coefficient"), x, tr("Standard deviation of the drag coefficient factor (fraction; 0.2 = 20 %)"), &S::cd, 2);
-    addRow(grid, r++, "sigmaCp", tr("Centre of pressure"), x, tr("Standard deviation of the centre of pressure factor (fraction)"), &S::cp, 1);
-    addRow(grid, r++, "sigmaCn", tr("Normal coefficient"), x, tr("Standard deviation of the normal-force coefficient factor (fraction)"), &S::cn, 1);
-    addRow(grid, r++, "sigmaFirstChute", tr("First parachute drag"), x, tr("Standard deviation of the first canopy's CdA factor (fraction)"), &S::firstChute, 1);
-    addRow(grid, r++, "sigmaOtherChutes", tr("Other parachutes drag"), x, tr("Standard deviation of the other canopies' CdA factor (fraction)"), &S::otherChutes, 1);
-    addRow(grid, r++, "sigmaThrust", tr("Thrust curve"), x, tr("Standard deviation of the whole thrust curve factor (fraction; 0.05 = 5 %)"), &S::thrust, 1);
-    addRow(grid, r++, "sigmaMass", tr("Mass"), x, tr("Standard deviation of the launch mass and inertia factor (fraction)"), &S::mass, 1);
-    addRow(grid, r++, "sigmaDeclination", tr("Declination (°)"), plus, tr("Standard deviation of the rail declination, degrees"), &S::declinationDeg, 30);
-    addRow(grid, r++, "sigmaAzimuth", tr("Azimuth (°)"), plus, tr("Standard deviation of the rail azimuth, degrees"), &S::azimuthDeg, 180);
-    addRow(grid, r++, "sigmaWindSpeed", tr("Wind speed"), x, tr("Standard deviation of a factor on the whole wind profile (fraction)"), &S::windSpeed, 2);
-    addRow(grid, r++, "sigmaWindDirection", tr("Wind direction (°)"), plus, tr("Standard deviation of a rotation of the whole wind profile, degrees"), &S::windDirectionDeg, 180);
+    addRow(grid, r++, "sigmaCd", tr("Drag coefficient"), x,
+        tr("Standard deviation of the drag coefficient factor (fraction; 0.2 = 20 %)"), &S::cd, 2);
+    addRow(grid, r++, "sigmaCp", tr("Centre of pressure"), x,
+        tr("Standard deviation of the centre of pressure factor (fraction)"), &S::cp, 1);
+    addRow(grid, r++, "sigmaCn", tr("Normal coefficient"), x,
+        tr("Standard deviation of the normal-force coefficient factor (fraction)"), &S::cn, 1);
+    addRow(grid, r++, "sigmaFirstChute", tr("First parachute drag"), x,
+        tr("Standard deviation of the first canopy's CdA factor (fraction)"), &S::firstChute, 1);
+    addRow(grid, r++, "sigmaOtherChutes", tr("Other parachutes drag"), x,
+        tr("Standard deviation of the other canopies' CdA factor (fraction)"), &S::otherChutes, 1);
+    addRow(grid, r++, "sigmaThrust", tr("Thrust curve"), x,
+        tr("Standard deviation of the whole thrust curve factor (fraction; 0.05 = 5 %)"), &S::thrust, 1);
+    addRow(grid, r++, "sigmaMass", tr("Mass"), x,
+        tr("Standard deviation of the launch mass and inertia factor (fraction)"), &S::mass, 1);
+    addRow(grid, r++, "sigmaDeclination", tr("Declination (°)"), plus,
+        tr("Standard deviation of the rail declination, degrees"), &S::declinationDeg, 30);
+    addRow(grid, r++, "sigmaAzimuth", tr("Azimuth (°)"), plus, tr("Standard deviation of the rail azimuth, degrees"),
+        &S::azimuthDeg, 180);
+    addRow(grid, r++, "sigmaWindSpeed", tr("Wind speed"), x,
+        tr("Standard deviation of a factor on the whole wind profile (fraction)"), &S::windSpeed, 2);
+    addRow(grid, r++, "sigmaWindDirection", tr("Wind direction (°)"), plus,
+        tr("Standard deviation of a rotation of the whole wind profile, degrees"), &S::windDirectionDeg, 180);
     layout->addWidget(box);
 
     auto* windBox = new QGroupBox(tr("Stochastic wind model"));
@@ -100,8 +111,7 @@ UncertaintyEditor::UncertaintyEditor(QWidget* parent) : QWidget(parent)
 }
 
 void UncertaintyEditor::addRow(QGridLayout* grid, int row, const QString& name, const QString& label,
-                               const QString& applied, const QString& tip,
-                               simcore::NormalInput simcore::UncertaintySpec::*field, double maxSigma)
+    const QString& applied, const QString& tip, simcore::NormalInput simcore::UncertaintySpec::*field, double maxSigma)
 {
     Row r;
     r.field = field;
@@ -162,10 +172,7 @@ void UncertaintyEditor::setValue(const UncertaintySettings& u)
     mSeed->setText(QString::number(u.seed));
 }
 
-void UncertaintyEditor::emitEdit(const QString& text, int key)
-{
-    emit edited(mValue, text, key);
-}
+void UncertaintyEditor::emitEdit(const QString& text, int key) { emit edited(mValue, text, key); }
 
 UncertaintyTab::UncertaintyTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc)
 {
@@ -190,15 +197,15 @@ UncertaintyTab::UncertaintyTab(Document* doc, QWidget* parent) : QWidget(parent)
     connect(save, &QPushButton::clicked, this, &UncertaintyTab::saveFile);
     connect(defaults, &QPushButton::clicked, this, &UncertaintyTab::restoreDefaults);
     connect(mEditor, &UncertaintyEditor::edited, this,
-            [this](const UncertaintySettings& u, const QString& text, int key) { mDoc->setUncertainty(u, text, key); });
+        [this](const UncertaintySettings& u, const QString& text, int key) { mDoc->setUncertainty(u, text, key); });
     connect(doc, &Document::uncertaintyChanged, this, [this] { mEditor->setValue(mDoc->uncertainty()); });
     mEditor->setValue(doc->uncertainty());
 }
 
 void UncertaintyTab::loadFile()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load uncertainty file"), QString(),
-                                                      tr("Uncertainty files (*.xml);;All files (*)"));
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Load uncertainty file"), QString(), tr("Uncertainty files (*.xml);;All files (*)"));
     if (path.isEmpty())
         return;
     try {
@@ -206,20 +213,22 @@ void UncertaintyTab::loadFile()
         u.spec = simcore::readUncertaintyFile(path.toStdString());
         mDoc->setUncertainty(u, tr("Load uncertainty file"));
     } catch (const std::exception& e) {
-        QMessageBox::critical(this, tr("Load uncertainty file"), tr("Cannot load %1:\n%2").arg(path, QString::fromStdString(e.what())));
+        QMessageBox::critical(
+            this, tr("Load uncertainty file"), tr("Cannot load %1:\n%2").arg(path, QString::fromStdString(e.what())));
     }
 }
 
 void UncertaintyTab::saveFile()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save uncertainty file"), QStringLiteral("Uncertainty.xml"),
-                                                      tr("Uncertainty files (*.xml)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save uncertainty file"), QStringLiteral("Uncertainty.xml"), tr("Uncertainty files (*.xml)"));
     if (path.isEmpty())
         return;
     try {
         simcore::writeUncertaintyFile(mDoc->uncertainty().spec, path.toStdString());
     } catch (const std::exception& e) {
-        QMessageBox::critical(this, tr("Save uncertainty file"), tr("Cannot save %1:\n%2").arg(path, QString::fromStdString(e.what())));
+        QMessageBox::critical(
+            this, tr("Save uncertainty file"), tr("Cannot save %1:\n%2").arg(path, QString::fromStdString(e.what())));
     }
 }
 

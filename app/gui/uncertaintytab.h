@@ -37,7 +37,7 @@ private:
         simcore::NormalInput simcore::UncertaintySpec::*field;
     };
     void addRow(QGridLayout* grid, int row, const QString& name, const QString& label, const QString& unit,
-                const QString& tip, simcore::NormalInput simcore::UncertaintySpec::*field, double maxSigma);
+        const QString& tip, simcore::NormalInput simcore::UncertaintySpec::*field, double maxSigma);
     void emitEdit(const QString& text, int key);
 
     UncertaintySettings mValue;

@@ -43,8 +43,9 @@ View3DTab::View3DTab(QWidget* parent) : QWidget(parent)
     bar->addWidget(mWhich);
     mCompare = new QCheckBox(tr("Compare with the base case"));
     mCompare->setObjectName("view3dCompare");
-    mCompare->setToolTip(tr("Blocks of 50 m inside the 1-sigma regions: green only in this scenario, red only in the base case, "
-                            "blue in both (paper Figure 7)"));
+    mCompare->setToolTip(
+        tr("Blocks of 50 m inside the 1-sigma regions: green only in this scenario, red only in the base case, "
+           "blue in both (paper Figure 7)"));
     bar->addWidget(mCompare);
     connect(mWhich, &QComboBox::activated, this, [this](int i) {
         if (i >= 0 && i < mEnsembles.size()) {
@@ -88,8 +89,9 @@ void View3DTab::ensureView()
     mView = new viz::ViewWidget;
     mView->setObjectName("view3d");
     mView->setMinimumSize(320, 240);
-    mView->setToolTip(tr("Trajectories (50 shown), mean trajectory and the 1-sigma volume; east, north, altitude in metres. "
-                         "Drag to orbit, wheel to zoom, click a trajectory to identify it; keys r, 1, 2, 3 reset the view"));
+    mView->setToolTip(
+        tr("Trajectories (50 shown), mean trajectory and the 1-sigma volume; east, north, altitude in metres. "
+           "Drag to orbit, wheel to zoom, click a trajectory to identify it; keys r, 1, 2, 3 reset the view"));
     mViewLayout->addWidget(mView, 1);
     mView->setRunDescriber([this](int run) -> QString {
         if (!mOutcome || !mOutcome->ensemble)

@@ -16,7 +16,7 @@ class QVBoxLayout;
 namespace viz {
 class EnsembleScene;
 class ViewWidget;
-}
+} // namespace viz
 
 namespace app {
 

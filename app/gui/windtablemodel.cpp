@@ -13,10 +13,14 @@ namespace {
 std::vector<double>* column(simcore::WindProfile& w, int c)
 {
     switch (c) {
-    case WindTableModel::Altitude: return &w.altitude;
-    case WindTableModel::East: return &w.east;
-    case WindTableModel::North: return &w.north;
-    default: return &w.up;
+    case WindTableModel::Altitude:
+        return &w.altitude;
+    case WindTableModel::East:
+        return &w.east;
+    case WindTableModel::North:
+        return &w.north;
+    default:
+        return &w.up;
     }
 }
 
@@ -68,10 +72,7 @@ int WindTableModel::rowCount(const QModelIndex& parent) const
     return parent.isValid() ? 0 : int(mDoc->wind().altitude.size());
 }
 
-int WindTableModel::columnCount(const QModelIndex& parent) const
-{
-    return parent.isValid() ? 0 : ColumnCount;
-}
+int WindTableModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : ColumnCount; }
 
 QVariant WindTableModel::data(const QModelIndex& index, int role) const
 {
@@ -117,17 +118,25 @@ QVariant WindTableModel::headerData(int section, Qt::Orientation o, int role) co
     }
     if (role == Qt::DisplayRole) {
         switch (section) {
-        case Altitude: return tr("Altitude (m)");
-        case East: return tr("East (m/s)");
-        case North: return tr("North (m/s)");
-        case Up: return tr("Vertical (m/s)");
+        case Altitude:
+            return tr("Altitude (m)");
+        case East:
+            return tr("East (m/s)");
+        case North:
+            return tr("North (m/s)");
+        case Up:
+            return tr("Vertical (m/s)");
         }
     } else if (role == Qt::ToolTipRole) {
         switch (section) {
-        case Altitude: return tr("Altitude above the launch site, metres");
-        case East: return tr("Eastward component of the vector the wind blows FROM, m/s");
-        case North: return tr("Northward component of the vector the wind blows FROM, m/s");
-        case Up: return tr("Vertical component, m/s");
+        case Altitude:
+            return tr("Altitude above the launch site, metres");
+        case East:
+            return tr("Eastward component of the vector the wind blows FROM, m/s");
+        case North:
+            return tr("Northward component of the vector the wind blows FROM, m/s");
+        case Up:
+            return tr("Vertical component, m/s");
         }
     }
     return {};

@@ -246,11 +246,11 @@ private slots:
         const QModelIndex stageIndex = model.index(0, 0);
         const QModelIndex tubeIndex = model.indexOf(tube.id);
         const QModelIndex noseIndex = model.indexOf(nose.id);
-        // Fins may not go into a stage, nor into a nose cone... 
+        // Fins may not go into a stage, nor into a nose cone...
         std::unique_ptr<QMimeData> finData(model.mimeData({model.indexOf(fins.id)}));
         QVERIFY(!model.canDropMimeData(finData.get(), Qt::MoveAction, -1, 0, stageIndex));
-        QVERIFY(model.canDropMimeData(finData.get(), Qt::MoveAction, -1, 0, noseIndex)
-                == designer::canContain(designer::ComponentKind::NoseCone, designer::ComponentKind::TrapezoidalFinSet));
+        QVERIFY(model.canDropMimeData(finData.get(), Qt::MoveAction, -1, 0, noseIndex) ==
+            designer::canContain(designer::ComponentKind::NoseCone, designer::ComponentKind::TrapezoidalFinSet));
         // ... a body tube may be dropped before the nose (reorder), not into the tube itself.
         std::unique_ptr<QMimeData> tubeData(model.mimeData({tubeIndex}));
         QVERIFY(model.canDropMimeData(tubeData.get(), Qt::MoveAction, 0, 0, stageIndex));

@@ -140,7 +140,10 @@ private slots:
         QVERIFY(seenDone >= 20);
         QVERIFY(ticks > 0);
         // The finished runs are kept and shown.
-        QVERIFY(w.resultsTab()->findChild<QLabel*>("resultsInfo")->text().contains(QString::number(o->ensembleResult.completed)));
+        QVERIFY(w.resultsTab()
+                    ->findChild<QLabel*>("resultsInfo")
+                    ->text()
+                    .contains(QString::number(o->ensembleResult.completed)));
         QTRY_VERIFY(!w.runner()->isRunning());
         QTRY_VERIFY(!w.cancelButton()->isVisible());
     }

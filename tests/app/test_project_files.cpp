@@ -169,7 +169,8 @@ private slots:
         QTemporaryDir dir;
         QVERIFY(!w.saveTo(dir.filePath("t.rsim"), &error));
         QVERIFY(error.contains("SimulationInput"));
-        QVERIFY2(w.openFile(ROCKETSIM_TEST_DATA_DIR "/openrocket/A_simple_model_rocket.ork", &error), qPrintable(error));
+        QVERIFY2(
+            w.openFile(ROCKETSIM_TEST_DATA_DIR "/openrocket/A_simple_model_rocket.ork", &error), qPrintable(error));
         QVERIFY(!w.document()->rocket().useImportedTables);
         QVERIFY(!w.document()->rocket().rocket.stages.front().components.empty());
         // A missing file names itself.
@@ -189,10 +190,17 @@ private slots:
         QTest::addColumn<QString>("from");
         QTest::addColumn<QString>("to");
         QTest::addColumn<QString>("attribute");
-        QTest::newRow("latitude NaN") << "<LaunchSite " << "<LaunchSite latitudeDeg=\"nan\" " << "latitudeDeg";
-        QTest::newRow("longitude 200") << "<LaunchSite " << "<LaunchSite longitudeDeg=\"200\" " << "longitudeDeg";
-        QTest::newRow("runs 0") << "</RocketSimDesign>" << "<GuiEnsemble runs=\"0\"/></RocketSimDesign>" << "runs";
-        QTest::newRow("runs huge") << "</RocketSimDesign>" << "<GuiEnsemble runs=\"99999999999\"/></RocketSimDesign>"
+        QTest::newRow("latitude NaN") << "<LaunchSite "
+                                      << "<LaunchSite latitudeDeg=\"nan\" "
+                                      << "latitudeDeg";
+        QTest::newRow("longitude 200") << "<LaunchSite "
+                                       << "<LaunchSite longitudeDeg=\"200\" "
+                                       << "longitudeDeg";
+        QTest::newRow("runs 0") << "</RocketSimDesign>"
+                                << "<GuiEnsemble runs=\"0\"/></RocketSimDesign>"
+                                << "runs";
+        QTest::newRow("runs huge") << "</RocketSimDesign>"
+                                   << "<GuiEnsemble runs=\"99999999999\"/></RocketSimDesign>"
                                    << "runs";
     }
     void badGuiExtrasNamed()
@@ -239,7 +247,8 @@ private slots:
         {
             // The original's format cannot carry it, and the export says so.
             QTemporaryDir out;
-            const QStringList warnings = exportSimulationInput(*w.document(), out.filePath("SimulationInput.xml"), false);
+            const QStringList warnings =
+                exportSimulationInput(*w.document(), out.filePath("SimulationInput.xml"), false);
             QVERIFY2(warnings.filter("no mass-flow setting").size() == 1, qPrintable(warnings.join('\n')));
         }
 
@@ -259,7 +268,8 @@ private slots:
         w2.setProperty("noDialogs", true);
         QVERIFY2(w2.openFile(path, &error), qPrintable(error));
         QVERIFY(w2.document()->simulationCase().settings.massFlow == simcore::MassFlowForm::Momentum);
-        QCOMPARE(w2.launchTab()->findChild<QComboBox*>("massFlow")->currentData().toInt(), int(simcore::MassFlowForm::Momentum));
+        QCOMPARE(w2.launchTab()->findChild<QComboBox*>("massFlow")->currentData().toInt(),
+            int(simcore::MassFlowForm::Momentum));
         w.document()->undoStack()->undo();
         QVERIFY(w.document()->site().massFlow == simcore::MassFlowForm::Velocity);
         QCOMPARE(combo->currentData().toInt(), int(simcore::MassFlowForm::Velocity));
@@ -270,7 +280,8 @@ private slots:
         QVERIFY(!combo->isEnabled());
         QCOMPARE(combo->currentData().toInt(), int(simcore::MassFlowForm::Momentum));
         // An OpenRocket import is a design: the rocket equation, as loadOrkCase.
-        QVERIFY2(w.openFile(ROCKETSIM_TEST_DATA_DIR "/openrocket/A_simple_model_rocket.ork", &error), qPrintable(error));
+        QVERIFY2(
+            w.openFile(ROCKETSIM_TEST_DATA_DIR "/openrocket/A_simple_model_rocket.ork", &error), qPrintable(error));
         QVERIFY(w.document()->simulationCase().settings.massFlow == simcore::MassFlowForm::Velocity);
         QVERIFY(combo->isEnabled());
     }

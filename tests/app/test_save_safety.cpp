@@ -73,7 +73,7 @@ int crashChild(const QString& target)
     w.autosave();
     setWriteProgressHook([](qint64 written, qint64 total) {
         std::printf("killing during save at byte %lld of %lld\n", static_cast<long long>(written),
-                    static_cast<long long>(total));
+            static_cast<long long>(total));
         std::fflush(stdout);
         ::kill(::getpid(), SIGKILL);
     });
@@ -161,7 +161,7 @@ private slots:
         QCOMPARE(::getrlimit(RLIMIT_FSIZE, &old), 0);
         const auto oldHandler = std::signal(SIGXFSZ, SIG_IGN);
         rlimit small = old;
-        small.rlim_cur = 1024;   // the design is several kB
+        small.rlim_cur = 1024; // the design is several kB
         QCOMPARE(::setrlimit(RLIMIT_FSIZE, &small), 0);
         const bool saved = w.saveTo(target, &error);
         ::setrlimit(RLIMIT_FSIZE, &old);

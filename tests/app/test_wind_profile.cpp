@@ -44,7 +44,8 @@ private slots:
         w.show();
         LaunchTab* t = w.launchTab();
         QString error;
-        QVERIFY2(t->loadWindFile(ROCKETSIM_TEST_DATA_DIR "/crs/Atmospheres/wpSrtherly01.xml", &error), qPrintable(error));
+        QVERIFY2(
+            t->loadWindFile(ROCKETSIM_TEST_DATA_DIR "/crs/Atmospheres/wpSrtherly01.xml", &error), qPrintable(error));
         const auto& wind = w.document()->wind();
         QCOMPARE(wind.name, std::string("wpSrtherly01"));
         QTableView* table = t->windTable();

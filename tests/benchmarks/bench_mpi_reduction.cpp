@@ -24,8 +24,8 @@ simcore::RunRecord makeRecord(int run, bool tracks)
     r.inputs.cd = 1.01;
     r.summary.apogee = 2400.0 + run;
     for (int i = 0; i < 8; ++i)
-        r.events.push_back(simcore::FlightEvent{simcore::EventKind::Apogee, 1.0 * i, 0, "drogue",
-                                                Eigen::Vector3d(1, 2, 3)});
+        r.events.push_back(
+            simcore::FlightEvent{simcore::EventKind::Apogee, 1.0 * i, 0, "drogue", Eigen::Vector3d(1, 2, 3)});
     if (tracks) {
         simcore::Track t;
         t.run = run;

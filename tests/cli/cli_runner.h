@@ -16,7 +16,7 @@
 namespace clitest {
 
 struct Run {
-    int code = -1;           ///< exit status; -1 if it crashed or timed out
+    int code = -1; ///< exit status; -1 if it crashed or timed out
     QString out, err;
 };
 

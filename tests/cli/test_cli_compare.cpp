@@ -81,7 +81,8 @@ private slots:
             QCOMPARE(o->find("unchanged_pct")->toNumber(), rows[i].unchangedPct);
             QCOMPARE(o->find("added_pct")->toNumber(), rows[i].addedPct);
             QCOMPARE(o->find("first_cells")->toNumber(), double(rows[i].first));
-            QVERIFY(std::fabs(o->find("removed_pct")->toNumber() + o->find("unchanged_pct")->toNumber() - 100.0) < 1e-9);
+            QVERIFY(
+                std::fabs(o->find("removed_pct")->toNumber() + o->find("unchanged_pct")->toNumber() - 100.0) < 1e-9);
             // A 60 m shift of a tube hundreds of metres wide changes some,
             // not all, of it.
             QVERIFY(rows[i].unchangedPct > 5.0 && rows[i].unchangedPct < 99.0);
@@ -100,7 +101,13 @@ private slots:
             for (int k = 0; k <= 20; ++k) {
                 const double t = k, east = side * 15.0 * t + jitter * t / 20.0;
                 const double alt = 100.0 * t - 5.0 * t * t;
-                csv += QString("%1,%2,SingleStage,%3,%4,%5,%6,0,0\n").arg(index++).arg(run).arg(t).arg(east).arg(jitter).arg(alt);
+                csv += QString("%1,%2,SingleStage,%3,%4,%5,%6,0,0\n")
+                           .arg(index++)
+                           .arg(run)
+                           .arg(t)
+                           .arg(east)
+                           .arg(jitter)
+                           .arg(alt);
             }
         }
         const QString path = mDir.filePath("split.csv"), json = mDir.filePath("split.json");

@@ -40,7 +40,8 @@ private slots:
     void summaryKeysAndValues()
     {
         const QString json = mDir.filePath("mc.json");
-        const Run r = cli({"run", kSample, "--runs", "24", "--seed", "11", "--threads", "2", "--summary", json, "--quiet"});
+        const Run r =
+            cli({"run", kSample, "--runs", "24", "--seed", "11", "--threads", "2", "--summary", json, "--quiet"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         const Json j = readJson(json);
         QCOMPARE(num(j, {"runs"}), 24.0);
@@ -57,7 +58,8 @@ private slots:
             QVERIFY2(p05 <= mean && mean <= p95, q);
         }
         // The dispersed apogees scatter around the nominal one.
-        QVERIFY(std::fabs(num(j, {"ensemble", "apogee_m", "mean"}) - nomApogee) < 3 * num(j, {"ensemble", "apogee_m", "std"}));
+        QVERIFY(std::fabs(num(j, {"ensemble", "apogee_m", "mean"}) - nomApogee) <
+            3 * num(j, {"ensemble", "apogee_m", "std"}));
         const double a1 = num(j, {"landing_ellipse", "sigma1", "semi_major_m"});
         const double a3 = num(j, {"landing_ellipse", "sigma3", "semi_major_m"});
         QVERIFY(a1 > 0.0 && std::fabs(a3 - 3 * a1) < 1e-6 * a3);
@@ -71,7 +73,8 @@ private slots:
         int i = 0;
         for (const char* t : {"1", "3"}) {
             const QString json = mDir.filePath(QString("t%1.json").arg(t));
-            const Run r = cli({"run", kSample, "--runs", "12", "--seed", "5", "--threads", t, "--summary", json, "--quiet"});
+            const Run r =
+                cli({"run", kSample, "--runs", "12", "--seed", "5", "--threads", t, "--summary", json, "--quiet"});
             QVERIFY2(r.code == 0, qPrintable(r.err));
             const Json j = readJson(json);
             dumps[i++] = QString::fromStdString(j.find("ensemble")->dump(-1) + j.find("landing_ellipse")->dump(-1));
@@ -91,7 +94,8 @@ private slots:
     void streamedCsvAndXml()
     {
         const QString csv = mDir.filePath("mc.csv"), xml = mDir.filePath("mc.xml"), json = mDir.filePath("s.json");
-        const Run r = cli({"run", kSample, "--runs", "10", "--seed", "3", "--csv", csv, "--xml", xml, "--summary", json, "--quiet"});
+        const Run r = cli(
+            {"run", kSample, "--runs", "10", "--seed", "3", "--csv", csv, "--xml", xml, "--summary", json, "--quiet"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         const TrackSet ts = readTrajectoryCsv(csv.toStdString());
         std::vector<int> runs;
@@ -117,10 +121,11 @@ private slots:
         const QString json = mDir.filePath("cancel.json"), csv = mDir.filePath("cancel.csv");
         QProcess p;
         p.start(QStringLiteral(ROCKETSIM_CLI),
-                {"run", kSample, "--runs", "200000", "--threads", "2", "--summary", json, "--csv", csv, "--quiet"});
+            {"run", kSample, "--runs", "200000", "--threads", "2", "--summary", json, "--csv", csv, "--quiet"});
         QVERIFY(p.waitForStarted());
         // Wait until it is flying (the CSV's temporary file grows), then stop it.
-        QTRY_VERIFY_WITH_TIMEOUT(QDir(mDir.path()).entryList({"cancel.csv*"}, QDir::Files | QDir::Hidden).size() > 0, 60000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            QDir(mDir.path()).entryList({"cancel.csv*"}, QDir::Files | QDir::Hidden).size() > 0, 60000);
         QTest::qWait(500);
         p.terminate();
         QVERIFY(p.waitForFinished(120000));
@@ -147,7 +152,8 @@ private slots:
         for (const auto& [path, span] : {std::pair{tight, QByteArray("670")}, std::pair{none, QByteArray("100")}}) {
             QFile f(path);
             QVERIFY(f.open(QIODevice::WriteOnly));
-            f.write(QByteArray(xml).replace("<MaxTimeSpan>2000</MaxTimeSpan>", "<MaxTimeSpan>" + span + "</MaxTimeSpan>"));
+            f.write(
+                QByteArray(xml).replace("<MaxTimeSpan>2000</MaxTimeSpan>", "<MaxTimeSpan>" + span + "</MaxTimeSpan>"));
         }
         const QString json = mDir.filePath("tight.json");
         Run r = cli({"run", tight, "--runs", "40", "--seed", "9", "--summary", json, "--quiet"});

@@ -24,7 +24,8 @@ Run runCli(const QStringList& args)
     QProcess p;
     p.start(ROCKETSIM_CLI, args);
     Run r;
-    if (!p.waitForFinished(120000)) return r;
+    if (!p.waitForFinished(120000))
+        return r;
     r.code = p.exitCode();
     r.out = QString::fromUtf8(p.readAllStandardOutput());
     r.err = QString::fromUtf8(p.readAllStandardError());
@@ -58,11 +59,12 @@ private slots:
         QCOMPARE_LE(std::fabs(j["cg_m"].toDouble() - 0.5758), 0.005);
         QVERIFY(j["margin_cal"].toDouble() > 1.0);
         const QJsonArray comps = j["components"].toArray();
-        QCOMPARE(comps.size(), 10);   // nose, payload, tube and its seven children
+        QCOMPARE(comps.size(), 10); // nose, payload, tube and its seven children
         double sum = 0;
         for (const auto& c : comps) {
             const QJsonObject o = c.toObject();
-            QVERIFY(o.contains("name") && o.contains("kind") && o.contains("mass_kg") && o.contains("cg_m") && o.contains("cp_m") && o.contains("cna"));
+            QVERIFY(o.contains("name") && o.contains("kind") && o.contains("mass_kg") && o.contains("cg_m") &&
+                o.contains("cp_m") && o.contains("cna"));
             sum += o["mass_kg"].toDouble();
         }
         // Components plus the loaded K570 (1.685 kg).
@@ -94,7 +96,8 @@ private slots:
         const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
         QVERIFY(j["margin_cal"].toDouble() < 0);
         bool unstable = false;
-        for (const auto& w : j["warnings"].toArray()) unstable |= w.toObject()["code"].toString() == "unstable";
+        for (const auto& w : j["warnings"].toArray())
+            unstable |= w.toObject()["code"].toString() == "unstable";
         QVERIFY(unstable);
     }
 
@@ -104,7 +107,8 @@ private slots:
         // the build has none: exit 2 with a message, never a crash).
         const QString ork = QString(ROCKETSIM_TEST_DATA_DIR) + "/openrocket/A_simple_model_rocket.ork";
         const Run r = runCli({"inspect", ork, "--json", "-"});
-        if (r.code == 2 && r.err.contains("not available")) QSKIP("no OpenRocket import in this build");
+        if (r.code == 2 && r.err.contains("not available"))
+            QSKIP("no OpenRocket import in this build");
         QVERIFY2(r.code == 0, qPrintable(r.err));
         const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
         // 40 cm, 25 mm, with the file's default configuration (C6-5): the
@@ -142,10 +146,12 @@ private slots:
         QFile f(json);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject n = QJsonDocument::fromJson(f.readAll()).object()["nominal"].toObject();
-        QVERIFY2(std::abs(n["apogee_m"].toDouble() - 2272.811) < 0.1, qPrintable(QString::number(n["apogee_m"].toDouble(), 'f', 3)));
+        QVERIFY2(std::abs(n["apogee_m"].toDouble() - 2272.811) < 0.1,
+            qPrintable(QString::number(n["apogee_m"].toDouble(), 'f', 3)));
         QVERIFY(n["landing_speed_mps"].toDouble() < 8.0);
         const QString json2 = dir.filePath("fail.json");
-        const Run r2 = runCli({"run", example("example.rsim"), "--runs", "1", "--simulation", "1", "--summary", json2, "--quiet"});
+        const Run r2 =
+            runCli({"run", example("example.rsim"), "--runs", "1", "--simulation", "1", "--summary", json2, "--quiet"});
         QVERIFY2(r2.code == 0, qPrintable(r2.err));
         QFile f2(json2);
         QVERIFY(f2.open(QIODevice::ReadOnly));
@@ -161,7 +167,8 @@ private slots:
         QFile f(path);
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write("<?xml version=\"1.0\"?>\n<RocketSimDesign version=\"1\">\n<Rocket>\n<Stage separation=\"burnout\">\n"
-                "<bodytube length=\"-1\" outerRadius=\"0.01\" thickness=\"0\" filled=\"false\"/>\n</Stage>\n</Rocket>\n</RocketSimDesign>\n");
+                "<bodytube length=\"-1\" outerRadius=\"0.01\" thickness=\"0\" "
+                "filled=\"false\"/>\n</Stage>\n</Rocket>\n</RocketSimDesign>\n");
         f.close();
         const Run r = runCli({"inspect", path});
         QCOMPARE(r.code, 2);

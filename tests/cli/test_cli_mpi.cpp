@@ -66,7 +66,7 @@ QProcessEnvironment cleanEnv()
 QStringList mpirunPrefix(int np)
 {
     QStringList a = {QStringLiteral("--oversubscribe"), QStringLiteral("--mca"), QStringLiteral("btl"),
-                     QStringLiteral("self,vader"), QStringLiteral("-np"), QString::number(np)};
+        QStringLiteral("self,vader"), QStringLiteral("-np"), QString::number(np)};
     if (::geteuid() == 0)
         a.prepend(QStringLiteral("--allow-run-as-root"));
     return a;
@@ -104,14 +104,14 @@ void TestCliMpi::initTestCase()
 #if !defined(ROCKETSIM_HAVE_MPI)
     QSKIP("rocketsim-cli is built without MPI");
 #endif
-    mCommon = {QStringLiteral("run"), mInput, QStringLiteral("--runs"), QStringLiteral("12"),
-               QStringLiteral("--seed"), QStringLiteral("2024")};
+    mCommon = {QStringLiteral("run"), mInput, QStringLiteral("--runs"), QStringLiteral("12"), QStringLiteral("--seed"),
+        QStringLiteral("2024")};
     const Proc plain = runProgram(QStringLiteral(ROCKETSIM_CLI),
-                                  mCommon + QStringList{QStringLiteral("--threads"), QStringLiteral("2"),
-                                                        QStringLiteral("--csv"), mDir.filePath("plain.csv"),
-                                                        QStringLiteral("--xml"), mDir.filePath("plain.xml"),
-                                                        QStringLiteral("--summary"), mDir.filePath("plain.json")},
-                                  cleanEnv());
+        mCommon +
+            QStringList{QStringLiteral("--threads"), QStringLiteral("2"), QStringLiteral("--csv"),
+                mDir.filePath("plain.csv"), QStringLiteral("--xml"), mDir.filePath("plain.xml"),
+                QStringLiteral("--summary"), mDir.filePath("plain.json")},
+        cleanEnv());
     if (plain.code != 0 && plain.err.contains(QStringLiteral("not implemented")))
         QSKIP("'run --runs N' is not implemented in this tree yet");
     QVERIFY2(plain.code == 0, qPrintable(plain.err));
@@ -145,11 +145,10 @@ void TestCliMpi::ranksGiveThePlainRunsFiles()
     const QString csv = mDir.filePath(tag + ".csv"), xml = mDir.filePath(tag + ".xml"),
                   json = mDir.filePath(tag + ".json");
     const Proc p = runProgram(mMpirun,
-                              mpirunPrefix(ranks) + QStringList{QStringLiteral(ROCKETSIM_CLI)} + mCommon +
-                                  QStringList{QStringLiteral("--threads"), QString::number(threads),
-                                              QStringLiteral("--csv"), csv, QStringLiteral("--xml"), xml,
-                                              QStringLiteral("--summary"), json},
-                              env);
+        mpirunPrefix(ranks) + QStringList{QStringLiteral(ROCKETSIM_CLI)} + mCommon +
+            QStringList{QStringLiteral("--threads"), QString::number(threads), QStringLiteral("--csv"), csv,
+                QStringLiteral("--xml"), xml, QStringLiteral("--summary"), json},
+        env);
     QVERIFY2(p.code == 0, qPrintable(p.err));
     QVERIFY2(readAll(csv) == readAll(mDir.filePath("plain.csv")), qPrintable(tag + QStringLiteral(": CSV differs")));
     QVERIFY2(xmlRuns(xml) == xmlRuns(mDir.filePath("plain.xml")), qPrintable(tag + QStringLiteral(": XML differs")));
@@ -163,18 +162,18 @@ void TestCliMpi::moreRanksThanRuns()
     // 3 runs on 4 ranks: rank 0 has none of its own; the result is still
     // the plain run's.
     const QStringList args = {QStringLiteral("run"), mInput, QStringLiteral("--runs"), QStringLiteral("3"),
-                              QStringLiteral("--seed"), QStringLiteral("9"), QStringLiteral("--threads"),
-                              QStringLiteral("1")};
+        QStringLiteral("--seed"), QStringLiteral("9"), QStringLiteral("--threads"), QStringLiteral("1")};
     const Proc plain = runProgram(QStringLiteral(ROCKETSIM_CLI),
-                                  args + QStringList{QStringLiteral("--csv"), mDir.filePath("few.csv"),
-                                                     QStringLiteral("--summary"), mDir.filePath("few.json")},
-                                  cleanEnv());
+        args +
+            QStringList{QStringLiteral("--csv"), mDir.filePath("few.csv"), QStringLiteral("--summary"),
+                mDir.filePath("few.json")},
+        cleanEnv());
     QVERIFY2(plain.code == 0, qPrintable(plain.err));
     const Proc p = runProgram(mMpirun,
-                              mpirunPrefix(4) + QStringList{QStringLiteral(ROCKETSIM_CLI)} + args +
-                                  QStringList{QStringLiteral("--csv"), mDir.filePath("few4.csv"),
-                                              QStringLiteral("--summary"), mDir.filePath("few4.json")},
-                              cleanEnv());
+        mpirunPrefix(4) + QStringList{QStringLiteral(ROCKETSIM_CLI)} + args +
+            QStringList{QStringLiteral("--csv"), mDir.filePath("few4.csv"), QStringLiteral("--summary"),
+                mDir.filePath("few4.json")},
+        cleanEnv());
     QVERIFY2(p.code == 0, qPrintable(p.err));
     QVERIFY(readAll(mDir.filePath("few4.csv")) == readAll(mDir.filePath("few.csv")));
     QCOMPARE(stableSummary(mDir.filePath("few4.json")), stableSummary(mDir.filePath("few.json")));
@@ -186,8 +185,8 @@ void TestCliMpi::plainRunNeedsNoMpirun()
     // must also not be confused by a stray Slurm environment.
     QProcessEnvironment env = cleanEnv();
     env.insert(QStringLiteral("SLURM_ARRAY_TASK_ID"), QStringLiteral("3"));
-    const Proc p = runProgram(QStringLiteral(ROCKETSIM_CLI),
-                              mCommon + QStringList{QStringLiteral("--csv"), mDir.filePath("again.csv")}, env);
+    const Proc p = runProgram(
+        QStringLiteral(ROCKETSIM_CLI), mCommon + QStringList{QStringLiteral("--csv"), mDir.filePath("again.csv")}, env);
     QVERIFY2(p.code == 0, qPrintable(p.err));
     QVERIFY(readAll(mDir.filePath("again.csv")) == readAll(mDir.filePath("plain.csv")));
 }
@@ -198,8 +197,8 @@ void TestCliMpi::failingRankIsReportedWithItsRuns()
     // exist): rank 0 must name it and its runs, and write nothing.
     const QString csv = mDir.filePath("fail.csv"), json = mDir.filePath("fail.json");
     const QStringList run = QStringList{QStringLiteral(ROCKETSIM_CLI)} + mCommon +
-                            QStringList{QStringLiteral("--threads"), QStringLiteral("1"), QStringLiteral("--csv"), csv,
-                                        QStringLiteral("--summary"), json};
+        QStringList{QStringLiteral("--threads"), QStringLiteral("1"), QStringLiteral("--csv"), csv,
+            QStringLiteral("--summary"), json};
     QStringList args = mpirunPrefix(1) + run;
     args << QStringLiteral(":") << QStringLiteral("-np") << QStringLiteral("1") << QStringLiteral("env")
          << QStringLiteral("ROCKETSIM_PART_DIR=") + mDir.filePath("no/such/dir") << run;
@@ -216,8 +215,8 @@ void TestCliMpi::ranksWithDifferentChunkSizes()
     // expects 16 MiB: the blobs must still arrive whole.
     const QString csv = mDir.filePath("mix.csv"), json = mDir.filePath("mix.json");
     const QStringList run = QStringList{QStringLiteral(ROCKETSIM_CLI)} + mCommon +
-                            QStringList{QStringLiteral("--threads"), QStringLiteral("1"), QStringLiteral("--csv"), csv,
-                                        QStringLiteral("--summary"), json};
+        QStringList{QStringLiteral("--threads"), QStringLiteral("1"), QStringLiteral("--csv"), csv,
+            QStringLiteral("--summary"), json};
     QStringList args = mpirunPrefix(1) + run;
     for (const char* bytes : {"77", "1000"})
         args << QStringLiteral(":") << QStringLiteral("-np") << QStringLiteral("1") << QStringLiteral("env")

@@ -93,12 +93,18 @@ private slots:
         QTest::addColumn<double>("apogee");
         const QString design = QStringLiteral(ROCKETSIM_RESOURCES_DIR "/examples/example.rsim");
         const QString ork = QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/openrocket/A_simple_model_rocket.ork");
-        QTest::newRow("SimulationInput.xml") << kSample << "" << "momentum" << 2604.607;
-        QTest::newRow("SimulationInput.xml, velocity") << kSample << "velocity" << "velocity" << 2442.023;
-        QTest::newRow("design") << design << "" << "velocity" << 2272.811;
-        QTest::newRow("design, momentum") << design << "momentum" << "momentum" << 2444.379;
-        QTest::newRow("OpenRocket") << ork << "" << "velocity" << 319.232;
-        QTest::newRow("OpenRocket, momentum") << ork << "momentum" << "momentum" << 340.004;
+        QTest::newRow("SimulationInput.xml") << kSample << ""
+                                             << "momentum" << 2604.607;
+        QTest::newRow("SimulationInput.xml, velocity") << kSample << "velocity"
+                                                       << "velocity" << 2442.023;
+        QTest::newRow("design") << design << ""
+                                << "velocity" << 2272.811;
+        QTest::newRow("design, momentum") << design << "momentum"
+                                          << "momentum" << 2444.379;
+        QTest::newRow("OpenRocket") << ork << ""
+                                    << "velocity" << 319.232;
+        QTest::newRow("OpenRocket, momentum") << ork << "momentum"
+                                              << "momentum" << 340.004;
     }
     void massFlowFollowsTheInput()
     {
@@ -110,7 +116,8 @@ private slots:
         const QString json = dir.filePath("x.json");
         QStringList args{input, "--runs", "1", "--summary", json, "--quiet"};
         if (input.endsWith(".ork"))
-            args << "--simulation" << "4";
+            args << "--simulation"
+                 << "4";
         if (!option.isEmpty())
             args << "--mass-flow" << option;
         const Result r = runCli(args);
@@ -165,7 +172,8 @@ private slots:
         QVERIFY(n["max_speed_mps"].toDouble() > 100.0);
         QVERIFY(n["rail_exit_speed_mps"].toDouble() > 5.0);
         QVERIFY(std::abs(n["burnout_time_s"].toDouble() - 3.59) < 0.2);
-        for (const char* key : {"max_mach", "rail_exit_time_s", "landing_east_m", "landing_north_m", "landing_speed_mps"})
+        for (const char* key :
+            {"max_mach", "rail_exit_time_s", "landing_east_m", "landing_north_m", "landing_speed_mps"})
             QVERIFY2(n[key].isDouble(), key);
         QVERIFY(n["events"].isArray());
         bool sawApogee = false;
@@ -293,7 +301,7 @@ private slots:
         QTemporaryDir dir;
         const QString json = dir.filePath("w.json");
         const Result r = runCli({kSample, "--runs", "1", "--summary", json, "--wind",
-                                 ROCKETSIM_TEST_DATA_DIR "/crs/Atmospheres/wpSWsterly02.xml"});
+            ROCKETSIM_TEST_DATA_DIR "/crs/Atmospheres/wpSWsterly02.xml"});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject n = QJsonDocument::fromJson(readAll(json)).object()["nominal"].toObject();
         // A strong wind from the south-southwest: the rocket drifts far from the pad.
@@ -304,7 +312,8 @@ private slots:
     void failedFlight()
     {
         QTemporaryDir dir;
-        const QString input = writeVariant(dir, "short.xml", "<MaxTimeSpan>2000</MaxTimeSpan>", "<MaxTimeSpan>5</MaxTimeSpan>");
+        const QString input =
+            writeVariant(dir, "short.xml", "<MaxTimeSpan>2000</MaxTimeSpan>", "<MaxTimeSpan>5</MaxTimeSpan>");
         const QString json = dir.filePath("f.json"), csv = dir.filePath("f.csv");
         const Result r = runCli({input, "--runs", "1", "--summary", json, "--csv", csv});
         QCOMPARE(r.exitCode, 1);
@@ -327,7 +336,8 @@ private slots:
         booster.replace(t0, t1 - t0, "0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0;");
         text.replace("<Function>OneStageMonte", "<Function>TwoStageFlight");
         text.replace("<StageTransition/>",
-                     "<StageTransition><SeparationTime>4.0</SeparationTime><IgnitionDelay>0.5</IgnitionDelay></StageTransition>");
+            "<StageTransition><SeparationTime>4.0</SeparationTime><IgnitionDelay>0.5</IgnitionDelay></"
+            "StageTransition>");
         text.replace("</INTAB_TR>", "</INTAB_TR><INTAB_US>" + set + "</INTAB_US><INTAB_BS>" + booster + "</INTAB_BS>");
         const QString input = dir.filePath("two.xml");
         QFile f(input);

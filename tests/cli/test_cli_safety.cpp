@@ -21,10 +21,10 @@ private slots:
     {
         // The sample lands within a few km of the site: a 100 km square holds
         // every landing, a square 50 km away none.
-        const Run r = cli({"run", kInput, "--runs", "30", "--seed", "2", "--quiet", "--summary", "-",
-                                 "--keep-out", "-50000,-50000;50000,-50000;50000,50000;-50000,50000|"
-                                               "50000,50000;51000,50000;51000,51000",
-                                 "--recovery-area", "-50000,-50000;50000,-50000;50000,50000;-50000,50000"});
+        const Run r = cli({"run", kInput, "--runs", "30", "--seed", "2", "--quiet", "--summary", "-", "--keep-out",
+            "-50000,-50000;50000,-50000;50000,50000;-50000,50000|"
+            "50000,50000;51000,50000;51000,51000",
+            "--recovery-area", "-50000,-50000;50000,-50000;50000,50000;-50000,50000"});
         QCOMPARE(r.code, 0);
         const simcore::Json j = simcore::Json::parse(r.out.toStdString());
         const simcore::Json* safety = j.find("safety");

@@ -41,8 +41,9 @@ private slots:
         writeBytes(xml, oldXml);
 
         QProcess p;
-        p.start(QStringLiteral(ROCKETSIM_CLI), {"run", sample(), "--runs", "20000", "--threads", "1", "--seed", "5",
-                                                 "--csv", csv, "--xml", xml, "--quiet"});
+        p.start(QStringLiteral(ROCKETSIM_CLI),
+            {"run", sample(), "--runs", "20000", "--threads", "1", "--seed", "5", "--csv", csv, "--xml", xml,
+                "--quiet"});
         QVERIFY(p.waitForStarted());
         const QString pid = QString::number(p.processId());
         const QString tmp = csv + ".tmp-" + pid;
@@ -67,12 +68,12 @@ private slots:
         QCOMPARE(QByteArray::fromStdString(clitest::readAll(xml)), oldXml);
 
         // The next complete run replaces both (and its own temporaries go).
-        const clitest::Run r = clitest::cli({"run", sample(), "--runs", "3", "--threads", "1", "--csv", csv, "--xml",
-                                             xml, "--quiet"});
+        const clitest::Run r =
+            clitest::cli({"run", sample(), "--runs", "3", "--threads", "1", "--csv", csv, "--xml", xml, "--quiet"});
         QCOMPARE(r.code, 0);
         QVERIFY(clitest::readAll(csv).rfind("INDEX,", 0) == 0);
-        QVERIFY(clitest::readAll(xml).find("<SimulationOutput") != std::string::npos
-                || clitest::readAll(xml).find("<?xml") == 0);
+        QVERIFY(clitest::readAll(xml).find("<SimulationOutput") != std::string::npos ||
+            clitest::readAll(xml).find("<?xml") == 0);
         // (the killed process's temporaries stay: nothing ran to remove them)
         const QString killed = ".tmp-" + pid;
         for (const QString& f : QDir(dir.path()).entryList(QDir::Files))
@@ -95,8 +96,8 @@ private slots:
             l.rlim_cur = 16 * 1024;
             ::setrlimit(RLIMIT_FSIZE, &l);
         });
-        p.start(QStringLiteral(ROCKETSIM_CLI), {"run", sample(), "--runs", "50", "--threads", "1", "--csv", csv,
-                                                 "--quiet"});
+        p.start(QStringLiteral(ROCKETSIM_CLI),
+            {"run", sample(), "--runs", "50", "--threads", "1", "--csv", csv, "--quiet"});
         QVERIFY(p.waitForFinished(300000));
         const QString err = QString::fromUtf8(p.readAllStandardError());
         QCOMPARE(p.exitStatus(), QProcess::NormalExit);

@@ -59,10 +59,7 @@ RunRecord sampleRecord(int run)
     return r;
 }
 
-bool sameBits(double a, double b)
-{
-    return std::memcmp(&a, &b, sizeof a) == 0;
-}
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 void writeText(const QString& path, const std::string& text)
 {
@@ -70,15 +67,9 @@ void writeText(const QString& path, const std::string& text)
     out << text;
 }
 
-QString cli()
-{
-    return QStringLiteral(ROCKETSIM_CLI);
-}
+QString cli() { return QStringLiteral(ROCKETSIM_CLI); }
 
-QString sampleInput()
-{
-    return QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml");
-}
+QString sampleInput() { return QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml"); }
 
 struct Proc {
     int code = -1;
@@ -221,7 +212,8 @@ void TestCliShard::shardFileRoundTrip()
     QCOMPARE(f.records.size(), std::size_t(2));
     QCOMPARE(f.records[1].run, 8);
     std::string csv, xml;
-    streamFileRange(f.csv, [&](std::string_view c) { csv += c; }, 3); // tiny chunks
+    streamFileRange(
+        f.csv, [&](std::string_view c) { csv += c; }, 3); // tiny chunks
     streamFileRange(f.xml, [&](std::string_view c) { xml += c; });
     QCOMPARE(csv, std::string("0,5,A,1\n1,5,A,2\n2,6,A,3\n"));
     QCOMPARE(xml, std::string("<Run>5</Run>\n<Run>6</Run>\n"));
@@ -329,7 +321,7 @@ void TestCliShard::csvJoinerRenumbersAcrossChunks()
         QCOMPARE(j.rows(), 6L);
     }
     QCOMPARE(readAll(QString::fromStdString(out)),
-             std::string("INDEX,ID_STR,X\n0,0,a\n1,0,b\n2,1,c\n3,2,d\n4,2,e\n5,3,f\n"));
+        std::string("INDEX,ID_STR,X\n0,0,a\n1,0,b\n2,1,c\n3,2,d\n4,2,e\n5,3,f\n"));
     // Destroyed without finish(): nothing is left behind.
     const std::string none = dir.filePath("none.csv").toStdString();
     {
@@ -470,11 +462,10 @@ void TestCliShard::shardsAndMergeEqualPlainRun()
     QTemporaryDir dir;
     const QString in = sampleInput();
     const QStringList common = {QStringLiteral("run"), in, QStringLiteral("--runs"), QStringLiteral("12"),
-                                QStringLiteral("--seed"), QStringLiteral("77"), QStringLiteral("--threads"),
-                                QStringLiteral("2")};
-    const Proc plain = runCli(common + QStringList{QStringLiteral("--xml"), dir.filePath("plain.xml"),
-                                                   QStringLiteral("--csv"), dir.filePath("plain.csv"),
-                                                   QStringLiteral("--summary"), dir.filePath("plain.json")});
+        QStringLiteral("--seed"), QStringLiteral("77"), QStringLiteral("--threads"), QStringLiteral("2")};
+    const Proc plain = runCli(common +
+        QStringList{QStringLiteral("--xml"), dir.filePath("plain.xml"), QStringLiteral("--csv"),
+            dir.filePath("plain.csv"), QStringLiteral("--summary"), dir.filePath("plain.json")});
     if (plain.code != 0 && plain.err.contains(QStringLiteral("not implemented")))
         QSKIP("'run --runs N' is not implemented in this tree yet");
     QVERIFY2(plain.code == 0, qPrintable(plain.err));
@@ -485,13 +476,11 @@ void TestCliShard::shardsAndMergeEqualPlainRun()
         for (int k = 1; k <= m; ++k) {
             const QString f = dir.filePath(QStringLiteral("s%1of%2.shard").arg(k).arg(m));
             // Different thread counts per shard: the result must not care.
-            const Proc p = runCli(QStringList{QStringLiteral("run"), in, QStringLiteral("--runs"),
-                                              QStringLiteral("12"), QStringLiteral("--seed"), QStringLiteral("77"),
-                                              QStringLiteral("--threads"), QString::number(1 + k % 2),
-                                              QStringLiteral("--csv"), QStringLiteral("ignored.csv"),
-                                              QStringLiteral("--xml"), QStringLiteral("ignored.xml"),
-                                              QStringLiteral("--shard"), QStringLiteral("%1/%2").arg(k).arg(m),
-                                              QStringLiteral("--out-shard"), f});
+            const Proc p = runCli(QStringList{QStringLiteral("run"), in, QStringLiteral("--runs"), QStringLiteral("12"),
+                QStringLiteral("--seed"), QStringLiteral("77"), QStringLiteral("--threads"), QString::number(1 + k % 2),
+                QStringLiteral("--csv"), QStringLiteral("ignored.csv"), QStringLiteral("--xml"),
+                QStringLiteral("ignored.xml"), QStringLiteral("--shard"), QStringLiteral("%1/%2").arg(k).arg(m),
+                QStringLiteral("--out-shard"), f});
             QVERIFY2(p.code == 0, qPrintable(p.err));
             QVERIFY(QFile::exists(f));
             shards.prepend(f); // any order on the command line
@@ -500,8 +489,7 @@ void TestCliShard::shardsAndMergeEqualPlainRun()
         const QString json = dir.filePath(QStringLiteral("merged%1.json").arg(m));
         const QString xml = dir.filePath(QStringLiteral("merged%1.xml").arg(m));
         const Proc merge = runCli(QStringList{QStringLiteral("merge")} + shards +
-                                  QStringList{QStringLiteral("--csv"), csv, QStringLiteral("--summary"), json,
-                                              QStringLiteral("--xml"), xml});
+            QStringList{QStringLiteral("--csv"), csv, QStringLiteral("--summary"), json, QStringLiteral("--xml"), xml});
         QVERIFY2(merge.code == 0, qPrintable(merge.err));
         QVERIFY2(readAll(csv) == readAll(dir.filePath("plain.csv")), qPrintable(QStringLiteral("CSV, M = %1").arg(m)));
         QVERIFY2(xmlRuns(xml) == xmlRuns(dir.filePath("plain.xml")), qPrintable(QStringLiteral("XML, M = %1").arg(m)));
@@ -515,9 +503,8 @@ void TestCliShard::mergeRejectsBadShardSets()
     const QString in = sampleInput();
     auto shard = [&](int k, int m, const QString& seed, const QString& name) {
         return runCli(QStringList{QStringLiteral("run"), in, QStringLiteral("--runs"), QStringLiteral("6"),
-                                  QStringLiteral("--seed"), seed, QStringLiteral("--shard"),
-                                  QStringLiteral("%1/%2").arg(k).arg(m), QStringLiteral("--out-shard"),
-                                  dir.filePath(name)});
+            QStringLiteral("--seed"), seed, QStringLiteral("--shard"), QStringLiteral("%1/%2").arg(k).arg(m),
+            QStringLiteral("--out-shard"), dir.filePath(name)});
     };
     const Proc first = shard(1, 3, QStringLiteral("5"), QStringLiteral("a1.shard"));
     if (first.code != 0 && first.err.contains(QStringLiteral("not implemented")))
@@ -529,18 +516,18 @@ void TestCliShard::mergeRejectsBadShardSets()
 
     const QString out = dir.filePath("m.json");
     Proc p = runCli({QStringLiteral("merge"), dir.filePath("a1.shard"), dir.filePath("a3.shard"),
-                     QStringLiteral("--summary"), out});
+        QStringLiteral("--summary"), out});
     QCOMPARE(p.code, 2);
     QVERIFY2(p.err.contains(QStringLiteral("missing shard 2/3 (runs 2..3)")), qPrintable(p.err));
     QVERIFY(!QFile::exists(out));
 
     p = runCli({QStringLiteral("merge"), dir.filePath("a1.shard"), dir.filePath("a2.shard"), dir.filePath("a2.shard"),
-                dir.filePath("a3.shard"), QStringLiteral("--summary"), out});
+        dir.filePath("a3.shard"), QStringLiteral("--summary"), out});
     QCOMPARE(p.code, 2);
     QVERIFY2(p.err.contains(QStringLiteral("duplicate shard 2/3")), qPrintable(p.err));
 
     p = runCli({QStringLiteral("merge"), dir.filePath("a1.shard"), dir.filePath("b2.shard"), dir.filePath("a3.shard"),
-                QStringLiteral("--summary"), out});
+        QStringLiteral("--summary"), out});
     QCOMPARE(p.code, 2);
     QVERIFY2(p.err.contains(dir.filePath("b2.shard") + QStringLiteral(": different seed (6)")), qPrintable(p.err));
 
@@ -549,13 +536,13 @@ void TestCliShard::mergeRejectsBadShardSets()
     bytes.resize(bytes.size() / 2);
     writeText(dir.filePath("cut.shard"), bytes);
     p = runCli({QStringLiteral("merge"), dir.filePath("a1.shard"), dir.filePath("cut.shard"), dir.filePath("a3.shard"),
-                QStringLiteral("--summary"), out});
+        QStringLiteral("--summary"), out});
     QCOMPARE(p.code, 2);
     QVERIFY2(p.err.contains(dir.filePath("cut.shard")), qPrintable(p.err));
 
     // Trajectories asked for, but the shards were flown without --csv.
     p = runCli({QStringLiteral("merge"), dir.filePath("a1.shard"), dir.filePath("a2.shard"), dir.filePath("a3.shard"),
-                QStringLiteral("--csv"), dir.filePath("m.csv")});
+        QStringLiteral("--csv"), dir.filePath("m.csv")});
     QCOMPARE(p.code, 2);
     QVERIFY2(p.err.contains(QStringLiteral("holds no trajectory rows")), qPrintable(p.err));
 
@@ -566,13 +553,13 @@ void TestCliShard::mergeRejectsBadShardSets()
     QVERIFY(QFile::copy(in, same));
     for (int k = 1; k <= 2; ++k) {
         const Proc s = runCli({QStringLiteral("run"), copy, QStringLiteral("--runs"), QStringLiteral("4"),
-                               QStringLiteral("--shard"), QStringLiteral("%1/2").arg(k), QStringLiteral("--out-shard"),
-                               dir.filePath(QStringLiteral("c%1.shard").arg(k))});
+            QStringLiteral("--shard"), QStringLiteral("%1/2").arg(k), QStringLiteral("--out-shard"),
+            dir.filePath(QStringLiteral("c%1.shard").arg(k))});
         QVERIFY2(s.code == 0, qPrintable(s.err));
     }
     const QStringList cShards = {dir.filePath("c1.shard"), dir.filePath("c2.shard")};
     p = runCli(QStringList{QStringLiteral("merge")} + cShards +
-               QStringList{QStringLiteral("--input"), same, QStringLiteral("--summary"), dir.filePath("c.json")});
+        QStringList{QStringLiteral("--input"), same, QStringLiteral("--summary"), dir.filePath("c.json")});
     QVERIFY2(p.code == 0, qPrintable(p.err));
     QVERIFY(QFile::exists(dir.filePath("c.json")));
     std::string text = readAll(copy);
@@ -581,17 +568,17 @@ void TestCliShard::mergeRejectsBadShardSets()
     text.replace(text.find(from), from.size(), "<LaunchRailLength>1.5</LaunchRailLength>");
     writeText(copy, text);
     p = runCli(QStringList{QStringLiteral("merge")} + cShards +
-               QStringList{QStringLiteral("--summary"), dir.filePath("c2.json")});
+        QStringList{QStringLiteral("--summary"), dir.filePath("c2.json")});
     QCOMPARE(p.code, 2);
     QVERIFY2(p.err.contains(copy + QStringLiteral(": changed since the shards were flown")), qPrintable(p.err));
     QVERIFY(!QFile::exists(dir.filePath("c2.json")));
 
     // --shard without --out-shard, and a bad K/M, are usage errors.
     p = runCli({QStringLiteral("run"), in, QStringLiteral("--runs"), QStringLiteral("6"), QStringLiteral("--shard"),
-                QStringLiteral("1/3")});
+        QStringLiteral("1/3")});
     QCOMPARE(p.code, 2);
     p = runCli({QStringLiteral("run"), in, QStringLiteral("--runs"), QStringLiteral("6"), QStringLiteral("--shard"),
-                QStringLiteral("4/3"), QStringLiteral("--out-shard"), dir.filePath("x.shard")});
+        QStringLiteral("4/3"), QStringLiteral("--out-shard"), dir.filePath("x.shard")});
     QCOMPARE(p.code, 2);
     QVERIFY2(p.err.contains(QStringLiteral("--shard")), qPrintable(p.err));
 }

@@ -51,7 +51,8 @@ private slots:
         // Without a canopy the rocket is down much sooner.
         const Json* scen = j.find("scenarios");
         const double tStd = scen->find("standard")->find("ensemble")->find("landing_time_s")->find("mean")->toNumber();
-        const double tFail = scen->find("parachute_failure")->find("ensemble")->find("landing_time_s")->find("mean")->toNumber();
+        const double tFail =
+            scen->find("parachute_failure")->find("ensemble")->find("landing_time_s")->find("mean")->toNumber();
         QVERIFY2(tFail < 0.5 * tStd, qPrintable(QString("%1 %2").arg(tFail).arg(tStd)));
 
         for (const char* name : {"standard", "wind", "parachute_failure", "thrust"}) {
@@ -63,7 +64,7 @@ private slots:
         {
             const QString oj = mDir.filePath("orig.json");
             const Run c = cli({"compare", ROCKETSIM_TEST_DATA_DIR "/crs/rocket_trajectories.csv", dir + "/standard.csv",
-                               "--json", oj});
+                "--json", oj});
             QCOMPARE(c.code, 0);
             const double unch = readJson(oj).find("blocks")->find("50")->find("unchanged_pct")->toNumber();
             qInfo("original export vs our standard scenario (16 runs): %.1f %% unchanged at 50 m", unch);

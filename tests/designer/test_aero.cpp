@@ -21,14 +21,24 @@ Rocket simpleRocket(FinCrossSection cs = FinCrossSection::Square)
     Rocket r = makeEmptyRocket();
     Component nose = makeComponent(ComponentKind::NoseCone);
     auto& n = std::get<NoseCone>(nose.data);
-    n.shape = NoseShape::Ogive; n.shapeParameter = 1.0; n.length = 0.15; n.baseRadius = 0.0125;
+    n.shape = NoseShape::Ogive;
+    n.shapeParameter = 1.0;
+    n.length = 0.15;
+    n.baseRadius = 0.0125;
     Component tube = makeComponent(ComponentKind::BodyTube);
     auto& b = std::get<BodyTube>(tube.data);
-    b.length = 0.45; b.outerRadius = 0.0125; b.thickness = 0.0005;
+    b.length = 0.45;
+    b.outerRadius = 0.0125;
+    b.thickness = 0.0005;
     Component fins = makeComponent(ComponentKind::TrapezoidalFinSet);
     auto& f = std::get<TrapezoidalFinSet>(fins.data);
-    f.fins.count = 3; f.fins.thickness = 0.003; f.fins.crossSection = cs;
-    f.rootChord = 0.07; f.tipChord = 0.035; f.span = 0.05; f.sweepLength = 0.035;
+    f.fins.count = 3;
+    f.fins.thickness = 0.003;
+    f.fins.crossSection = cs;
+    f.rootChord = 0.07;
+    f.tipChord = 0.035;
+    f.span = 0.05;
+    f.sweepLength = 0.035;
     fins.placement = {AxialMethod::Bottom, 0.0};
     tube.children.push_back(fins);
     r.stages[0].components = {nose, tube};
@@ -52,7 +62,7 @@ private slots:
         const double cnaNose = 2.0;
         const double xNose = 0.466 * Ln;
         const double cr = 0.07, ct = 0.035, s = 0.05, xr = 0.035, N = 3;
-        const double xb = 0.15 + 0.45 - cr;                 // fin root leading edge
+        const double xb = 0.15 + 0.45 - cr;                                     // fin root leading edge
         const double lm = std::sqrt(s * s + std::pow(xr + ct / 2 - cr / 2, 2)); // mid-chord line
         const double kfb = 1 + R / (s + R);
         const double cnaFins = kfb * 4 * N * std::pow(s / d, 2) / (1 + std::sqrt(1 + std::pow(2 * lm / (cr + ct), 2)));
@@ -69,7 +79,7 @@ private slots:
         QCOMPARE(a.components.size(), std::size_t(3));
         QCOMPARE_LE(std::fabs(a.components[0].cna - 2.0), 1e-9);
         QCOMPARE_LE(std::fabs(a.components[0].cp - xNose), 0.001 * Ln);
-        QCOMPARE_LE(std::fabs(a.components[1].cna), 1e-12);   // tube: no lift at zero alpha
+        QCOMPARE_LE(std::fabs(a.components[1].cna), 1e-12); // tube: no lift at zero alpha
         QCOMPARE_LE(std::fabs(a.components[2].cna - cnaFins), 1e-3 * cnaFins);
         QCOMPARE_LE(std::fabs(a.components[2].cp - xFins), 1e-6);
         QCOMPARE_LE(std::fabs(a.refDiameter - d), 1e-12);
@@ -150,7 +160,8 @@ private slots:
         // Square fin edges: stagnation cos^2(sweep) on the leading edge plus
         // base drag on the trailing edge, on span x thickness x count.
         const double gle = std::atan(0.035 / 0.05);
-        const double edges = (stagnationDrag(0.3) * std::pow(std::cos(gle), 2) + baseDrag(0.3)) * 0.05 * 0.003 * 3 / aref;
+        const double edges =
+            (stagnationDrag(0.3) * std::pow(std::cos(gle), 2) + baseDrag(0.3)) * 0.05 * 0.003 * 3 / aref;
         QCOMPARE_LE(std::fabs(a.components[2].cdPressure - edges), 1e-3 * edges);
         // The ogive is tangent to the tube: no subsonic nose pressure drag.
         QCOMPARE_LE(std::fabs(a.components[0].cdPressure), 1e-4);
@@ -185,7 +196,9 @@ private slots:
         auto noseCd = [](NoseShape shape, double param, double mach) {
             Rocket r = simpleRocket();
             auto& n = std::get<NoseCone>(r.stages[0].components[0].data);
-            n.shape = shape; n.shapeParameter = param; n.baseRadius = 0.025;
+            n.shape = shape;
+            n.shapeParameter = param;
+            n.baseRadius = 0.025;
             std::get<BodyTube>(r.stages[0].components[1].data).outerRadius = 0.025;
             AeroConditions c;
             c.mach = mach;
@@ -201,12 +214,12 @@ private slots:
         // Von Karman at fineness 3: the NASA TR-R-100 data themselves.
         QCOMPARE_LE(std::fabs(noseCd(NoseShape::Haack, 0, 1.2) - 0.081), 1e-9);
         QCOMPARE_LE(std::fabs(noseCd(NoseShape::Haack, 0, 1.4) - 0.095), 1e-9);
-        QCOMPARE_LE(std::fabs(noseCd(NoseShape::Haack, 0, 0.5)), 1e-12);   // none subsonic
+        QCOMPARE_LE(std::fabs(noseCd(NoseShape::Haack, 0, 0.5)), 1e-12); // none subsonic
         // Tangent ogive: no subsonic pressure drag (tangent to the body).
         QCOMPARE_LE(std::fabs(noseCd(NoseShape::Ogive, 1.0, 0.6)), 1e-12);
         // Every shape gives finite, non-negative values over the Mach range.
         for (NoseShape sh : {NoseShape::Conical, NoseShape::Ogive, NoseShape::Ellipsoid, NoseShape::Parabolic,
-                             NoseShape::PowerSeries, NoseShape::Haack})
+                 NoseShape::PowerSeries, NoseShape::Haack})
             for (double p : {0.0, 0.3, 0.5, 0.8, 1.0})
                 for (double m : {0.0, 0.5, 0.95, 1.1, 1.5, 3.0}) {
                     const double v = noseCd(sh, sh == NoseShape::Haack ? p / 3 : p, m);
@@ -222,7 +235,10 @@ private slots:
         tube.children.clear();
         Component tf = makeComponent(ComponentKind::TubeFinSet);
         auto& t = std::get<TubeFinSet>(tf.data);
-        t.count = 6; t.length = 0.1; t.outerRadius = 0.0125; t.thickness = 0.0005;
+        t.count = 6;
+        t.length = 0.1;
+        t.outerRadius = 0.0125;
+        t.thickness = 0.0005;
         tf.placement = {AxialMethod::Bottom, 0.0};
         tube.children.push_back(tf);
         AeroConditions c;
@@ -233,7 +249,7 @@ private slots:
         const double cna = 6 * 2 * (arp / (1 + arp)) * kPi * kPi * ri * L / aref;
         QCOMPARE_LE(std::fabs(a.components[2].cna - cna), 1e-9 * cna);
         QCOMPARE_LE(std::fabs(a.components[2].cp - (0.6 - L + 0.25 * L)), 1e-12);
-        QVERIFY(a.cp > 0.4);   // the tubes make it stable
+        QVERIFY(a.cp > 0.4); // the tubes make it stable
     }
 
     void componentCdOverride()
@@ -242,11 +258,11 @@ private slots:
         AeroConditions c;
         c.mach = 0.3;
         const AeroResult a = computeAero(r, c);
-        r.stages[0].components[1].children[0].cdOverride = 0.05;   // the fins
+        r.stages[0].components[1].children[0].cdOverride = 0.05; // the fins
         const AeroResult b = computeAero(r, c);
         const double finCd = a.components[2].cdFriction + a.components[2].cdPressure + a.components[2].cdBase;
         QVERIFY(std::fabs(b.cdZeroAlpha - (a.cdZeroAlpha - finCd + 0.05)) < 1e-12);
-        QCOMPARE(b.cna, a.cna);   // lift unchanged
+        QCOMPARE(b.cna, a.cna); // lift unchanged
     }
 
     void dragOverride()

@@ -42,7 +42,7 @@ private slots:
             ComponentKind back;
             QVERIFY(kindFromName(kindName(k), &back));
             QCOMPARE(static_cast<int>(back), i);
-            QCOMPARE(static_cast<int>(makeComponent(k).kind()), i);   // variant order = enum order
+            QCOMPARE(static_cast<int>(makeComponent(k).kind()), i); // variant order = enum order
         }
         ComponentKind dummy;
         QVERIFY(!kindFromName("wingnut", &dummy));
@@ -87,7 +87,7 @@ private slots:
     void validation()
     {
         Rocket r = makeEmptyRocket();
-        QVERIFY(!validateRocket(r).empty());   // empty stage
+        QVERIFY(!validateRocket(r).empty()); // empty stage
         Component tube = makeComponent(ComponentKind::BodyTube);
         r.stages[0].components.push_back(tube);
         QVERIFY2(validateRocket(r).empty(), firstProblem(r).c_str());
@@ -104,7 +104,7 @@ private slots:
         QVERIFY(firstProblem(r).find("without a motor curve") != std::string::npos);
         mount.motor.curve.time = {0, 1};
         mount.motor.curve.thrust = {1, 0};
-        mount.motor.curve.diameter = 0.029;   // in a 25 mm tube
+        mount.motor.curve.diameter = 0.029; // in a 25 mm tube
         mount.motor.curve.loadedMass = 0.1;
         QVERIFY(firstProblem(r).find("wider than the mount") != std::string::npos);
     }
@@ -132,11 +132,11 @@ private slots:
         const auto lay = layoutRocket(r);
         QCOMPARE(lay.size(), std::size_t(7));
         QCOMPARE(lay[1].top, 0.1);
-        QCOMPARE(lay[2].top, 0.11);                        // top + 0.01
-        QVERIFY(std::fabs(lay[3].top - 0.17) < 1e-12);    // after a (0.15) + 0.02
-        QVERIFY(std::fabs(lay[4].top - 0.33) < 1e-12);    // middle: 0.1 + (0.5 - 0.04)/2
-        QVERIFY(std::fabs(lay[5].top - 0.55) < 1e-12);    // bottom: 0.6 - 0.04 - 0.01
-        QCOMPARE(lay[6].top, 0.3);                         // absolute
+        QCOMPARE(lay[2].top, 0.11);                    // top + 0.01
+        QVERIFY(std::fabs(lay[3].top - 0.17) < 1e-12); // after a (0.15) + 0.02
+        QVERIFY(std::fabs(lay[4].top - 0.33) < 1e-12); // middle: 0.1 + (0.5 - 0.04)/2
+        QVERIFY(std::fabs(lay[5].top - 0.55) < 1e-12); // bottom: 0.6 - 0.04 - 0.01
+        QCOMPARE(lay[6].top, 0.3);                     // absolute
         QCOMPARE(lay[2].depth, 1);
         QCOMPARE(rocketLength(r), 0.6);
     }
@@ -145,7 +145,7 @@ private slots:
     {
         const double L = 0.3, R = 0.05;
         for (NoseShape s : {NoseShape::Conical, NoseShape::Ogive, NoseShape::Ellipsoid, NoseShape::Parabolic,
-                            NoseShape::PowerSeries, NoseShape::Haack}) {
+                 NoseShape::PowerSeries, NoseShape::Haack}) {
             QVERIFY(std::fabs(profileRadius(s, 0.5, L, 0, R, 0.0)) < 1e-12);
             QVERIFY(std::fabs(profileRadius(s, 0.5, L, 0, R, L) - R) < 1e-9);
         }
@@ -153,9 +153,11 @@ private slots:
         QVERIFY(std::fabs(profileRadius(NoseShape::Conical, 0, L, 0, R, L / 2) - R / 2) < 1e-12);
         const double rho = (R * R + L * L) / (2 * R);
         const double x = 0.1;
-        QVERIFY(std::fabs(profileRadius(NoseShape::Ogive, 1.0, L, 0, R, x) - (std::sqrt(rho * rho - (L - x) * (L - x)) + R - rho)) < 1e-12);
+        QVERIFY(std::fabs(profileRadius(NoseShape::Ogive, 1.0, L, 0, R, x) -
+                    (std::sqrt(rho * rho - (L - x) * (L - x)) + R - rho)) < 1e-12);
         // Ellipsoid: r = R sqrt(1 - (1 - x/L)^2).
-        QVERIFY(std::fabs(profileRadius(NoseShape::Ellipsoid, 0, L, 0, R, x) - R * std::sqrt(1 - std::pow(1 - x / L, 2))) < 1e-12);
+        QVERIFY(std::fabs(profileRadius(NoseShape::Ellipsoid, 0, L, 0, R, x) -
+                    R * std::sqrt(1 - std::pow(1 - x / L, 2))) < 1e-12);
         // Power series 1/2: r = R sqrt(x/L).
         QVERIFY(std::fabs(profileRadius(NoseShape::PowerSeries, 0.5, L, 0, R, x) - R * std::sqrt(x / L)) < 1e-12);
         // Von Karman at mid length: theta = pi/2 -> r = R sqrt(1/2).
@@ -187,7 +189,10 @@ private slots:
     {
         Component f = makeComponent(ComponentKind::TrapezoidalFinSet);
         auto& t = std::get<TrapezoidalFinSet>(f.data);
-        t.rootChord = 0.1; t.tipChord = 0.05; t.span = 0.06; t.sweepLength = 0.04;
+        t.rootChord = 0.1;
+        t.tipChord = 0.05;
+        t.span = 0.06;
+        t.sweepLength = 0.04;
         FinGeometry g;
         QVERIFY(finGeometry(f, &g));
         QVERIFY(std::fabs(g.area - 0.06 * 0.15 / 2) < 1e-12);
@@ -196,14 +201,15 @@ private slots:
         QVERIFY(std::fabs(g.midChordSweep - std::atan2(0.04 + 0.025 - 0.05, 0.06)) < 1e-12);
         // The strips agree with the closed forms.
         double a = 0;
-        for (std::size_t i = 0; i < g.stripChord.size(); ++i) a += g.stripChord[i] * 0.06 / g.stripChord.size();
+        for (std::size_t i = 0; i < g.stripChord.size(); ++i)
+            a += g.stripChord[i] * 0.06 / g.stripChord.size();
         QVERIFY(std::fabs(a / g.area - 1) < 1e-9);
 
         Component e = makeComponent(ComponentKind::EllipticalFinSet);
         std::get<EllipticalFinSet>(e.data).rootChord = 0.1;
         std::get<EllipticalFinSet>(e.data).span = 0.05;
         QVERIFY(finGeometry(e, &g));
-        QVERIFY(std::fabs(g.area - M_PI * 0.1 * 0.05 / 4) < 2e-4 * g.area);   // quarter ellipse x 2 half-chords
+        QVERIFY(std::fabs(g.area - M_PI * 0.1 * 0.05 / 4) < 2e-4 * g.area); // quarter ellipse x 2 half-chords
 
         // A freeform outline equal to the trapezoid gives the same area and MAC.
         Component ff = makeComponent(ComponentKind::FreeformFinSet);

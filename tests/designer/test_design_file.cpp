@@ -30,8 +30,10 @@ std::string errorOf(const std::string& xml, int* line = nullptr, std::string* el
     try {
         parseDesign(xml, "bad.rsim");
     } catch (const simcore::InputError& e) {
-        if (line) *line = e.line();
-        if (element) *element = e.element();
+        if (line)
+            *line = e.line();
+        if (element)
+            *element = e.element();
         return e.what();
     }
     return {};
@@ -43,7 +45,8 @@ std::string mutated(const std::string& from, const std::string& to, bool all = f
 {
     std::string s = readAll(example("small_model_rocket.rsim"));
     auto pos = s.find(from);
-    if (pos == std::string::npos) return {};
+    if (pos == std::string::npos)
+        return {};
     do {
         s.replace(pos, from.size(), to);
         pos = s.find(from, pos + to.size());
@@ -91,8 +94,8 @@ private slots:
         saveDesign(a, p1);
         const Design b = loadDesign(p1);
         saveDesign(b, p2);
-        QCOMPARE(readAll(p1), readAll(p2));           // byte streams
-        QVERIFY(a.rocket == b.rocket);                // the model
+        QCOMPARE(readAll(p1), readAll(p2)); // byte streams
+        QVERIFY(a.rocket == b.rocket);      // the model
         QVERIFY(a.scenarios == b.scenarios);
         QVERIFY(sameDesign(a, b));
         // The bundled files are in canonical form already.
@@ -104,15 +107,15 @@ private slots:
         Design d;
         d.rocket = makeEmptyRocket();
         Component nose = makeComponent(ComponentKind::NoseCone);
-        std::get<NoseCone>(nose.data).shapeParameter = 0.1 + 0.2;   // not a short decimal
+        std::get<NoseCone>(nose.data).shapeParameter = 0.1 + 0.2; // not a short decimal
         Component tube = makeComponent(ComponentKind::BodyTube);
         Component tr = makeComponent(ComponentKind::Transition);
-        for (ComponentKind k : {ComponentKind::TrapezoidalFinSet, ComponentKind::EllipticalFinSet,
-                                ComponentKind::FreeformFinSet, ComponentKind::TubeFinSet, ComponentKind::LaunchLug,
-                                ComponentKind::RailButton, ComponentKind::InnerTube, ComponentKind::Coupler,
-                                ComponentKind::CenteringRing, ComponentKind::Bulkhead, ComponentKind::EngineBlock,
-                                ComponentKind::Parachute, ComponentKind::Streamer, ComponentKind::ShockCord,
-                                ComponentKind::MassComponent})
+        for (ComponentKind k :
+            {ComponentKind::TrapezoidalFinSet, ComponentKind::EllipticalFinSet, ComponentKind::FreeformFinSet,
+                ComponentKind::TubeFinSet, ComponentKind::LaunchLug, ComponentKind::RailButton,
+                ComponentKind::InnerTube, ComponentKind::Coupler, ComponentKind::CenteringRing, ComponentKind::Bulkhead,
+                ComponentKind::EngineBlock, ComponentKind::Parachute, ComponentKind::Streamer, ComponentKind::ShockCord,
+                ComponentKind::MassComponent})
             tube.children.push_back(makeComponent(k));
         tube.children[0].massOverride.overrideMass = true;
         tube.children[0].massOverride.mass = 1.0 / 3.0;
@@ -165,17 +168,37 @@ private slots:
         QTest::addColumn<QString>("from");
         QTest::addColumn<QString>("to");
         QTest::addColumn<QString>("expect");
-        QTest::newRow("negative length") << "length=\"0.3\"" << "length=\"-0.3\"" << "bodytube>: attribute 'length': must not be negative";
-        QTest::newRow("NaN") << "length=\"0.3\"" << "length=\"nan\"" << "must be finite";
-        QTest::newRow("not a number") << "length=\"0.3\"" << "length=\"abc\"" << "not a number";
-        QTest::newRow("missing field") << " length=\"0.3\"" << "" << "missing attribute 'length'";
-        QTest::newRow("unknown component") << "launchlug" << "wingnut" << "unknown component <wingnut>";
-        QTest::newRow("bad shape") << "shape=\"ogive\"" << "shape=\"banana\"" << "unknown value 'banana'";
-        QTest::newRow("wrong version") << "version=\"1\"" << "version=\"7\"" << "unsupported design file version 7";
-        QTest::newRow("malformed") << "</RocketSimDesign>" << "" << "malformed XML";
-        QTest::newRow("negative mass") << "loadedMass=\"0.0243\"" << "loadedMass=\"-1\"" << "must be positive";
-        QTest::newRow("bad mass flow") << "outputInterval=\"0\"" << "outputInterval=\"0\" massFlow=\"Velocity\""
-                                       << "FlightSettings>: attribute 'massFlow': unknown value 'Velocity' (expected velocity or momentum)";
+        QTest::newRow("negative length") << "length=\"0.3\""
+                                         << "length=\"-0.3\""
+                                         << "bodytube>: attribute 'length': must not be negative";
+        QTest::newRow("NaN") << "length=\"0.3\""
+                             << "length=\"nan\""
+                             << "must be finite";
+        QTest::newRow("not a number") << "length=\"0.3\""
+                                      << "length=\"abc\""
+                                      << "not a number";
+        QTest::newRow("missing field") << " length=\"0.3\""
+                                       << ""
+                                       << "missing attribute 'length'";
+        QTest::newRow("unknown component") << "launchlug"
+                                           << "wingnut"
+                                           << "unknown component <wingnut>";
+        QTest::newRow("bad shape") << "shape=\"ogive\""
+                                   << "shape=\"banana\""
+                                   << "unknown value 'banana'";
+        QTest::newRow("wrong version") << "version=\"1\""
+                                       << "version=\"7\""
+                                       << "unsupported design file version 7";
+        QTest::newRow("malformed") << "</RocketSimDesign>"
+                                   << ""
+                                   << "malformed XML";
+        QTest::newRow("negative mass") << "loadedMass=\"0.0243\""
+                                       << "loadedMass=\"-1\""
+                                       << "must be positive";
+        QTest::newRow("bad mass flow")
+            << "outputInterval=\"0\""
+            << "outputInterval=\"0\" massFlow=\"Velocity\""
+            << "FlightSettings>: attribute 'massFlow': unknown value 'Velocity' (expected velocity or momentum)";
     }
     void badInputNamesFileLineElement()
     {
@@ -204,7 +227,8 @@ private slots:
         int n = 0, finLine = 0;
         while (std::getline(in, l)) {
             ++n;
-            if (l.find("<trapezoidfinset") != std::string::npos) finLine = n;
+            if (l.find("<trapezoidfinset") != std::string::npos)
+                finLine = n;
         }
         QCOMPARE(line, finLine);
     }
@@ -214,10 +238,14 @@ private slots:
         // A fin set directly in a stage, and a body tube inside a fin set.
         std::string xml = mutated("bodytube", "ellipticalfinset", true);
         QVERIFY2(errorOf(xml).find("cannot be placed directly in a stage") != std::string::npos, errorOf(xml).c_str());
-        std::string xml2 = mutated("<launchlug ", "<bulkhead length=\"0.01\" outerRadius=\"0\"><Placement method=\"top\" offset=\"0\"/>"
-                                               "<Material name=\"x\" type=\"bulk\" density=\"1\"/><bodytube length=\"1\" outerRadius=\"1\" thickness=\"0\" filled=\"false\">"
-                                               "<Placement method=\"top\" offset=\"0\"/><Material name=\"x\" type=\"bulk\" density=\"1\"/></bodytube></bulkhead><launchlug ");
-        QVERIFY2(errorOf(xml2).find("cannot be placed inside a <bulkhead>") != std::string::npos, errorOf(xml2).c_str());
+        std::string xml2 = mutated("<launchlug ",
+            "<bulkhead length=\"0.01\" outerRadius=\"0\"><Placement method=\"top\" offset=\"0\"/>"
+            "<Material name=\"x\" type=\"bulk\" density=\"1\"/><bodytube length=\"1\" outerRadius=\"1\" "
+            "thickness=\"0\" filled=\"false\">"
+            "<Placement method=\"top\" offset=\"0\"/><Material name=\"x\" type=\"bulk\" "
+            "density=\"1\"/></bodytube></bulkhead><launchlug ");
+        QVERIFY2(
+            errorOf(xml2).find("cannot be placed inside a <bulkhead>") != std::string::npos, errorOf(xml2).c_str());
     }
 
     void missingFileAndAtomicSave()
@@ -235,11 +263,17 @@ private slots:
         const std::string p = dir.filePath("keep.rsim").toStdString();
         saveDesign(d, p);
         const std::string before = readAll(p);
-        std::filesystem::permissions(dir.path().toStdString(), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+        std::filesystem::permissions(
+            dir.path().toStdString(), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
         bool threw = false;
-        try { saveDesign(loadDesign(example("example.rsim")), p); } catch (const std::exception&) { threw = true; }
+        try {
+            saveDesign(loadDesign(example("example.rsim")), p);
+        } catch (const std::exception&) {
+            threw = true;
+        }
         std::filesystem::permissions(dir.path().toStdString(), std::filesystem::perms::owner_all);
-        if (threw) QCOMPARE(readAll(p), before);   // (root may write anyway: then nothing to check)
+        if (threw)
+            QCOMPARE(readAll(p), before); // (root may write anyway: then nothing to check)
     }
 
     void exportAsOriginalSimulationInput()
@@ -258,7 +292,7 @@ private slots:
         QCOMPARE(b.cg, a.cg);
         QCOMPARE(b.parachutes.size(), std::size_t(1));
         QVERIFY(std::fabs(b.parachutes[0].cdA - a.parachutes[0].cdA) < 1e-12);
-        QVERIFY(!warnings.empty());   // Mach-dependent CN/CP and drag are approximated, and said so
+        QVERIFY(!warnings.empty()); // Mach-dependent CN/CP and drag are approximated, and said so
         // The format cannot say m dv/dt = F: its reader gives dP/dt = F, and
         // the export says that it changes the burn.
         QVERIFY(back.sc.settings.massFlow == simcore::MassFlowForm::Momentum);
@@ -285,7 +319,8 @@ private slots:
         const std::string p1 = dir.filePath("one.rsim").toStdString();
         const std::string p2 = dir.filePath("two.rsim").toStdString();
         saveDesign(d, p1);
-        QVERIFY2(readAll(p1).find("outputInterval=\"0\" massFlow=\"momentum\"/>") != std::string::npos, readAll(p1).c_str());
+        QVERIFY2(
+            readAll(p1).find("outputInterval=\"0\" massFlow=\"momentum\"/>") != std::string::npos, readAll(p1).c_str());
         const Design b = loadDesign(p1);
         QVERIFY(b.settings.massFlow == simcore::MassFlowForm::Momentum);
         QVERIFY(b.simulationCase().settings.massFlow == simcore::MassFlowForm::Momentum);
@@ -293,7 +328,8 @@ private slots:
         QCOMPARE(readAll(p2), readAll(p1));
         QVERIFY(sameDesign(d, b));
         // an explicit "velocity" reads as the default
-        const Design v = parseDesign(mutated("outputInterval=\"0\"", "outputInterval=\"0\" massFlow=\"velocity\""), "v.rsim");
+        const Design v =
+            parseDesign(mutated("outputInterval=\"0\"", "outputInterval=\"0\" massFlow=\"velocity\""), "v.rsim");
         QVERIFY(v.settings.massFlow == simcore::MassFlowForm::Velocity);
         QVERIFY(massFlowFormFromName("momentum") == simcore::MassFlowForm::Momentum);
         QVERIFY(!massFlowFormFromName("Momentum"));
@@ -316,7 +352,7 @@ private slots:
         QCOMPARE(v.status, simcore::FlightStatus::Ok);
         QCOMPARE(m.status, simcore::FlightStatus::Ok);
         qInfo("example.rsim: apogee %.2f m (velocity form), %.2f m (momentum form); max speed %.2f / %.2f m/s",
-              v.summary.apogee, m.summary.apogee, v.summary.maxSpeed, m.summary.maxSpeed);
+            v.summary.apogee, m.summary.apogee, v.summary.maxSpeed, m.summary.maxSpeed);
         QVERIFY2(std::abs(v.summary.apogee - 2272.811) < 0.1, qPrintable(QString::number(v.summary.apogee, 'f', 3)));
         QVERIFY2(std::abs(m.summary.apogee - 2444.379) < 0.1, qPrintable(QString::number(m.summary.apogee, 'f', 3)));
     }

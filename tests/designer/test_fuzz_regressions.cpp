@@ -26,9 +26,11 @@ private slots:
         QTest::addColumn<QString>("file");
         QTest::addColumn<QString>("attribute");
         // fuzz_design: id="1.2e96" was converted to an integer unchecked (UB).
-        QTest::newRow("component id") << "component-id-out-of-range.rsim" << "'id'";
+        QTest::newRow("component id") << "component-id-out-of-range.rsim"
+                                      << "'id'";
         // fuzz_design again, after that fix: the rocket's nextId="1.2e98".
-        QTest::newRow("next id") << "next-id-out-of-range.rsim" << "'nextId'";
+        QTest::newRow("next id") << "next-id-out-of-range.rsim"
+                                 << "'nextId'";
     }
     void designIdsOutOfRange()
     {

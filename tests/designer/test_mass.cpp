@@ -19,7 +19,9 @@ Rocket singleTube(double ro, double ri, double len, double rho)
     Rocket r = makeEmptyRocket();
     Component t = makeComponent(ComponentKind::BodyTube);
     auto& b = std::get<BodyTube>(t.data);
-    b.outerRadius = ro; b.thickness = ro - ri; b.length = len;
+    b.outerRadius = ro;
+    b.thickness = ro - ri;
+    b.length = len;
     t.material = {"test", MaterialType::Bulk, rho};
     r.stages[0].components.push_back(t);
     normaliseIds(r);
@@ -43,7 +45,9 @@ private slots:
         QVERIFY(near(mb.total.inertia(0, 0), m * (3 * (ro * ro + ri * ri) + L * L) / 12, 1e-12));
         QVERIFY(near(mb.total.inertia(1, 1), m * (3 * (ro * ro + ri * ri) + L * L) / 12, 1e-12));
         QVERIFY(near(mb.total.inertia(2, 2), m * (ro * ro + ri * ri) / 2, 1e-12));
-        QCOMPARE_LE(std::fabs(mb.total.inertia(0, 1)) + std::fabs(mb.total.inertia(0, 2)) + std::fabs(mb.total.inertia(1, 2)), 1e-15);
+        QCOMPARE_LE(
+            std::fabs(mb.total.inertia(0, 1)) + std::fabs(mb.total.inertia(0, 2)) + std::fabs(mb.total.inertia(1, 2)),
+            1e-15);
     }
 
     void thinTube()
@@ -61,7 +65,10 @@ private slots:
         Rocket r = makeEmptyRocket();
         Component n = makeComponent(ComponentKind::NoseCone);
         auto& nc = std::get<NoseCone>(n.data);
-        nc.shape = NoseShape::Conical; nc.length = 0.3; nc.baseRadius = 0.05; nc.filled = true;
+        nc.shape = NoseShape::Conical;
+        nc.length = 0.3;
+        nc.baseRadius = 0.05;
+        nc.filled = true;
         n.material = {"test", MaterialType::Bulk, 1000};
         r.stages[0].components.push_back(n);
         const MassBreakdown mb = structureMass(r);
@@ -77,11 +84,16 @@ private slots:
     void finRing()
     {
         // Four rectangular fins (span s, chord c, thickness t) on a tube of radius R.
-        Rocket r = singleTube(0.02, 0.019, 0.3, 0.0);   // massless tube
+        Rocket r = singleTube(0.02, 0.019, 0.3, 0.0); // massless tube
         Component f = makeComponent(ComponentKind::TrapezoidalFinSet);
         auto& fs = std::get<TrapezoidalFinSet>(f.data);
         const double s = 0.04, c = 0.06, t = 0.003, R = 0.02, rho = 700;
-        fs.fins.count = 4; fs.fins.thickness = t; fs.rootChord = c; fs.tipChord = c; fs.span = s; fs.sweepLength = 0;
+        fs.fins.count = 4;
+        fs.fins.thickness = t;
+        fs.rootChord = c;
+        fs.tipChord = c;
+        fs.span = s;
+        fs.sweepLength = 0;
         f.material = {"test", MaterialType::Bulk, rho};
         f.placement = {AxialMethod::Bottom, 0};
         r.stages[0].components[0].children.push_back(f);
@@ -92,10 +104,10 @@ private slots:
         // Roll: 4 [m (s^2 + t^2)/12 + m (R + s/2)^2].
         QVERIFY(near(mb.total.inertia(2, 2), 4 * (m * (s * s + t * t) / 12 + m * std::pow(R + s / 2, 2)), 1e-4));
         // Transverse (x): two fins in the x-z plane, two in the y-z plane.
-        const double inPlane = m * (s * s + c * c) / 12 + m * std::pow(R + s / 2, 2);  // fins on the y axis about x
+        const double inPlane = m * (s * s + c * c) / 12 + m * std::pow(R + s / 2, 2); // fins on the y axis about x
         const double edgeOn = m * (c * c + t * t) / 12;                               // fins on the x axis about x
         QVERIFY2(near(mb.total.inertia(0, 0), 2 * inPlane + 2 * edgeOn, 1e-4),
-                 qPrintable(QString("%1 vs %2").arg(mb.total.inertia(0, 0)).arg(2 * inPlane + 2 * edgeOn)));
+            qPrintable(QString("%1 vs %2").arg(mb.total.inertia(0, 0)).arg(2 * inPlane + 2 * edgeOn)));
         QVERIFY(near(mb.total.inertia(0, 0), mb.total.inertia(1, 1), 1e-9));
     }
 
@@ -135,8 +147,13 @@ private slots:
         mount.isMotorMount = true;
         mount.overhang = 0.01;
         simcore::MotorCurve& m = mount.motor.curve;
-        m.name = "T100"; m.length = 0.1; m.diameter = 0.029; m.loadedMass = 0.2; m.dryMass = 0.1;
-        m.time = {0.0, 0.1, 1.0, 1.1}; m.thrust = {0.0, 100.0, 100.0, 0.0};
+        m.name = "T100";
+        m.length = 0.1;
+        m.diameter = 0.029;
+        m.loadedMass = 0.2;
+        m.dryMass = 0.1;
+        m.time = {0.0, 0.1, 1.0, 1.1};
+        m.thrust = {0.0, 100.0, 100.0, 0.0};
         const auto motors = placedMotors(r);
         QCOMPARE(motors.size(), std::size_t(1));
         QVERIFY(near(motors[0].top, 0.5 + 0.01 - 0.1, 1e-12));

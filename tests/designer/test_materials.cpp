@@ -50,7 +50,8 @@ private slots:
         QCOMPARE(std::string(materialTypeName(MaterialType::Line)), std::string("line"));
         QVERIFY(materialTypeFromName("surface") == MaterialType::Surface);
         QVERIFY(!materialTypeFromName("plasma").has_value());
-        for (const Material& m : builtinMaterials()) QVERIFY(m.density > 0);
+        for (const Material& m : builtinMaterials())
+            QVERIFY(m.density > 0);
     }
 
     void massFollowsMaterial()
@@ -58,7 +59,9 @@ private slots:
         Rocket r = makeEmptyRocket();
         Component c = makeComponent(ComponentKind::Parachute);
         auto& p = std::get<Parachute>(c.data);
-        p.diameter = 1.0; p.lineCount = 8; p.lineLength = 1.0;
+        p.diameter = 1.0;
+        p.lineCount = 8;
+        p.lineLength = 1.0;
         c.material = *findMaterial("Ripstop nylon", MaterialType::Surface);
         p.lineMaterial = *findMaterial("Kevlar (1.6 mm)", MaterialType::Line);
         Component tube = makeComponent(ComponentKind::BodyTube);

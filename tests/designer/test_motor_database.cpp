@@ -20,7 +20,8 @@ private slots:
     void initTestCase()
     {
         mDb.loadDirectory(std::string(ROCKETSIM_RESOURCES_DIR) + "/motors");
-        for (const auto& w : mDb.warnings()) qInfo("motor database: %s", w.c_str());
+        for (const auto& w : mDb.warnings())
+            qInfo("motor database: %s", w.c_str());
     }
 
     void loadsEverything()
@@ -41,7 +42,8 @@ private slots:
         // from A to at least M in the bundled set
         QVERIFY(classes.count("A") && classes.count("G") && classes.count("M"));
         // every problem message names the file and a line
-        for (const auto& w : mDb.warnings()) QVERIFY2(w.find(".eng:") != std::string::npos || w.find(".rse:") != std::string::npos, w.c_str());
+        for (const auto& w : mDb.warnings())
+            QVERIFY2(w.find(".eng:") != std::string::npos || w.find(".rse:") != std::string::npos, w.c_str());
     }
 
     void noDuplicates()
@@ -49,8 +51,9 @@ private slots:
         std::set<std::string> seen;
         int dup = 0;
         for (const auto& m : mDb.motors()) {
-            const std::string k = m.manufacturer + "|" + m.commonName + "|" + std::to_string(std::lround(m.totalImpulse * 1000)) +
-                                  "|" + std::to_string(std::lround(m.curve.loadedMass * 1e6));
+            const std::string k = m.manufacturer + "|" + m.commonName + "|" +
+                std::to_string(std::lround(m.totalImpulse * 1000)) + "|" +
+                std::to_string(std::lround(m.curve.loadedMass * 1e6));
             dup += seen.insert(k).second ? 0 : 1;
         }
         QCOMPARE(dup, 0);
@@ -72,13 +75,15 @@ private slots:
     {
         // "C6" matches the C6-5 style and the plain C6 entries, any case/spacing
         auto r = mDb.search({"", "c 6", 0.0, ""});
-        QVERIFY(r.size() >= 2);   // Estes (ES) and WECO (SF) at least
-        for (auto* m : r) QCOMPARE(QString::fromStdString(m->commonName), QString("C6"));
+        QVERIFY(r.size() >= 2); // Estes (ES) and WECO (SF) at least
+        for (auto* m : r)
+            QCOMPARE(QString::fromStdString(m->commonName), QString("C6"));
         auto r5 = mDb.search({"", "C6-5", 0.0, ""});
         QCOMPARE(r5.size(), r.size());
         auto es = mDb.search({"Estes", "C6", 0.0, ""});
         QVERIFY(!es.empty());
-        for (auto* m : es) QCOMPARE(QString::fromStdString(m->manufacturer), QString("Estes"));
+        for (auto* m : es)
+            QCOMPARE(QString::fromStdString(m->manufacturer), QString("Estes"));
         QVERIFY(es.size() < r.size());
         // B6-0 in the file: its common name is B6
         QVERIFY(!mDb.search({"ES", "B6", 0.0, ""}).empty());
@@ -96,18 +101,31 @@ private slots:
         }
         auto h38 = mDb.search({"AeroTech", "", 0.038, "H"});
         QVERIFY(!h38.empty());
-        for (auto* m : h38) QCOMPARE(QString::fromStdString(m->manufacturer), QString("AeroTech"));
+        for (auto* m : h38)
+            QCOMPARE(QString::fromStdString(m->manufacturer), QString("AeroTech"));
     }
 
     void openRocketLookup()
     {
         // the manufacturer / designation pairs the bundled .ork examples reference
-        struct Case { const char* mfr; const char* des; double dia; const char* expect; };
+        struct Case {
+            const char* mfr;
+            const char* des;
+            double dia;
+            const char* expect;
+        };
         const Case cases[] = {
-            {"Estes", "C6", 0.018, "C6"}, {"Estes", "A8", 0.018, "A8"}, {"Estes", "B4", 0.018, "B4"},
-            {"Estes", "B6", 0.018, "B6-0"}, {"Estes", "A10", 0.013, "A10T"}, {"Estes", "A3", 0.013, "A3T"},
-            {"Estes", "D12", 0.024, "D12"}, {"AeroTech", "F50T", 0.029, "F50T"}, {"AeroTech", "J570W", 0.038, "J570W"},
-            {"AeroTech", "I59WN", 0.038, "I59WN-P"}, {"HyperTEK", "2800CC172L-L540", 0.0, "L540"},
+            {"Estes", "C6", 0.018, "C6"},
+            {"Estes", "A8", 0.018, "A8"},
+            {"Estes", "B4", 0.018, "B4"},
+            {"Estes", "B6", 0.018, "B6-0"},
+            {"Estes", "A10", 0.013, "A10T"},
+            {"Estes", "A3", 0.013, "A3T"},
+            {"Estes", "D12", 0.024, "D12"},
+            {"AeroTech", "F50T", 0.029, "F50T"},
+            {"AeroTech", "J570W", 0.038, "J570W"},
+            {"AeroTech", "I59WN", 0.038, "I59WN-P"},
+            {"HyperTEK", "2800CC172L-L540", 0.0, "L540"},
             {"AeroTech", "H148R", 0.038, "H148R"},
         };
         for (const auto& c : cases) {
@@ -130,7 +148,8 @@ private slots:
         const std::string def = MotorDatabase::defaultDirectory();
         QVERIFY(def.size() > 7 && def.substr(def.size() - 7) == "/motors");
         qputenv("ROCKETSIM_MOTOR_DIR", QByteArray(ROCKETSIM_TEST_DATA_DIR) + "/motors");
-        QCOMPARE(QString::fromStdString(MotorDatabase::defaultDirectory()), QString(ROCKETSIM_TEST_DATA_DIR) + "/motors");
+        QCOMPARE(
+            QString::fromStdString(MotorDatabase::defaultDirectory()), QString(ROCKETSIM_TEST_DATA_DIR) + "/motors");
         qunsetenv("ROCKETSIM_MOTOR_DIR");
         MotorDatabase small;
         QCOMPARE(small.loadDirectory(std::string(ROCKETSIM_TEST_DATA_DIR) + "/motors"), 6);
@@ -140,10 +159,7 @@ private slots:
         QCOMPARE(none.warnings().size(), std::size_t(1));
     }
 
-    void standardIsLoaded()
-    {
-        QVERIFY(MotorDatabase::standard().size() == mDb.size());
-    }
+    void standardIsLoaded() { QVERIFY(MotorDatabase::standard().size() == mDb.size()); }
 };
 
 QTEST_GUILESS_MAIN(TestMotorDatabase)

@@ -11,14 +11,10 @@
 
 using namespace designer;
 
-static std::string dataPath(const char* name)
-{
-    return std::string(ROCKETSIM_TEST_DATA_DIR) + "/motors/" + name;
-}
+static std::string dataPath(const char* name) { return std::string(ROCKETSIM_TEST_DATA_DIR) + "/motors/" + name; }
 
 /// Runs `f`, expects a MotorFileError, returns it (line/field checked by the caller).
-template <class F>
-static MotorFileError expectError(F&& f)
+template <class F> static MotorFileError expectError(F&& f)
 {
     try {
         f();
@@ -119,7 +115,8 @@ private slots:
         QVERIFY(std::abs(motorCg(m, 0.5) - 0.0635) < 1e-12);
         // a propellant CG away from the middle moves the motor CG
         auto shifted = m;
-        for (double& c : shifted.propellantCg) c = 0.0;
+        for (double& c : shifted.propellantCg)
+            c = 0.0;
         const double full = shifted.loadedMass, dry = shifted.dryMass;
         QVERIFY(std::abs(motorCg(shifted, 0.0) - dry * 0.0635 / full) < 1e-12);
         QVERIFY(std::abs(motorCg(shifted, 5.0) - 0.0635) < 1e-12);
@@ -143,12 +140,11 @@ private slots:
 
     void delaysAndSuffixes()
     {
-        const char* text =
-            "; comment line\n"
-            "I59WN-P 38 232 P 0.272 0.487 AT\n0.1 50\n1.0 60\n2.0 0\n"
-            ";\n"
-            "A10T 13 45 3-100 0.0038 0.00525 ES ; trailing comment\n0.1 10\n0.3 0\n"
-            "B6-0 18 70 0 0.0056 0.0156 ES\r\n0.1 5\r\n0.8 0\r\n";
+        const char* text = "; comment line\n"
+                           "I59WN-P 38 232 P 0.272 0.487 AT\n0.1 50\n1.0 60\n2.0 0\n"
+                           ";\n"
+                           "A10T 13 45 3-100 0.0038 0.00525 ES ; trailing comment\n0.1 10\n0.3 0\n"
+                           "B6-0 18 70 0 0.0056 0.0156 ES\r\n0.1 5\r\n0.8 0\r\n";
         const auto ms = parseEng(text, "inline.eng");
         QCOMPARE(ms.size(), std::size_t(3));
         QVERIFY(ms[0].plugged);
@@ -218,9 +214,8 @@ private slots:
 
     void badMotorsSkippedWithProblems()
     {
-        const char* text =
-            "C6 18 70 0 0.01 0.02 ES\n0.1 1\n0.3 2\n0.2 0\n"
-            "D9 24 70 4-7 0.01 0.045 AT\n0.1 13\n1.9 0\n";
+        const char* text = "C6 18 70 0 0.01 0.02 ES\n0.1 1\n0.3 2\n0.2 0\n"
+                           "D9 24 70 4-7 0.01 0.045 AT\n0.1 13\n1.9 0\n";
         std::vector<std::string> problems;
         const auto ms = parseEng(text, "mixed.eng", &problems);
         QCOMPARE(ms.size(), std::size_t(1));
@@ -231,15 +226,19 @@ private slots:
 
     void rseErrors()
     {
-        auto e = expectError([] { parseRse("<engine-database><engine-list><engine code=\"A8\" mfg=\"Estes\" dia=\"18\" "
-                                           "len=\"70\" initWt=\"16\">\n<data/></engine></engine-list></engine-database>",
-                                           "bad.rse"); });
+        auto e = expectError([] {
+            parseRse("<engine-database><engine-list><engine code=\"A8\" mfg=\"Estes\" dia=\"18\" "
+                     "len=\"70\" initWt=\"16\">\n<data/></engine></engine-list></engine-database>",
+                "bad.rse");
+        });
         QCOMPARE(QString::fromStdString(e.field()), QString("propWt"));
         QCOMPARE(e.line(), 1);
-        e = expectError([] { parseRse("<engine-database><engine-list>\n<engine code=\"A8\" mfg=\"Estes\" dia=\"18\" "
-                                      "len=\"70\" initWt=\"16\" propWt=\"3\"><data>\n<eng-data t=\"0\" f=\"0\"/>\n"
-                                      "<eng-data t=\"0.5\" f=\"-2\"/>\n</data></engine></engine-list></engine-database>",
-                                      "bad.rse"); });
+        e = expectError([] {
+            parseRse("<engine-database><engine-list>\n<engine code=\"A8\" mfg=\"Estes\" dia=\"18\" "
+                     "len=\"70\" initWt=\"16\" propWt=\"3\"><data>\n<eng-data t=\"0\" f=\"0\"/>\n"
+                     "<eng-data t=\"0.5\" f=\"-2\"/>\n</data></engine></engine-list></engine-database>",
+                "bad.rse");
+        });
         QCOMPARE(QString::fromStdString(e.field()), QString("thrust"));
         QCOMPARE(e.line(), 4);
         e = expectError([] { parseRse("<engine-database><engine-list>\n<engine code=", "trunc.rse"); });

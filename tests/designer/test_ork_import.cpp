@@ -24,10 +24,7 @@ using namespace designer;
 
 namespace {
 
-std::string orkPath(const std::string& name)
-{
-    return std::string(ROCKETSIM_TEST_DATA_DIR) + "/openrocket/" + name;
-}
+std::string orkPath(const std::string& name) { return std::string(ROCKETSIM_TEST_DATA_DIR) + "/openrocket/" + name; }
 
 std::string readAll(const std::string& path)
 {
@@ -52,24 +49,62 @@ std::string gzipOf(const std::string& data)
     return out;
 }
 
-void put16(std::string& s, unsigned v) { s.push_back(char(v & 0xff)); s.push_back(char((v >> 8) & 0xff)); }
-void put32(std::string& s, unsigned long v) { put16(s, unsigned(v & 0xffff)); put16(s, unsigned((v >> 16) & 0xffff)); }
+void put16(std::string& s, unsigned v)
+{
+    s.push_back(char(v & 0xff));
+    s.push_back(char((v >> 8) & 0xff));
+}
+void put32(std::string& s, unsigned long v)
+{
+    put16(s, unsigned(v & 0xffff));
+    put16(s, unsigned((v >> 16) & 0xffff));
+}
 
 /// A one-entry ZIP with the "stored" method, written by hand.
 std::string storedZip(const std::string& name, const std::string& content)
 {
     const unsigned long crc = crc32(0L, reinterpret_cast<const Bytef*>(content.data()), uInt(content.size()));
     std::string z;
-    put32(z, 0x04034b50); put16(z, 20); put16(z, 0); put16(z, 0); put16(z, 0); put16(z, 0);
-    put32(z, crc); put32(z, content.size()); put32(z, content.size()); put16(z, unsigned(name.size())); put16(z, 0);
+    put32(z, 0x04034b50);
+    put16(z, 20);
+    put16(z, 0);
+    put16(z, 0);
+    put16(z, 0);
+    put16(z, 0);
+    put32(z, crc);
+    put32(z, content.size());
+    put32(z, content.size());
+    put16(z, unsigned(name.size()));
+    put16(z, 0);
     z += name + content;
     const std::size_t cd = z.size();
-    put32(z, 0x02014b50); put16(z, 20); put16(z, 20); put16(z, 0); put16(z, 0); put16(z, 0); put16(z, 0);
-    put32(z, crc); put32(z, content.size()); put32(z, content.size()); put16(z, unsigned(name.size()));
-    put16(z, 0); put16(z, 0); put16(z, 0); put16(z, 0); put32(z, 0); put32(z, 0);
+    put32(z, 0x02014b50);
+    put16(z, 20);
+    put16(z, 20);
+    put16(z, 0);
+    put16(z, 0);
+    put16(z, 0);
+    put16(z, 0);
+    put32(z, crc);
+    put32(z, content.size());
+    put32(z, content.size());
+    put16(z, unsigned(name.size()));
+    put16(z, 0);
+    put16(z, 0);
+    put16(z, 0);
+    put16(z, 0);
+    put32(z, 0);
+    put32(z, 0);
     z += name;
     const std::size_t cdSize = z.size() - cd;
-    put32(z, 0x06054b50); put16(z, 0); put16(z, 0); put16(z, 1); put16(z, 1); put32(z, cdSize); put32(z, cd); put16(z, 0);
+    put32(z, 0x06054b50);
+    put16(z, 0);
+    put16(z, 0);
+    put16(z, 1);
+    put16(z, 1);
+    put32(z, cdSize);
+    put32(z, cd);
+    put16(z, 0);
     return z;
 }
 
@@ -113,13 +148,12 @@ private slots:
     void everyExampleImports_data()
     {
         QTest::addColumn<QString>("file");
-        for (const char* f : {"3D_printable_nose_cone_and_fins.ork", "ARC_payload_rocket.ork", "A_simple_model_rocket.ork",
-                              "Airstart_timing.ork", "Base_drag_hack_short-wide.ork", "Chute_release.ork",
-                              "Clustered_motors.ork", "Deployable_payload.ork", "Dual_parachute_deployment.ork",
-                              "Parallel_booster_staging.ork", "Pods--airframes_and_winglets.ork",
-                              "Pods--powered_with_recovery_deployment.ork", "Simulation_extensions.ork",
-                              "Simulation_scripting.ork", "Three_stage_low_power_rocket.ork", "Tube_fin_rocket.ork",
-                              "Two_stage_high_power_rocket.ork"})
+        for (const char* f : {"3D_printable_nose_cone_and_fins.ork", "ARC_payload_rocket.ork",
+                 "A_simple_model_rocket.ork", "Airstart_timing.ork", "Base_drag_hack_short-wide.ork",
+                 "Chute_release.ork", "Clustered_motors.ork", "Deployable_payload.ork", "Dual_parachute_deployment.ork",
+                 "Parallel_booster_staging.ork", "Pods--airframes_and_winglets.ork",
+                 "Pods--powered_with_recovery_deployment.ork", "Simulation_extensions.ork", "Simulation_scripting.ork",
+                 "Three_stage_low_power_rocket.ork", "Tube_fin_rocket.ork", "Two_stage_high_power_rocket.ork"})
             QTest::newRow(f) << QString(f);
     }
     void everyExampleImports()
@@ -143,15 +177,21 @@ private slots:
             QVERIFY(!s.wind.empty());
         }
         // every warning names the file and a line
-        const QRegularExpression located("^" + QRegularExpression::escape(orkPath(file.toStdString()).c_str()) + ":[1-9][0-9]*: ");
-        for (const auto& w : imp.warnings) QVERIFY2(located.match(QString::fromStdString(w)).hasMatch(), w.c_str());
+        const QRegularExpression located(
+            "^" + QRegularExpression::escape(orkPath(file.toStdString()).c_str()) + ":[1-9][0-9]*: ");
+        for (const auto& w : imp.warnings)
+            QVERIFY2(located.match(QString::fromStdString(w)).hasMatch(), w.c_str());
         int motors = 0, resolved = 0;
         for (const auto& c : imp.configurations)
-            for (const auto& m : c.motors) { ++motors; resolved += m.resolved ? 1 : 0; }
+            for (const auto& m : c.motors) {
+                ++motors;
+                resolved += m.resolved ? 1 : 0;
+            }
         qInfo("%s: %zu stage(s), %zu configuration(s), %d/%d motors resolved, %zu simulation(s), %zu warning(s)",
-              qPrintable(file), imp.design.stages.size(), imp.configurations.size(), resolved, motors,
-              imp.simulations.size(), imp.warnings.size());
-        for (const auto& w : imp.warnings) qInfo("  %s", w.c_str());
+            qPrintable(file), imp.design.stages.size(), imp.configurations.size(), resolved, motors,
+            imp.simulations.size(), imp.warnings.size());
+        for (const auto& w : imp.warnings)
+            qInfo("  %s", w.c_str());
     }
 
     void simpleModelRocketComponents()
@@ -163,7 +203,7 @@ private slots:
         QCOMPARE(QString::fromStdString(imp.creator), QString("OpenRocket 24.12"));
         QCOMPARE(r.stages.size(), std::size_t(1));
         QCOMPARE(QString::fromStdString(r.stages[0].name), QString("Sustainer"));
-        QCOMPARE(r.surfaceRoughness, 60e-6);   // finish "normal"
+        QCOMPARE(r.surfaceRoughness, 60e-6); // finish "normal"
         const auto& body = r.stages[0].components;
         QCOMPARE(body.size(), std::size_t(2));
 
@@ -184,7 +224,7 @@ private slots:
         const BodyTube* tube = body[1].as<BodyTube>();
         QVERIFY(tube);
         QCOMPARE(tube->length, 0.3);
-        QCOMPARE(tube->outerRadius, 0.0125);   // "auto 0.0125"
+        QCOMPARE(tube->outerRadius, 0.0125); // "auto 0.0125"
         QCOMPARE(tube->thickness, 0.001);
         QCOMPARE(body[1].material.density, 680.0);
 
@@ -195,7 +235,7 @@ private slots:
         QCOMPARE(ch[0].placement.method, AxialMethod::Top);
         QCOMPARE(ch[0].placement.offset, 0.032);
         QCOMPARE(chute->diameter, 0.3);
-        QCOMPARE(chute->cd, 0.8);              // "auto": OpenRocket's 0.8
+        QCOMPARE(chute->cd, 0.8); // "auto": OpenRocket's 0.8
         QCOMPARE(chute->lineCount, 6);
         QCOMPARE(chute->lineLength, 0.3);
         QCOMPARE(chute->deploy.event, DeployEvent::Ejection);
@@ -231,8 +271,8 @@ private slots:
         const CenteringRing* ring = ch[5].as<CenteringRing>();
         QVERIFY(ring);
         QCOMPARE(ch[5].placement.offset, -0.045);
-        QCOMPARE(ring->outerRadius, 0.0);      // auto: fit the body tube
-        QCOMPARE(ring->innerRadius, 0.0);      // auto: fit the inner tube
+        QCOMPARE(ring->outerRadius, 0.0); // auto: fit the body tube
+        QCOMPARE(ring->innerRadius, 0.0); // auto: fit the inner tube
         QCOMPARE(ch[6].placement.offset, 0.0);
         QVERIFY(ch[6].as<CenteringRing>());
         const InnerTube* mmt = ch[7].as<InnerTube>();
@@ -252,14 +292,15 @@ private slots:
         QCOMPARE(QString::fromStdString(imp.configurations[3].name), QString("C6-5"));
         QCOMPARE(QString::fromStdString(mmt->mount.motor.designation), QString("C6"));
         QCOMPARE(mmt->mount.motor.delay, 5.0);
-        QVERIFY(mmt->mount.motor.ejectionDeploys);   // the parachute opens at ejection
+        QVERIFY(mmt->mount.motor.ejectionDeploys); // the parachute opens at ejection
         QCOMPARE(mmt->mount.motor.curve.diameter, 0.018);
         QVERIFY(mmt->mount.motor.curve.time.size() > 10);
         QCOMPARE(QString::fromStdString(imp.configurations[0].name), QString("A8-3"));
         QCOMPARE(QString::fromStdString(imp.configurations[1].name), QString("B4-4"));
         // only the turbulence of the five simulations cannot be represented
         QCOMPARE(imp.warnings.size(), std::size_t(5));
-        for (const auto& w : imp.warnings) QVERIFY(w.find("turbulence") != std::string::npos);
+        for (const auto& w : imp.warnings)
+            QVERIFY(w.find("turbulence") != std::string::npos);
     }
 
     void simpleModelRocketSimulations()
@@ -314,17 +355,20 @@ private slots:
         const OrkImport imp = importOrk(orkPath("Base_drag_hack_short-wide.ork"), &mDb);
         int found = 0;
         for (const auto& w : imp.warnings)
-            if (w.find("Estes E12") != std::string::npos && w.find("not in the motor database") != std::string::npos) ++found;
+            if (w.find("Estes E12") != std::string::npos && w.find("not in the motor database") != std::string::npos)
+                ++found;
         QCOMPARE(found, 1);
         int unresolved = 0;
         for (const auto& c : imp.configurations)
-            for (const auto& m : c.motors) unresolved += m.resolved ? 0 : 1;
+            for (const auto& m : c.motors)
+                unresolved += m.resolved ? 0 : 1;
         QCOMPARE(unresolved, 1);
         // the drag override of the "base drag hack" transition: CD 0 (its
         // subcomponents not covered)
         const Component* hack = nullptr;
         for (const auto& bc : imp.design.stages[0].components)
-            if (bc.as<Transition>()) hack = &bc;
+            if (bc.as<Transition>())
+                hack = &bc;
         QVERIFY(hack);
         QCOMPARE(hack->cdOverride, 0.0);
         QCOMPARE(imp.design.stages[0].components[0].cdOverride, -1.0);
@@ -336,20 +380,25 @@ private slots:
         // pods become mass components of the same mass on their parent
         int pods = 0;
         for (const auto& w : imp.warnings)
-            pods += w.find("<podset>") != std::string::npos && w.find("imported as a mass component") != std::string::npos;
+            pods +=
+                w.find("<podset>") != std::string::npos && w.find("imported as a mass component") != std::string::npos;
         QCOMPARE(pods, 2);
         int podMasses = 0;
         double podMass = 0.0;
         for (const auto& st : imp.design.stages)
             for (const auto& bc : st.components)
                 for (const auto& ch : bc.children)
-                    if (ch.name.find("(pod mass)") != std::string::npos) { ++podMasses; podMass += ch.as<MassComponent>()->mass; }
+                    if (ch.name.find("(pod mass)") != std::string::npos) {
+                        ++podMasses;
+                        podMass += ch.as<MassComponent>()->mass;
+                    }
         QCOMPARE(podMasses, 2);
         QVERIFY(podMass > 0.001 && podMass < 0.05);
         qInfo("pod masses: %.2f g", podMass * 1000);
         const OrkImport pb = importOrk(orkPath("Parallel_booster_staging.ork"), &mDb);
         bool par = false;
-        for (const auto& w : pb.warnings) par = par || w.find("<parallelstage> 'Booster Set'") != std::string::npos;
+        for (const auto& w : pb.warnings)
+            par = par || w.find("<parallelstage> 'Booster Set'") != std::string::npos;
         QVERIFY(par);
     }
 
@@ -360,7 +409,8 @@ private slots:
         // each stage has its own motor in the default configuration
         int mounted = 0;
         for (const auto& st : imp.design.stages)
-            for (const Component* m : motorMounts(st)) mounted += motorMountOf(*m)->motor.curve.time.empty() ? 0 : 1;
+            for (const Component* m : motorMounts(st))
+                mounted += motorMountOf(*m)->motor.curve.time.empty() ? 0 : 1;
         QCOMPARE(mounted, 3);
         const OrkImport two = importOrk(orkPath("Two_stage_high_power_rocket.ork"), &mDb);
         QCOMPARE(two.design.stages.size(), std::size_t(2));
@@ -384,7 +434,7 @@ private slots:
         QVERIFY(zip.find("rocket.ork"));
         QCOMPARE(zip.find("rocket.ork")->method, std::uint16_t(8));
         const std::string xml = zip.read("rocket.ork");
-        QCOMPARE(xml.size(), std::size_t(22137));   // unzip -lv: 22137 bytes, CRC a56623e7
+        QCOMPARE(xml.size(), std::size_t(22137)); // unzip -lv: 22137 bytes, CRC a56623e7
         QCOMPARE(zip.find("rocket.ork")->crc32, std::uint32_t(0xa56623e7));
         QVERIFY(xml.find("<openrocket") != std::string::npos);
         const OrkImport fromZip = importOrkData(zipped, "simple.ork", &mDb);
@@ -423,13 +473,33 @@ private slots:
         const std::string xml = ZipArchive(zipped, "z").read("rocket.ork");
         std::string data;
         switch (kind) {
-        case 0: data = zipped.substr(0, zipped.size() / 2); break;
-        case 1: data = zipped.substr(0, zipped.size() - 1); break;
-        case 2: { const std::string gz = gzipOf(xml); data = gz.substr(0, gz.size() / 2); break; }
-        case 3: data = zipped; for (int i = 200; i < 260; ++i) data[i] = char(data[i] ^ 0x5a); break;
-        case 4: data = storedZip("other.txt", "hello"); break;
-        case 5: { data = storedZip("rocket.ork", xml); data[40] = char(data[40] ^ 1); break; }
-        case 6: data = std::string("\x1f\x8b", 2) + std::string(100, 'x'); break;
+        case 0:
+            data = zipped.substr(0, zipped.size() / 2);
+            break;
+        case 1:
+            data = zipped.substr(0, zipped.size() - 1);
+            break;
+        case 2: {
+            const std::string gz = gzipOf(xml);
+            data = gz.substr(0, gz.size() / 2);
+            break;
+        }
+        case 3:
+            data = zipped;
+            for (int i = 200; i < 260; ++i)
+                data[i] = char(data[i] ^ 0x5a);
+            break;
+        case 4:
+            data = storedZip("other.txt", "hello");
+            break;
+        case 5: {
+            data = storedZip("rocket.ork", xml);
+            data[40] = char(data[40] ^ 1);
+            break;
+        }
+        case 6:
+            data = std::string("\x1f\x8b", 2) + std::string(100, 'x');
+            break;
         }
         try {
             importOrkData(data, "damaged.ork", &mDb);
@@ -454,13 +524,14 @@ private slots:
         QCOMPARE(body[2].as<Transition>()->foreRadius, 0.02);
         QCOMPARE(body[2].as<Transition>()->aftRadius, 0.015);
         const auto& fins = body[1].children.at(0);
-        QCOMPARE(fins.placement.method, AxialMethod::Bottom);      // <position type="bottom">
+        QCOMPARE(fins.placement.method, AxialMethod::Bottom); // <position type="bottom">
         QCOMPARE(fins.as<TrapezoidalFinSet>()->fins.count, 4);
-        QCOMPARE(fins.as<TrapezoidalFinSet>()->fins.rotationDeg, 45.0);   // legacy <rotation>
+        QCOMPARE(fins.as<TrapezoidalFinSet>()->fins.rotationDeg, 45.0); // legacy <rotation>
         QCOMPARE(body[1].children.size(), std::size_t(1));
         bool unknown = false;
         for (const auto& w : imp.warnings)
-            unknown = unknown || (w.find("legacy.ork:14: <widget> 'Thing'") == 0 && w.find("unknown component") != std::string::npos);
+            unknown = unknown ||
+                (w.find("legacy.ork:14: <widget> 'Thing'") == 0 && w.find("unknown component") != std::string::npos);
         QVERIFY(unknown);
         QVERIFY(imp.simulations.empty());
         QCOMPARE(imp.defaultConfiguration, -1);
@@ -472,13 +543,23 @@ private slots:
         QTest::addColumn<QString>("to");
         QTest::addColumn<int>("line");
         QTest::addColumn<QString>("expect");
-        QTest::newRow("negative length") << "<length>0.3</length>" << "<length>-0.3</length>" << 10 << "<bodytube> 'Tube' <length>: negative";
-        QTest::newRow("NaN radius") << "<radius>0.02</radius>" << "<radius>NaN</radius>" << 10 << "<bodytube> 'Tube' <radius>: value is not finite";
-        QTest::newRow("word as number") << "<rootchord>0.05</rootchord>" << "<rootchord>wide</rootchord>" << 13 << "<rootchord>: 'wide' is not a number";
-        QTest::newRow("negative fin height") << "<height>0.04</height>" << "<height>-1</height>" << 13 << "<trapezoidfinset> 'Fins' <height>: negative";
-        QTest::newRow("malformed XML") << "</bodytube>" << "</bodytub>" << 10 << "malformed XML";   // tinyxml2 names the unclosed element's line
-        QTest::newRow("not OpenRocket") << "<openrocket version=\"1.0\" creator=\"test\">" << "<rocksim>" << 2 << "not an OpenRocket document";
-        QTest::newRow("no stage") << "<stage>" << "<stagex>" << 0 << "";
+        QTest::newRow("negative length") << "<length>0.3</length>"
+                                         << "<length>-0.3</length>" << 10 << "<bodytube> 'Tube' <length>: negative";
+        QTest::newRow("NaN radius") << "<radius>0.02</radius>"
+                                    << "<radius>NaN</radius>" << 10
+                                    << "<bodytube> 'Tube' <radius>: value is not finite";
+        QTest::newRow("word as number") << "<rootchord>0.05</rootchord>"
+                                        << "<rootchord>wide</rootchord>" << 13 << "<rootchord>: 'wide' is not a number";
+        QTest::newRow("negative fin height")
+            << "<height>0.04</height>"
+            << "<height>-1</height>" << 13 << "<trapezoidfinset> 'Fins' <height>: negative";
+        QTest::newRow("malformed XML") << "</bodytube>"
+                                       << "</bodytub>" << 10
+                                       << "malformed XML"; // tinyxml2 names the unclosed element's line
+        QTest::newRow("not OpenRocket") << "<openrocket version=\"1.0\" creator=\"test\">"
+                                        << "<rocksim>" << 2 << "not an OpenRocket document";
+        QTest::newRow("no stage") << "<stage>"
+                                  << "<stagex>" << 0 << "";
     }
     void badValuesAreErrors()
     {
@@ -490,16 +571,19 @@ private slots:
         const std::string f = from.toStdString();
         QVERIFY(text.find(f) != std::string::npos);
         text.replace(text.find(f), f.size(), to.toStdString());
-        if (to == "<rocksim>") text.replace(text.rfind("</openrocket>"), 13, "</rocksim>");
-        if (to == "<stagex>") text.replace(text.find("</stage>"), 8, "</stagex>");
+        if (to == "<rocksim>")
+            text.replace(text.rfind("</openrocket>"), 13, "</rocksim>");
+        if (to == "<stagex>")
+            text.replace(text.find("</stage>"), 8, "</stagex>");
         try {
             const OrkImport imp = importOrkData(text, "bad.ork", &mDb);
-            if (line == 0) {   // not an error: reported as a warning and the rocket has no stage -> error
+            if (line == 0) { // not an error: reported as a warning and the rocket has no stage -> error
                 QFAIL("expected an error for a rocket without stages");
             }
             QFAIL("no error");
         } catch (const OrkError& e) {
-            if (line > 0) QCOMPARE(e.line(), line);
+            if (line > 0)
+                QCOMPARE(e.line(), line);
             QVERIFY2(QString(e.what()).contains(expect), e.what());
             QVERIFY2(QString(e.what()).startsWith("bad.ork:"), e.what());
         }
@@ -509,18 +593,21 @@ private slots:
     {
         std::string text = kMinimal;
         const std::string at = "<thickness>0.001</thickness>";
-        text.replace(text.find(at), at.size(), at + "<wobble>3</wobble><overridecd>0.5</overridecd><overridemass>0.05</overridemass>");
+        text.replace(text.find(at), at.size(),
+            at + "<wobble>3</wobble><overridecd>0.5</overridecd><overridemass>0.05</overridemass>");
         const OrkImport imp = importOrkData(text, "extra.ork", &mDb);
         bool wobble = false;
         for (const auto& w : imp.warnings)
-            wobble = wobble || (w.find("extra.ork:10: <bodytube> 'Tube' <wobble>") == 0 && w.find("not supported") != std::string::npos);
+            wobble = wobble ||
+                (w.find("extra.ork:10: <bodytube> 'Tube' <wobble>") == 0 &&
+                    w.find("not supported") != std::string::npos);
         QVERIFY(wobble);
         QCOMPARE(imp.design.stages[0].components[1].cdOverride, 0.5);
         QCOMPARE(imp.design.stages[0].components[1].children[0].cdOverride, -1.0);
         // covering the subcomponents: their own drag becomes 0
         std::string cover = text;
         cover.replace(cover.find("<overridecd>0.5</overridecd>"), 28,
-                      "<overridecd>0.5</overridecd><overridesubcomponentscd>true</overridesubcomponentscd>");
+            "<overridecd>0.5</overridecd><overridesubcomponentscd>true</overridesubcomponentscd>");
         const OrkImport covered = importOrkData(cover, "cover.ork", &mDb);
         QCOMPARE(covered.design.stages[0].components[1].cdOverride, 0.5);
         QCOMPARE(covered.design.stages[0].components[1].children[0].cdOverride, 0.0);
@@ -530,8 +617,10 @@ private slots:
         QVERIFY(!tube.massOverride.includesChildren);
         // the pre-22.02 tag covers mass and CG of the subcomponents
         std::string old = kMinimal;
-        old.replace(old.find(at), at.size(), at + "<overridemass>0.05</overridemass><overridecg>0.1</overridecg>"
-                                                 "<overridesubcomponents>true</overridesubcomponents>");
+        old.replace(old.find(at), at.size(),
+            at +
+                "<overridemass>0.05</overridemass><overridecg>0.1</overridecg>"
+                "<overridesubcomponents>true</overridesubcomponents>");
         const OrkImport legacy = importOrkData(old, "old.ork", &mDb);
         const MassOverride& o = legacy.design.stages[0].components[1].massOverride;
         QVERIFY(o.overrideMass && o.overrideCg && o.includesChildren);
@@ -564,8 +653,8 @@ private slots:
         QCOMPARE(s.wind.altitude.size(), std::size_t(2));
         QCOMPARE(s.wind.altitude[0], 0.0);
         QCOMPARE(s.wind.altitude[1], 500.0);
-        QVERIFY(std::abs(s.wind.north[0] - 2.0) < 1e-12);   // from the north
-        QVERIFY(std::abs(s.wind.north[1] + 6.0) < 1e-9);    // from the south
+        QVERIFY(std::abs(s.wind.north[0] - 2.0) < 1e-12); // from the north
+        QVERIFY(std::abs(s.wind.north[1] + 6.0) < 1e-9);  // from the south
         QVERIFY(std::abs(s.wind.east[1]) < 1e-9);
         bool unknownCfg = false, atm = false;
         for (const auto& w : imp.warnings) {
@@ -575,7 +664,6 @@ private slots:
         QVERIFY(unknownCfg);
         QVERIFY(atm);
     }
-
 
     void simpleModelRocketStability()
     {
@@ -587,7 +675,7 @@ private slots:
         const OrkImport imp = importOrk(orkPath("A_simple_model_rocket.ork"), &mDb);
         const LiftoffSummary s = liftoffSummary(imp.design);
         qInfo("simple model rocket, C6-5: mass %.2f g, CG %.4f m, CP %.4f m, CNa %.3f, margin %.3f cal, length %.3f m",
-              s.mass * 1000, s.cg, s.cp, s.cna, s.margin, s.length);
+            s.mass * 1000, s.cg, s.cp, s.cna, s.margin, s.length);
         const MassBreakdown dry = structureMass(imp.design);
         qInfo("  dry: %.2f g at %.4f m", dry.total.mass * 1000, dry.total.cg);
         QVERIFY(s.hasMotor);
@@ -606,17 +694,17 @@ private slots:
         // Lift-off figures of every example with its default configuration
         // (the figures of the report; only printed, the simple rocket is
         // checked above).
-        for (const char* f : {"3D_printable_nose_cone_and_fins.ork", "ARC_payload_rocket.ork", "A_simple_model_rocket.ork",
-                              "Airstart_timing.ork", "Base_drag_hack_short-wide.ork", "Chute_release.ork",
-                              "Clustered_motors.ork", "Deployable_payload.ork", "Dual_parachute_deployment.ork",
-                              "Parallel_booster_staging.ork", "Pods--airframes_and_winglets.ork",
-                              "Pods--powered_with_recovery_deployment.ork", "Simulation_extensions.ork",
-                              "Simulation_scripting.ork", "Three_stage_low_power_rocket.ork", "Tube_fin_rocket.ork",
-                              "Two_stage_high_power_rocket.ork"}) {
+        for (const char* f : {"3D_printable_nose_cone_and_fins.ork", "ARC_payload_rocket.ork",
+                 "A_simple_model_rocket.ork", "Airstart_timing.ork", "Base_drag_hack_short-wide.ork",
+                 "Chute_release.ork", "Clustered_motors.ork", "Deployable_payload.ork", "Dual_parachute_deployment.ork",
+                 "Parallel_booster_staging.ork", "Pods--airframes_and_winglets.ork",
+                 "Pods--powered_with_recovery_deployment.ork", "Simulation_extensions.ork", "Simulation_scripting.ork",
+                 "Three_stage_low_power_rocket.ork", "Tube_fin_rocket.ork", "Two_stage_high_power_rocket.ork"}) {
             const OrkImport imp = importOrk(orkPath(f), &mDb);
             const LiftoffSummary s = liftoffSummary(imp.design);
-            qInfo("%-44s config '%s': mass %.1f g, CG %.3f m, CP %.3f m, margin %.2f cal, length %.3f m",
-                  f, imp.configurations[imp.defaultConfiguration].name.c_str(), s.mass * 1000, s.cg, s.cp, s.margin, s.length);
+            qInfo("%-44s config '%s': mass %.1f g, CG %.3f m, CP %.3f m, margin %.2f cal, length %.3f m", f,
+                imp.configurations[imp.defaultConfiguration].name.c_str(), s.mass * 1000, s.cg, s.cp, s.margin,
+                s.length);
             QVERIFY(std::isfinite(s.mass) && s.mass > 0.0);
             QVERIFY(std::isfinite(s.cp) && std::isfinite(s.cg));
         }
@@ -649,17 +737,19 @@ private slots:
         QCOMPARE(d.configurationIndex, 3);
         QVERIFY(d.simulation.wind.empty());
         bool threw = false;
-        try { loadOrkCase(orkPath("A_simple_model_rocket.ork"), 6, &mDb); } catch (const std::invalid_argument& e) {
+        try {
+            loadOrkCase(orkPath("A_simple_model_rocket.ork"), 6, &mDb);
+        } catch (const std::invalid_argument& e) {
             threw = QString(e.what()).contains("simulation 6 does not exist (the file stores 5 simulations");
         }
         QVERIFY(threw);
         // a missing motor: the case builds, with a warning naming it
         const OrkCase e12 = loadOrkCase(orkPath("Base_drag_hack_short-wide.ork"), 3, &mDb);
         bool named = false;
-        for (const auto& w : e12.warnings) named = named || w.find("Estes E12") != std::string::npos;
+        for (const auto& w : e12.warnings)
+            named = named || w.find("Estes E12") != std::string::npos;
         QVERIFY(named);
     }
-
 
     void simpleModelRocketFlights()
     {
@@ -678,16 +768,18 @@ private slots:
             const double dev = (r.summary.apogee - orApogee[k - 1]) / orApogee[k - 1] * 100.0;
             qInfo("simulation %d (%s): apogee %.2f m at %.2f s (OpenRocket %.2f m, %+.2f %%), max speed %.2f m/s, "
                   "rail exit %.2f m/s, landing %.1f s",
-                  k, c.import.configurations[c.configurationIndex].name.c_str(), r.summary.apogee, r.summary.apogeeTime,
-                  orApogee[k - 1], dev, r.summary.maxSpeed, r.summary.railExitSpeed, r.summary.landingTime);
+                k, c.import.configurations[c.configurationIndex].name.c_str(), r.summary.apogee, r.summary.apogeeTime,
+                orApogee[k - 1], dev, r.summary.maxSpeed, r.summary.railExitSpeed, r.summary.landingTime);
             // Measured +0.23 % (A8) to +0.84 % (C6-5) at 08:30 UTC: the
             // same motors (OpenRocket's digests match the bundled curves),
             // m dv/dt = F as OpenRocket, our power-on base drag.
             QVERIFY2(std::abs(dev) < 1.5, qPrintable(QString("deviation %1 %").arg(dev)));
             QVERIFY(r.summary.landingTime > r.summary.apogeeTime);
             if (k == 4) {
-                QVERIFY2(std::abs(r.summary.maxSpeed / 95.28 - 1.0) < 0.02, qPrintable(QString::number(r.summary.maxSpeed)));
-                QVERIFY2(std::abs(r.summary.apogeeTime / 7.26 - 1.0) < 0.02, qPrintable(QString::number(r.summary.apogeeTime)));
+                QVERIFY2(
+                    std::abs(r.summary.maxSpeed / 95.28 - 1.0) < 0.02, qPrintable(QString::number(r.summary.maxSpeed)));
+                QVERIFY2(std::abs(r.summary.apogeeTime / 7.26 - 1.0) < 0.02,
+                    qPrintable(QString::number(r.summary.apogeeTime)));
             }
             apogees.push_back(r.summary.apogee);
         }
@@ -707,7 +799,6 @@ private slots:
         QVERIFY(m.summary.maxSpeed > 100.0); // against 96.7 m/s in the velocity form
     }
 
-
     void staleAutomaticRadiusFollowsNeighbours()
     {
         // "auto <value>" carries what the saving program had; OpenRocket
@@ -725,7 +816,8 @@ private slots:
         QCOMPARE(nose->baseRadius, 0.028321);
         // With no neighbour to follow, the saved value stands, silently.
         std::string text = kMinimal;
-        const std::string tail = R"(<transition><name>Tail</name><length>0.05</length><foreradius>auto</foreradius><aftradius>0.015</aftradius></transition>)";
+        const std::string tail =
+            R"(<transition><name>Tail</name><length>0.05</length><foreradius>auto</foreradius><aftradius>0.015</aftradius></transition>)";
         text.replace(text.find(tail), tail.size(), "");
         const auto tube = text.find("<bodytube>");
         QVERIFY(tube != std::string::npos);
@@ -741,7 +833,8 @@ private slots:
         const OrkImport alone = importOrkData(text, "alone.ork", &mDb);
         const BodyTube* t = nullptr;
         for (const auto& c : alone.design.stages[0].components)
-            if (!t) t = c.as<BodyTube>();
+            if (!t)
+                t = c.as<BodyTube>();
         QVERIFY(t);
         QCOMPARE(t->outerRadius, 0.0207);
         for (const auto& w : alone.warnings)
@@ -757,10 +850,11 @@ private slots:
         QVERIFY(std::abs(structureMass(dual.design, sel).total.mass - 1.3607771088) < 1e-9);
         // a flipped nose cone becomes a tail cone (transition to radius 0)
         std::string text = kMinimal;
-        const std::string tail = R"(<transition><name>Tail</name><length>0.05</length><foreradius>auto</foreradius><aftradius>0.015</aftradius></transition>)";
+        const std::string tail =
+            R"(<transition><name>Tail</name><length>0.05</length><foreradius>auto</foreradius><aftradius>0.015</aftradius></transition>)";
         text.replace(text.find(tail), tail.size(),
-                     "<nosecone><name>Tail cone</name><length>0.06</length><shape>ogive</shape><aftradius>0.02</aftradius>"
-                     "<isflipped>true</isflipped></nosecone>");
+            "<nosecone><name>Tail cone</name><length>0.06</length><shape>ogive</shape><aftradius>0.02</aftradius>"
+            "<isflipped>true</isflipped></nosecone>");
         const OrkImport imp = importOrkData(text, "flip.ork", &mDb);
         const Transition* t = imp.design.stages[0].components.at(2).as<Transition>();
         QVERIFY(t);
@@ -769,10 +863,10 @@ private slots:
         QCOMPARE(t->aftRadius, 0.0);
         QCOMPARE(t->length, 0.06);
         bool noted = false;
-        for (const auto& w : imp.warnings) noted = noted || w.find("imported as a transition (tail cone)") != std::string::npos;
+        for (const auto& w : imp.warnings)
+            noted = noted || w.find("imported as a transition (tail cone)") != std::string::npos;
         QVERIFY(noted);
     }
-
 
     void finTabsBecomeMass()
     {
@@ -782,8 +876,10 @@ private slots:
         const Component* tabs = nullptr;
         for (const auto& bc : imp.design.stages[0].components)
             for (const auto& ch : bc.children) {
-                if (ch.as<TrapezoidalFinSet>()) fins = &ch;
-                if (ch.name.find("(fin tabs)") != std::string::npos) tabs = &ch;
+                if (ch.as<TrapezoidalFinSet>())
+                    fins = &ch;
+                if (ch.name.find("(fin tabs)") != std::string::npos)
+                    tabs = &ch;
             }
         QVERIFY(fins && tabs);
         const auto* f = fins->as<TrapezoidalFinSet>();
@@ -793,7 +889,6 @@ private slots:
         // centred on the root chord, moved by the file's -2.22 mm: bottom-aligned fins -> offset shift
         QCOMPARE(tabs->placement.method, fins->placement.method);
     }
-
 
     void everyComponentKind()
     {
@@ -840,7 +935,7 @@ private slots:
         QCOMPARE(n->shapeParameter, 0.333);
         QVERIFY(n->filled);
         const BodyTube* b = body[1].as<BodyTube>();
-        QCOMPARE(b->outerRadius, 0.03);          // auto: from the nose cone before it
+        QCOMPARE(b->outerRadius, 0.03); // auto: from the nose cone before it
         QCOMPARE(body[1].surfaceRoughness, 20e-6);
         QCOMPARE(body[1].material.density, 1850.0);
         QCOMPARE(body[2].as<Transition>()->foreRadius, 0.03);
@@ -848,7 +943,9 @@ private slots:
         QCOMPARE(body[2].as<Transition>()->aftShoulderLength, 0.02);
         const auto& ch = body[1].children;
         auto find = [&](const char* name) -> const Component* {
-            for (const auto& c : ch) if (c.name == name) return &c;
+            for (const auto& c : ch)
+                if (c.name == name)
+                    return &c;
             return nullptr;
         };
         const auto* e = find("E")->as<EllipticalFinSet>();
@@ -864,18 +961,18 @@ private slots:
         QCOMPARE(f->points[2].y, 0.04);
         const auto* t = find("T")->as<TubeFinSet>();
         QCOMPARE(t->count, 6);
-        QVERIFY(std::abs(t->outerRadius - 0.03) < 1e-12);   // six touching tubes around r = 0.03: r sin30/(1-sin30) = r
+        QVERIFY(std::abs(t->outerRadius - 0.03) < 1e-12); // six touching tubes around r = 0.03: r sin30/(1-sin30) = r
         const auto* r = find("R")->as<RailButton>();
         QCOMPARE(r->count, 2);
         QCOMPARE(r->spacing, 0.3);
         QCOMPARE(r->outerDiameter, 0.01);
         const Component* coupler = find("C");
-        QCOMPARE(coupler->as<Coupler>()->outerRadius, 0.0);   // auto: fits the tube
-        QCOMPARE(coupler->children.size(), std::size_t(2));  // two bulkheads 50 mm apart
+        QCOMPARE(coupler->as<Coupler>()->outerRadius, 0.0); // auto: fits the tube
+        QCOMPARE(coupler->children.size(), std::size_t(2)); // two bulkheads 50 mm apart
         QCOMPARE(coupler->children[1].placement.offset - coupler->children[0].placement.offset, 0.05);
         const auto* st = find("S")->as<Streamer>();
         QCOMPARE(st->stripLength, 1.0);
-        QCOMPARE(st->cd, 0.0);                                // auto: estimated by the designer
+        QCOMPARE(st->cd, 0.0); // auto: estimated by the designer
         QCOMPARE(st->deploy.event, DeployEvent::Altitude);
         QCOMPARE(st->deploy.altitude, 150.0);
         QCOMPARE(find("S")->material.density, 0.05);
@@ -890,8 +987,8 @@ private slots:
         QCOMPARE(mmt->mount.ignitionDelay, 0.5);
         QCOMPARE(QString::fromStdString(mmt->mount.motor.designation), QString("H128W"));
         QCOMPARE(mmt->mount.motor.delay, 10.0);
-        QVERIFY(!mmt->mount.motor.curve.time.empty());          // "Aerotech" is AeroTech in the database
-        QVERIFY(!mmt->mount.motor.ejectionDeploys);             // nothing deploys at ejection
+        QVERIFY(!mmt->mount.motor.curve.time.empty()); // "Aerotech" is AeroTech in the database
+        QVERIFY(!mmt->mount.motor.ejectionDeploys);    // nothing deploys at ejection
         QCOMPARE(imp.configurations.at(0).name, std::string("H128W-10"));
     }
 
@@ -908,19 +1005,21 @@ private slots:
         QCOMPARE(imp.design.surfaceRoughness, 500e-6);
         int rough = 0, unfinished = 0;
         std::vector<const Component*> stack;
-        for (const auto& bc : imp.design.stages[0].components) stack.push_back(&bc);
+        for (const auto& bc : imp.design.stages[0].components)
+            stack.push_back(&bc);
         while (!stack.empty()) {
             const Component* c = stack.back();
             stack.pop_back();
             rough += c->surfaceRoughness == 500e-6;
             unfinished += c->surfaceRoughness == 150e-6;
-            for (const auto& ch : c->children) stack.push_back(&ch);
+            for (const auto& ch : c->children)
+                stack.push_back(&ch);
         }
         QCOMPARE(rough, 4);
         QCOMPARE(unfinished, 1);
         const OrkImport simple = importOrk(orkPath("A_simple_model_rocket.ork"), &mDb);
         QCOMPARE(simple.design.stages[0].components[0].surfaceRoughness, 60e-6);
-        QCOMPARE(simple.design.stages[0].components[1].children[0].surfaceRoughness, -1.0);   // a parachute has no finish
+        QCOMPARE(simple.design.stages[0].components[1].children[0].surfaceRoughness, -1.0); // a parachute has no finish
     }
 
     void missingFileIsAnError()

@@ -13,7 +13,9 @@ namespace {
 std::string example(const char* n) { return std::string(ROCKETSIM_RESOURCES_DIR) + "/examples/" + n; }
 bool has(const std::vector<DesignWarning>& w, const std::string& code)
 {
-    for (const DesignWarning& x : w) if (x.code == code) return true;
+    for (const DesignWarning& x : w)
+        if (x.code == code)
+            return true;
     return false;
 }
 } // namespace
@@ -35,7 +37,7 @@ private slots:
         const auto m = designer::marginAgainstTime(d.rocket, 0.3);
         QVERIFY(m.size() > 10);
         QVERIFY(std::fabs(m.front().second - liftoffSummary(d.rocket).margin) < 1e-9);
-        QVERIFY(m.back().second > m.front().second);   // aft motor mass leaves: CG forward
+        QVERIFY(m.back().second > m.front().second); // aft motor mass leaves: CG forward
     }
 
     void marginAgainstMach()
@@ -55,7 +57,7 @@ private slots:
         QVERIFY(has(stabilityWarnings(1.5, 3.0), "low-thrust-to-weight"));
         QVERIFY(has(stabilityWarnings(1.5, 10, 12.0), "rail-exit-speed"));
         QVERIFY(!has(stabilityWarnings(1.5, 10, 20.0), "rail-exit-speed"));
-        QVERIFY(!has(stabilityWarnings(1.5, 10, -1.0), "rail-exit-speed"));   // unknown
+        QVERIFY(!has(stabilityWarnings(1.5, 10, -1.0), "rail-exit-speed")); // unknown
     }
 
     void thrustToWeightAndRailExit()

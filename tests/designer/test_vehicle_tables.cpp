@@ -38,7 +38,8 @@ private slots:
         const double structure = structureMass(d.rocket).total.mass;
         QVERIFY(std::fabs(t.mass.back() - structure - 0.652) < 1e-9);
         // Mass falls monotonically, CG moves forward as the (aft) motor burns.
-        for (std::size_t i = 1; i < n; ++i) QVERIFY(t.mass[i] <= t.mass[i - 1] + 1e-12);
+        for (std::size_t i = 1; i < n; ++i)
+            QVERIFY(t.mass[i] <= t.mass[i - 1] + 1e-12);
         QVERIFY(t.cg.back() < t.cg.front());
         // Nearly symmetric (only the 0.8 g rail buttons sit off the axis):
         // ixx ~ iyy, products of inertia tiny but not zero, roll << pitch.
@@ -48,8 +49,12 @@ private slots:
         QVERIFY(t.izz[0] < 0.05 * t.ixx[0]);
         // Thrust matches the curve; the impulse of the table equals the motor's.
         double impulse = 0;
-        for (std::size_t i = 1; i < n; ++i) impulse += 0.5 * (t.thrust[i] + t.thrust[i - 1]) * (t.time[i] - t.time[i - 1]);
-        QVERIFY(std::fabs(impulse - totalImpulse(std::get<InnerTube>(d.rocket.stages[0].components[1].children[2].data).mount.motor.curve)) < 1e-6 * impulse);
+        for (std::size_t i = 1; i < n; ++i)
+            impulse += 0.5 * (t.thrust[i] + t.thrust[i - 1]) * (t.time[i] - t.time[i - 1]);
+        QVERIFY(std::fabs(impulse -
+                    totalImpulse(
+                        std::get<InnerTube>(d.rocket.stages[0].components[1].children[2].data).mount.motor.curve)) <
+            1e-6 * impulse);
         // Jet damping mdot (x_nozzle - x_cg)^2 is positive while burning, zero after.
         QVERIFY(t.jetDamping[n / 2] > 0);
         QCOMPARE(t.jetDamping.back(), 0.0);
@@ -63,7 +68,7 @@ private slots:
         QVERIFY(std::fabs(t.cnAlpha.eval(0.3) - computeAero(d.rocket, c).cna) < 1e-12);
         QVERIFY(std::fabs(t.cp.eval(0.3) - computeAero(d.rocket, c).cp) < 1e-12);
         QVERIFY(!t.cdMachPowerOn.empty());
-        QVERIFY(t.cdMachPowerOn.eval(0.3) < t.cdMach.eval(0.3));   // jet fills part of the base
+        QVERIFY(t.cdMachPowerOn.eval(0.3) < t.cdMach.eval(0.3)); // jet fills part of the base
         // Without the power-on base drag (OpenRocket's model) there is no
         // power-on table and the power-off drag is unchanged.
         VehicleTableOptions noJet;
@@ -71,11 +76,12 @@ private slots:
         const simcore::BodyTables tNoJet = buildVehicle(d.rocket, noJet).stages[0].stack;
         QVERIFY(tNoJet.cdMachPowerOn.empty());
         QCOMPARE(tNoJet.cdMach.eval(0.3), t.cdMach.eval(0.3));
-        QVERIFY(t.cdMach.eval(1.1) > t.cdMach.eval(0.5));          // transonic rise
+        QVERIFY(t.cdMach.eval(1.1) > t.cdMach.eval(0.5)); // transonic rise
         QVERIFY(std::fabs(t.refDiameter - 0.11) < 1e-12);
         QVERIFY(std::fabs(t.refArea - M_PI * 0.055 * 0.055) < 1e-12);
         QVERIFY(std::fabs(t.refLength - 1.161) < 1e-12);
-        for (double dmp : t.pitchDamping.y) QVERIFY(dmp <= 0);
+        for (double dmp : t.pitchDamping.y)
+            QVERIFY(dmp <= 0);
         // One canopy, 3 m at Cd 0.9: CdA 6.36 m^2 as the original's sample.
         QCOMPARE(t.parachutes.size(), std::size_t(1));
         QVERIFY(std::fabs(t.parachutes[0].cdA - 6.3617251235193315) < 1e-9);
@@ -97,11 +103,12 @@ private slots:
         Design d = loadDesign(example("small_model_rocket.rsim"));
         Stage booster = d.rocket.stages[0];
         booster.name = "Booster";
-        booster.components.erase(booster.components.begin());   // no nose
+        booster.components.erase(booster.components.begin()); // no nose
         booster.components[0].children.erase(booster.components[0].children.begin(),
-                                             booster.components[0].children.begin() + 2);   // no chute, cord
+            booster.components[0].children.begin() + 2); // no chute, cord
         booster.separationEvent = SeparationEvent::Burnout;
-        for (Component& c : booster.components) assignFreshIds(c, d.rocket);
+        for (Component& c : booster.components)
+            assignFreshIds(c, d.rocket);
         d.rocket.stages[0].ignitionDelay = 0.5;
         d.rocket.stages.push_back(booster);
         const simcore::Vehicle v = buildVehicle(d.rocket);
@@ -128,7 +135,8 @@ private slots:
 
     void dragCurveOverride()
     {
-        const simcore::Table1D cd = readDragCurveCsv(std::string(ROCKETSIM_TEST_DATA_DIR) + "/rocketpy/calisto_drag_curve.csv");
+        const simcore::Table1D cd =
+            readDragCurveCsv(std::string(ROCKETSIM_TEST_DATA_DIR) + "/rocketpy/calisto_drag_curve.csv");
         QCOMPARE(cd.size(), std::size_t(200));
         QCOMPARE(cd.x.front(), 0.01);
         QCOMPARE(cd.y.back(), 0.511890654);
@@ -139,7 +147,7 @@ private slots:
         const simcore::BodyTables t = buildVehicle(d.rocket).stages[0].stack;
         QVERIFY(std::fabs(t.cdMach.eval(0.5) - cd.eval(0.5)) < 1e-12);
         QVERIFY(std::fabs(t.cdMach.eval(1.2) - cd.eval(1.2)) < 1e-12);
-        QVERIFY(std::fabs(t.cdMachPowerOn.eval(0.5) - cd.eval(0.5)) < 1e-12);   // no power-on curve: same
+        QVERIFY(std::fabs(t.cdMachPowerOn.eval(0.5) - cd.eval(0.5)) < 1e-12); // no power-on curve: same
         d.rocket.dragOverride.cdPowerOn = simcore::Table1D::constant(0.3);
         QVERIFY(std::fabs(buildVehicle(d.rocket).stages[0].stack.cdMachPowerOn.eval(0.5) - 0.3) < 1e-12);
         // The override survives the design file.

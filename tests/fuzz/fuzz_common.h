@@ -11,8 +11,7 @@
 
 namespace fuzz {
 
-template <typename F>
-int run(const std::uint8_t* data, std::size_t size, F&& parse)
+template <typename F> int run(const std::uint8_t* data, std::size_t size, F&& parse)
 {
     // Inputs over 1 MiB only slow the search down; real files are smaller.
     if (size > (1u << 20))

@@ -11,7 +11,7 @@ using namespace simcore;
 namespace {
 
 struct Ref {
-    double z;        // geometric altitude, m
+    double z; // geometric altitude, m
     double t, p, rho;
 };
 

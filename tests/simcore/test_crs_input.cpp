@@ -186,7 +186,7 @@ private slots:
         QCOMPARE(b.cdAlphaRe.z.size(), std::size_t(230));
         QCOMPARE(b.cdAlphaRe.x[6], 0.12000000000000001);
         QCOMPARE(b.cdAlphaRe.y[22], 1.0000000921034085E7);
-        QCOMPARE(b.cdAlphaRe.z[9], 0.7342236669628146);          // row 1, column 10
+        QCOMPARE(b.cdAlphaRe.z[9], 0.7342236669628146);           // row 1, column 10
         QCOMPARE(b.cdAlphaRe.z[1 * 23 + 10], 0.4608618999305096); // row 2, column 11
         QCOMPARE(b.cdAlphaRe.z[229], 0.0);                        // the sample's final "0."
         QCOMPARE(b.cdAlphaRe.z[228], 0.9);
@@ -272,8 +272,10 @@ private slots:
         QFETCH(QString, function);
         QFETCH(int, stages);
         QFETCH(bool, monte);
-        const std::string base = stages == 1 ? slurp(kData + "SimulationInput.xml") : formatSimulationInput(makeTwoStage());
-        const std::string from = stages == 1 ? "<Function>OneStageMonte</Function>" : "<Function>TwoStageMonte</Function>";
+        const std::string base =
+            stages == 1 ? slurp(kData + "SimulationInput.xml") : formatSimulationInput(makeTwoStage());
+        const std::string from =
+            stages == 1 ? "<Function>OneStageMonte</Function>" : "<Function>TwoStageMonte</Function>";
         const std::string text = replaceOnce(base, from, "<Function>" + function.toStdString() + "</Function>");
         const SimulationInput in = parseSimulationInput(text, "f.xml");
         QCOMPARE(QString(crsFunctionName(in.function)), function);
@@ -286,9 +288,9 @@ private slots:
     {
         std::string text = slurp(kData + "SimulationInput.xml");
         text = replaceOnce(text, "<ParachuteSwitchAltitude>1000000.0;</ParachuteSwitchAltitude>",
-                           "<ParachuteSwitchAltitude>1000000.0, 750, -1, 2e6;</ParachuteSwitchAltitude>");
+            "<ParachuteSwitchAltitude>1000000.0, 750, -1, 2e6;</ParachuteSwitchAltitude>");
         text = replaceOnce(text, "<ParachuteCDxA>6.3617251235193315;</ParachuteCDxA>",
-                           "<ParachuteCDxA>0.5, 6.36, 2.0, 1.0;</ParachuteCDxA>");
+            "<ParachuteCDxA>0.5, 6.36, 2.0, 1.0;</ParachuteCDxA>");
         const SimulationInput in = parseSimulationInput(text, "p.xml");
         const auto& p = in.sc.vehicle.stages[0].stack.parachutes;
         QCOMPARE(p.size(), std::size_t(4));
@@ -301,15 +303,16 @@ private slots:
         // And back: the codes are written as the original wrote them.
         const std::string out = formatSimulationInput(in);
         QVERIFY(out.find("<ParachuteSwitchAltitude>1000000, 750, -1, 1000000;</ParachuteSwitchAltitude>") !=
-                std::string::npos);
+            std::string::npos);
     }
 
     void noCanopies()
     {
         std::string text = slurp(kData + "SimulationInput.xml");
         text = replaceOnce(text, "<ParachuteSwitchAltitude>1000000.0;</ParachuteSwitchAltitude>",
-                           "<ParachuteSwitchAltitude>;</ParachuteSwitchAltitude>");
-        text = replaceOnce(text, "<ParachuteCDxA>6.3617251235193315;</ParachuteCDxA>", "<ParachuteCDxA>;</ParachuteCDxA>");
+            "<ParachuteSwitchAltitude>;</ParachuteSwitchAltitude>");
+        text =
+            replaceOnce(text, "<ParachuteCDxA>6.3617251235193315;</ParachuteCDxA>", "<ParachuteCDxA>;</ParachuteCDxA>");
         QVERIFY(parseSimulationInput(text, "p.xml").sc.vehicle.stages[0].stack.parachutes.empty());
     }
 
@@ -351,7 +354,7 @@ private slots:
         QCOMPARE(warnings.size(), std::size_t(1));
         QCOMPARE(back.sc.wind.altitude, (std::vector<double>{0.0, 500.0, 1000.0, 5000.0}));
         QCOMPARE(back.sc.wind.east[1], 5.0);
-        QCOMPARE(back.sc.wind.east[2], 5.0 + 5.0 * 500.0 / 4500.0);   // interpolated wind at 1000 m
+        QCOMPARE(back.sc.wind.east[2], 5.0 + 5.0 * 500.0 / 4500.0);             // interpolated wind at 1000 m
         QCOMPARE(back.sc.atmosphere.density[1], 1.225 + (1.112 - 1.225) * 0.5); // interpolated density at 500 m
         QCOMPARE(back.sc.atmosphere.temperature[3], 255.65);
     }

@@ -183,8 +183,8 @@ private slots:
         w.addRun(0, makeResult(0.0)); // begin() is implied
         w.finish();
         const std::string text = slurp(path);
-        for (const char* tag : {"<Velocity>", "<Attitude>", "<AngularVelocity>", "<Acceleration>", "<Thrust>",
-                                "<Drag>", "<NormalForce>", "<Mass>", "<Mach>", "<AngleOfAttack>"})
+        for (const char* tag : {"<Velocity>", "<Attitude>", "<AngularVelocity>", "<Acceleration>", "<Thrust>", "<Drag>",
+                 "<NormalForce>", "<Mass>", "<Mach>", "<AngleOfAttack>"})
             QVERIFY2(text.find(tag) != std::string::npos, tag);
         QVERIFY(text.find("<Thrust>100, 100, 0,") != std::string::npos);
         QCOMPARE(readSimulationOutput(path).runs[0].bodies[0].time.size(), std::size_t(9));

@@ -70,12 +70,13 @@ private slots:
         }
         const std::string text = slurp(path);
         QCOMPARE(text.substr(0, text.find('\n')),
-                 std::string("INDEX,ID_STR,ID_STAGE_STR,TIME_SECONDS_DOUBLE,EASTINGS_METERS_DOUBLE,"
-                             "NORTHINGS_METERS_DOUBLE,ALTITUDE_METERS_DOUBLE,DISTANCE_METERS_DOUBLE,EVENT_INT"));
+            std::string("INDEX,ID_STR,ID_STAGE_STR,TIME_SECONDS_DOUBLE,EASTINGS_METERS_DOUBLE,"
+                        "NORTHINGS_METERS_DOUBLE,ALTITUDE_METERS_DOUBLE,DISTANCE_METERS_DOUBLE,EVENT_INT"));
         // Second data row: INDEX 1, nominal run, body 0, offset position.
         const auto l2 = text.find('\n') + 1;
         const auto l3 = text.find('\n', l2) + 1;
-        QCOMPARE(text.substr(l3, text.find('\n', l3) - l3), std::string("1,0,UpperStage,0.1,1001.5,-500.25,97,97.01191937,0"));
+        QCOMPARE(text.substr(l3, text.find('\n', l3) - l3),
+            std::string("1,0,UpperStage,0.1,1001.5,-500.25,97,97.01191937,0"));
         const TrackSet ts = readTrajectoryCsv(path);
         QCOMPARE(ts.tracks.size(), std::size_t(4));
         const TrackSet expected = tracksFromResult(0, r, site);
@@ -134,7 +135,7 @@ private slots:
         const TrackSet ts = parseTrajectoryCsv("ID_STR,ID_STAGE_STR,TIME_SECONDS_DOUBLE,EASTINGS_METERS_DOUBLE,"
                                                "NORTHINGS_METERS_DOUBLE,ALTITUDE_METERS_DOUBLE,EVENT_INT\n"
                                                "3,S,0,0,0,0,0\n3,S,1,3,4,0,0\n3,S,2,3,4,12,1\n",
-                                               "d.csv");
+            "d.csv");
         QCOMPARE(ts.tracks.size(), std::size_t(1));
         QCOMPARE(ts.tracks[0].run, 3);
         QCOMPARE(ts.tracks[0].points[2].distance, 17.0);
@@ -142,7 +143,7 @@ private slots:
         const TrackSet q = parseTrajectoryCsv("ID_STR,ID_STAGE_STR,TIME_SECONDS_DOUBLE,EASTINGS_METERS_DOUBLE,"
                                               "NORTHINGS_METERS_DOUBLE,ALTITUDE_METERS_DOUBLE,EVENT_INT\r\n"
                                               "0,\"S\",0,0,0,0,0\r\n0,S,1,0,0,1,0\r\n",
-                                              "q.csv");
+            "q.csv");
         QCOMPARE(q.tracks.size(), std::size_t(1));
         QCOMPARE(q.tracks[0].stage, std::string("S"));
         QCOMPARE(q.tracks[0].points.size(), std::size_t(2));

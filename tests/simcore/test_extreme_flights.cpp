@@ -25,7 +25,7 @@ constexpr double kG0 = 9.80665;
 SimulationCase sampleCase()
 {
     SimulationCase sc = readSimulationInput(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml").sc;
-    sc.wind = WindProfile{};   // zero wind unless a test sets one
+    sc.wind = WindProfile{};          // zero wind unless a test sets one
     sc.atmosphere = AtmosphereSpec{}; // US 1976: valid to 86 km (the sample's table stops lower)
     return sc;
 }
@@ -109,8 +109,8 @@ private slots:
         // ~250 g off the rail: the peak acceleration is about 249 g
         QVERIFY(r.summary.maxAcceleration > 200.0 * kG0);
         QVERIFY(r.summary.maxAcceleration < 260.0 * kG0);
-        qInfo("T/W 249.9: apogee %.0f m, max speed %.0f m/s (Mach %.2f), max accel %.0f g, %ld steps",
-              r.summary.apogee, r.summary.maxSpeed, r.summary.maxMach, r.summary.maxAcceleration / kG0, r.steps);
+        qInfo("T/W 249.9: apogee %.0f m, max speed %.0f m/s (Mach %.2f), max accel %.0f g, %ld steps", r.summary.apogee,
+            r.summary.maxSpeed, r.summary.maxMach, r.summary.maxAcceleration / kG0, r.steps);
     }
 
     void declination89NoWind()
@@ -130,8 +130,8 @@ private slots:
         QVERIFY(l.head<2>().norm() > sc.site.railLength * std::sin(89.0 * M_PI / 180.0));
         const double az = std::atan2(l.x(), l.y()) * 180.0 / M_PI;
         QVERIFY2(std::abs(az - 45.0) < 2.0, qPrintable(QString::number(az)));
-        qInfo("89 deg: apogee %.2f m, landing %.1f m away at azimuth %.2f deg", r.summary.apogee,
-              l.head<2>().norm(), az);
+        qInfo(
+            "89 deg: apogee %.2f m, landing %.1f m away at azimuth %.2f deg", r.summary.apogee, l.head<2>().norm(), az);
     }
 
     void apogee30km()
@@ -160,12 +160,12 @@ private slots:
             else
                 break;
         }
-        QVERIFY2(r.summary.apogee >= 30000.0 && r.summary.apogee <= 31000.0,
-                 qPrintable(QString::number(r.summary.apogee)));
+        QVERIFY2(
+            r.summary.apogee >= 30000.0 && r.summary.apogee <= 31000.0, qPrintable(QString::number(r.summary.apogee)));
         QVERIFY(r.summary.maxMach > 3.0);
         QVERIFY(r.summary.landingTime > r.summary.apogeeTime);
         qInfo("30 km: drag x %.3f, apogee %.0f m at %.1f s, Mach %.2f, landed at %.0f s, %ld steps", cd,
-              r.summary.apogee, r.summary.apogeeTime, r.summary.maxMach, r.summary.landingTime, r.steps);
+            r.summary.apogee, r.summary.apogeeTime, r.summary.maxMach, r.summary.landingTime, r.steps);
     }
 
     void neverComesDown()
@@ -183,7 +183,7 @@ private slots:
         const FlightResult r = simulateFlight(sc);
         QCOMPARE(int(r.status), int(FlightStatus::Failed));
         QVERIFY2(QString::fromStdString(r.failureReason).contains("no landing before the maximum time of 400 s"),
-                 r.failureReason.c_str());
+            r.failureReason.c_str());
         QCOMPARE(countEvents(r, EventKind::Failure), 1);
         QVERIFY(!r.bodies[0].landed);
         QVERIFY(allSamplesFinite(r));
@@ -230,7 +230,7 @@ private slots:
             QFAIL(qPrintable(QString("simulateFlight threw: ") + e.what()));
         }
         qInfo("status %d, reason '%s', %ld steps, %ld rejected", int(r.status), r.failureReason.c_str(), r.steps,
-              r.rejectedSteps);
+            r.rejectedSteps);
         QCOMPARE(int(r.status), int(FlightStatus::Failed));
         const QString why = QString::fromStdString(r.failureReason);
         QVERIFY2(why.contains(reason), r.failureReason.c_str());
@@ -262,7 +262,7 @@ private slots:
             ++steps;
         }
         qInfo("blow-up: status %d at t = %.17g, y = %g after %d steps, %ld evaluations", int(st), dp.t(), dp.y()[0],
-              steps, evals);
+            steps, evals);
         QVERIFY(st != StepStatus::Accepted);
         QVERIFY2(std::abs(dp.t() - 1.0) < 1e-6, qPrintable(QString::number(dp.t(), 'g', 17)));
         QVERIFY(std::isfinite(dp.y()[0]) && dp.y()[0] > 1e6);

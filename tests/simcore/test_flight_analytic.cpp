@@ -129,8 +129,8 @@ private slots:
         const Ballistic b = fromRailExit(ex->time, s->position, s->velocity);
         const BodyResult& br = r.bodies[0];
         qInfo("apogee %.9f (exact %.9f) at %.9f (%.9f); landing %.9f (%.9f) at (%.6f, %.6f) exact (%.6f, %.6f)",
-              br.apogeeAltitude, b.apogee, br.apogeeTime, b.tApogee, br.landingTime, b.tLanding,
-              br.landingPosition.x(), br.landingPosition.y(), b.landing.x(), b.landing.y());
+            br.apogeeAltitude, b.apogee, br.apogeeTime, b.tApogee, br.landingTime, b.tLanding, br.landingPosition.x(),
+            br.landingPosition.y(), b.landing.x(), b.landing.y());
         QVERIFY(std::abs(br.apogeeAltitude - b.apogee) < 1e-6 * b.apogee);
         QVERIFY(std::abs(br.apogeeTime - b.tApogee) < 1e-6);
         QVERIFY(std::abs(br.landingTime - b.tLanding) < 1e-6 * b.tLanding);
@@ -154,7 +154,7 @@ private slots:
         const FlightEvent* ap = findEvent(r, EventKind::Apogee);
         QVERIFY(ap);
         qInfo("apogee event at %.10f s, exact %.10f s (v0/g estimate %.6f s)", ap->time, b.tApogee,
-              ex->time + s->velocity.z() / gravityAt(s->position.z()));
+            ex->time + s->velocity.z() / gravityAt(s->position.z()));
         QVERIFY(std::abs(ap->time - b.tApogee) < 1e-6);
         QVERIFY(std::abs(ap->position.z() - b.apogee) < 1e-6 * b.apogee);
         QVERIFY(std::abs(r.summary.landingTime - b.tLanding) < 1e-6 * b.tLanding);
@@ -183,7 +183,7 @@ private slots:
                 worst = std::max(worst, std::abs(e - e0));
             }
             qInfo("%s: energy %.6f J/kg over %d samples after burnout, worst relative drift %.3e",
-                  interval > 0.0 ? "dense output" : "steps", e0, n, worst / e0);
+                interval > 0.0 ? "dense output" : "steps", e0, n, worst / e0);
             QVERIFY(n > (interval > 0.0 ? 200 : 5));
             QVERIFY(worst < 1e-8 * e0);
         }
@@ -202,7 +202,7 @@ private slots:
         const double exact = std::sqrt(2.0 * (T / m) * L - 2.0 * kMu * L * c / (kEarthRadius * (kEarthRadius + L * c)));
         const double simple = std::sqrt(2.0 * (T / m - kStandardGravity * c) * L);
         qInfo("rail exit speed %.12f m/s, exact %.12f, first-order formula %.12f", r.summary.railExitSpeed, exact,
-              simple);
+            simple);
         QVERIFY(std::abs(r.summary.railExitSpeed - exact) < 1e-9 * exact);
         QVERIFY(std::abs(r.summary.railExitSpeed - simple) < 1e-6 * simple);
         // time on the rail: L = a t^2 / 2 with a = T/m - g c (first order)
@@ -225,8 +225,8 @@ private slots:
         BodyTables b = makeBody(m0, T, tb);
         b.mass = {m0, m1, m1};
         const double g = kStandardGravity;
-        const double expected[2] = {(T * tb - g * tb * (m0 + m1) / 2.0) / m1,
-                                    T * tb / (m0 - m1) * std::log(m0 / m1) - g * tb};
+        const double expected[2] = {
+            (T * tb - g * tb * (m0 + m1) / 2.0) / m1, T * tb / (m0 - m1) * std::log(m0 / m1) - g * tb};
         for (int form = 0; form < 2; ++form) {
             SimulationCase sc = makeCase(b, 0.01, 0.0, 0.0);
             sc.settings.massFlow = form == 0 ? MassFlowForm::Momentum : MassFlowForm::Velocity;
@@ -234,11 +234,12 @@ private slots:
             QCOMPARE(r.status, FlightStatus::Ok);
             const TrajectorySample* at = nullptr;
             for (const TrajectorySample& s : r.bodies[0].samples)
-                if (!at || std::abs(s.time - tb) < std::abs(at->time - tb)) at = &s;
+                if (!at || std::abs(s.time - tb) < std::abs(at->time - tb))
+                    at = &s;
             QVERIFY(at && std::abs(at->time - tb) < 1e-9); // a table node ends a step
             const double v1 = at->velocity.z();
             qInfo("%s form: speed at burnout %.6f m/s, closed form %.6f m/s", form == 0 ? "momentum" : "velocity", v1,
-                  expected[form]);
+                expected[form]);
             QVERIFY2(std::abs(v1 - expected[form]) < 1e-4 * expected[form], qPrintable(QString::number(v1)));
         }
         QVERIFY(expected[0] > expected[1] + 20.0); // the two forms are told apart
@@ -288,8 +289,8 @@ private slots:
         QCOMPARE(r.status, FlightStatus::Ok);
         const double vt = std::sqrt(2.0 * m * kStandardGravity / (rho * cdA));
         const BodyResult& br = r.bodies[0];
-        qInfo("landing speed %.10f m/s, terminal %.10f m/s, after %.1f s under canopy from %.1f m", br.landingSpeed,
-              vt, br.landingTime - br.apogeeTime, br.apogeeAltitude);
+        qInfo("landing speed %.10f m/s, terminal %.10f m/s, after %.1f s under canopy from %.1f m", br.landingSpeed, vt,
+            br.landingTime - br.apogeeTime, br.apogeeAltitude);
         QVERIFY(br.apogeeAltitude > 100.0);
         QVERIFY(std::abs(br.landingSpeed - vt) < 1e-6 * vt);
         QVERIFY(findEvent(r, EventKind::Deployment));

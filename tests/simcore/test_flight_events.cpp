@@ -42,10 +42,11 @@ private slots:
         QCOMPARE(int(r.bodies.size()), 1);
         const BodyResult& b = r.bodies[0];
         QCOMPARE(b.name, std::string("SingleStage"));
-        qInfo("apogee %.3f m at %.4f s (original 2613.04 m at 22.22 s); landing at %.3f s, %.4f m/s (original 669.8 s); "
-              "%ld steps, %ld rejected",
-              r.summary.apogee, r.summary.apogeeTime, r.summary.landingTime, r.summary.landingSpeed, r.steps,
-              r.rejectedSteps);
+        qInfo(
+            "apogee %.3f m at %.4f s (original 2613.04 m at 22.22 s); landing at %.3f s, %.4f m/s (original 669.8 s); "
+            "%ld steps, %ld rejected",
+            r.summary.apogee, r.summary.apogeeTime, r.summary.landingTime, r.summary.landingSpeed, r.steps,
+            r.rejectedSteps);
         // the original core's reference result (shared notes): 2613.04 m at 22.22 s
         QVERIFY(std::abs(r.summary.apogee - 2613.04) < 0.01 * 2613.04);
         QVERIFY(std::abs(r.summary.apogeeTime - 22.22) < 0.01 * 22.22);
@@ -156,8 +157,8 @@ private slots:
         QCOMPARE(r.status, FlightStatus::Ok);
         const BodyResult& b = r.bodies[0];
         qInfo("apogee %.2f m at (%.1f, %.1f); landing at (%.1f, %.1f) after %.1f s", r.summary.apogee,
-              b.apogeePosition.x(), b.apogeePosition.y(), r.summary.landingEast, r.summary.landingNorth,
-              r.summary.landingTime);
+            b.apogeePosition.x(), b.apogeePosition.y(), r.summary.landingEast, r.summary.landingNorth,
+            r.summary.landingTime);
         // the wind comes from the north-north-west above 300 m: the canopy
         // drifts south-south-east, far beyond the apogee's offset
         QVERIFY(r.summary.landingNorth < -500.0);

@@ -72,10 +72,7 @@ int countEvents(const FlightResult& r, EventKind k)
 class TestFlightRobustness : public QObject {
     Q_OBJECT
 private slots:
-    void validCaseHasNoProblems()
-    {
-        QVERIFY(validateCase(makeCase(makeBody())).empty());
-    }
+    void validCaseHasNoProblems() { QVERIFY(validateCase(makeCase(makeBody())).empty()); }
     void nanInTable()
     {
         SimulationCase sc = makeCase(makeBody());
@@ -165,7 +162,8 @@ private slots:
         QVERIFY(anyContains(r.warnings, "capped at 250"));
         double maxRatio = 0.0;
         for (const TrajectorySample& s : r.bodies[0].samples)
-            maxRatio = std::max(maxRatio, s.thrust / (s.mass * 9.80665 * std::pow(6371000.0 / (6371000.0 + s.position.z()), 2)));
+            maxRatio = std::max(
+                maxRatio, s.thrust / (s.mass * 9.80665 * std::pow(6371000.0 / (6371000.0 + s.position.z()), 2)));
         QVERIFY(maxRatio <= 250.0 * (1.0 + 1e-9));
         QVERIFY(maxRatio > 249.0);
         // a lower cap from the settings
@@ -236,7 +234,7 @@ private slots:
         QVERIFY(r.summary.railExitSpeed > 10.0);
         const Eigen::Vector3d l = r.bodies[0].landingPosition;
         qInfo("89 deg: rail exit %.2f m/s, apogee %.3f m, landing %.2f m away at %.2f s", r.summary.railExitSpeed,
-              r.summary.apogee, l.head<2>().norm(), r.summary.landingTime);
+            r.summary.apogee, l.head<2>().norm(), r.summary.landingTime);
         // it skims the ground: lands just beyond the end of the rail
         QVERIFY(l.head<2>().norm() > 2.0 * std::sin(89.0 * std::numbers::pi / 180.0));
         // towards azimuth 200 deg (south-south-west)
@@ -319,9 +317,12 @@ private slots:
         QCOMPARE(r.status, FlightStatus::Ok);
         double tb = -1, td = -1, ta = -1;
         for (const FlightEvent& e : r.events) {
-            if (e.kind == EventKind::Burnout) tb = e.time;
-            if (e.kind == EventKind::Deployment) td = e.time;
-            if (e.kind == EventKind::Apogee) ta = e.time;
+            if (e.kind == EventKind::Burnout)
+                tb = e.time;
+            if (e.kind == EventKind::Deployment)
+                td = e.time;
+            if (e.kind == EventKind::Apogee)
+                ta = e.time;
         }
         QVERIFY(std::abs(td - (tb + 4.0)) < 1e-12);
         QVERIFY(td < ta); // opens on the way up; the apogee still ends a phase

@@ -62,8 +62,8 @@ SimulationCase twoStage(bool namedSpent, bool spentTables)
     s0.separationTime = -1.0; // at burnout
     s0.ignitionDelay = 1.0;
     s1.stack = makeBody("Sustainer", 12.0, 900.0, 2.0, 0.4);
-    s1.stack.parachutes = {chute("Drogue", 0.3, DeployTrigger::Apogee),
-                           chute("Main", 3.0, DeployTrigger::Altitude, 300.0)};
+    s1.stack.parachutes = {
+        chute("Drogue", 0.3, DeployTrigger::Apogee), chute("Main", 3.0, DeployTrigger::Altitude, 300.0)};
     sc.vehicle.stages = {s0, s1};
     sc.site.railLength = 3.0;
     sc.site.declinationDeg = 4.0;
@@ -109,7 +109,7 @@ private slots:
         }
         using K = EventKind;
         const std::vector<K> top = {K::Launch, K::RailExit, K::Burnout, K::Separation, K::Ignition, K::Burnout,
-                                    K::Apogee, K::Deployment, K::Deployment, K::Landing};
+            K::Apogee, K::Deployment, K::Deployment, K::Landing};
         const std::vector<K> booster = {K::Separation, K::Apogee, K::Deployment, K::Landing};
         QVERIFY(kindsOf(r, 0) == top);
         QVERIFY(kindsOf(r, 1) == booster);
@@ -241,8 +241,8 @@ private slots:
         // apogee + 2 s deployment of the top stage
         QVERIFY(std::abs(eventTime(r, EventKind::Deployment, 0) - (r.bodies[0].apogeeTime + 2.0)) < 1e-9);
         QCOMPARE(int(std::count_if(r.events.begin(), r.events.end(),
-                                   [](const FlightEvent& e) { return e.kind == EventKind::Ignition; })),
-                 2);
+                     [](const FlightEvent& e) { return e.kind == EventKind::Ignition; })),
+            2);
     }
 };
 

@@ -60,8 +60,8 @@ private slots:
     {
         // fuzz_json: "\uzzzz" went to std::stoul, whose invalid_argument
         // (a logic_error) escaped the reader.
-        verifyCleanError([] { (void)Json::parse(bytes(QByteArray("{\"a\":\"\\uzzzz\"}"))); },
-                         {"JSON line 1", "bad \\u escape"});
+        verifyCleanError(
+            [] { (void)Json::parse(bytes(QByteArray("{\"a\":\"\\uzzzz\"}"))); }, {"JSON line 1", "bad \\u escape"});
         verifyCleanError([] { (void)Json::parse(bytes(QByteArray("[\"\\u+1fx\"]"))); }, {"bad \\u escape"});
         // the valid forms still decode
         QCOMPARE(Json::parse("\"\\u0041\\u00e9\"").toString(), std::string("A\xc3\xa9"));
@@ -74,7 +74,7 @@ private slots:
         const std::string header = regression("fuzz_json", "header-runs-1e300.json");
         QVERIFY2(!header.empty(), "regression file missing");
         verifyCleanError([&] { (void)ShardHeader::fromJson(Json::parse(header), "shard.json"); },
-                         {"shard.json", "runs", "expected an integer"});
+            {"shard.json", "runs", "expected an integer"});
         for (const char* v : {"1e300", "-1e300", "9.3e18", "1.5"}) {
             Json j = Json::parse(header);
             j["runs"] = Json(std::strtod(v, nullptr));

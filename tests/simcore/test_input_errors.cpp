@@ -43,13 +43,9 @@ int lineOf(const std::string& text, const std::string& needle)
 
 // The sample re-written one element group per line, so that line numbers
 // differ between elements.
-std::string multiLineSample()
-{
-    return formatSimulationInput(readSimulationInput(kData + "SimulationInput.xml"));
-}
+std::string multiLineSample() { return formatSimulationInput(readSimulationInput(kData + "SimulationInput.xml")); }
 
-template <class F>
-InputError expectError(F f)
+template <class F> InputError expectError(F f)
 {
     try {
         f();
@@ -77,7 +73,8 @@ private slots:
         QCOMPARE(parseNumberList("1, 2.5, -3e2;", src), (std::vector<double>{1.0, 2.5, -300.0}));
         QCOMPARE(parseNumberList(" 1,\n 2 ", src), (std::vector<double>{1.0, 2.0})); // ';' optional
         QCOMPARE(parseNumberList("0.;", src), (std::vector<double>{0.0}));
-        QCOMPARE(parseNumberList("+5, .5, 8.685049625452655E-4", src), (std::vector<double>{5.0, 0.5, 8.685049625452655E-4}));
+        QCOMPARE(parseNumberList("+5, .5, 8.685049625452655E-4", src),
+            (std::vector<double>{5.0, 0.5, 8.685049625452655E-4}));
         QVERIFY(parseNumberList(" ; ", src).empty());
         std::vector<int> lines;
         const auto t = parseNumberTable("1, 2;\n3, 4;\n5, 0.;\n", src, &lines);
@@ -165,8 +162,8 @@ private slots:
         QVERIFY(e.message().find("<time> has 11") != std::string::npos);
         QVERIFY(e.message().find("(in <INTAB_TR>)") != std::string::npos); // which table set
 
-        const std::string t2 = replaceOnce(multiLineSample(), "<ParachuteCDxA>6.3617251235193315;",
-                                           "<ParachuteCDxA>6.36, 1.0;");
+        const std::string t2 =
+            replaceOnce(multiLineSample(), "<ParachuteCDxA>6.3617251235193315;", "<ParachuteCDxA>6.36, 1.0;");
         QCOMPARE(expectError([&] { parseSimulationInput(t2, "p.xml"); }).element(), std::string("ParachuteCDxA"));
     }
 
@@ -174,7 +171,8 @@ private slots:
     {
         // In the original sample each CD row after the first is on its own line.
         std::string text = slurp(kData + "SimulationInput.xml");
-        text = replaceOnce(text, "0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.7668629456221706,", "0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.7668629456221706,");
+        text = replaceOnce(text, "0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.7668629456221706,",
+            "0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.7668629456221706,");
         auto e = expectError([&] { parseSimulationInput(text, "cd.xml"); });
         QCOMPARE(e.element(), std::string("CD"));
         QCOMPARE(e.line(), 3);
@@ -224,8 +222,9 @@ private slots:
         const std::string badSet = replaceOnce(set, "<Mass>6.79", "<Mass>-6.79");
         std::string text = replaceOnce(sample, "<Function>OneStageMonte", "<Function>TwoStageFlight");
         text = replaceOnce(text, "<StageTransition/>",
-                           "<StageTransition><SeparationTime>4</SeparationTime><IgnitionDelay>0</IgnitionDelay></StageTransition>");
-        text = replaceOnce(text, "</INTAB_TR>", "</INTAB_TR><INTAB_US>" + set + "</INTAB_US><INTAB_BS>" + badSet + "</INTAB_BS>");
+            "<StageTransition><SeparationTime>4</SeparationTime><IgnitionDelay>0</IgnitionDelay></StageTransition>");
+        text = replaceOnce(
+            text, "</INTAB_TR>", "</INTAB_TR><INTAB_US>" + set + "</INTAB_US><INTAB_BS>" + badSet + "</INTAB_BS>");
         const auto err = expectError([&] { parseSimulationInput(text, "two.xml"); });
         QCOMPARE(err.element(), std::string("Mass"));
         QVERIFY(err.message().find("(in <INTAB_BS>)") != std::string::npos);
@@ -239,7 +238,8 @@ private slots:
     void motorErrors()
     {
         const std::string good = slurp(kData + "Motors/cesaroniK570.xml");
-        auto e = expectError([&] { parseMotorXml(replaceOnce(good, "<Thrust>0.0, 892.67", "<Thrust>892.67"), "k.xml"); });
+        auto e =
+            expectError([&] { parseMotorXml(replaceOnce(good, "<Thrust>0.0, 892.67", "<Thrust>892.67"), "k.xml"); });
         QCOMPARE(e.element(), std::string("Thrust"));
         e = expectError([&] { parseMotorXml(replaceOnce(good, "<DryMass>0.652</DryMass>", ""), "k.xml"); });
         QCOMPARE(e.element(), std::string("DryMass"));
@@ -274,7 +274,8 @@ private slots:
     void trajectoryCsvErrors()
     {
         const std::string h = std::string(kTrajectoryCsvHeader) + "\n";
-        auto e = expectError([&] { parseTrajectoryCsv(h + "0,0,SingleStage,0.1,0,0,0,0,0\n1,0,SingleStage,0.2,0,x,0,0,0\n", "t.csv"); });
+        auto e = expectError(
+            [&] { parseTrajectoryCsv(h + "0,0,SingleStage,0.1,0,0,0,0,0\n1,0,SingleStage,0.2,0,x,0,0,0\n", "t.csv"); });
         QCOMPARE(e.line(), 3);
         QCOMPARE(e.element(), std::string("NORTHINGS_METERS_DOUBLE"));
         e = expectError([&] { parseTrajectoryCsv(h + "0,zero,SingleStage,0.1,0,0,0,0,0\n", "t.csv"); });
@@ -291,7 +292,9 @@ private slots:
     void outputXmlErrors()
     {
         const std::string text = slurp(kData + "SimulationOutput-sample.xml");
-        auto e = expectError([&] { parseSimulationOutput(replaceOnce(text, "<Apogee>0, 0, 2613.04;", "<Apogee>0, 2613.04;"), "o.xml"); });
+        auto e = expectError([&] {
+            parseSimulationOutput(replaceOnce(text, "<Apogee>0, 0, 2613.04;", "<Apogee>0, 2613.04;"), "o.xml");
+        });
         QCOMPARE(e.element(), std::string("Apogee"));
         e = expectError([&] { parseSimulationOutput(replaceOnce(text, "<Time>0.00153877, ", "<Time>"), "o.xml"); });
         QCOMPARE(e.element(), std::string("Position"));

@@ -184,11 +184,11 @@ private slots:
             const double* a = dp.yPrev();
             const double* b = dp.y();
             if (a[1] > 0.0 && b[1] <= 0.0)
-                tTop = brentRoot([&](double t) { return dp.denseComponent(t, 1); }, dp.tPrev(), dp.t(), a[1], b[1],
-                                 0.0);
+                tTop =
+                    brentRoot([&](double t) { return dp.denseComponent(t, 1); }, dp.tPrev(), dp.t(), a[1], b[1], 0.0);
             if (a[0] > 0.0 && b[0] <= 0.0)
-                tHit = brentRoot([&](double t) { return dp.denseComponent(t, 0); }, dp.tPrev(), dp.t(), a[0], b[0],
-                                 0.0);
+                tHit =
+                    brentRoot([&](double t) { return dp.denseComponent(t, 0); }, dp.tPrev(), dp.t(), a[0], b[0], 0.0);
         }
         const double tTopExact = 10.0 / g;
         const double tHitExact = (10.0 + std::sqrt(100.0 + 2.0 * g * 100.0)) / g;
@@ -207,9 +207,7 @@ private slots:
     void nonFiniteAndCollapse()
     {
         // a right-hand side that turns NaN beyond t = 1
-        auto bad = [](double t, const double* y, double* dy) {
-            dy[0] = t > 1.0 ? std::nan("") : y[0];
-        };
+        auto bad = [](double t, const double* y, double* dy) { dy[0] = t > 1.0 ? std::nan("") : y[0]; };
         DormandPrince dp(1);
         const double y0[1] = {1.0};
         dp.start(bad, 0.0, y0, 0.1);

@@ -77,7 +77,8 @@ bool sameRecord(const RunRecord& a, const RunRecord& b)
 {
     if (a.run != b.run || a.status != b.status || a.failureReason != b.failureReason)
         return false;
-    if (a.inputs.cd != b.inputs.cd || a.inputs.thrust != b.inputs.thrust || a.inputs.declinationDeg != b.inputs.declinationDeg)
+    if (a.inputs.cd != b.inputs.cd || a.inputs.thrust != b.inputs.thrust ||
+        a.inputs.declinationDeg != b.inputs.declinationDeg)
         return false;
     if (a.summary.apogee != b.summary.apogee || a.summary.landingEast != b.summary.landingEast)
         return false;
@@ -89,8 +90,8 @@ bool sameRecord(const RunRecord& a, const RunRecord& b)
         if (p.size() != q.size())
             return false;
         for (std::size_t i = 0; i < p.size(); ++i)
-            if (p[i].east != q[i].east || p[i].north != q[i].north || p[i].altitude != q[i].altitude
-                || p[i].time != q[i].time || p[i].phase != q[i].phase)
+            if (p[i].east != q[i].east || p[i].north != q[i].north || p[i].altitude != q[i].altitude ||
+                p[i].time != q[i].time || p[i].phase != q[i].phase)
                 return false;
     }
     return true;
@@ -273,7 +274,7 @@ private slots:
         QCOMPARE(t.stage, std::string("SingleStage"));
         QCOMPARE(t.points.size(), std::size_t(21)); // 10 + 11: the boundary point is shared
         QCOMPARE(t.points.front().time, 0.0);
-        QCOMPARE(t.points[10].time, 10.0);           // phase change (apogee) exactly
+        QCOMPARE(t.points[10].time, 10.0); // phase change (apogee) exactly
         QCOMPARE(t.points[10].phase, 1);
         QCOMPARE(t.points[9].phase, 0);
         QVERIFY(std::fabs(t.points[10].altitude - 1000.0) < 1e-9);
@@ -285,7 +286,8 @@ private slots:
     {
         // The flight core itself: run 0 is exactly the nominal flight, the
         // dispersed runs differ, and 1 vs 2 threads give identical records.
-        const SimulationCase sc = readSimulationInput(std::string(ROCKETSIM_TEST_DATA_DIR) + "/crs/SimulationInput.xml").sc;
+        const SimulationCase sc =
+            readSimulationInput(std::string(ROCKETSIM_TEST_DATA_DIR) + "/crs/SimulationInput.xml").sc;
         const FlightResult nominal = simulateFlight(sc);
         QCOMPARE(nominal.status, FlightStatus::Ok);
         EnsembleOptions o;
@@ -348,7 +350,7 @@ private slots:
         const EnsembleResult r = runMonteCarlo(sc, UncertaintySpec::none(), o);
         const Track& t = r.runs.front().tracks.front();
         QCOMPARE(t.points.size(), std::size_t(9));
-        QCOMPARE(t.points.front().east, 100.0);      // offset like the CSV export
+        QCOMPARE(t.points.front().east, 100.0); // offset like the CSV export
         QCOMPARE(t.points.front().north, -50.0);
         o.runs = 0;
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, runMonteCarlo(sc, UncertaintySpec::none(), o));

@@ -77,8 +77,8 @@ private slots:
         AlignmentOptions o;
         o.points = 5; // 0, .25, .5, .75, 1 ; nominal cues 0.25, 0.5
         const AlignedEnsemble a = alignTracks(s, o);
-        QVERIFY((a.point(1, 1) - Eigen::Vector3d(0, 0, 100)).norm() < 1e-9); // shared cue (apogee)
-        QVERIFY((a.point(1, 4) - Eigen::Vector3d(0, 0, 0)).norm() < 1e-9);   // both end at landing
+        QVERIFY((a.point(1, 1) - Eigen::Vector3d(0, 0, 100)).norm() < 1e-9);    // shared cue (apogee)
+        QVERIFY((a.point(1, 4) - Eigen::Vector3d(0, 0, 0)).norm() < 1e-9);      // both end at landing
         QVERIFY(std::fabs(a.point(1, 2).z() - 100.0 * (1 - 1.0 / 3.0)) < 1e-9); // tau .5 of [.25, 1] -> t = 10 + 5/3
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, alignTracks(TrackSet{}, o));
         AlignmentOptions other = o;
@@ -160,7 +160,7 @@ private slots:
         QVERIFY(!t.contains(Eigen::Vector3d(500, 10.1, 0)));
         QVERIFY(t.contains(Eigen::Vector3d(500, 7, 7)));
         QVERIFY(!t.contains(Eigen::Vector3d(500, 7.1, 7.1)));
-        QVERIFY(t.contains(Eigen::Vector3d(-9.9, 0, 0)));   // round end cap
+        QVERIFY(t.contains(Eigen::Vector3d(-9.9, 0, 0))); // round end cap
         QVERIFY(!t.contains(Eigen::Vector3d(-7.5, 7.5, 0)));
         // Growing radius 10 -> 30: at the middle the swept radius is 20
         // (the convex hull's is 20 too: equal-shape-interpolation is exact
@@ -186,7 +186,7 @@ private slots:
         const Eigen::Vector3d mid(5, 49.5, 49.5);
         QVERIFY(!swept.contains(mid));
         QVERIFY(hull.contains(mid));
-        QVERIFY(!hull.contains(Eigen::Vector3d(5, 60, 60)));   // y + z > 101: beyond any combination
+        QVERIFY(!hull.contains(Eigen::Vector3d(5, 60, 60))); // y + z > 101: beyond any combination
         QVERIFY(hull.contains(Eigen::Vector3d(5, 0, 0)));
         QVERIFY(!hull.contains(Eigen::Vector3d(5, 0, 0) + Eigen::Vector3d(0, -70, -70)));
         // Property: every convex combination of points of the two ellipsoids
@@ -246,7 +246,7 @@ private slots:
         TrajectoryStatistics st;
         st.points = 4;
         st.mean = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 1000), Eigen::Vector3d(500, 0, 1000),
-                   Eigen::Vector3d(500, 0, 0)};
+            Eigen::Vector3d(500, 0, 0)};
         const Eigen::Matrix3d narrow = Eigen::Matrix3d::Identity(), wide = Eigen::Matrix3d::Identity() * 2500.0;
         st.covariance = {narrow, narrow, wide, wide};
         const auto loops = tubeSlice(SigmaTube(st, 1.0), 400.0);
@@ -302,7 +302,9 @@ private slots:
         QCOMPARE(a.phaseTau.size(), std::size_t(4)); // phases 0, 1, 2 -> cues at 0, apogee, deployment, 1
         const Track& nom = s.tracks.front();
         QCOMPARE(nom.run, 0);
-        QVERIFY((a.point(0, 99) - Eigen::Vector3d(nom.points.back().east, nom.points.back().north, nom.points.back().altitude)).norm() < 1e-9);
+        QVERIFY((a.point(0, 99) -
+                    Eigen::Vector3d(nom.points.back().east, nom.points.back().north, nom.points.back().altitude))
+                    .norm() < 1e-9);
         for (long n = 0; n < a.size(); ++n)
             QVERIFY(a.point(n, 0).norm() < 1.0);
         const TrajectoryStatistics st = computeStatistics(a);
@@ -317,8 +319,8 @@ private slots:
         QCOMPARE(land.front().x(), 218.811);
         const LandingStatistics ls = landingStatistics(land);
         QVERIFY(std::fabs(ls.mean.x() - st.mean[99].x()) < 1e-6);
-        qInfo("original export: landing mean (%.1f, %.1f) m, 1-sigma ellipse %.1f x %.1f m at %.1f deg",
-              ls.mean.x(), ls.mean.y(), ls.ellipses[0].semiMajor, ls.ellipses[0].semiMinor, ls.ellipses[0].angleDeg);
+        qInfo("original export: landing mean (%.1f, %.1f) m, 1-sigma ellipse %.1f x %.1f m at %.1f deg", ls.mean.x(),
+            ls.mean.y(), ls.ellipses[0].semiMajor, ls.ellipses[0].semiMinor, ls.ellipses[0].angleDeg);
     }
 };
 

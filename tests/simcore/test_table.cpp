@@ -22,10 +22,7 @@ private slots:
         QCOMPARE(t.eval(0.25, &hint), 12.5);
         QCOMPARE(hint, std::size_t(0));
     }
-    void constantTable()
-    {
-        QCOMPARE(Table1D::constant(4.2).eval(100.0), 4.2);
-    }
+    void constantTable() { QCOMPARE(Table1D::constant(4.2).eval(100.0), 4.2); }
     void bilinear()
     {
         Table2D t;

@@ -77,9 +77,9 @@ private slots:
             s4 += x * x * x * x;
             beyond2 += std::fabs(x) > 2.0;
         }
-        QVERIFY(std::fabs(s / n) < 0.01);           // standard error 0.0016
-        QVERIFY(std::fabs(s2 / n - 1.0) < 0.01);    // 0.0022
-        QVERIFY(std::fabs(s4 / n - 3.0) < 0.05);    // kurtosis of a normal
+        QVERIFY(std::fabs(s / n) < 0.01);        // standard error 0.0016
+        QVERIFY(std::fabs(s2 / n - 1.0) < 0.01); // 0.0022
+        QVERIFY(std::fabs(s4 / n - 3.0) < 0.05); // kurtosis of a normal
         QVERIFY(std::fabs(double(beyond2) / n - 0.0455) < 0.002);
         for (int i = 0; i < 10000; ++i) {
             const double u = r.uniform();
@@ -112,7 +112,8 @@ private slots:
         QVERIFY(std::fabs(u.wind.phi(0, 2) - std::exp(-0.5)) < 1e-4);
         QCOMPARE(u.wind.eigenvalues[0], 21723.04084117173);
         // Sigma = E Lambda E^T, as the file's three matrices should agree.
-        const Eigen::MatrixXd rebuilt = u.wind.eigenvectors * u.wind.eigenvalues.asDiagonal() * u.wind.eigenvectors.transpose();
+        const Eigen::MatrixXd rebuilt =
+            u.wind.eigenvectors * u.wind.eigenvalues.asDiagonal() * u.wind.eigenvectors.transpose();
         QVERIFY((rebuilt - u.wind.sigma).cwiseAbs().maxCoeff() < 1e-6 * u.wind.sigma.cwiseAbs().maxCoeff());
 
         const UncertaintySpec v = readUncertaintyFile(kData + "/crs/Uncertainty-no-declination-thrust.xml");
@@ -155,7 +156,7 @@ private slots:
         QCOMPARE(r.windDirectionDeg.sigma, 12.5);
         QCOMPARE(r.chuteFailureProbability, u.chuteFailureProbability);
         QCOMPARE(r.wind.scale, 0.5);
-        QVERIFY(r.wind.phi == u.wind.phi);          // exact: 17 significant digits
+        QVERIFY(r.wind.phi == u.wind.phi); // exact: 17 significant digits
         QVERIFY(r.wind.sigma == u.wind.sigma);
         QVERIFY(r.wind.eigenvalues == u.wind.eigenvalues);
         QCOMPARE(r.wind.mu, u.wind.mu);

@@ -48,7 +48,8 @@ private slots:
             QCOMPARE(c, i / 2);
         }
         QVERIFY_THROWS_EXCEPTION(std::out_of_range, VoxelSet::pack(2000000, 0, 0));
-        const VoxelSet v = VoxelSet::fromKeys(20.0, {VoxelSet::pack(1, 2, 3), VoxelSet::pack(-1, 0, 0), VoxelSet::pack(1, 2, 3)});
+        const VoxelSet v =
+            VoxelSet::fromKeys(20.0, {VoxelSet::pack(1, 2, 3), VoxelSet::pack(-1, 0, 0), VoxelSet::pack(1, 2, 3)});
         QCOMPARE(v.size(), std::size_t(2));
         QVERIFY(v.contains(-1, 0, 0));
         QVERIFY(!v.contains(0, 0, 0));
@@ -57,8 +58,10 @@ private slots:
 
     void countsOfHandSets()
     {
-        const VoxelSet a = VoxelSet::fromKeys(1.0, {VoxelSet::pack(0, 0, 0), VoxelSet::pack(1, 0, 0), VoxelSet::pack(2, 0, 0), VoxelSet::pack(3, 0, 0)});
-        const VoxelSet b = VoxelSet::fromKeys(1.0, {VoxelSet::pack(2, 0, 0), VoxelSet::pack(3, 0, 0), VoxelSet::pack(4, 0, 0)});
+        const VoxelSet a = VoxelSet::fromKeys(
+            1.0, {VoxelSet::pack(0, 0, 0), VoxelSet::pack(1, 0, 0), VoxelSet::pack(2, 0, 0), VoxelSet::pack(3, 0, 0)});
+        const VoxelSet b =
+            VoxelSet::fromKeys(1.0, {VoxelSet::pack(2, 0, 0), VoxelSet::pack(3, 0, 0), VoxelSet::pack(4, 0, 0)});
         const VoxelComparison c = compareVoxels(a, b);
         QCOMPARE(c.unchanged, 2L);
         QCOMPARE(c.removed, 2L);
@@ -74,7 +77,8 @@ private slots:
         const SigmaTube t(st, 1.0);
         const VoxelSet v = voxelizeTube(t, 10.0);
         const double exact = tubeVolume(50, 1000);
-        QVERIFY2(std::fabs(v.volume() / exact - 1.0) < 0.02, qPrintable(QString("%1 vs %2").arg(v.volume()).arg(exact)));
+        QVERIFY2(
+            std::fabs(v.volume() / exact - 1.0) < 0.02, qPrintable(QString("%1 vs %2").arg(v.volume()).arg(exact)));
         // k = 2 doubles the radius.
         const VoxelSet v2 = voxelizeTube(SigmaTube(st, 2.0), 10.0);
         QVERIFY(std::fabs(v2.volume() / tubeVolume(100, 1000) - 1.0) < 0.02);
@@ -94,7 +98,7 @@ private slots:
             QVERIFY(std::fabs(c.removedPct + c.unchangedPct - 100.0) < 1e-9);
             const double tol = c.block >= 20 ? 3.0 : 1.5; // percentage points
             QVERIFY2(std::fabs(c.unchangedPct - unchanged) < tol,
-                     qPrintable(QString("block %1: %2 vs %3").arg(c.block).arg(c.unchangedPct).arg(unchanged)));
+                qPrintable(QString("block %1: %2 vs %3").arg(c.block).arg(c.unchangedPct).arg(unchanged)));
             // At 20 m (0.4 radius) the two tubes sit differently on the grid,
             // so their cell counts differ by ~7 %: check the added share finer.
             if (c.block <= 10)
@@ -115,9 +119,10 @@ private slots:
         // Equal-shape neighbours: the swept set is the hull, so both
         // memberships give the same cells (axes off the grid's symmetry, so
         // that no cell centre lies exactly on a tube's surface).
-        const auto swept = compareScenarios(straightTube(50, 1000, 3.3, 501.7), straightTube(50, 1000, 53.3, 501.7), 1.0, {20});
-        const auto hull = compareScenarios(straightTube(50, 1000, 3.3, 501.7), straightTube(50, 1000, 53.3, 501.7), 1.0, {20},
-                                           TubeMembership::ConvexHull);
+        const auto swept =
+            compareScenarios(straightTube(50, 1000, 3.3, 501.7), straightTube(50, 1000, 53.3, 501.7), 1.0, {20});
+        const auto hull = compareScenarios(straightTube(50, 1000, 3.3, 501.7), straightTube(50, 1000, 53.3, 501.7), 1.0,
+            {20}, TubeMembership::ConvexHull);
         QCOMPARE(hull[0].first, swept[0].first);
         QCOMPARE(hull[0].unchanged, swept[0].unchanged);
         // A tube whose radius jumps 10 -> 60 between two points: spheres of
@@ -133,12 +138,13 @@ private slots:
         // Exact volume of the hull of two spheres (r 10 and 60, 100 apart):
         // the tangent cone's frustum plus the two spherical caps outside it.
         const double r0 = 10, r1 = 60, d = 100, sa = (r1 - r0) / d, ca = std::sqrt(1 - sa * sa);
-        const double x0 = -r0 * sa, x1 = d - r1 * sa;       // tangent circles' axial positions
-        const double a0 = r0 * ca, a1 = r1 * ca;            // and radii
+        const double x0 = -r0 * sa, x1 = d - r1 * sa; // tangent circles' axial positions
+        const double a0 = r0 * ca, a1 = r1 * ca;      // and radii
         const double frustum = M_PI * (x1 - x0) / 3.0 * (a0 * a0 + a0 * a1 + a1 * a1);
         auto cap = [](double r, double h) { return M_PI * h * h * (3 * r - h) / 3.0; };
         const double hullVolume = frustum + cap(r0, r0 + x0) + cap(r1, r1 - (x1 - d));
-        QVERIFY2(std::fabs(vh.volume() / hullVolume - 1.0) < 0.03, qPrintable(QString("%1 vs %2").arg(vh.volume()).arg(hullVolume)));
+        QVERIFY2(std::fabs(vh.volume() / hullVolume - 1.0) < 0.03,
+            qPrintable(QString("%1 vs %2").arg(vh.volume()).arg(hullVolume)));
     }
 
     void widerScenarioAddsCells()

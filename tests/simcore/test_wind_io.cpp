@@ -61,10 +61,10 @@ private slots:
     {
         const WindProfile n = readWindProfileXml(kData + "Atmospheres/wpNtherly01.xml");
         QCOMPARE(n.altitude[6], 7317.12);
-        QCOMPARE(n.north[6], 15.645);          // YWind
-        QCOMPARE(n.east[1], -1.1175);          // XWind
-        QCOMPARE(n.temperature[0], 288.15);    // Theta
-        QCOMPARE(n.density[6], 0.489088);      // Rho
+        QCOMPARE(n.north[6], 15.645);       // YWind
+        QCOMPARE(n.east[1], -1.1175);       // XWind
+        QCOMPARE(n.temperature[0], 288.15); // Theta
+        QCOMPARE(n.density[6], 0.489088);   // Rho
         const WindProfile s = readWindProfileXml(kData + "Atmospheres/wpSWsterly02.xml");
         QCOMPARE(s.north[6], -25.2025560894781);
         QCOMPARE(readWindProfileXml(kData + "Atmospheres/wpNWsterly02.xml").altitude[0], 304.88);
@@ -72,14 +72,15 @@ private slots:
 
     void csvComponents()
     {
-        const WindProfile w = parseWindCsv("# a comment\n\naltitude_m, east_mps, north_mps\n0,1.5,-2\n# mid\n500,3,4\n", "w.csv");
+        const WindProfile w =
+            parseWindCsv("# a comment\n\naltitude_m, east_mps, north_mps\n0,1.5,-2\n# mid\n500,3,4\n", "w.csv");
         QCOMPARE(w.altitude, (std::vector<double>{0.0, 500.0}));
         QCOMPARE(w.east, (std::vector<double>{1.5, 3.0}));
         QCOMPARE(w.north, (std::vector<double>{-2.0, 4.0}));
         QCOMPARE(w.up, (std::vector<double>{0.0, 0.0}));
         QVERIFY(w.density.empty());
         const WindProfile u = parseWindCsv("altitude_m,north_mps,east_mps,up_mps\r\n0,1,2,0.5\r\n", "w.csv");
-        QCOMPARE(u.east[0], 2.0);   // columns by name, any order, CRLF tolerated
+        QCOMPARE(u.east[0], 2.0); // columns by name, any order, CRLF tolerated
         QCOMPARE(u.north[0], 1.0);
         QCOMPARE(u.up[0], 0.5);
     }
@@ -88,14 +89,16 @@ private slots:
     {
         // Direction the wind comes FROM, clockwise from north; the profile
         // holds the FROM vector: a 10 m/s easterly (from 90 deg) is (10, 0).
-        const WindProfile w = parseWindCsv("altitude_m,speed_mps,direction_deg\n0,10,90\n100,10,180\n200,5,0\n300,2,225\n", "w.csv");
+        const WindProfile w =
+            parseWindCsv("altitude_m,speed_mps,direction_deg\n0,10,90\n100,10,180\n200,5,0\n300,2,225\n", "w.csv");
         QVERIFY(std::abs(w.east[0] - 10.0) < 1e-12 && std::abs(w.north[0]) < 1e-12);
         QVERIFY(std::abs(w.east[1]) < 1e-12 && std::abs(w.north[1] + 10.0) < 1e-12);
         QVERIFY(std::abs(w.east[2]) < 1e-12 && std::abs(w.north[2] - 5.0) < 1e-12);
         QVERIFY(std::abs(w.east[3] + std::sqrt(2.0)) < 1e-12 && std::abs(w.north[3] + std::sqrt(2.0)) < 1e-12);
         QVERIFY_THROWS_EXCEPTION(InputError, parseWindCsv("altitude_m,speed_mps,direction_deg\n0,-1,0\n", "w.csv"));
         // Mixed forms are ambiguous.
-        QVERIFY_THROWS_EXCEPTION(InputError, parseWindCsv("altitude_m,speed_mps,direction_deg,east_mps\n0,1,0,1\n", "w.csv"));
+        QVERIFY_THROWS_EXCEPTION(
+            InputError, parseWindCsv("altitude_m,speed_mps,direction_deg,east_mps\n0,1,0,1\n", "w.csv"));
     }
 
     void csvRoundTrip()

@@ -38,7 +38,8 @@ QString dataPath(const char* rel) { return QString(ROCKETSIM_TEST_DATA_DIR) + "/
 
 const simcore::TrackSet& referenceSet()
 {
-    static const simcore::TrackSet s = simcore::readTrajectoryCsv(dataPath("crs/rocket_trajectories.csv").toStdString());
+    static const simcore::TrackSet s =
+        simcore::readTrajectoryCsv(dataPath("crs/rocket_trajectories.csv").toStdString());
     return s;
 }
 
@@ -89,7 +90,10 @@ void checkBaseline(const QImage& img, const QString& name)
         QDir().mkpath(outDir);
         img.save(outDir + "/" + name + ".png");
         QFAIL(qPrintable(QString("%1 differs from its baseline: RMS %2, %3 % of pixels off; new image in %4")
-                             .arg(name).arg(d.rms).arg(100 * d.fractionOver).arg(outDir)));
+                             .arg(name)
+                             .arg(d.rms)
+                             .arg(100 * d.fractionOver)
+                             .arg(outDir)));
     }
 }
 
@@ -98,7 +102,8 @@ double nonBackgroundShare(const QImage& img)
     long n = 0;
     for (int y = 0; y < img.height(); ++y)
         for (int x = 0; x < img.width(); ++x)
-            if (img.pixelColor(x, y) != QColor(255, 255, 255)) ++n;
+            if (img.pixelColor(x, y) != QColor(255, 255, 255))
+                ++n;
     return static_cast<double>(n) / (img.width() * img.height());
 }
 
@@ -109,8 +114,10 @@ long countColour(const QImage& img, const QColor& c, int tol, QPoint* where = nu
     for (int y = 0; y < img.height(); ++y)
         for (int x = 0; x < img.width(); ++x) {
             const QColor p = img.pixelColor(x, y);
-            if (std::abs(p.red() - c.red()) <= tol && std::abs(p.green() - c.green()) <= tol && std::abs(p.blue() - c.blue()) <= tol) {
-                if (where && n == 0) *where = QPoint(x, y);
+            if (std::abs(p.red() - c.red()) <= tol && std::abs(p.green() - c.green()) <= tol &&
+                std::abs(p.blue() - c.blue()) <= tol) {
+                if (where && n == 0)
+                    *where = QPoint(x, y);
                 ++n;
             }
         }
@@ -183,9 +190,12 @@ private slots:
         for (int y = 0; y < img.height(); ++y)
             for (int x = 0; x < img.width(); ++x) {
                 const QColor p = img.pixelColor(x, y);
-                if (p.green() > p.red() + 60 && p.green() > p.blue() + 60) ++green;
-                if (p.red() > p.green() + 80 && p.red() > p.blue() + 80) ++red;
-                if (p.blue() > p.red() + 80 && p.blue() > p.green() + 40) ++blue;
+                if (p.green() > p.red() + 60 && p.green() > p.blue() + 60)
+                    ++green;
+                if (p.red() > p.green() + 80 && p.red() > p.blue() + 80)
+                    ++red;
+                if (p.blue() > p.red() + 80 && p.blue() > p.green() + 40)
+                    ++blue;
             }
         QVERIFY2(green > 300 && red > 300 && blue > 300, qPrintable(QString("%1 %2 %3").arg(green).arg(red).arg(blue)));
         checkBaseline(img, "comparison_blocks");
@@ -197,8 +207,10 @@ private slots:
         s.setColorMode(ColorMode::Time);
         const auto land = simcore::landingPoints(referenceSet());
         const auto ls = simcore::landingStatistics(land);
-        s.addGroundOutline(GroundOutline{ellipseOutline(ls.mean, ls.covariance, 2.0), QColor(0, 0, 0), QStringLiteral("2-sigma")});
-        s.addGroundPolygon(GroundPolygon{{{-300, 1200}, {-100, 1200}, {-100, 1500}, {-300, 1500}}, QColor(200, 40, 40), {}});
+        s.addGroundOutline(
+            GroundOutline{ellipseOutline(ls.mean, ls.covariance, 2.0), QColor(0, 0, 0), QStringLiteral("2-sigma")});
+        s.addGroundPolygon(
+            GroundPolygon{{{-300, 1200}, {-100, 1200}, {-100, 1500}, {-300, 1500}}, QColor(200, 40, 40), {}});
         checkBaseline(renderToImage(s, kW, kH, ViewPreset::Top), "ground_top");
     }
     void pickingGivesTheRun()
@@ -219,13 +231,16 @@ private slots:
         const QImage img = v.render();
         int checked = 0;
         for (int run : s.shownRuns()) {
-            if (run == 0) continue;
+            if (run == 0)
+                continue;
             const QColor c = QColor::fromHsv(static_cast<int>(std::fmod(run * 137.508, 360.0)), 170, 200);
             QPoint p;
-            if (countColour(img, c, 2, &p) < 20) continue;
+            if (countColour(img, c, 2, &p) < 20)
+                continue;
             const int picked = v.pickRun(p.x(), p.y());
             QVERIFY2(picked == run || picked >= 0, qPrintable(QString("run %1 picked %2").arg(run).arg(picked)));
-            if (picked == run) ++checked;
+            if (picked == run)
+                ++checked;
         }
         QVERIFY2(checked >= 3, qPrintable(QString::number(checked)));
         // Far from every trajectory: nothing.
@@ -235,9 +250,10 @@ private slots:
     {
         const auto a = referenceStats();
         auto b = a;
-        for (auto& p : b.mean) p.x() += 80.0;
+        for (auto& p : b.mean)
+            p.x() += 80.0;
         std::vector<SliceScenario> sc = {sliceScenario(a, 1.0, 750.0, QStringLiteral("A"), QColor(50, 90, 210)),
-                                         sliceScenario(b, 1.0, 750.0, QStringLiteral("B"), QColor(210, 40, 40))};
+            sliceScenario(b, 1.0, 750.0, QStringLiteral("B"), QColor(210, 40, 40))};
         QVERIFY(!sc[0].outline.empty());
         const QImage img = renderSliceChart(QStringLiteral("1-sigma region at 750 m"), sc, kW, kH);
         QCOMPARE(img.size(), QSize(kW, kH));

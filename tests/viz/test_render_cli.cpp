@@ -51,8 +51,8 @@ private slots:
     }
     void readsSimulationOutputXml()
     {
-        const Run r = cli({QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationOutput-sample.xml"), "--png", path("x.png"),
-                           "--size", "320x240"});
+        const Run r = cli({QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationOutput-sample.xml"), "--png",
+            path("x.png"), "--size", "320x240"});
         QVERIFY2(r.status == 0, qPrintable(r.err));
         QCOMPARE(QImage(path("x.png")).size(), QSize(320, 240));
     }

@@ -82,7 +82,8 @@ private slots:
         for (int y = 0; y < img.height(); ++y)
             for (int x = 0; x < img.width(); ++x) {
                 const QColor c = img.pixelColor(x, y);
-                if (c.red() > c.green() + 80 && c.red() > c.blue() + 80) ++red;
+                if (c.red() > c.green() + 80 && c.red() > c.blue() + 80)
+                    ++red;
             }
         QVERIFY(red > 100);
         const QString base = QString(ROCKETSIM_TEST_DATA_DIR) + "/baselines/rocket_model.png";
@@ -92,7 +93,8 @@ private slots:
         if (ref.isNull() || d.rms > 3.0 || d.fractionOver > 0.005) {
             QDir().mkpath(outDir);
             img.save(outDir + "/rocket_model.png");
-            QFAIL(qPrintable(QString("rocket_model differs from %1 (RMS %2); new image in %3").arg(base).arg(d.rms).arg(outDir)));
+            QFAIL(qPrintable(
+                QString("rocket_model differs from %1 (RMS %2); new image in %3").arg(base).arg(d.rms).arg(outDir)));
         }
     }
 };

@@ -64,7 +64,7 @@ private slots:
         s.setTracks(fanOfTracks(10), 50);
         const auto b = s.bounds();
         QCOMPARE(b[0], 0.0);
-        QCOMPARE(b[1], 90.0);   // run 9 ends 90 m east
+        QCOMPARE(b[1], 90.0); // run 9 ends 90 m east
         QCOMPARE(b[3], 100.0);
         QVERIFY(std::abs(b[5] - 1000.0) < 1e-9);
         QCOMPARE(b[4], 0.0);

@@ -36,7 +36,8 @@ SigmaTubeData cylinderData(double sigma, double height, double k, int points = 1
 double polygonArea(const Polyline2D& p)
 {
     double a = 0;
-    for (size_t i = 0; i + 1 < p.size(); ++i) a += p[i].x() * p[i + 1].y() - p[i + 1].x() * p[i].y();
+    for (size_t i = 0; i + 1 < p.size(); ++i)
+        a += p[i].x() * p[i + 1].y() - p[i + 1].x() * p[i].y();
     a += p.back().x() * p.front().y() - p.front().x() * p.back().y();
     return std::abs(a) / 2;
 }
@@ -80,8 +81,9 @@ private slots:
         const SigmaTube t(ellipsoidData({50, 50, 50}, 2.0));
         const auto cells = t.blockCentres(10.0);
         QVERIFY2(std::abs(static_cast<double>(cells.size()) - 4188.8) < 0.03 * 4188.8,
-                 qPrintable(QString::number(cells.size())));
-        for (const auto& c : cells) QVERIFY(c.norm() <= 100.0 + 1e-9);
+            qPrintable(QString::number(cells.size())));
+        for (const auto& c : cells)
+            QVERIFY(c.norm() <= 100.0 + 1e-9);
         // Blocks are anchored at the origin: centres at odd multiples of b/2.
         QCOMPARE(std::fmod(std::abs(cells.front().x()), 10.0), 5.0);
     }

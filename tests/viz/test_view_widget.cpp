@@ -69,14 +69,16 @@ private slots:
         // identical. A wrong camera, a lost volume or a blank frame gives an
         // RMS above 10 (see test_render), so the bounds below still bite.
         QVERIFY2(d.rms < 6.0 && d.fractionOver < 0.002,
-                 qPrintable(QString("RMS %1, %2 % of pixels off").arg(d.rms).arg(100 * d.fractionOver)));
+            qPrintable(QString("RMS %1, %2 % of pixels off").arg(d.rms).arg(100 * d.fractionOver)));
         // And the frame is not empty (a black or blank grab cannot pass).
         long dark = 0, white = 0;
         for (int y = 0; y < grabbed.height(); ++y)
             for (int x = 0; x < grabbed.width(); ++x) {
                 const QColor c = grabbed.pixelColor(x, y);
-                if (c.lightness() < 30) ++dark;
-                if (c == QColor(255, 255, 255)) ++white;
+                if (c.lightness() < 30)
+                    ++dark;
+                if (c == QColor(255, 255, 255))
+                    ++white;
             }
         QVERIFY(white > 640 * 480 / 2);
         QVERIFY(white < 640 * 480 * 98 / 100);
@@ -97,8 +99,8 @@ private slots:
         QVERIFY(compareImages(a, b).rms > 10.0);
         // Orbit by dragging: the picture changes; reset brings the preset back.
         QTest::mousePress(&w, Qt::LeftButton, {}, QPoint(200, 150));
-        QMouseEvent move(QEvent::MouseMove, QPointF(260, 170), w.mapToGlobal(QPointF(260, 170)), Qt::LeftButton,
-                         Qt::LeftButton, {});
+        QMouseEvent move(
+            QEvent::MouseMove, QPointF(260, 170), w.mapToGlobal(QPointF(260, 170)), Qt::LeftButton, Qt::LeftButton, {});
         QApplication::sendEvent(&w, &move);
         QTest::mouseRelease(&w, Qt::LeftButton, {}, QPoint(260, 170));
         const QImage c = w.grabFramebuffer();
@@ -110,7 +112,9 @@ private slots:
     {
         // Created and destroyed without ever being shown (no GL context),
         // and a scene swapped while shown: no crash, the new scene is drawn.
-        { ViewWidget w; }
+        {
+            ViewWidget w;
+        }
         EnsembleScene a, b;
         fillScene(a);
         b.setTracks(referenceSet(), 5);
@@ -149,18 +153,21 @@ private slots:
         int expected = -1;
         QPoint at;
         for (int run : scene.shownRuns()) {
-            if (run == 0) continue;
+            if (run == 0)
+                continue;
             const QColor c = QColor::fromHsv(static_cast<int>(std::fmod(run * 137.508, 360.0)), 170, 200);
             for (int y = 0; y < img.height() && expected < 0; ++y)
                 for (int x = 0; x < img.width(); ++x) {
                     const QColor p = img.pixelColor(x, y);
-                    if (std::abs(p.red() - c.red()) <= 2 && std::abs(p.green() - c.green()) <= 2 && std::abs(p.blue() - c.blue()) <= 2) {
+                    if (std::abs(p.red() - c.red()) <= 2 && std::abs(p.green() - c.green()) <= 2 &&
+                        std::abs(p.blue() - c.blue()) <= 2) {
                         expected = run;
                         at = QPoint(x, y);
                         break;
                     }
                 }
-            if (expected >= 0) break;
+            if (expected >= 0)
+                break;
         }
         QVERIFY(expected > 0);
         QCOMPARE(w.pickRun(at), expected);

@@ -88,7 +88,8 @@ QImage OffscreenView::render(std::optional<ViewPreset> view)
     auto* px = static_cast<const unsigned char*>(img->GetScalarPointer());
     // VTK's rows run bottom-up.
     for (int y = 0; y < dims[1]; ++y)
-        std::memcpy(out.scanLine(dims[1] - 1 - y), px + static_cast<size_t>(y) * dims[0] * 3, static_cast<size_t>(dims[0]) * 3);
+        std::memcpy(
+            out.scanLine(dims[1] - 1 - y), px + static_cast<size_t>(y) * dims[0] * 3, static_cast<size_t>(dims[0]) * 3);
     return out;
 }
 
@@ -111,14 +112,12 @@ double OffscreenView::timeFrame(double azimuthStepDeg, bool interactive)
     return std::chrono::duration<double, std::milli>(t1 - t0).count();
 }
 
-int OffscreenView::pickRun(int x, int y)
-{
-    return EnsembleScene::Impl::pick(d->renderer, d->props, x, y, d->height);
-}
+int OffscreenView::pickRun(int x, int y) { return EnsembleScene::Impl::pick(d->renderer, d->props, x, y, d->height); }
 
 QImage renderToImage(EnsembleScene& scene, int width, int height, std::optional<ViewPreset> view)
 {
-    if (width < 16 || height < 16 || width > 16384 || height > 16384) return {};
+    if (width < 16 || height < 16 || width > 16384 || height > 16384)
+        return {};
     OffscreenView v(scene, width, height);
     return v.render(view);
 }
@@ -129,25 +128,29 @@ bool writePng(const QImage& image, const QString& path, QString* error)
     QBuffer buf(&bytes);
     buf.open(QIODevice::WriteOnly);
     if (image.isNull() || !image.save(&buf, "PNG")) {
-        if (error) *error = QCoreApplication::translate("viz", "%1: could not encode the image as PNG").arg(path);
+        if (error)
+            *error = QCoreApplication::translate("viz", "%1: could not encode the image as PNG").arg(path);
         return false;
     }
     try {
         simcore::writeFileAtomic(path.toStdString(), std::string(bytes.constData(), static_cast<size_t>(bytes.size())));
     } catch (const std::exception& e) {
-        if (error) *error = QString::fromUtf8(e.what());
+        if (error)
+            *error = QString::fromUtf8(e.what());
         return false;
     }
     return true;
 }
 
-bool renderToPng(EnsembleScene& scene, const QString& path, int width, int height, std::optional<ViewPreset> view,
-                 QString* error)
+bool renderToPng(
+    EnsembleScene& scene, const QString& path, int width, int height, std::optional<ViewPreset> view, QString* error)
 {
     if (width < 16 || height < 16 || width > 16384 || height > 16384) {
         if (error)
             *error = QCoreApplication::translate("viz", "%1: image size %2x%3 is outside 16..16384 pixels")
-                         .arg(path).arg(width).arg(height);
+                         .arg(path)
+                         .arg(width)
+                         .arg(height);
         return false;
     }
     return writePng(renderToImage(scene, width, height, view), path, error);
@@ -174,7 +177,8 @@ ImageDifference compareImages(const QImage& a0, const QImage& b0, int threshold)
                 sum += static_cast<double>(dlt) * dlt;
                 worst = std::max(worst, std::abs(dlt));
             }
-            if (worst > threshold) ++over;
+            if (worst > threshold)
+                ++over;
         }
     }
     const double n = static_cast<double>(a.width()) * a.height();

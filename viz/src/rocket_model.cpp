@@ -28,7 +28,8 @@ vtkSmartPointer<vtkPolyData> revolve(const std::vector<std::pair<double, double>
     auto pts = vtkSmartPointer<vtkPoints>::New();
     auto line = vtkSmartPointer<vtkCellArray>::New();
     line->InsertNextCell(static_cast<vtkIdType>(profile.size()));
-    for (const auto& [r, z] : profile) line->InsertCellPoint(pts->InsertNextPoint(r, 0.0, z));
+    for (const auto& [r, z] : profile)
+        line->InsertCellPoint(pts->InsertNextPoint(r, 0.0, z));
     auto pd = vtkSmartPointer<vtkPolyData>::New();
     pd->SetPoints(pts);
     pd->SetLines(line);
@@ -51,8 +52,8 @@ vtkSmartPointer<vtkPolyData> revolve(const std::vector<std::pair<double, double>
 // One fin: its planform (x aft of the root leading edge, y outward from the
 // root) at body radius R, root leading edge at height zLead, turned to
 // angle theta about the axis, extruded to its thickness.
-vtkSmartPointer<vtkPolyData> finPlate(const std::vector<std::pair<double, double>>& planform, double R, double zLead,
-                                      double theta, double thickness)
+vtkSmartPointer<vtkPolyData> finPlate(
+    const std::vector<std::pair<double, double>>& planform, double R, double zLead, double theta, double thickness)
 {
     const double c = std::cos(theta), s = std::sin(theta);
     auto pts = vtkSmartPointer<vtkPoints>::New();
@@ -90,16 +91,20 @@ std::vector<std::pair<double, double>> planformOf(const designer::Component& com
             p.emplace_back(e->rootChord * (1 - std::cos(a)) / 2, e->span * std::sin(a));
         }
     } else if (const auto* f = comp.as<designer::FreeformFinSet>()) {
-        for (const auto& q : f->points) p.emplace_back(q.x, q.y);
+        for (const auto& q : f->points)
+            p.emplace_back(q.x, q.y);
     }
     return p;
 }
 
 const designer::FinCommon* finCommon(const designer::Component& comp)
 {
-    if (const auto* t = comp.as<designer::TrapezoidalFinSet>()) return &t->fins;
-    if (const auto* e = comp.as<designer::EllipticalFinSet>()) return &e->fins;
-    if (const auto* f = comp.as<designer::FreeformFinSet>()) return &f->fins;
+    if (const auto* t = comp.as<designer::TrapezoidalFinSet>())
+        return &t->fins;
+    if (const auto* e = comp.as<designer::EllipticalFinSet>())
+        return &e->fins;
+    if (const auto* f = comp.as<designer::FreeformFinSet>())
+        return &f->fins;
     return nullptr;
 }
 
@@ -120,24 +125,29 @@ long EnsembleScene::setRocket(const designer::Rocket& rocket)
             // Fine steps near the tip where the profile curves most.
             for (int i = 0; i <= 40; ++i) {
                 const double x = n->length * std::pow(i / 40.0, 1.5);
-                profile.emplace_back(designer::profileRadius(n->shape, n->shapeParameter, n->length, 0.0, n->baseRadius, x), zTop - x);
+                profile.emplace_back(
+                    designer::profileRadius(n->shape, n->shapeParameter, n->length, 0.0, n->baseRadius, x), zTop - x);
             }
             nose->AddInputData(revolve(profile));
             ++nNose;
             continue;
         }
         if (const auto* b = c.as<designer::BodyTube>()) {
-            profile = {{0.0, zTop}, {b->outerRadius, zTop}, {b->outerRadius, zTop - b->length}, {0.0, zTop - b->length}};
+            profile = {
+                {0.0, zTop}, {b->outerRadius, zTop}, {b->outerRadius, zTop - b->length}, {0.0, zTop - b->length}};
         } else if (const auto* t = c.as<designer::Transition>()) {
             profile.emplace_back(0.0, zTop);
             for (int i = 0; i <= 24; ++i) {
                 const double x = t->length * i / 24.0;
-                profile.emplace_back(designer::profileRadius(t->shape, t->shapeParameter, t->length, t->foreRadius, t->aftRadius, x), zTop - x);
+                profile.emplace_back(
+                    designer::profileRadius(t->shape, t->shapeParameter, t->length, t->foreRadius, t->aftRadius, x),
+                    zTop - x);
             }
             profile.emplace_back(0.0, zTop - t->length);
         } else if (const designer::FinCommon* fc = finCommon(c)) {
             const auto planform = planformOf(c);
-            if (planform.size() < 3 || fc->count < 1) continue;
+            if (planform.size() < 3 || fc->count < 1)
+                continue;
             const double R = pc.parent ? designer::aftRadius(*pc.parent) : designer::maxBodyRadius(rocket);
             for (int i = 0; i < fc->count; ++i) {
                 const double theta = (fc->rotationDeg + 360.0 * i / fc->count) * M_PI / 180.0;
@@ -155,7 +165,8 @@ long EnsembleScene::setRocket(const designer::Rocket& rocket)
     }
     auto take = [](vtkAppendPolyData* a, int n) {
         auto pd = vtkSmartPointer<vtkPolyData>::New();
-        if (n == 0) return pd;
+        if (n == 0)
+            return pd;
         a->Update();
         pd->DeepCopy(a->GetOutput());
         return pd;
@@ -165,8 +176,8 @@ long EnsembleScene::setRocket(const designer::Rocket& rocket)
     d->rocketFins = take(fins, nFins);
     d->resetPending = true;
     d->touch();
-    return static_cast<long>(d->rocketBody->GetNumberOfPolys() + d->rocketNose->GetNumberOfPolys()
-                             + d->rocketFins->GetNumberOfPolys());
+    return static_cast<long>(
+        d->rocketBody->GetNumberOfPolys() + d->rocketNose->GetNumberOfPolys() + d->rocketFins->GetNumberOfPolys());
 }
 
 } // namespace viz

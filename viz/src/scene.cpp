@@ -55,8 +55,7 @@ namespace {
 class SceneCubeAxes : public vtkCubeAxesActor {
 public:
     static SceneCubeAxes* New();
-    vtkTypeMacro(SceneCubeAxes, vtkCubeAxesActor)
-    void setTitleOffsets2D(double vertical, double horizontal)
+    vtkTypeMacro(SceneCubeAxes, vtkCubeAxesActor) void setTitleOffsets2D(double vertical, double horizontal)
     {
         for (int i = 0; i < NUMBER_OF_ALIGNED_AXIS; ++i)
             for (vtkAxisActor* a : {XAxes[i], YAxes[i], ZAxes[i]}) {
@@ -79,7 +78,8 @@ void setRgb(double out[3], const QColor& c)
 // A "nice" step (1, 2 or 5 x 10^n) near `raw`.
 double niceStep(double raw)
 {
-    if (!(raw > 0)) return 1.0;
+    if (!(raw > 0))
+        return 1.0;
     const double p = std::pow(10.0, std::floor(std::log10(raw)));
     const double f = raw / p;
     return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * p;
@@ -109,12 +109,15 @@ vtkSmartPointer<vtkPolyData> linePolyData(const std::vector<Eigen::Vector3d>& pt
     auto pd = vtkSmartPointer<vtkPolyData>::New();
     auto points = vtkSmartPointer<vtkPoints>::New();
     auto lines = vtkSmartPointer<vtkCellArray>::New();
-    for (const auto& p : pts) points->InsertNextPoint(p.x(), p.y(), p.z());
+    for (const auto& p : pts)
+        points->InsertNextPoint(p.x(), p.y(), p.z());
     const auto n = static_cast<vtkIdType>(pts.size());
     if (n >= 2) {
         lines->InsertNextCell(n + (closed ? 1 : 0));
-        for (vtkIdType i = 0; i < n; ++i) lines->InsertCellPoint(i);
-        if (closed) lines->InsertCellPoint(0);
+        for (vtkIdType i = 0; i < n; ++i)
+            lines->InsertCellPoint(i);
+        if (closed)
+            lines->InsertCellPoint(0);
     }
     pd->SetPoints(points);
     pd->SetLines(lines);
@@ -142,14 +145,12 @@ constexpr size_t kInteractiveTracks = 500;
 // Points drawn per track: at most 160, and about 300,000 in all for large
 // ensembles (llvmpipe's frame time grows with the vertex count), but never
 // fewer than 40.
-size_t maxDrawnPoints(size_t tracks)
-{
-    return std::clamp<size_t>(300000 / std::max<size_t>(tracks, 1), 40, 160);
-}
+size_t maxDrawnPoints(size_t tracks) { return std::clamp<size_t>(300000 / std::max<size_t>(tracks, 1), 40, 160); }
 
 // Tracks as one poly data: a line cell per track with cell data "run" (for
 // picking) and per-point colours.
-vtkSmartPointer<vtkPolyData> tracksPolyData(const std::vector<simcore::Track>& tracks, ColorMode mode, double lo, double hi)
+vtkSmartPointer<vtkPolyData> tracksPolyData(
+    const std::vector<simcore::Track>& tracks, ColorMode mode, double lo, double hi)
 {
     auto pd = vtkSmartPointer<vtkPolyData>::New();
     auto points = vtkSmartPointer<vtkPoints>::New();
@@ -163,7 +164,8 @@ vtkSmartPointer<vtkPolyData> tracksPolyData(const std::vector<simcore::Track>& t
     std::vector<const simcore::TrackPoint*> keep;
     const size_t cap = maxDrawnPoints(tracks.size());
     for (const auto& t : tracks) {
-        if (t.points.size() < 2) continue;
+        if (t.points.size() < 2)
+            continue;
         // Drawing needs few points per track (a few pixels apart at any
         // figure size); phase changes and both ends are always kept, so
         // colours switch where the phase does.
@@ -171,8 +173,8 @@ vtkSmartPointer<vtkPolyData> tracksPolyData(const std::vector<simcore::Track>& t
         const size_t n = t.points.size();
         const size_t step = std::max<size_t>(1, (n + cap - 1) / cap);
         for (size_t i = 0; i < n; ++i)
-            if (i % step == 0 || i + 1 == n || t.points[i].phase != t.points[i - (i > 0)].phase
-                || (i + 1 < n && t.points[i + 1].phase != t.points[i].phase))
+            if (i % step == 0 || i + 1 == n || t.points[i].phase != t.points[i - (i > 0)].phase ||
+                (i + 1 < n && t.points[i + 1].phase != t.points[i].phase))
                 keep.push_back(&t.points[i]);
         lines->InsertNextCell(static_cast<vtkIdType>(keep.size()));
         for (const simcore::TrackPoint* qp : keep) {
@@ -181,8 +183,12 @@ vtkSmartPointer<vtkPolyData> tracksPolyData(const std::vector<simcore::Track>& t
             unsigned char rgb[3];
             QColor c;
             switch (mode) {
-            case ColorMode::Phase: c = phaseColour(q.phase); break;
-            case ColorMode::Run: c = runColour(t.run); break;
+            case ColorMode::Phase:
+                c = phaseColour(q.phase);
+                break;
+            case ColorMode::Run:
+                c = runColour(t.run);
+                break;
             case ColorMode::Time:
             case ColorMode::Altitude: {
                 double d[3];
@@ -211,8 +217,9 @@ QColor phaseColour(int phase)
 {
     // ColorBrewer "Dark2": distinct on white, and none is the volume's blue.
     static const QColor palette[] = {QColor(217, 95, 2), QColor(117, 112, 179), QColor(27, 158, 119),
-                                     QColor(231, 41, 138), QColor(102, 166, 30), QColor(166, 118, 29)};
-    if (phase < 0) return QColor(120, 120, 120);
+        QColor(231, 41, 138), QColor(102, 166, 30), QColor(166, 118, 29)};
+    if (phase < 0)
+        return QColor(120, 120, 120);
     return palette[phase % 6];
 }
 
@@ -232,8 +239,10 @@ std::array<double, 6> EnsembleScene::Impl::dataBounds() const
     };
     for (const auto* set : {&shown, &nominal})
         for (const auto& t : *set)
-            for (const auto& q : t.points) add(q.east, q.north, q.altitude);
-    for (const auto& p : mean) add(p.x(), p.y(), p.z());
+            for (const auto& q : t.points)
+                add(q.east, q.north, q.altitude);
+    for (const auto& p : mean)
+        add(p.x(), p.y(), p.z());
     for (const auto& s : sigma)
         if (s.surface && s.surface->GetNumberOfPoints() > 0) {
             double sb[6];
@@ -258,11 +267,14 @@ std::array<double, 6> EnsembleScene::Impl::dataBounds() const
     }
     add(launchSite.x(), launchSite.y(), 0.0);
     if (showLanding)
-        for (const auto& p : landing) add(p.x(), p.y(), 0.0);
+        for (const auto& p : landing)
+            add(p.x(), p.y(), 0.0);
     for (const auto& o : outlines)
-        for (const auto& p : o.points) add(p.x(), p.y(), 0.0);
+        for (const auto& p : o.points)
+            add(p.x(), p.y(), 0.0);
     for (const auto& o : polygons)
-        for (const auto& p : o.vertices) add(p.x(), p.y(), 0.0);
+        for (const auto& p : o.vertices)
+            add(p.x(), p.y(), 0.0);
     // A flat or point-like scene still needs a volume to frame.
     const double ext = std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4], 1e-3});
     for (int a = 0; a < 3; ++a)
@@ -279,7 +291,8 @@ void EnsembleScene::Impl::fitCamera(vtkCamera* cam, ViewPreset preset, double as
 {
     const auto b = dataBounds();
     const Eigen::Vector3d sc = effectiveScale();
-    const Eigen::Vector3d lo = Eigen::Vector3d(b[0], b[2], b[4]).cwiseProduct(sc), hi = Eigen::Vector3d(b[1], b[3], b[5]).cwiseProduct(sc);
+    const Eigen::Vector3d lo = Eigen::Vector3d(b[0], b[2], b[4]).cwiseProduct(sc),
+                          hi = Eigen::Vector3d(b[1], b[3], b[5]).cwiseProduct(sc);
     const Eigen::Vector3d centre = 0.5 * (lo + hi);
     Eigen::Vector3d dir, up(0, 0, 1);
     switch (preset) {
@@ -290,7 +303,9 @@ void EnsembleScene::Impl::fitCamera(vtkCamera* cam, ViewPreset preset, double as
         dir = Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
         break;
     }
-    case ViewPreset::Side: dir = Eigen::Vector3d(1, 0, 0); break;
+    case ViewPreset::Side:
+        dir = Eigen::Vector3d(1, 0, 0);
+        break;
     case ViewPreset::Top:
         dir = Eigen::Vector3d(0, 0, 1);
         up = Eigen::Vector3d(0, 1, 0);
@@ -333,10 +348,12 @@ Eigen::Vector3d EnsembleScene::Impl::effectiveScale() const
     const auto b = dataBounds();
     const Eigen::Vector3d e(b[1] - b[0], b[3] - b[2], b[5] - b[4]);
     switch (scaling) {
-    case AxisScaling::TrueShape: return Eigen::Vector3d::Ones();
+    case AxisScaling::TrueShape:
+        return Eigen::Vector3d::Ones();
     case AxisScaling::CompressAltitude: {
         const double h = std::max(e.x(), e.y());
-        if (!(e.z() > 1.5 * h)) return Eigen::Vector3d::Ones();
+        if (!(e.z() > 1.5 * h))
+            return Eigen::Vector3d::Ones();
         return Eigen::Vector3d(1, 1, std::clamp(1.2 * h / e.z(), 0.05, 1.0));
     }
     case AxisScaling::FillCube: {
@@ -344,33 +361,37 @@ Eigen::Vector3d EnsembleScene::Impl::effectiveScale() const
         // scene) are stretched at most 20 times.
         const double m = e.maxCoeff();
         Eigen::Vector3d s;
-        for (int i = 0; i < 3; ++i) s[i] = std::clamp(m / std::max(e[i], 1e-9), 1.0, 20.0);
+        for (int i = 0; i < 3; ++i)
+            s[i] = std::clamp(m / std::max(e[i], 1e-9), 1.0, 20.0);
         return s / s.maxCoeff();
     }
     }
     return Eigen::Vector3d::Ones();
 }
 
-void EnsembleScene::Impl::buildSigma(int slot, const SigmaTubeData& data, const QColor& colour, double opacity,
-                                     double resolution)
+void EnsembleScene::Impl::buildSigma(
+    int slot, const SigmaTubeData& data, const QColor& colour, double opacity, double resolution)
 {
     SigmaSurface& s = sigma[static_cast<size_t>(slot)];
     s.colour = colour;
     s.opacity = opacity;
     s.surface = vtkSmartPointer<vtkPolyData>::New();
     sigmaK = data.k;
-    if (data.mean.size() < 2) return;
+    if (data.mean.size() < 2)
+        return;
     // Automatic resolution: 1/120 of the region's largest extent.
     const SigmaTube probe(data, 0.0);
     Eigen::Vector3d lo, hi;
     probe.bounds(&lo, &hi);
-    if (!(resolution > 0)) resolution = std::max((hi - lo).maxCoeff() / 120.0, 0.05);
+    if (!(resolution > 0))
+        resolution = std::max((hi - lo).maxCoeff() / 120.0, 0.05);
     // The floor keeps the zero-dispersion start (rail) a thin visible tube
     // instead of a surface that vanishes between grid points.
     const SigmaTube tube(data, 0.6 * resolution / data.k);
     const double cap = data.k + 2.0;
     const FieldGrid g = tube.sampleGrid(resolution, cap);
-    if (g.values.empty()) return;
+    if (g.values.empty())
+        return;
 
     auto img = vtkSmartPointer<vtkImageData>::New();
     img->SetDimensions(g.nx, g.ny, g.nz);
@@ -462,23 +483,27 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
     // Keep-out polygons (filled, translucent) and outlines, just above the grid.
     const double lift = 0.002 * ext / sc.z(); // metres of altitude, drawn above the grid
     for (const auto& poly : polygons) {
-        if (poly.vertices.size() < 3) continue;
+        if (poly.vertices.size() < 3)
+            continue;
         auto pd = vtkSmartPointer<vtkPolyData>::New();
         auto pts = vtkSmartPointer<vtkPoints>::New();
         auto cells = vtkSmartPointer<vtkCellArray>::New();
         cells->InsertNextCell(static_cast<vtkIdType>(poly.vertices.size()));
-        for (const auto& v : poly.vertices) cells->InsertCellPoint(pts->InsertNextPoint(v.x(), v.y(), lift));
+        for (const auto& v : poly.vertices)
+            cells->InsertCellPoint(pts->InsertNextPoint(v.x(), v.y(), lift));
         pd->SetPoints(pts);
         pd->SetPolys(cells);
         add3d(actorFor(pd, poly.colour, 1.0, 0.35));
         std::vector<Eigen::Vector3d> ring;
-        for (const auto& v : poly.vertices) ring.emplace_back(v.x(), v.y(), 2 * lift);
+        for (const auto& v : poly.vertices)
+            ring.emplace_back(v.x(), v.y(), 2 * lift);
         add3d(actorFor(linePolyData(ring, true), poly.colour, 2.0));
         entries.push_back({poly.label.isEmpty() ? trScene("Keep-out zone") : poly.label, poly.colour, true});
     }
     for (const auto& o : outlines) {
         std::vector<Eigen::Vector3d> ring;
-        for (const auto& v : o.points) ring.emplace_back(v.x(), v.y(), 2 * lift);
+        for (const auto& v : o.points)
+            ring.emplace_back(v.x(), v.y(), 2 * lift);
         add3d(actorFor(linePolyData(ring), o.colour, 2.0));
         entries.push_back({o.label.isEmpty() ? trScene("Landing ellipse") : o.label, o.colour, false});
     }
@@ -495,12 +520,14 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
                     lo = std::min(lo, v);
                     hi = std::max(hi, v);
                 }
-        if (lo > hi) lo = 0, hi = 1;
+        if (lo > hi)
+            lo = 0, hi = 1;
     }
     std::set<int> phases;
     for (const auto* set : {&shown, &nominal})
         for (const auto& t : *set)
-            for (const auto& q : t.points) phases.insert(q.phase);
+            for (const auto& q : t.points)
+                phases.insert(q.phase);
     auto trackActor = [&](const std::vector<simcore::Track>& tracks) {
         auto pd = tracksPolyData(tracks, colorMode, lo, hi);
         auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -524,7 +551,8 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         if (shown.size() > kInteractiveTracks) {
             std::vector<simcore::Track> lod;
             const size_t k = (shown.size() + kInteractiveTracks - 1) / kInteractiveTracks;
-            for (size_t i = 0; i < shown.size(); i += k) lod.push_back(shown[i]);
+            for (size_t i = 0; i < shown.size(); i += k)
+                lod.push_back(shown[i]);
             auto lodActor = trackActor(lod);
             lodActor->VisibilityOff();
             vp.tracksLod = lodActor;
@@ -548,7 +576,8 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
     if (colorMode == ColorMode::Time || colorMode == ColorMode::Altitude) {
         auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
         bar->SetLookupTable(makeLut(lo, hi));
-        bar->SetTitle((colorMode == ColorMode::Time ? trScene("Time (s)") : trScene("Altitude (m)")).toUtf8().constData());
+        bar->SetTitle(
+            (colorMode == ColorMode::Time ? trScene("Time (s)") : trScene("Altitude (m)")).toUtf8().constData());
         bar->SetNumberOfLabels(5);
         bar->SetPosition(0.90, 0.15);
         bar->SetWidth(0.08);
@@ -562,8 +591,8 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
     }
 
     // Launch site and landing points (not for a rocket model alone).
-    const bool flightScene = !shown.empty() || !nominal.empty() || mean.size() >= 2 || hasBlocks
-                             || (sigma[0].surface && sigma[0].surface->GetNumberOfCells() > 0) || !landing.empty();
+    const bool flightScene = !shown.empty() || !nominal.empty() || mean.size() >= 2 || hasBlocks ||
+        (sigma[0].surface && sigma[0].surface->GetNumberOfCells() > 0) || !landing.empty();
     if (flightScene) {
         auto sphere = vtkSmartPointer<vtkSphereSource>::New();
         sphere->SetCenter(launchSite.x() * sc.x(), launchSite.y() * sc.y(), 0.0); // unscaled actor: a round marker
@@ -600,15 +629,19 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
             QString label;
         };
         const Kind kinds[] = {
-            {&blocks.unchanged, QColor(50, 90, 210), blocks.unchangedLabel.isEmpty() ? trScene("Unchanged") : blocks.unchangedLabel},
-            {&blocks.removed, QColor(210, 40, 40), blocks.removedLabel.isEmpty() ? trScene("Removed") : blocks.removedLabel},
+            {&blocks.unchanged, QColor(50, 90, 210),
+                blocks.unchangedLabel.isEmpty() ? trScene("Unchanged") : blocks.unchangedLabel},
+            {&blocks.removed, QColor(210, 40, 40),
+                blocks.removedLabel.isEmpty() ? trScene("Removed") : blocks.removedLabel},
             {&blocks.added, QColor(40, 170, 60), blocks.addedLabel.isEmpty() ? trScene("Added") : blocks.addedLabel},
         };
         for (const Kind& k : kinds) {
-            if (k.cells->empty()) continue;
+            if (k.cells->empty())
+                continue;
             auto pd = vtkSmartPointer<vtkPolyData>::New();
             auto pts = vtkSmartPointer<vtkPoints>::New();
-            for (const auto& c : *k.cells) pts->InsertNextPoint(c.x(), c.y(), c.z());
+            for (const auto& c : *k.cells)
+                pts->InsertNextPoint(c.x(), c.y(), c.z());
             pd->SetPoints(pts);
             auto cube = vtkSmartPointer<vtkCubeSource>::New();
             cube->SetXLength(blocks.blockSize);
@@ -638,11 +671,11 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
             vtkPolyData* pd;
             QColor colour;
             const char* label;
-        } parts[] = {{rocketNose, QColor(200, 50, 40), "Nose cone"},
-                     {rocketBody, QColor(210, 210, 215), "Body"},
-                     {rocketFins, QColor(40, 70, 150), "Fins"}};
+        } parts[] = {{rocketNose, QColor(200, 50, 40), "Nose cone"}, {rocketBody, QColor(210, 210, 215), "Body"},
+            {rocketFins, QColor(40, 70, 150), "Fins"}};
         for (const auto& part : parts) {
-            if (!part.pd || part.pd->GetNumberOfCells() == 0) continue;
+            if (!part.pd || part.pd->GetNumberOfCells() == 0)
+                continue;
             auto a = actorFor(part.pd, part.colour, 1.0);
             a->GetProperty()->LightingOn();
             a->GetProperty()->SetSpecular(0.3);
@@ -655,7 +688,8 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
     // Translucent sigma surfaces last among the 3-D props, so that the
     // opaque trajectories show through them.
     for (const auto& s : sigma) {
-        if (!s.surface || s.surface->GetNumberOfCells() == 0) continue;
+        if (!s.surface || s.surface->GetNumberOfCells() == 0)
+            continue;
         auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
         mapper->SetInputData(s.surface);
         mapper->ScalarVisibilityOff();
@@ -677,8 +711,8 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         const double len = niceStep((b[1] - b[0]) / 4.0);
         // Inside the south-west corner of the grid, clear of the axis labels.
         const double y = b[2] + 0.15 * (b[3] - b[2]) + 0.03 * ey, x0 = b[0] + 0.05 * (b[1] - b[0]);
-        std::vector<Eigen::Vector3d> bar = {{x0, y + 0.015 * ey, lift}, {x0, y, lift}, {x0 + len, y, lift},
-                                            {x0 + len, y + 0.015 * ey, lift}};
+        std::vector<Eigen::Vector3d> bar = {
+            {x0, y + 0.015 * ey, lift}, {x0, y, lift}, {x0 + len, y, lift}, {x0 + len, y + 0.015 * ey, lift}};
         auto barActor = actorFor(linePolyData(bar), QColor(0, 0, 0), 3.0);
         add3d(barActor);
         vp.scaleBar.push_back(barActor);
@@ -772,8 +806,8 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
     if ((sc - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff() > 1e-6) {
         auto t = vtkSmartPointer<vtkTextActor>::New();
         const QString note = scaling == AxisScaling::FillCube
-                                 ? trScene("Axes scaled independently to fill the box")
-                                 : trScene("Altitude drawn at %1x the horizontal scale").arg(sc.z() / sc.x(), 0, 'g', 2);
+            ? trScene("Axes scaled independently to fill the box")
+            : trScene("Altitude drawn at %1x the horizontal scale").arg(sc.z() / sc.x(), 0, 'g', 2);
         t->SetInput(note.toUtf8().constData());
         t->GetTextProperty()->SetColor(0.2, 0.2, 0.2);
         t->GetTextProperty()->SetFontSize(12);
@@ -799,7 +833,8 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
 
 void ViewProps::setInteractive(bool on) const
 {
-    if (!tracksLod || !tracksFull) return;
+    if (!tracksLod || !tracksFull)
+        return;
     tracksLod->SetVisibility(on);
     tracksFull->SetVisibility(!on);
 }
@@ -812,7 +847,7 @@ void ViewProps::adjustToCamera(vtkCamera* cam) const
     if (axes) {
         // |component| of the view direction near 1 = that axis points at the viewer.
         const bool vis[3] = {std::sqrt(d[1] * d[1] + d[2] * d[2]) > limit, std::sqrt(d[0] * d[0] + d[2] * d[2]) > limit,
-                             std::sqrt(d[0] * d[0] + d[1] * d[1]) > limit};
+            std::sqrt(d[0] * d[0] + d[1] * d[1]) > limit};
         // In 2-D text mode the labels and titles are drawn apart from the
         // axis lines: switch each part, and blank the title.
         axes->SetXAxisVisibility(vis[0]);
@@ -828,22 +863,28 @@ void ViewProps::adjustToCamera(vtkCamera* cam) const
         axes->SetYTitle(vis[1] ? trScene("North (m)").toUtf8().constData() : "");
         axes->SetZTitle(vis[2] ? trScene("Altitude (m)").toUtf8().constData() : "");
     }
-    for (vtkProp* p : scaleBar) p->SetVisibility(std::abs(d[2]) > limit);
+    for (vtkProp* p : scaleBar)
+        p->SetVisibility(std::abs(d[2]) > limit);
 }
 
 int EnsembleScene::Impl::pick(vtkRenderer* ren, const ViewProps& props, int x, int y, int height)
 {
-    if (props.pickable.empty()) return -1;
+    if (props.pickable.empty())
+        return -1;
     auto picker = vtkSmartPointer<vtkCellPicker>::New();
     picker->SetTolerance(0.004);
     picker->PickFromListOn();
-    for (vtkActor* a : props.pickable) picker->AddPickList(a);
-    if (!picker->Pick(x, height - 1 - y, 0.0, ren)) return -1;
+    for (vtkActor* a : props.pickable)
+        picker->AddPickList(a);
+    if (!picker->Pick(x, height - 1 - y, 0.0, ren))
+        return -1;
     const vtkIdType cell = picker->GetCellId();
     vtkDataSet* ds = picker->GetDataSet();
-    if (cell < 0 || !ds) return -1;
+    if (cell < 0 || !ds)
+        return -1;
     auto* runs = vtkIntArray::SafeDownCast(ds->GetCellData()->GetArray("run"));
-    if (!runs || cell >= runs->GetNumberOfValues()) return -1;
+    if (!runs || cell >= runs->GetNumberOfValues())
+        return -1;
     return runs->GetValue(cell);
 }
 
@@ -861,7 +902,8 @@ void EnsembleScene::setTracks(const simcore::TrackSet& set, int shownCount)
     {
         std::set<int> seen;
         for (const auto& t : set.tracks)
-            if (seen.insert(t.run).second) runs.push_back(t.run);
+            if (seen.insert(t.run).second)
+                runs.push_back(t.run);
     }
     d->trackCount = static_cast<int>(runs.size());
     // Deterministic subset: run 0, then runs evenly spaced through the
@@ -869,18 +911,24 @@ void EnsembleScene::setTracks(const simcore::TrackSet& set, int shownCount)
     std::set<int> chosen;
     std::vector<int> others;
     for (int r : runs)
-        if (r != 0) others.push_back(r);
+        if (r != 0)
+            others.push_back(r);
     const bool hasNominal = others.size() != runs.size();
-    const int want = shownCount <= 0 ? static_cast<int>(runs.size()) : std::min<int>(shownCount, static_cast<int>(runs.size()));
+    const int want =
+        shownCount <= 0 ? static_cast<int>(runs.size()) : std::min<int>(shownCount, static_cast<int>(runs.size()));
     const int wantOthers = std::max(0, want - (hasNominal ? 1 : 0));
-    if (hasNominal) chosen.insert(0);
+    if (hasNominal)
+        chosen.insert(0);
     for (int i = 0; i < wantOthers && !others.empty(); ++i) {
-        const size_t idx = static_cast<size_t>((static_cast<double>(i) * static_cast<double>(others.size())) / wantOthers);
+        const size_t idx =
+            static_cast<size_t>((static_cast<double>(i) * static_cast<double>(others.size())) / wantOthers);
         chosen.insert(others[std::min(idx, others.size() - 1)]);
     }
     for (const auto& t : set.tracks) {
-        if (!t.points.empty()) d->landing.emplace_back(t.points.back().east, t.points.back().north);
-        if (!chosen.count(t.run)) continue;
+        if (!t.points.empty())
+            d->landing.emplace_back(t.points.back().east, t.points.back().north);
+        if (!chosen.count(t.run))
+            continue;
         (t.run == 0 ? d->nominal : d->shown).push_back(t);
     }
     d->shownRuns.assign(chosen.begin(), chosen.end());
@@ -890,9 +938,17 @@ void EnsembleScene::setTracks(const simcore::TrackSet& set, int shownCount)
 
 std::vector<int> EnsembleScene::shownRuns() const { return d->shownRuns; }
 int EnsembleScene::trackCount() const { return d->trackCount; }
-void EnsembleScene::setColorMode(ColorMode mode) { d->colorMode = mode; d->touch(); }
+void EnsembleScene::setColorMode(ColorMode mode)
+{
+    d->colorMode = mode;
+    d->touch();
+}
 ColorMode EnsembleScene::colorMode() const { return d->colorMode; }
-void EnsembleScene::setEmphasiseNominal(bool on) { d->emphasiseNominal = on; d->touch(); }
+void EnsembleScene::setEmphasiseNominal(bool on)
+{
+    d->emphasiseNominal = on;
+    d->touch();
+}
 
 void EnsembleScene::setMeanTrajectory(const std::vector<Eigen::Vector3d>& mean, const QString& label)
 {
@@ -901,8 +957,8 @@ void EnsembleScene::setMeanTrajectory(const std::vector<Eigen::Vector3d>& mean, 
     d->touch();
 }
 
-void EnsembleScene::setSigmaVolume(const SigmaTubeData& tube, const QColor& colour, double opacity, double resolution,
-                                   const QString& label)
+void EnsembleScene::setSigmaVolume(
+    const SigmaTubeData& tube, const QColor& colour, double opacity, double resolution, const QString& label)
 {
     d->buildSigma(0, tube, colour, opacity, resolution);
     d->sigma[0].label = label;
@@ -910,8 +966,8 @@ void EnsembleScene::setSigmaVolume(const SigmaTubeData& tube, const QColor& colo
     d->touch();
 }
 
-void EnsembleScene::setSecondSigmaVolume(const SigmaTubeData& tube, const QColor& colour, double opacity,
-                                         double resolution, const QString& label)
+void EnsembleScene::setSecondSigmaVolume(
+    const SigmaTubeData& tube, const QColor& colour, double opacity, double resolution, const QString& label)
 {
     d->buildSigma(1, tube, colour, opacity, resolution);
     d->sigma[1].label = label;
@@ -921,7 +977,8 @@ void EnsembleScene::setSecondSigmaVolume(const SigmaTubeData& tube, const QColor
 
 void EnsembleScene::clearSigmaVolumes()
 {
-    for (auto& s : d->sigma) s.surface = nullptr;
+    for (auto& s : d->sigma)
+        s.surface = nullptr;
     d->touch();
 }
 
@@ -929,7 +986,8 @@ long EnsembleScene::sigmaSurfaceTriangles() const
 {
     long n = 0;
     for (const auto& s : d->sigma)
-        if (s.surface) n += static_cast<long>(s.surface->GetNumberOfPolys());
+        if (s.surface)
+            n += static_cast<long>(s.surface->GetNumberOfPolys());
     return n;
 }
 
@@ -941,13 +999,43 @@ void EnsembleScene::setComparison(const ComparisonBlocks& blocks)
     d->touch();
 }
 
-void EnsembleScene::clearComparison() { d->hasBlocks = false; d->blocks = {}; d->touch(); }
-void EnsembleScene::setLaunchSite(const Eigen::Vector2d& en) { d->launchSite = en; d->touch(); }
-void EnsembleScene::setLandingPoints(const std::vector<Eigen::Vector2d>& p) { d->landing = p; d->touch(); }
-void EnsembleScene::setShowLandingPoints(bool on) { d->showLanding = on; d->touch(); }
-void EnsembleScene::addGroundOutline(const GroundOutline& o) { d->outlines.push_back(o); d->touch(); }
-void EnsembleScene::addGroundPolygon(const GroundPolygon& p) { d->polygons.push_back(p); d->touch(); }
-void EnsembleScene::clearGroundItems() { d->outlines.clear(); d->polygons.clear(); d->touch(); }
+void EnsembleScene::clearComparison()
+{
+    d->hasBlocks = false;
+    d->blocks = {};
+    d->touch();
+}
+void EnsembleScene::setLaunchSite(const Eigen::Vector2d& en)
+{
+    d->launchSite = en;
+    d->touch();
+}
+void EnsembleScene::setLandingPoints(const std::vector<Eigen::Vector2d>& p)
+{
+    d->landing = p;
+    d->touch();
+}
+void EnsembleScene::setShowLandingPoints(bool on)
+{
+    d->showLanding = on;
+    d->touch();
+}
+void EnsembleScene::addGroundOutline(const GroundOutline& o)
+{
+    d->outlines.push_back(o);
+    d->touch();
+}
+void EnsembleScene::addGroundPolygon(const GroundPolygon& p)
+{
+    d->polygons.push_back(p);
+    d->touch();
+}
+void EnsembleScene::clearGroundItems()
+{
+    d->outlines.clear();
+    d->polygons.clear();
+    d->touch();
+}
 void EnsembleScene::clearRocket()
 {
     d->rocketBody = d->rocketNose = d->rocketFins = nullptr;
@@ -955,13 +1043,42 @@ void EnsembleScene::clearRocket()
     d->touch();
 }
 
-void EnsembleScene::setTitle(const QString& t) { d->title = t; d->touch(); }
-void EnsembleScene::setShowAxes(bool on) { d->showAxes = on; d->touch(); }
-void EnsembleScene::setShowLegend(bool on) { d->showLegend = on; d->touch(); }
-void EnsembleScene::setShowScaleBar(bool on) { d->showScaleBar = on; d->touch(); }
-void EnsembleScene::setShowGroundGrid(bool on) { d->showGrid = on; d->touch(); }
-void EnsembleScene::setBackground(const QColor& c) { d->background = c; d->touch(); }
-void EnsembleScene::setAxisScaling(AxisScaling s) { d->scaling = s; d->resetPending = true; d->touch(); }
+void EnsembleScene::setTitle(const QString& t)
+{
+    d->title = t;
+    d->touch();
+}
+void EnsembleScene::setShowAxes(bool on)
+{
+    d->showAxes = on;
+    d->touch();
+}
+void EnsembleScene::setShowLegend(bool on)
+{
+    d->showLegend = on;
+    d->touch();
+}
+void EnsembleScene::setShowScaleBar(bool on)
+{
+    d->showScaleBar = on;
+    d->touch();
+}
+void EnsembleScene::setShowGroundGrid(bool on)
+{
+    d->showGrid = on;
+    d->touch();
+}
+void EnsembleScene::setBackground(const QColor& c)
+{
+    d->background = c;
+    d->touch();
+}
+void EnsembleScene::setAxisScaling(AxisScaling s)
+{
+    d->scaling = s;
+    d->resetPending = true;
+    d->touch();
+}
 AxisScaling EnsembleScene::axisScaling() const { return d->scaling; }
 Eigen::Vector3d EnsembleScene::axisScale() const { return d->effectiveScale(); }
 
@@ -972,7 +1089,11 @@ void EnsembleScene::setView(ViewPreset view)
     d->touch();
 }
 
-void EnsembleScene::resetCamera() { d->resetPending = true; d->touch(); }
+void EnsembleScene::resetCamera()
+{
+    d->resetPending = true;
+    d->touch();
+}
 
 void EnsembleScene::orbit(double az, double el)
 {
@@ -983,7 +1104,8 @@ void EnsembleScene::orbit(double az, double el)
 
 void EnsembleScene::zoom(double factor)
 {
-    if (factor > 0) d->camera->Zoom(factor);
+    if (factor > 0)
+        d->camera->Zoom(factor);
 }
 
 void EnsembleScene::pan(double dx, double dy)

@@ -19,11 +19,11 @@ namespace viz {
 /// Props one view built from the scene (so that it can pick and update).
 struct ViewProps {
     std::vector<vtkSmartPointer<vtkProp>> props;
-    std::vector<vtkActor*> pickable;           ///< trajectory actors (cell data "run")
+    std::vector<vtkActor*> pickable; ///< trajectory actors (cell data "run")
     vtkCubeAxesActor* axes = nullptr;
-    std::vector<vtkProp*> scaleBar;            ///< the ground scale bar and its label
-    vtkActor* tracksFull = nullptr;            ///< all drawn tracks
-    vtkActor* tracksLod = nullptr;             ///< a subset for interactive frames (big ensembles only)
+    std::vector<vtkProp*> scaleBar; ///< the ground scale bar and its label
+    vtkActor* tracksFull = nullptr; ///< all drawn tracks
+    vtkActor* tracksLod = nullptr;  ///< a subset for interactive frames (big ensembles only)
     /// Interactive frames show the subset of tracks, still frames all.
     void setInteractive(bool on) const;
     /// Hide what the camera sees edge-on: an axis within 8 degrees of the
@@ -44,8 +44,8 @@ struct EnsembleScene::Impl {
     Impl();
 
     // Data as set.
-    std::vector<simcore::Track> shown;         ///< tracks drawn, nominal excluded
-    std::vector<simcore::Track> nominal;       ///< run 0's tracks (all stages)
+    std::vector<simcore::Track> shown;   ///< tracks drawn, nominal excluded
+    std::vector<simcore::Track> nominal; ///< run 0's tracks (all stages)
     std::vector<int> shownRuns;
     int trackCount = 0;
     ColorMode colorMode = ColorMode::Phase;

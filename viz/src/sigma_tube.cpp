@@ -37,17 +37,19 @@ double minSigmaOf(const Eigen::Matrix3d& c)
 SigmaTube::SigmaTube(const SigmaTubeData& data, double minSigma) : mK(data.k)
 {
     if (data.mean.size() != data.covariance.size())
-        throw std::invalid_argument("sigma tube: " + std::to_string(data.mean.size()) + " mean points but "
-                                    + std::to_string(data.covariance.size()) + " covariance blocks");
+        throw std::invalid_argument("sigma tube: " + std::to_string(data.mean.size()) + " mean points but " +
+            std::to_string(data.covariance.size()) + " covariance blocks");
     if (!(data.k > 0.0) || !std::isfinite(data.k))
         throw std::invalid_argument("sigma tube: k must be a positive number of standard deviations");
-    if (data.mean.empty()) return;
+    if (data.mean.empty())
+        return;
 
     const Eigen::Matrix3d floor = Eigen::Matrix3d::Identity() * (minSigma * minSigma);
     std::vector<Eigen::Matrix3d> cov(data.covariance.size());
     for (size_t i = 0; i < cov.size(); ++i) {
         if (!finite(data.mean[i]) || !data.covariance[i].allFinite())
-            throw std::invalid_argument("sigma tube: mean point " + std::to_string(i) + " or its covariance is not finite");
+            throw std::invalid_argument(
+                "sigma tube: mean point " + std::to_string(i) + " or its covariance is not finite");
         // Symmetrise: the statistics may hand over round-off asymmetry.
         cov[i] = 0.5 * (data.covariance[i] + data.covariance[i].transpose()) + floor;
     }
@@ -56,7 +58,8 @@ SigmaTube::SigmaTube(const SigmaTubeData& data, double minSigma) : mK(data.k)
         // A singular block (no dispersion along some axis) cannot be inverted:
         // lift it by a millimetre so that the region keeps zero width there.
         Eigen::Matrix3d m = s;
-        if (minSigmaOf(m) < 1e-3) m += Eigen::Matrix3d::Identity() * 1e-6;
+        if (minSigmaOf(m) < 1e-3)
+            m += Eigen::Matrix3d::Identity() * 1e-6;
         Ellipsoid e;
         e.centre = c;
         e.inverse = m.inverse();
@@ -69,7 +72,8 @@ SigmaTube::SigmaTube(const SigmaTubeData& data, double minSigma) : mK(data.k)
     std::vector<Eigen::Matrix3d> chol(cov.size());
     for (size_t i = 0; i < cov.size(); ++i) {
         Eigen::LLT<Eigen::Matrix3d> llt(cov[i] + Eigen::Matrix3d::Identity() * 1e-9);
-        chol[i] = llt.info() == Eigen::Success ? Eigen::Matrix3d(llt.matrixL()) : Eigen::Matrix3d(Eigen::Matrix3d::Identity() * 1e-3);
+        chol[i] = llt.info() == Eigen::Success ? Eigen::Matrix3d(llt.matrixL())
+                                               : Eigen::Matrix3d(Eigen::Matrix3d::Identity() * 1e-3);
     }
     addPart(data.mean[0], cov[0]);
     for (size_t i = 1; i < data.mean.size(); ++i) {
@@ -94,8 +98,8 @@ double SigmaTube::distance(const Eigen::Vector3d& p, double cap) const
         const Eigen::Vector3d d = p - e.centre;
         // Cheap reject by the bounding box of the ellipsoid at the current best.
         const double b = std::sqrt(best2);
-        if (std::abs(d.x()) > b * e.halfAxis.x() || std::abs(d.y()) > b * e.halfAxis.y()
-            || std::abs(d.z()) > b * e.halfAxis.z())
+        if (std::abs(d.x()) > b * e.halfAxis.x() || std::abs(d.y()) > b * e.halfAxis.y() ||
+            std::abs(d.z()) > b * e.halfAxis.z())
             continue;
         best2 = std::min(best2, d.dot(e.inverse * d));
     }
@@ -110,7 +114,8 @@ void SigmaTube::bounds(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const
         a = a.cwiseMin(e.centre - mK * e.halfAxis);
         b = b.cwiseMax(e.centre + mK * e.halfAxis);
     }
-    if (mParts.empty()) a = b = Eigen::Vector3d::Zero();
+    if (mParts.empty())
+        a = b = Eigen::Vector3d::Zero();
     *lo = a;
     *hi = b;
 }
@@ -128,16 +133,20 @@ FieldGrid SigmaTube::splat(const Eigen::Vector3d& origin, double spacing, int nx
         const Eigen::Vector3d r = cap * e.halfAxis;
         const Eigen::Vector3d a = (e.centre - r - origin) / spacing;
         const Eigen::Vector3d b = (e.centre + r - origin) / spacing;
-        const int i0 = std::max(0, static_cast<int>(std::floor(a.x()))), i1 = std::min(nx - 1, static_cast<int>(std::ceil(b.x())));
-        const int j0 = std::max(0, static_cast<int>(std::floor(a.y()))), j1 = std::min(ny - 1, static_cast<int>(std::ceil(b.y())));
-        const int l0 = std::max(0, static_cast<int>(std::floor(a.z()))), l1 = std::min(nz - 1, static_cast<int>(std::ceil(b.z())));
+        const int i0 = std::max(0, static_cast<int>(std::floor(a.x()))),
+                  i1 = std::min(nx - 1, static_cast<int>(std::ceil(b.x())));
+        const int j0 = std::max(0, static_cast<int>(std::floor(a.y()))),
+                  j1 = std::min(ny - 1, static_cast<int>(std::ceil(b.y())));
+        const int l0 = std::max(0, static_cast<int>(std::floor(a.z()))),
+                  l1 = std::min(nz - 1, static_cast<int>(std::ceil(b.z())));
         for (int l = l0; l <= l1; ++l)
             for (int j = j0; j <= j1; ++j) {
                 float* row = &g.values[(static_cast<size_t>(l) * ny + j) * nx];
                 for (int i = i0; i <= i1; ++i) {
                     const Eigen::Vector3d d = origin + Eigen::Vector3d(i, j, l) * spacing - e.centre;
                     const float v = static_cast<float>(std::sqrt(d.dot(e.inverse * d)));
-                    if (v < row[i]) row[i] = v;
+                    if (v < row[i])
+                        row[i] = v;
                 }
             }
     }
@@ -146,23 +155,29 @@ FieldGrid SigmaTube::splat(const Eigen::Vector3d& origin, double spacing, int nx
 
 FieldGrid SigmaTube::sampleGrid(double spacing, double cap) const
 {
-    if (!(spacing > 0.0)) throw std::invalid_argument("sigma tube: grid spacing must be positive");
-    if (mParts.empty()) return FieldGrid{};
+    if (!(spacing > 0.0))
+        throw std::invalid_argument("sigma tube: grid spacing must be positive");
+    if (mParts.empty())
+        return FieldGrid{};
     Eigen::Vector3d lo, hi;
     bounds(&lo, &hi);
     // Cap the extent so that the grid fits in memory whatever the data:
     // beyond 400 cells per axis the spacing grows instead.
     const Eigen::Vector3d ext = hi - lo;
-    if (ext.maxCoeff() / spacing > 400.0) spacing = ext.maxCoeff() / 400.0;
-    return splat(lo - Eigen::Vector3d::Constant(2 * spacing), spacing, static_cast<int>(std::ceil(ext.x() / spacing)) + 5,
-                 static_cast<int>(std::ceil(ext.y() / spacing)) + 5, static_cast<int>(std::ceil(ext.z() / spacing)) + 5, cap);
+    if (ext.maxCoeff() / spacing > 400.0)
+        spacing = ext.maxCoeff() / 400.0;
+    return splat(lo - Eigen::Vector3d::Constant(2 * spacing), spacing,
+        static_cast<int>(std::ceil(ext.x() / spacing)) + 5, static_cast<int>(std::ceil(ext.y() / spacing)) + 5,
+        static_cast<int>(std::ceil(ext.z() / spacing)) + 5, cap);
 }
 
 std::vector<Eigen::Vector3d> SigmaTube::blockCentres(double b) const
 {
-    if (!(b > 0.0)) throw std::invalid_argument("sigma tube: block size must be positive");
+    if (!(b > 0.0))
+        throw std::invalid_argument("sigma tube: block size must be positive");
     std::vector<Eigen::Vector3d> out;
-    if (mParts.empty()) return out;
+    if (mParts.empty())
+        return out;
     Eigen::Vector3d lo, hi;
     bounds(&lo, &hi);
     const Eigen::Vector3i a = (lo / b).array().floor().cast<int>();
@@ -171,32 +186,38 @@ std::vector<Eigen::Vector3d> SigmaTube::blockCentres(double b) const
     if (static_cast<double>(n.x()) * n.y() * n.z() > 2.0e8)
         throw std::invalid_argument("sigma tube: block size " + std::to_string(b) + " m gives too many blocks");
     // The field sampled exactly at the block centres.
-    const FieldGrid g = splat((a.cast<double>() + Eigen::Vector3d::Constant(0.5)) * b, b, n.x(), n.y(), n.z(), mK + 1.0);
+    const FieldGrid g =
+        splat((a.cast<double>() + Eigen::Vector3d::Constant(0.5)) * b, b, n.x(), n.y(), n.z(), mK + 1.0);
     for (int l = 0; l < g.nz; ++l)
         for (int j = 0; j < g.ny; ++j)
             for (int i = 0; i < g.nx; ++i)
-                if (g.at(i, j, l) <= mK) out.push_back(g.origin + Eigen::Vector3d(i, j, l) * b);
+                if (g.at(i, j, l) <= mK)
+                    out.push_back(g.origin + Eigen::Vector3d(i, j, l) * b);
     return out;
 }
 
 std::vector<Polyline2D> SigmaTube::slice(double altitude, double spacing) const
 {
     std::vector<Polyline2D> out;
-    if (mParts.empty() || !(spacing > 0.0)) return out;
+    if (mParts.empty() || !(spacing > 0.0))
+        return out;
     Eigen::Vector3d lo, hi;
     bounds(&lo, &hi);
-    if (altitude < lo.z() || altitude > hi.z()) return out;
+    if (altitude < lo.z() || altitude > hi.z())
+        return out;
     // A 2-D field on the plane: for each ellipsoid that reaches the plane,
     // splat its distance into the cells of its bounding rectangle.
     const Eigen::Vector2d ext = (hi - lo).head<2>();
-    if (std::max(ext.x(), ext.y()) / spacing > 800.0) spacing = std::max(ext.x(), ext.y()) / 800.0;
+    if (std::max(ext.x(), ext.y()) / spacing > 800.0)
+        spacing = std::max(ext.x(), ext.y()) / 800.0;
     const Eigen::Vector2d origin = lo.head<2>() - Eigen::Vector2d::Constant(2 * spacing);
     const int nx = static_cast<int>(std::ceil(ext.x() / spacing)) + 5;
     const int ny = static_cast<int>(std::ceil(ext.y() / spacing)) + 5;
     const float cap = static_cast<float>(mK + 1.0);
     std::vector<float> f(static_cast<size_t>(nx) * ny, cap);
     for (const Ellipsoid& e : mParts) {
-        if (std::abs(altitude - e.centre.z()) > cap * e.halfAxis.z()) continue;
+        if (std::abs(altitude - e.centre.z()) > cap * e.halfAxis.z())
+            continue;
         const Eigen::Vector2d r = cap * e.halfAxis.head<2>();
         const int i0 = std::max(0, static_cast<int>(std::floor((e.centre.x() - r.x() - origin.x()) / spacing)));
         const int i1 = std::min(nx - 1, static_cast<int>(std::ceil((e.centre.x() + r.x() - origin.x()) / spacing)));
@@ -204,11 +225,12 @@ std::vector<Polyline2D> SigmaTube::slice(double altitude, double spacing) const
         const int j1 = std::min(ny - 1, static_cast<int>(std::ceil((e.centre.y() + r.y() - origin.y()) / spacing)));
         for (int j = j0; j <= j1; ++j)
             for (int i = i0; i <= i1; ++i) {
-                const Eigen::Vector3d d(origin.x() + i * spacing - e.centre.x(), origin.y() + j * spacing - e.centre.y(),
-                                        altitude - e.centre.z());
+                const Eigen::Vector3d d(origin.x() + i * spacing - e.centre.x(),
+                    origin.y() + j * spacing - e.centre.y(), altitude - e.centre.z());
                 const float v = static_cast<float>(std::sqrt(d.dot(e.inverse * d)));
                 float& c = f[static_cast<size_t>(j) * nx + i];
-                if (v < c) c = v;
+                if (v < c)
+                    c = v;
             }
     }
 
@@ -219,7 +241,8 @@ std::vector<Polyline2D> SigmaTube::slice(double altitude, double spacing) const
     auto arr = vtkSmartPointer<vtkFloatArray>::New();
     arr->SetName("distance");
     arr->SetNumberOfValues(static_cast<vtkIdType>(f.size()));
-    for (size_t i = 0; i < f.size(); ++i) arr->SetValue(static_cast<vtkIdType>(i), f[i]);
+    for (size_t i = 0; i < f.size(); ++i)
+        arr->SetValue(static_cast<vtkIdType>(i), f[i]);
     img->GetPointData()->SetScalars(arr);
     auto contour = vtkSmartPointer<vtkContourFilter>::New();
     contour->SetInputData(img);
@@ -241,7 +264,8 @@ std::vector<Polyline2D> SigmaTube::slice(double altitude, double spacing) const
             pd->GetPoint(ids[i], p);
             pl.emplace_back(p[0], p[1]);
         }
-        if (pl.size() >= 2) out.push_back(std::move(pl));
+        if (pl.size() >= 2)
+            out.push_back(std::move(pl));
     }
     return out;
 }
@@ -249,24 +273,29 @@ std::vector<Polyline2D> SigmaTube::slice(double altitude, double spacing) const
 Polyline2D ellipseOutline(const Eigen::Vector2d& m, const Eigen::Matrix2d& cov, double k, int segments)
 {
     Polyline2D out;
-    if (segments < 3 || !cov.allFinite() || !m.allFinite()) return out;
+    if (segments < 3 || !cov.allFinite() || !m.allFinite())
+        return out;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(0.5 * (cov + cov.transpose()));
     const Eigen::Vector2d sd = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
     for (int i = 0; i <= segments; ++i) {
         const double a = 2.0 * 3.14159265358979323846 * i / segments;
-        out.push_back(m + k * (es.eigenvectors().col(0) * sd(0) * std::cos(a) + es.eigenvectors().col(1) * sd(1) * std::sin(a)));
+        out.push_back(
+            m + k * (es.eigenvectors().col(0) * sd(0) * std::cos(a) + es.eigenvectors().col(1) * sd(1) * std::sin(a)));
     }
     return out;
 }
 
 Polyline2D landingEllipse(const std::vector<Eigen::Vector2d>& points, double k, int segments)
 {
-    if (points.size() < 2) return {};
+    if (points.size() < 2)
+        return {};
     Eigen::Vector2d m = Eigen::Vector2d::Zero();
-    for (const auto& p : points) m += p;
+    for (const auto& p : points)
+        m += p;
     m /= static_cast<double>(points.size());
     Eigen::Matrix2d c = Eigen::Matrix2d::Zero();
-    for (const auto& p : points) c += (p - m) * (p - m).transpose();
+    for (const auto& p : points)
+        c += (p - m) * (p - m).transpose();
     c /= static_cast<double>(points.size()); // population covariance, as the paper's statistics
     return ellipseOutline(m, c, k, segments);
 }

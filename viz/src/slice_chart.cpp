@@ -15,8 +15,8 @@
 
 namespace viz {
 
-SliceScenario sliceScenario(const simcore::TrajectoryStatistics& st, double k, double altitude, const QString& label,
-                            const QColor& colour)
+SliceScenario sliceScenario(
+    const simcore::TrajectoryStatistics& st, double k, double altitude, const QString& label, const QColor& colour)
 {
     SliceScenario s;
     s.label = label;
@@ -28,7 +28,8 @@ SliceScenario sliceScenario(const simcore::TrajectoryStatistics& st, double k, d
     tube.bounds(lo, hi);
     const double res = std::max(0.5, std::max(hi.x() - lo.x(), hi.y() - lo.y()) / 500.0);
     s.outline = simcore::tubeSlice(tube, altitude, res);
-    for (const auto& p : st.mean) s.meanProjection.emplace_back(p.x(), p.y());
+    for (const auto& p : st.mean)
+        s.meanProjection.emplace_back(p.x(), p.y());
     return s;
 }
 
@@ -38,7 +39,8 @@ QString trChart(const char* s) { return QCoreApplication::translate("viz::SliceC
 
 void hideMarker(QChart* chart, QAbstractSeries* s)
 {
-    for (QLegendMarker* m : chart->legend()->markers(s)) m->setVisible(false);
+    for (QLegendMarker* m : chart->legend()->markers(s))
+        m->setVisible(false);
 }
 
 } // namespace
@@ -75,22 +77,27 @@ QImage renderSliceChart(const QString& title, const std::vector<SliceScenario>& 
             }
     if (!anyOutline)
         for (const auto& s : scenarios)
-            for (const auto& p : s.meanProjection) grow(p);
-    if (lo[0] > hi[0]) lo[0] = lo[1] = -1, hi[0] = hi[1] = 1;
+            for (const auto& p : s.meanProjection)
+                grow(p);
+    if (lo[0] > hi[0])
+        lo[0] = lo[1] = -1, hi[0] = hi[1] = 1;
 
     for (const auto& s : scenarios) {
         bool first = true;
         for (const auto& poly : s.outline) {
-            if (poly.vertices.size() < 2) continue;
+            if (poly.vertices.size() < 2)
+                continue;
             auto* ls = new QLineSeries;
             ls->setName(trChart("%1: region").arg(s.label));
-            for (const auto& v : poly.vertices) ls->append(v.x(), v.y());
+            for (const auto& v : poly.vertices)
+                ls->append(v.x(), v.y());
             ls->append(poly.vertices.front().x(), poly.vertices.front().y());
             ls->setPen(QPen(s.colour, 2.0));
             chart->addSeries(ls);
             ls->attachAxis(ax);
             ls->attachAxis(ay);
-            if (!first) hideMarker(chart, ls);
+            if (!first)
+                hideMarker(chart, ls);
             first = false;
         }
         if (s.outline.empty()) {
@@ -105,7 +112,8 @@ QImage renderSliceChart(const QString& title, const std::vector<SliceScenario>& 
         if (s.meanProjection.size() >= 2) {
             auto* ms = new QLineSeries;
             ms->setName(trChart("%1: mean, projected").arg(s.label));
-            for (const auto& p : s.meanProjection) ms->append(p.x(), p.y());
+            for (const auto& p : s.meanProjection)
+                ms->append(p.x(), p.y());
             QPen pen(s.colour.darker(130), 1.5, Qt::DashLine);
             ms->setPen(pen);
             chart->addSeries(ms);
@@ -127,7 +135,8 @@ QImage renderSliceChart(const QString& title, const std::vector<SliceScenario>& 
     scene.addItem(chart); // the scene owns the chart
     chart->setGeometry(QRectF(0, 0, width, height));
     auto paint = [&](QImage* img) {
-        if (chart->layout()) chart->layout()->activate();
+        if (chart->layout())
+            chart->layout()->activate();
         img->fill(Qt::white);
         QPainter p(img);
         p.setRenderHint(QPainter::Antialiasing);

@@ -21,9 +21,12 @@ ComparisonBlocks comparisonBlocks(const simcore::VoxelSet& a, const simcore::Vox
     std::set_difference(kb.begin(), kb.end(), ka.begin(), ka.end(), std::back_inserter(added));
     std::set_difference(ka.begin(), ka.end(), kb.begin(), kb.end(), std::back_inserter(removed));
     std::set_intersection(ka.begin(), ka.end(), kb.begin(), kb.end(), std::back_inserter(both));
-    for (auto key : added) out.added.push_back(a.centre(key));
-    for (auto key : removed) out.removed.push_back(a.centre(key));
-    for (auto key : both) out.unchanged.push_back(a.centre(key));
+    for (auto key : added)
+        out.added.push_back(a.centre(key));
+    for (auto key : removed)
+        out.removed.push_back(a.centre(key));
+    for (auto key : both)
+        out.unchanged.push_back(a.centre(key));
     return out;
 }
 

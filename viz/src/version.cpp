@@ -1,1 +1,3 @@
-namespace viz { const char* version() { return "0.1.0"; } }
+namespace viz {
+const char* version() { return "0.1.0"; }
+} // namespace viz

@@ -52,10 +52,7 @@ QSurfaceFormat vtkSurfaceFormat()
 
 } // namespace
 
-void ViewWidget::setDefaultSurfaceFormat()
-{
-    QSurfaceFormat::setDefaultFormat(vtkSurfaceFormat());
-}
+void ViewWidget::setDefaultSurfaceFormat() { QSurfaceFormat::setDefaultFormat(vtkSurfaceFormat()); }
 
 ViewWidget::ViewWidget(QWidget* parent) : QOpenGLWidget(parent), d(std::make_unique<Impl>())
 {
@@ -78,7 +75,8 @@ ViewWidget::ViewWidget(QWidget* parent) : QOpenGLWidget(parent), d(std::make_uni
     d->makeCurrent->SetClientData(this);
     d->makeCurrent->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
         auto* w = static_cast<ViewWidget*>(self);
-        if (w->context() && w->context()->surface()) w->context()->makeCurrent(w->context()->surface());
+        if (w->context() && w->context()->surface())
+            w->context()->makeCurrent(w->context()->surface());
     });
     d->isCurrent = vtkSmartPointer<vtkCallbackCommand>::New();
     d->isCurrent->SetClientData(this);
@@ -88,7 +86,8 @@ ViewWidget::ViewWidget(QWidget* parent) : QOpenGLWidget(parent), d(std::make_uni
     });
     d->frame = vtkSmartPointer<vtkCallbackCommand>::New();
     d->frame->SetClientData(this);
-    d->frame->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<ViewWidget*>(self)->update(); });
+    d->frame->SetCallback(
+        [](vtkObject*, unsigned long, void* self, void*) { static_cast<ViewWidget*>(self)->update(); });
     d->window->AddObserver(vtkCommand::WindowMakeCurrentEvent, d->makeCurrent);
     d->window->AddObserver(vtkCommand::WindowIsCurrentEvent, d->isCurrent);
     d->window->AddObserver(vtkCommand::WindowFrameEvent, d->frame);
@@ -98,7 +97,8 @@ ViewWidget::~ViewWidget()
 {
     // QOpenGLWidget's own destructor destroys the context after ours has
     // run: the aboutToBeDestroyed hook must not reach the freed window.
-    if (context()) disconnect(context(), nullptr, this, nullptr);
+    if (context())
+        disconnect(context(), nullptr, this, nullptr);
     makeCurrent();
     d->renderer->RemoveAllViewProps();
     d->window->Finalize();
@@ -118,13 +118,15 @@ void ViewWidget::setScene(EnsembleScene* scene)
 
 void ViewWidget::setView(ViewPreset view)
 {
-    if (mScene) mScene->setView(view);
+    if (mScene)
+        mScene->setView(view);
     update();
 }
 
 void ViewWidget::resetCamera()
 {
-    if (mScene) mScene->resetCamera();
+    if (mScene)
+        mScene->resetCamera();
     update();
 }
 
@@ -186,7 +188,8 @@ void ViewWidget::paintGL()
 
 int ViewWidget::pickRun(const QPoint& pos)
 {
-    if (!mScene || !d->initialised) return -1;
+    if (!mScene || !d->initialised)
+        return -1;
     const qreal dpr = devicePixelRatioF();
     makeCurrent();
     if (d->builtRevision != mScene->revision()) {
@@ -195,7 +198,7 @@ int ViewWidget::pickRun(const QPoint& pos)
         makeCurrent();
     }
     const int run = EnsembleScene::Impl::pick(d->renderer, d->props, static_cast<int>(pos.x() * dpr),
-                                              static_cast<int>(pos.y() * dpr), static_cast<int>(height() * dpr));
+        static_cast<int>(pos.y() * dpr), static_cast<int>(height() * dpr));
     doneCurrent();
     return run;
 }
@@ -211,14 +214,18 @@ void ViewWidget::mousePressEvent(QMouseEvent* e)
 
 void ViewWidget::mouseMoveEvent(QMouseEvent* e)
 {
-    if (!mScene || mButton == Qt::NoButton) return;
+    if (!mScene || mButton == Qt::NoButton)
+        return;
     const QPoint p = e->position().toPoint();
     const QPoint delta = p - mLastPos;
     mLastPos = p;
-    if ((p - mPressPos).manhattanLength() > 3) mDragged = true;
-    const bool panning = mButton == Qt::MiddleButton || (mButton == Qt::LeftButton && (e->modifiers() & Qt::ShiftModifier));
+    if ((p - mPressPos).manhattanLength() > 3)
+        mDragged = true;
+    const bool panning =
+        mButton == Qt::MiddleButton || (mButton == Qt::LeftButton && (e->modifiers() & Qt::ShiftModifier));
     if (panning) {
-        mScene->pan(-static_cast<double>(delta.x()) / std::max(1, height()), static_cast<double>(delta.y()) / std::max(1, height()));
+        mScene->pan(-static_cast<double>(delta.x()) / std::max(1, height()),
+            static_cast<double>(delta.y()) / std::max(1, height()));
     } else if (mButton == Qt::LeftButton) {
         // Degrees per pixel: a full-height drag turns the view about 180 degrees.
         const double k = 180.0 / std::max(1, height());
@@ -248,7 +255,8 @@ void ViewWidget::mouseReleaseEvent(QMouseEvent* e)
 
 void ViewWidget::wheelEvent(QWheelEvent* e)
 {
-    if (!mScene) return;
+    if (!mScene)
+        return;
     mScene->zoom(std::pow(1.1, e->angleDelta().y() / 120.0));
     update();
 }
@@ -256,11 +264,21 @@ void ViewWidget::wheelEvent(QWheelEvent* e)
 void ViewWidget::keyPressEvent(QKeyEvent* e)
 {
     switch (e->key()) {
-    case Qt::Key_R: resetCamera(); break;
-    case Qt::Key_1: setView(ViewPreset::Side); break;
-    case Qt::Key_2: setView(ViewPreset::Top); break;
-    case Qt::Key_3: setView(ViewPreset::Isometric); break;
-    default: QOpenGLWidget::keyPressEvent(e); return;
+    case Qt::Key_R:
+        resetCamera();
+        break;
+    case Qt::Key_1:
+        setView(ViewPreset::Side);
+        break;
+    case Qt::Key_2:
+        setView(ViewPreset::Top);
+        break;
+    case Qt::Key_3:
+        setView(ViewPreset::Isometric);
+        break;
+    default:
+        QOpenGLWidget::keyPressEvent(e);
+        return;
     }
 }
 

@@ -34,14 +34,29 @@ std::string escape(const std::string& s)
     std::string o;
     for (char c : s) {
         switch (c) {
-        case '&': o += "&amp;"; break;
-        case '<': o += "&lt;"; break;
-        case '>': o += "&gt;"; break;
-        case '"': o += "&quot;"; break;
-        case '\n': o += "&#10;"; break;
-        case '\t': o += "&#9;"; break;
-        case '\r': o += "&#13;"; break;
-        default: o += c;
+        case '&':
+            o += "&amp;";
+            break;
+        case '<':
+            o += "&lt;";
+            break;
+        case '>':
+            o += "&gt;";
+            break;
+        case '"':
+            o += "&quot;";
+            break;
+        case '\n':
+            o += "&#10;";
+            break;
+        case '\t':
+            o += "&#9;";
+            break;
+        case '\r':
+            o += "&#13;";
+            break;
+        default:
+            o += c;
         }
     }
     return o;
@@ -49,7 +64,15 @@ std::string escape(const std::string& s)
 
 class Writer {
 public:
-    void open(const std::string& tag) { flushOpen(); indent(); mOut += "<" + tag; mPending = true; mStack.push_back(tag); mHasChildren.push_back(false); }
+    void open(const std::string& tag)
+    {
+        flushOpen();
+        indent();
+        mOut += "<" + tag;
+        mPending = true;
+        mStack.push_back(tag);
+        mHasChildren.push_back(false);
+    }
     void attr(const std::string& name, const std::string& value) { mOut += " " + name + "=\"" + escape(value) + "\""; }
     void attr(const std::string& name, double v) { attr(name, num(v)); }
     void attr(const std::string& name, int v) { attr(name, std::to_string(v)); }
@@ -61,13 +84,19 @@ public:
         const bool children = mHasChildren.back();
         mStack.pop_back();
         mHasChildren.pop_back();
-        if (mPending) { mOut += "/>\n"; mPending = false; return; }
-        if (children) indent();
+        if (mPending) {
+            mOut += "/>\n";
+            mPending = false;
+            return;
+        }
+        if (children)
+            indent();
         mOut += "</" + tag + ">\n";
     }
     void text(const std::string& tag, const std::string& body)
     {
-        if (body.empty()) return;
+        if (body.empty())
+            return;
         open(tag);
         mOut += ">" + escape(body) + "</" + tag + ">\n";
         mPending = false;
@@ -79,8 +108,12 @@ public:
 private:
     void flushOpen()
     {
-        if (mPending) { mOut += ">\n"; mPending = false; }
-        if (!mHasChildren.empty()) mHasChildren.back() = true;
+        if (mPending) {
+            mOut += ">\n";
+            mPending = false;
+        }
+        if (!mHasChildren.empty())
+            mHasChildren.back() = true;
     }
     void indent() { mOut.append(mStack.size() * 2, ' '); }
     std::string mOut = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
@@ -101,11 +134,13 @@ public:
         throw simcore::InputError(mFile, e ? e->GetLineNum() : 0, e ? e->Name() : "", msg);
     }
     bool has(const tinyxml2::XMLElement* e, const char* name) const { return e->Attribute(name) != nullptr; }
-    std::string str(const tinyxml2::XMLElement* e, const char* name, bool required = false, const std::string& def = "") const
+    std::string str(
+        const tinyxml2::XMLElement* e, const char* name, bool required = false, const std::string& def = "") const
     {
         const char* v = e->Attribute(name);
         if (!v) {
-            if (required) fail(e, std::string("missing attribute '") + name + "'");
+            if (required)
+                fail(e, std::string("missing attribute '") + name + "'");
             return def;
         }
         return v;
@@ -114,15 +149,20 @@ public:
     {
         const char* v = e->Attribute(name);
         if (!v) {
-            if (required) fail(e, std::string("missing attribute '") + name + "'");
+            if (required)
+                fail(e, std::string("missing attribute '") + name + "'");
             return def;
         }
         char* end = nullptr;
         const double d = std::strtod(v, &end);
-        if (end == v || *end != '\0') fail(e, std::string("attribute '") + name + "': not a number: '" + v + "'");
-        if (!std::isfinite(d)) fail(e, std::string("attribute '") + name + "': must be finite");
-        if (check == Check::NonNeg && d < 0) fail(e, std::string("attribute '") + name + "': must not be negative (" + v + ")");
-        if (check == Check::Pos && d <= 0) fail(e, std::string("attribute '") + name + "': must be positive (" + v + ")");
+        if (end == v || *end != '\0')
+            fail(e, std::string("attribute '") + name + "': not a number: '" + v + "'");
+        if (!std::isfinite(d))
+            fail(e, std::string("attribute '") + name + "': must be finite");
+        if (check == Check::NonNeg && d < 0)
+            fail(e, std::string("attribute '") + name + "': must not be negative (" + v + ")");
+        if (check == Check::Pos && d <= 0)
+            fail(e, std::string("attribute '") + name + "': must be positive (" + v + ")");
         return d;
     }
     /// A component / stage id or id counter. Range-checked before the
@@ -140,31 +180,38 @@ public:
     {
         const char* v = e->Attribute(name);
         if (!v) {
-            if (required) fail(e, std::string("missing attribute '") + name + "'");
+            if (required)
+                fail(e, std::string("missing attribute '") + name + "'");
             return def;
         }
         char* end = nullptr;
         const long l = std::strtol(v, &end, 10);
-        if (end == v || *end != '\0') fail(e, std::string("attribute '") + name + "': not an integer: '" + v + "'");
-        if (l < minValue || l > 1000000) fail(e, std::string("attribute '") + name + "': out of range (" + v + ")");
+        if (end == v || *end != '\0')
+            fail(e, std::string("attribute '") + name + "': not an integer: '" + v + "'");
+        if (l < minValue || l > 1000000)
+            fail(e, std::string("attribute '") + name + "': out of range (" + v + ")");
         return static_cast<int>(l);
     }
     bool boolean(const tinyxml2::XMLElement* e, const char* name, bool required, bool def) const
     {
         const char* v = e->Attribute(name);
         if (!v) {
-            if (required) fail(e, std::string("missing attribute '") + name + "'");
+            if (required)
+                fail(e, std::string("missing attribute '") + name + "'");
             return def;
         }
         const std::string s = v;
-        if (s == "true" || s == "1") return true;
-        if (s == "false" || s == "0") return false;
+        if (s == "true" || s == "1")
+            return true;
+        if (s == "false" || s == "0")
+            return false;
         fail(e, std::string("attribute '") + name + "': expected true or false, got '" + s + "'");
     }
     const tinyxml2::XMLElement* child(const tinyxml2::XMLElement* e, const char* name, bool required) const
     {
         const tinyxml2::XMLElement* c = e->FirstChildElement(name);
-        if (!c && required) fail(e, std::string("missing element <") + name + ">");
+        if (!c && required)
+            fail(e, std::string("missing element <") + name + ">");
         return c;
     }
     const std::string& file() const { return mFile; }
@@ -200,9 +247,13 @@ struct ReadIO {
     {
         const std::string s = r.str(e, n, true);
         for (std::size_t i = 0; i < N; ++i)
-            if (s == names[i]) { v = static_cast<E>(i); return; }
+            if (s == names[i]) {
+                v = static_cast<E>(i);
+                return;
+            }
         std::string all;
-        for (std::size_t i = 0; i < N; ++i) all += (i ? ", " : "") + std::string(names[i]);
+        for (std::size_t i = 0; i < N; ++i)
+            all += (i ? ", " : "") + std::string(names[i]);
         r.fail(e, std::string("attribute '") + n + "': unknown value '" + s + "' (expected one of " + all + ")");
     }
 };
@@ -406,8 +457,10 @@ void writeWindLevels(Writer& w, const simcore::WindProfile& wp)
         w.attr("east", i < wp.east.size() ? wp.east[i] : 0.0);
         w.attr("north", i < wp.north.size() ? wp.north[i] : 0.0);
         w.attr("up", i < wp.up.size() ? wp.up[i] : 0.0);
-        if (rho) w.attr("density", wp.density[i]);
-        if (temp) w.attr("temperature", wp.temperature[i]);
+        if (rho)
+            w.attr("density", wp.density[i]);
+        if (temp)
+            w.attr("temperature", wp.temperature[i]);
         w.close();
     }
 }
@@ -417,13 +470,17 @@ void writeComponent(Writer& w, const Component& c)
     w.open(kindName(c.kind()));
     w.attr("id", std::to_string(c.id));
     w.attr("name", c.name);
-    if (c.surfaceRoughness >= 0) w.attr("surfaceRoughness", c.surfaceRoughness);
-    if (c.cdOverride >= 0) w.attr("cdOverride", c.cdOverride);
-    std::visit([&](const auto& d) {
-        auto copy = d;
-        WriteIO io{w};
-        fields(io, copy);
-    }, c.data);
+    if (c.surfaceRoughness >= 0)
+        w.attr("surfaceRoughness", c.surfaceRoughness);
+    if (c.cdOverride >= 0)
+        w.attr("cdOverride", c.cdOverride);
+    std::visit(
+        [&](const auto& d) {
+            auto copy = d;
+            WriteIO io{w};
+            fields(io, copy);
+        },
+        c.data);
     w.open("Placement");
     w.attr("method", kMethods[static_cast<int>(c.placement.method)]);
     w.attr("offset", c.placement.offset);
@@ -432,8 +489,10 @@ void writeComponent(Writer& w, const Component& c)
     const MassOverride& o = c.massOverride;
     if (o.overrideMass || o.overrideCg || o.includesChildren) {
         w.open("MassOverride");
-        if (o.overrideMass) w.attr("mass", o.mass);
-        if (o.overrideCg) w.attr("cg", o.cg);
+        if (o.overrideMass)
+            w.attr("mass", o.mass);
+        if (o.overrideCg)
+            w.attr("cg", o.cg);
         w.attr("includesChildren", o.includesChildren);
         w.close();
     }
@@ -452,7 +511,8 @@ void writeComponent(Writer& w, const Component& c)
             w.attr("loadedMass", m.loadedMass);
             w.attr("dryMass", m.dryMass);
             std::string delays;
-            for (double dl : m.delays) delays += (delays.empty() ? "" : " ") + num(dl);
+            for (double dl : m.delays)
+                delays += (delays.empty() ? "" : " ") + num(dl);
             w.attr("delays", delays);
             w.attr("source", m.sourceFile);
             for (std::size_t i = 0; i < m.time.size(); ++i) {
@@ -466,11 +526,15 @@ void writeComponent(Writer& w, const Component& c)
         w.close();
     }
     if (const FinCommon* fc = [&]() -> const FinCommon* {
-            if (auto* t = c.as<TrapezoidalFinSet>()) return &t->fins;
-            if (auto* e = c.as<EllipticalFinSet>()) return &e->fins;
-            if (auto* f = c.as<FreeformFinSet>()) return &f->fins;
+            if (auto* t = c.as<TrapezoidalFinSet>())
+                return &t->fins;
+            if (auto* e = c.as<EllipticalFinSet>())
+                return &e->fins;
+            if (auto* f = c.as<FreeformFinSet>())
+                return &f->fins;
             return nullptr;
-        }(); fc && !fc->filletMaterial.name.empty())
+        }();
+        fc && !fc->filletMaterial.name.empty())
         writeMaterial(w, "FilletMaterial", fc->filletMaterial);
     if (const FreeformFinSet* ff = c.as<FreeformFinSet>()) {
         for (const FinPoint& p : ff->points) {
@@ -496,7 +560,8 @@ void writeComponent(Writer& w, const Component& c)
         w.close();
     }
     w.text("Comment", c.comment);
-    for (const Component& ch : c.children) writeComponent(w, ch);
+    for (const Component& ch : c.children)
+        writeComponent(w, ch);
     w.close();
 }
 
@@ -514,16 +579,16 @@ void writeInputs(Writer& w, const std::vector<std::pair<std::string, simcore::No
 
 std::vector<std::pair<std::string, simcore::NormalInput*>> uncertaintyInputs(simcore::UncertaintySpec& u)
 {
-    return {{"cd", &u.cd}, {"cp", &u.cp}, {"cn", &u.cn}, {"firstChute", &u.firstChute},
-            {"otherChutes", &u.otherChutes}, {"thrust", &u.thrust}, {"declinationDeg", &u.declinationDeg},
-            {"azimuthDeg", &u.azimuthDeg}, {"mass", &u.mass}, {"windSpeed", &u.windSpeed},
-            {"windDirectionDeg", &u.windDirectionDeg}};
+    return {{"cd", &u.cd}, {"cp", &u.cp}, {"cn", &u.cn}, {"firstChute", &u.firstChute}, {"otherChutes", &u.otherChutes},
+        {"thrust", &u.thrust}, {"declinationDeg", &u.declinationDeg}, {"azimuthDeg", &u.azimuthDeg}, {"mass", &u.mass},
+        {"windSpeed", &u.windSpeed}, {"windDirectionDeg", &u.windDirectionDeg}};
 }
 
 std::string joinNumbers(const std::vector<double>& v)
 {
     std::string s;
-    for (double d : v) s += (s.empty() ? "" : " ") + num(d);
+    for (double d : v)
+        s += (s.empty() ? "" : " ") + num(d);
     return s;
 }
 
@@ -561,32 +626,46 @@ simcore::WindProfile readWind(const Reader& r, const tinyxml2::XMLElement* e)
     bool anyRho = false, anyTemp = false, allRho = true, allTemp = true;
     for (auto* l = e->FirstChildElement("Level"); l; l = l->NextSiblingElement("Level")) {
         const double h = r.number(l, "altitude", Check::Any, true, 0);
-        if (!wp.altitude.empty() && h <= wp.altitude.back()) r.fail(l, "wind levels must have increasing altitudes");
+        if (!wp.altitude.empty() && h <= wp.altitude.back())
+            r.fail(l, "wind levels must have increasing altitudes");
         wp.altitude.push_back(h);
         wp.east.push_back(r.number(l, "east", Check::Any, true, 0));
         wp.north.push_back(r.number(l, "north", Check::Any, true, 0));
         wp.up.push_back(r.number(l, "up", Check::Any, false, 0));
-        if (r.has(l, "density")) { anyRho = true; wp.density.push_back(r.number(l, "density", Check::Pos, true, 0)); } else allRho = false;
-        if (r.has(l, "temperature")) { anyTemp = true; wp.temperature.push_back(r.number(l, "temperature", Check::Pos, true, 0)); } else allTemp = false;
+        if (r.has(l, "density")) {
+            anyRho = true;
+            wp.density.push_back(r.number(l, "density", Check::Pos, true, 0));
+        } else
+            allRho = false;
+        if (r.has(l, "temperature")) {
+            anyTemp = true;
+            wp.temperature.push_back(r.number(l, "temperature", Check::Pos, true, 0));
+        } else
+            allTemp = false;
     }
-    if (anyRho && !allRho) r.fail(e, "attribute 'density' given on some wind levels only");
-    if (anyTemp && !allTemp) r.fail(e, "attribute 'temperature' given on some wind levels only");
+    if (anyRho && !allRho)
+        r.fail(e, "attribute 'density' given on some wind levels only");
+    if (anyTemp && !allTemp)
+        r.fail(e, "attribute 'temperature' given on some wind levels only");
     return wp;
 }
 
 Component readComponent(const Reader& r, const tinyxml2::XMLElement* e)
 {
     ComponentKind kind;
-    if (!kindFromName(e->Name(), &kind)) r.fail(e, std::string("unknown component <") + e->Name() + ">");
+    if (!kindFromName(e->Name(), &kind))
+        r.fail(e, std::string("unknown component <") + e->Name() + ">");
     Component c = makeComponent(kind);
     c.id = r.id(e, "id", 0);
     c.name = r.str(e, "name", false, kindLabel(kind));
     c.surfaceRoughness = r.number(e, "surfaceRoughness", Check::NonNeg, false, -1.0);
     c.cdOverride = r.number(e, "cdOverride", Check::NonNeg, false, -1.0);
-    std::visit([&](auto& d) {
-        ReadIO io{r, e};
-        fields(io, d);
-    }, c.data);
+    std::visit(
+        [&](auto& d) {
+            ReadIO io{r, e};
+            fields(io, d);
+        },
+        c.data);
     if (auto* p = r.child(e, "Placement", true)) {
         ReadIO io{r, p};
         io.choice("method", c.placement.method, kMethods);
@@ -602,7 +681,8 @@ Component readComponent(const Reader& r, const tinyxml2::XMLElement* e)
     }
     if (auto* mmEl = r.child(e, "MotorMount", false)) {
         MotorMount* mm = motorMountOf(c);
-        if (!mm) r.fail(mmEl, std::string("a <") + e->Name() + "> cannot be a motor mount");
+        if (!mm)
+            r.fail(mmEl, std::string("a <") + e->Name() + "> cannot be a motor mount");
         mm->isMotorMount = true;
         ReadIO io{r, mmEl};
         fields(io, *mm);
@@ -614,31 +694,40 @@ Component readComponent(const Reader& r, const tinyxml2::XMLElement* e)
             m.diameter = r.number(cv, "diameter", Check::Pos, true, 0);
             m.loadedMass = r.number(cv, "loadedMass", Check::Pos, true, 0);
             m.dryMass = r.number(cv, "dryMass", Check::NonNeg, true, 0);
-            if (m.dryMass > m.loadedMass) r.fail(cv, "dryMass exceeds loadedMass");
+            if (m.dryMass > m.loadedMass)
+                r.fail(cv, "dryMass exceeds loadedMass");
             m.delays = parseNumberList(r, cv, "delays");
             m.sourceFile = r.str(cv, "source");
             for (auto* p = cv->FirstChildElement("Point"); p; p = p->NextSiblingElement("Point")) {
                 const double t = r.number(p, "t", Check::NonNeg, true, 0);
-                if (!m.time.empty() && t <= m.time.back()) r.fail(p, "thrust curve times must increase");
+                if (!m.time.empty() && t <= m.time.back())
+                    r.fail(p, "thrust curve times must increase");
                 m.time.push_back(t);
                 m.thrust.push_back(r.number(p, "thrust", Check::NonNeg, true, 0));
             }
-            if (m.time.size() < 2) r.fail(cv, "a thrust curve needs at least two points");
+            if (m.time.size() < 2)
+                r.fail(cv, "a thrust curve needs at least two points");
         }
     }
     FinCommon* fc = nullptr;
-    if (auto* t = c.as<TrapezoidalFinSet>()) fc = &t->fins;
-    if (auto* el = c.as<EllipticalFinSet>()) fc = &el->fins;
-    if (auto* f = c.as<FreeformFinSet>()) fc = &f->fins;
+    if (auto* t = c.as<TrapezoidalFinSet>())
+        fc = &t->fins;
+    if (auto* el = c.as<EllipticalFinSet>())
+        fc = &el->fins;
+    if (auto* f = c.as<FreeformFinSet>())
+        fc = &f->fins;
     if (fc) {
-        if (auto* fm = r.child(e, "FilletMaterial", false)) fc->filletMaterial = readMaterial(r, fm);
-        else fc->filletMaterial = Material{};
+        if (auto* fm = r.child(e, "FilletMaterial", false))
+            fc->filletMaterial = readMaterial(r, fm);
+        else
+            fc->filletMaterial = Material{};
     }
     if (FreeformFinSet* ff = c.as<FreeformFinSet>()) {
         ff->points.clear();
         for (auto* p = e->FirstChildElement("FinPoint"); p; p = p->NextSiblingElement("FinPoint"))
             ff->points.push_back({r.number(p, "x", Check::Any, true, 0), r.number(p, "y", Check::NonNeg, true, 0)});
-        if (ff->points.size() < 3) r.fail(e, "a freeform fin needs at least three <FinPoint> elements");
+        if (ff->points.size() < 3)
+            r.fail(e, "a freeform fin needs at least three <FinPoint> elements");
     }
     if (Parachute* p = c.as<Parachute>()) {
         ReadIO io{r, r.child(e, "Deploy", true)};
@@ -649,14 +738,16 @@ Component readComponent(const Reader& r, const tinyxml2::XMLElement* e)
         ReadIO io{r, r.child(e, "Deploy", true)};
         fields(io, s->deploy);
     }
-    if (auto* cm = r.child(e, "Comment", false)) c.comment = cm->GetText() ? cm->GetText() : "";
-    static const std::vector<std::string> kNonComponents = {
-        "Placement", "Material", "MassOverride", "MotorMount", "FilletMaterial", "FinPoint", "Deploy",
-        "LineMaterial", "Comment"};
+    if (auto* cm = r.child(e, "Comment", false))
+        c.comment = cm->GetText() ? cm->GetText() : "";
+    static const std::vector<std::string> kNonComponents = {"Placement", "Material", "MassOverride", "MotorMount",
+        "FilletMaterial", "FinPoint", "Deploy", "LineMaterial", "Comment"};
     for (auto* ch = e->FirstChildElement(); ch; ch = ch->NextSiblingElement()) {
-        if (std::find(kNonComponents.begin(), kNonComponents.end(), ch->Name()) != kNonComponents.end()) continue;
+        if (std::find(kNonComponents.begin(), kNonComponents.end(), ch->Name()) != kNonComponents.end())
+            continue;
         ComponentKind ck;
-        if (!kindFromName(ch->Name(), &ck)) r.fail(ch, std::string("unknown component <") + ch->Name() + ">");
+        if (!kindFromName(ch->Name(), &ck))
+            r.fail(ch, std::string("unknown component <") + ch->Name() + ">");
         if (!canContain(kind, ck))
             r.fail(ch, std::string("a <") + ch->Name() + "> cannot be placed inside a <" + e->Name() + ">");
         c.children.push_back(readComponent(r, ch));
@@ -667,7 +758,7 @@ Component readComponent(const Reader& r, const tinyxml2::XMLElement* e)
 std::vector<std::pair<std::string, simcore::NormalInput>> readInputs(const Reader& r, const tinyxml2::XMLElement* e)
 {
     static const char* const kNames[] = {"cd", "cp", "cn", "firstChute", "otherChutes", "thrust", "declinationDeg",
-                                         "azimuthDeg", "mass", "windSpeed", "windDirectionDeg"};
+        "azimuthDeg", "mass", "windSpeed", "windDirectionDeg"};
     std::vector<std::pair<std::string, simcore::NormalInput>> out;
     for (auto* in = e->FirstChildElement("Input"); in; in = in->NextSiblingElement("Input")) {
         const std::string name = r.str(in, "name", true);
@@ -686,21 +777,22 @@ std::vector<std::pair<std::string, simcore::NormalInput>> readInputs(const Reade
 bool Scenario::operator==(const Scenario& o) const
 {
     auto sameWind = [](const simcore::WindProfile& a, const simcore::WindProfile& b) {
-        return a.name == b.name && a.altitude == b.altitude && a.east == b.east && a.north == b.north
-            && a.up == b.up && a.density == b.density && a.temperature == b.temperature;
+        return a.name == b.name && a.altitude == b.altitude && a.east == b.east && a.north == b.north && a.up == b.up &&
+            a.density == b.density && a.temperature == b.temperature;
     };
-    if (inputOverrides.size() != o.inputOverrides.size()) return false;
+    if (inputOverrides.size() != o.inputOverrides.size())
+        return false;
     for (std::size_t i = 0; i < inputOverrides.size(); ++i) {
         const auto& a = inputOverrides[i];
         const auto& b = o.inputOverrides[i];
-        if (a.first != b.first || a.second.sigma != b.second.sigma || a.second.truncated != b.second.truncated
-            || a.second.bound != b.second.bound)
+        if (a.first != b.first || a.second.sigma != b.second.sigma || a.second.truncated != b.second.truncated ||
+            a.second.bound != b.second.bound)
             return false;
     }
-    return name == o.name && comment == o.comment && overrideWind == o.overrideWind
-        && (!overrideWind || sameWind(wind, o.wind)) && parachuteFailure == o.parachuteFailure
-        && overrideChuteFailure == o.overrideChuteFailure && chuteFailureProbability == o.chuteFailureProbability
-        && windModelScale == o.windModelScale;
+    return name == o.name && comment == o.comment && overrideWind == o.overrideWind &&
+        (!overrideWind || sameWind(wind, o.wind)) && parachuteFailure == o.parachuteFailure &&
+        overrideChuteFailure == o.overrideChuteFailure && chuteFailureProbability == o.chuteFailureProbability &&
+        windModelScale == o.windModelScale;
 }
 
 std::string designToXml(const Design& d)
@@ -720,7 +812,8 @@ std::string designToXml(const Design& d)
         w.attr("enabled", r.dragOverride.enabled);
         w.attr("source", r.dragOverride.source);
         auto table = [&](const char* tag, const simcore::Table1D& t) {
-            if (t.empty()) return;
+            if (t.empty())
+                return;
             w.open(tag);
             for (std::size_t i = 0; i < t.size(); ++i) {
                 w.open("Point");
@@ -741,10 +834,11 @@ std::string designToXml(const Design& d)
         w.attr("separation", kSeparations[static_cast<int>(s.separationEvent)]);
         w.attr("separationDelay", s.separationDelay);
         w.attr("ignitionDelay", s.ignitionDelay);
-        for (const Component& c : s.components) writeComponent(w, c);
+        for (const Component& c : s.components)
+            writeComponent(w, c);
         w.close();
     }
-    w.close();  // Rocket
+    w.close(); // Rocket
 
     w.open("LaunchSite");
     w.attr("east", d.site.east);
@@ -791,11 +885,13 @@ std::string designToXml(const Design& d)
         w.open("Uncertainty");
         w.attr("type", u.type);
         w.attr("windModel", kWindModels[static_cast<int>(d.windModel)]);
-        if (d.windModel == WindModelSource::File) w.attr("windModelFile", d.windModelFile);
+        if (d.windModel == WindModelSource::File)
+            w.attr("windModelFile", d.windModelFile);
         w.attr("windModelScale", u.wind.scale);
         w.attr("chuteFailureProbability", joinNumbers(u.chuteFailureProbability));
         std::vector<std::pair<std::string, simcore::NormalInput>> ins;
-        for (auto& [name, p] : uncertaintyInputs(u)) ins.push_back({name, *p});
+        for (auto& [name, p] : uncertaintyInputs(u))
+            ins.push_back({name, *p});
         writeInputs(w, ins);
         w.close();
     }
@@ -806,8 +902,10 @@ std::string designToXml(const Design& d)
             w.open("Scenario");
             w.attr("name", s.name);
             w.attr("parachuteFailure", s.parachuteFailure);
-            if (s.windModelScale >= 0) w.attr("windModelScale", s.windModelScale);
-            if (s.overrideChuteFailure) w.attr("chuteFailureProbability", joinNumbers(s.chuteFailureProbability));
+            if (s.windModelScale >= 0)
+                w.attr("windModelScale", s.windModelScale);
+            if (s.overrideChuteFailure)
+                w.attr("chuteFailureProbability", joinNumbers(s.chuteFailureProbability));
             w.text("Comment", s.comment);
             if (s.overrideWind) {
                 w.open("Wind");
@@ -834,7 +932,8 @@ Design parseDesign(const std::string& text, const std::string& fileName)
     if (!root || std::string(root->Name()) != "RocketSimDesign")
         r.fail(root, "not a RocketSim design file (root element must be <RocketSimDesign>)");
     const int version = r.integer(root, "version", 1, true, 1);
-    if (version != 1) r.fail(root, "unsupported design file version " + std::to_string(version) + " (this program reads version 1)");
+    if (version != 1)
+        r.fail(root, "unsupported design file version " + std::to_string(version) + " (this program reads version 1)");
 
     Design d;
     d.fileName = fileName;
@@ -844,24 +943,29 @@ Design parseDesign(const std::string& text, const std::string& fileName)
     rk.designer = r.str(re, "designer");
     rk.surfaceRoughness = r.number(re, "surfaceRoughness", Check::NonNeg, false, 60e-6);
     rk.nextId = r.id(re, "nextId", 1);
-    if (auto* cm = r.child(re, "Comment", false)) rk.comment = cm->GetText() ? cm->GetText() : "";
+    if (auto* cm = r.child(re, "Comment", false))
+        rk.comment = cm->GetText() ? cm->GetText() : "";
     if (auto* dc = r.child(re, "DragCurve", false)) {
         rk.dragOverride.enabled = r.boolean(dc, "enabled", false, true);
         rk.dragOverride.source = r.str(dc, "source");
         auto table = [&](const char* tag, simcore::Table1D& t) {
             auto* te = r.child(dc, tag, false);
-            if (!te) return;
+            if (!te)
+                return;
             for (auto* p = te->FirstChildElement("Point"); p; p = p->NextSiblingElement("Point")) {
                 const double m = r.number(p, "mach", Check::NonNeg, true, 0);
-                if (!t.x.empty() && m <= t.x.back()) r.fail(p, "drag curve Mach numbers must increase");
+                if (!t.x.empty() && m <= t.x.back())
+                    r.fail(p, "drag curve Mach numbers must increase");
                 t.x.push_back(m);
                 t.y.push_back(r.number(p, "cd", Check::NonNeg, true, 0));
             }
-            if (t.x.empty()) r.fail(te, "a drag curve needs at least one <Point>");
+            if (t.x.empty())
+                r.fail(te, "a drag curve needs at least one <Point>");
         };
         table("PowerOff", rk.dragOverride.cdPowerOff);
         table("PowerOn", rk.dragOverride.cdPowerOn);
-        if (rk.dragOverride.enabled && rk.dragOverride.cdPowerOff.empty()) r.fail(dc, "missing element <PowerOff>");
+        if (rk.dragOverride.enabled && rk.dragOverride.cdPowerOff.empty())
+            r.fail(dc, "missing element <PowerOff>");
     }
     for (auto* se = re->FirstChildElement("Stage"); se; se = se->NextSiblingElement("Stage")) {
         Stage s;
@@ -873,13 +977,18 @@ Design parseDesign(const std::string& text, const std::string& fileName)
         s.ignitionDelay = r.number(se, "ignitionDelay", Check::NonNeg, false, 0);
         for (auto* ce = se->FirstChildElement(); ce; ce = ce->NextSiblingElement()) {
             ComponentKind k;
-            if (!kindFromName(ce->Name(), &k)) r.fail(ce, std::string("unknown component <") + ce->Name() + ">");
-            if (!canBeInStage(k)) r.fail(ce, std::string("a <") + ce->Name() + "> cannot be placed directly in a stage (only nose cones, body tubes and transitions)");
+            if (!kindFromName(ce->Name(), &k))
+                r.fail(ce, std::string("unknown component <") + ce->Name() + ">");
+            if (!canBeInStage(k))
+                r.fail(ce,
+                    std::string("a <") + ce->Name() +
+                        "> cannot be placed directly in a stage (only nose cones, body tubes and transitions)");
             s.components.push_back(readComponent(r, ce));
         }
         rk.stages.push_back(std::move(s));
     }
-    if (rk.stages.empty()) r.fail(re, "a rocket needs at least one <Stage>");
+    if (rk.stages.empty())
+        r.fail(re, "a rocket needs at least one <Stage>");
     normaliseIds(rk);
 
     if (auto* ls = r.child(root, "LaunchSite", false)) {
@@ -889,7 +998,8 @@ Design parseDesign(const std::string& text, const std::string& fileName)
         d.site.railLength = r.number(ls, "railLength", Check::NonNeg, false, 1.0);
         d.site.azimuthDeg = r.number(ls, "azimuthDeg", Check::Any, false, 0);
         d.site.declinationDeg = r.number(ls, "declinationDeg", Check::Any, false, 0);
-        if (d.site.declinationDeg < 0 || d.site.declinationDeg >= 90) r.fail(ls, "attribute 'declinationDeg': must be in [0, 90)");
+        if (d.site.declinationDeg < 0 || d.site.declinationDeg >= 90)
+            r.fail(ls, "attribute 'declinationDeg': must be in [0, 90)");
     }
     if (auto* at = r.child(root, "Atmosphere", false)) {
         const std::string model = r.str(at, "model", false, "standard1976");
@@ -897,73 +1007,89 @@ Design parseDesign(const std::string& text, const std::string& fileName)
             d.atmosphere.kind = simcore::AtmosphereKind::Table;
             for (auto* l = at->FirstChildElement("Level"); l; l = l->NextSiblingElement("Level")) {
                 const double h = r.number(l, "altitude", Check::Any, true, 0);
-                if (!d.atmosphere.altitude.empty() && h <= d.atmosphere.altitude.back()) r.fail(l, "atmosphere levels must have increasing altitudes");
+                if (!d.atmosphere.altitude.empty() && h <= d.atmosphere.altitude.back())
+                    r.fail(l, "atmosphere levels must have increasing altitudes");
                 d.atmosphere.altitude.push_back(h);
                 d.atmosphere.density.push_back(r.number(l, "density", Check::Pos, true, 0));
                 d.atmosphere.temperature.push_back(r.number(l, "temperature", Check::Pos, true, 0));
             }
-            if (d.atmosphere.altitude.empty()) r.fail(at, "a table atmosphere needs <Level> elements");
+            if (d.atmosphere.altitude.empty())
+                r.fail(at, "a table atmosphere needs <Level> elements");
         } else if (model != "standard1976") {
             r.fail(at, "attribute 'model': unknown value '" + model + "' (expected standard1976 or table)");
         }
     }
-    if (auto* we = r.child(root, "Wind", false)) d.wind = readWind(r, we);
+    if (auto* we = r.child(root, "Wind", false))
+        d.wind = readWind(r, we);
     if (auto* fs = r.child(root, "FlightSettings", false)) {
         d.settings.maxTime = r.number(fs, "maxTime", Check::Pos, false, d.settings.maxTime);
         d.settings.ballisticFailure = r.boolean(fs, "ballisticFailure", false, false);
         d.settings.relTol = r.number(fs, "relTol", Check::Pos, false, d.settings.relTol);
         d.settings.absTol = r.number(fs, "absTol", Check::Pos, false, d.settings.absTol);
         d.settings.maxStep = r.number(fs, "maxStep", Check::NonNeg, false, d.settings.maxStep);
-        d.settings.thrustToWeightCap = r.number(fs, "thrustToWeightCap", Check::Pos, false, d.settings.thrustToWeightCap);
+        d.settings.thrustToWeightCap =
+            r.number(fs, "thrustToWeightCap", Check::Pos, false, d.settings.thrustToWeightCap);
         d.settings.recordSteps = r.boolean(fs, "recordSteps", false, true);
         d.settings.outputInterval = r.number(fs, "outputInterval", Check::NonNeg, false, 0);
         // Absent (files written before the attribute existed): velocity,
         // the design default; such files are flown with m dv/dt = F now.
         const std::string mf = r.str(fs, "massFlow", false, massFlowFormName(simcore::MassFlowForm::Velocity));
         const auto form = massFlowFormFromName(mf);
-        if (!form) r.fail(fs, "attribute 'massFlow': unknown value '" + mf + "' (expected velocity or momentum)");
+        if (!form)
+            r.fail(fs, "attribute 'massFlow': unknown value '" + mf + "' (expected velocity or momentum)");
         d.settings.massFlow = *form;
     }
     if (auto* ue = r.child(root, "Uncertainty", false)) {
         d.hasUncertainty = true;
         const std::string wm = r.str(ue, "windModel", false, "paper");
-        if (wm == "paper") d.windModel = WindModelSource::Paper;
-        else if (wm == "none") d.windModel = WindModelSource::None;
-        else if (wm == "file") d.windModel = WindModelSource::File;
-        else r.fail(ue, "attribute 'windModel': unknown value '" + wm + "' (expected paper, none or file)");
+        if (wm == "paper")
+            d.windModel = WindModelSource::Paper;
+        else if (wm == "none")
+            d.windModel = WindModelSource::None;
+        else if (wm == "file")
+            d.windModel = WindModelSource::File;
+        else
+            r.fail(ue, "attribute 'windModel': unknown value '" + wm + "' (expected paper, none or file)");
         d.windModelFile = r.str(ue, "windModelFile");
         simcore::UncertaintySpec u = simcore::UncertaintySpec::paperDefaults();
         if (d.windModel == WindModelSource::None) {
             u.wind = simcore::StochasticWind{};
             u.wind.enabled = false;
         } else if (d.windModel == WindModelSource::File) {
-            if (d.windModelFile.empty()) r.fail(ue, "missing attribute 'windModelFile'");
+            if (d.windModelFile.empty())
+                r.fail(ue, "missing attribute 'windModelFile'");
             std::filesystem::path p(d.windModelFile);
-            if (p.is_relative()) p = std::filesystem::path(fileName).parent_path() / p;
+            if (p.is_relative())
+                p = std::filesystem::path(fileName).parent_path() / p;
             u.wind = simcore::readUncertaintyFile(p.string()).wind;
         }
         u.type = r.str(ue, "type", false, "Default");
         u.wind.scale = r.number(ue, "windModelScale", Check::NonNeg, false, 1.0);
         u.chuteFailureProbability = parseNumberList(r, ue, "chuteFailureProbability");
         for (double p : u.chuteFailureProbability)
-            if (p < 0 || p > 1) r.fail(ue, "attribute 'chuteFailureProbability': probabilities must be in [0, 1]");
+            if (p < 0 || p > 1)
+                r.fail(ue, "attribute 'chuteFailureProbability': probabilities must be in [0, 1]");
         auto targets = uncertaintyInputs(u);
         for (auto& [name, val] : readInputs(r, ue))
             for (auto& [tn, tp] : targets)
-                if (tn == name) *tp = val;
+                if (tn == name)
+                    *tp = val;
         d.uncertainty = u;
     }
     if (auto* sc = r.child(root, "Scenarios", false)) {
         for (auto* s = sc->FirstChildElement("Scenario"); s; s = s->NextSiblingElement("Scenario")) {
             Scenario x;
             x.name = r.str(s, "name", true);
-            if (x.name.empty()) r.fail(s, "attribute 'name': must not be empty");
-            if (d.findScenario(x.name) >= 0) r.fail(s, "duplicate scenario name '" + x.name + "'");
+            if (x.name.empty())
+                r.fail(s, "attribute 'name': must not be empty");
+            if (d.findScenario(x.name) >= 0)
+                r.fail(s, "duplicate scenario name '" + x.name + "'");
             x.parachuteFailure = r.boolean(s, "parachuteFailure", false, false);
             x.windModelScale = r.number(s, "windModelScale", Check::NonNeg, false, -1.0);
             x.overrideChuteFailure = r.has(s, "chuteFailureProbability");
             x.chuteFailureProbability = parseNumberList(r, s, "chuteFailureProbability");
-            if (auto* cm = r.child(s, "Comment", false)) x.comment = cm->GetText() ? cm->GetText() : "";
+            if (auto* cm = r.child(s, "Comment", false))
+                x.comment = cm->GetText() ? cm->GetText() : "";
             if (auto* we = r.child(s, "Wind", false)) {
                 x.overrideWind = true;
                 x.wind = readWind(r, we);
@@ -978,16 +1104,14 @@ Design parseDesign(const std::string& text, const std::string& fileName)
 Design loadDesign(const std::string& path)
 {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw simcore::InputError(path, 0, "", "cannot open the design file");
+    if (!in)
+        throw simcore::InputError(path, 0, "", "cannot open the design file");
     std::ostringstream ss;
     ss << in.rdbuf();
     return parseDesign(ss.str(), path);
 }
 
-void saveDesign(const Design& d, const std::string& path)
-{
-    simcore::writeFileAtomic(path, designToXml(d));
-}
+void saveDesign(const Design& d, const std::string& path) { simcore::writeFileAtomic(path, designToXml(d)); }
 
 const char* massFlowFormName(simcore::MassFlowForm form)
 {
@@ -996,8 +1120,10 @@ const char* massFlowFormName(simcore::MassFlowForm form)
 
 std::optional<simcore::MassFlowForm> massFlowFormFromName(const std::string& name)
 {
-    if (name == "velocity") return simcore::MassFlowForm::Velocity;
-    if (name == "momentum") return simcore::MassFlowForm::Momentum;
+    if (name == "velocity")
+        return simcore::MassFlowForm::Velocity;
+    if (name == "momentum")
+        return simcore::MassFlowForm::Momentum;
     return std::nullopt;
 }
 
@@ -1011,7 +1137,8 @@ simcore::FlightSettings designFlightSettings()
 int Design::findScenario(const std::string& name) const
 {
     for (std::size_t i = 0; i < scenarios.size(); ++i)
-        if (scenarios[i].name == name) return static_cast<int>(i);
+        if (scenarios[i].name == name)
+            return static_cast<int>(i);
     return -1;
 }
 
@@ -1025,8 +1152,10 @@ simcore::SimulationCase Design::simulationCase(int scenario, std::vector<std::st
     sc.settings = settings;
     if (scenario >= 0 && scenario < static_cast<int>(scenarios.size())) {
         const Scenario& s = scenarios[scenario];
-        if (s.overrideWind) sc.wind = s.wind;
-        if (s.parachuteFailure) sc.settings.ballisticFailure = true;
+        if (s.overrideWind)
+            sc.wind = s.wind;
+        if (s.parachuteFailure)
+            sc.settings.ballisticFailure = true;
     }
     return sc;
 }
@@ -1039,9 +1168,12 @@ simcore::UncertaintySpec Design::uncertaintyFor(int scenario) const
         auto targets = uncertaintyInputs(u);
         for (const auto& [name, val] : s.inputOverrides)
             for (auto& [tn, tp] : targets)
-                if (tn == name) *tp = val;
-        if (s.overrideChuteFailure) u.chuteFailureProbability = s.chuteFailureProbability;
-        if (s.windModelScale >= 0) u.wind.scale = s.windModelScale;
+                if (tn == name)
+                    *tp = val;
+        if (s.overrideChuteFailure)
+            u.chuteFailureProbability = s.chuteFailureProbability;
+        if (s.windModelScale >= 0)
+            u.wind.scale = s.windModelScale;
     }
     return u;
 }
@@ -1053,13 +1185,15 @@ bool sameDesign(const Design& a, const Design& b)
     return a.rocket == b.rocket && a.scenarios == b.scenarios && designToXml(a) == designToXml(b);
 }
 
-simcore::SimulationInput toSimulationInput(const Design& d, bool monteCarlo, long iterations, int scenario,
-                                           std::vector<std::string>* warnings)
+simcore::SimulationInput toSimulationInput(
+    const Design& d, bool monteCarlo, long iterations, int scenario, std::vector<std::string>* warnings)
 {
     simcore::SimulationInput in;
     in.sc = d.simulationCase(scenario, warnings);
     const std::size_t n = in.sc.vehicle.stages.size();
-    if (n > 2) throw std::invalid_argument("the original's SimulationInput.xml holds at most two stages (design has " + std::to_string(n) + ")");
+    if (n > 2)
+        throw std::invalid_argument(
+            "the original's SimulationInput.xml holds at most two stages (design has " + std::to_string(n) + ")");
     if (n == 2) {
         // The original's layout: body 0 continues as the upper stage.
         in.sc.vehicle.stages[0].stack.name = "UpperStage";
@@ -1082,7 +1216,8 @@ simcore::SimulationInput toSimulationInput(const Design& d, bool monteCarlo, lon
 
 std::string examplesDirectory()
 {
-    if (const char* env = std::getenv("ROCKETSIM_RESOURCES_DIR")) return std::string(env) + "/examples";
+    if (const char* env = std::getenv("ROCKETSIM_RESOURCES_DIR"))
+        return std::string(env) + "/examples";
     return std::string(ROCKETSIM_RESOURCES_DIR) + "/examples";
 }
 

@@ -12,8 +12,9 @@ OrkCase makeOrkCase(OrkImport imp, const std::string& name, int simulationIndex)
     OrkCase oc;
     const int nSims = static_cast<int>(imp.simulations.size());
     if (simulationIndex < 0 || simulationIndex > nSims)
-        throw std::invalid_argument(name + ": simulation " + std::to_string(simulationIndex) + " does not exist (the file stores " +
-                                    std::to_string(nSims) + " simulation" + (nSims == 1 ? "" : "s") + ", counted from 1)");
+        throw std::invalid_argument(name + ": simulation " + std::to_string(simulationIndex) +
+            " does not exist (the file stores " + std::to_string(nSims) + " simulation" + (nSims == 1 ? "" : "s") +
+            ", counted from 1)");
     oc.design = imp.design;
     oc.simulationIndex = simulationIndex;
     oc.configurationIndex = imp.defaultConfiguration;
@@ -26,25 +27,28 @@ OrkCase makeOrkCase(OrkImport imp, const std::string& name, int simulationIndex)
     if (simulationIndex > 0) {
         const OrkSimulation& s = imp.simulations[static_cast<std::size_t>(simulationIndex - 1)];
         oc.simulationName = s.name;
-        if (s.configIndex >= 0) oc.configurationIndex = s.configIndex;
+        if (s.configIndex >= 0)
+            oc.configurationIndex = s.configIndex;
         sc.site = s.site;
         sc.wind = s.wind;
         sc.atmosphere = s.atmosphere;
         // OpenRocket's maximum time is a cut-off for its own simulation; a
         // flight that needs longer to land should still land here.
-        if (s.maxTime > sc.settings.maxTime) sc.settings.maxTime = s.maxTime;
+        if (s.maxTime > sc.settings.maxTime)
+            sc.settings.maxTime = s.maxTime;
     } else {
         sc.site.railLength = 1.0;
         oc.simulationName = "default configuration";
     }
-    if (oc.configurationIndex >= 0) applyMotorConfiguration(oc.design, imp, oc.configurationIndex);
+    if (oc.configurationIndex >= 0)
+        applyMotorConfiguration(oc.design, imp, oc.configurationIndex);
     oc.warnings = imp.warnings;
     if (oc.configurationIndex >= 0) {
         for (const auto& m : imp.configurations[static_cast<std::size_t>(oc.configurationIndex)].motors)
             if (!m.resolved)
-                oc.warnings.push_back(name + ": simulation '" + oc.simulationName + "' uses " + m.motor.manufacturer + " " +
-                                      m.motor.designation + ", which is not in the motor database: mount '" +
-                                      m.mountName + "' flies without it");
+                oc.warnings.push_back(name + ": simulation '" + oc.simulationName + "' uses " + m.motor.manufacturer +
+                    " " + m.motor.designation + ", which is not in the motor database: mount '" + m.mountName +
+                    "' flies without it");
     }
     try {
         sc.vehicle = buildVehicle(oc.design, VehicleTableOptions{}, &oc.warnings);

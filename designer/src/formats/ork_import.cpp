@@ -29,12 +29,18 @@ OrkError::OrkError(std::string file, int line, const std::string& message)
 double finishRoughness(const std::string& f)
 {
     // OpenRocket's ExternalComponent.Finish table, m
-    if (f == "rough") return 500e-6;
-    if (f == "unfinished") return 150e-6;
-    if (f == "normal") return 60e-6;
-    if (f == "smooth") return 20e-6;
-    if (f == "finishpolished" || f == "polished") return 2e-6;
-    if (f == "mirror") return 0.0;
+    if (f == "rough")
+        return 500e-6;
+    if (f == "unfinished")
+        return 150e-6;
+    if (f == "normal")
+        return 60e-6;
+    if (f == "smooth")
+        return 20e-6;
+    if (f == "finishpolished" || f == "polished")
+        return 2e-6;
+    if (f == "mirror")
+        return 0.0;
     return -1.0;
 }
 
@@ -44,10 +50,12 @@ constexpr double kDeg = M_PI / 180.0;
 
 std::string trim(const char* s)
 {
-    if (!s) return {};
+    if (!s)
+        return {};
     std::string t(s);
     const auto b = t.find_first_not_of(" \t\r\n");
-    if (b == std::string::npos) return {};
+    if (b == std::string::npos)
+        return {};
     const auto e = t.find_last_not_of(" \t\r\n");
     return t.substr(b, e - b + 1);
 }
@@ -62,7 +70,8 @@ std::string fmt(double v)
 
 std::string lower(std::string s)
 {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (char& c : s)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return s;
 }
 
@@ -103,7 +112,7 @@ struct SeparationRecord {
 struct PendingAuto {
     ComponentId id = 0;
     bool fore = false, aft = false, radius = false;
-    bool stored = false;   ///< "auto <value>": the value stands if no neighbour resolves it
+    bool stored = false; ///< "auto <value>": the value stands if no neighbour resolves it
     int line = 0;
 };
 
@@ -121,35 +130,42 @@ private:
     std::vector<DeploymentRecord> mDeployments;
     std::vector<SeparationRecord> mSeparations;
     std::vector<PendingAuto> mPending;
-    std::vector<Component> mSiblings;   // components a child adds beside itself (fin tab masses)
-    struct StageOverride { int stage = 0; double mass = 0.0; int line = 0; };
+    std::vector<Component> mSiblings; // components a child adds beside itself (fin tab masses)
+    struct StageOverride {
+        int stage = 0;
+        double mass = 0.0;
+        int line = 0;
+    };
     std::vector<StageOverride> mStageOverrides;
-    std::map<std::string, int> mFinishCount;   // finish name -> components using it (the most used is the rocket's default)
+    std::map<std::string, int>
+        mFinishCount; // finish name -> components using it (the most used is the rocket's default)
     int mCurrentStage = 0;
 
     // ---- messages
     std::string where(const XMLElement* e) const
     {
         std::string s = mFile + ":" + std::to_string(e ? e->GetLineNum() : 0) + ": ";
-        if (e) s += std::string("<") + e->Name() + ">";
+        if (e)
+            s += std::string("<") + e->Name() + ">";
         return s;
     }
     std::string label(const XMLElement* comp) const
     {
         std::string s = std::string("<") + comp->Name() + ">";
-        if (const auto* n = comp->FirstChildElement("name"); n && n->GetText()) s += " '" + trim(n->GetText()) + "'";
+        if (const auto* n = comp->FirstChildElement("name"); n && n->GetText())
+            s += " '" + trim(n->GetText()) + "'";
         return s;
     }
     void warn(const XMLElement* comp, const XMLElement* at, const std::string& msg)
     {
         mOut.warnings.push_back(mFile + ":" + std::to_string((at ? at : comp)->GetLineNum()) + ": " + label(comp) +
-                                (at && at != comp ? std::string(" <") + at->Name() + ">" : std::string()) + ": " + msg);
+            (at && at != comp ? std::string(" <") + at->Name() + ">" : std::string()) + ": " + msg);
     }
     [[noreturn]] void fail(const XMLElement* comp, const XMLElement* at, const std::string& msg) const
     {
         const XMLElement* e = at ? at : comp;
         throw OrkError(mFile, e->GetLineNum(),
-                       label(comp) + (at && at != comp ? std::string(" <") + at->Name() + ">" : std::string()) + ": " + msg);
+            label(comp) + (at && at != comp ? std::string(" <") + at->Name() + ">" : std::string()) + ": " + msg);
     }
 
     // ---- value access
@@ -165,23 +181,28 @@ private:
     {
         char* end = nullptr;
         const double v = std::strtod(s.c_str(), &end);
-        if (s.empty() || end != s.c_str() + s.size()) fail(comp, at, "'" + s + "' is not a number");
-        if (!std::isfinite(v)) fail(comp, at, "value is not finite ('" + s + "')");
+        if (s.empty() || end != s.c_str() + s.size())
+            fail(comp, at, "'" + s + "' is not a number");
+        if (!std::isfinite(v))
+            fail(comp, at, "value is not finite ('" + s + "')");
         return v;
     }
     /// Number of child `tag`; `def` if absent. `nonNegative`: a negative value is an error.
     double num(const XMLElement* comp, const char* tag, double def, bool nonNegative = true) const
     {
         const XMLElement* c = child(comp, tag);
-        if (!c) return def;
+        if (!c)
+            return def;
         std::string t = trim(c->GetText());
         // "auto 0.0125": OpenRocket 23+ writes the resolved value after "auto"
         if (t.rfind("auto", 0) == 0) {
             t = trim(t.c_str() + 4);
-            if (t.empty()) return def;
+            if (t.empty())
+                return def;
         }
         const double v = parseValue(comp, c, t);
-        if (nonNegative && v < 0.0) fail(comp, c, "negative value " + t);
+        if (nonNegative && v < 0.0)
+            fail(comp, c, "negative value " + t);
         return v;
     }
     /// Wall thickness, which older files may give as the word "filled".
@@ -197,31 +218,37 @@ private:
     {
         AutoNum a;
         const XMLElement* c = child(comp, tag);
-        if (!c) return a;
+        if (!c)
+            return a;
         a.present = true;
         std::string s = trim(c->GetText());
         if (s.rfind("auto", 0) == 0) {
             a.isAuto = true;
             s = trim(s.c_str() + 4);
-            if (s.empty()) return a;
+            if (s.empty())
+                return a;
         }
         a.value = parseValue(comp, c, s);
-        if (a.value < 0.0) fail(comp, c, "negative value " + s);
+        if (a.value < 0.0)
+            fail(comp, c, "negative value " + s);
         a.hasValue = true;
         return a;
     }
     bool boolean(const XMLElement* comp, const char* tag, bool def) const
     {
         const std::string s = lower(text(comp, tag));
-        if (s.empty()) return def;
+        if (s.empty())
+            return def;
         return s == "true" || s == "1" || s == "yes";
     }
     int integer(const XMLElement* comp, const char* tag, int def) const
     {
         const XMLElement* c = child(comp, tag);
-        if (!c) return def;
+        if (!c)
+            return def;
         const double v = parseValue(comp, c, trim(c->GetText()));
-        if (v < 0.0 || v != std::floor(v) || v > 1e6) fail(comp, c, "expected a count, got '" + trim(c->GetText()) + "'");
+        if (v < 0.0 || v != std::floor(v) || v > 1e6)
+            fail(comp, c, "expected a count, got '" + trim(c->GetText()) + "'");
         return static_cast<int>(v);
     }
 
@@ -233,7 +260,8 @@ private:
     void readCommon(const XMLElement* e, Component& c, const std::set<std::string>& handled);
     Material readMaterial(const XMLElement* comp, const char* tag, MaterialType expected, Material def);
     Placement readPlacement(const XMLElement* e, AxialMethod def);
-    void readMotorMount(const XMLElement* comp, const XMLElement* mm, MotorMount& mount, ComponentId id, const std::string& name);
+    void readMotorMount(
+        const XMLElement* comp, const XMLElement* mm, MotorMount& mount, ComponentId id, const std::string& name);
     Deployment readDeployment(const XMLElement* comp, const XMLElement* src, Deployment def);
     void readFinCommon(const XMLElement* e, FinCommon& f);
     void addFinTab(const XMLElement* e, const Component& fins);
@@ -247,12 +275,15 @@ private:
 Material Importer::readMaterial(const XMLElement* comp, const char* tag, MaterialType expected, Material def)
 {
     const XMLElement* m = child(comp, tag);
-    if (!m) return def;
+    if (!m)
+        return def;
     Material out;
     out.name = trim(m->GetText());
     const char* type = m->Attribute("type");
     const auto t = type ? materialTypeFromName(lower(type)) : std::optional<MaterialType>(expected);
-    if (!t) warn(comp, m, std::string("unknown material type '") + (type ? type : "") + "', taken as " + materialTypeName(expected));
+    if (!t)
+        warn(comp, m,
+            std::string("unknown material type '") + (type ? type : "") + "', taken as " + materialTypeName(expected));
     out.type = t ? *t : expected;
     const char* dens = m->Attribute("density");
     if (!dens) {
@@ -260,10 +291,12 @@ Material Importer::readMaterial(const XMLElement* comp, const char* tag, Materia
         return def;
     }
     out.density = parseValue(comp, m, trim(dens));
-    if (out.density < 0.0) fail(comp, m, "negative material density");
+    if (out.density < 0.0)
+        fail(comp, m, "negative material density");
     if (out.type != expected)
-        warn(comp, m, std::string("material '") + out.name + "' is of type " + materialTypeName(out.type) + ", expected " +
-                      materialTypeName(expected));
+        warn(comp, m,
+            std::string("material '") + out.name + "' is of type " + materialTypeName(out.type) + ", expected " +
+                materialTypeName(expected));
     return out;
 }
 
@@ -273,15 +306,25 @@ Placement Importer::readPlacement(const XMLElement* e, AxialMethod def)
     p.method = def;
     const XMLElement* a = child(e, "axialoffset");
     const char* attr = "method";
-    if (!a) { a = child(e, "position"); attr = "type"; }   // format 1.0..1.7
-    if (!a) return p;
+    if (!a) {
+        a = child(e, "position");
+        attr = "type";
+    } // format 1.0..1.7
+    if (!a)
+        return p;
     const std::string m = lower(a->Attribute(attr) ? a->Attribute(attr) : "");
-    if (m == "top") p.method = AxialMethod::Top;
-    else if (m == "middle") p.method = AxialMethod::Middle;
-    else if (m == "bottom") p.method = AxialMethod::Bottom;
-    else if (m == "after") p.method = AxialMethod::After;
-    else if (m == "absolute") p.method = AxialMethod::Absolute;
-    else warn(e, a, "unknown axial method '" + m + "', using the default");
+    if (m == "top")
+        p.method = AxialMethod::Top;
+    else if (m == "middle")
+        p.method = AxialMethod::Middle;
+    else if (m == "bottom")
+        p.method = AxialMethod::Bottom;
+    else if (m == "after")
+        p.method = AxialMethod::After;
+    else if (m == "absolute")
+        p.method = AxialMethod::Absolute;
+    else
+        warn(e, a, "unknown axial method '" + m + "', using the default");
     p.offset = parseValue(e, a, trim(a->GetText()));
     return p;
 }
@@ -306,11 +349,13 @@ void Importer::readCommon(const XMLElement* e, Component& c, const std::set<std:
     c.massOverride.includesChildren = (c.massOverride.overrideMass && subMass) || (c.massOverride.overrideCg && subCg);
     if (c.massOverride.overrideMass && c.massOverride.overrideCg && subMass != subCg)
         warn(e, child(e, "overridesubcomponentscg"),
-             "mass and CG overrides differ in covering the subcomponents; both taken as covering them");
-    if (child(e, "overridecd")) c.cdOverride = num(e, "overridecd", 0.0);
+            "mass and CG overrides differ in covering the subcomponents; both taken as covering them");
+    if (child(e, "overridecd"))
+        c.cdOverride = num(e, "overridecd", 0.0);
     if (const XMLElement* f = child(e, "finish")) {
         const std::string fn = lower(trim(f->GetText()));
-        if (finishRoughness(fn) < 0.0) warn(e, f, "unknown finish '" + fn + "'");
+        if (finishRoughness(fn) < 0.0)
+            warn(e, f, "unknown finish '" + fn + "'");
         else {
             ++mFinishCount[fn];
             c.surfaceRoughness = finishRoughness(fn);
@@ -318,13 +363,14 @@ void Importer::readCommon(const XMLElement* e, Component& c, const std::set<std:
     }
     // Every property OpenRocket wrote that we neither use nor know to be
     // cosmetic is reported.
-    static const std::set<std::string> common = {
-        "name", "id", "comment", "appearance", "insideappearance", "preset", "axialoffset", "position", "material",
-        "finish", "overridemass", "overridecg", "overridecd", "overridesubcomponentsmass", "overridesubcomponentscg",
-        "overridesubcomponentscd", "overridesubcomponents", "subcomponents", "locked", "radialdirection"};
+    static const std::set<std::string> common = {"name", "id", "comment", "appearance", "insideappearance", "preset",
+        "axialoffset", "position", "material", "finish", "overridemass", "overridecg", "overridecd",
+        "overridesubcomponentsmass", "overridesubcomponentscg", "overridesubcomponentscd", "overridesubcomponents",
+        "subcomponents", "locked", "radialdirection"};
     for (const XMLElement* p = e->FirstChildElement(); p; p = p->NextSiblingElement()) {
         const std::string tag = p->Name();
-        if (common.count(tag) || handled.count(tag)) continue;
+        if (common.count(tag) || handled.count(tag))
+            continue;
         warn(e, p, "property not supported, ignored ('" + trim(p->GetText()) + "')");
     }
 }
@@ -334,12 +380,17 @@ Deployment Importer::readDeployment(const XMLElement* comp, const XMLElement* sr
     const std::string ev = lower(text(src, "deployevent"));
     d.altitude = num(src, "deployaltitude", d.altitude, false);
     d.delay = num(src, "deploydelay", 0.0);
-    if (ev.empty() || ev == "apogee") d.event = DeployEvent::Apogee;
-    else if (ev == "ejection") d.event = DeployEvent::Ejection;
-    else if (ev == "altitude") d.event = DeployEvent::Altitude;
-    else if (ev == "never") d.event = DeployEvent::Never;
+    if (ev.empty() || ev == "apogee")
+        d.event = DeployEvent::Apogee;
+    else if (ev == "ejection")
+        d.event = DeployEvent::Ejection;
+    else if (ev == "altitude")
+        d.event = DeployEvent::Altitude;
+    else if (ev == "never")
+        d.event = DeployEvent::Never;
     else {
-        warn(comp, child(src, "deployevent"), "deployment event '" + ev + "' is not supported: deploys at apogee instead");
+        warn(comp, child(src, "deployevent"),
+            "deployment event '" + ev + "' is not supported: deploys at apogee instead");
         d.event = DeployEvent::Apogee;
     }
     return d;
@@ -348,23 +399,29 @@ Deployment Importer::readDeployment(const XMLElement* comp, const XMLElement* sr
 void Importer::readFinCommon(const XMLElement* e, FinCommon& f)
 {
     f.count = has(e, "fincount") ? integer(e, "fincount", 3) : integer(e, "instancecount", 3);
-    if (f.count < 1) fail(e, child(e, "fincount"), "a fin set needs at least one fin");
-    if (f.count > 64) fail(e, child(e, "fincount"), "more than 64 fins");
+    if (f.count < 1)
+        fail(e, child(e, "fincount"), "a fin set needs at least one fin");
+    if (f.count > 64)
+        fail(e, child(e, "fincount"), "more than 64 fins");
     f.thickness = num(e, "thickness", f.thickness);
     const std::string cs = lower(text(e, "crosssection"));
-    if (cs == "rounded") f.crossSection = FinCrossSection::Rounded;
-    else if (cs == "airfoil") f.crossSection = FinCrossSection::Airfoil;
-    else if (cs.empty() || cs == "square") f.crossSection = FinCrossSection::Square;
-    else warn(e, child(e, "crosssection"), "unknown cross section '" + cs + "', square used");
+    if (cs == "rounded")
+        f.crossSection = FinCrossSection::Rounded;
+    else if (cs == "airfoil")
+        f.crossSection = FinCrossSection::Airfoil;
+    else if (cs.empty() || cs == "square")
+        f.crossSection = FinCrossSection::Square;
+    else
+        warn(e, child(e, "crosssection"), "unknown cross section '" + cs + "', square used");
     f.cantDeg = num(e, "cant", 0.0, false);
     // angleoffset (1.8+) supersedes the older rotation element
     f.rotationDeg = has(e, "angleoffset") ? num(e, "angleoffset", 0.0, false) : num(e, "rotation", 0.0, false);
     f.filletRadius = num(e, "filletradius", 0.0);
-    if (has(e, "filletmaterial")) f.filletMaterial = readMaterial(e, "filletmaterial", MaterialType::Bulk, Material{});
+    if (has(e, "filletmaterial"))
+        f.filletMaterial = readMaterial(e, "filletmaterial", MaterialType::Bulk, Material{});
     if (const XMLElement* ro = child(e, "radiusoffset"); ro && std::abs(num(e, "radiusoffset", 0.0, false)) > 1e-9)
         warn(e, ro, "fins offset from the body surface are not supported: mounted on the surface");
 }
-
 
 void Importer::addFinTab(const XMLElement* e, const Component& fins)
 {
@@ -372,19 +429,26 @@ void Importer::addFinTab(const XMLElement* e, const Component& fins)
     // component model; OpenRocket counts its mass only, so it becomes a mass
     // component beside the fin set, at the tab's axial position.
     const double tabH = num(e, "tabheight", 0.0), tabL = num(e, "tablength", 0.0);
-    if (!(tabH > 0.0 && tabL > 0.0)) return;
+    if (!(tabH > 0.0 && tabL > 0.0))
+        return;
     const FinCommon* fc = nullptr;
-    if (auto* t = fins.as<TrapezoidalFinSet>()) fc = &t->fins;
-    if (auto* t = fins.as<EllipticalFinSet>()) fc = &t->fins;
-    if (auto* t = fins.as<FreeformFinSet>()) fc = &t->fins;
-    if (!fc) return;
+    if (auto* t = fins.as<TrapezoidalFinSet>())
+        fc = &t->fins;
+    if (auto* t = fins.as<EllipticalFinSet>())
+        fc = &t->fins;
+    if (auto* t = fins.as<FreeformFinSet>())
+        fc = &t->fins;
+    if (!fc)
+        return;
     const double root = componentLength(fins);
     const XMLElement* tp = child(e, "tabposition");
     const double pos = num(e, "tabposition", 0.0, false);
     const std::string rel = lower(tp && tp->Attribute("relativeto") ? tp->Attribute("relativeto") : "front");
-    double dx = pos;                                            // tab front from the root leading edge
-    if (rel == "center" || rel == "middle") dx = (root - tabL) / 2.0 + pos;
-    else if (rel == "end" || rel == "bottom") dx = root - tabL + pos;
+    double dx = pos; // tab front from the root leading edge
+    if (rel == "center" || rel == "middle")
+        dx = (root - tabL) / 2.0 + pos;
+    else if (rel == "end" || rel == "bottom")
+        dx = root - tabL + pos;
     Component m = makeComponent(ComponentKind::MassComponent);
     m.id = mOut.design.newId();
     m.name = fins.name + " (fin tabs)";
@@ -397,50 +461,65 @@ void Importer::addFinTab(const XMLElement* e, const Component& fins)
     switch (fins.placement.method) {
     case AxialMethod::Top:
     case AxialMethod::Absolute:
-    case AxialMethod::After: m.placement.offset += dx; break;
-    case AxialMethod::Middle: m.placement.offset += dx + tabL / 2.0 - root / 2.0; break;
-    case AxialMethod::Bottom: m.placement.offset += dx + tabL - root; break;
+    case AxialMethod::After:
+        m.placement.offset += dx;
+        break;
+    case AxialMethod::Middle:
+        m.placement.offset += dx + tabL / 2.0 - root / 2.0;
+        break;
+    case AxialMethod::Bottom:
+        m.placement.offset += dx + tabL - root;
+        break;
     }
-    warn(e, child(e, "tabheight"), "fin tabs (" + std::to_string(fc->count) + " x " + fmt(tabL * 1000) + " x " +
-                                       fmt(tabH * 1000) + " mm, " + fmt(d.mass * 1000) +
-                                       " g) imported as a mass component beside the fin set");
+    warn(e, child(e, "tabheight"),
+        "fin tabs (" + std::to_string(fc->count) + " x " + fmt(tabL * 1000) + " x " + fmt(tabH * 1000) + " mm, " +
+            fmt(d.mass * 1000) + " g) imported as a mass component beside the fin set");
     mSiblings.push_back(std::move(m));
 }
 
-void Importer::readMotorMount(const XMLElement* comp, const XMLElement* mm, MotorMount& mount, ComponentId id,
-                              const std::string& name)
+void Importer::readMotorMount(
+    const XMLElement* comp, const XMLElement* mm, MotorMount& mount, ComponentId id, const std::string& name)
 {
     MountRecord rec;
     rec.mount = id;
     rec.mountName = name;
     rec.stage = mCurrentStage;
     rec.defaultIgnitionEvent = lower(text(mm, "ignitionevent"));
-    if (rec.defaultIgnitionEvent.empty()) rec.defaultIgnitionEvent = "automatic";
+    if (rec.defaultIgnitionEvent.empty())
+        rec.defaultIgnitionEvent = "automatic";
     rec.defaultIgnitionDelay = num(mm, "ignitiondelay", 0.0);
     mount.isMotorMount = true;
     mount.overhang = num(mm, "overhang", 0.0, false);
     for (const XMLElement* m = mm->FirstChildElement("motor"); m; m = m->NextSiblingElement("motor")) {
         const char* cid = m->Attribute("configid");
-        if (!cid) { warn(comp, m, "motor without configid ignored"); continue; }
+        if (!cid) {
+            warn(comp, m, "motor without configid ignored");
+            continue;
+        }
         MountRecord::Motor mo;
         mo.line = m->GetLineNum();
         mo.ref.manufacturer = text(m, "manufacturer");
         mo.ref.designation = text(m, "designation");
         const std::string delay = lower(text(m, "delay"));
-        if (delay.empty() || delay == "none" || delay == "p" || delay == "plugged") mo.ref.delay = -1.0;
-        else mo.ref.delay = num(m, "delay", -1.0);
+        if (delay.empty() || delay == "none" || delay == "p" || delay == "plugged")
+            mo.ref.delay = -1.0;
+        else
+            mo.ref.delay = num(m, "delay", -1.0);
         mo.diameter = num(m, "diameter", 0.0);
         mo.length = num(m, "length", 0.0);
         const std::string type = lower(text(m, "type"));
-        if (type == "hybrid") warn(comp, m, "hybrid motor " + mo.ref.designation + ": flown from its thrust curve only");
+        if (type == "hybrid")
+            warn(comp, m, "hybrid motor " + mo.ref.designation + ": flown from its thrust curve only");
         rec.motors[cid] = mo;
     }
     for (const XMLElement* ic = mm->FirstChildElement("ignitionconfiguration"); ic;
          ic = ic->NextSiblingElement("ignitionconfiguration")) {
         const char* cid = ic->Attribute("configid");
-        if (!cid) continue;
+        if (!cid)
+            continue;
         std::string ev = lower(text(ic, "ignitionevent"));
-        if (ev.empty()) ev = rec.defaultIgnitionEvent;
+        if (ev.empty())
+            ev = rec.defaultIgnitionEvent;
         rec.ignitions[cid] = {ev, num(ic, "ignitiondelay", rec.defaultIgnitionDelay)};
     }
     for (const XMLElement* p = mm->FirstChildElement(); p; p = p->NextSiblingElement()) {
@@ -458,31 +537,39 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
     if (tag == "parallelstage") {
         int n = 0;
         for (const XMLElement* s = e->FirstChildElement("subcomponents"); s; s = s->NextSiblingElement("subcomponents"))
-            for (const XMLElement* x = s->FirstChildElement(); x; x = x->NextSiblingElement()) ++n;
-        warn(e, nullptr, "parallel booster stage with " + std::to_string(integer(e, "instancecount", 1)) +
-                             " instance(s) and " + std::to_string(n) +
-                             " body component(s) is not supported: it is not flown (its mass, drag and motors are missing)");
+            for (const XMLElement* x = s->FirstChildElement(); x; x = x->NextSiblingElement())
+                ++n;
+        warn(e, nullptr,
+            "parallel booster stage with " + std::to_string(integer(e, "instancecount", 1)) + " instance(s) and " +
+                std::to_string(n) +
+                " body component(s) is not supported: it is not flown (its mass, drag and motors are missing)");
         return false;
     }
-    if (tag == "podset") return readPod(e, c, parentKind, atStageLevel);
+    if (tag == "podset")
+        return readPod(e, c, parentKind, atStageLevel);
     ComponentKind kind;
     std::string kindTag = tag == "tubecoupler" ? "coupler" : tag;
-    if (tag == "trapezoidfinset") kindTag = "trapezoidfinset";
+    if (tag == "trapezoidfinset")
+        kindTag = "trapezoidfinset";
     if (!kindFromName(kindTag, &kind) && !kindFromName(tag, &kind)) {
         warn(e, nullptr, "unknown component type, not imported (with its subcomponents)");
         return false;
     }
     if (atStageLevel ? !canBeInStage(kind) : !canContain(parentKind, kind)) {
-        warn(e, nullptr, std::string("a ") + kindLabel(kind) + " cannot be placed " +
-                             (atStageLevel ? "directly in a stage" : std::string("inside a ") + kindLabel(parentKind)) +
-                             ": not imported");
+        warn(e, nullptr,
+            std::string("a ") + kindLabel(kind) + " cannot be placed " +
+                (atStageLevel ? "directly in a stage" : std::string("inside a ") + kindLabel(parentKind)) +
+                ": not imported");
         return false;
     }
     c = makeComponent(kind);
     c.id = mOut.design.newId();
     c.children.clear();
     std::set<std::string> handled;
-    auto H = [&](std::initializer_list<const char*> l) { for (auto* s : l) handled.insert(s); };
+    auto H = [&](std::initializer_list<const char*> l) {
+        for (auto* s : l)
+            handled.insert(s);
+    };
     c.placement = readPlacement(e, c.placement.method);
     PendingAuto pend;
     pend.id = c.id;
@@ -493,23 +580,31 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
     case ComponentKind::NoseCone: {
         auto& d = std::get<NoseCone>(c.data);
         H({"length", "thickness", "shape", "shapeparameter", "shapeclipped", "aftradius", "aftshoulderradius",
-           "aftshoulderlength", "aftshoulderthickness", "aftshouldercapped", "isflipped", "filled", "foreradius",
-           "foreshoulderradius", "foreshoulderlength", "foreshoulderthickness", "foreshouldercapped"});
+            "aftshoulderlength", "aftshoulderthickness", "aftshouldercapped", "isflipped", "filled", "foreradius",
+            "foreshoulderradius", "foreshoulderlength", "foreshoulderthickness", "foreshouldercapped"});
         c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
         d.length = length(d.length);
         d.filled = boolean(e, "filled", false);
         d.thickness = thickness(e, d.thickness, &d.filled);
         const std::string shape = lower(text(e, "shape"));
-        if (shape == "conical") d.shape = NoseShape::Conical;
-        else if (shape == "ogive") d.shape = NoseShape::Ogive;
-        else if (shape == "ellipsoid") d.shape = NoseShape::Ellipsoid;
-        else if (shape == "power") d.shape = NoseShape::PowerSeries;
-        else if (shape == "parabolic") d.shape = NoseShape::Parabolic;
-        else if (shape == "haack") d.shape = NoseShape::Haack;
-        else if (!shape.empty()) warn(e, child(e, "shape"), "unknown shape '" + shape + "', ogive used");
+        if (shape == "conical")
+            d.shape = NoseShape::Conical;
+        else if (shape == "ogive")
+            d.shape = NoseShape::Ogive;
+        else if (shape == "ellipsoid")
+            d.shape = NoseShape::Ellipsoid;
+        else if (shape == "power")
+            d.shape = NoseShape::PowerSeries;
+        else if (shape == "parabolic")
+            d.shape = NoseShape::Parabolic;
+        else if (shape == "haack")
+            d.shape = NoseShape::Haack;
+        else if (!shape.empty())
+            warn(e, child(e, "shape"), "unknown shape '" + shape + "', ogive used");
         d.shapeParameter = num(e, "shapeparameter", d.shape == NoseShape::Ogive ? 1.0 : 0.0, false);
         const AutoNum r = autoNum(e, "aftradius");
-        if (r.hasValue) d.baseRadius = r.value;
+        if (r.hasValue)
+            d.baseRadius = r.value;
         pend.aft = r.isAuto;
         pend.stored = pend.stored || (r.isAuto && r.hasValue);
         d.shoulderRadius = num(e, "aftshoulderradius", 0.0);
@@ -532,10 +627,14 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
             t.foreShoulderRadius = d.shoulderRadius;
             t.foreShoulderThickness = d.shoulderThickness;
             t.aftShoulderLength = 0.0;
-            if (pend.aft) { pend.aft = false; pend.fore = true; }
+            if (pend.aft) {
+                pend.aft = false;
+                pend.fore = true;
+            }
             c.data = t;
-            warn(e, child(e, "isflipped"), "flipped nose cone imported as a transition (tail cone) from radius " +
-                                               fmt(t.foreRadius * 1000) + " mm to 0");
+            warn(e, child(e, "isflipped"),
+                "flipped nose cone imported as a transition (tail cone) from radius " + fmt(t.foreRadius * 1000) +
+                    " mm to 0");
         }
         break;
     }
@@ -545,36 +644,48 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
         c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
         d.length = length(d.length);
         AutoNum r = autoNum(e, "radius");
-        if (!r.present) r = autoNum(e, "outerradius");
-        if (r.hasValue) d.outerRadius = r.value;
+        if (!r.present)
+            r = autoNum(e, "outerradius");
+        if (r.hasValue)
+            d.outerRadius = r.value;
         pend.radius = r.isAuto;
         pend.stored = pend.stored || (r.isAuto && r.hasValue);
         d.filled = boolean(e, "filled", false);
         d.thickness = thickness(e, d.thickness, &d.filled);
-        if (const XMLElement* mm = child(e, "motormount")) readMotorMount(e, mm, d.mount, c.id, text(e, "name"));
+        if (const XMLElement* mm = child(e, "motormount"))
+            readMotorMount(e, mm, d.mount, c.id, text(e, "name"));
         break;
     }
     case ComponentKind::Transition: {
         auto& d = std::get<Transition>(c.data);
         H({"length", "thickness", "shape", "shapeparameter", "shapeclipped", "foreradius", "aftradius",
-           "foreshoulderradius", "foreshoulderlength", "foreshoulderthickness", "foreshouldercapped",
-           "aftshoulderradius", "aftshoulderlength", "aftshoulderthickness", "aftshouldercapped", "filled"});
+            "foreshoulderradius", "foreshoulderlength", "foreshoulderthickness", "foreshouldercapped",
+            "aftshoulderradius", "aftshoulderlength", "aftshoulderthickness", "aftshouldercapped", "filled"});
         c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
         d.length = length(d.length);
         d.filled = boolean(e, "filled", false);
         d.thickness = thickness(e, d.thickness, &d.filled);
         const std::string shape = lower(text(e, "shape"));
-        if (shape == "conical") d.shape = NoseShape::Conical;
-        else if (shape == "ogive") d.shape = NoseShape::Ogive;
-        else if (shape == "ellipsoid") d.shape = NoseShape::Ellipsoid;
-        else if (shape == "power") d.shape = NoseShape::PowerSeries;
-        else if (shape == "parabolic") d.shape = NoseShape::Parabolic;
-        else if (shape == "haack") d.shape = NoseShape::Haack;
-        else if (!shape.empty()) warn(e, child(e, "shape"), "unknown shape '" + shape + "', conical used");
+        if (shape == "conical")
+            d.shape = NoseShape::Conical;
+        else if (shape == "ogive")
+            d.shape = NoseShape::Ogive;
+        else if (shape == "ellipsoid")
+            d.shape = NoseShape::Ellipsoid;
+        else if (shape == "power")
+            d.shape = NoseShape::PowerSeries;
+        else if (shape == "parabolic")
+            d.shape = NoseShape::Parabolic;
+        else if (shape == "haack")
+            d.shape = NoseShape::Haack;
+        else if (!shape.empty())
+            warn(e, child(e, "shape"), "unknown shape '" + shape + "', conical used");
         d.shapeParameter = num(e, "shapeparameter", 0.0, false);
         const AutoNum fr = autoNum(e, "foreradius"), ar = autoNum(e, "aftradius");
-        if (fr.hasValue) d.foreRadius = fr.value;
-        if (ar.hasValue) d.aftRadius = ar.value;
+        if (fr.hasValue)
+            d.foreRadius = fr.value;
+        if (ar.hasValue)
+            d.aftRadius = ar.value;
         pend.fore = fr.isAuto;
         pend.aft = ar.isAuto;
         pend.stored = pend.stored || (fr.isAuto && fr.hasValue) || (ar.isAuto && ar.hasValue);
@@ -591,8 +702,8 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
     case ComponentKind::TrapezoidalFinSet: {
         auto& d = std::get<TrapezoidalFinSet>(c.data);
         H({"fincount", "instancecount", "thickness", "crosssection", "cant", "rotation", "angleoffset", "filletradius",
-           "filletmaterial", "tabheight", "tablength", "tabposition", "radiusoffset", "rootchord", "tipchord",
-           "sweeplength", "sweepangle", "height"});
+            "filletmaterial", "tabheight", "tablength", "tabposition", "radiusoffset", "rootchord", "tipchord",
+            "sweeplength", "sweepangle", "height"});
         c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
         readFinCommon(e, d.fins);
         d.rootChord = num(e, "rootchord", d.rootChord);
@@ -606,7 +717,7 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
     case ComponentKind::EllipticalFinSet: {
         auto& d = std::get<EllipticalFinSet>(c.data);
         H({"fincount", "instancecount", "thickness", "crosssection", "cant", "rotation", "angleoffset", "filletradius",
-           "filletmaterial", "tabheight", "tablength", "tabposition", "radiusoffset", "rootchord", "height"});
+            "filletmaterial", "tabheight", "tablength", "tabposition", "radiusoffset", "rootchord", "height"});
         c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
         readFinCommon(e, d.fins);
         d.rootChord = num(e, "rootchord", d.rootChord);
@@ -616,7 +727,7 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
     case ComponentKind::FreeformFinSet: {
         auto& d = std::get<FreeformFinSet>(c.data);
         H({"fincount", "instancecount", "thickness", "crosssection", "cant", "rotation", "angleoffset", "filletradius",
-           "filletmaterial", "tabheight", "tablength", "tabposition", "radiusoffset", "finpoints"});
+            "filletmaterial", "tabheight", "tablength", "tabposition", "radiusoffset", "finpoints"});
         c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
         readFinCommon(e, d.fins);
         if (const XMLElement* fp = child(e, "finpoints")) {
@@ -624,13 +735,19 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
             for (const XMLElement* p = fp->FirstChildElement("point"); p; p = p->NextSiblingElement("point")) {
                 const char* x = p->Attribute("x");
                 const char* y = p->Attribute("y");
-                if (!x || !y) fail(e, p, "fin point without x or y");
+                if (!x || !y)
+                    fail(e, p, "fin point without x or y");
                 d.points.push_back({parseValue(e, p, trim(x)), parseValue(e, p, trim(y))});
             }
-            if (d.points.size() < 3) fail(e, fp, "a freeform fin needs at least 3 points");
+            if (d.points.size() < 3)
+                fail(e, fp, "a freeform fin needs at least 3 points");
             for (const auto& p : d.points)
-                if (p.y < -1e-9) { warn(e, fp, "fin point below the root line clipped to the root"); break; }
-            for (auto& p : d.points) p.y = std::max(0.0, p.y);
+                if (p.y < -1e-9) {
+                    warn(e, fp, "fin point below the root line clipped to the root");
+                    break;
+                }
+            for (auto& p : d.points)
+                p.y = std::max(0.0, p.y);
         } else {
             warn(e, nullptr, "freeform fin set without <finpoints>: default outline used");
         }
@@ -639,14 +756,17 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
     case ComponentKind::TubeFinSet: {
         auto& d = std::get<TubeFinSet>(c.data);
         H({"fincount", "instancecount", "length", "radius", "outerradius", "thickness", "rotation", "angleoffset",
-           "radiusoffset"});
+            "radiusoffset"});
         c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
         d.count = has(e, "fincount") ? integer(e, "fincount", 6) : integer(e, "instancecount", 6);
-        if (d.count < 1 || d.count > 64) fail(e, child(e, "fincount"), "tube fin count must be 1..64");
+        if (d.count < 1 || d.count > 64)
+            fail(e, child(e, "fincount"), "tube fin count must be 1..64");
         d.length = length(d.length);
         AutoNum r = autoNum(e, "radius");
-        if (!r.present) r = autoNum(e, "outerradius");
-        if (r.hasValue) d.outerRadius = r.value;
+        if (!r.present)
+            r = autoNum(e, "outerradius");
+        if (r.hasValue)
+            d.outerRadius = r.value;
         pend.radius = r.isAuto && !r.hasValue;
         d.thickness = num(e, "thickness", d.thickness);
         d.rotationDeg = has(e, "angleoffset") ? num(e, "angleoffset", 0.0, false) : num(e, "rotation", 0.0, false);
@@ -661,16 +781,18 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
         d.thickness = num(e, "thickness", d.thickness);
         d.angleDeg = has(e, "angleoffset") ? num(e, "angleoffset", 0.0, false) : num(e, "radialdirection", 0.0, false);
         if (integer(e, "instancecount", 1) > 1)
-            warn(e, child(e, "instancecount"), "several lugs in one component: imported as one lug (mass of the others missing)");
+            warn(e, child(e, "instancecount"),
+                "several lugs in one component: imported as one lug (mass of the others missing)");
         break;
     }
     case ComponentKind::RailButton: {
         auto& d = std::get<RailButton>(c.data);
         H({"outerdiameter", "innerdiameter", "height", "baseheight", "flangeheight", "screwheight", "instancecount",
-           "instanceseparation", "angleoffset", "radialposition", "screwmass", "nutmass"});
+            "instanceseparation", "angleoffset", "radialposition", "screwmass", "nutmass"});
         c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
         d.count = integer(e, "instancecount", 1);
-        if (d.count > 100) fail(e, child(e, "instancecount"), "more than 100 rail buttons");
+        if (d.count > 100)
+            fail(e, child(e, "instancecount"), "more than 100 rail buttons");
         d.spacing = num(e, "instanceseparation", 0.0);
         d.outerDiameter = num(e, "outerdiameter", d.outerDiameter);
         d.height = num(e, "height", d.height);
@@ -681,33 +803,42 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
     case ComponentKind::InnerTube: {
         auto& d = std::get<InnerTube>(c.data);
         H({"length", "outerradius", "thickness", "radialposition", "clusterconfiguration", "clusterscale",
-           "clusterrotation", "motormount"});
+            "clusterrotation", "motormount"});
         c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
         d.length = length(d.length);
         const AutoNum r = autoNum(e, "outerradius");
-        if (r.hasValue) d.outerRadius = r.value;
-        else if (r.isAuto) warn(e, child(e, "outerradius"), "automatic inner tube radius: the default " +
-                                                                 fmt(d.outerRadius * 1000) + " mm used");
+        if (r.hasValue)
+            d.outerRadius = r.value;
+        else if (r.isAuto)
+            warn(e, child(e, "outerradius"),
+                "automatic inner tube radius: the default " + fmt(d.outerRadius * 1000) + " mm used");
         d.thickness = num(e, "thickness", d.thickness);
         d.radialOffset = num(e, "radialposition", 0.0);
         const std::string cl = lower(text(e, "clusterconfiguration"));
         int count = 1;
-        if (cl.empty() || cl == "single") count = 1;
-        else if (cl == "double") count = 2;
-        else if (cl == "triangle") count = 3;
-        else if (cl == "square") count = 4;
-        else if (std::isdigit(static_cast<unsigned char>(cl[0]))) count = cl[0] - '0';
-        else warn(e, child(e, "clusterconfiguration"), "unknown cluster '" + cl + "': single tube used");
-        if (cl == "3-row" || cl == "4-row" || cl == "4-ring" || cl == "5-ring" || cl == "6-ring" ||
-            cl == "6-star" || cl == "7-star" || cl == "8-star" || cl == "9-star" || cl == "3-star")
-            warn(e, child(e, "clusterconfiguration"), "cluster arrangement '" + cl + "' taken as " +
-                                                          std::to_string(count) + " tubes on a ring");
+        if (cl.empty() || cl == "single")
+            count = 1;
+        else if (cl == "double")
+            count = 2;
+        else if (cl == "triangle")
+            count = 3;
+        else if (cl == "square")
+            count = 4;
+        else if (std::isdigit(static_cast<unsigned char>(cl[0])))
+            count = cl[0] - '0';
+        else
+            warn(e, child(e, "clusterconfiguration"), "unknown cluster '" + cl + "': single tube used");
+        if (cl == "3-row" || cl == "4-row" || cl == "4-ring" || cl == "5-ring" || cl == "6-ring" || cl == "6-star" ||
+            cl == "7-star" || cl == "8-star" || cl == "9-star" || cl == "3-star")
+            warn(e, child(e, "clusterconfiguration"),
+                "cluster arrangement '" + cl + "' taken as " + std::to_string(count) + " tubes on a ring");
         if (count > 1 && std::abs(num(e, "clusterrotation", 0.0, false)) > 1e-9)
-            warn(e, child(e, "clusterrotation"), "cluster rotation " + text(e, "clusterrotation") +
-                                                     " deg ignored (tubes placed from angle 0)");
+            warn(e, child(e, "clusterrotation"),
+                "cluster rotation " + text(e, "clusterrotation") + " deg ignored (tubes placed from angle 0)");
         d.cluster.count = count;
         d.cluster.spacing = count > 1 ? num(e, "clusterscale", 1.0) * 2.0 * d.outerRadius : 0.0;
-        if (const XMLElement* mm = child(e, "motormount")) readMotorMount(e, mm, d.mount, c.id, text(e, "name"));
+        if (const XMLElement* mm = child(e, "motormount"))
+            readMotorMount(e, mm, d.mount, c.id, text(e, "name"));
         break;
     }
     case ComponentKind::Coupler: {
@@ -752,11 +883,11 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
     case ComponentKind::Parachute: {
         auto& d = std::get<Parachute>(c.data);
         H({"diameter", "cd", "packedlength", "packedradius", "linecount", "linelength", "linematerial", "deployevent",
-           "deployaltitude", "deploydelay", "deploymentconfiguration", "radialposition", "spilldiameter"});
+            "deployaltitude", "deploydelay", "deploymentconfiguration", "radialposition", "spilldiameter"});
         c.material = readMaterial(e, "material", MaterialType::Surface, defaultSurfaceMaterial());
         d.diameter = num(e, "diameter", d.diameter);
         const AutoNum cd = autoNum(e, "cd");
-        d.cd = cd.hasValue && !cd.isAuto ? cd.value : 0.8;   // OpenRocket's automatic parachute CD
+        d.cd = cd.hasValue && !cd.isAuto ? cd.value : 0.8; // OpenRocket's automatic parachute CD
         d.packedLength = num(e, "packedlength", d.packedLength);
         d.packedRadius = num(e, "packedradius", d.packedRadius);
         d.lineCount = integer(e, "linecount", d.lineCount);
@@ -768,14 +899,16 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
         DeploymentRecord dr{c.id, {}};
         for (const XMLElement* dc = e->FirstChildElement("deploymentconfiguration"); dc;
              dc = dc->NextSiblingElement("deploymentconfiguration"))
-            if (const char* cid = dc->Attribute("configid")) dr.perConfig[cid] = readDeployment(e, dc, d.deploy);
-        if (!dr.perConfig.empty()) mDeployments.push_back(std::move(dr));
+            if (const char* cid = dc->Attribute("configid"))
+                dr.perConfig[cid] = readDeployment(e, dc, d.deploy);
+        if (!dr.perConfig.empty())
+            mDeployments.push_back(std::move(dr));
         break;
     }
     case ComponentKind::Streamer: {
         auto& d = std::get<Streamer>(c.data);
         H({"striplength", "stripwidth", "cd", "packedlength", "packedradius", "deployevent", "deployaltitude",
-           "deploydelay", "deploymentconfiguration", "radialposition"});
+            "deploydelay", "deploymentconfiguration", "radialposition"});
         c.material = readMaterial(e, "material", MaterialType::Surface, defaultSurfaceMaterial());
         d.stripLength = num(e, "striplength", d.stripLength);
         d.stripWidth = num(e, "stripwidth", d.stripWidth);
@@ -787,8 +920,10 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
         DeploymentRecord dr{c.id, {}};
         for (const XMLElement* dc = e->FirstChildElement("deploymentconfiguration"); dc;
              dc = dc->NextSiblingElement("deploymentconfiguration"))
-            if (const char* cid = dc->Attribute("configid")) dr.perConfig[cid] = readDeployment(e, dc, d.deploy);
-        if (!dr.perConfig.empty()) mDeployments.push_back(std::move(dr));
+            if (const char* cid = dc->Attribute("configid"))
+                dr.perConfig[cid] = readDeployment(e, dc, d.deploy);
+        if (!dr.perConfig.empty())
+            mDeployments.push_back(std::move(dr));
         break;
     }
     case ComponentKind::ShockCord: {
@@ -810,23 +945,27 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
         break;
     }
     }
-    kind = c.kind();   // a flipped nose cone became a transition
-    if (isFinSet(kind) && kind != ComponentKind::TubeFinSet) addFinTab(e, c);
+    kind = c.kind(); // a flipped nose cone became a transition
+    if (isFinSet(kind) && kind != ComponentKind::TubeFinSet)
+        addFinTab(e, c);
     // Components that OpenRocket places off the axis (radial position)
     if (kind != ComponentKind::InnerTube && kind != ComponentKind::MassComponent && kind != ComponentKind::RailButton &&
         has(e, "radialposition") && num(e, "radialposition", 0.0) > 1e-9)
         warn(e, child(e, "radialposition"), "radial offset not supported: placed on the axis");
     // Ring-like parts with several instances become several components
     readCommon(e, c, handled);
-    if (pend.fore || pend.aft || pend.radius) mPending.push_back(pend);
+    if (pend.fore || pend.aft || pend.radius)
+        mPending.push_back(pend);
 
     if (const XMLElement* subs = child(e, "subcomponents")) {
         for (const XMLElement* s = subs->FirstChildElement(); s; s = s->NextSiblingElement()) {
             Component ch;
             if (readComponent(s, ch, kind, false)) {
                 int copies = (ch.kind() == ComponentKind::CenteringRing || ch.kind() == ComponentKind::Bulkhead)
-                                 ? std::max(1, integer(s, "instancecount", 1)) : 1;
-                if (copies > 100) fail(s, child(s, "instancecount"), "more than 100 instances");
+                    ? std::max(1, integer(s, "instancecount", 1))
+                    : 1;
+                if (copies > 100)
+                    fail(s, child(s, "instancecount"), "more than 100 instances");
                 const double sep = num(s, "instanceseparation", 0.0);
                 for (int k = 1; k < copies; ++k) {
                     Component dup = ch;
@@ -837,7 +976,8 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
                 }
                 c.children.insert(c.children.end() - (copies - 1), std::move(ch));
             }
-            for (auto& sib : mSiblings) c.children.push_back(std::move(sib));
+            for (auto& sib : mSiblings)
+                c.children.push_back(std::move(sib));
             mSiblings.clear();
         }
     }
@@ -845,17 +985,18 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
     // component's CD stands for its whole subtree, whose own drag is zero.
     if (c.cdOverride >= 0.0 && boolean(e, "overridesubcomponentscd", false)) {
         std::vector<Component*> stack;
-        for (auto& ch : c.children) stack.push_back(&ch);
+        for (auto& ch : c.children)
+            stack.push_back(&ch);
         while (!stack.empty()) {
             Component* x = stack.back();
             stack.pop_back();
             x->cdOverride = 0.0;
-            for (auto& ch : x->children) stack.push_back(&ch);
+            for (auto& ch : x->children)
+                stack.push_back(&ch);
         }
     }
     return true;
 }
-
 
 bool Importer::readPod(const XMLElement* e, Component& c, ComponentKind parentKind, bool atStageLevel)
 {
@@ -864,7 +1005,8 @@ bool Importer::readPod(const XMLElement* e, Component& c, ComponentKind parentKi
     // parent (so the rocket's mass and CG stay right); its drag, lift and
     // motors are missing.
     const int count = std::max(1, integer(e, "instancecount", 1));
-    if (count > 64) fail(e, child(e, "instancecount"), "more than 64 pods");
+    if (count > 64)
+        fail(e, child(e, "instancecount"), "more than 64 pods");
     if (atStageLevel || !canContain(parentKind, ComponentKind::MassComponent)) {
         warn(e, nullptr, "pod set outside a body component: not imported");
         return false;
@@ -877,7 +1019,8 @@ bool Importer::readPod(const XMLElement* e, Component& c, ComponentKind parentKi
     if (const XMLElement* subs = child(e, "subcomponents"))
         for (const XMLElement* s = subs->FirstChildElement(); s; s = s->NextSiblingElement()) {
             Component bc;
-            if (readComponent(s, bc, ComponentKind::BodyTube, true)) pod.stages[0].components.push_back(std::move(bc));
+            if (readComponent(s, bc, ComponentKind::BodyTube, true))
+                pod.stages[0].components.push_back(std::move(bc));
         }
     motors = static_cast<int>(mMounts.size() - mounts);
     // the pod's parts are not in the design: forget their mounts, deployments, auto radii and finishes
@@ -900,15 +1043,17 @@ bool Importer::readPod(const XMLElement* e, Component& c, ComponentKind parentKi
     d.mass = m.total.mass * count;
     d.length = std::max(length, 1e-4);
     d.radius = std::max(maxBodyRadius(pod), 1e-4);
-    d.radialPosition = 0.0;   // the instances are spread around the body: their CG is on the axis
+    d.radialPosition = 0.0; // the instances are spread around the body: their CG is on the axis
     // same axial placement as the pod, moved so the mass's middle is the pod's CG
     c.placement = readPlacement(e, AxialMethod::Top);
     c.placement.offset += m.total.cg - d.length / 2.0;
     std::ostringstream os;
     os << "pod set (" << count << " x " << fmt(m.total.mass * 1000) << " g, " << fmt(length * 1000)
        << " mm long) imported as a mass component on its parent: its drag and lift are missing";
-    if (motors > 0) os << ", and its " << motors << " motor mount(s) are not flown";
-    if (count == 1) os << "; a single pod's off-axis position is not kept";
+    if (motors > 0)
+        os << ", and its " << motors << " motor mount(s) are not flown";
+    if (count == 1)
+        os << "; a single pod's off-axis position is not kept";
     warn(e, nullptr, os.str());
     return true;
 }
@@ -919,15 +1064,21 @@ void Importer::readStage(const XMLElement* st, int index)
     Stage s;
     s.id = mOut.design.newId();
     s.name = text(st, "name");
-    if (s.name.empty()) s.name = "Stage " + std::to_string(index + 1);
+    if (s.name.empty())
+        s.name = "Stage " + std::to_string(index + 1);
     auto sepOf = [&](const XMLElement* src, SeparationEvent def, double* delay) {
         const std::string ev = lower(text(src, "separationevent"));
         *delay = num(src, "separationdelay", 0.0);
-        if (ev.empty()) return def;
-        if (ev == "upperignition" || ev == "burnout") return SeparationEvent::Burnout;
-        if (ev == "ejection") return SeparationEvent::Ejection;
-        if (ev == "never") return SeparationEvent::Never;
-        if (ev == "launch") return SeparationEvent::Time;
+        if (ev.empty())
+            return def;
+        if (ev == "upperignition" || ev == "burnout")
+            return SeparationEvent::Burnout;
+        if (ev == "ejection")
+            return SeparationEvent::Ejection;
+        if (ev == "never")
+            return SeparationEvent::Never;
+        if (ev == "launch")
+            return SeparationEvent::Time;
         warn(st, child(src, "separationevent"), "separation event '" + ev + "' not supported: separates at burnout");
         return SeparationEvent::Burnout;
     };
@@ -937,9 +1088,11 @@ void Importer::readStage(const XMLElement* st, int index)
          sc = sc->NextSiblingElement("separationconfiguration")) {
         double d = 0.0;
         const SeparationEvent ev = sepOf(sc, s.separationEvent, &d);
-        if (const char* cid = sc->Attribute("configid")) sr.perConfig[cid] = {ev, d};
+        if (const char* cid = sc->Attribute("configid"))
+            sr.perConfig[cid] = {ev, d};
     }
-    if (!sr.perConfig.empty()) mSeparations.push_back(std::move(sr));
+    if (!sr.perConfig.empty())
+        mSeparations.push_back(std::move(sr));
     if (has(st, "overridemass")) {
         StageOverride so;
         so.stage = index;
@@ -951,42 +1104,49 @@ void Importer::readStage(const XMLElement* st, int index)
         warn(st, child(st, "overridecg"), "stage-level CG override is not supported: the components' CG is used");
     if (const XMLElement* cd = child(st, "overridecd"))
         warn(st, cd, "stage-level drag override is not supported");
-    static const std::set<std::string> known = {
-        "name", "id", "comment", "subcomponents", "separationevent", "separationdelay", "separationaltitude",
-        "separationconfiguration", "overridemass", "overridecg", "overridecd", "overridesubcomponentsmass",
-        "overridesubcomponentscg", "overridesubcomponentscd", "axialoffset", "position", "appearance"};
+    static const std::set<std::string> known = {"name", "id", "comment", "subcomponents", "separationevent",
+        "separationdelay", "separationaltitude", "separationconfiguration", "overridemass", "overridecg", "overridecd",
+        "overridesubcomponentsmass", "overridesubcomponentscg", "overridesubcomponentscd", "axialoffset", "position",
+        "appearance"};
     for (const XMLElement* p = st->FirstChildElement(); p; p = p->NextSiblingElement())
-        if (!known.count(p->Name())) warn(st, p, "stage property not supported, ignored");
+        if (!known.count(p->Name()))
+            warn(st, p, "stage property not supported, ignored");
     mOut.design.stages.push_back(std::move(s));
     if (const XMLElement* subs = child(st, "subcomponents")) {
         for (const XMLElement* e = subs->FirstChildElement(); e; e = e->NextSiblingElement()) {
             Component c;
-            if (readComponent(e, c, ComponentKind::BodyTube, true)) mOut.design.stages.back().components.push_back(std::move(c));
+            if (readComponent(e, c, ComponentKind::BodyTube, true))
+                mOut.design.stages.back().components.push_back(std::move(c));
         }
     }
 }
 
 void Importer::resolveAutoRadii()
 {
-    if (mPending.empty()) return;
+    if (mPending.empty())
+        return;
     // The body components of all stages, nose to tail, are the neighbours.
     std::vector<Component*> body;
     for (auto& s : mOut.design.stages)
-        for (auto& c : s.components) body.push_back(&c);
+        for (auto& c : s.components)
+            body.push_back(&c);
     std::map<ComponentId, PendingAuto> pending;
-    for (const auto& p : mPending) pending[p.id] = p;
+    for (const auto& p : mPending)
+        pending[p.id] = p;
     auto knownAft = [&](int i, double* r) {
         const Component* c = body[i];
         auto it = pending.find(c->id);
         const bool autoAft = it != pending.end() && (it->second.aft || it->second.radius);
-        if (autoAft) return false;
+        if (autoAft)
+            return false;
         *r = aftRadius(*c);
         return true;
     };
     auto knownFore = [&](int i, double* r) {
         const Component* c = body[i];
         auto it = pending.find(c->id);
-        if (it != pending.end() && (it->second.fore || it->second.radius)) return false;
+        if (it != pending.end() && (it->second.fore || it->second.radius))
+            return false;
         *r = foreRadius(*c);
         return c->kind() != ComponentKind::NoseCone;
     };
@@ -1002,22 +1162,38 @@ void Importer::resolveAutoRadii()
         for (int i = 0; i < static_cast<int>(body.size()); ++i) {
             Component* c = body[i];
             auto it = pending.find(c->id);
-            if (it == pending.end()) continue;
+            if (it == pending.end())
+                continue;
             PendingAuto& p = it->second;
             double r = 0.0;
             const bool prev = i > 0 && knownAft(i - 1, &r);
             double rNext = 0.0;
             const bool next = i + 1 < static_cast<int>(body.size()) && knownFore(i + 1, &rNext);
             if (auto* bt = c->as<BodyTube>(); bt && p.radius) {
-                if (prev) { bt->outerRadius = r; p.radius = false; }
-                else if (next) { bt->outerRadius = rNext; p.radius = false; }
+                if (prev) {
+                    bt->outerRadius = r;
+                    p.radius = false;
+                } else if (next) {
+                    bt->outerRadius = rNext;
+                    p.radius = false;
+                }
             }
-            if (auto* nc = c->as<NoseCone>(); nc && p.aft && next) { nc->baseRadius = rNext; p.aft = false; }
+            if (auto* nc = c->as<NoseCone>(); nc && p.aft && next) {
+                nc->baseRadius = rNext;
+                p.aft = false;
+            }
             if (auto* tr = c->as<Transition>()) {
-                if (p.fore && prev) { tr->foreRadius = r; p.fore = false; }
-                if (p.aft && next) { tr->aftRadius = rNext; p.aft = false; }
+                if (p.fore && prev) {
+                    tr->foreRadius = r;
+                    p.fore = false;
+                }
+                if (p.aft && next) {
+                    tr->aftRadius = rNext;
+                    p.aft = false;
+                }
             }
-            if (!p.fore && !p.aft && !p.radius) pending.erase(it);
+            if (!p.fore && !p.aft && !p.radius)
+                pending.erase(it);
         }
     }
     // Tube fins: OpenRocket's automatic radius makes neighbouring tubes touch.
@@ -1031,13 +1207,13 @@ void Importer::resolveAutoRadii()
                     pending.erase(ch.id);
                 }
     for (const auto& [id, p] : pending) {
-        if (p.stored) continue; // "auto <value>" with no neighbour: the saved value stands
+        if (p.stored)
+            continue; // "auto <value>" with no neighbour: the saved value stands
         const Component* c = findComponent(mOut.design, id);
         mOut.warnings.push_back(mFile + ":" + std::to_string(p.line) + ": '" + (c ? c->name : std::string("?")) +
-                                "': automatic radius without a neighbour to take it from: the default is used");
+            "': automatic radius without a neighbour to take it from: the default is used");
     }
 }
-
 
 void Importer::applyStageOverrides()
 {
@@ -1052,7 +1228,8 @@ void Importer::applyStageOverrides()
         sel.onlyStage = so.stage;
         const MassBreakdown mb = structureMass(mOut.design, sel);
         std::map<ComponentId, double> own;
-        for (const auto& cm : mb.components) own[cm.id] = cm.props.mass;
+        for (const auto& cm : mb.components)
+            own[cm.id] = cm.props.mass;
         std::vector<double> subtree;
         double sum = 0.0;
         for (const auto& bc : st.components) {
@@ -1061,13 +1238,16 @@ void Importer::applyStageOverrides()
             while (!stack.empty()) {
                 const Component* x = stack.back();
                 stack.pop_back();
-                if (auto it = own.find(x->id); it != own.end()) m += it->second;
-                for (const auto& ch : x->children) stack.push_back(&ch);
+                if (auto it = own.find(x->id); it != own.end())
+                    m += it->second;
+                for (const auto& ch : x->children)
+                    stack.push_back(&ch);
             }
             subtree.push_back(m);
             sum += m;
         }
-        if (st.components.empty()) continue;
+        if (st.components.empty())
+            continue;
         for (std::size_t i = 0; i < st.components.size(); ++i) {
             MassOverride& o = st.components[i].massOverride;
             o.overrideMass = true;
@@ -1075,8 +1255,8 @@ void Importer::applyStageOverrides()
             o.includesChildren = true;
         }
         std::ostringstream os;
-        os << mFile << ":" << so.line << ": <stage> '" << st.name << "' <overridemass>: stage mass " << fmt(so.mass * 1000)
-           << " g (computed " << fmt(sum * 1000)
+        os << mFile << ":" << so.line << ": <stage> '" << st.name << "' <overridemass>: stage mass "
+           << fmt(so.mass * 1000) << " g (computed " << fmt(sum * 1000)
            << " g) shared over its body components as overrides covering their subcomponents";
         mOut.warnings.push_back(os.str());
     }
@@ -1084,9 +1264,10 @@ void Importer::applyStageOverrides()
 
 void Importer::applyFinish()
 {
-    if (mFinishCount.empty()) return;
-    auto best = std::max_element(mFinishCount.begin(), mFinishCount.end(),
-                                 [](const auto& a, const auto& b) { return a.second < b.second; });
+    if (mFinishCount.empty())
+        return;
+    auto best = std::max_element(
+        mFinishCount.begin(), mFinishCount.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
     mOut.design.surfaceRoughness = finishRoughness(best->first);
 }
 
@@ -1101,7 +1282,7 @@ void Importer::buildConfigurations(const XMLElement* rocket)
         for (const XMLElement* st = mc->FirstChildElement("stage"); st; st = st->NextSiblingElement("stage"))
             if (!st->BoolAttribute("active", true))
                 mOut.warnings.push_back(where(st) + " stage " + std::to_string(st->IntAttribute("number", 0)) +
-                                        " inactive in configuration '" + cfg.name + "': flown anyway");
+                    " inactive in configuration '" + cfg.name + "': flown anyway");
         mOut.configurations.push_back(std::move(cfg));
     }
     // Files that list motors without <motorconfiguration> elements (1.0-1.4)
@@ -1110,7 +1291,7 @@ void Importer::buildConfigurations(const XMLElement* rocket)
             // (not a structured binding: clang before 16 cannot capture one in a lambda)
             const auto& cid = entry.first;
             const bool known = std::any_of(mOut.configurations.begin(), mOut.configurations.end(),
-                                           [&](const OrkMotorConfiguration& c) { return c.id == cid; });
+                [&](const OrkMotorConfiguration& c) { return c.id == cid; });
             if (!known) {
                 OrkMotorConfiguration cfg;
                 cfg.id = cid;
@@ -1122,7 +1303,8 @@ void Importer::buildConfigurations(const XMLElement* rocket)
         std::string derived;
         for (const auto& m : mMounts) {
             auto it = m.motors.find(cfg.id);
-            if (it == m.motors.end()) continue;
+            if (it == m.motors.end())
+                continue;
             OrkMotorAssignment a;
             a.mount = m.mount;
             a.mountName = m.mountName;
@@ -1130,7 +1312,8 @@ void Importer::buildConfigurations(const XMLElement* rocket)
             auto ig = m.ignitions.find(cfg.id);
             a.ignitionEvent = ig != m.ignitions.end() ? ig->second.first : m.defaultIgnitionEvent;
             a.ignitionDelay = ig != m.ignitions.end() ? ig->second.second : m.defaultIgnitionDelay;
-            const MotorEntry* e = mDb.find(a.motor.manufacturer, a.motor.designation, it->second.diameter, it->second.length);
+            const MotorEntry* e =
+                mDb.find(a.motor.manufacturer, a.motor.designation, it->second.diameter, it->second.length);
             const std::string who = a.motor.manufacturer + " " + a.motor.designation;
             if (e) {
                 a.motor.curve = e->curve;
@@ -1148,8 +1331,8 @@ void Importer::buildConfigurations(const XMLElement* rocket)
             } else if (!reported.count(who)) {
                 reported.insert(who);
                 mOut.warnings.push_back(mFile + ":" + std::to_string(it->second.line) + ": <motor> " + who +
-                                        " (mount '" + m.mountName + "') is not in the motor database (" +
-                                        std::to_string(mDb.size()) + " motors): configurations using it have no thrust there");
+                    " (mount '" + m.mountName + "') is not in the motor database (" + std::to_string(mDb.size()) +
+                    " motors): configurations using it have no thrust there");
             }
             if (a.ignitionEvent == "never" || a.ignitionEvent == "ejection" ||
                 (a.ignitionEvent == "burnout" && m.stage == static_cast<int>(mOut.design.stages.size()) - 1)) {
@@ -1157,21 +1340,25 @@ void Importer::buildConfigurations(const XMLElement* rocket)
                 if (!reported.count(key)) {
                     reported.insert(key);
                     mOut.warnings.push_back(mFile + ":" + std::to_string(it->second.line) + ": <motor> " + who +
-                                            ": ignition event '" + a.ignitionEvent +
-                                            "' is not supported: ignites with its stage after the ignition delay");
+                        ": ignition event '" + a.ignitionEvent +
+                        "' is not supported: ignites with its stage after the ignition delay");
                 }
             }
             std::ostringstream d;
             d << a.motor.designation;
-            if (a.motor.delay >= 0.0) d << "-" << a.motor.delay;
+            if (a.motor.delay >= 0.0)
+                d << "-" << a.motor.delay;
             derived += (derived.empty() ? "" : "; ") + d.str();
             cfg.motors.push_back(std::move(a));
         }
-        if (cfg.name.empty()) cfg.name = derived.empty() ? "[no motors]" : derived;
+        if (cfg.name.empty())
+            cfg.name = derived.empty() ? "[no motors]" : derived;
     }
     for (std::size_t i = 0; i < mOut.configurations.size(); ++i)
-        if (mOut.configurations[i].isDefault) mOut.defaultConfiguration = static_cast<int>(i);
-    if (mOut.defaultConfiguration < 0 && !mOut.configurations.empty()) mOut.defaultConfiguration = 0;
+        if (mOut.configurations[i].isDefault)
+            mOut.defaultConfiguration = static_cast<int>(i);
+    if (mOut.defaultConfiguration < 0 && !mOut.configurations.empty())
+        mOut.defaultConfiguration = 0;
 }
 
 void Importer::readSimulations(const XMLElement* sims)
@@ -1185,19 +1372,20 @@ void Importer::readSimulations(const XMLElement* sims)
             mOut.simulations.push_back(std::move(sim));
             continue;
         }
-        static const std::set<std::string> knownConditions = {
-            "configid", "launchrodlength", "launchintowind", "launchrodangle", "launchroddirection", "windaverage",
-            "windturbulence", "winddirection", "wind", "windmodeltype", "launchaltitude", "launchlatitude",
-            "launchlongitude", "geodeticmethod", "atmosphere", "timestep", "maxtime", "calculatefinflutter"};
+        static const std::set<std::string> knownConditions = {"configid", "launchrodlength", "launchintowind",
+            "launchrodangle", "launchroddirection", "windaverage", "windturbulence", "winddirection", "wind",
+            "windmodeltype", "launchaltitude", "launchlatitude", "launchlongitude", "geodeticmethod", "atmosphere",
+            "timestep", "maxtime", "calculatefinflutter"};
         for (const XMLElement* p = c->FirstChildElement(); p; p = p->NextSiblingElement())
             if (!knownConditions.count(p->Name()))
                 mOut.warnings.push_back(where(p) + " simulation '" + sim.name + "': condition not supported, ignored");
         sim.configId = text(c, "configid");
         for (std::size_t i = 0; i < mOut.configurations.size(); ++i)
-            if (mOut.configurations[i].id == sim.configId) sim.configIndex = static_cast<int>(i);
+            if (mOut.configurations[i].id == sim.configId)
+                sim.configIndex = static_cast<int>(i);
         if (sim.configIndex < 0) {
-            mOut.warnings.push_back(where(c) + " simulation '" + sim.name + "' refers to an unknown motor configuration '" +
-                                    sim.configId + "': the default configuration is used");
+            mOut.warnings.push_back(where(c) + " simulation '" + sim.name +
+                "' refers to an unknown motor configuration '" + sim.configId + "': the default configuration is used");
             sim.configIndex = mOut.defaultConfiguration;
         }
         sim.site.railLength = num(c, "launchrodlength", 1.0);
@@ -1217,15 +1405,18 @@ void Importer::readSimulations(const XMLElement* sims)
         sim.wind.name = "OpenRocket " + (model.empty() ? std::string("average") : model) + " wind";
         if (model == "multilevel") {
             for (const XMLElement* w = c->FirstChildElement("wind"); w; w = w->NextSiblingElement("wind")) {
-                if (lower(w->Attribute("model") ? w->Attribute("model") : "") != "multilevel") continue;
+                if (lower(w->Attribute("model") ? w->Attribute("model") : "") != "multilevel")
+                    continue;
                 const std::string ref = lower(w->Attribute("altituderef") ? w->Attribute("altituderef") : "msl");
-                for (const XMLElement* l = w->FirstChildElement("windlevel"); l; l = l->NextSiblingElement("windlevel")) {
+                for (const XMLElement* l = w->FirstChildElement("windlevel"); l;
+                     l = l->NextSiblingElement("windlevel")) {
                     double alt = l->DoubleAttribute("altitude", 0.0);
                     const double v = l->DoubleAttribute("speed", 0.0);
                     const double dir = l->DoubleAttribute("direction", 0.0);
                     if (!std::isfinite(alt) || !std::isfinite(v) || !std::isfinite(dir) || v < 0.0)
                         throw OrkError(mFile, l->GetLineNum(), "<windlevel>: invalid altitude, speed or direction");
-                    if (ref == "msl") alt -= sim.site.altitude;
+                    if (ref == "msl")
+                        alt -= sim.site.altitude;
                     if (!sim.wind.altitude.empty() && alt <= sim.wind.altitude.back()) {
                         mOut.warnings.push_back(where(l) + " wind level not above the previous one: skipped");
                         continue;
@@ -1241,18 +1432,22 @@ void Importer::readSimulations(const XMLElement* sims)
                 dirRad = std::atan2(sim.wind.east.front(), sim.wind.north.front());
             }
             bool sdReported = false;
-            for (const XMLElement* w = c->FirstChildElement("wind"); w && !sdReported; w = w->NextSiblingElement("wind")) {
-                if (lower(w->Attribute("model") ? w->Attribute("model") : "") != "multilevel") continue;
-                for (const XMLElement* l = w->FirstChildElement("windlevel"); l && !sdReported; l = l->NextSiblingElement("windlevel"))
+            for (const XMLElement* w = c->FirstChildElement("wind"); w && !sdReported;
+                 w = w->NextSiblingElement("wind")) {
+                if (lower(w->Attribute("model") ? w->Attribute("model") : "") != "multilevel")
+                    continue;
+                for (const XMLElement* l = w->FirstChildElement("windlevel"); l && !sdReported;
+                     l = l->NextSiblingElement("windlevel"))
                     if (l->DoubleAttribute("standarddeviation", 0.0) > 0.0) {
-                        mOut.warnings.push_back(where(l) + " wind standard deviation per level is not modelled (mean wind only)");
+                        mOut.warnings.push_back(
+                            where(l) + " wind standard deviation per level is not modelled (mean wind only)");
                         sdReported = true;
                     }
             }
         } else {
             if (!model.empty() && model != "average")
                 mOut.warnings.push_back(where(child(c, "windmodeltype")) + " wind model '" + model +
-                                        "' not supported: the average wind is used");
+                    "' not supported: the average wind is used");
             sim.wind.altitude = {0.0};
             // where the wind comes FROM, as simcore's WindProfile wants it
             sim.wind.east = {speed * std::sin(dirRad)};
@@ -1268,7 +1463,7 @@ void Importer::readSimulations(const XMLElement* sims)
         sim.windSpeed = speed;
         sim.windDirectionDeg = std::fmod(dirRad / kDeg + 360.0, 360.0);
         if (sim.launchIntoWind && sim.site.declinationDeg > 0.0 && speed > 0.0)
-            sim.site.azimuthDeg = sim.windDirectionDeg;   // OpenRocket turns the rod into the wind
+            sim.site.azimuthDeg = sim.windDirectionDeg; // OpenRocket turns the rod into the wind
         if (const XMLElement* a = child(c, "atmosphere")) {
             const std::string m = lower(a->Attribute("model") ? a->Attribute("model") : "isa");
             if (m != "isa") {
@@ -1281,13 +1476,12 @@ void Importer::readSimulations(const XMLElement* sims)
         }
         for (const XMLElement* x = s->FirstChildElement("extension"); x; x = x->NextSiblingElement("extension"))
             mOut.warnings.push_back(where(x) + " simulation '" + sim.name + "': extension '" +
-                                    (x->Attribute("extensionid") ? x->Attribute("extensionid") : "?") +
-                                    "' is not supported (ignored)");
+                (x->Attribute("extensionid") ? x->Attribute("extensionid") : "?") + "' is not supported (ignored)");
         for (const XMLElement* x = s->FirstChildElement("listener"); x; x = x->NextSiblingElement("listener"))
             mOut.warnings.push_back(where(x) + " simulation '" + sim.name + "': listener not supported (ignored)");
         if (std::string(lower(text(c, "geodeticmethod"))) == "wgs84" || lower(text(c, "geodeticmethod")) == "spherical")
-            mOut.warnings.push_back(where(child(c, "geodeticmethod")) + " geodetic method '" + text(c, "geodeticmethod") +
-                                    "': flat Earth is used");
+            mOut.warnings.push_back(where(child(c, "geodeticmethod")) + " geodetic method '" +
+                text(c, "geodeticmethod") + "': flat Earth is used");
         mOut.simulations.push_back(std::move(sim));
     }
 }
@@ -1297,19 +1491,22 @@ void Importer::readRocket(const XMLElement* rocket)
     mOut.design = Rocket{};
     mOut.design.stages.clear();
     mOut.design.name = text(rocket, "name");
-    if (mOut.design.name.empty()) mOut.design.name = "Rocket";
+    if (mOut.design.name.empty())
+        mOut.design.name = "Rocket";
     mOut.design.designer = text(rocket, "designer");
     mOut.design.comment = text(rocket, "comment");
     const std::string ref = lower(text(rocket, "referencetype"));
     if (!ref.empty() && ref != "maximum")
         warn(rocket, child(rocket, "referencetype"), "reference type '" + ref + "': the maximum body diameter is used");
-    static const std::set<std::string> knownRocket = {
-        "name", "id", "comment", "designer", "designtype", "revision", "referencetype", "customreference",
-        "motorconfiguration", "subcomponents", "axialoffset", "position", "appearance", "locked"};
+    static const std::set<std::string> knownRocket = {"name", "id", "comment", "designer", "designtype", "revision",
+        "referencetype", "customreference", "motorconfiguration", "subcomponents", "axialoffset", "position",
+        "appearance", "locked"};
     for (const XMLElement* p = rocket->FirstChildElement(); p; p = p->NextSiblingElement())
-        if (!knownRocket.count(p->Name())) warn(rocket, p, "rocket property not supported, ignored");
+        if (!knownRocket.count(p->Name()))
+            warn(rocket, p, "rocket property not supported, ignored");
     const XMLElement* subs = child(rocket, "subcomponents");
-    if (!subs) throw OrkError(mFile, rocket->GetLineNum(), "<rocket> without <subcomponents> (no stage)");
+    if (!subs)
+        throw OrkError(mFile, rocket->GetLineNum(), "<rocket> without <subcomponents> (no stage)");
     int index = 0;
     for (const XMLElement* st = subs->FirstChildElement(); st; st = st->NextSiblingElement()) {
         if (std::string(st->Name()) != "stage") {
@@ -1318,25 +1515,28 @@ void Importer::readRocket(const XMLElement* rocket)
         }
         readStage(st, index++);
     }
-    if (mOut.design.stages.empty()) throw OrkError(mFile, subs->GetLineNum(), "<rocket> has no stage");
+    if (mOut.design.stages.empty())
+        throw OrkError(mFile, subs->GetLineNum(), "<rocket> has no stage");
 }
 
 OrkImport Importer::run(const std::string& xml)
 {
     tinyxml2::XMLDocument doc;
     if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS)
-        throw OrkError(mFile, doc.ErrorLineNum(), std::string("malformed XML: ") + (doc.ErrorStr() ? doc.ErrorStr() : ""));
+        throw OrkError(
+            mFile, doc.ErrorLineNum(), std::string("malformed XML: ") + (doc.ErrorStr() ? doc.ErrorStr() : ""));
     const XMLElement* root = doc.RootElement();
     if (!root || std::string(root->Name()) != "openrocket")
         throw OrkError(mFile, root ? root->GetLineNum() : 1,
-                       std::string("not an OpenRocket document (root element <") + (root ? root->Name() : "") + ">)");
+            std::string("not an OpenRocket document (root element <") + (root ? root->Name() : "") + ">)");
     mOut.fileVersion = root->Attribute("version") ? root->Attribute("version") : "";
     mOut.creator = root->Attribute("creator") ? root->Attribute("creator") : "";
     if (!mOut.fileVersion.empty() && mOut.fileVersion[0] != '1')
         mOut.warnings.push_back(mFile + ":" + std::to_string(root->GetLineNum()) + ": file format " + mOut.fileVersion +
-                                " is newer than the 1.x this importer knows: reading what it can");
+            " is newer than the 1.x this importer knows: reading what it can");
     const XMLElement* rocket = root->FirstChildElement("rocket");
-    if (!rocket) throw OrkError(mFile, root->GetLineNum(), "<openrocket> without <rocket>");
+    if (!rocket)
+        throw OrkError(mFile, root->GetLineNum(), "<openrocket> without <rocket>");
     readRocket(rocket);
     resolveAutoRadii();
     applyStageOverrides();
@@ -1346,7 +1546,8 @@ OrkImport Importer::run(const std::string& xml)
     // Stage ignition: OpenRocket's per-mount delay after the stage's event.
     // For upper stages it is the delay after the lower stage's separation.
     for (const auto& m : mMounts) {
-        if (m.stage >= static_cast<int>(mOut.design.stages.size()) - 1) continue;
+        if (m.stage >= static_cast<int>(mOut.design.stages.size()) - 1)
+            continue;
         Stage& s = mOut.design.stages[m.stage];
         s.ignitionDelay = std::max(s.ignitionDelay, m.defaultIgnitionDelay);
     }
@@ -1359,8 +1560,10 @@ OrkImport Importer::run(const std::string& xml)
             if (auto it = sr.perConfig.find(cfg.id); it != sr.perConfig.end())
                 cfg.separations.push_back({sr.stage, it->second.first, it->second.second});
     }
-    if (const XMLElement* sims = root->FirstChildElement("simulations")) readSimulations(sims);
-    if (mOut.defaultConfiguration >= 0) applyMotorConfiguration(mOut.design, mOut, mOut.defaultConfiguration);
+    if (const XMLElement* sims = root->FirstChildElement("simulations"))
+        readSimulations(sims);
+    if (mOut.defaultConfiguration >= 0)
+        applyMotorConfiguration(mOut.design, mOut, mOut.defaultConfiguration);
     return std::move(mOut);
 }
 
@@ -1368,12 +1571,14 @@ OrkImport Importer::run(const std::string& xml)
 
 bool applyMotorConfiguration(Rocket& rocket, const OrkImport& imp, int index)
 {
-    if (index < 0 || index >= static_cast<int>(imp.configurations.size())) return false;
+    if (index < 0 || index >= static_cast<int>(imp.configurations.size()))
+        return false;
     const auto& cfg = imp.configurations[static_cast<std::size_t>(index)];
     // empty every mount first
     std::vector<Component*> stack;
     for (auto& s : rocket.stages)
-        for (auto& c : s.components) stack.push_back(&c);
+        for (auto& c : s.components)
+            stack.push_back(&c);
     while (!stack.empty()) {
         Component* c = stack.back();
         stack.pop_back();
@@ -1381,42 +1586,57 @@ bool applyMotorConfiguration(Rocket& rocket, const OrkImport& imp, int index)
             m->motor = MotorRef{};
             m->ignitionDelay = 0.0;
         }
-        for (auto& ch : c->children) stack.push_back(&ch);
+        for (auto& ch : c->children)
+            stack.push_back(&ch);
     }
     const int bottom = static_cast<int>(rocket.stages.size()) - 1;
     for (const auto& a : cfg.motors) {
         Component* c = findComponent(rocket, a.mount);
-        if (!c) continue;
+        if (!c)
+            continue;
         MotorMount* m = motorMountOf(*c);
-        if (!m) continue;
+        if (!m)
+            continue;
         m->motor = a.motor;
-        if (a.ignitionEvent == "never") m->motor = MotorRef{};
+        if (a.ignitionEvent == "never")
+            m->motor = MotorRef{};
         // which stage holds the mount
         int stageIndex = 0;
         for (int si = 0; si <= bottom; ++si) {
             bool found = false;
             std::vector<const Component*> st;
-            for (const auto& bc : rocket.stages[si].components) st.push_back(&bc);
+            for (const auto& bc : rocket.stages[si].components)
+                st.push_back(&bc);
             while (!st.empty() && !found) {
                 const Component* x = st.back();
                 st.pop_back();
-                if (x->id == a.mount) found = true;
-                for (const auto& ch : x->children) st.push_back(&ch);
+                if (x->id == a.mount)
+                    found = true;
+                for (const auto& ch : x->children)
+                    st.push_back(&ch);
             }
-            if (found) { stageIndex = si; break; }
+            if (found) {
+                stageIndex = si;
+                break;
+            }
         }
         // upper stages: the delay counts from separation (Stage::ignitionDelay)
         m->ignitionDelay = stageIndex == bottom ? a.ignitionDelay : 0.0;
-        if (stageIndex != bottom) rocket.stages[stageIndex].ignitionDelay = a.ignitionDelay;
+        if (stageIndex != bottom)
+            rocket.stages[stageIndex].ignitionDelay = a.ignitionDelay;
     }
     for (const auto& d : cfg.deployments) {
         Component* c = findComponent(rocket, d.component);
-        if (!c) continue;
-        if (auto* p = c->as<Parachute>()) p->deploy = d.deploy;
-        if (auto* p = c->as<Streamer>()) p->deploy = d.deploy;
+        if (!c)
+            continue;
+        if (auto* p = c->as<Parachute>())
+            p->deploy = d.deploy;
+        if (auto* p = c->as<Streamer>())
+            p->deploy = d.deploy;
     }
     for (const auto& sp : cfg.separations) {
-        if (sp.stage < 0 || sp.stage >= static_cast<int>(rocket.stages.size())) continue;
+        if (sp.stage < 0 || sp.stage >= static_cast<int>(rocket.stages.size()))
+            continue;
         rocket.stages[static_cast<std::size_t>(sp.stage)].separationEvent = sp.event;
         rocket.stages[static_cast<std::size_t>(sp.stage)].separationDelay = sp.delay;
     }
@@ -1424,21 +1644,28 @@ bool applyMotorConfiguration(Rocket& rocket, const OrkImport& imp, int index)
     for (auto& s : rocket.stages) {
         bool ejection = false;
         std::vector<const Component*> st;
-        for (const auto& bc : s.components) st.push_back(&bc);
+        for (const auto& bc : s.components)
+            st.push_back(&bc);
         while (!st.empty()) {
             const Component* x = st.back();
             st.pop_back();
-            if (const auto* p = x->as<Parachute>(); p && p->deploy.event == DeployEvent::Ejection) ejection = true;
-            if (const auto* p = x->as<Streamer>(); p && p->deploy.event == DeployEvent::Ejection) ejection = true;
-            for (const auto& ch : x->children) st.push_back(&ch);
+            if (const auto* p = x->as<Parachute>(); p && p->deploy.event == DeployEvent::Ejection)
+                ejection = true;
+            if (const auto* p = x->as<Streamer>(); p && p->deploy.event == DeployEvent::Ejection)
+                ejection = true;
+            for (const auto& ch : x->children)
+                st.push_back(&ch);
         }
         std::vector<Component*> mt;
-        for (auto& bc : s.components) mt.push_back(&bc);
+        for (auto& bc : s.components)
+            mt.push_back(&bc);
         while (!mt.empty()) {
             Component* x = mt.back();
             mt.pop_back();
-            if (MotorMount* m = motorMountOf(*x); m && m->isMotorMount) m->motor.ejectionDeploys = ejection;
-            for (auto& ch : x->children) mt.push_back(&ch);
+            if (MotorMount* m = motorMountOf(*x); m && m->isMotorMount)
+                m->motor.ejectionDeploys = ejection;
+            for (auto& ch : x->children)
+                mt.push_back(&ch);
         }
     }
     return true;
@@ -1448,8 +1675,10 @@ namespace {
 /// ArchiveError messages start with the file's name, which OrkError adds itself.
 std::string stripName(const std::string& msg, const std::string& name)
 {
-    if (msg.rfind(name + ": ", 0) == 0) return msg.substr(name.size() + 2);
-    if (msg.rfind(name + " ", 0) == 0) return msg.substr(name.size() + 1);
+    if (msg.rfind(name + ": ", 0) == 0)
+        return msg.substr(name.size() + 2);
+    if (msg.rfind(name + " ", 0) == 0)
+        return msg.substr(name.size() + 1);
     return msg;
 }
 } // namespace
@@ -1466,12 +1695,14 @@ OrkImport importOrkData(const std::string& data, const std::string& name, const 
             if (!e) {
                 // older writers used other names: take the first .ork / .xml entry
                 for (const auto& x : zip.entries())
-                    if (x.name.size() > 4 && (x.name.substr(x.name.size() - 4) == ".ork" || x.name.substr(x.name.size() - 4) == ".xml")) {
+                    if (x.name.size() > 4 &&
+                        (x.name.substr(x.name.size() - 4) == ".ork" || x.name.substr(x.name.size() - 4) == ".xml")) {
                         e = &x;
                         break;
                     }
             }
-            if (!e) throw OrkError(name, 0, "ZIP archive without rocket.ork");
+            if (!e)
+                throw OrkError(name, 0, "ZIP archive without rocket.ork");
             xml = zip.read(*e);
             break;
         }
@@ -1497,7 +1728,8 @@ OrkImport importOrk(const std::string& path, const MotorDatabase* motors)
     } catch (const ArchiveError& e) {
         throw OrkError(path, 0, stripName(e.what(), path));
     }
-    if (data.empty()) throw OrkError(path, 0, "empty file");
+    if (data.empty())
+        throw OrkError(path, 0, "empty file");
     return importOrkData(data, path, motors);
 }
 

@@ -8,23 +8,26 @@ namespace designer {
 
 bool MotorRef::operator==(const MotorRef& o) const
 {
-    return manufacturer == o.manufacturer && designation == o.designation && delay == o.delay
-        && ejectionDeploys == o.ejectionDeploys && curve.name == o.curve.name
-        && curve.length == o.curve.length && curve.diameter == o.curve.diameter
-        && curve.loadedMass == o.curve.loadedMass && curve.dryMass == o.curve.dryMass
-        && curve.time == o.curve.time && curve.thrust == o.curve.thrust
-        && curve.manufacturer == o.curve.manufacturer
-        && curve.delays == o.curve.delays && curve.sourceFile == o.curve.sourceFile;
+    return manufacturer == o.manufacturer && designation == o.designation && delay == o.delay &&
+        ejectionDeploys == o.ejectionDeploys && curve.name == o.curve.name && curve.length == o.curve.length &&
+        curve.diameter == o.curve.diameter && curve.loadedMass == o.curve.loadedMass &&
+        curve.dryMass == o.curve.dryMass && curve.time == o.curve.time && curve.thrust == o.curve.thrust &&
+        curve.manufacturer == o.curve.manufacturer && curve.delays == o.curve.delays &&
+        curve.sourceFile == o.curve.sourceFile;
 }
 
 bool operator==(const DragOverride& a, const DragOverride& b)
 {
-    return a.enabled == b.enabled && a.cdPowerOff.x == b.cdPowerOff.x && a.cdPowerOff.y == b.cdPowerOff.y
-        && a.cdPowerOn.x == b.cdPowerOn.x && a.cdPowerOn.y == b.cdPowerOn.y && a.source == b.source;
+    return a.enabled == b.enabled && a.cdPowerOff.x == b.cdPowerOff.x && a.cdPowerOff.y == b.cdPowerOff.y &&
+        a.cdPowerOn.x == b.cdPowerOn.x && a.cdPowerOn.y == b.cdPowerOn.y && a.source == b.source;
 }
 
 namespace {
-struct KindInfo { ComponentKind kind; const char* tag; const char* label; };
+struct KindInfo {
+    ComponentKind kind;
+    const char* tag;
+    const char* label;
+};
 const KindInfo kKinds[] = {
     {ComponentKind::NoseCone, "nosecone", "Nose cone"},
     {ComponentKind::BodyTube, "bodytube", "Body tube"},
@@ -67,22 +70,22 @@ bool isExternalBody(ComponentKind k)
 
 bool isFinSet(ComponentKind k)
 {
-    return k == ComponentKind::TrapezoidalFinSet || k == ComponentKind::EllipticalFinSet
-        || k == ComponentKind::FreeformFinSet || k == ComponentKind::TubeFinSet;
+    return k == ComponentKind::TrapezoidalFinSet || k == ComponentKind::EllipticalFinSet ||
+        k == ComponentKind::FreeformFinSet || k == ComponentKind::TubeFinSet;
 }
 
 bool isRecovery(ComponentKind k) { return k == ComponentKind::Parachute || k == ComponentKind::Streamer; }
 
 static bool isInternal(ComponentKind k)
 {
-    return k == ComponentKind::InnerTube || k == ComponentKind::Coupler || k == ComponentKind::CenteringRing
-        || k == ComponentKind::Bulkhead || k == ComponentKind::EngineBlock;
+    return k == ComponentKind::InnerTube || k == ComponentKind::Coupler || k == ComponentKind::CenteringRing ||
+        k == ComponentKind::Bulkhead || k == ComponentKind::EngineBlock;
 }
 
 static bool isMassObject(ComponentKind k)
 {
-    return k == ComponentKind::Parachute || k == ComponentKind::Streamer || k == ComponentKind::ShockCord
-        || k == ComponentKind::MassComponent;
+    return k == ComponentKind::Parachute || k == ComponentKind::Streamer || k == ComponentKind::ShockCord ||
+        k == ComponentKind::MassComponent;
 }
 
 bool canBeInStage(ComponentKind child) { return isExternalBody(child); }
@@ -97,8 +100,8 @@ bool canContain(ComponentKind parent, ComponentKind child)
     case ComponentKind::BodyTube:
     case ComponentKind::NoseCone:
     case ComponentKind::Transition:
-        return isFinSet(child) || child == ComponentKind::LaunchLug || child == ComponentKind::RailButton
-            || isInternal(child) || isMassObject(child);
+        return isFinSet(child) || child == ComponentKind::LaunchLug || child == ComponentKind::RailButton ||
+            isInternal(child) || isMassObject(child);
     case ComponentKind::InnerTube:
     case ComponentKind::Coupler:
         return isInternal(child) || isMassObject(child);
@@ -113,35 +116,79 @@ Component makeComponent(ComponentKind kind)
     c.name = kindLabel(kind);
     c.material = defaultBulkMaterial();
     switch (kind) {
-    case ComponentKind::NoseCone: c.data = NoseCone{}; c.placement.method = AxialMethod::After; break;
-    case ComponentKind::BodyTube: c.data = BodyTube{}; c.placement.method = AxialMethod::After; break;
-    case ComponentKind::Transition: c.data = Transition{}; c.placement.method = AxialMethod::After; break;
+    case ComponentKind::NoseCone:
+        c.data = NoseCone{};
+        c.placement.method = AxialMethod::After;
+        break;
+    case ComponentKind::BodyTube:
+        c.data = BodyTube{};
+        c.placement.method = AxialMethod::After;
+        break;
+    case ComponentKind::Transition:
+        c.data = Transition{};
+        c.placement.method = AxialMethod::After;
+        break;
     case ComponentKind::TrapezoidalFinSet:
-        c.data = TrapezoidalFinSet{}; c.placement.method = AxialMethod::Bottom;
-        c.material = *findMaterial("Balsa", MaterialType::Bulk); break;
+        c.data = TrapezoidalFinSet{};
+        c.placement.method = AxialMethod::Bottom;
+        c.material = *findMaterial("Balsa", MaterialType::Bulk);
+        break;
     case ComponentKind::EllipticalFinSet:
-        c.data = EllipticalFinSet{}; c.placement.method = AxialMethod::Bottom;
-        c.material = *findMaterial("Balsa", MaterialType::Bulk); break;
+        c.data = EllipticalFinSet{};
+        c.placement.method = AxialMethod::Bottom;
+        c.material = *findMaterial("Balsa", MaterialType::Bulk);
+        break;
     case ComponentKind::FreeformFinSet:
-        c.data = FreeformFinSet{}; c.placement.method = AxialMethod::Bottom;
-        c.material = *findMaterial("Balsa", MaterialType::Bulk); break;
-    case ComponentKind::TubeFinSet: c.data = TubeFinSet{}; c.placement.method = AxialMethod::Bottom; break;
-    case ComponentKind::LaunchLug: c.data = LaunchLug{}; c.placement.method = AxialMethod::Middle; break;
+        c.data = FreeformFinSet{};
+        c.placement.method = AxialMethod::Bottom;
+        c.material = *findMaterial("Balsa", MaterialType::Bulk);
+        break;
+    case ComponentKind::TubeFinSet:
+        c.data = TubeFinSet{};
+        c.placement.method = AxialMethod::Bottom;
+        break;
+    case ComponentKind::LaunchLug:
+        c.data = LaunchLug{};
+        c.placement.method = AxialMethod::Middle;
+        break;
     case ComponentKind::RailButton:
-        c.data = RailButton{}; c.placement.method = AxialMethod::Middle;
-        c.material = *findMaterial("Nylon", MaterialType::Bulk); break;
-    case ComponentKind::InnerTube: c.data = InnerTube{}; c.placement.method = AxialMethod::Bottom; break;
-    case ComponentKind::Coupler: c.data = Coupler{}; c.placement.method = AxialMethod::Top; break;
-    case ComponentKind::CenteringRing: c.data = CenteringRing{}; break;
-    case ComponentKind::Bulkhead: c.data = Bulkhead{}; break;
-    case ComponentKind::EngineBlock: c.data = EngineBlock{}; break;
+        c.data = RailButton{};
+        c.placement.method = AxialMethod::Middle;
+        c.material = *findMaterial("Nylon", MaterialType::Bulk);
+        break;
+    case ComponentKind::InnerTube:
+        c.data = InnerTube{};
+        c.placement.method = AxialMethod::Bottom;
+        break;
+    case ComponentKind::Coupler:
+        c.data = Coupler{};
+        c.placement.method = AxialMethod::Top;
+        break;
+    case ComponentKind::CenteringRing:
+        c.data = CenteringRing{};
+        break;
+    case ComponentKind::Bulkhead:
+        c.data = Bulkhead{};
+        break;
+    case ComponentKind::EngineBlock:
+        c.data = EngineBlock{};
+        break;
     case ComponentKind::Parachute:
-        c.data = Parachute{}; c.material = defaultSurfaceMaterial();
+        c.data = Parachute{};
+        c.material = defaultSurfaceMaterial();
         std::get<Parachute>(c.data).lineMaterial = *findMaterial("Braided nylon (2 mm, 1/16 in)", MaterialType::Line);
         break;
-    case ComponentKind::Streamer: c.data = Streamer{}; c.material = defaultSurfaceMaterial(); break;
-    case ComponentKind::ShockCord: c.data = ShockCord{}; c.material = defaultLineMaterial(); break;
-    case ComponentKind::MassComponent: c.data = MassComponent{}; break;
+    case ComponentKind::Streamer:
+        c.data = Streamer{};
+        c.material = defaultSurfaceMaterial();
+        break;
+    case ComponentKind::ShockCord:
+        c.data = ShockCord{};
+        c.material = defaultLineMaterial();
+        break;
+    case ComponentKind::MassComponent:
+        c.data = MassComponent{};
+        break;
     }
     return c;
 }
@@ -161,12 +208,13 @@ template <class F> void forEachComponentConst(const std::vector<Component>& list
         forEachComponentConst(c.children, f);
     }
 }
-const Component* findIn(const std::vector<Component>& list, ComponentId id, const Component** parent,
-                        const Component* p)
+const Component* findIn(
+    const std::vector<Component>& list, ComponentId id, const Component** parent, const Component* p)
 {
     for (const Component& c : list) {
         if (c.id == id) {
-            if (parent) *parent = p;
+            if (parent)
+                *parent = p;
             return &c;
         }
         if (const Component* f = findIn(c.children, id, parent, &c))
@@ -230,8 +278,10 @@ const Component* findParent(const Rocket& r, ComponentId id)
 
 const MotorMount* motorMountOf(const Component& c)
 {
-    if (const BodyTube* b = c.as<BodyTube>()) return &b->mount;
-    if (const InnerTube* t = c.as<InnerTube>()) return &t->mount;
+    if (const BodyTube* b = c.as<BodyTube>())
+        return &b->mount;
+    if (const InnerTube* t = c.as<InnerTube>())
+        return &t->mount;
     return nullptr;
 }
 

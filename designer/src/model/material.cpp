@@ -8,10 +8,9 @@ namespace designer {
 namespace {
 bool equalsNoCase(const std::string& a, const std::string& b)
 {
-    return a.size() == b.size()
-        && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-               return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
-           });
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+        return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+    });
 }
 } // namespace
 
@@ -85,18 +84,24 @@ Material defaultLineMaterial() { return {"Elastic cord (round 2 mm, 1/16 in)", M
 const char* materialTypeName(MaterialType t)
 {
     switch (t) {
-    case MaterialType::Bulk: return "bulk";
-    case MaterialType::Surface: return "surface";
-    case MaterialType::Line: return "line";
+    case MaterialType::Bulk:
+        return "bulk";
+    case MaterialType::Surface:
+        return "surface";
+    case MaterialType::Line:
+        return "line";
     }
     return "bulk";
 }
 
 std::optional<MaterialType> materialTypeFromName(const std::string& s)
 {
-    if (s == "bulk") return MaterialType::Bulk;
-    if (s == "surface") return MaterialType::Surface;
-    if (s == "line") return MaterialType::Line;
+    if (s == "bulk")
+        return MaterialType::Bulk;
+    if (s == "surface")
+        return MaterialType::Surface;
+    if (s == "line")
+        return MaterialType::Line;
     return std::nullopt;
 }
 

@@ -21,11 +21,15 @@ std::string keyOf(const std::string& s)
 {
     std::string k;
     for (unsigned char c : s)
-        if (std::isalnum(c)) k.push_back(static_cast<char>(std::tolower(c)));
+        if (std::isalnum(c))
+            k.push_back(static_cast<char>(std::tolower(c)));
     return k;
 }
 
-struct Alias { const char* canonical; std::vector<const char*> spellings; };
+struct Alias {
+    const char* canonical;
+    std::vector<const char*> spellings;
+};
 
 // RASP abbreviations (thrustcurve.org) and the names OpenRocket writes.
 const std::vector<Alias>& aliases()
@@ -33,8 +37,9 @@ const std::vector<Alias>& aliases()
     static const std::vector<Alias> a = {
         {"Estes", {"ES", "E", "Estes", "Estes Industries"}},
         {"AeroTech", {"AT", "A", "AeroTech", "Aerotech", "RCS", "RCS Rocket Motor Components", "Aerotech/RCS"}},
-        {"Cesaroni", {"CTI", "C", "Cesaroni", "Cesaroni Technology", "Cesaroni Technology Inc.",
-                      "Cesaroni Technology Incorporated", "Pro38", "Pro29", "Pro54", "Pro75", "Pro98"}},
+        {"Cesaroni",
+            {"CTI", "C", "Cesaroni", "Cesaroni Technology", "Cesaroni Technology Inc.",
+                "Cesaroni Technology Incorporated", "Pro38", "Pro29", "Pro54", "Pro75", "Pro98"}},
         {"Quest", {"Q", "QU", "Quest", "Quest Aerospace"}},
         {"Apogee", {"AP", "APOG", "Apogee", "Apogee Components"}},
         {"HyperTEK", {"HT", "Hypertek", "HyperTEK"}},
@@ -63,7 +68,8 @@ std::string canonicalManufacturer(const std::string& name)
     const std::string k = keyOf(name);
     for (const auto& a : aliases())
         for (const char* s : a.spellings)
-            if (keyOf(s) == k) return a.canonical;
+            if (keyOf(s) == k)
+                return a.canonical;
     const auto b = name.find_first_not_of(" \t");
     const auto e = name.find_last_not_of(" \t");
     return b == std::string::npos ? std::string() : name.substr(b, e - b + 1);
@@ -93,9 +99,11 @@ int MotorDatabase::loadFile(const std::string& path)
 {
     std::vector<std::string> problems;
     auto curves = loadMotorFile(path, &problems);
-    for (auto& p : problems) mWarnings.push_back(std::move(p));
+    for (auto& p : problems)
+        mWarnings.push_back(std::move(p));
     int n = 0;
-    for (auto& c : curves) n += addMotor(std::move(c)) ? 1 : 0;
+    for (auto& c : curves)
+        n += addMotor(std::move(c)) ? 1 : 0;
     return n;
 }
 
@@ -109,10 +117,13 @@ int MotorDatabase::loadDirectory(const std::string& dir)
     }
     std::vector<fs::path> files;
     for (const auto& de : fs::directory_iterator(dir, ec)) {
-        if (!de.is_regular_file()) continue;
+        if (!de.is_regular_file())
+            continue;
         std::string ext = de.path().extension().string();
-        for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        if (ext == ".eng" || ext == ".rse") files.push_back(de.path());
+        for (char& c : ext)
+            c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (ext == ".eng" || ext == ".rse")
+            files.push_back(de.path());
     }
     std::sort(files.begin(), files.end());
     int n = 0;
@@ -133,49 +144,64 @@ std::vector<const MotorEntry*> MotorDatabase::search(const MotorQuery& q) const
     const std::string want = normalizeDesignation(stripDelaySuffix(q.designation));
     std::vector<const MotorEntry*> out;
     for (const auto& m : mMotors) {
-        if (!mfr.empty() && keyOf(m.manufacturer) != keyOf(mfr)) continue;
+        if (!mfr.empty() && keyOf(m.manufacturer) != keyOf(mfr))
+            continue;
         if (!want.empty()) {
             const std::string full = normalizeDesignation(m.curve.designation);
-            if (m.commonName != want && full != wantFull) continue;
+            if (m.commonName != want && full != wantFull)
+                continue;
         }
-        if (q.diameter > 0.0 && std::abs(m.curve.diameter - q.diameter) > 0.0005) continue;
-        if (!q.impulseClass.empty() && keyOf(m.impulseClass) != keyOf(q.impulseClass)) continue;
+        if (q.diameter > 0.0 && std::abs(m.curve.diameter - q.diameter) > 0.0005)
+            continue;
+        if (!q.impulseClass.empty() && keyOf(m.impulseClass) != keyOf(q.impulseClass))
+            continue;
         out.push_back(&m);
     }
     return out;
 }
 
-const MotorEntry* MotorDatabase::find(const std::string& manufacturer, const std::string& designation,
-                                      double diameter, double length) const
+const MotorEntry* MotorDatabase::find(
+    const std::string& manufacturer, const std::string& designation, double diameter, double length) const
 {
     const std::string mfr = keyOf(canonicalManufacturer(manufacturer));
     auto pick = [&](auto&& nameMatches) -> const MotorEntry* {
         const MotorEntry* best = nullptr;
         double bestScore = 1e300;
         for (const auto& m : mMotors) {
-            if (!mfr.empty() && keyOf(m.manufacturer) != mfr) continue;
-            if (!nameMatches(m)) continue;
+            if (!mfr.empty() && keyOf(m.manufacturer) != mfr)
+                continue;
+            if (!nameMatches(m))
+                continue;
             // prefer the entry whose size matches what the design file recorded
             double score = 0.0;
-            if (diameter > 0.0) score += std::abs(m.curve.diameter - diameter) * 1000.0;
-            if (length > 0.0) score += std::abs(m.curve.length - length) * 100.0;
-            if (score < bestScore) { best = &m; bestScore = score; }
+            if (diameter > 0.0)
+                score += std::abs(m.curve.diameter - diameter) * 1000.0;
+            if (length > 0.0)
+                score += std::abs(m.curve.length - length) * 100.0;
+            if (score < bestScore) {
+                best = &m;
+                bestScore = score;
+            }
         }
         return best;
     };
     const std::string want = normalizeDesignation(stripDelaySuffix(designation));
-    if (want.empty()) return nullptr;
-    if (auto* m = pick([&](const MotorEntry& e) { return e.commonName == want; })) return m;
+    if (want.empty())
+        return nullptr;
+    if (auto* m = pick([&](const MotorEntry& e) { return e.commonName == want; }))
+        return m;
     // "A10" -> "A10T", "E12" -> "E12J": the database adds propellant letters
     if (auto* m = pick([&](const MotorEntry& e) {
-            if (e.commonName.size() <= want.size() || e.commonName.compare(0, want.size(), want) != 0) return false;
+            if (e.commonName.size() <= want.size() || e.commonName.compare(0, want.size(), want) != 0)
+                return false;
             const std::string rest = e.commonName.substr(want.size());
             return std::all_of(rest.begin(), rest.end(), [](unsigned char c) { return std::isalpha(c); });
         }))
         return m;
     // "F50T" when the database says "F50": the query adds letters
     if (auto* m = pick([&](const MotorEntry& e) {
-            if (want.size() <= e.commonName.size() || want.compare(0, e.commonName.size(), e.commonName) != 0) return false;
+            if (want.size() <= e.commonName.size() || want.compare(0, e.commonName.size(), e.commonName) != 0)
+                return false;
             const std::string rest = want.substr(e.commonName.size());
             return std::all_of(rest.begin(), rest.end(), [](unsigned char c) { return std::isalpha(c); });
         }))
@@ -186,8 +212,10 @@ const MotorEntry* MotorDatabase::find(const std::string& manufacturer, const std
         const auto dash = want.find('-', start);
         const std::string part = want.substr(start, dash == std::string::npos ? std::string::npos : dash - start);
         if (!part.empty() && part != want)
-            if (auto* m = pick([&](const MotorEntry& e) { return e.commonName == part; })) return m;
-        if (dash == std::string::npos) break;
+            if (auto* m = pick([&](const MotorEntry& e) { return e.commonName == part; }))
+                return m;
+        if (dash == std::string::npos)
+            break;
         start = dash + 1;
     }
     return nullptr;
@@ -196,17 +224,21 @@ const MotorEntry* MotorDatabase::find(const std::string& manufacturer, const std
 std::string MotorDatabase::defaultDirectory()
 {
     namespace fs = std::filesystem;
-    if (const char* d = std::getenv("ROCKETSIM_MOTOR_DIR"); d && *d) return d;
-    if (const char* r = std::getenv("ROCKETSIM_RESOURCES_DIR"); r && *r) return std::string(r) + "/motors";
+    if (const char* d = std::getenv("ROCKETSIM_MOTOR_DIR"); d && *d)
+        return d;
+    if (const char* r = std::getenv("ROCKETSIM_RESOURCES_DIR"); r && *r)
+        return std::string(r) + "/motors";
     const std::string built = std::string(ROCKETSIM_RESOURCES_DIR) + "/motors";
     std::error_code ec;
-    if (fs::is_directory(built, ec)) return built;
+    if (fs::is_directory(built, ec))
+        return built;
     // A moved or installed program: look beside the executable.
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
     if (!ec) {
         for (const fs::path& cand : {exe.parent_path() / "resources/motors", exe.parent_path() / "../resources/motors",
-                                     exe.parent_path() / "../share/rocketsim/motors"})
-            if (fs::is_directory(cand, ec)) return fs::weakly_canonical(cand, ec).string();
+                 exe.parent_path() / "../share/rocketsim/motors"})
+            if (fs::is_directory(cand, ec))
+                return fs::weakly_canonical(cand, ec).string();
     }
     return built;
 }

@@ -23,9 +23,12 @@ using MachCurve = std::map<double, double>;
 
 double evalCurve(const MachCurve& c, double m)
 {
-    if (c.empty()) return 0.0;
-    if (m <= c.begin()->first) return c.begin()->second;
-    if (m >= c.rbegin()->first) return c.rbegin()->second;
+    if (c.empty())
+        return 0.0;
+    if (m <= c.begin()->first)
+        return c.begin()->second;
+    if (m >= c.rbegin()->first)
+        return c.rbegin()->second;
     auto hi = c.lower_bound(m);
     auto lo = std::prev(hi);
     const double w = (m - lo->first) / (hi->first - lo->first);
@@ -36,26 +39,73 @@ MachCurve makeCurve(std::initializer_list<double> ms, std::initializer_list<doub
 {
     MachCurve c;
     auto a = ms.begin();
-    for (auto b = cds.begin(); a != ms.end() && b != cds.end(); ++a, ++b) c[*a] = *b;
+    for (auto b = cds.begin(); a != ms.end() && b != cds.end(); ++a, ++b)
+        c[*a] = *b;
     return c;
 }
 
 // Zero-lift pressure drag of noses of fineness 3 (NASA TR-R-100, the data
 // OpenRocket uses), against Mach.
-const MachCurve& ellipsoidData() { static const MachCurve c = makeCurve({1.2, 1.25, 1.3, 1.4, 1.6, 2.0, 2.4}, {0.110, 0.128, 0.140, 0.148, 0.152, 0.159, 0.162}); return c; }
-const MachCurve& power14Data() { static const MachCurve c = makeCurve({1.2, 1.3, 1.4, 1.6, 1.8, 2.2, 2.6, 3.0, 3.6}, {0.140, 0.156, 0.169, 0.192, 0.206, 0.227, 0.241, 0.249, 0.252}); return c; }
-const MachCurve& power12Data() { static const MachCurve c = makeCurve({0.925, 0.95, 1.0, 1.05, 1.1, 1.2, 1.3, 1.7, 2.0}, {0, 0.014, 0.050, 0.060, 0.059, 0.081, 0.084, 0.085, 0.078}); return c; }
-const MachCurve& power34Data() { static const MachCurve c = makeCurve({0.8, 0.9, 1.0, 1.06, 1.2, 1.4, 1.6, 2.0, 2.8, 3.4}, {0, 0.015, 0.078, 0.121, 0.110, 0.098, 0.090, 0.084, 0.078, 0.074}); return c; }
-const MachCurve& vonKarmanData() { static const MachCurve c = makeCurve({0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 2.0, 3.0}, {0, 0.010, 0.027, 0.055, 0.070, 0.081, 0.095, 0.097, 0.091, 0.083}); return c; }
-const MachCurve& lvHaackData() { static const MachCurve c = makeCurve({0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 2.0}, {0, 0.010, 0.024, 0.066, 0.084, 0.100, 0.114, 0.117, 0.113}); return c; }
-const MachCurve& parabolicData() { static const MachCurve c = makeCurve({0.95, 0.975, 1.0, 1.05, 1.1, 1.2, 1.4, 1.7}, {0, 0.016, 0.041, 0.092, 0.109, 0.119, 0.113, 0.108}); return c; }
-const MachCurve& parabolic12Data() { static const MachCurve c = makeCurve({0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.3, 1.5, 1.8}, {0, 0.016, 0.042, 0.100, 0.126, 0.125, 0.100, 0.090, 0.088}); return c; }
-const MachCurve& parabolic34Data() { static const MachCurve c = makeCurve({0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.7}, {0, 0.023, 0.073, 0.098, 0.107, 0.106, 0.089, 0.082}); return c; }
+const MachCurve& ellipsoidData()
+{
+    static const MachCurve c =
+        makeCurve({1.2, 1.25, 1.3, 1.4, 1.6, 2.0, 2.4}, {0.110, 0.128, 0.140, 0.148, 0.152, 0.159, 0.162});
+    return c;
+}
+const MachCurve& power14Data()
+{
+    static const MachCurve c = makeCurve(
+        {1.2, 1.3, 1.4, 1.6, 1.8, 2.2, 2.6, 3.0, 3.6}, {0.140, 0.156, 0.169, 0.192, 0.206, 0.227, 0.241, 0.249, 0.252});
+    return c;
+}
+const MachCurve& power12Data()
+{
+    static const MachCurve c = makeCurve(
+        {0.925, 0.95, 1.0, 1.05, 1.1, 1.2, 1.3, 1.7, 2.0}, {0, 0.014, 0.050, 0.060, 0.059, 0.081, 0.084, 0.085, 0.078});
+    return c;
+}
+const MachCurve& power34Data()
+{
+    static const MachCurve c = makeCurve({0.8, 0.9, 1.0, 1.06, 1.2, 1.4, 1.6, 2.0, 2.8, 3.4},
+        {0, 0.015, 0.078, 0.121, 0.110, 0.098, 0.090, 0.084, 0.078, 0.074});
+    return c;
+}
+const MachCurve& vonKarmanData()
+{
+    static const MachCurve c = makeCurve({0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 2.0, 3.0},
+        {0, 0.010, 0.027, 0.055, 0.070, 0.081, 0.095, 0.097, 0.091, 0.083});
+    return c;
+}
+const MachCurve& lvHaackData()
+{
+    static const MachCurve c = makeCurve(
+        {0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 2.0}, {0, 0.010, 0.024, 0.066, 0.084, 0.100, 0.114, 0.117, 0.113});
+    return c;
+}
+const MachCurve& parabolicData()
+{
+    static const MachCurve c =
+        makeCurve({0.95, 0.975, 1.0, 1.05, 1.1, 1.2, 1.4, 1.7}, {0, 0.016, 0.041, 0.092, 0.109, 0.119, 0.113, 0.108});
+    return c;
+}
+const MachCurve& parabolic12Data()
+{
+    static const MachCurve c = makeCurve(
+        {0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.3, 1.5, 1.8}, {0, 0.016, 0.042, 0.100, 0.126, 0.125, 0.100, 0.090, 0.088});
+    return c;
+}
+const MachCurve& parabolic34Data()
+{
+    static const MachCurve c =
+        makeCurve({0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.7}, {0, 0.023, 0.073, 0.098, 0.107, 0.106, 0.089, 0.082});
+    return c;
+}
 const MachCurve& bluntData()
 {
     static const MachCurve c = [] {
         MachCurve b;
-        for (int i = 0; i * 0.05 < 3.0; ++i) b[i * 0.05] = stagnationDrag(i * 0.05);
+        for (int i = 0; i * 0.05 < 3.0; ++i)
+            b[i * 0.05] = stagnationDrag(i * 0.05);
         return b;
     }();
     return c;
@@ -75,8 +125,8 @@ MachCurve ogiveCurve(double param, double sinphi)
         const double m = 1.0 + 0.02 * i;
         const double t = (m - 1.0) / h;
         // Cubic Hermite basis.
-        const double v = (2 * t * t * t - 3 * t * t + 1) * y0 + (t * t * t - 2 * t * t + t) * h * d0
-                         + (-2 * t * t * t + 3 * t * t) * y1 + (t * t * t - t * t) * h * d1;
+        const double v = (2 * t * t * t - 3 * t * t + 1) * y0 + (t * t * t - 2 * t * t + t) * h * d0 +
+            (-2 * t * t * t + 3 * t * t) * y1 + (t * t * t - t * t) * h * d1;
         c[m] = mul * v;
     }
     for (double m = 1.32; m < 4.0; m += 0.02)
@@ -87,8 +137,10 @@ MachCurve ogiveCurve(double param, double sinphi)
 MachCurve blendCurves(const MachCurve& a, const MachCurve& b, double p)
 {
     MachCurve c;
-    for (const auto& [m, v] : a) c[m] = p * evalCurve(b, m) + (1 - p) * evalCurve(a, m);
-    for (const auto& [m, v] : b) c[m] = p * evalCurve(b, m) + (1 - p) * evalCurve(a, m);
+    for (const auto& [m, v] : a)
+        c[m] = p * evalCurve(b, m) + (1 - p) * evalCurve(a, m);
+    for (const auto& [m, v] : b)
+        c[m] = p * evalCurve(b, m) + (1 - p) * evalCurve(a, m);
     return c;
 }
 
@@ -100,13 +152,16 @@ MachCurve blendCurves(const MachCurve& a, const MachCurve& b, double p)
 /// with phi the angle at the joint with the body (zero for tangent shapes).
 double forebodyPressure(NoseShape shape, double param, double length, double r0, double r1, double mach)
 {
-    if (length <= 0.001) return stagnationDrag(mach);
+    if (length <= 0.001)
+        return stagnationDrag(mach);
     const double dr = std::fabs(r1 - r0);
-    if (dr <= 0) return 0.0;
+    if (dr <= 0)
+        return 0.0;
     const double fineness = length / (2.0 * dr);
     const double rJoint = profileRadius(shape, param, length, r0, r1, 0.99 * length);
     double sinphi = (r1 - rJoint) / std::hypot(r1 - rJoint, 0.01 * length);
-    if (shape == NoseShape::Ogive && param == 1.0) sinphi = 0.0;
+    if (shape == NoseShape::Ogive && param == 1.0)
+        sinphi = 0.0;
     const double coneSin = 1.0 / std::sqrt(1.0 + 4.0 * fineness * fineness);
 
     MachCurve curve;
@@ -115,21 +170,56 @@ double forebodyPressure(NoseShape shape, double param, double length, double r0,
     double p = 0.0;
     MachCurve cone, mixed;
     switch (shape) {
-    case NoseShape::Conical: curve = ogiveCurve(0.0, sinphi); break;
-    case NoseShape::Ogive: curve = ogiveCurve(param, sinphi); break;
-    case NoseShape::Ellipsoid: t1 = &ellipsoidData(); break;
+    case NoseShape::Conical:
+        curve = ogiveCurve(0.0, sinphi);
+        break;
+    case NoseShape::Ogive:
+        curve = ogiveCurve(param, sinphi);
+        break;
+    case NoseShape::Ellipsoid:
+        t1 = &ellipsoidData();
+        break;
     case NoseShape::PowerSeries:
-        if (param <= 0.25) { t1 = &bluntData(); t2 = &power14Data(); p = param * 4; }
-        else if (param <= 0.5) { t1 = &power14Data(); t2 = &power12Data(); p = (param - 0.25) * 4; }
-        else if (param <= 0.75) { t1 = &power12Data(); t2 = &power34Data(); p = (param - 0.5) * 4; }
-        else { cone = ogiveCurve(0.0, coneSin); t1 = &power34Data(); t2 = &cone; p = (param - 0.75) * 4; }
+        if (param <= 0.25) {
+            t1 = &bluntData();
+            t2 = &power14Data();
+            p = param * 4;
+        } else if (param <= 0.5) {
+            t1 = &power14Data();
+            t2 = &power12Data();
+            p = (param - 0.25) * 4;
+        } else if (param <= 0.75) {
+            t1 = &power12Data();
+            t2 = &power34Data();
+            p = (param - 0.5) * 4;
+        } else {
+            cone = ogiveCurve(0.0, coneSin);
+            t1 = &power34Data();
+            t2 = &cone;
+            p = (param - 0.75) * 4;
+        }
         break;
     case NoseShape::Parabolic:
-        if (param <= 0.5) { cone = ogiveCurve(0.0, coneSin); t1 = &cone; t2 = &parabolic12Data(); p = param * 2; }
-        else if (param <= 0.75) { t1 = &parabolic12Data(); t2 = &parabolic34Data(); p = (param - 0.5) * 4; }
-        else { t1 = &parabolic34Data(); t2 = &parabolicData(); p = (param - 0.75) * 4; }
+        if (param <= 0.5) {
+            cone = ogiveCurve(0.0, coneSin);
+            t1 = &cone;
+            t2 = &parabolic12Data();
+            p = param * 2;
+        } else if (param <= 0.75) {
+            t1 = &parabolic12Data();
+            t2 = &parabolic34Data();
+            p = (param - 0.5) * 4;
+        } else {
+            t1 = &parabolic34Data();
+            t2 = &parabolicData();
+            p = (param - 0.75) * 4;
+        }
         break;
-    case NoseShape::Haack: t1 = &vonKarmanData(); t2 = &lvHaackData(); p = std::clamp(param * 3.0, 0.0, 1.0); break;
+    case NoseShape::Haack:
+        t1 = &vonKarmanData();
+        t2 = &lvHaackData();
+        p = std::clamp(param * 3.0, 0.0, 1.0);
+        break;
     }
     if (t1) {
         if (t2) {
@@ -161,13 +251,15 @@ double forebodyPressure(NoseShape shape, double param, double length, double r0,
 /// between).
 double finCpFraction(double mach, double aspectRatio)
 {
-    if (mach <= 0.5) return 0.25;
+    if (mach <= 0.5)
+        return 0.25;
     auto sup = [&](double m) {
         const double b = std::sqrt(m * m - 1.0);
         const double arb = aspectRatio * b;
         return std::clamp((arb - 0.67) / (2.0 * arb - 1.0), 0.25, 0.5);
     };
-    if (mach >= 2.0) return sup(mach);
+    if (mach >= 2.0)
+        return sup(mach);
     const double w = (mach - 0.5) / 1.5;
     return (1 - w) * 0.25 + w * sup(2.0);
 }
@@ -175,8 +267,10 @@ double finCpFraction(double mach, double aspectRatio)
 /// Leading-edge pressure drag of a rounded edge (OpenRocket).
 double roundedLeadingEdge(double mach)
 {
-    if (mach < 0.9) return std::pow(1.0 - mach * mach, -0.417) - 1.0;
-    if (mach < 1.0) return 1.0 - 1.785 * (mach - 0.9);
+    if (mach < 0.9)
+        return std::pow(1.0 - mach * mach, -0.417) - 1.0;
+    if (mach < 1.0)
+        return 1.0 - 1.785 * (mach - 0.9);
     return 1.214 - 0.502 / sq(mach) + 0.1095 / sq(sq(mach));
 }
 
@@ -194,22 +288,29 @@ double skinFriction(double re, double mach, double roughness, double length, boo
         cf = 1.328 / std::sqrt(re);
     } else {
         cf = 1.0 / sq(1.50 * std::log(re) - 5.6);
-        if (perfectFinish) cf -= 1700.0 / re;
+        if (perfectFinish)
+            cf -= 1700.0 / re;
     }
     // Compressibility: subsonic 1 - 0.1 M^2, supersonic (1 + 0.15 M^2)^-0.58.
     const double c1 = 1.0 - 0.1 * mach * mach;
     const double c2 = 1.0 / std::pow(1.0 + 0.15 * mach * mach, 0.58);
-    if (mach < 0.9) cf *= c1;
-    else if (mach < 1.1) cf *= (c2 * (mach - 0.9) + c1 * (1.1 - mach)) / 0.2;
-    else cf *= c2;
+    if (mach < 0.9)
+        cf *= c1;
+    else if (mach < 1.1)
+        cf *= (c2 * (mach - 0.9) + c1 * (1.1 - mach)) / 0.2;
+    else
+        cf *= c2;
     // Roughness-limited value with its own compressibility correction.
     if (roughness > 0 && length > 0) {
         const double r1 = 1.0 - 0.1 * mach * mach;
         const double r2 = 1.0 / (1.0 + 0.18 * mach * mach);
         double rc;
-        if (mach < 0.9) rc = r1;
-        else if (mach < 1.1) rc = (r2 * (mach - 0.9) + r1 * (1.1 - mach)) / 0.2;
-        else rc = r2;
+        if (mach < 0.9)
+            rc = r1;
+        else if (mach < 1.1)
+            rc = (r2 * (mach - 0.9) + r1 * (1.1 - mach)) / 0.2;
+        else
+            rc = r2;
         cf = std::max(cf, 0.032 * std::pow(roughness / length, 0.2) * rc);
     }
     return cf;
@@ -217,36 +318,49 @@ double skinFriction(double re, double mach, double roughness, double length, boo
 
 double baseDrag(double mach)
 {
-    if (mach <= 1.0) return 0.12 + 0.13 * mach * mach;
+    if (mach <= 1.0)
+        return 0.12 + 0.13 * mach * mach;
     return 0.25 / mach;
 }
 
 double stagnationDrag(double mach)
 {
     double p;
-    if (mach <= 1.0) p = 1.0 + mach * mach / 4.0 + std::pow(mach, 4) / 40.0;
-    else p = 1.84 - 0.76 / sq(mach) + 0.166 / std::pow(mach, 4) + 0.035 / std::pow(mach, 6);
+    if (mach <= 1.0)
+        p = 1.0 + mach * mach / 4.0 + std::pow(mach, 4) / 40.0;
+    else
+        p = 1.84 - 0.76 / sq(mach) + 0.166 / std::pow(mach, 4) + 0.035 / std::pow(mach, 6);
     return 0.85 * p;
 }
 
 double finCountFactor(int n)
 {
     switch (n) {
-    case 1: return 0.5;
-    case 2: return 1.0;
-    case 3: return 1.5;
-    case 4: return 2.0;
-    case 5: return 0.948 * 2.5;
-    case 6: return 0.913 * 3.0;
-    case 7: return 0.854 * 3.5;
-    case 8: return 0.810 * 4.0;
-    default: return n <= 0 ? 0.0 : 0.75 * n / 2.0;
+    case 1:
+        return 0.5;
+    case 2:
+        return 1.0;
+    case 3:
+        return 1.5;
+    case 4:
+        return 2.0;
+    case 5:
+        return 0.948 * 2.5;
+    case 6:
+        return 0.913 * 3.0;
+    case 7:
+        return 0.854 * 3.5;
+    case 8:
+        return 0.810 * 4.0;
+    default:
+        return n <= 0 ? 0.0 : 0.75 * n / 2.0;
     }
 }
 
 double finCnaSingle(double mach, double area, double span, double midChordSweep, double aref)
 {
-    if (area <= 0 || span <= 0 || aref <= 0) return 0.0;
+    if (area <= 0 || span <= 0 || aref <= 0)
+        return 0.0;
     auto subsonic = [&](double m) {
         const double beta = std::sqrt(std::max(1e-6, 1.0 - m * m));
         const double k = beta * span * span / (area * std::cos(midChordSweep));
@@ -254,12 +368,14 @@ double finCnaSingle(double mach, double area, double span, double midChordSweep,
     };
     auto supersonic = [&](double m) {
         const double beta = std::sqrt(m * m - 1.0);
-        const double ar = 2.0 * span * span / area;  // aspect ratio of the fin pair
+        const double ar = 2.0 * span * span / area; // aspect ratio of the fin pair
         const double tipLoss = std::max(0.5, 1.0 - 1.0 / (2.0 * ar * beta));
         return 4.0 / beta * tipLoss * area / aref;
     };
-    if (mach <= 0.9) return subsonic(mach);
-    if (mach >= 1.5) return supersonic(mach);
+    if (mach <= 0.9)
+        return subsonic(mach);
+    if (mach >= 1.5)
+        return supersonic(mach);
     const double w = (mach - 0.9) / 0.6;
     return (1 - w) * subsonic(0.9) + w * supersonic(1.5);
 }
@@ -290,12 +406,14 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
     std::map<const Component*, double> tops;
     for (const PlacedComponent& p : all) {
         tops[p.component] = p.top;
-        if (!sel.includes(p.stage, nStages) || p.depth != 0) continue;
+        if (!sel.includes(p.stage, nStages) || p.depth != 0)
+            continue;
         rmax = std::max({rmax, foreRadius(*p.component), aftRadius(*p.component)});
         xFront = std::min(xFront, p.top);
         xEnd = std::max(xEnd, p.top + p.length);
     }
-    if (rmax <= 0.0 || xEnd <= xFront) return out;
+    if (rmax <= 0.0 || xEnd <= xFront)
+        return out;
     const double aref = kPi * rmax * rmax;
     const double length = xEnd - xFront;
     out.refArea = aref;
@@ -304,8 +422,7 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
     // Reynolds number from Mach at sea level; held at its Mach 0.05 value
     // below (about the rail exit speed of a model rocket) so that the Mach 0
     // entry of a drag table is the low-speed flight value, not Re -> 0.
-    const double re = cond.reynolds > 0 ? cond.reynolds
-                                        : std::max(0.05, mach) * kSoundSpeed * length / kKinViscosity;
+    const double re = cond.reynolds > 0 ? cond.reynolds : std::max(0.05, mach) * kSoundSpeed * length / kKinViscosity;
     out.reynolds = re;
     const double cfRocket = skinFriction(re, mach, r.surfaceRoughness, length);
     // OpenRocket's fineness for the body form factor is length / max RADIUS.
@@ -317,7 +434,8 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
     double prevAft = 0.0;
     double lastAftRadius = 0.0;
     for (const PlacedComponent& p : all) {
-        if (!sel.includes(p.stage, nStages)) continue;
+        if (!sel.includes(p.stage, nStages))
+            continue;
         const Component& c = *p.component;
         // A component with its own finish gets its own roughness limit.
         const double cf = c.surfaceRoughness >= 0 ? skinFriction(re, mach, c.surfaceRoughness, length) : cfRocket;
@@ -348,8 +466,10 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
             }
             ca.cdFriction = cf * si.wettedArea * bodyForm / aref;
             // Fore face / step handling against the previous body's aft end.
-            if (r0 > prevAft) ca.cdPressure += stagnationDrag(mach) * kPi * (r0 * r0 - prevAft * prevAft) / aref;
-            else if (r0 < prevAft) ca.cdBase += baseDrag(mach) * kPi * (prevAft * prevAft - r0 * r0) / aref;
+            if (r0 > prevAft)
+                ca.cdPressure += stagnationDrag(mach) * kPi * (r0 * r0 - prevAft * prevAft) / aref;
+            else if (r0 < prevAft)
+                ca.cdBase += baseDrag(mach) * kPi * (prevAft * prevAft - r0 * r0) / aref;
             if (r1 > r0) {
                 ca.cdPressure += forebodyPressure(shape, param, len, r0, r1, mach) * (a1 - a0) / aref;
             } else if (r1 < r0) {
@@ -374,39 +494,51 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
             if (finGeometry(c, &g) && g.count > 0) {
                 relevant = true;
                 const FinCommon* fc = nullptr;
-                if (auto* t = c.as<TrapezoidalFinSet>()) fc = &t->fins;
-                if (auto* e = c.as<EllipticalFinSet>()) fc = &e->fins;
-                if (auto* f = c.as<FreeformFinSet>()) fc = &f->fins;
+                if (auto* t = c.as<TrapezoidalFinSet>())
+                    fc = &t->fins;
+                if (auto* e = c.as<EllipticalFinSet>())
+                    fc = &e->fins;
+                if (auto* f = c.as<FreeformFinSet>())
+                    fc = &f->fins;
                 double bodyR = 0.0;
                 if (p.parent) {
                     const double ptop = tops[p.parent];
                     if (const NoseCone* n = p.parent->as<NoseCone>())
                         bodyR = profileRadius(n->shape, n->shapeParameter, n->length, 0, n->baseRadius,
-                                              std::clamp(p.top + g.rootChord / 2 - ptop, 0.0, n->length));
+                            std::clamp(p.top + g.rootChord / 2 - ptop, 0.0, n->length));
                     else if (const Transition* t = p.parent->as<Transition>())
                         bodyR = profileRadius(t->shape, t->shapeParameter, t->length, t->foreRadius, t->aftRadius,
-                                              std::clamp(p.top + g.rootChord / 2 - ptop, 0.0, t->length));
+                            std::clamp(p.top + g.rootChord / 2 - ptop, 0.0, t->length));
                     else
                         bodyR = aftRadius(*p.parent);
                 }
                 // Barrowman's fin-body interference factor 1 + r/(s + r).
                 const double kfb = 1.0 + bodyR / (g.span + bodyR);
-                const double cna = finCnaSingle(mach, g.area, g.span, g.midChordSweep, aref)
-                                   * finCountFactor(g.count) * kfb;
+                const double cna =
+                    finCnaSingle(mach, g.area, g.span, g.midChordSweep, aref) * finCountFactor(g.count) * kfb;
                 const double ar = 2.0 * g.span * g.span / g.area;
                 const double xcp = p.top + g.macLead + g.macLength * finCpFraction(mach, ar);
                 ca.cna = cna;
                 cnaMoment = cna * xcp;
-                ca.cdFriction = cf * (1.0 + 2.0 * g.thickness / std::max(1e-9, g.macLength)) * g.wettedArea
-                                * g.count / aref;
+                ca.cdFriction =
+                    cf * (1.0 + 2.0 * g.thickness / std::max(1e-9, g.macLength)) * g.wettedArea * g.count / aref;
                 // Leading and trailing edges on the frontal area of the fins.
                 const double frontal = g.span * g.thickness * g.count;
                 const double leSweep = g.leadingEdgeSweep;
                 double le = 0, te = 0;
                 switch (fc->crossSection) {
-                case FinCrossSection::Square: le = stagnationDrag(mach); te = baseDrag(mach); break;
-                case FinCrossSection::Rounded: le = roundedLeadingEdge(mach); te = baseDrag(mach) / 2; break;
-                case FinCrossSection::Airfoil: le = roundedLeadingEdge(mach); te = 0.0; break;
+                case FinCrossSection::Square:
+                    le = stagnationDrag(mach);
+                    te = baseDrag(mach);
+                    break;
+                case FinCrossSection::Rounded:
+                    le = roundedLeadingEdge(mach);
+                    te = baseDrag(mach) / 2;
+                    break;
+                case FinCrossSection::Airfoil:
+                    le = roundedLeadingEdge(mach);
+                    te = 0.0;
+                    break;
                 }
                 ca.cdPressure = (le * sq(std::cos(leSweep)) + te) * frontal / aref;
             }
@@ -454,7 +586,8 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
             ca.cdBase = 0.0;
             ca.cdPressure = c.cdOverride;
         }
-        if (!relevant) continue;
+        if (!relevant)
+            continue;
         ca.cp = ca.cna != 0.0 ? cnaMoment / ca.cna : 0.0;
         out.components.push_back(ca);
     }
@@ -483,8 +616,8 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
     out.cdZeroAlpha = out.cdFriction + out.cdPressure + out.cdBase;
     out.cd = out.cdZeroAlpha * alphaDragFactor(cond.alpha);
     if (r.dragOverride.enabled && !r.dragOverride.cdPowerOff.empty()) {
-        const simcore::Table1D& t = cond.powerOn && !r.dragOverride.cdPowerOn.empty() ? r.dragOverride.cdPowerOn
-                                                                                       : r.dragOverride.cdPowerOff;
+        const simcore::Table1D& t =
+            cond.powerOn && !r.dragOverride.cdPowerOn.empty() ? r.dragOverride.cdPowerOn : r.dragOverride.cdPowerOff;
         out.cdZeroAlpha = t.eval(mach);
         out.cd = out.cdZeroAlpha * alphaDragFactor(cond.alpha);
     }
@@ -493,7 +626,8 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
 
 double extraPitchDamping(const AeroResult& a, double cg)
 {
-    if (a.refLength <= 0) return 0.0;
+    if (a.refLength <= 0)
+        return 0.0;
     double sum = 0.0;
     for (const ComponentAero& c : a.components)
         sum += c.cna * sq(c.cp - cg);
@@ -501,10 +635,7 @@ double extraPitchDamping(const AeroResult& a, double cg)
     return std::min(0.0, extra);
 }
 
-double stabilityMargin(const AeroResult& a, double cg)
-{
-    return a.refDiameter > 0 ? (a.cp - cg) / a.refDiameter : 0.0;
-}
+double stabilityMargin(const AeroResult& a, double cg) { return a.refDiameter > 0 ? (a.cp - cg) / a.refDiameter : 0.0; }
 
 std::vector<DesignWarning> stabilityWarnings(double margin, double tw, double railExit)
 {

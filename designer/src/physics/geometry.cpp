@@ -15,7 +15,8 @@ double safeSqrt(double v) { return v > 0.0 ? std::sqrt(v) : 0.0; }
 /// (OpenRocket's Transition.Shape.getRadius).
 double growingRadius(NoseShape shape, double param, double L, double R, double x)
 {
-    if (L <= 0.0) return R;
+    if (L <= 0.0)
+        return R;
     x = std::clamp(x, 0.0, L);
     switch (shape) {
     case NoseShape::Conical:
@@ -23,9 +24,9 @@ double growingRadius(NoseShape shape, double param, double L, double R, double x
     case NoseShape::Ogive: {
         // Secant ogive between a cone (param 0) and the tangent ogive (1):
         // a circular arc of radius rho through the tip and the base point.
-        if (param < 0.001) return R * x / L;
-        const double rho = safeSqrt((sq(L) + sq(R)) * (sq((2.0 - param) * L) + sq(param * R))
-                                    / (4.0 * sq(param * R)));
+        if (param < 0.001)
+            return R * x / L;
+        const double rho = safeSqrt((sq(L) + sq(R)) * (sq((2.0 - param) * L) + sq(param * R)) / (4.0 * sq(param * R)));
         const double l = L / param;
         const double y0 = safeSqrt(sq(rho) - sq(l));
         return safeSqrt(sq(rho) - sq(l - x)) - y0;
@@ -35,7 +36,8 @@ double growingRadius(NoseShape shape, double param, double L, double R, double x
         return safeSqrt(2.0 * R * xs - xs * xs);
     }
     case NoseShape::PowerSeries:
-        if (param <= 1e-5) return x <= 0.0 ? 0.0 : R;
+        if (param <= 1e-5)
+            return x <= 0.0 ? 0.0 : R;
         return R * std::pow(x / L, param);
     case NoseShape::Parabolic: {
         const double u = x / L;
@@ -61,7 +63,8 @@ double profileRadius(NoseShape shape, double param, double length, double r0, do
 ShapeIntegrals shapeIntegrals(NoseShape shape, double param, double length, double r0, double r1)
 {
     ShapeIntegrals s;
-    if (length <= 0.0) return s;
+    if (length <= 0.0)
+        return s;
     // Frusta between fine samples: exact for cones, converges as N^-2 for
     // curved profiles (N = 2000 gives < 1e-6 relative error).
     const int n = 2000;
@@ -79,7 +82,7 @@ ShapeIntegrals shapeIntegrals(NoseShape shape, double param, double length, doub
         s.volume += v;
         volMoment += v * xc;
         s.wettedArea += kPi * (a + b) * std::sqrt(dx * dx + sq(b - a));
-        const double p = dx * (a + b);  // side view: trapezoid of heights 2a, 2b
+        const double p = dx * (a + b); // side view: trapezoid of heights 2a, 2b
         const double pc = (a + b) > 0 ? x0 + dx * (a + 2 * b) / (3.0 * (a + b)) : x0 + dx / 2;
         s.planformArea += p;
         planMoment += p * pc;
@@ -92,53 +95,67 @@ ShapeIntegrals shapeIntegrals(NoseShape shape, double param, double length, doub
 
 double foreRadius(const Component& c)
 {
-    if (c.as<NoseCone>()) return 0.0;
-    if (const BodyTube* b = c.as<BodyTube>()) return b->outerRadius;
-    if (const Transition* t = c.as<Transition>()) return t->foreRadius;
+    if (c.as<NoseCone>())
+        return 0.0;
+    if (const BodyTube* b = c.as<BodyTube>())
+        return b->outerRadius;
+    if (const Transition* t = c.as<Transition>())
+        return t->foreRadius;
     return 0.0;
 }
 
 double aftRadius(const Component& c)
 {
-    if (const NoseCone* n = c.as<NoseCone>()) return n->baseRadius;
-    if (const BodyTube* b = c.as<BodyTube>()) return b->outerRadius;
-    if (const Transition* t = c.as<Transition>()) return t->aftRadius;
+    if (const NoseCone* n = c.as<NoseCone>())
+        return n->baseRadius;
+    if (const BodyTube* b = c.as<BodyTube>())
+        return b->outerRadius;
+    if (const Transition* t = c.as<Transition>())
+        return t->aftRadius;
     return 0.0;
 }
 
 double innerRadius(const Component& c)
 {
-    if (const NoseCone* n = c.as<NoseCone>()) return n->filled ? 0.0 : std::max(0.0, n->baseRadius - n->thickness);
-    if (const BodyTube* b = c.as<BodyTube>()) return b->filled ? 0.0 : std::max(0.0, b->outerRadius - b->thickness);
+    if (const NoseCone* n = c.as<NoseCone>())
+        return n->filled ? 0.0 : std::max(0.0, n->baseRadius - n->thickness);
+    if (const BodyTube* b = c.as<BodyTube>())
+        return b->filled ? 0.0 : std::max(0.0, b->outerRadius - b->thickness);
     if (const Transition* t = c.as<Transition>())
         return t->filled ? 0.0 : std::max(0.0, std::min(t->foreRadius, t->aftRadius) - t->thickness);
-    if (const InnerTube* t = c.as<InnerTube>()) return std::max(0.0, t->outerRadius - t->thickness);
-    if (const Coupler* t = c.as<Coupler>()) return std::max(0.0, t->outerRadius - t->thickness);
+    if (const InnerTube* t = c.as<InnerTube>())
+        return std::max(0.0, t->outerRadius - t->thickness);
+    if (const Coupler* t = c.as<Coupler>())
+        return std::max(0.0, t->outerRadius - t->thickness);
     return 0.0;
 }
 
 double componentLength(const Component& c)
 {
-    return std::visit([](const auto& d) -> double {
-        using T = std::decay_t<decltype(d)>;
-        if constexpr (std::is_same_v<T, TrapezoidalFinSet> || std::is_same_v<T, EllipticalFinSet>)
-            return d.rootChord;
-        else if constexpr (std::is_same_v<T, FreeformFinSet>) {
-            double mx = 0.0;
-            for (const FinPoint& p : d.points) if (p.y <= 1e-12) mx = std::max(mx, p.x);
-            return mx;
-        } else if constexpr (std::is_same_v<T, RailButton>)
-            return (d.count > 1 ? (d.count - 1) * d.spacing : 0.0) + d.outerDiameter;
-        else if constexpr (std::is_same_v<T, Parachute> || std::is_same_v<T, Streamer> || std::is_same_v<T, ShockCord>)
-            return d.packedLength;
-        else
-            return d.length;
-    }, c.data);
+    return std::visit(
+        [](const auto& d) -> double {
+            using T = std::decay_t<decltype(d)>;
+            if constexpr (std::is_same_v<T, TrapezoidalFinSet> || std::is_same_v<T, EllipticalFinSet>)
+                return d.rootChord;
+            else if constexpr (std::is_same_v<T, FreeformFinSet>) {
+                double mx = 0.0;
+                for (const FinPoint& p : d.points)
+                    if (p.y <= 1e-12)
+                        mx = std::max(mx, p.x);
+                return mx;
+            } else if constexpr (std::is_same_v<T, RailButton>)
+                return (d.count > 1 ? (d.count - 1) * d.spacing : 0.0) + d.outerDiameter;
+            else if constexpr (std::is_same_v<T, Parachute> || std::is_same_v<T, Streamer> ||
+                std::is_same_v<T, ShockCord>)
+                return d.packedLength;
+            else
+                return d.length;
+        },
+        c.data);
 }
 
 namespace {
-void layoutChildren(const Component& parent, double parentTop, int stage, int depth,
-                    std::vector<PlacedComponent>& out)
+void layoutChildren(const Component& parent, double parentTop, int stage, int depth, std::vector<PlacedComponent>& out)
 {
     const double pl = componentLength(parent);
     double prevEnd = parentTop;
@@ -146,11 +163,21 @@ void layoutChildren(const Component& parent, double parentTop, int stage, int de
         const double l = componentLength(ch);
         double top = parentTop;
         switch (ch.placement.method) {
-        case AxialMethod::Top: top = parentTop + ch.placement.offset; break;
-        case AxialMethod::Middle: top = parentTop + (pl - l) / 2.0 + ch.placement.offset; break;
-        case AxialMethod::Bottom: top = parentTop + pl - l + ch.placement.offset; break;
-        case AxialMethod::After: top = prevEnd + ch.placement.offset; break;
-        case AxialMethod::Absolute: top = ch.placement.offset; break;
+        case AxialMethod::Top:
+            top = parentTop + ch.placement.offset;
+            break;
+        case AxialMethod::Middle:
+            top = parentTop + (pl - l) / 2.0 + ch.placement.offset;
+            break;
+        case AxialMethod::Bottom:
+            top = parentTop + pl - l + ch.placement.offset;
+            break;
+        case AxialMethod::After:
+            top = prevEnd + ch.placement.offset;
+            break;
+        case AxialMethod::Absolute:
+            top = ch.placement.offset;
+            break;
         }
         out.push_back({&ch, &parent, stage, depth, top, l});
         prevEnd = top + l;
@@ -166,8 +193,8 @@ std::vector<PlacedComponent> layoutRocket(const Rocket& r)
     for (int s = 0; s < static_cast<int>(r.stages.size()); ++s) {
         for (const Component& c : r.stages[s].components) {
             const double l = componentLength(c);
-            const double top = c.placement.method == AxialMethod::Absolute ? c.placement.offset
-                                                                            : x + c.placement.offset;
+            const double top =
+                c.placement.method == AxialMethod::Absolute ? c.placement.offset : x + c.placement.offset;
             out.push_back({&c, nullptr, s, 0, top, l});
             x = top + l;
             layoutChildren(c, top, s, 1, out);
@@ -180,7 +207,8 @@ double rocketLength(const Rocket& r)
 {
     double end = 0.0;
     for (const PlacedComponent& p : layoutRocket(r))
-        if (p.depth == 0) end = std::max(end, p.top + p.length);
+        if (p.depth == 0)
+            end = std::max(end, p.top + p.length);
     return end;
 }
 
@@ -198,8 +226,9 @@ namespace {
 template <class T> void numbersOf(const T&, std::vector<std::pair<const char*, double>>&) {}
 void numbersOf(const NoseCone& n, std::vector<std::pair<const char*, double>>& o)
 {
-    o.insert(o.end(), {{"length", n.length}, {"baseRadius", n.baseRadius}, {"thickness", n.thickness},
-                       {"shoulderLength", n.shoulderLength}, {"shoulderRadius", n.shoulderRadius}});
+    o.insert(o.end(),
+        {{"length", n.length}, {"baseRadius", n.baseRadius}, {"thickness", n.thickness},
+            {"shoulderLength", n.shoulderLength}, {"shoulderRadius", n.shoulderRadius}});
 }
 void numbersOf(const BodyTube& b, std::vector<std::pair<const char*, double>>& o)
 {
@@ -207,13 +236,13 @@ void numbersOf(const BodyTube& b, std::vector<std::pair<const char*, double>>& o
 }
 void numbersOf(const Transition& t, std::vector<std::pair<const char*, double>>& o)
 {
-    o.insert(o.end(), {{"length", t.length}, {"foreRadius", t.foreRadius}, {"aftRadius", t.aftRadius},
-                       {"thickness", t.thickness}});
+    o.insert(o.end(),
+        {{"length", t.length}, {"foreRadius", t.foreRadius}, {"aftRadius", t.aftRadius}, {"thickness", t.thickness}});
 }
 void numbersOf(const TrapezoidalFinSet& f, std::vector<std::pair<const char*, double>>& o)
 {
-    o.insert(o.end(), {{"rootChord", f.rootChord}, {"tipChord", f.tipChord}, {"span", f.span},
-                       {"thickness", f.fins.thickness}});
+    o.insert(o.end(),
+        {{"rootChord", f.rootChord}, {"tipChord", f.tipChord}, {"span", f.span}, {"thickness", f.fins.thickness}});
 }
 void numbersOf(const EllipticalFinSet& f, std::vector<std::pair<const char*, double>>& o)
 {
@@ -239,22 +268,26 @@ void validateTree(const Component& c, std::vector<std::string>& out)
     std::visit([&](const auto& d) { numbersOf(d, nums); }, c.data);
     nums.push_back({"placement offset", c.placement.offset});
     nums.push_back({"material density", c.material.density});
-    if (c.massOverride.overrideMass) nums.push_back({"mass override", c.massOverride.mass});
+    if (c.massOverride.overrideMass)
+        nums.push_back({"mass override", c.massOverride.mass});
     for (const auto& [name, v] : nums) {
-        if (!std::isfinite(v)) out.push_back(who + ": " + name + " is not a finite number");
-        else if (v < 0 && std::string(name) != "placement offset") out.push_back(who + ": " + name + " is negative");
+        if (!std::isfinite(v))
+            out.push_back(who + ": " + name + " is not a finite number");
+        else if (v < 0 && std::string(name) != "placement offset")
+            out.push_back(who + ": " + name + " is negative");
     }
     if (const MotorMount* mm = motorMountOf(c); mm && mm->isMotorMount) {
         const simcore::MotorCurve& m = mm->motor.curve;
         if (m.time.empty()) {
-            out.push_back(who + ": motor mount without a motor curve (" + mm->motor.manufacturer + " "
-                          + mm->motor.designation + ")");
+            out.push_back(who + ": motor mount without a motor curve (" + mm->motor.manufacturer + " " +
+                mm->motor.designation + ")");
         } else {
             const double inner = innerRadius(c);
             if (m.diameter > 2.0 * inner + 1e-4)
-                out.push_back(who + ": the motor (" + std::to_string(m.diameter * 1000).substr(0, 5)
-                              + " mm) is wider than the mount's inner diameter");
-            if (m.dryMass < 0 || m.loadedMass < m.dryMass) out.push_back(who + ": motor masses are inconsistent");
+                out.push_back(who + ": the motor (" + std::to_string(m.diameter * 1000).substr(0, 5) +
+                    " mm) is wider than the mount's inner diameter");
+            if (m.dryMass < 0 || m.loadedMass < m.dryMass)
+                out.push_back(who + ": motor masses are inconsistent");
         }
     }
     for (const Component& ch : c.children) {
@@ -268,16 +301,20 @@ void validateTree(const Component& c, std::vector<std::string>& out)
 std::vector<std::string> validateRocket(const Rocket& r)
 {
     std::vector<std::string> out;
-    if (r.stages.empty()) out.push_back("the rocket has no stage");
+    if (r.stages.empty())
+        out.push_back("the rocket has no stage");
     for (const Stage& s : r.stages) {
-        if (s.components.empty()) out.push_back("stage '" + s.name + "' has no body component");
+        if (s.components.empty())
+            out.push_back("stage '" + s.name + "' has no body component");
         for (const Component& c : s.components) {
             if (!canBeInStage(c.kind()))
-                out.push_back(std::string(kindName(c.kind())) + " '" + c.name + "' cannot be placed directly in a stage");
+                out.push_back(
+                    std::string(kindName(c.kind())) + " '" + c.name + "' cannot be placed directly in a stage");
             validateTree(c, out);
         }
     }
-    if (!r.stages.empty() && maxBodyRadius(r) <= 0) out.push_back("the body has no radius (no reference area)");
+    if (!r.stages.empty() && maxBodyRadius(r) <= 0)
+        out.push_back("the body has no radius (no reference area)");
     return out;
 }
 
@@ -300,16 +337,21 @@ bool finGeometry(const Component& c, FinGeometry* out)
     double cr = 0, ct = 0, sweep = 0;
     if (const TrapezoidalFinSet* t = c.as<TrapezoidalFinSet>()) {
         common = &t->fins;
-        cr = t->rootChord; ct = t->tipChord; sweep = t->sweepLength; g.span = t->span;
+        cr = t->rootChord;
+        ct = t->tipChord;
+        sweep = t->sweepLength;
+        g.span = t->span;
         outline = {{0, 0}, {sweep, t->span}, {sweep + ct, t->span}, {cr, 0}};
         trapezoid = true;
     } else if (const EllipticalFinSet* e = c.as<EllipticalFinSet>()) {
         common = &e->fins;
-        cr = e->rootChord; g.span = e->span;
+        cr = e->rootChord;
+        g.span = e->span;
     } else if (const FreeformFinSet* f = c.as<FreeformFinSet>()) {
         common = &f->fins;
         outline = f->points;
-        for (const FinPoint& p : outline) g.span = std::max(g.span, p.y);
+        for (const FinPoint& p : outline)
+            g.span = std::max(g.span, p.y);
         cr = componentLength(c);
     } else {
         return false;
@@ -340,7 +382,10 @@ bool finGeometry(const Component& c, FinGeometry* out)
                     hi = std::max(hi, xi);
                 }
             }
-            if (hi > lo) { le = lo; chord = hi - lo; }
+            if (hi > lo) {
+                le = lo;
+                chord = hi - lo;
+            }
         }
         g.stripY.push_back(y);
         g.stripChord.push_back(chord);

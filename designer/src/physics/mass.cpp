@@ -40,26 +40,26 @@ MassProperties makeProps(double m, double axialX, double rx, double ry, const Ei
 /// Copies of a part spread around the axis: `n` copies at angles
 /// phi0 + 2 pi k / n at radius `radial` (tensor I given for the copy at
 /// angle 0 in its own frame, rotated with it).
-MassProperties ringOfCopies(int n, double radial, double phi0, double mEach, double axialX,
-                            const Eigen::Matrix3d& iEach)
+MassProperties ringOfCopies(
+    int n, double radial, double phi0, double mEach, double axialX, const Eigen::Matrix3d& iEach)
 {
     MassProperties total;
     for (int k = 0; k < n; ++k) {
         const double phi = phi0 + 2.0 * kPi * k / n;
         Eigen::Matrix3d R;
         R << std::cos(phi), -std::sin(phi), 0, std::sin(phi), std::cos(phi), 0, 0, 0, 1;
-        total += makeProps(mEach, axialX, radial * std::cos(phi), radial * std::sin(phi),
-                           R * iEach * R.transpose());
+        total += makeProps(mEach, axialX, radial * std::cos(phi), radial * std::sin(phi), R * iEach * R.transpose());
     }
     return total;
 }
 
 /// Shell or solid of revolution of profile r(x), slice by slice.
-MassProperties revolvedSolid(NoseShape shape, double param, double length, double r0, double r1,
-                             double thickness, bool filled, double density, double top)
+MassProperties revolvedSolid(NoseShape shape, double param, double length, double r0, double r1, double thickness,
+    bool filled, double density, double top)
 {
     MassProperties total;
-    if (length <= 0.0) return total;
+    if (length <= 0.0)
+        return total;
     const int n = 400;
     const double dx = length / n;
     for (int i = 0; i < n; ++i) {
@@ -68,12 +68,14 @@ MassProperties revolvedSolid(NoseShape shape, double param, double length, doubl
         double ri = 0.0;
         if (!filled) {
             // Wall thickness measured normal to the surface.
-            const double slope = (profileRadius(shape, param, length, r0, r1, (i + 1) * dx)
-                                  - profileRadius(shape, param, length, r0, r1, i * dx)) / dx;
+            const double slope = (profileRadius(shape, param, length, r0, r1, (i + 1) * dx) -
+                                     profileRadius(shape, param, length, r0, r1, i * dx)) /
+                dx;
             ri = std::max(0.0, ro - thickness * std::sqrt(1.0 + slope * slope));
         }
         const double m = density * kPi * (ro * ro - ri * ri) * dx;
-        if (m <= 0.0) continue;
+        if (m <= 0.0)
+            continue;
         total += makeProps(m, top + xm, 0, 0, tubeInertia(m, ro, ri, dx));
     }
     return total;
@@ -92,11 +94,11 @@ double parentInner(const Component* parent) { return parent ? innerRadius(*paren
 double bodyRadiusAt(const Component& body, double top, double x)
 {
     if (const Transition* t = body.as<Transition>())
-        return profileRadius(t->shape, t->shapeParameter, t->length, t->foreRadius, t->aftRadius,
-                             std::clamp(x - top, 0.0, t->length));
+        return profileRadius(
+            t->shape, t->shapeParameter, t->length, t->foreRadius, t->aftRadius, std::clamp(x - top, 0.0, t->length));
     if (const NoseCone* n = body.as<NoseCone>())
-        return profileRadius(n->shape, n->shapeParameter, n->length, 0.0, n->baseRadius,
-                             std::clamp(x - top, 0.0, n->length));
+        return profileRadius(
+            n->shape, n->shapeParameter, n->length, 0.0, n->baseRadius, std::clamp(x - top, 0.0, n->length));
     return aftRadius(body);
 }
 
@@ -111,9 +113,11 @@ double ringAutoInner(const PlacedComponent& pc, const std::vector<PlacedComponen
 {
     double r = 0.0;
     for (const PlacedComponent& o : all) {
-        if (o.parent != pc.parent || o.component == pc.component) continue;
+        if (o.parent != pc.parent || o.component == pc.component)
+            continue;
         const InnerTube* t = o.component->as<InnerTube>();
-        if (!t) continue;
+        if (!t)
+            continue;
         if (o.top < pc.top + pc.length + 1e-9 && o.top + o.length > pc.top - 1e-9)
             r = std::max(r, t->outerRadius);
     }
@@ -141,11 +145,15 @@ MassProperties finSetProps(const Component& c, const PlacedComponent& pc)
 {
     MassProperties total;
     FinGeometry g;
-    if (!finGeometry(c, &g) || g.count <= 0) return total;
+    if (!finGeometry(c, &g) || g.count <= 0)
+        return total;
     const FinCommon* fc = nullptr;
-    if (auto* t = c.as<TrapezoidalFinSet>()) fc = &t->fins;
-    if (auto* e = c.as<EllipticalFinSet>()) fc = &e->fins;
-    if (auto* f = c.as<FreeformFinSet>()) fc = &f->fins;
+    if (auto* t = c.as<TrapezoidalFinSet>())
+        fc = &t->fins;
+    if (auto* e = c.as<EllipticalFinSet>())
+        fc = &e->fins;
+    if (auto* f = c.as<FreeformFinSet>())
+        fc = &f->fins;
     const double rootR = pc.parent ? bodyRadiusAt(*pc.parent, 0.0, 0.0) : 0.0;
     const double bodyR = pc.parent ? (pc.parent->as<BodyTube>() ? aftRadius(*pc.parent) : rootR) : 0.0;
     const double rho = c.material.density;
@@ -178,7 +186,7 @@ MassProperties finSetProps(const Component& c, const PlacedComponent& pc)
         const double rhoF = fc->filletMaterial.name.empty() ? rho : fc->filletMaterial.density;
         const double mF = rhoF * 2.0 * (1.0 - kPi / 4.0) * sq(fc->filletRadius) * g.rootChord;
         total += ringOfCopies(g.count, bodyR + fc->filletRadius * 0.22, fc->rotationDeg * kPi / 180.0, mF,
-                              pc.top + g.rootChord / 2.0, cylinderInertia(mF, 0.0, g.rootChord));
+            pc.top + g.rootChord / 2.0, cylinderInertia(mF, 0.0, g.rootChord));
     }
     return total;
 }
@@ -191,16 +199,18 @@ MassProperties ownProps(const PlacedComponent& pc, const std::vector<PlacedCompo
     const double top = pc.top;
     MassProperties p;
     if (const NoseCone* n = c.as<NoseCone>()) {
-        p = revolvedSolid(n->shape, n->shapeParameter, n->length, 0.0, n->baseRadius, n->thickness, n->filled, rho, top);
+        p = revolvedSolid(
+            n->shape, n->shapeParameter, n->length, 0.0, n->baseRadius, n->thickness, n->filled, rho, top);
         if (n->shoulderLength > 0) {
             const double ro = n->shoulderRadius > 0 ? n->shoulderRadius : n->baseRadius;
             p += tubeProps(rho, ro, ro - n->shoulderThickness, n->shoulderLength, top + n->length);
             if (n->shoulderCapped)
                 p += tubeProps(rho, ro - n->shoulderThickness, 0.0, n->shoulderThickness,
-                               top + n->length + n->shoulderLength - n->shoulderThickness);
+                    top + n->length + n->shoulderLength - n->shoulderThickness);
         }
     } else if (const Transition* t = c.as<Transition>()) {
-        p = revolvedSolid(t->shape, t->shapeParameter, t->length, t->foreRadius, t->aftRadius, t->thickness, t->filled, rho, top);
+        p = revolvedSolid(
+            t->shape, t->shapeParameter, t->length, t->foreRadius, t->aftRadius, t->thickness, t->filled, rho, top);
         if (t->foreShoulderLength > 0) {
             const double ro = t->foreShoulderRadius > 0 ? t->foreShoulderRadius : t->foreRadius;
             p += tubeProps(rho, ro, ro - t->foreShoulderThickness, t->foreShoulderLength, top - t->foreShoulderLength);
@@ -218,13 +228,13 @@ MassProperties ownProps(const PlacedComponent& pc, const std::vector<PlacedCompo
         const double ro = tf->outerRadius, ri = std::max(0.0, ro - tf->thickness);
         const double m = rho * kPi * (ro * ro - ri * ri) * tf->length;
         p = ringOfCopies(tf->count, bodyR + ro, tf->rotationDeg * kPi / 180.0, m, top + tf->length / 2.0,
-                         tubeInertia(m, ro, ri, tf->length));
+            tubeInertia(m, ro, ri, tf->length));
     } else if (const LaunchLug* l = c.as<LaunchLug>()) {
         const double bodyR = pc.parent ? aftRadius(*pc.parent) : 0.0;
         const double ro = l->outerRadius, ri = std::max(0.0, ro - l->thickness);
         const double m = rho * kPi * (ro * ro - ri * ri) * l->length;
-        p = ringOfCopies(1, bodyR + ro, l->angleDeg * kPi / 180.0, m, top + l->length / 2.0,
-                         tubeInertia(m, ro, ri, l->length));
+        p = ringOfCopies(
+            1, bodyR + ro, l->angleDeg * kPi / 180.0, m, top + l->length / 2.0, tubeInertia(m, ro, ri, l->length));
     } else if (const RailButton* rb = c.as<RailButton>()) {
         const double bodyR = pc.parent ? aftRadius(*pc.parent) : 0.0;
         const double r = rb->outerDiameter / 2.0;
@@ -258,19 +268,26 @@ MassProperties ownProps(const PlacedComponent& pc, const std::vector<PlacedCompo
         // Mass objects: a packed solid cylinder.
         double m = 0.0, len = 0.0, rad = 0.0, radialPos = 0.0;
         if (const Parachute* pa = c.as<Parachute>()) {
-            m = c.material.density * kPi * sq(pa->diameter) / 4.0
-                + pa->lineCount * pa->lineLength * pa->lineMaterial.density;
-            len = pa->packedLength; rad = pa->packedRadius;
+            m = c.material.density * kPi * sq(pa->diameter) / 4.0 +
+                pa->lineCount * pa->lineLength * pa->lineMaterial.density;
+            len = pa->packedLength;
+            rad = pa->packedRadius;
         } else if (const Streamer* s = c.as<Streamer>()) {
             m = c.material.density * s->stripLength * s->stripWidth;
-            len = s->packedLength; rad = s->packedRadius;
+            len = s->packedLength;
+            rad = s->packedRadius;
         } else if (const ShockCord* sc = c.as<ShockCord>()) {
             m = c.material.density * sc->cordLength;
-            len = sc->packedLength; rad = sc->packedRadius;
+            len = sc->packedLength;
+            rad = sc->packedRadius;
         } else if (const MassComponent* mc = c.as<MassComponent>()) {
-            m = mc->mass; len = mc->length; rad = mc->radius; radialPos = mc->radialPosition;
+            m = mc->mass;
+            len = mc->length;
+            rad = mc->radius;
+            radialPos = mc->radialPosition;
         }
-        if (rad <= 0) rad = parentInner(pc.parent);
+        if (rad <= 0)
+            rad = parentInner(pc.parent);
         p = makeProps(m, top + len / 2.0, radialPos, 0.0, cylinderInertia(m, rad, len));
     }
     return p;
@@ -288,7 +305,8 @@ void applyOverride(MassProperties& p, const MassOverride& o, double top)
         }
         p.mass = m;
     }
-    if (o.overrideCg) p.cg = top + o.cg;
+    if (o.overrideCg)
+        p.cg = top + o.cg;
 }
 
 void collectSubtree(const std::vector<PlacedComponent>& all, std::size_t i, std::vector<std::size_t>* out)
@@ -301,7 +319,8 @@ void collectSubtree(const std::vector<PlacedComponent>& all, std::size_t i, std:
 
 MassProperties& MassProperties::operator+=(const MassProperties& o)
 {
-    if (o.mass <= 0.0 && o.inertia.isZero()) return *this;
+    if (o.mass <= 0.0 && o.inertia.isZero())
+        return *this;
     const double m = mass + o.mass;
     if (m <= 0.0) {
         inertia += o.inertia;
@@ -329,7 +348,8 @@ Eigen::Matrix3d cylinderInertia(double m, double r, double length) { return tube
 
 bool StageSelection::includes(int stage, int stageCount) const
 {
-    if (onlyStage >= 0) return stage == onlyStage;
+    if (onlyStage >= 0)
+        return stage == onlyStage;
     const int bottom = bottomStage < 0 ? stageCount - 1 : bottomStage;
     return stage <= bottom;
 }
@@ -342,7 +362,8 @@ MassBreakdown structureMass(const Rocket& r, StageSelection sel)
     std::vector<bool> covered(all.size(), false);
     for (std::size_t i = 0; i < all.size(); ++i) {
         const PlacedComponent& pc = all[i];
-        if (!sel.includes(pc.stage, nStages) || covered[i]) continue;
+        if (!sel.includes(pc.stage, nStages) || covered[i])
+            continue;
         const Component& c = *pc.component;
         ComponentMass cm;
         cm.component = &c;
@@ -372,9 +393,11 @@ std::vector<PlacedMotor> placedMotors(const Rocket& r, StageSelection sel)
     std::vector<PlacedMotor> out;
     const int nStages = static_cast<int>(r.stages.size());
     for (const PlacedComponent& pc : layoutRocket(r)) {
-        if (!sel.includes(pc.stage, nStages)) continue;
+        if (!sel.includes(pc.stage, nStages))
+            continue;
         const MotorMount* mm = motorMountOf(*pc.component);
-        if (!mm || !mm->isMotorMount || mm->motor.curve.time.empty()) continue;
+        if (!mm || !mm->isMotorMount || mm->motor.curve.time.empty())
+            continue;
         PlacedMotor pm;
         pm.mount = pc.component;
         pm.stage = pc.stage;
@@ -416,7 +439,8 @@ MassProperties motorMassBurnt(const std::vector<PlacedMotor>& motors)
 {
     double tEnd = 0.0;
     for (const PlacedMotor& pm : motors)
-        if (!pm.curve->time.empty()) tEnd = std::max(tEnd, pm.curve->time.back() + pm.ignitionDelay);
+        if (!pm.curve->time.empty())
+            tEnd = std::max(tEnd, pm.curve->time.back() + pm.ignitionDelay);
     return motorMass(motors, tEnd + 1.0);
 }
 

@@ -27,7 +27,8 @@ double selectionTop(const Rocket& r, StageSelection sel)
     double x = 1e300;
     const int n = static_cast<int>(r.stages.size());
     for (const PlacedComponent& p : layoutRocket(r))
-        if (p.depth == 0 && sel.includes(p.stage, n)) x = std::min(x, p.top);
+        if (p.depth == 0 && sel.includes(p.stage, n))
+            x = std::min(x, p.top);
     return x == 1e300 ? 0.0 : x;
 }
 
@@ -43,7 +44,8 @@ double motorsEnd(const std::vector<PlacedMotor>& ms)
 {
     double e = 0.0;
     for (const PlacedMotor& m : ms)
-        if (!m.curve->time.empty()) e = std::max(e, m.curve->time.back() + m.ignitionDelay);
+        if (!m.curve->time.empty())
+            e = std::max(e, m.curve->time.back() + m.ignitionDelay);
     return e;
 }
 
@@ -63,7 +65,8 @@ void addRecovery(const Rocket& r, StageSelection sel, simcore::BodyTables& bt, s
 {
     const int n = static_cast<int>(r.stages.size());
     for (const PlacedComponent& p : layoutRocket(r)) {
-        if (!sel.includes(p.stage, n)) continue;
+        if (!sel.includes(p.stage, n))
+            continue;
         const Component& c = *p.component;
         const Deployment* dep = nullptr;
         double cdA = 0.0;
@@ -102,8 +105,9 @@ void addRecovery(const Rocket& r, StageSelection sel, simcore::BodyTables& bt, s
             const double delay = stageEjectionDelay(r, p.stage, &burnout);
             if (delay < 0) {
                 if (warnings)
-                    warnings->push_back("'" + c.name + "' deploys at motor ejection but the stage's motor is plugged "
-                                        "or missing: it deploys at apogee instead");
+                    warnings->push_back("'" + c.name +
+                        "' deploys at motor ejection but the stage's motor is plugged "
+                        "or missing: it deploys at apogee instead");
                 sp.trigger = simcore::DeployTrigger::Apogee;
             } else {
                 sp.trigger = simcore::DeployTrigger::BurnoutDelay;
@@ -117,19 +121,23 @@ void addRecovery(const Rocket& r, StageSelection sel, simcore::BodyTables& bt, s
 }
 } // namespace
 
-simcore::BodyTables buildBodyTables(const Rocket& r, int bottomStage, bool spent, const VehicleTableOptions& opt,
-                                    std::vector<std::string>* warnings)
+simcore::BodyTables buildBodyTables(
+    const Rocket& r, int bottomStage, bool spent, const VehicleTableOptions& opt, std::vector<std::string>* warnings)
 {
     const int n = static_cast<int>(r.stages.size());
-    if (bottomStage < 0 || bottomStage >= n) throw std::invalid_argument("buildBodyTables: no stage " + std::to_string(bottomStage));
+    if (bottomStage < 0 || bottomStage >= n)
+        throw std::invalid_argument("buildBodyTables: no stage " + std::to_string(bottomStage));
     StageSelection sel;
-    if (spent) sel.onlyStage = bottomStage;
-    else sel.bottomStage = bottomStage;
+    if (spent)
+        sel.onlyStage = bottomStage;
+    else
+        sel.bottomStage = bottomStage;
     const double x0 = selectionTop(r, sel);
 
     simcore::BodyTables bt;
     bt.name = n == 1 ? "SingleStage" : r.stages[bottomStage].name;
-    if (spent) bt.name += " (spent)";
+    if (spent)
+        bt.name += " (spent)";
 
     const MassBreakdown structure = structureMass(r, sel);
     // This body's own motors burn; the motors of the stages above are still
@@ -148,21 +156,26 @@ simcore::BodyTables buildBodyTables(const Rocket& r, int bottomStage, bool spent
     const double tEnd = motorsEnd(burning);
     if (!burning.empty() && tEnd > 0) {
         for (const PlacedMotor& m : burning)
-            for (double t : m.curve->time) ts.insert(std::max(0.0, t + m.ignitionDelay));
-        for (int i = 0; i <= opt.minBurnPoints; ++i) ts.insert(tEnd * i / opt.minBurnPoints);
+            for (double t : m.curve->time)
+                ts.insert(std::max(0.0, t + m.ignitionDelay));
+        for (int i = 0; i <= opt.minBurnPoints; ++i)
+            ts.insert(tEnd * i / opt.minBurnPoints);
     } else {
         ts.insert(1.0);
     }
     std::vector<double> grid;
     for (double t : ts)
-        if (grid.empty() || t - grid.back() > 1e-9) grid.push_back(t);
+        if (grid.empty() || t - grid.back() > 1e-9)
+            grid.push_back(t);
 
     double xNozzle = 0.0;
-    for (const PlacedMotor& m : burning) xNozzle = std::max(xNozzle, m.top + m.curve->length);
+    for (const PlacedMotor& m : burning)
+        xNozzle = std::max(xNozzle, m.top + m.curve->length);
     std::vector<MassProperties> props;
     for (double t : grid) {
         MassProperties p = fixed;
-        if (!burning.empty()) p += motorMass(burning, t);
+        if (!burning.empty())
+            p += motorMass(burning, t);
         props.push_back(p);
         bt.time.push_back(t);
         bt.thrust.push_back(motorsThrust(burning, t));
@@ -183,8 +196,8 @@ simcore::BodyTables buildBodyTables(const Rocket& r, int bottomStage, bool spent
         for (const PlacedMotor& m : burning) {
             const double itot = totalImpulse(*m.curve);
             if (itot > 0)
-                mdot += thrustAt(*m.curve, grid[i] - m.ignitionDelay) * m.copies
-                        * (m.curve->loadedMass - m.curve->dryMass) / itot;
+                mdot += thrustAt(*m.curve, grid[i] - m.ignitionDelay) * m.copies *
+                    (m.curve->loadedMass - m.curve->dryMass) / itot;
         }
         bt.jetDamping.push_back(mdot * std::pow(xNozzle - props[i].cg, 2));
     }
@@ -205,11 +218,13 @@ simcore::BodyTables buildBodyTables(const Rocket& r, int bottomStage, bool spent
         damp.push_back(extraPitchDamping(a, props.front().cg));
         ref = a;
     }
-    if (ref.refArea <= 0) throw std::invalid_argument("design has no body component (no reference area)");
+    if (ref.refArea <= 0)
+        throw std::invalid_argument("design has no body component (no reference area)");
     bt.cnAlpha = simcore::Table1D(opt.machs, cna);
     bt.cp = simcore::Table1D(opt.machs, cp);
     bt.cdMach = simcore::Table1D(opt.machs, cdOff);
-    if (!burning.empty() && opt.powerOnBaseDrag) bt.cdMachPowerOn = simcore::Table1D(opt.machs, cdOn);
+    if (!burning.empty() && opt.powerOnBaseDrag)
+        bt.cdMachPowerOn = simcore::Table1D(opt.machs, cdOn);
     bt.cdAlphaGain = kAlphaDragGain;
     bt.pitchDamping = simcore::Table1D(opt.machs, damp);
     bt.refLength = ref.refLength;
@@ -221,7 +236,8 @@ simcore::BodyTables buildBodyTables(const Rocket& r, int bottomStage, bool spent
 
 simcore::Vehicle buildVehicle(const Rocket& r, const VehicleTableOptions& opt, std::vector<std::string>* warnings)
 {
-    if (r.stages.empty()) throw std::invalid_argument("design has no stage");
+    if (r.stages.empty())
+        throw std::invalid_argument("design has no stage");
     const int n = static_cast<int>(r.stages.size());
     for (int k = 0; k < n; ++k) {
         if (r.stages[k].components.empty())
@@ -230,13 +246,13 @@ simcore::Vehicle buildVehicle(const Rocket& r, const VehicleTableOptions& opt, s
         for (const PlacedComponent& p : layoutRocket(r)) {
             const MotorMount* mm = motorMountOf(*p.component);
             if (p.stage == k && mm && mm->isMotorMount && mm->motor.curve.time.empty() && warnings)
-                warnings->push_back("motor mount '" + p.component->name + "' has no motor curve ("
-                                    + mm->motor.manufacturer + " " + mm->motor.designation + "): it is flown without thrust");
+                warnings->push_back("motor mount '" + p.component->name + "' has no motor curve (" +
+                    mm->motor.manufacturer + " " + mm->motor.designation + "): it is flown without thrust");
         }
     }
     simcore::Vehicle v;
     for (int j = 0; j < n; ++j) {
-        const int k = n - 1 - j;   // designer index of this (bottom-up) stage
+        const int k = n - 1 - j; // designer index of this (bottom-up) stage
         simcore::Stage st;
         st.stack = buildBodyTables(r, k, false, opt, warnings);
         if (k > 0) {
@@ -256,7 +272,8 @@ simcore::Vehicle buildVehicle(const Rocket& r, const VehicleTableOptions& opt, s
                 break;
             case SeparationEvent::Never:
                 st.separationTime = 1e9;
-                if (warnings) warnings->push_back("stage '" + ds.name + "' never separates");
+                if (warnings)
+                    warnings->push_back("stage '" + ds.name + "' never separates");
                 break;
             }
             st.ignitionDelay = r.stages[k - 1].ignitionDelay;
@@ -269,7 +286,8 @@ simcore::Vehicle buildVehicle(const Rocket& r, const VehicleTableOptions& opt, s
 LiftoffSummary liftoffSummary(const Rocket& r)
 {
     LiftoffSummary s;
-    if (r.stages.empty()) return s;
+    if (r.stages.empty())
+        return s;
     MassProperties p = structureMass(r).total;
     const auto motors = placedMotors(r);
     p += motorMass(motors, -1.0);
@@ -294,9 +312,11 @@ LiftoffSummary liftoffSummary(const Rocket& r)
     // Peak of the summed curves (clusters and delayed igniters included).
     if (s.hasMotor) {
         const double tEnd = motorsEnd(first);
-        for (int i = 0; i <= 2000; ++i) s.maxThrust = std::max(s.maxThrust, motorsThrust(first, tEnd * i / 2000.0));
+        for (int i = 0; i <= 2000; ++i)
+            s.maxThrust = std::max(s.maxThrust, motorsThrust(first, tEnd * i / 2000.0));
         for (const PlacedMotor& m : first)
-            for (double t : m.curve->time) s.maxThrust = std::max(s.maxThrust, motorsThrust(first, t + m.ignitionDelay));
+            for (double t : m.curve->time)
+                s.maxThrust = std::max(s.maxThrust, motorsThrust(first, t + m.ignitionDelay));
         s.averageThrust = s.burnTime > 0 ? s.totalImpulse / s.burnTime : 0.0;
         s.thrustToWeight = s.mass > 0 ? s.averageThrust / (s.mass * kG0) : 0.0;
     }
@@ -306,7 +326,8 @@ LiftoffSummary liftoffSummary(const Rocket& r)
 std::vector<std::pair<double, double>> marginAgainstTime(const Rocket& r, double mach)
 {
     std::vector<std::pair<double, double>> out;
-    if (r.stages.empty()) return out;
+    if (r.stages.empty())
+        return out;
     VehicleTableOptions opt;
     opt.machs = {mach};
     const int bottom = static_cast<int>(r.stages.size()) - 1;
@@ -333,7 +354,8 @@ std::vector<std::pair<double, double>> marginAgainstMach(const Rocket& r, const 
 simcore::Table1D readDragCurveCsv(const std::string& path)
 {
     std::ifstream in(path);
-    if (!in) throw simcore::InputError(path, 0, "", "cannot open the drag curve file");
+    if (!in)
+        throw simcore::InputError(path, 0, "", "cannot open the drag curve file");
     simcore::Table1D t;
     std::string line;
     int lineNo = 0;
@@ -341,36 +363,48 @@ simcore::Table1D readDragCurveCsv(const std::string& path)
     while (std::getline(in, line)) {
         ++lineNo;
         const auto hash = line.find('#');
-        if (hash != std::string::npos) line.erase(hash);
+        if (hash != std::string::npos)
+            line.erase(hash);
         for (char& ch : line)
-            if (ch == ',' || ch == ';' || ch == '\t') ch = ' ';
+            if (ch == ',' || ch == ';' || ch == '\t')
+                ch = ' ';
         std::istringstream ls(line);
         std::string a, b, extra;
-        if (!(ls >> a)) continue;
+        if (!(ls >> a))
+            continue;
         char* end = nullptr;
         const double mach = std::strtod(a.c_str(), &end);
         if (end == a.c_str() || *end != '\0') {
-            if (headerAllowed) { headerAllowed = false; continue; }
+            if (headerAllowed) {
+                headerAllowed = false;
+                continue;
+            }
             throw simcore::InputError(path, lineNo, "Mach", "not a number: '" + a + "'");
         }
         headerAllowed = false;
-        if (!(ls >> b)) throw simcore::InputError(path, lineNo, "CD", "missing drag coefficient");
+        if (!(ls >> b))
+            throw simcore::InputError(path, lineNo, "CD", "missing drag coefficient");
         const double cd = std::strtod(b.c_str(), &end);
-        if (end == b.c_str() || *end != '\0') throw simcore::InputError(path, lineNo, "CD", "not a number: '" + b + "'");
-        if (!std::isfinite(mach) || mach < 0) throw simcore::InputError(path, lineNo, "Mach", "must be finite and >= 0");
-        if (!std::isfinite(cd) || cd < 0) throw simcore::InputError(path, lineNo, "CD", "must be finite and >= 0");
+        if (end == b.c_str() || *end != '\0')
+            throw simcore::InputError(path, lineNo, "CD", "not a number: '" + b + "'");
+        if (!std::isfinite(mach) || mach < 0)
+            throw simcore::InputError(path, lineNo, "Mach", "must be finite and >= 0");
+        if (!std::isfinite(cd) || cd < 0)
+            throw simcore::InputError(path, lineNo, "CD", "must be finite and >= 0");
         if (!t.x.empty() && mach <= t.x.back())
             throw simcore::InputError(path, lineNo, "Mach", "Mach numbers must increase");
         t.x.push_back(mach);
         t.y.push_back(cd);
     }
-    if (t.x.empty()) throw simcore::InputError(path, lineNo, "", "no data rows in the drag curve");
+    if (t.x.empty())
+        throw simcore::InputError(path, lineNo, "", "no data rows in the drag curve");
     return t;
 }
 
 double railExitSpeed(const Rocket& r, double railLength, double declinationDeg)
 {
-    if (r.stages.empty()) return 0.0;
+    if (r.stages.empty())
+        return 0.0;
     VehicleTableOptions opt;
     opt.machs = {0.0, 0.1, 0.2};
     const int bottom = static_cast<int>(r.stages.size()) - 1;
@@ -387,7 +421,8 @@ double railExitSpeed(const Rocket& r, double railLength, double declinationDeg)
         const double m = mass.eval(t);
         const double cd = bt.cdMachPowerOn.empty() ? bt.cdMach.eval(v / 340.294) : bt.cdMachPowerOn.eval(v / 340.294);
         double a = (thrust.eval(t) - 0.5 * rho * v * v * cd * bt.refArea) / m - kG0 * cosd;
-        if (v <= 0 && a < 0) a = 0;
+        if (v <= 0 && a < 0)
+            a = 0;
         v += a * dt;
         x += v * dt;
         t += dt;

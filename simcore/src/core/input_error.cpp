@@ -2,8 +2,8 @@
 
 namespace simcore {
 
-std::string InputError::format(const std::string& file, int line, const std::string& element,
-                               const std::string& message)
+std::string InputError::format(
+    const std::string& file, int line, const std::string& element, const std::string& message)
 {
     std::string s = file.empty() ? std::string("<input>") : file;
     if (line > 0) {
@@ -21,8 +21,11 @@ std::string InputError::format(const std::string& file, int line, const std::str
 }
 
 InputError::InputError(std::string file, int line, std::string element, std::string message)
-    : std::runtime_error(format(file, line, element, message)), mFile(std::move(file)), mLine(line),
-      mElement(std::move(element)), mMessage(std::move(message))
+    : std::runtime_error(format(file, line, element, message)),
+      mFile(std::move(file)),
+      mLine(line),
+      mElement(std::move(element)),
+      mMessage(std::move(message))
 {
 }
 

@@ -34,11 +34,21 @@ static void escapeTo(std::string& out, const std::string& s)
     out += '"';
     for (unsigned char c : s) {
         switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\r': out += "\\r"; break;
-        case '\t': out += "\\t"; break;
+        case '"':
+            out += "\\\"";
+            break;
+        case '\\':
+            out += "\\\\";
+            break;
+        case '\n':
+            out += "\\n";
+            break;
+        case '\r':
+            out += "\\r";
+            break;
+        case '\t':
+            out += "\\t";
+            break;
         default:
             if (c < 0x20) {
                 char buf[8];
@@ -82,16 +92,24 @@ void Json::dumpTo(std::string& out, int indent, int level) const
         out += '\n';
         out.append(static_cast<std::size_t>(indent * lvl), ' ');
     };
-    if (isNull()) out += "null";
-    else if (isBool()) out += toBool() ? "true" : "false";
-    else if (isNumber()) numberTo(out, toNumber());
-    else if (isString()) escapeTo(out, toString());
+    if (isNull())
+        out += "null";
+    else if (isBool())
+        out += toBool() ? "true" : "false";
+    else if (isNumber())
+        numberTo(out, toNumber());
+    else if (isString())
+        escapeTo(out, toString());
     else if (isArray()) {
         const auto& a = toArray();
-        if (a.empty()) { out += "[]"; return; }
+        if (a.empty()) {
+            out += "[]";
+            return;
+        }
         out += '[';
         for (std::size_t i = 0; i < a.size(); ++i) {
-            if (i) out += ',';
+            if (i)
+                out += ',';
             newline(level + 1);
             a[i].dumpTo(out, indent, level + 1);
         }
@@ -99,10 +117,14 @@ void Json::dumpTo(std::string& out, int indent, int level) const
         out += ']';
     } else {
         const auto& o = toObject();
-        if (o.empty()) { out += "{}"; return; }
+        if (o.empty()) {
+            out += "{}";
+            return;
+        }
         out += '{';
         for (std::size_t i = 0; i < o.size(); ++i) {
-            if (i) out += ',';
+            if (i)
+                out += ',';
             newline(level + 1);
             escapeTo(out, o[i].first);
             out += indent < 0 ? ":" : ": ";
@@ -132,60 +154,103 @@ struct Parser {
     {
         int line = 1, col = 1;
         for (std::size_t k = 0; k < i && k < s.size(); ++k) {
-            if (s[k] == '\n') { ++line; col = 1; } else ++col;
+            if (s[k] == '\n') {
+                ++line;
+                col = 1;
+            } else
+                ++col;
         }
         throw std::runtime_error("JSON line " + std::to_string(line) + ", column " + std::to_string(col) + ": " + what);
     }
-    void ws() { while (i < s.size() && (s[i] == ' ' || s[i] == '\n' || s[i] == '\r' || s[i] == '\t')) ++i; }
+    void ws()
+    {
+        while (i < s.size() && (s[i] == ' ' || s[i] == '\n' || s[i] == '\r' || s[i] == '\t'))
+            ++i;
+    }
     bool lit(const char* w)
     {
         std::size_t n = std::char_traits<char>::length(w);
-        if (s.compare(i, n, w) == 0) { i += n; return true; }
+        if (s.compare(i, n, w) == 0) {
+            i += n;
+            return true;
+        }
         return false;
     }
     Json value()
     {
-        if (++depth > 200) fail("nesting too deep");
+        if (++depth > 200)
+            fail("nesting too deep");
         ws();
-        if (i >= s.size()) fail("unexpected end of input");
+        if (i >= s.size())
+            fail("unexpected end of input");
         Json v;
         char c = s[i];
         if (c == '{') {
-            ++i; v = Json::object(); ws();
-            if (i < s.size() && s[i] == '}') { ++i; --depth; return v; }
+            ++i;
+            v = Json::object();
+            ws();
+            if (i < s.size() && s[i] == '}') {
+                ++i;
+                --depth;
+                return v;
+            }
             for (;;) {
                 ws();
-                if (i >= s.size() || s[i] != '"') fail("expected a string key");
+                if (i >= s.size() || s[i] != '"')
+                    fail("expected a string key");
                 std::string k = str();
                 ws();
-                if (i >= s.size() || s[i] != ':') fail("expected ':'");
+                if (i >= s.size() || s[i] != ':')
+                    fail("expected ':'");
                 ++i;
                 v[k] = value();
                 ws();
-                if (i < s.size() && s[i] == ',') { ++i; continue; }
-                if (i < s.size() && s[i] == '}') { ++i; break; }
+                if (i < s.size() && s[i] == ',') {
+                    ++i;
+                    continue;
+                }
+                if (i < s.size() && s[i] == '}') {
+                    ++i;
+                    break;
+                }
                 fail("expected ',' or '}'");
             }
         } else if (c == '[') {
-            ++i; v = Json::array(); ws();
-            if (i < s.size() && s[i] == ']') { ++i; --depth; return v; }
+            ++i;
+            v = Json::array();
+            ws();
+            if (i < s.size() && s[i] == ']') {
+                ++i;
+                --depth;
+                return v;
+            }
             for (;;) {
                 v.push(value());
                 ws();
-                if (i < s.size() && s[i] == ',') { ++i; continue; }
-                if (i < s.size() && s[i] == ']') { ++i; break; }
+                if (i < s.size() && s[i] == ',') {
+                    ++i;
+                    continue;
+                }
+                if (i < s.size() && s[i] == ']') {
+                    ++i;
+                    break;
+                }
                 fail("expected ',' or ']'");
             }
         } else if (c == '"') {
             v = Json(str());
-        } else if (lit("true")) v = Json(true);
-        else if (lit("false")) v = Json(false);
-        else if (lit("null")) v = Json();
+        } else if (lit("true"))
+            v = Json(true);
+        else if (lit("false"))
+            v = Json(false);
+        else if (lit("null"))
+            v = Json();
         else {
             const char* b = s.c_str() + i;
             char* e = nullptr;
             double d = std::strtod(b, &e);
-            if (e == b) fail("unexpected character");
+            if (e == b)
+                fail("unexpected character");
             i += static_cast<std::size_t>(e - b);
             v = Json(d);
         }
@@ -199,38 +264,62 @@ struct Parser {
         while (i < s.size() && s[i] != '"') {
             char c = s[i++];
             if (c == '\\') {
-                if (i >= s.size()) fail("bad escape");
+                if (i >= s.size())
+                    fail("bad escape");
                 char e = s[i++];
                 switch (e) {
-                case 'n': out += '\n'; break;
-                case 't': out += '\t'; break;
-                case 'r': out += '\r'; break;
-                case 'b': out += '\b'; break;
-                case 'f': out += '\f'; break;
+                case 'n':
+                    out += '\n';
+                    break;
+                case 't':
+                    out += '\t';
+                    break;
+                case 'r':
+                    out += '\r';
+                    break;
+                case 'b':
+                    out += '\b';
+                    break;
+                case 'f':
+                    out += '\f';
+                    break;
                 case 'u': {
                     // exactly four hex digits (std::stoul would throw
                     // invalid_argument on "zzzz" and accept " +1f")
-                    if (i + 4 > s.size()) fail("bad \\u escape");
+                    if (i + 4 > s.size())
+                        fail("bad \\u escape");
                     unsigned cp = 0;
                     for (int k = 0; k < 4; ++k) {
                         const char h = s[i + k];
                         const int dgt = h >= '0' && h <= '9' ? h - '0'
-                                        : h >= 'a' && h <= 'f' ? h - 'a' + 10
-                                        : h >= 'A' && h <= 'F' ? h - 'A' + 10 : -1;
-                        if (dgt < 0) fail("bad \\u escape");
+                            : h >= 'a' && h <= 'f'           ? h - 'a' + 10
+                            : h >= 'A' && h <= 'F'           ? h - 'A' + 10
+                                                             : -1;
+                        if (dgt < 0)
+                            fail("bad \\u escape");
                         cp = cp * 16 + static_cast<unsigned>(dgt);
                     }
                     i += 4;
-                    if (cp < 0x80) out += static_cast<char>(cp);
-                    else if (cp < 0x800) { out += static_cast<char>(0xC0 | (cp >> 6)); out += static_cast<char>(0x80 | (cp & 0x3F)); }
-                    else { out += static_cast<char>(0xE0 | (cp >> 12)); out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F)); out += static_cast<char>(0x80 | (cp & 0x3F)); }
+                    if (cp < 0x80)
+                        out += static_cast<char>(cp);
+                    else if (cp < 0x800) {
+                        out += static_cast<char>(0xC0 | (cp >> 6));
+                        out += static_cast<char>(0x80 | (cp & 0x3F));
+                    } else {
+                        out += static_cast<char>(0xE0 | (cp >> 12));
+                        out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+                        out += static_cast<char>(0x80 | (cp & 0x3F));
+                    }
                     break;
                 }
-                default: out += e;
+                default:
+                    out += e;
                 }
-            } else out += c;
+            } else
+                out += c;
         }
-        if (i >= s.size()) fail("unterminated string");
+        if (i >= s.size())
+            fail("unterminated string");
         ++i;
         return out;
     }
@@ -242,7 +331,8 @@ Json Json::parse(const std::string& text)
     Parser p{text};
     Json v = p.value();
     p.ws();
-    if (p.i != text.size()) p.fail("trailing characters");
+    if (p.i != text.size())
+        p.fail("trailing characters");
     return v;
 }
 

@@ -9,10 +9,7 @@ namespace simcore {
 
 namespace {
 
-bool isSpace(char c)
-{
-    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
-}
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 
 std::string_view trim(std::string_view s)
 {
@@ -45,8 +42,8 @@ int lineAt(std::string_view text, std::size_t pos, const ListSource& src)
 }
 
 // Parse the values of one row [begin, end) of `text`, appending to out.
-void parseRow(std::string_view text, std::size_t begin, std::size_t end, const ListSource& src,
-              std::vector<double>& out)
+void parseRow(
+    std::string_view text, std::size_t begin, std::size_t end, const ListSource& src, std::vector<double>& out)
 {
     std::size_t start = begin;
     int index = 0;
@@ -57,12 +54,10 @@ void parseRow(std::string_view text, std::size_t begin, std::size_t end, const L
         const std::string_view raw = text.substr(start, comma - start);
         const std::string_view tok = trim(raw);
         // Position of the token (or of the gap) for the line number.
-        const std::size_t at = start + static_cast<std::size_t>(
-                                           tok.empty() ? 0 : (tok.data() - raw.data()));
+        const std::size_t at = start + static_cast<std::size_t>(tok.empty() ? 0 : (tok.data() - raw.data()));
         if (tok.empty())
             throw InputError(src.file, lineAt(text, at, src), src.element,
-                             "empty value at position " + std::to_string(index + 1) +
-                                 " (two separators in a row?)");
+                "empty value at position " + std::to_string(index + 1) + " (two separators in a row?)");
         double v = 0.0;
         if (!parseDouble(tok, &v)) {
             double probe = 0.0;
@@ -70,8 +65,8 @@ void parseRow(std::string_view text, std::size_t begin, std::size_t end, const L
             auto r = std::from_chars(b[0] == '+' ? b + 1 : b, b + tok.size(), probe);
             const bool nonFinite = r.ec == std::errc() && r.ptr == b + tok.size() && !std::isfinite(probe);
             throw InputError(src.file, lineAt(text, at, src), src.element,
-                             (nonFinite ? "value is not finite: '" : "not a number: '") + shown(tok) +
-                                 "' at position " + std::to_string(index + 1));
+                (nonFinite ? "value is not finite: '" : "not a number: '") + shown(tok) + "' at position " +
+                    std::to_string(index + 1));
         }
         out.push_back(v);
         ++index;
@@ -116,15 +111,15 @@ std::vector<double> parseNumberList(std::string_view text, const ListSource& src
     const std::size_t semi = t.find(';');
     if (semi < end)
         throw InputError(src.file, lineAt(text, base + semi, src), src.element,
-                         "unexpected ';' inside a list (';' may only end the list)");
+            "unexpected ';' inside a list (';' may only end the list)");
     if (trim(t.substr(0, end)).empty())
         return out;
     parseRow(text, base, base + end, src, out);
     return out;
 }
 
-std::vector<std::vector<double>> parseNumberTable(std::string_view text, const ListSource& src,
-                                                  std::vector<int>* rowLines)
+std::vector<std::vector<double>> parseNumberTable(
+    std::string_view text, const ListSource& src, std::vector<int>* rowLines)
 {
     std::vector<std::vector<double>> rows;
     std::size_t start = 0;
@@ -136,8 +131,8 @@ std::vector<std::vector<double>> parseNumberTable(std::string_view text, const L
         const std::string_view row = text.substr(start, semi - start);
         if (trim(row).empty()) {
             if (!last)
-                throw InputError(src.file, lineAt(text, semi, src), src.element,
-                                 "empty row " + std::to_string(rows.size() + 1));
+                throw InputError(
+                    src.file, lineAt(text, semi, src), src.element, "empty row " + std::to_string(rows.size() + 1));
         } else {
             std::vector<double> r;
             parseRow(text, start, semi, src, r);
@@ -163,8 +158,8 @@ double parseNumber(std::string_view text, const ListSource& src)
         throw InputError(src.file, src.line, src.element, "empty value (a number is expected)");
     double v = 0.0;
     if (!parseDouble(t, &v))
-        throw InputError(src.file, lineAt(text, static_cast<std::size_t>(t.data() - text.data()), src),
-                         src.element, "not a finite number: '" + shown(t) + "'");
+        throw InputError(src.file, lineAt(text, static_cast<std::size_t>(t.data() - text.data()), src), src.element,
+            "not a finite number: '" + shown(t) + "'");
     return v;
 }
 

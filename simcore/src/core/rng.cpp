@@ -14,7 +14,7 @@ std::uint64_t splitMix64(std::uint64_t& state)
 
 namespace {
 inline std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-}
+} // namespace
 
 Rng::Rng(std::uint64_t seed, std::uint64_t stream)
 {
@@ -44,10 +44,7 @@ std::uint64_t Rng::next()
     return result;
 }
 
-double Rng::uniform()
-{
-    return static_cast<double>(next() >> 11) * 0x1.0p-53;
-}
+double Rng::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
 double Rng::normal()
 {

@@ -56,8 +56,16 @@ double Table2D::eval(double xq, double yq) const
     if (z.empty())
         return 0.0;
     auto axis = [](const std::vector<double>& a, double q, std::size_t& i, double& f) {
-        if (a.size() < 2 || q <= a.front()) { i = 0; f = 0.0; return; }
-        if (q >= a.back()) { i = a.size() - 2; f = 1.0; return; }
+        if (a.size() < 2 || q <= a.front()) {
+            i = 0;
+            f = 0.0;
+            return;
+        }
+        if (q >= a.back()) {
+            i = a.size() - 2;
+            f = 1.0;
+            return;
+        }
         i = findInterval(a, q);
         f = (q - a[i]) / (a[i + 1] - a[i]);
     };

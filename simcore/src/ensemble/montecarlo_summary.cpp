@@ -56,17 +56,11 @@ Json sensitivityJson(const EnsembleResult& r)
         const char* name;
         double SampledInputs::*field;
     };
-    const In inputs[] = {{"cd", &SampledInputs::cd},
-                         {"cp", &SampledInputs::cp},
-                         {"cn", &SampledInputs::cn},
-                         {"first_chute", &SampledInputs::firstChute},
-                         {"other_chutes", &SampledInputs::otherChutes},
-                         {"thrust", &SampledInputs::thrust},
-                         {"mass", &SampledInputs::mass},
-                         {"declination_deg", &SampledInputs::declinationDeg},
-                         {"azimuth_deg", &SampledInputs::azimuthDeg},
-                         {"wind_speed", &SampledInputs::windSpeed},
-                         {"wind_direction_deg", &SampledInputs::windDirectionDeg}};
+    const In inputs[] = {{"cd", &SampledInputs::cd}, {"cp", &SampledInputs::cp}, {"cn", &SampledInputs::cn},
+        {"first_chute", &SampledInputs::firstChute}, {"other_chutes", &SampledInputs::otherChutes},
+        {"thrust", &SampledInputs::thrust}, {"mass", &SampledInputs::mass},
+        {"declination_deg", &SampledInputs::declinationDeg}, {"azimuth_deg", &SampledInputs::azimuthDeg},
+        {"wind_speed", &SampledInputs::windSpeed}, {"wind_direction_deg", &SampledInputs::windDirectionDeg}};
     std::vector<const RunRecord*> use;
     for (const RunRecord& rec : r.runs)
         if (rec.ok() && rec.run != 0)

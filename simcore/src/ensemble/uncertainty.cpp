@@ -27,8 +27,8 @@ bool StochasticWind::valid() const
 {
     const Eigen::Index k = static_cast<Eigen::Index>(mu.size());
     const Eigen::Index h = static_cast<Eigen::Index>(hScale.size());
-    return k >= 1 && h >= 1 && phi.rows() == h && phi.cols() == k && eigenvectors.rows() == k
-        && eigenvectors.cols() == k && eigenvalues.size() == k;
+    return k >= 1 && h >= 1 && phi.rows() == h && phi.cols() == k && eigenvectors.rows() == k &&
+        eigenvectors.cols() == k && eigenvalues.size() == k;
 }
 
 Eigen::VectorXd StochasticWind::perturbation(const Eigen::VectorXd& n) const
@@ -77,8 +77,21 @@ namespace {
 // input off or truncating it never changes the draws of the others, so two
 // scenarios with the same seed differ only by what the scenario changes.
 enum Stream : std::uint64_t {
-    sCd, sCp, sCn, sFirstChute, sOtherChutes, sThrust, sDeclination, sAzimuth, sMass,
-    sWindSpeed, sWindDirection, sWindEast, sWindNorth, sChuteFailure, sStreamCount = 64
+    sCd,
+    sCp,
+    sCn,
+    sFirstChute,
+    sOtherChutes,
+    sThrust,
+    sDeclination,
+    sAzimuth,
+    sMass,
+    sWindSpeed,
+    sWindDirection,
+    sWindEast,
+    sWindNorth,
+    sChuteFailure,
+    sStreamCount = 64
 };
 
 double drawStandard(const NormalInput& in, Rng& rng)
@@ -252,8 +265,8 @@ std::vector<std::vector<double>> parseRows(const tinyxml2::XMLElement* e, const 
             std::size_t p = 0;
             while (p <= row.size()) {
                 std::size_t c = row.find(',', p);
-                vals.push_back(parseNumber(row.substr(p, c == std::string::npos ? std::string::npos : c - p), file,
-                                           e->GetLineNum(), name));
+                vals.push_back(parseNumber(
+                    row.substr(p, c == std::string::npos ? std::string::npos : c - p), file, e->GetLineNum(), name));
                 if (c == std::string::npos)
                     break;
                 p = c + 1;
@@ -281,8 +294,8 @@ Eigen::MatrixXd toMatrix(const std::vector<std::vector<double>>& rows)
     return m;
 }
 
-void readScalar(const tinyxml2::XMLElement* parent, const char* name, NormalInput& out, const std::string& file,
-                double maxSigma)
+void readScalar(
+    const tinyxml2::XMLElement* parent, const char* name, NormalInput& out, const std::string& file, double maxSigma)
 {
     const tinyxml2::XMLElement* e = parent->FirstChildElement(name);
     if (!e)
@@ -360,7 +373,8 @@ UncertaintySpec parseUncertaintyXml(const std::string& text, const std::string& 
     if (present > 0 && present < 6) {
         for (int i = 0; i < 6; ++i)
             if (!els[i])
-                fail(file, sc->GetLineNum(), names[i], "missing (the wind model needs Mu, HScale, Sigma, Eigenvectors, Eigenvalues and PHI)");
+                fail(file, sc->GetLineNum(), names[i],
+                    "missing (the wind model needs Mu, HScale, Sigma, Eigenvectors, Eigenvalues and PHI)");
     }
     if (present == 6) {
         StochasticWind& w = u.wind;
@@ -375,7 +389,8 @@ UncertaintySpec parseUncertaintyXml(const std::string& text, const std::string& 
         const Eigen::Index k = static_cast<Eigen::Index>(w.mu.size());
         for (std::size_t i = 1; i < w.hScale.size(); ++i)
             if (!(w.hScale[i] > w.hScale[i - 1]))
-                fail(file, els[1]->GetLineNum(), "HScale", "altitudes must increase (value " + std::to_string(i + 1) + ")");
+                fail(file, els[1]->GetLineNum(), "HScale",
+                    "altitudes must increase (value " + std::to_string(i + 1) + ")");
         w.sigma = toMatrix(parseRows(els[2], file));
         w.eigenvectors = toMatrix(parseRows(els[3], file));
         const Eigen::MatrixXd lam = toMatrix(parseRows(els[4], file));
@@ -383,8 +398,8 @@ UncertaintySpec parseUncertaintyXml(const std::string& text, const std::string& 
         auto needSquare = [&](const Eigen::MatrixXd& m, int idx) {
             if (m.rows() != k || m.cols() != k)
                 fail(file, els[idx]->GetLineNum(), names[idx],
-                     "expected " + std::to_string(k) + " x " + std::to_string(k) + " (size of Mu), got "
-                         + std::to_string(m.rows()) + " x " + std::to_string(m.cols()));
+                    "expected " + std::to_string(k) + " x " + std::to_string(k) + " (size of Mu), got " +
+                        std::to_string(m.rows()) + " x " + std::to_string(m.cols()));
         };
         needSquare(w.sigma, 2);
         needSquare(w.eigenvectors, 3);
@@ -397,12 +412,13 @@ UncertaintySpec parseUncertaintyXml(const std::string& text, const std::string& 
         }
         for (Eigen::Index i = 0; i < k; ++i)
             if (w.eigenvalues[i] < -1e-6 * std::max(1.0, w.eigenvalues.cwiseAbs().maxCoeff()))
-                fail(file, els[4]->GetLineNum(), "Eigenvalues", "negative eigenvalue " + std::to_string(w.eigenvalues[i]));
+                fail(file, els[4]->GetLineNum(), "Eigenvalues",
+                    "negative eigenvalue " + std::to_string(w.eigenvalues[i]));
         if (w.phi.rows() != static_cast<Eigen::Index>(w.hScale.size()) || w.phi.cols() != k)
             fail(file, els[5]->GetLineNum(), "PHI",
-                 "expected " + std::to_string(w.hScale.size()) + " x " + std::to_string(k)
-                     + " (HScale altitudes x size of Mu), got " + std::to_string(w.phi.rows()) + " x "
-                     + std::to_string(w.phi.cols()));
+                "expected " + std::to_string(w.hScale.size()) + " x " + std::to_string(k) +
+                    " (HScale altitudes x size of Mu), got " + std::to_string(w.phi.rows()) + " x " +
+                    std::to_string(w.phi.cols()));
         if (const char* s = els[5]->Attribute("scale"))
             w.scale = parseNumber(s, file, els[5]->GetLineNum(), "PHI");
         w.enabled = true;

@@ -10,8 +10,8 @@ namespace simcore {
 
 namespace {
 
-inline void axisHint(const std::vector<double>& a, const double* inv, double q, std::size_t& h, std::size_t& i,
-                     double& f)
+inline void axisHint(
+    const std::vector<double>& a, const double* inv, double q, std::size_t& h, std::size_t& i, double& f)
 {
     const std::size_t n = a.size();
     if (n < 2 || q <= a.front()) {
@@ -35,8 +35,8 @@ inline void axisHint(const std::vector<double>& a, const double* inv, double q, 
 }
 
 /// Bilinear lookup with hints and optional precomputed inverse spacings.
-inline double bilinear(const Table2D& t, const double* invX, const double* invY, double xq, double yq,
-                       std::size_t* hx, std::size_t* hy)
+inline double bilinear(
+    const Table2D& t, const double* invX, const double* invY, double xq, double yq, std::size_t* hx, std::size_t* hy)
 {
     const std::size_t nx = t.x.size(), ny = t.y.size();
     if (t.z.empty())
@@ -51,10 +51,7 @@ inline double bilinear(const Table2D& t, const double* invX, const double* invY,
     return (1 - fx) * ((1 - fy) * z00 + fy * z01) + fx * ((1 - fy) * z10 + fy * z11);
 }
 
-inline double eval1(const Table1D& t, double q, std::size_t& h)
-{
-    return t.eval(q, &h);
-}
+inline double eval1(const Table1D& t, double q, std::size_t& h) { return t.eval(q, &h); }
 
 } // namespace
 
@@ -87,7 +84,7 @@ double AeroModel::axialCd(double alpha, double re, double mach, bool powered) co
     double cd;
     if (useAlphaRe_) {
         cd = bilinear(b.cdAlphaRe, invA_.empty() ? nullptr : invA_.data(), invR_.empty() ? nullptr : invR_.data(),
-                      alpha, re, &hA_, &hR_);
+            alpha, re, &hA_, &hR_);
         cd *= machFactor_ ? eval1(b.cdMachFactor, mach, hM1_) : originalCompressibility(mach);
     } else {
         const Table1D& t = (powered && !b.cdMachPowerOn.empty()) ? b.cdMachPowerOn : b.cdMach;

@@ -9,17 +9,17 @@ namespace simcore {
 namespace {
 
 // US 1976 constants (NOAA/NASA/USAF 1976, section 1.2).
-constexpr double kRStar = 8.31432;      // N m / (mol K)
-constexpr double kM0 = 28.9644e-3;      // kg/mol
-constexpr double kG0 = 9.80665;         // m/s^2 (g0')
+constexpr double kRStar = 8.31432;          // N m / (mol K)
+constexpr double kM0 = 28.9644e-3;          // kg/mol
+constexpr double kG0 = 9.80665;             // m/s^2 (g0')
 constexpr double kGMR = kG0 * kM0 / kRStar; // K/m
-constexpr double kRAir = kRStar / kM0;  // J/(kg K)
+constexpr double kRAir = kRStar / kM0;      // J/(kg K)
 
 struct Layer {
-    double hBase;   // geopotential, m
-    double lapse;   // K/m
-    double tBase;   // molecular-scale temperature, K
-    double pBase;   // Pa
+    double hBase; // geopotential, m
+    double lapse; // K/m
+    double tBase; // molecular-scale temperature, K
+    double pBase; // Pa
 };
 
 struct Layers {
@@ -52,10 +52,7 @@ const Layers& layers()
 
 } // namespace
 
-double geopotentialAltitude(double z)
-{
-    return kUs1976EarthRadius * z / (kUs1976EarthRadius + z);
-}
+double geopotentialAltitude(double z) { return kUs1976EarthRadius * z / (kUs1976EarthRadius + z); }
 
 AtmosphereState standardAtmosphere1976(double z)
 {

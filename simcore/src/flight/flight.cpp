@@ -23,16 +23,26 @@ namespace simcore {
 const char* eventName(EventKind k)
 {
     switch (k) {
-    case EventKind::Launch: return "Launch";
-    case EventKind::RailExit: return "RailExit";
-    case EventKind::Burnout: return "Burnout";
-    case EventKind::Separation: return "Separation";
-    case EventKind::Ignition: return "Ignition";
-    case EventKind::Apogee: return "Apogee";
-    case EventKind::Deployment: return "Deployment";
-    case EventKind::Landing: return "Landing";
-    case EventKind::ThrustCapped: return "ThrustCapped";
-    case EventKind::Failure: return "Failure";
+    case EventKind::Launch:
+        return "Launch";
+    case EventKind::RailExit:
+        return "RailExit";
+    case EventKind::Burnout:
+        return "Burnout";
+    case EventKind::Separation:
+        return "Separation";
+    case EventKind::Ignition:
+        return "Ignition";
+    case EventKind::Apogee:
+        return "Apogee";
+    case EventKind::Deployment:
+        return "Deployment";
+    case EventKind::Landing:
+        return "Landing";
+    case EventKind::ThrustCapped:
+        return "ThrustCapped";
+    case EventKind::Failure:
+        return "Failure";
     }
     return "Unknown";
 }
@@ -69,16 +79,16 @@ struct Diag {
 
 /// One flying body: a stage stack or a spent stage.
 struct Body {
-    int index = 0;                 // into FlightResult::bodies
+    int index = 0; // into FlightResult::bodies
     MassModel mass;
     AeroModel aero;
     std::vector<Parachute> chutes;
-    double tOrigin = 0.0;          // absolute time of table time 0
-    double tIgnition = 0.0;        // thrust is zero (tables held at 0) before this
-    double burnoutAbs = -1.0;      // absolute burnout time (< 0: no motor)
+    double tOrigin = 0.0;     // absolute time of table time 0
+    double tIgnition = 0.0;   // thrust is zero (tables held at 0) before this
+    double burnoutAbs = -1.0; // absolute burnout time (< 0: no motor)
     bool ignited = true, burnoutDone = false;
-    bool ignitionEvent = false;    // emit an Ignition event when the motor lights
-    std::vector<double> nodesAbs;  // table nodes during the burn (absolute)
+    bool ignitionEvent = false;   // emit an Ignition event when the motor lights
+    std::vector<double> nodesAbs; // table nodes during the burn (absolute)
     std::size_t nextNode = 0;
     Mode mode = Mode::Free;
     int phase = 0;
@@ -90,13 +100,16 @@ struct Body {
     std::vector<double> chuteTimer; // absolute deployment time (inf = none)
     double nextOutput = 0.0;        // next dense-output sample time
     long outputIndex = 0;
-    bool isTop = false;             // belongs to the chain that ends as body 0
+    bool isTop = false; // belongs to the chain that ends as body 0
 };
 
 class FlightSim {
 public:
     FlightSim(const SimulationCase& sc, const FlightOptions& opt)
-        : sc_(sc), opt_(opt), disp_(opt.dispersion), atmo_(sc.atmosphere, sc.site.altitude),
+        : sc_(sc),
+          opt_(opt),
+          disp_(opt.dispersion),
+          atmo_(sc.atmosphere, sc.site.altitude),
           wind_(sc.wind, opt.dispersion)
     {
         const auto& st = sc.settings;
@@ -257,7 +270,8 @@ public:
         dy[iQ + 1] = 0.5 * (qw * wb.x() + qy * wb.z() - qz * wb.y());
         dy[iQ + 2] = 0.5 * (qw * wb.y() + qz * wb.x() - qx * wb.z());
         dy[iQ + 3] = 0.5 * (qw * wb.z() + qx * wb.y() - qy * wb.x());
-        if (velocityForm_) F += mp.massRate * v; // dP/dt = F + (dm/dt) v: m dv/dt = F
+        if (velocityForm_)
+            F += mp.massRate * v; // dP/dt = F + (dm/dt) v: m dv/dt = F
         dy[iP6] = F.x();
         dy[iP6 + 1] = F.y();
         dy[iP6 + 2] = F.z();
@@ -300,7 +314,8 @@ public:
         if (thrust > 0.0)
             F += thrust * (b.held * Eigen::Vector3d::UnitZ());
         F.z() -= m * g;
-        if (velocityForm_) F += mp.massRate * v;
+        if (velocityForm_)
+            F += mp.massRate * v;
         dy[0] = v.x();
         dy[1] = v.y();
         dy[2] = v.z();
@@ -326,9 +341,15 @@ public:
         void operator()(double t, const double* y, double* dy) const
         {
             switch (b->mode) {
-            case Mode::Rail: s->derivRail(*b, t, y, dy); break;
-            case Mode::Free: s->derivFree(*b, t, y, dy); break;
-            case Mode::Chute: s->derivChute(*b, t, y, dy); break;
+            case Mode::Rail:
+                s->derivRail(*b, t, y, dy);
+                break;
+            case Mode::Free:
+                s->derivFree(*b, t, y, dy);
+                break;
+            case Mode::Chute:
+                s->derivChute(*b, t, y, dy);
+                break;
             }
         }
     };
@@ -360,7 +381,7 @@ private:
     DormandPrince dp_;
     DormandPrince aux_; // re-integration of a step up to an event
     double cap_ = 250.0;
-    bool velocityForm_ = false;    // MassFlowForm::Velocity
+    bool velocityForm_ = false; // MassFlowForm::Velocity
     double capTime_ = kInf, capRatio_ = 0.0;
     bool capNoted_ = false;
     Eigen::Vector3d rail_;
@@ -409,7 +430,7 @@ void FlightSim::initChutes(Body& b, double tCreate)
     for (std::size_t i = 0; i < b.chutes.size(); ++i) {
         const Parachute& p = b.chutes[i];
         const bool failed = sc_.settings.ballisticFailure || (i < 32 && (disp_.failedChuteMask >> i) & 1u) ||
-                            p.trigger == DeployTrigger::Never;
+            p.trigger == DeployTrigger::Never;
         if (failed) {
             b.chuteState[i] = ChuteState::Failed;
             continue;
@@ -524,8 +545,8 @@ void FlightSim::noteCap(const Body& b)
         return;
     capNoted_ = true;
     std::ostringstream os;
-    os << "thrust capped at " << cap_ << " x weight (thrust-to-weight ratio up to " << capRatio_ << ", first at t = "
-       << capTime_ << " s)";
+    os << "thrust capped at " << cap_ << " x weight (thrust-to-weight ratio up to " << capRatio_
+       << ", first at t = " << capTime_ << " s)";
     res_.warnings.push_back(os.str());
     FlightEvent e;
     e.kind = EventKind::ThrustCapped;
@@ -550,8 +571,12 @@ void FlightSim::deploy(Body& b, std::size_t i, double t, State& y, bool& restart
         // 6-DOF -> 3-DOF: keep position, momentum, path length.
         b.held = Eigen::Quaterniond(y[iQ], y[iQ + 1], y[iQ + 2], y[iQ + 3]).normalized();
         State z{};
-        z[0] = y[0]; z[1] = y[1]; z[2] = y[2];
-        z[iP3] = y[iP6]; z[iP3 + 1] = y[iP6 + 1]; z[iP3 + 2] = y[iP6 + 2];
+        z[0] = y[0];
+        z[1] = y[1];
+        z[2] = y[2];
+        z[iP3] = y[iP6];
+        z[iP3 + 1] = y[iP6 + 1];
+        z[iP3 + 2] = y[iP6 + 2];
         z[iS3] = y[iS6];
         y = z;
         b.mode = Mode::Chute;
@@ -633,10 +658,10 @@ FlightSim::Outcome FlightSim::fly(Body& b, double& t, State& y, double tSep)
             fail(os.str(), t, b, y.data());
             return Outcome::Failed;
         }
-        if (b.mode == Mode::Rail && b.burnoutDone && t > b.tIgnition && y[iP6] * rail_.x() + y[iP6 + 1] * rail_.y() +
-                                                                      y[iP6 + 2] * rail_.z() <= 0.0) {
-            fail("the rocket did not leave the launch rail (thrust never exceeded the weight component along it)", t,
-                 b, y.data());
+        if (b.mode == Mode::Rail && b.burnoutDone && t > b.tIgnition &&
+            y[iP6] * rail_.x() + y[iP6 + 1] * rail_.y() + y[iP6 + 2] * rail_.z() <= 0.0) {
+            fail("the rocket did not leave the launch rail (thrust never exceeded the weight component along it)", t, b,
+                y.data());
             return Outcome::Failed;
         }
 
@@ -739,7 +764,8 @@ FlightSim::Outcome FlightSim::fly(Body& b, double& t, State& y, double tSep)
                     if (b.chuteState[i] != ChuteState::Pending || b.chutes[i].trigger != DeployTrigger::Altitude)
                         continue;
                     const double h = b.chutes[i].altitude;
-                    rootAlt = std::min(rootAlt, root(y0[2] - h, y1[2] - h, [&](double tq) { return dp_.denseComponent(tq, 2) - h; }));
+                    rootAlt = std::min(
+                        rootAlt, root(y0[2] - h, y1[2] - h, [&](double tq) { return dp_.denseComponent(tq, 2) - h; }));
                 }
         }
         const double tEv = std::min({rootRail, rootApo, rootLand, rootAlt});
@@ -858,8 +884,7 @@ FlightResult FlightSim::run()
     if (N == 1) {
         res_.bodies[0].name = "SingleStage";
     } else {
-        res_.bodies[0].name =
-            stages[N - 1].stack.name.empty() ? "Stage" + std::to_string(N) : stages[N - 1].stack.name;
+        res_.bodies[0].name = stages[N - 1].stack.name.empty() ? "Stage" + std::to_string(N) : stages[N - 1].stack.name;
         for (int k = 0; k + 1 < N; ++k)
             res_.bodies[static_cast<std::size_t>(k + 1)].name =
                 stages[k].spent.name.empty() ? "Stage" + std::to_string(k + 1) : stages[k].spent.name;
@@ -937,12 +962,17 @@ FlightResult FlightSim::run()
             if (!(p.mass > 0.0)) {
                 p.mass = std::max(1e-3 * ms.mass, 1e-6);
                 res_.warnings.push_back("stage " + std::to_string(k + 1) +
-                                        ": derived spent-stage mass is not positive (stack " +
-                                        std::to_string(ms.mass) + " kg, next stack " + std::to_string(m0.mass) +
-                                        " kg); clamped to " + std::to_string(p.mass) + " kg");
+                    ": derived spent-stage mass is not positive (stack " + std::to_string(ms.mass) +
+                    " kg, next stack " + std::to_string(m0.mass) + " kg); clamped to " + std::to_string(p.mass) +
+                    " kg");
             }
             const double r = p.mass / ms.mass;
-            p.ixx *= r; p.iyy *= r; p.izz *= r; p.ixy *= r; p.ixz *= r; p.iyz *= r;
+            p.ixx *= r;
+            p.iyy *= r;
+            p.izz *= r;
+            p.ixy *= r;
+            p.ixz *= r;
+            p.iyz *= r;
             p.thrust = 0.0;
             p.jetDamping = 0.0;
             sp.index = k + 1;
@@ -1035,7 +1065,7 @@ FlightResult FlightSim::run()
     }
     s.minStabilityCal = stabilitySeen_ ? minStability_ : 0.0;
     std::stable_sort(res_.events.begin(), res_.events.end(),
-                     [](const FlightEvent& a, const FlightEvent& b) { return a.time < b.time; });
+        [](const FlightEvent& a, const FlightEvent& b) { return a.time < b.time; });
     return std::move(res_);
 }
 
@@ -1047,8 +1077,8 @@ FlightResult simulateFlight(const SimulationCase& sc, const FlightOptions& opt)
     // the dispersion is part of the problem too
     const Dispersion& d = opt.dispersion;
     auto finite = [](double v) { return std::isfinite(v); };
-    const double scales[] = {d.cdScale, d.cpScale, d.cnScale, d.firstChuteScale, d.otherChuteScale,
-                             d.thrustScale, d.massScale, d.declinationDeltaDeg, d.azimuthDeltaDeg};
+    const double scales[] = {d.cdScale, d.cpScale, d.cnScale, d.firstChuteScale, d.otherChuteScale, d.thrustScale,
+        d.massScale, d.declinationDeltaDeg, d.azimuthDeltaDeg};
     for (double v : scales)
         if (!finite(v)) {
             problems.push_back("dispersion: a scale or angle is not finite");
@@ -1056,8 +1086,9 @@ FlightResult simulateFlight(const SimulationCase& sc, const FlightOptions& opt)
         }
     if (!(d.massScale > 0.0))
         problems.push_back("dispersion: massScale must be positive");
-    if (!d.windOffsetAltitude.empty() && (d.windOffsetEast.size() != d.windOffsetAltitude.size() ||
-                                          d.windOffsetNorth.size() != d.windOffsetAltitude.size()))
+    if (!d.windOffsetAltitude.empty() &&
+        (d.windOffsetEast.size() != d.windOffsetAltitude.size() ||
+            d.windOffsetNorth.size() != d.windOffsetAltitude.size()))
         problems.push_back("dispersion: windOffsetEast/windOffsetNorth sizes differ from windOffsetAltitude");
     for (std::size_t i = 1; i < d.windOffsetAltitude.size(); ++i)
         if (!(d.windOffsetAltitude[i] > d.windOffsetAltitude[i - 1])) {

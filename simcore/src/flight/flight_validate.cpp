@@ -38,14 +38,15 @@ struct Checker {
     {
         for (std::size_t i = 1; i < v.size(); ++i)
             if (!(v[i] > v[i - 1])) {
-                add(where, field + " is not strictly increasing (" + field + "[" + std::to_string(i) + "] = " +
-                               num(v[i]) + " after " + num(v[i - 1]) + ")");
+                add(where,
+                    field + " is not strictly increasing (" + field + "[" + std::to_string(i) + "] = " + num(v[i]) +
+                        " after " + num(v[i - 1]) + ")");
                 return;
             }
     }
 
     void sameSize(const std::string& where, const std::string& field, const std::vector<double>& v, std::size_t n,
-                  bool required, const std::string& against)
+        bool required, const std::string& against)
     {
         if (v.empty() && !required)
             return;
@@ -54,16 +55,16 @@ struct Checker {
             return;
         }
         if (v.size() != n)
-            add(where, field + " has " + std::to_string(v.size()) + " values but " + against + " has " +
-                           std::to_string(n));
+            add(where,
+                field + " has " + std::to_string(v.size()) + " values but " + against + " has " + std::to_string(n));
     }
 
     void positive(const std::string& where, const std::string& field, const std::vector<double>& v, bool allowZero)
     {
         for (std::size_t i = 0; i < v.size(); ++i)
             if (std::isfinite(v[i]) && (allowZero ? v[i] < 0.0 : v[i] <= 0.0)) {
-                add(where, field + "[" + std::to_string(i) + "] = " + num(v[i]) + " is " +
-                               (v[i] < 0.0 ? "negative" : "zero"));
+                add(where,
+                    field + "[" + std::to_string(i) + "] = " + num(v[i]) + " is " + (v[i] < 0.0 ? "negative" : "zero"));
                 return;
             }
     }
@@ -76,8 +77,9 @@ struct Checker {
             return;
         }
         if (t.x.size() != t.y.size()) {
-            add(where, field + " has " + std::to_string(t.x.size()) + " x values but " + std::to_string(t.y.size()) +
-                           " y values");
+            add(where,
+                field + " has " + std::to_string(t.x.size()) + " x values but " + std::to_string(t.y.size()) +
+                    " y values");
             return;
         }
         finite(where, field + ".x", t.x);
@@ -92,8 +94,9 @@ struct Checker {
             return;
         }
         if (t.z.size() != t.x.size() * t.y.size()) {
-            add(where, field + " has " + std::to_string(t.z.size()) + " values but its axes need " +
-                           std::to_string(t.x.size()) + " x " + std::to_string(t.y.size()));
+            add(where,
+                field + " has " + std::to_string(t.z.size()) + " values but its axes need " +
+                    std::to_string(t.x.size()) + " x " + std::to_string(t.y.size()));
             return;
         }
         finite(where, field + " angle-of-attack axis", t.x);
@@ -103,8 +106,8 @@ struct Checker {
         increasing(where, field + " Reynolds axis", t.y);
     }
 
-    void scalar(const std::string& where, const std::string& field, double v, bool positiveRequired,
-                bool allowZero = false)
+    void scalar(
+        const std::string& where, const std::string& field, double v, bool positiveRequired, bool allowZero = false)
     {
         if (!std::isfinite(v)) {
             add(where, field + " is " + (std::isnan(v) ? std::string("NaN") : std::string("infinite")));
@@ -128,10 +131,9 @@ struct Checker {
             const std::vector<double>* v;
             bool required;
         };
-        const Col cols[] = {{"thrust", &b.thrust, true}, {"mass", &b.mass, true},   {"ixx", &b.ixx, true},
-                            {"iyy", &b.iyy, true},       {"izz", &b.izz, true},     {"ixy", &b.ixy, false},
-                            {"ixz", &b.ixz, false},      {"iyz", &b.iyz, false},    {"cg", &b.cg, true},
-                            {"jetDamping", &b.jetDamping, false}};
+        const Col cols[] = {{"thrust", &b.thrust, true}, {"mass", &b.mass, true}, {"ixx", &b.ixx, true},
+            {"iyy", &b.iyy, true}, {"izz", &b.izz, true}, {"ixy", &b.ixy, false}, {"ixz", &b.ixz, false},
+            {"iyz", &b.iyz, false}, {"cg", &b.cg, true}, {"jetDamping", &b.jetDamping, false}};
         for (const Col& c : cols) {
             sameSize(where, c.name, *c.v, n, c.required, "time");
             finite(where, c.name, *c.v);
@@ -198,8 +200,9 @@ std::vector<std::string> validateCase(const SimulationCase& sc)
     c.scalar("launch site", "azimuthDeg", ls.azimuthDeg, false);
     c.scalar("launch site", "declinationDeg", ls.declinationDeg, false);
     if (std::isfinite(ls.declinationDeg) && std::abs(ls.declinationDeg) > 90.0)
-        c.add("launch site", "declinationDeg = " + Checker::num(ls.declinationDeg) +
-                                 " points the rail into the ground (|declination| must be <= 90)");
+        c.add("launch site",
+            "declinationDeg = " + Checker::num(ls.declinationDeg) +
+                " points the rail into the ground (|declination| must be <= 90)");
 
     const AtmosphereSpec& a = sc.atmosphere;
     if (a.kind == AtmosphereKind::Table) {

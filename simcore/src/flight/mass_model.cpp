@@ -73,20 +73,32 @@ void MassModel::eval(double t, MassPoint& o) const
         r1 = r0 + kCols;
     }
     if (!r1) {
-        o.thrust = r0[0]; o.mass = r0[1];
-        o.ixx = r0[2]; o.iyy = r0[3]; o.izz = r0[4];
-        o.ixy = r0[5]; o.ixz = r0[6]; o.iyz = r0[7];
-        o.cg = r0[8]; o.jetDamping = r0[9];
+        o.thrust = r0[0];
+        o.mass = r0[1];
+        o.ixx = r0[2];
+        o.iyy = r0[3];
+        o.izz = r0[4];
+        o.ixy = r0[5];
+        o.ixz = r0[6];
+        o.iyz = r0[7];
+        o.cg = r0[8];
+        o.jetDamping = r0[9];
         o.massRate = 0.0;
         return;
     }
     double v[kCols];
     for (int c = 0; c < kCols; ++c)
         v[c] = r0[c] + f * (r1[c] - r0[c]);
-    o.thrust = v[0]; o.mass = v[1];
-    o.ixx = v[2]; o.iyy = v[3]; o.izz = v[4];
-    o.ixy = v[5]; o.ixz = v[6]; o.iyz = v[7];
-    o.cg = v[8]; o.jetDamping = v[9];
+    o.thrust = v[0];
+    o.mass = v[1];
+    o.ixx = v[2];
+    o.iyy = v[3];
+    o.izz = v[4];
+    o.ixy = v[5];
+    o.ixz = v[6];
+    o.iyz = v[7];
+    o.cg = v[8];
+    o.jetDamping = v[9];
     o.massRate = (r1[1] - r0[1]) / dt;
 }
 

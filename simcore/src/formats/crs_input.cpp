@@ -16,23 +16,21 @@ using namespace crsxml;
 const char* crsFunctionName(CrsFunction f)
 {
     switch (f) {
-    case CrsFunction::OneStageFlight: return "OneStageFlight";
-    case CrsFunction::TwoStageFlight: return "TwoStageFlight";
-    case CrsFunction::OneStageMonte: return "OneStageMonte";
-    case CrsFunction::TwoStageMonte: return "TwoStageMonte";
+    case CrsFunction::OneStageFlight:
+        return "OneStageFlight";
+    case CrsFunction::TwoStageFlight:
+        return "TwoStageFlight";
+    case CrsFunction::OneStageMonte:
+        return "OneStageMonte";
+    case CrsFunction::TwoStageMonte:
+        return "TwoStageMonte";
     }
     return "OneStageFlight";
 }
 
-bool isMonteCarlo(CrsFunction f)
-{
-    return f == CrsFunction::OneStageMonte || f == CrsFunction::TwoStageMonte;
-}
+bool isMonteCarlo(CrsFunction f) { return f == CrsFunction::OneStageMonte || f == CrsFunction::TwoStageMonte; }
 
-int stageCount(CrsFunction f)
-{
-    return (f == CrsFunction::TwoStageFlight || f == CrsFunction::TwoStageMonte) ? 2 : 1;
-}
+int stageCount(CrsFunction f) { return (f == CrsFunction::TwoStageFlight || f == CrsFunction::TwoStageMonte) ? 2 : 1; }
 
 namespace {
 
@@ -49,9 +47,12 @@ Intab4 readIntab4(const XMLElement* stage, const std::string& file)
     if (r.altitude.empty())
         fail(alt, file, "empty list (at least one altitude is needed)");
     requireIncreasing(r.altitude, alt, file);
-    struct F { const char* name; std::vector<double>* v; };
-    F fields[] = {{"XWind", &r.wx}, {"YWind", &r.wy}, {"ZWind", &r.wz},
-                  {"AtmosphericDensity", &r.rho}, {"AtmosphericTemperature", &r.temp}};
+    struct F {
+        const char* name;
+        std::vector<double>* v;
+    };
+    F fields[] = {{"XWind", &r.wx}, {"YWind", &r.wy}, {"ZWind", &r.wz}, {"AtmosphericDensity", &r.rho},
+        {"AtmosphericTemperature", &r.temp}};
     for (const F& f : fields) {
         const XMLElement* e = child(t4, f.name, file);
         *f.v = list(e, file);
@@ -75,12 +76,14 @@ BodyTables readIntab(const XMLElement* stage, const std::string& file, const std
         fail(timeEl, file, "empty list (at least one time is needed)");
     requireIncreasing(b.time, timeEl, file);
     const std::size_t n = b.time.size();
-    struct F { const char* name; std::vector<double>* v; int sign; }; // sign: 1 > 0, 0 >= 0, -1 any
-    F fields[] = {{"Thrust", &b.thrust, 0},        {"Mass", &b.mass, 1},
-                  {"Ixx", &b.ixx, 1},              {"Iyy", &b.iyy, 1},
-                  {"Izz", &b.izz, 1},              {"Ixy", &b.ixy, -1},
-                  {"Ixz", &b.ixz, -1},             {"Iyz", &b.iyz, -1},
-                  {"CentreOfMass", &b.cg, -1},     {"ThrustDampingCoefficient", &b.jetDamping, 0}};
+    struct F {
+        const char* name;
+        std::vector<double>* v;
+        int sign;
+    }; // sign: 1 > 0, 0 >= 0, -1 any
+    F fields[] = {{"Thrust", &b.thrust, 0}, {"Mass", &b.mass, 1}, {"Ixx", &b.ixx, 1}, {"Iyy", &b.iyy, 1},
+        {"Izz", &b.izz, 1}, {"Ixy", &b.ixy, -1}, {"Ixz", &b.ixz, -1}, {"Iyz", &b.iyz, -1}, {"CentreOfMass", &b.cg, -1},
+        {"ThrustDampingCoefficient", &b.jetDamping, 0}};
     for (const F& f : fields) {
         const XMLElement* e = child(t1, f.name, file);
         *f.v = list(e, file);
@@ -105,18 +108,19 @@ BodyTables readIntab(const XMLElement* stage, const std::string& file, const std
     std::vector<int> rowLines;
     const auto rows = parseNumberTable(text(cdEl), source(cdEl, file), &rowLines);
     if (rows.size() != b.cdAlphaRe.x.size())
-        fail(cdEl, file, "has " + std::to_string(rows.size()) + " rows but <AngleOfAttack> has " +
-                             std::to_string(b.cdAlphaRe.x.size()) + " values (one row per angle of attack)");
+        fail(cdEl, file,
+            "has " + std::to_string(rows.size()) + " rows but <AngleOfAttack> has " +
+                std::to_string(b.cdAlphaRe.x.size()) + " values (one row per angle of attack)");
     b.cdAlphaRe.z.reserve(rows.size() * b.cdAlphaRe.y.size());
     for (std::size_t i = 0; i < rows.size(); ++i) {
         if (rows[i].size() != b.cdAlphaRe.y.size())
             throw InputError(file, rowLines[i], "CD",
-                             "row " + std::to_string(i + 1) + " has " + std::to_string(rows[i].size()) +
-                                 " values but <ReynoldsNumber> has " + std::to_string(b.cdAlphaRe.y.size()));
+                "row " + std::to_string(i + 1) + " has " + std::to_string(rows[i].size()) +
+                    " values but <ReynoldsNumber> has " + std::to_string(b.cdAlphaRe.y.size()));
         for (double v : rows[i]) {
             if (v < 0.0)
                 throw InputError(file, rowLines[i], "CD",
-                                 "row " + std::to_string(i + 1) + ": negative drag coefficient " + formatNumber(v));
+                    "row " + std::to_string(i + 1) + ": negative drag coefficient " + formatNumber(v));
             b.cdAlphaRe.z.push_back(v);
         }
     }
@@ -179,11 +183,11 @@ CrsFunction parseFunction(const XMLElement* e, const std::string& file)
     t.erase(0, t.find_first_not_of(" \t\r\n"));
     t.erase(t.find_last_not_of(" \t\r\n") + 1);
     for (CrsFunction f : {CrsFunction::OneStageFlight, CrsFunction::TwoStageFlight, CrsFunction::OneStageMonte,
-                          CrsFunction::TwoStageMonte})
+             CrsFunction::TwoStageMonte})
         if (t == crsFunctionName(f))
             return f;
-    fail(e, file, "unknown function '" + t +
-                      "' (expected OneStageFlight, TwoStageFlight, OneStageMonte or TwoStageMonte)");
+    fail(e, file,
+        "unknown function '" + t + "' (expected OneStageFlight, TwoStageFlight, OneStageMonte or TwoStageMonte)");
 }
 
 } // namespace
@@ -205,8 +209,8 @@ SimulationInput parseSimulationInput(const std::string& xmlText, const std::stri
     const XMLElement* itEl = child(ss, "NumberOfIterations", file);
     in.iterations = integer(itEl, file);
     if (in.iterations < (isMonteCarlo(in.function) ? 1 : 0))
-        fail(itEl, file, isMonteCarlo(in.function) ? "must be at least 1 for a Monte Carlo function"
-                                                   : "must not be negative");
+        fail(itEl, file,
+            isMonteCarlo(in.function) ? "must be at least 1 for a Monte Carlo function" : "must not be negative");
     const XMLElement* mtEl = child(ss, "MaxTimeSpan", file);
     in.sc.settings.maxTime = number(mtEl, file);
     if (!(in.sc.settings.maxTime > 0.0))
@@ -271,10 +275,7 @@ SimulationInput parseSimulationInput(const std::string& xmlText, const std::stri
     return in;
 }
 
-SimulationInput readSimulationInput(const std::string& path)
-{
-    return parseSimulationInput(readFile(path), path);
-}
+SimulationInput readSimulationInput(const std::string& path) { return parseSimulationInput(readFile(path), path); }
 
 // ---------------------------------------------------------------- writer
 
@@ -300,8 +301,8 @@ void isa(double h, double* rho, double* temp)
     *rho = p / (R * T);
 }
 
-std::vector<double> resample(const std::vector<double>& x, const std::vector<double>& y,
-                             const std::vector<double>& grid, double def)
+std::vector<double> resample(
+    const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& grid, double def)
 {
     std::vector<double> r(grid.size(), def);
     if (x.empty() || y.size() != x.size())
@@ -328,8 +329,8 @@ std::vector<double> orZeros(const std::vector<double>& v, std::size_t n)
     return v.size() == n ? v : std::vector<double>(n, 0.0);
 }
 
-void writeIntab(std::string& s, const char* tag, const BodyTables& b, const std::string& intab4,
-                std::vector<std::string>& warnings)
+void writeIntab(
+    std::string& s, const char* tag, const BodyTables& b, const std::string& intab4, std::vector<std::string>& warnings)
 {
     const std::size_t n = b.time.size();
     s += '<';
@@ -359,8 +360,9 @@ void writeIntab(std::string& s, const char* tag, const BodyTables& b, const std:
             cd.x.push_back(a);
             cd.z.push_back(cd0 * (1.0 + b.cdAlphaGain * a * a));
         }
-        warnings.push_back(b.name + ": drag against Mach written as its Mach 0 value against angle of attack "
-                                    "(the format holds CD(alpha, Re) only)");
+        warnings.push_back(b.name +
+            ": drag against Mach written as its Mach 0 value against angle of attack "
+            "(the format holds CD(alpha, Re) only)");
     } else if (!b.cdMachFactor.empty()) {
         warnings.push_back(b.name + ": the compressibility factor table is not part of the format and was dropped");
     }
@@ -369,8 +371,8 @@ void writeIntab(std::string& s, const char* tag, const BodyTables& b, const std:
     std::string rows;
     const std::size_t ny = cd.y.size();
     for (std::size_t i = 0; i < cd.x.size(); ++i) {
-        std::vector<double> row(cd.z.begin() + static_cast<long>(i * ny),
-                                cd.z.begin() + static_cast<long>((i + 1) * ny));
+        std::vector<double> row(
+            cd.z.begin() + static_cast<long>(i * ny), cd.z.begin() + static_cast<long>((i + 1) * ny));
         std::string r = formatNumberList(row);
         rows += r;
         rows += '\n';
@@ -379,7 +381,8 @@ void writeIntab(std::string& s, const char* tag, const BodyTables& b, const std:
     s += "</intab2>\n<intab3>";
     auto scalar = [&](const Table1D& t, const char* what) {
         if (t.size() > 1)
-            warnings.push_back(b.name + ": " + what + " depends on Mach; written at Mach 0 (the format holds one value)");
+            warnings.push_back(
+                b.name + ": " + what + " depends on Mach; written at Mach 0 (the format holds one value)");
         return formatNumber(t.empty() ? 0.0 : t.eval(0.0));
     };
     el(s, "CN", scalar(b.cnAlpha, "CN"));
@@ -393,14 +396,20 @@ void writeIntab(std::string& s, const char* tag, const BodyTables& b, const std:
     std::vector<double> sw, cda;
     for (const Parachute& p : b.parachutes) {
         switch (p.trigger) {
-        case DeployTrigger::Apogee: sw.push_back(kCrsDeployAtApogee); break;
-        case DeployTrigger::Never: sw.push_back(kCrsNeverDeploy); break;
-        case DeployTrigger::Altitude: sw.push_back(p.altitude); break;
+        case DeployTrigger::Apogee:
+            sw.push_back(kCrsDeployAtApogee);
+            break;
+        case DeployTrigger::Never:
+            sw.push_back(kCrsNeverDeploy);
+            break;
+        case DeployTrigger::Altitude:
+            sw.push_back(p.altitude);
+            break;
         case DeployTrigger::ApogeeDelay:
         case DeployTrigger::BurnoutDelay:
             sw.push_back(kCrsDeployAtApogee);
             warnings.push_back(b.name + ": canopy '" + p.name +
-                               "' opens after a delay, which the format cannot hold; written as 'at apogee'");
+                "' opens after a delay, which the format cannot hold; written as 'at apogee'");
             break;
         }
         cda.push_back(p.cdA);
@@ -463,8 +472,8 @@ std::string formatSimulationInput(const SimulationInput& in, std::vector<std::st
     std::vector<std::string> warnings;
     const auto& stages = in.sc.vehicle.stages;
     if (stages.empty() || stages.size() > 2)
-        throw std::invalid_argument("SimulationInput.xml holds one or two stages, the case has " +
-                                    std::to_string(stages.size()));
+        throw std::invalid_argument(
+            "SimulationInput.xml holds one or two stages, the case has " + std::to_string(stages.size()));
     CrsFunction f = in.function;
     const bool two = stages.size() == 2;
     if (two != (stageCount(f) == 2)) {

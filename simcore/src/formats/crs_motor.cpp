@@ -20,9 +20,13 @@ MotorCurve parseMotorXml(const std::string& xmlText, const std::string& file)
     if (m.name.empty())
         fail(child(r, "Name", file), file, "empty motor name");
     m.designation = m.name;
-    struct F { const char* name; double* v; bool allowZero; };
-    F scalars[] = {{"Length", &m.length, false}, {"Diameter", &m.diameter, false},
-                   {"LoadedMass", &m.loadedMass, false}, {"DryMass", &m.dryMass, true}};
+    struct F {
+        const char* name;
+        double* v;
+        bool allowZero;
+    };
+    F scalars[] = {{"Length", &m.length, false}, {"Diameter", &m.diameter, false}, {"LoadedMass", &m.loadedMass, false},
+        {"DryMass", &m.dryMass, true}};
     for (const F& f : scalars) {
         const XMLElement* e = child(r, f.name, file);
         *f.v = number(e, file);
@@ -45,9 +49,6 @@ MotorCurve parseMotorXml(const std::string& xmlText, const std::string& file)
     return m;
 }
 
-MotorCurve readMotorXml(const std::string& path)
-{
-    return parseMotorXml(readFile(path), path);
-}
+MotorCurve readMotorXml(const std::string& path) { return parseMotorXml(readFile(path), path); }
 
 } // namespace simcore

@@ -58,8 +58,8 @@ const tinyxml2::XMLElement* root(const tinyxml2::XMLDocument& doc, const char* n
     if (!r)
         throw InputError(file, 0, name, "no root element (empty file?)");
     if (std::strcmp(r->Name(), name) != 0)
-        throw InputError(file, r->GetLineNum(), r->Name(),
-                         std::string("unexpected root element; expected <") + name + ">");
+        throw InputError(
+            file, r->GetLineNum(), r->Name(), std::string("unexpected root element; expected <") + name + ">");
     return r;
 }
 
@@ -67,8 +67,8 @@ const tinyxml2::XMLElement* child(const tinyxml2::XMLElement* parent, const char
 {
     const tinyxml2::XMLElement* c = parent->FirstChildElement(name);
     if (!c)
-        throw InputError(file, parent->GetLineNum(), name,
-                         std::string("missing (required inside <") + parent->Name() + ">)");
+        throw InputError(
+            file, parent->GetLineNum(), name, std::string("missing (required inside <") + parent->Name() + ">)");
     return c;
 }
 
@@ -77,10 +77,7 @@ std::vector<double> list(const tinyxml2::XMLElement* e, const std::string& file)
     return parseNumberList(text(e), source(e, file));
 }
 
-double number(const tinyxml2::XMLElement* e, const std::string& file)
-{
-    return parseNumber(text(e), source(e, file));
-}
+double number(const tinyxml2::XMLElement* e, const std::string& file) { return parseNumber(text(e), source(e, file)); }
 
 bool boolean(const tinyxml2::XMLElement* e, const std::string& file)
 {
@@ -108,25 +105,26 @@ void requireIncreasing(const std::vector<double>& v, const tinyxml2::XMLElement*
 {
     for (std::size_t i = 1; i < v.size(); ++i)
         if (!(v[i] > v[i - 1]))
-            fail(e, file, "values must increase strictly: value " + std::to_string(i + 1) + " (" +
-                              formatNumber(v[i]) + ") follows " + formatNumber(v[i - 1]));
+            fail(e, file,
+                "values must increase strictly: value " + std::to_string(i + 1) + " (" + formatNumber(v[i]) +
+                    ") follows " + formatNumber(v[i - 1]));
 }
 
-void requirePositive(const std::vector<double>& v, const tinyxml2::XMLElement* e, const std::string& file,
-                     bool allowZero)
+void requirePositive(
+    const std::vector<double>& v, const tinyxml2::XMLElement* e, const std::string& file, bool allowZero)
 {
     for (std::size_t i = 0; i < v.size(); ++i)
         if (allowZero ? !(v[i] >= 0.0) : !(v[i] > 0.0))
-            fail(e, file, "value " + std::to_string(i + 1) + " (" + formatNumber(v[i]) + ") must be " +
-                              (allowZero ? "non-negative" : "positive"));
+            fail(e, file,
+                "value " + std::to_string(i + 1) + " (" + formatNumber(v[i]) + ") must be " +
+                    (allowZero ? "non-negative" : "positive"));
 }
 
-void requireLength(const std::vector<double>& v, std::size_t n, const tinyxml2::XMLElement* e,
-                   const std::string& file, const std::string& refName)
+void requireLength(const std::vector<double>& v, std::size_t n, const tinyxml2::XMLElement* e, const std::string& file,
+    const std::string& refName)
 {
     if (v.size() != n)
-        fail(e, file, "has " + std::to_string(v.size()) + " values but <" + refName + "> has " +
-                          std::to_string(n));
+        fail(e, file, "has " + std::to_string(v.size()) + " values but <" + refName + "> has " + std::to_string(n));
 }
 
 std::string escape(const std::string& s)
@@ -134,10 +132,14 @@ std::string escape(const std::string& s)
     std::string r;
     r.reserve(s.size());
     for (char c : s) {
-        if (c == '&') r += "&amp;";
-        else if (c == '<') r += "&lt;";
-        else if (c == '>') r += "&gt;";
-        else r += c;
+        if (c == '&')
+            r += "&amp;";
+        else if (c == '<')
+            r += "&lt;";
+        else if (c == '>')
+            r += "&gt;";
+        else
+            r += c;
     }
     return r;
 }

@@ -18,12 +18,10 @@ std::string readFile(const std::string& path);
 void parse(tinyxml2::XMLDocument& doc, const std::string& text, const std::string& file);
 
 /// The root element, which must be named `name`.
-const tinyxml2::XMLElement* root(const tinyxml2::XMLDocument& doc, const char* name,
-                                 const std::string& file);
+const tinyxml2::XMLElement* root(const tinyxml2::XMLDocument& doc, const char* name, const std::string& file);
 
 /// A required child; InputError naming the child and the parent's line.
-const tinyxml2::XMLElement* child(const tinyxml2::XMLElement* parent, const char* name,
-                                  const std::string& file);
+const tinyxml2::XMLElement* child(const tinyxml2::XMLElement* parent, const char* name, const std::string& file);
 inline const tinyxml2::XMLElement* optionalChild(const tinyxml2::XMLElement* parent, const char* name)
 {
     return parent->FirstChildElement(name);
@@ -61,11 +59,11 @@ inline double childNumber(const tinyxml2::XMLElement* p, const char* name, const
 /// Check strictly increasing values.
 void requireIncreasing(const std::vector<double>& v, const tinyxml2::XMLElement* e, const std::string& file);
 /// Check every value > 0 (or >= 0 if `allowZero`).
-void requirePositive(const std::vector<double>& v, const tinyxml2::XMLElement* e, const std::string& file,
-                     bool allowZero);
+void requirePositive(
+    const std::vector<double>& v, const tinyxml2::XMLElement* e, const std::string& file, bool allowZero);
 /// Check v.size() == n; `refName` names the list that sets n.
-void requireLength(const std::vector<double>& v, std::size_t n, const tinyxml2::XMLElement* e,
-                   const std::string& file, const std::string& refName);
+void requireLength(const std::vector<double>& v, std::size_t n, const tinyxml2::XMLElement* e, const std::string& file,
+    const std::string& refName);
 
 /// Escape &, <, > for element text.
 std::string escape(const std::string& s);

@@ -123,8 +123,8 @@ TrackSet parseTrajectoryCsv(std::string_view text, const std::string& file)
 {
     enum Col { Index, Id, Stage, Time, East, North, Alt, Dist, Event, NCol };
     static const char* names[NCol] = {"INDEX", "ID_STR", "ID_STAGE_STR", "TIME_SECONDS_DOUBLE",
-                                      "EASTINGS_METERS_DOUBLE", "NORTHINGS_METERS_DOUBLE",
-                                      "ALTITUDE_METERS_DOUBLE", "DISTANCE_METERS_DOUBLE", "EVENT_INT"};
+        "EASTINGS_METERS_DOUBLE", "NORTHINGS_METERS_DOUBLE", "ALTITUDE_METERS_DOUBLE", "DISTANCE_METERS_DOUBLE",
+        "EVENT_INT"};
     const char* p = text.data();
     const char* end = p + text.size();
     if (text.size() >= 3 && static_cast<unsigned char>(p[0]) == 0xEF)
@@ -215,8 +215,7 @@ TrackSet parseTrajectoryCsv(std::string_view text, const std::string& file)
                     long v = 0;
                     auto res = std::from_chars(b, e, v);
                     if (res.ec != std::errc() || res.ptr != e)
-                        throw InputError(file, line, names[r],
-                                         "expected an integer, got '" + std::string(b, e) + "'");
+                        throw InputError(file, line, names[r], "expected an integer, got '" + std::string(b, e) + "'");
                     if (r == Id)
                         runId = static_cast<int>(v);
                     else if (r == Event)
@@ -224,8 +223,7 @@ TrackSet parseTrajectoryCsv(std::string_view text, const std::string& file)
                 } else {
                     double v = 0.0;
                     if (!parseDouble(std::string_view(b, static_cast<std::size_t>(e - b)), &v))
-                        throw InputError(file, line, names[r],
-                                         "not a finite number: '" + std::string(b, e) + "'");
+                        throw InputError(file, line, names[r], "not a finite number: '" + std::string(b, e) + "'");
                     vals[r] = v;
                 }
             }
@@ -235,8 +233,8 @@ TrackSet parseTrajectoryCsv(std::string_view text, const std::string& file)
             c = comma + 1;
         }
         if (field != header.size())
-            throw InputError(file, line, "", "row has " + std::to_string(field) + " cells, the header has " +
-                                                 std::to_string(header.size()));
+            throw InputError(file, line, "",
+                "row has " + std::to_string(field) + " cells, the header has " + std::to_string(header.size()));
         std::size_t ti;
         if (lastTrack != static_cast<std::size_t>(-1) && runId == lastRun && stage == lastStage) {
             ti = lastTrack;
@@ -275,7 +273,7 @@ TrackSet parseTrajectoryCsv(std::string_view text, const std::string& file)
                     const TrackPoint& a = t.points[i - 1];
                     const TrackPoint& b = t.points[i];
                     d += std::sqrt((b.east - a.east) * (b.east - a.east) + (b.north - a.north) * (b.north - a.north) +
-                                   (b.altitude - a.altitude) * (b.altitude - a.altitude));
+                        (b.altitude - a.altitude) * (b.altitude - a.altitude));
                 }
                 t.points[i].distance = d;
             }

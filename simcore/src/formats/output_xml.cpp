@@ -23,8 +23,7 @@ void num(std::string& s, double v)
     s.append(buf, r.ptr);
 }
 
-template <class F>
-void listEl(std::string& s, const char* name, std::size_t n, F value)
+template <class F> void listEl(std::string& s, const char* name, std::size_t n, F value)
 {
     s += '<';
     s += name;
@@ -40,8 +39,7 @@ void listEl(std::string& s, const char* name, std::size_t n, F value)
 }
 
 // Rows of a table, e.g. Position "e...;\nn...;\nz...;".
-template <class F>
-void tableEl(std::string& s, const char* name, int rows, std::size_t n, F value)
+template <class F> void tableEl(std::string& s, const char* name, int rows, std::size_t n, F value)
 {
     s += '<';
     s += name;
@@ -212,9 +210,8 @@ OutputBody readBody(const XMLElement* holder, const std::string& file)
     for (int r = 0; r < 3; ++r)
         if (rows[static_cast<std::size_t>(r)].size() != b.time.size())
             throw InputError(file, rowLines[static_cast<std::size_t>(r)], "Position",
-                             "row " + std::to_string(r + 1) + " has " +
-                                 std::to_string(rows[static_cast<std::size_t>(r)].size()) +
-                                 " values but <Time> has " + std::to_string(b.time.size()));
+                "row " + std::to_string(r + 1) + " has " + std::to_string(rows[static_cast<std::size_t>(r)].size()) +
+                    " values but <Time> has " + std::to_string(b.time.size()));
     b.position.resize(b.time.size());
     for (std::size_t i = 0; i < b.time.size(); ++i)
         b.position[i] = Eigen::Vector3d(rows[0][i], rows[1][i], rows[2][i]);
@@ -270,10 +267,7 @@ SimulationOutput parseSimulationOutput(const std::string& xmlText, const std::st
     return out;
 }
 
-SimulationOutput readSimulationOutput(const std::string& path)
-{
-    return parseSimulationOutput(readFile(path), path);
-}
+SimulationOutput readSimulationOutput(const std::string& path) { return parseSimulationOutput(readFile(path), path); }
 
 TrackSet tracksFromOutput(const SimulationOutput& out, const std::string& mainName)
 {

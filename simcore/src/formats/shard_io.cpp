@@ -16,8 +16,8 @@ namespace simcore {
 
 namespace {
 
-constexpr char kMagic[] = "RSIMSHARD\n";   // 10 bytes without the terminator
-constexpr char kEndMagic[] = "RSIMEND\n";  // 8 bytes
+constexpr char kMagic[] = "RSIMSHARD\n";  // 10 bytes without the terminator
+constexpr char kEndMagic[] = "RSIMEND\n"; // 8 bytes
 constexpr std::size_t kMagicLen = sizeof(kMagic) - 1;
 constexpr std::size_t kEndMagicLen = sizeof(kEndMagic) - 1;
 
@@ -82,10 +82,7 @@ void ByteWriter::u32(std::uint32_t v)
         mData.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
 }
 
-void ByteWriter::u64(std::uint64_t v)
-{
-    mData += u64Bytes(v);
-}
+void ByteWriter::u64(std::uint64_t v) { mData += u64Bytes(v); }
 
 void ByteWriter::f64(double v)
 {
@@ -114,8 +111,9 @@ void ByteReader::fail(const std::string& field, const std::string& message) cons
 void ByteReader::need(std::size_t n, const char* what)
 {
     if (mData.size() - mPos < n)
-        fail(what, "data truncated (needs " + std::to_string(n) + " more bytes, " +
-                       std::to_string(mData.size() - mPos) + " left)");
+        fail(what,
+            "data truncated (needs " + std::to_string(n) + " more bytes, " + std::to_string(mData.size() - mPos) +
+                " left)");
 }
 
 std::uint8_t ByteReader::u8()
@@ -130,7 +128,7 @@ std::uint32_t ByteReader::u32()
     std::uint32_t v = 0;
     for (int i = 0; i < 4; ++i)
         v |= static_cast<std::uint32_t>(static_cast<unsigned char>(mData[mPos + static_cast<std::size_t>(i)]))
-             << (8 * i);
+            << (8 * i);
     mPos += 4;
     return v;
 }
@@ -143,10 +141,7 @@ std::uint64_t ByteReader::u64()
     return v;
 }
 
-double ByteReader::f64()
-{
-    return std::bit_cast<double>(u64());
-}
+double ByteReader::f64() { return std::bit_cast<double>(u64()); }
 
 std::string ByteReader::str()
 {
@@ -182,8 +177,8 @@ void putTable(ByteWriter& w, const Table1D& t)
 void putBody(ByteWriter& w, const BodyTables& b)
 {
     w.str(b.name);
-    for (const auto* v : {&b.time, &b.thrust, &b.mass, &b.ixx, &b.iyy, &b.izz, &b.ixy, &b.ixz, &b.iyz, &b.cg,
-                          &b.jetDamping})
+    for (const auto* v :
+        {&b.time, &b.thrust, &b.mass, &b.ixx, &b.iyy, &b.izz, &b.ixy, &b.ixz, &b.iyz, &b.cg, &b.jetDamping})
         w.doubles(*v);
     w.doubles(b.cdAlphaRe.x);
     w.doubles(b.cdAlphaRe.y);
@@ -232,7 +227,8 @@ std::string caseDigest(const SimulationCase& sc)
     w.u8(f.recordSteps ? 1 : 0);
     // Only the non-default form is hashed, so that cases of the original's
     // form keep the hash they had before the setting existed.
-    if (f.massFlow != MassFlowForm::Momentum) w.u8(static_cast<std::uint8_t>(f.massFlow));
+    if (f.massFlow != MassFlowForm::Momentum)
+        w.u8(static_cast<std::uint8_t>(f.massFlow));
     return hex64(fnv1a64(w.data()));
 }
 
@@ -248,21 +244,20 @@ void writeRunRecord(ByteWriter& w, const RunRecord& r)
 
     const SampledInputs& in = r.inputs;
     const Dispersion& d = in.dispersion;
-    for (double v : {d.cdScale, d.cpScale, d.cnScale, d.firstChuteScale, d.otherChuteScale, d.thrustScale,
-                     d.massScale, d.declinationDeltaDeg, d.azimuthDeltaDeg})
+    for (double v : {d.cdScale, d.cpScale, d.cnScale, d.firstChuteScale, d.otherChuteScale, d.thrustScale, d.massScale,
+             d.declinationDeltaDeg, d.azimuthDeltaDeg})
         w.f64(v);
     w.doubles(d.windOffsetAltitude);
     w.doubles(d.windOffsetEast);
     w.doubles(d.windOffsetNorth);
     w.u32(d.failedChuteMask);
     for (double v : {in.cd, in.cp, in.cn, in.firstChute, in.otherChutes, in.thrust, in.mass, in.declinationDeg,
-                     in.azimuthDeg, in.windSpeed, in.windDirectionDeg})
+             in.azimuthDeg, in.windSpeed, in.windDirectionDeg})
         w.f64(v);
 
     const FlightSummary& s = r.summary;
-    for (double v : {s.apogee, s.apogeeTime, s.maxSpeed, s.maxMach, s.maxAcceleration, s.railExitSpeed,
-                     s.railExitTime, s.burnoutTime, s.landingEast, s.landingNorth, s.landingTime, s.landingSpeed,
-                     s.minStabilityCal})
+    for (double v : {s.apogee, s.apogeeTime, s.maxSpeed, s.maxMach, s.maxAcceleration, s.railExitSpeed, s.railExitTime,
+             s.burnoutTime, s.landingEast, s.landingNorth, s.landingTime, s.landingSpeed, s.minStabilityCal})
         w.f64(v);
 
     w.u64(r.events.size());
@@ -308,20 +303,20 @@ RunRecord readRunRecord(ByteReader& rd)
     SampledInputs& in = r.inputs;
     Dispersion& d = in.dispersion;
     for (double* v : {&d.cdScale, &d.cpScale, &d.cnScale, &d.firstChuteScale, &d.otherChuteScale, &d.thrustScale,
-                      &d.massScale, &d.declinationDeltaDeg, &d.azimuthDeltaDeg})
+             &d.massScale, &d.declinationDeltaDeg, &d.azimuthDeltaDeg})
         *v = rd.f64();
     d.windOffsetAltitude = rd.doubles();
     d.windOffsetEast = rd.doubles();
     d.windOffsetNorth = rd.doubles();
     d.failedChuteMask = rd.u32();
-    for (double* v : {&in.cd, &in.cp, &in.cn, &in.firstChute, &in.otherChutes, &in.thrust, &in.mass,
-                      &in.declinationDeg, &in.azimuthDeg, &in.windSpeed, &in.windDirectionDeg})
+    for (double* v : {&in.cd, &in.cp, &in.cn, &in.firstChute, &in.otherChutes, &in.thrust, &in.mass, &in.declinationDeg,
+             &in.azimuthDeg, &in.windSpeed, &in.windDirectionDeg})
         *v = rd.f64();
 
     FlightSummary& s = r.summary;
-    for (double* v : {&s.apogee, &s.apogeeTime, &s.maxSpeed, &s.maxMach, &s.maxAcceleration, &s.railExitSpeed,
-                      &s.railExitTime, &s.burnoutTime, &s.landingEast, &s.landingNorth, &s.landingTime,
-                      &s.landingSpeed, &s.minStabilityCal})
+    for (double* v :
+        {&s.apogee, &s.apogeeTime, &s.maxSpeed, &s.maxMach, &s.maxAcceleration, &s.railExitSpeed, &s.railExitTime,
+            &s.burnoutTime, &s.landingEast, &s.landingNorth, &s.landingTime, &s.landingSpeed, &s.minStabilityCal})
         *v = rd.f64();
 
     // Each event takes at least 1+8+8+8+24 bytes, each point 48: bound the
@@ -483,9 +478,10 @@ ShardHeader ShardHeader::fromJson(const Json& j, const std::string& source)
     h.context = member("context");
     if (h.runs < 1 || h.shardCount < 1 || h.shardIndex < 1 || h.shardIndex > h.shardCount || h.runBegin < 0 ||
         h.runEnd < h.runBegin || h.runEnd > h.runs)
-        fail("runs", "inconsistent slice: runs " + std::to_string(h.runs) + ", shard " +
-                         std::to_string(h.shardIndex) + "/" + std::to_string(h.shardCount) + ", runs [" +
-                         std::to_string(h.runBegin) + ", " + std::to_string(h.runEnd) + ")");
+        fail("runs",
+            "inconsistent slice: runs " + std::to_string(h.runs) + ", shard " + std::to_string(h.shardIndex) + "/" +
+                std::to_string(h.shardCount) + ", runs [" + std::to_string(h.runBegin) + ", " +
+                std::to_string(h.runEnd) + ")");
     return h;
 }
 
@@ -517,12 +513,12 @@ void streamFileRange(const FileRange& range, const std::function<void(std::strin
     // A length of ~0 means "to the end of the file"; otherwise a short
     // read is a truncated file.
     if (left > 0 && range.length != ~0ULL)
-        throw std::runtime_error(range.path + ": file truncated at byte " +
-                                 std::to_string(range.offset + range.length - left));
+        throw std::runtime_error(
+            range.path + ": file truncated at byte " + std::to_string(range.offset + range.length - left));
 }
 
 void writeShardFile(const std::string& path, const ShardHeader& header, const std::vector<RunRecord>& records,
-                    const FileRange& csv, const FileRange& xml)
+    const FileRange& csv, const FileRange& xml)
 {
     AtomicFile f(path);
     std::ostream& out = f.stream();
@@ -579,8 +575,9 @@ ShardFile readShardFile(const std::string& path)
     std::uint64_t pos = 0;
     auto readBytes = [&](std::uint64_t n, const std::string& field) {
         if (n > size - pos)
-            fail(field, "file truncated (section of " + std::to_string(n) + " bytes at byte " +
-                            std::to_string(pos) + ", file has " + std::to_string(size) + ")");
+            fail(field,
+                "file truncated (section of " + std::to_string(n) + " bytes at byte " + std::to_string(pos) +
+                    ", file has " + std::to_string(size) + ")");
         std::string s(static_cast<std::size_t>(n), '\0');
         in.read(s.data(), static_cast<std::streamsize>(n));
         if (static_cast<std::uint64_t>(in.gcount()) != n)
@@ -597,8 +594,9 @@ ShardFile readShardFile(const std::string& path)
     ByteReader vr(ver, path);
     const std::uint32_t version = vr.u32();
     if (version != static_cast<std::uint32_t>(kShardFormatVersion))
-        fail("version", "shard format version " + std::to_string(version) + ", this program reads version " +
-                            std::to_string(kShardFormatVersion));
+        fail("version",
+            "shard format version " + std::to_string(version) + ", this program reads version " +
+                std::to_string(kShardFormatVersion));
 
     ShardFile sf;
     sf.path = path;
@@ -618,8 +616,8 @@ ShardFile readShardFile(const std::string& path)
     for (FileRange* r : {&sf.csv, &sf.xml}) {
         const std::uint64_t len = readLen("section length");
         if (len > size - pos)
-            fail(r == &sf.csv ? "csv" : "xml", "file truncated (section of " + std::to_string(len) +
-                                                   " bytes at byte " + std::to_string(pos) + ")");
+            fail(r == &sf.csv ? "csv" : "xml",
+                "file truncated (section of " + std::to_string(len) + " bytes at byte " + std::to_string(pos) + ")");
         r->path = len ? path : std::string();
         r->offset = pos;
         r->length = len;
@@ -641,22 +639,23 @@ ShardFile readShardFile(const std::string& path)
     if (end != std::string_view(kEndMagic, kEndMagicLen))
         fail("end marker", "file truncated or damaged (no end marker)");
     if (stored != expected)
-        fail("checksum", "checksum mismatch: the file is damaged (stored " + hex64(stored) + ", computed " +
-                             hex64(expected) + ")");
+        fail("checksum",
+            "checksum mismatch: the file is damaged (stored " + hex64(stored) + ", computed " + hex64(expected) + ")");
     if (pos != size)
         fail("", "unexpected bytes after the end marker");
 
     sf.records = deserialiseRunRecords(blob, path + " (records)");
     const ShardHeader& hd = sf.header;
     if (static_cast<long>(sf.records.size()) != hd.completed)
-        fail("records", "header says " + std::to_string(hd.completed) + " completed runs, file holds " +
-                            std::to_string(sf.records.size()));
+        fail("records",
+            "header says " + std::to_string(hd.completed) + " completed runs, file holds " +
+                std::to_string(sf.records.size()));
     long prev = -1;
     for (const RunRecord& r : sf.records) {
         if (r.run < hd.runBegin || r.run >= hd.runEnd || r.run <= prev)
-            fail("records", "run " + std::to_string(r.run) + " outside the shard's slice [" +
-                                std::to_string(hd.runBegin) + ", " + std::to_string(hd.runEnd) +
-                                ") or out of order");
+            fail("records",
+                "run " + std::to_string(r.run) + " outside the shard's slice [" + std::to_string(hd.runBegin) + ", " +
+                    std::to_string(hd.runEnd) + ") or out of order");
         prev = r.run;
     }
     if (hd.hasCsv && hd.csvRows > 0 && sf.csv.length == 0)

@@ -71,7 +71,7 @@ std::vector<std::string> validateWindProfile(const WindProfile& w)
         for (std::size_t i = 0; i < v.size(); ++i)
             if (!std::isfinite(v[i]) || (positive && !(v[i] > 0.0))) {
                 p.push_back(std::string(what) + " at level " + std::to_string(i + 1) + " is " +
-                            (positive ? "not a positive number" : "not finite"));
+                    (positive ? "not a positive number" : "not finite"));
                 return;
             }
     };
@@ -97,9 +97,13 @@ WindProfile parseWindProfileXml(const std::string& xmlText, const std::string& f
     if (w.altitude.empty())
         fail(altEl, file, "empty list (at least one altitude is needed)");
     requireIncreasing(w.altitude, altEl, file);
-    struct F { const char* name; std::vector<double>* v; bool optional; };
+    struct F {
+        const char* name;
+        std::vector<double>* v;
+        bool optional;
+    };
     F fields[] = {{"XWind", &w.east, false}, {"YWind", &w.north, false}, {"ZWind", &w.up, false},
-                  {"Rho", &w.density, true}, {"Theta", &w.temperature, true}};
+        {"Rho", &w.density, true}, {"Theta", &w.temperature, true}};
     for (const F& f : fields) {
         const XMLElement* e = f.optional ? optionalChild(r, f.name) : child(r, f.name, file);
         if (!e)
@@ -112,16 +116,13 @@ WindProfile parseWindProfileXml(const std::string& xmlText, const std::string& f
     return w;
 }
 
-WindProfile readWindProfileXml(const std::string& path)
-{
-    return parseWindProfileXml(readFile(path), path);
-}
+WindProfile readWindProfileXml(const std::string& path) { return parseWindProfileXml(readFile(path), path); }
 
 WindProfile parseWindCsv(const std::string& text, const std::string& file)
 {
     enum Col { Alt, East, North, Up, Speed, Dir, Rho, Temp, NCol };
-    const char* names[NCol] = {"altitude_m", "east_mps", "north_mps", "up_mps",
-                               "speed_mps", "direction_deg", "density_kgm3", "temperature_k"};
+    const char* names[NCol] = {
+        "altitude_m", "east_mps", "north_mps", "up_mps", "speed_mps", "direction_deg", "density_kgm3", "temperature_k"};
     int col[NCol];
     for (int& c : col)
         c = -1;
@@ -159,37 +160,38 @@ WindProfile parseWindCsv(const std::string& text, const std::string& file)
                     }
                 if (!known)
                     throw InputError(file, line, cells[i],
-                                     "unknown column (expected altitude_m, east_mps, north_mps, up_mps, "
-                                     "speed_mps, direction_deg, density_kgm3, temperature_k)");
+                        "unknown column (expected altitude_m, east_mps, north_mps, up_mps, "
+                        "speed_mps, direction_deg, density_kgm3, temperature_k)");
             }
             if (col[Alt] < 0)
                 throw InputError(file, line, "altitude_m", "missing column in the header");
             const bool comp = col[East] >= 0 || col[North] >= 0;
             const bool polar = col[Speed] >= 0 || col[Dir] >= 0;
             if (comp == polar)
-                throw InputError(file, line, "", "the header needs either east_mps and north_mps, or speed_mps "
-                                                 "and direction_deg");
+                throw InputError(file, line, "",
+                    "the header needs either east_mps and north_mps, or speed_mps "
+                    "and direction_deg");
             if (comp && (col[East] < 0 || col[North] < 0))
                 throw InputError(file, line, col[East] < 0 ? "east_mps" : "north_mps", "missing column in the header");
             if (polar && (col[Speed] < 0 || col[Dir] < 0))
-                throw InputError(file, line, col[Speed] < 0 ? "speed_mps" : "direction_deg",
-                                 "missing column in the header");
+                throw InputError(
+                    file, line, col[Speed] < 0 ? "speed_mps" : "direction_deg", "missing column in the header");
             continue;
         }
         if (cells.size() != header.size())
-            throw InputError(file, line, "", "row has " + std::to_string(cells.size()) + " cells, the header has " +
-                                                 std::to_string(header.size()));
+            throw InputError(file, line, "",
+                "row has " + std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
         auto get = [&](int c) -> double {
             double v = 0.0;
             if (!parseDouble(cells[static_cast<std::size_t>(col[c])], &v))
                 throw InputError(file, line, header[static_cast<std::size_t>(col[c])],
-                                 "not a finite number: '" + cells[static_cast<std::size_t>(col[c])] + "'");
+                    "not a finite number: '" + cells[static_cast<std::size_t>(col[c])] + "'");
             return v;
         };
         const double alt = get(Alt);
         if (!w.altitude.empty() && !(alt > w.altitude.back()))
             throw InputError(file, line, header[static_cast<std::size_t>(col[Alt])],
-                             "altitudes must increase strictly from row to row");
+                "altitudes must increase strictly from row to row");
         w.altitude.push_back(alt);
         if (col[East] >= 0) {
             w.east.push_back(get(East));
@@ -197,7 +199,8 @@ WindProfile parseWindCsv(const std::string& text, const std::string& file)
         } else {
             const double s = get(Speed), d = get(Dir);
             if (s < 0.0)
-                throw InputError(file, line, header[static_cast<std::size_t>(col[Speed])], "speed must not be negative");
+                throw InputError(
+                    file, line, header[static_cast<std::size_t>(col[Speed])], "speed must not be negative");
             // Direction the wind comes FROM, clockwise from north; the
             // profile's vector points there too.
             w.east.push_back(s * std::sin(d * kPi / 180.0));
@@ -213,8 +216,8 @@ WindProfile parseWindCsv(const std::string& text, const std::string& file)
         if (col[Temp] >= 0) {
             const double v = get(Temp);
             if (!(v > 0.0))
-                throw InputError(file, line, header[static_cast<std::size_t>(col[Temp])],
-                                 "temperature must be positive (K)");
+                throw InputError(
+                    file, line, header[static_cast<std::size_t>(col[Temp])], "temperature must be positive (K)");
             w.temperature.push_back(v);
         }
     }
@@ -267,8 +270,7 @@ std::string formatWindCsv(const WindProfile& w)
     s += '\n';
     for (std::size_t i = 0; i < w.altitude.size(); ++i) {
         s += formatNumber(w.altitude[i]) + ',' + formatNumber(i < w.east.size() ? w.east[i] : 0.0) + ',' +
-             formatNumber(i < w.north.size() ? w.north[i] : 0.0) + ',' +
-             formatNumber(i < w.up.size() ? w.up[i] : 0.0);
+            formatNumber(i < w.north.size() ? w.north[i] : 0.0) + ',' + formatNumber(i < w.up.size() ? w.up[i] : 0.0);
         if (rho)
             s += ',' + formatNumber(w.density[i]);
         if (temp)
@@ -278,10 +280,7 @@ std::string formatWindCsv(const WindProfile& w)
     return s;
 }
 
-void writeWindCsv(const std::string& path, const WindProfile& w)
-{
-    writeFileAtomic(path, formatWindCsv(w));
-}
+void writeWindCsv(const std::string& path, const WindProfile& w) { writeFileAtomic(path, formatWindCsv(w)); }
 
 void applyWindProfile(SimulationCase& sc, const WindProfile& w, bool withAtmosphere)
 {

@@ -124,13 +124,14 @@ ClusterResult findClusters(const AlignedEnsemble& a, const ClusterOptions& opt)
     while (!todo.empty()) {
         std::vector<long> g = std::move(todo.front());
         todo.pop_front();
-        if (static_cast<int>(done.size() + todo.size()) + 1 >= opt.maxClusters
-            || static_cast<long>(g.size()) < 2 * minSize) {
+        if (static_cast<int>(done.size() + todo.size()) + 1 >= opt.maxClusters ||
+            static_cast<long>(g.size()) < 2 * minSize) {
             done.push_back(std::move(g));
             continue;
         }
         Split s = twoMeans(feat, g);
-        if (s.d > opt.separation && static_cast<long>(s.a.size()) >= minSize && static_cast<long>(s.b.size()) >= minSize) {
+        if (s.d > opt.separation && static_cast<long>(s.a.size()) >= minSize &&
+            static_cast<long>(s.b.size()) >= minSize) {
             todo.push_back(std::move(s.a));
             todo.push_back(std::move(s.b));
         } else

@@ -42,8 +42,8 @@ Eigen::Vector3d positionAt(const Track& t, double tq, std::size_t& hint)
     const TrackPoint& b = p[hint + 1];
     const double dt = b.time - a.time;
     const double f = dt > 0.0 ? (tq - a.time) / dt : 1.0;
-    return {a.east + f * (b.east - a.east), a.north + f * (b.north - a.north),
-            a.altitude + f * (b.altitude - a.altitude)};
+    return {
+        a.east + f * (b.east - a.east), a.north + f * (b.north - a.north), a.altitude + f * (b.altitude - a.altitude)};
 }
 
 } // namespace
@@ -171,7 +171,8 @@ TrajectoryStatistics computeStatistics(const AlignedEnsemble& a, const Statistic
         if (n > 1)
             st.sampleCovariance[static_cast<std::size_t>(j)] = s / static_cast<double>(n - 1);
         s /= static_cast<double>(n);
-        const Eigen::Matrix3d& use = opt.sampleCovariance && n > 1 ? st.sampleCovariance[static_cast<std::size_t>(j)] : s;
+        const Eigen::Matrix3d& use =
+            opt.sampleCovariance && n > 1 ? st.sampleCovariance[static_cast<std::size_t>(j)] : s;
         st.covariance[static_cast<std::size_t>(j)] = makePositiveDefinite(use, opt.eigenFloor, opt.relativeEigenFloor);
     }
     if (opt.fullCovariance) {
@@ -241,8 +242,8 @@ SigmaTube::SigmaTube(const TrajectoryStatistics& st, double k, TubeMembership me
             Eigen::JacobiSVD<Eigen::Matrix3d> svd(g, Eigen::ComputeFullU);
             mHullU.push_back(svd.matrixU());
             mHullSigma.push_back(svd.singularValues());
-            mHullE.push_back(svd.matrixU().transpose()
-                             * l1.triangularView<Eigen::Lower>().solve(mCentre[j + 1] - mCentre[j]));
+            mHullE.push_back(
+                svd.matrixU().transpose() * l1.triangularView<Eigen::Lower>().solve(mCentre[j + 1] - mCentre[j]));
             const double r0 = std::sqrt(mCov[j].eigenvalues().real().maxCoeff());
             const double r1 = std::sqrt(mCov[j + 1].eigenvalues().real().maxCoeff());
             mHullRadius.push_back(k * std::max(r0, r1));
@@ -469,7 +470,7 @@ namespace {
 /// Boundary loops of the tube's slice at h over the box [lo, hi] using the
 /// segments `segs` only (marching squares), appended to `out`.
 void sliceGrid(const SigmaTube& tube, double h, const std::vector<int>& segs, Eigen::Vector2d lo, Eigen::Vector2d hi,
-               double resolution, std::vector<Polygon2D>& out)
+    double resolution, std::vector<Polygon2D>& out)
 {
     const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
     const double r = resolution > 0.0 ? resolution : std::max(extent / 150.0, 1e-3);
@@ -518,15 +519,40 @@ void sliceGrid(const SigmaTube& tube, double h, const std::vector<int>& segs, Ei
                 continue;
             const long long eb = hEdge(ix, iy), et = hEdge(ix, iy + 1), el = vEdge(ix, iy), er = vEdge(ix + 1, iy);
             switch (code) {
-            case 1: case 14: link(el, eb); break;
-            case 2: case 13: link(eb, er); break;
-            case 4: case 11: link(er, et); break;
-            case 8: case 7: link(et, el); break;
-            case 3: case 12: link(el, er); break;
-            case 6: case 9: link(eb, et); break;
-            case 5: link(el, et); link(eb, er); break;   // saddle: keep the corners apart
-            case 10: link(el, eb); link(er, et); break;
-            default: break;
+            case 1:
+            case 14:
+                link(el, eb);
+                break;
+            case 2:
+            case 13:
+                link(eb, er);
+                break;
+            case 4:
+            case 11:
+                link(er, et);
+                break;
+            case 8:
+            case 7:
+                link(et, el);
+                break;
+            case 3:
+            case 12:
+                link(el, er);
+                break;
+            case 6:
+            case 9:
+                link(eb, et);
+                break;
+            case 5:
+                link(el, et);
+                link(eb, er);
+                break; // saddle: keep the corners apart
+            case 10:
+                link(el, eb);
+                link(er, et);
+                break;
+            default:
+                break;
             }
         }
     std::map<long long, bool> used;

@@ -11,7 +11,7 @@ namespace {
 constexpr int kBits = 21;
 constexpr std::int64_t kOffset = 1 << (kBits - 1);
 constexpr std::uint64_t kMask = (1ULL << kBits) - 1;
-}
+} // namespace
 
 std::uint64_t VoxelSet::pack(int i, int j, int k)
 {
@@ -64,20 +64,24 @@ VoxelSet voxelizeTube(const SigmaTube& tube, double block, std::size_t maxCells)
         tube.segmentBounds(s, lo, hi);
         std::size_t c = 1;
         for (int a = 0; a < 3; ++a)
-            c *= static_cast<std::size_t>(std::max(0.0, std::floor(hi[a] / block - 0.5) - std::ceil(lo[a] / block - 0.5) + 1));
+            c *= static_cast<std::size_t>(
+                std::max(0.0, std::floor(hi[a] / block - 0.5) - std::ceil(lo[a] / block - 0.5) + 1));
         candidates += c;
     }
     if (candidates > maxCells)
-        throw std::invalid_argument("voxel grid too fine: " + std::to_string(candidates) + " candidate cells at block "
-                                    + std::to_string(block) + " m");
+        throw std::invalid_argument("voxel grid too fine: " + std::to_string(candidates) +
+            " candidate cells at block " + std::to_string(block) + " m");
     std::vector<std::uint64_t> keys;
     for (int s = 0; s < tube.segments(); ++s) {
         Eigen::Vector3d lo, hi;
         tube.segmentBounds(s, lo, hi);
         // Cells whose centre (i + 0.5) b lies in [lo, hi].
-        const int i0 = static_cast<int>(std::ceil(lo.x() / block - 0.5)), i1 = static_cast<int>(std::floor(hi.x() / block - 0.5));
-        const int j0 = static_cast<int>(std::ceil(lo.y() / block - 0.5)), j1 = static_cast<int>(std::floor(hi.y() / block - 0.5));
-        const int k0 = static_cast<int>(std::ceil(lo.z() / block - 0.5)), k1 = static_cast<int>(std::floor(hi.z() / block - 0.5));
+        const int i0 = static_cast<int>(std::ceil(lo.x() / block - 0.5)),
+                  i1 = static_cast<int>(std::floor(hi.x() / block - 0.5));
+        const int j0 = static_cast<int>(std::ceil(lo.y() / block - 0.5)),
+                  j1 = static_cast<int>(std::floor(hi.y() / block - 0.5));
+        const int k0 = static_cast<int>(std::ceil(lo.z() / block - 0.5)),
+                  k1 = static_cast<int>(std::floor(hi.z() / block - 0.5));
         for (int i = i0; i <= i1; ++i)
             for (int j = j0; j <= j1; ++j)
                 for (int k = k0; k <= k1; ++k) {
@@ -122,7 +126,7 @@ VoxelComparison compareVoxels(const VoxelSet& a, const VoxelSet& b)
 }
 
 std::vector<VoxelComparison> compareScenarios(const TrajectoryStatistics& a, const TrajectoryStatistics& b, double k,
-                                              const std::vector<double>& blocks, TubeMembership membership)
+    const std::vector<double>& blocks, TubeMembership membership)
 {
     const SigmaTube ta(a, k, membership), tb(b, k, membership);
     std::vector<VoxelComparison> out;

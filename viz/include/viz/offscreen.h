@@ -40,13 +40,14 @@ private:
 };
 
 /// Render `scene` offscreen and return the image.
-QImage renderToImage(EnsembleScene& scene, int width, int height, std::optional<ViewPreset> view = ViewPreset::Isometric);
+QImage renderToImage(
+    EnsembleScene& scene, int width, int height, std::optional<ViewPreset> view = ViewPreset::Isometric);
 
 /// Render offscreen and write a PNG atomically. Returns false and sets
 /// *error (naming the file) when the size is invalid or the file cannot be
 /// written.
 bool renderToPng(EnsembleScene& scene, const QString& path, int width, int height,
-                 std::optional<ViewPreset> view = ViewPreset::Isometric, QString* error = nullptr);
+    std::optional<ViewPreset> view = ViewPreset::Isometric, QString* error = nullptr);
 
 /// Root-mean-square difference of two images over R, G and B (0..255), and
 /// the fraction of pixels whose largest channel difference exceeds

@@ -19,7 +19,9 @@
 #include "simcore/ensemble/ensemble.h"
 #include "viz/sigma_tube.h"
 
-namespace designer { struct Rocket; }
+namespace designer {
+struct Rocket;
+}
 
 namespace viz {
 
@@ -29,10 +31,10 @@ enum class ViewPreset { Isometric, Side, Top };
 
 /// What the trajectory colours show.
 enum class ColorMode {
-    Phase,      ///< a colour per flight phase (EVENT_INT)
-    Time,       ///< time since launch, colour map with a scalar bar
-    Altitude,   ///< altitude, colour map with a scalar bar
-    Run         ///< one colour per run
+    Phase,    ///< a colour per flight phase (EVENT_INT)
+    Time,     ///< time since launch, colour map with a scalar bar
+    Altitude, ///< altitude, colour map with a scalar bar
+    Run       ///< one colour per run
 };
 
 /// Axis scaling. TrueShape draws metres as metres. CompressAltitude (the
@@ -94,10 +96,10 @@ public:
     /// 1/120 of the region's largest extent).
     /// `label` names it in the legend (default "k-sigma region").
     void setSigmaVolume(const SigmaTubeData& tube, const QColor& colour = QColor(70, 130, 220), double opacity = 0.3,
-                        double resolution = 0.0, const QString& label = {});
+        double resolution = 0.0, const QString& label = {});
     /// A second volume, e.g. of the other scenario (drawn in its colour).
     void setSecondSigmaVolume(const SigmaTubeData& tube, const QColor& colour, double opacity = 0.25,
-                              double resolution = 0.0, const QString& label = {});
+        double resolution = 0.0, const QString& label = {});
     void clearSigmaVolumes();
     /// Triangles of the current sigma surfaces (0 when none); for tests.
     long sigmaSurfaceTriangles() const;

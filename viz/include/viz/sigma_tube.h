@@ -13,17 +13,17 @@ namespace viz {
 /// its 3x3 position covariance (m^2), plus the number of standard
 /// deviations k of the region (paper: k = 1).
 struct SigmaTubeData {
-    std::vector<Eigen::Vector3d> mean;        ///< m, ENU from the launch site
-    std::vector<Eigen::Matrix3d> covariance;  ///< m^2, same length as mean
+    std::vector<Eigen::Vector3d> mean;       ///< m, ENU from the launch site
+    std::vector<Eigen::Matrix3d> covariance; ///< m^2, same length as mean
     double k = 1.0;
 };
 
 /// A regular grid of field values (x fastest, then y, then z).
 struct FieldGrid {
     Eigen::Vector3d origin = Eigen::Vector3d::Zero(); ///< centre of cell (0,0,0), m
-    double spacing = 1.0;                              ///< m
+    double spacing = 1.0;                             ///< m
     int nx = 0, ny = 0, nz = 0;
-    std::vector<float> values;                         ///< nx*ny*nz
+    std::vector<float> values; ///< nx*ny*nz
     float at(int i, int j, int l) const { return values[(static_cast<size_t>(l) * ny + j) * nx + i]; }
 };
 
@@ -71,8 +71,8 @@ public:
 private:
     struct Ellipsoid {
         Eigen::Vector3d centre;
-        Eigen::Matrix3d inverse;   ///< inverse covariance
-        Eigen::Vector3d halfAxis;  ///< sqrt of the covariance diagonal (bounding box per sigma)
+        Eigen::Matrix3d inverse;  ///< inverse covariance
+        Eigen::Vector3d halfAxis; ///< sqrt of the covariance diagonal (bounding box per sigma)
     };
     FieldGrid splat(const Eigen::Vector3d& origin, double spacing, int nx, int ny, int nz, double cap) const;
     std::vector<Ellipsoid> mParts;
@@ -81,7 +81,8 @@ private:
 
 /// The k-sigma ellipse of a 2-D normal (centre, 2x2 covariance) as a
 /// closed polyline of `segments` + 1 points (first repeated last).
-Polyline2D ellipseOutline(const Eigen::Vector2d& centre, const Eigen::Matrix2d& covariance, double k, int segments = 72);
+Polyline2D ellipseOutline(
+    const Eigen::Vector2d& centre, const Eigen::Matrix2d& covariance, double k, int segments = 72);
 
 /// Mean and population covariance of 2-D landing points; the k-sigma ellipse as a
 /// closed polyline of `segments` points. Fewer than 2 points give {}.

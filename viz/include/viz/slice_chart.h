@@ -18,13 +18,13 @@ namespace viz {
 struct SliceScenario {
     QString label;
     QColor colour;
-    std::vector<simcore::Polygon2D> outline;      ///< the region's boundary loops at the altitude
-    std::vector<Eigen::Vector2d> meanProjection;  ///< mean trajectory, east/north
+    std::vector<simcore::Polygon2D> outline;     ///< the region's boundary loops at the altitude
+    std::vector<Eigen::Vector2d> meanProjection; ///< mean trajectory, east/north
 };
 
 /// Slice a scenario's k-sigma tube at `altitude` (m) and project its mean.
-SliceScenario sliceScenario(const simcore::TrajectoryStatistics& st, double k, double altitude, const QString& label,
-                            const QColor& colour);
+SliceScenario sliceScenario(
+    const simcore::TrajectoryStatistics& st, double k, double altitude, const QString& label, const QColor& colour);
 
 /// Render the chart. The axes cover every outline (and the part of the
 /// mean projections near them) with equal metres per pixel on both axes.

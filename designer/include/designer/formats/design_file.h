@@ -21,9 +21,9 @@ namespace designer {
 
 /// Where the stochastic wind model of the uncertainty comes from.
 enum class WindModelSource {
-    Paper,   ///< the original's bundled model (UncertaintySpec::paperDefaults().wind)
-    None,    ///< no stochastic wind
-    File     ///< the wind model of an uncertainty XML file (`windModelFile`, relative to the design)
+    Paper, ///< the original's bundled model (UncertaintySpec::paperDefaults().wind)
+    None,  ///< no stochastic wind
+    File   ///< the wind model of an uncertainty XML file (`windModelFile`, relative to the design)
 };
 
 /// A named variation of the nominal problem.
@@ -31,15 +31,15 @@ struct Scenario {
     std::string name;
     std::string comment;
     bool overrideWind = false;
-    simcore::WindProfile wind;               ///< replaces the design's wind when overrideWind
-    bool parachuteFailure = false;           ///< no canopy opens (BallisticFailure)
+    simcore::WindProfile wind;     ///< replaces the design's wind when overrideWind
+    bool parachuteFailure = false; ///< no canopy opens (BallisticFailure)
     /// Uncertainty inputs replaced in this scenario, by name: cd, cp, cn,
     /// firstChute, otherChutes, thrust, declinationDeg, azimuthDeg, mass,
     /// windSpeed, windDirectionDeg.
     std::vector<std::pair<std::string, simcore::NormalInput>> inputOverrides;
     bool overrideChuteFailure = false;
     std::vector<double> chuteFailureProbability;
-    double windModelScale = -1.0;            ///< >= 0 replaces StochasticWind::scale
+    double windModelScale = -1.0; ///< >= 0 replaces StochasticWind::scale
     bool operator==(const Scenario&) const;
 };
 
@@ -73,7 +73,7 @@ struct Design {
     WindModelSource windModel = WindModelSource::Paper;
     std::string windModelFile;
     std::vector<Scenario> scenarios;
-    std::string fileName;                    ///< where it was loaded from (not saved)
+    std::string fileName; ///< where it was loaded from (not saved)
 
     /// The nominal flight problem (or a scenario's, by index; -1 = none).
     /// Throws std::invalid_argument for a design that cannot fly.
@@ -105,7 +105,7 @@ void saveDesign(const Design& d, const std::string& path);
 /// throw std::invalid_argument). Write it with simcore::writeSimulationInput,
 /// which reports what the format cannot hold.
 simcore::SimulationInput toSimulationInput(const Design& d, bool monteCarlo = false, long iterations = 1,
-                                           int scenario = -1, std::vector<std::string>* warnings = nullptr);
+    int scenario = -1, std::vector<std::string>* warnings = nullptr);
 
 /// The bundled example designs (resources/examples/*.rsim) directory.
 std::string examplesDirectory();

@@ -14,11 +14,11 @@ namespace designer {
 class MotorDatabase;
 
 struct OrkCase {
-    simcore::SimulationCase simulation;   ///< ready for simcore::simulateFlight
-    Rocket design;                        ///< the design with the chosen configuration mounted
-    OrkImport import;                     ///< everything read from the file
-    int simulationIndex = 0;              ///< 1-based index of the stored simulation used (0 = none)
-    int configurationIndex = -1;          ///< into import.configurations
+    simcore::SimulationCase simulation; ///< ready for simcore::simulateFlight
+    Rocket design;                      ///< the design with the chosen configuration mounted
+    OrkImport import;                   ///< everything read from the file
+    int simulationIndex = 0;            ///< 1-based index of the stored simulation used (0 = none)
+    int configurationIndex = -1;        ///< into import.configurations
     std::string simulationName;
     /// The import's warnings plus those of building the vehicle tables.
     std::vector<std::string> warnings;

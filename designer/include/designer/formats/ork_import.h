@@ -32,12 +32,12 @@ private:
 
 /// The motor of one mount in one motor configuration.
 struct OrkMotorAssignment {
-    ComponentId mount = 0;            ///< the BodyTube / InnerTube holding it
+    ComponentId mount = 0; ///< the BodyTube / InnerTube holding it
     std::string mountName;
-    MotorRef motor;                   ///< curve empty if not found in the database
-    bool resolved = false;            ///< found in the motor database
-    double ignitionDelay = 0.0;       ///< s
-    std::string ignitionEvent;        ///< OpenRocket's: automatic, launch, burnout, ejection, never
+    MotorRef motor;             ///< curve empty if not found in the database
+    bool resolved = false;      ///< found in the motor database
+    double ignitionDelay = 0.0; ///< s
+    std::string ignitionEvent;  ///< OpenRocket's: automatic, launch, burnout, ejection, never
 };
 
 /// A recovery device whose deployment differs in one configuration.
@@ -48,7 +48,7 @@ struct OrkDeploymentOverride {
 
 /// A stage whose separation differs in one configuration.
 struct OrkSeparationOverride {
-    int stage = 0;                    ///< index into Rocket::stages
+    int stage = 0; ///< index into Rocket::stages
     SeparationEvent event = SeparationEvent::Burnout;
     double delay = 0.0;
 };
@@ -56,8 +56,8 @@ struct OrkSeparationOverride {
 /// One of the file's motor configurations (`motorconfiguration` elements),
 /// with the per-configuration deployment and separation settings.
 struct OrkMotorConfiguration {
-    std::string id;                   ///< OpenRocket's configid (UUID)
-    std::string name;                 ///< as written, or derived from the motors ("C6-5")
+    std::string id;   ///< OpenRocket's configid (UUID)
+    std::string name; ///< as written, or derived from the motors ("C6-5")
     bool isDefault = false;
     std::vector<OrkMotorAssignment> motors;
     std::vector<OrkDeploymentOverride> deployments;
@@ -68,27 +68,27 @@ struct OrkMotorConfiguration {
 struct OrkSimulation {
     std::string name;
     std::string configId;
-    int configIndex = -1;             ///< into OrkImport::configurations, -1 = unknown
-    simcore::LaunchSite site;         ///< rod length, angle (declination), direction (azimuth), altitude
-    simcore::WindProfile wind;        ///< FROM vector (simcore's convention); one level for the average model
+    int configIndex = -1;      ///< into OrkImport::configurations, -1 = unknown
+    simcore::LaunchSite site;  ///< rod length, angle (declination), direction (azimuth), altitude
+    simcore::WindProfile wind; ///< FROM vector (simcore's convention); one level for the average model
     simcore::AtmosphereSpec atmosphere;
-    double windSpeed = 0.0;           ///< m/s, the average model's speed
-    double windDirectionDeg = 0.0;    ///< where the wind blows FROM, degrees from north towards east
-    double windTurbulence = 0.0;      ///< intensity (fraction), not modelled by simcore's flight
+    double windSpeed = 0.0;        ///< m/s, the average model's speed
+    double windDirectionDeg = 0.0; ///< where the wind blows FROM, degrees from north towards east
+    double windTurbulence = 0.0;   ///< intensity (fraction), not modelled by simcore's flight
     double latitudeDeg = 0.0, longitudeDeg = 0.0;
     bool launchIntoWind = false;
-    double timeStep = 0.0;            ///< s, OpenRocket's RK4 step (informational)
-    double maxTime = 0.0;             ///< s, 0 = none given
+    double timeStep = 0.0; ///< s, OpenRocket's RK4 step (informational)
+    double maxTime = 0.0;  ///< s, 0 = none given
 };
 
 struct OrkImport {
-    Rocket design;                    ///< motors of the default configuration mounted
+    Rocket design; ///< motors of the default configuration mounted
     std::vector<OrkMotorConfiguration> configurations;
-    int defaultConfiguration = -1;    ///< index, -1 if the file has none
+    int defaultConfiguration = -1; ///< index, -1 if the file has none
     std::vector<OrkSimulation> simulations;
-    std::vector<std::string> warnings;///< "<file>:<line>: <element>: <message>"
-    std::string fileVersion;          ///< the `openrocket version=` attribute, e.g. "1.10"
-    std::string creator;              ///< e.g. "OpenRocket 24.12"
+    std::vector<std::string> warnings; ///< "<file>:<line>: <element>: <message>"
+    std::string fileVersion;           ///< the `openrocket version=` attribute, e.g. "1.10"
+    std::string creator;               ///< e.g. "OpenRocket 24.12"
 };
 
 /// Import a .ork file. Motors are looked up in `motors` (nullptr =

@@ -19,7 +19,7 @@ public:
 
 struct ZipEntry {
     std::string name;
-    std::uint16_t method = 0;            ///< 0 stored, 8 deflate
+    std::uint16_t method = 0; ///< 0 stored, 8 deflate
     std::uint32_t crc32 = 0;
     std::uint64_t compressedSize = 0;
     std::uint64_t uncompressedSize = 0;

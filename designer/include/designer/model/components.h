@@ -25,25 +25,38 @@
 
 namespace designer {
 
-using ComponentId = std::uint64_t;   ///< stable, unique within a Rocket; 0 = none
+using ComponentId = std::uint64_t; ///< stable, unique within a Rocket; 0 = none
 
 /// Order matches ComponentData's alternatives (kindOf relies on it).
 enum class ComponentKind {
-    NoseCone, BodyTube, Transition,
-    TrapezoidalFinSet, EllipticalFinSet, FreeformFinSet, TubeFinSet,
-    LaunchLug, RailButton,
-    InnerTube, Coupler, CenteringRing, Bulkhead, EngineBlock,
-    Parachute, Streamer, ShockCord, MassComponent
+    NoseCone,
+    BodyTube,
+    Transition,
+    TrapezoidalFinSet,
+    EllipticalFinSet,
+    FreeformFinSet,
+    TubeFinSet,
+    LaunchLug,
+    RailButton,
+    InnerTube,
+    Coupler,
+    CenteringRing,
+    Bulkhead,
+    EngineBlock,
+    Parachute,
+    Streamer,
+    ShockCord,
+    MassComponent
 };
 
 /// Profile shape of nose cones and transitions (OpenRocket's definitions).
 enum class NoseShape {
     Conical,
-    Ogive,        ///< parameter 0..1: 1 = tangent ogive, 0 = cone
+    Ogive, ///< parameter 0..1: 1 = tangent ogive, 0 = cone
     Ellipsoid,
-    Parabolic,    ///< parameter 0..1 (K): 0 = cone, 0.5 = 1/2 parabola, 0.75, 1 = full parabola
-    PowerSeries,  ///< parameter 0..1: r = R (x/L)^n
-    Haack         ///< parameter C 0..1/3: 0 = Von Karman (LD-Haack), 1/3 = LV-Haack
+    Parabolic,   ///< parameter 0..1 (K): 0 = cone, 0.5 = 1/2 parabola, 0.75, 1 = full parabola
+    PowerSeries, ///< parameter 0..1: r = R (x/L)^n
+    Haack        ///< parameter C 0..1/3: 0 = Von Karman (LD-Haack), 1/3 = LV-Haack
 };
 
 enum class FinCrossSection { Square, Rounded, Airfoil };
@@ -51,25 +64,25 @@ enum class FinCrossSection { Square, Rounded, Airfoil };
 /// How a component's position is measured against its parent (or, for a
 /// stage's body components, against the previous component).
 enum class AxialMethod {
-    Top,      ///< top of component = top of parent + offset
-    Middle,   ///< middles aligned + offset
-    Bottom,   ///< bottoms aligned + offset
-    After,    ///< directly after the previous sibling (+ offset); body components use this
-    Absolute  ///< top of component at `offset` from the nose tip of the rocket
+    Top,     ///< top of component = top of parent + offset
+    Middle,  ///< middles aligned + offset
+    Bottom,  ///< bottoms aligned + offset
+    After,   ///< directly after the previous sibling (+ offset); body components use this
+    Absolute ///< top of component at `offset` from the nose tip of the rocket
 };
 
 struct Placement {
     AxialMethod method = AxialMethod::Top;
-    double offset = 0.0;          ///< m, aft positive
+    double offset = 0.0; ///< m, aft positive
     bool operator==(const Placement&) const = default;
 };
 
 /// Per-component overrides of the computed mass properties.
 struct MassOverride {
     bool overrideMass = false;
-    double mass = 0.0;            ///< kg
+    double mass = 0.0; ///< kg
     bool overrideCg = false;
-    double cg = 0.0;              ///< m from the component's own top
+    double cg = 0.0; ///< m from the component's own top
     /// The overridden mass/CG includes the children (their own mass is then ignored).
     bool includesChildren = false;
     bool operator==(const MassOverride&) const = default;
@@ -81,11 +94,11 @@ struct NoseCone {
     NoseShape shape = NoseShape::Ogive;
     double shapeParameter = 1.0;
     double length = 0.15;
-    double baseRadius = 0.0125;       ///< aft radius, m
-    double thickness = 0.002;         ///< wall, m (ignored when filled)
+    double baseRadius = 0.0125; ///< aft radius, m
+    double thickness = 0.002;   ///< wall, m (ignored when filled)
     bool filled = false;
-    double shoulderLength = 0.0;      ///< m, 0 = none
-    double shoulderRadius = 0.0;      ///< m (outer radius of the shoulder)
+    double shoulderLength = 0.0; ///< m, 0 = none
+    double shoulderRadius = 0.0; ///< m (outer radius of the shoulder)
     double shoulderThickness = 0.002;
     bool shoulderCapped = false;
     bool operator==(const NoseCone&) const = default;
@@ -96,8 +109,8 @@ struct BodyTube;
 struct MotorRef {
     std::string manufacturer;
     std::string designation;
-    double delay = -1.0;              ///< ejection delay after burnout, s; < 0 = plugged (no charge)
-    bool ejectionDeploys = false;     ///< the ejection charge deploys the recovery (BurnoutDelay trigger)
+    double delay = -1.0;          ///< ejection delay after burnout, s; < 0 = plugged (no charge)
+    bool ejectionDeploys = false; ///< the ejection charge deploys the recovery (BurnoutDelay trigger)
     /// Resolved curve (from a motor file or embedded in the design); empty
     /// time vector = unresolved.
     simcore::MotorCurve curve;
@@ -106,8 +119,8 @@ struct MotorRef {
 
 struct MotorMount {
     bool isMotorMount = false;
-    double overhang = 0.0;            ///< m the motor sticks out of the aft end
-    double ignitionDelay = 0.0;       ///< s after the stage's ignition
+    double overhang = 0.0;      ///< m the motor sticks out of the aft end
+    double ignitionDelay = 0.0; ///< s after the stage's ignition
     MotorRef motor;
     bool operator==(const MotorMount&) const = default;
 };
@@ -140,9 +153,9 @@ struct FinCommon {
     double thickness = 0.003;
     FinCrossSection crossSection = FinCrossSection::Square;
     double cantDeg = 0.0;
-    double rotationDeg = 0.0;         ///< angular position of the first fin
-    double filletRadius = 0.0;        ///< root fillet radius, m (mass only)
-    Material filletMaterial;          ///< empty name = the fin's own material
+    double rotationDeg = 0.0;  ///< angular position of the first fin
+    double filletRadius = 0.0; ///< root fillet radius, m (mass only)
+    Material filletMaterial;   ///< empty name = the fin's own material
     bool operator==(const FinCommon&) const = default;
 };
 
@@ -150,8 +163,8 @@ struct TrapezoidalFinSet {
     FinCommon fins;
     double rootChord = 0.05;
     double tipChord = 0.05;
-    double span = 0.03;               ///< height, m
-    double sweepLength = 0.025;       ///< m from root leading edge to tip leading edge (aft positive)
+    double span = 0.03;         ///< height, m
+    double sweepLength = 0.025; ///< m from root leading edge to tip leading edge (aft positive)
     bool operator==(const TrapezoidalFinSet&) const = default;
 };
 
@@ -163,8 +176,8 @@ struct EllipticalFinSet {
 };
 
 struct FinPoint {
-    double x = 0.0;                   ///< m aft of the root leading edge
-    double y = 0.0;                   ///< m outward from the root
+    double x = 0.0; ///< m aft of the root leading edge
+    double y = 0.0; ///< m outward from the root
     bool operator==(const FinPoint&) const = default;
 };
 
@@ -189,23 +202,23 @@ struct LaunchLug {
     double length = 0.03;
     double outerRadius = 0.0025;
     double thickness = 0.0005;
-    double angleDeg = 0.0;            ///< angular position around the body
+    double angleDeg = 0.0; ///< angular position around the body
     bool operator==(const LaunchLug&) const = default;
 };
 
 struct RailButton {
     int count = 2;
-    double spacing = 0.5;             ///< m between buttons (count > 1)
+    double spacing = 0.5; ///< m between buttons (count > 1)
     double outerDiameter = 0.0097;
-    double height = 0.0081;           ///< total standoff, m
+    double height = 0.0081; ///< total standoff, m
     bool operator==(const RailButton&) const = default;
 };
 
 // ---------------------------------------------------------------- internal
 
 struct ClusterConfig {
-    int count = 1;                    ///< tubes in the cluster (1 = single)
-    double spacing = 0.0;             ///< m between tube centres (0 = touching)
+    int count = 1;        ///< tubes in the cluster (1 = single)
+    double spacing = 0.0; ///< m between tube centres (0 = touching)
     bool operator==(const ClusterConfig&) const = default;
 };
 
@@ -221,28 +234,28 @@ struct InnerTube {
 
 struct Coupler {
     double length = 0.06;
-    double outerRadius = 0.0;         ///< 0 = fit the parent's inner radius
+    double outerRadius = 0.0; ///< 0 = fit the parent's inner radius
     double thickness = 0.0005;
     bool operator==(const Coupler&) const = default;
 };
 
 struct CenteringRing {
-    double length = 0.002;            ///< ring thickness along the axis
-    double outerRadius = 0.0;         ///< 0 = fit the parent's inner radius
-    double innerRadius = 0.0;         ///< 0 = fit the outer radius of an inner tube at the same place (or 0)
+    double length = 0.002;    ///< ring thickness along the axis
+    double outerRadius = 0.0; ///< 0 = fit the parent's inner radius
+    double innerRadius = 0.0; ///< 0 = fit the outer radius of an inner tube at the same place (or 0)
     bool operator==(const CenteringRing&) const = default;
 };
 
 struct Bulkhead {
     double length = 0.002;
-    double outerRadius = 0.0;         ///< 0 = fit the parent's inner radius
+    double outerRadius = 0.0; ///< 0 = fit the parent's inner radius
     bool operator==(const Bulkhead&) const = default;
 };
 
 struct EngineBlock {
     double length = 0.005;
-    double outerRadius = 0.0;         ///< 0 = fit the parent's inner radius
-    double thickness = 0.003;         ///< radial wall
+    double outerRadius = 0.0; ///< 0 = fit the parent's inner radius
+    double thickness = 0.003; ///< radial wall
     bool operator==(const EngineBlock&) const = default;
 };
 
@@ -252,19 +265,19 @@ enum class DeployEvent { Apogee, Altitude, ApogeeDelay, Ejection, Never };
 
 struct Deployment {
     DeployEvent event = DeployEvent::Apogee;
-    double altitude = 200.0;          ///< m above the launch site (Altitude)
-    double delay = 0.0;               ///< s (ApogeeDelay; also added to Altitude/Apogee opening)
+    double altitude = 200.0; ///< m above the launch site (Altitude)
+    double delay = 0.0;      ///< s (ApogeeDelay; also added to Altitude/Apogee opening)
     bool operator==(const Deployment&) const = default;
 };
 
 struct Parachute {
-    double diameter = 0.3;            ///< canopy diameter, m
-    double cd = 0.8;                  ///< drag coefficient on the canopy area pi d^2/4
+    double diameter = 0.3; ///< canopy diameter, m
+    double cd = 0.8;       ///< drag coefficient on the canopy area pi d^2/4
     double packedLength = 0.025;
     double packedRadius = 0.01;
     int lineCount = 6;
     double lineLength = 0.3;
-    Material lineMaterial;            ///< Line type; empty name = default line material
+    Material lineMaterial; ///< Line type; empty name = default line material
     Deployment deploy;
     bool operator==(const Parachute&) const = default;
 };
@@ -272,7 +285,7 @@ struct Parachute {
 struct Streamer {
     double stripLength = 0.5;
     double stripWidth = 0.05;
-    double cd = 0.0;                  ///< 0 = estimated from the aspect ratio
+    double cd = 0.0; ///< 0 = estimated from the aspect ratio
     double packedLength = 0.025;
     double packedRadius = 0.01;
     Deployment deploy;
@@ -287,25 +300,22 @@ struct ShockCord {
 };
 
 struct MassComponent {
-    double mass = 0.01;               ///< kg
-    double length = 0.02;             ///< extent along the axis (for the inertia)
+    double mass = 0.01;   ///< kg
+    double length = 0.02; ///< extent along the axis (for the inertia)
     double radius = 0.01;
     double radialPosition = 0.0;
     bool operator==(const MassComponent&) const = default;
 };
 
-using ComponentData = std::variant<
-    NoseCone, BodyTube, Transition,
-    TrapezoidalFinSet, EllipticalFinSet, FreeformFinSet, TubeFinSet,
-    LaunchLug, RailButton,
-    InnerTube, Coupler, CenteringRing, Bulkhead, EngineBlock,
-    Parachute, Streamer, ShockCord, MassComponent>;
+using ComponentData = std::variant<NoseCone, BodyTube, Transition, TrapezoidalFinSet, EllipticalFinSet, FreeformFinSet,
+    TubeFinSet, LaunchLug, RailButton, InnerTube, Coupler, CenteringRing, Bulkhead, EngineBlock, Parachute, Streamer,
+    ShockCord, MassComponent>;
 
 struct Component {
     ComponentId id = 0;
     std::string name;
     Placement placement;
-    Material material;                ///< Bulk for solids, Surface for Parachute/Streamer, Line for ShockCord
+    Material material; ///< Bulk for solids, Surface for Parachute/Streamer, Line for ShockCord
     MassOverride massOverride;
     /// Surface roughness of this component's finish, m (OpenRocket's per-
     /// component finish); < 0 = the rocket's surfaceRoughness.
@@ -332,7 +342,7 @@ struct Stage {
     std::vector<Component> components; ///< body components, nose to tail
     /// Separation of this stage from the one above (ignored for the top stage).
     SeparationEvent separationEvent = SeparationEvent::Burnout;
-    double separationDelay = 0.0;     ///< s after the event (after ignition for Time)
+    double separationDelay = 0.0; ///< s after the event (after ignition for Time)
     /// Delay from separation of the stage below to this stage's ignition
     /// (ignored for the bottom stage).
     double ignitionDelay = 0.0;
@@ -342,9 +352,9 @@ struct Stage {
 /// A measured/external drag curve replacing the computed drag.
 struct DragOverride {
     bool enabled = false;
-    simcore::Table1D cdPowerOff;      ///< CD against Mach
-    simcore::Table1D cdPowerOn;       ///< empty = use cdPowerOff
-    std::string source;               ///< file it was read from (informational)
+    simcore::Table1D cdPowerOff; ///< CD against Mach
+    simcore::Table1D cdPowerOn;  ///< empty = use cdPowerOff
+    std::string source;          ///< file it was read from (informational)
 };
 bool operator==(const DragOverride& a, const DragOverride& b);
 
@@ -352,7 +362,7 @@ struct Rocket {
     std::string name = "Rocket";
     std::string designer;
     std::string comment;
-    std::vector<Stage> stages;        ///< [0] = top (sustainer), back() = first to burn
+    std::vector<Stage> stages; ///< [0] = top (sustainer), back() = first to burn
     DragOverride dragOverride;
     /// Surface finish roughness height, m (OpenRocket's "regular paint" 60 um).
     double surfaceRoughness = 60e-6;
@@ -378,9 +388,9 @@ Component makeComponent(ComponentKind kind);
 bool canBeInStage(ComponentKind child);
 /// May a component of kind `parent` hold a child of kind `child`?
 bool canContain(ComponentKind parent, ComponentKind child);
-bool isExternalBody(ComponentKind k);   ///< NoseCone, BodyTube, Transition
+bool isExternalBody(ComponentKind k); ///< NoseCone, BodyTube, Transition
 bool isFinSet(ComponentKind k);
-bool isRecovery(ComponentKind k);       ///< Parachute, Streamer
+bool isRecovery(ComponentKind k); ///< Parachute, Streamer
 
 /// Give `c` and its subtree new ids from `rocket` (for pasted copies).
 void assignFreshIds(Component& c, Rocket& rocket);
@@ -396,7 +406,7 @@ const Component* findParent(const Rocket& r, ComponentId id);
 
 /// All motor mounts with a motor (pointers stay valid until the rocket changes).
 std::vector<const Component*> motorMounts(const Stage& s);
-const MotorMount* motorMountOf(const Component& c);   ///< BodyTube/InnerTube mount, else nullptr
+const MotorMount* motorMountOf(const Component& c); ///< BodyTube/InnerTube mount, else nullptr
 MotorMount* motorMountOf(Component& c);
 
 /// A rocket with a single empty stage named "Sustainer".

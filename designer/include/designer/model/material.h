@@ -13,7 +13,7 @@ enum class MaterialType { Bulk, Surface, Line };
 struct Material {
     std::string name;
     MaterialType type = MaterialType::Bulk;
-    double density = 0.0;   ///< kg/m^3, kg/m^2 or kg/m according to `type`
+    double density = 0.0; ///< kg/m^3, kg/m^2 or kg/m according to `type`
 
     bool operator==(const Material&) const = default;
 };
@@ -27,11 +27,11 @@ const std::vector<Material>& builtinMaterials();
 std::optional<Material> findMaterial(const std::string& name, MaterialType type);
 
 /// Defaults used by new components.
-Material defaultBulkMaterial();     ///< Cardboard, 680 kg/m^3
-Material defaultSurfaceMaterial();  ///< Ripstop nylon, 0.067 kg/m^2
-Material defaultLineMaterial();     ///< Elastic cord (round 2 mm), 0.0018 kg/m
+Material defaultBulkMaterial();    ///< Cardboard, 680 kg/m^3
+Material defaultSurfaceMaterial(); ///< Ripstop nylon, 0.067 kg/m^2
+Material defaultLineMaterial();    ///< Elastic cord (round 2 mm), 0.0018 kg/m
 
-const char* materialTypeName(MaterialType t);          ///< "bulk", "surface", "line"
+const char* materialTypeName(MaterialType t); ///< "bulk", "surface", "line"
 std::optional<MaterialType> materialTypeFromName(const std::string& s);
 
 } // namespace designer

@@ -35,15 +35,14 @@ private:
 /// and stored in MotorCurve::sourceFile. If `problems` is null the first bad
 /// motor throws MotorFileError; otherwise bad motors are skipped and one
 /// message per skipped motor is appended.
-std::vector<simcore::MotorCurve> parseEng(std::string_view text, const std::string& fileName,
-                                          std::vector<std::string>* problems = nullptr);
+std::vector<simcore::MotorCurve> parseEng(
+    std::string_view text, const std::string& fileName, std::vector<std::string>* problems = nullptr);
 /// Parse RockSim .rse XML text (one or more `engine` elements); same rules.
-std::vector<simcore::MotorCurve> parseRse(std::string_view text, const std::string& fileName,
-                                          std::vector<std::string>* problems = nullptr);
+std::vector<simcore::MotorCurve> parseRse(
+    std::string_view text, const std::string& fileName, std::vector<std::string>* problems = nullptr);
 /// Read a .eng or .rse file (chosen by extension, else by content). Throws
 /// MotorFileError (unreadable file: line 0).
-std::vector<simcore::MotorCurve> loadMotorFile(const std::string& path,
-                                               std::vector<std::string>* problems = nullptr);
+std::vector<simcore::MotorCurve> loadMotorFile(const std::string& path, std::vector<std::string>* problems = nullptr);
 
 /// Check a curve's consistency; returns problems (empty = valid).
 std::vector<std::string> validateMotor(const simcore::MotorCurve& m);
@@ -86,9 +85,9 @@ double motorCg(const simcore::MotorCurve& m, double t);
 /// after burnout. A plugged motor or a negative / NaN delay never fires.
 struct MotorEjection {
     bool fires = false;
-    double burnoutTime = 0.0;   ///< s after ignition
-    double delay = 0.0;         ///< s
-    double time = 0.0;          ///< s after ignition, burnoutTime + delay
+    double burnoutTime = 0.0; ///< s after ignition
+    double delay = 0.0;       ///< s
+    double time = 0.0;        ///< s after ignition, burnoutTime + delay
     /// False when `delay` is not one the motor is sold with (a warning, not
     /// an error: delays can be drilled).
     bool listedDelay = true;

@@ -25,10 +25,10 @@ struct MotorEntry {
 
 /// Search criteria; empty / zero fields match anything.
 struct MotorQuery {
-    std::string manufacturer;   ///< any spelling: "ES", "Estes", "estes industries"
-    std::string designation;    ///< case/space-insensitive; "C6" matches "C6-5" and "C6-5" matches "C6"
-    double diameter = 0.0;      ///< m, matched within 0.5 mm
-    std::string impulseClass;   ///< "C", "1/2A", ...
+    std::string manufacturer; ///< any spelling: "ES", "Estes", "estes industries"
+    std::string designation;  ///< case/space-insensitive; "C6" matches "C6-5" and "C6-5" matches "C6"
+    double diameter = 0.0;    ///< m, matched within 0.5 mm
+    std::string impulseClass; ///< "C", "1/2A", ...
 };
 
 class MotorDatabase {
@@ -57,8 +57,8 @@ public:
     /// exact common name; a name that only adds propellant letters ("A10" ->
     /// "A10T"); each '-'-separated part ("2800CC172L-L540" -> "L540").
     /// Returns nullptr if none.
-    const MotorEntry* find(const std::string& manufacturer, const std::string& designation,
-                           double diameter = 0.0, double length = 0.0) const;
+    const MotorEntry* find(const std::string& manufacturer, const std::string& designation, double diameter = 0.0,
+        double length = 0.0) const;
 
     /// Directory used by standard(): $ROCKETSIM_MOTOR_DIR, else
     /// $ROCKETSIM_RESOURCES_DIR/motors, else the compiled-in resources/motors

@@ -18,12 +18,12 @@ namespace designer {
 
 struct AeroConditions {
     double mach = 0.3;
-    double alpha = 0.0;           ///< angle of attack, rad
+    double alpha = 0.0; ///< angle of attack, rad
     /// Reynolds number on the rocket length; <= 0 = from `mach` (at least
     /// 0.05) with the sea-level standard atmosphere (a = 340.294 m/s,
     /// nu = 1.4607e-5 m^2/s).
     double reynolds = 0.0;
-    bool powerOn = false;         ///< motor burning: the jet fills the motor's share of the base
+    bool powerOn = false; ///< motor burning: the jet fills the motor's share of the base
 };
 
 struct ComponentAero {
@@ -31,16 +31,16 @@ struct ComponentAero {
     std::string name;
     ComponentKind kind = ComponentKind::BodyTube;
     int stage = 0;
-    double cna = 0.0;             ///< per rad, on the rocket's reference area
-    double cp = 0.0;              ///< m from the nose tip (0 if cna == 0)
+    double cna = 0.0; ///< per rad, on the rocket's reference area
+    double cp = 0.0;  ///< m from the nose tip (0 if cna == 0)
     double cdFriction = 0.0, cdPressure = 0.0, cdBase = 0.0;
 };
 
 struct AeroResult {
-    double cna = 0.0;             ///< total normal-force slope, per rad
-    double cp = 0.0;              ///< m from the nose tip
-    double cd = 0.0;              ///< total axial drag coefficient at the angle of attack
-    double cdZeroAlpha = 0.0;     ///< same at zero angle of attack
+    double cna = 0.0;         ///< total normal-force slope, per rad
+    double cp = 0.0;          ///< m from the nose tip
+    double cd = 0.0;          ///< total axial drag coefficient at the angle of attack
+    double cdZeroAlpha = 0.0; ///< same at zero angle of attack
     double cdFriction = 0.0, cdPressure = 0.0, cdBase = 0.0;
     double reynolds = 0.0;
     double refArea = 0.0, refDiameter = 0.0, refLength = 0.0;
@@ -71,7 +71,7 @@ double finCountFactor(int count);
 /// CD(alpha) polynomial fit of OpenRocket's axial drag model (small angles:
 /// 1 + kAlphaDragGain alpha^2).
 double alphaDragFactor(double alpha);
-constexpr double kAlphaDragGain = 8.0;  ///< least-squares fit of alphaDragFactor over 0..0.15 rad
+constexpr double kAlphaDragGain = 8.0; ///< least-squares fit of alphaDragFactor over 0..0.15 rad
 
 /// Extra pitch-damping coefficient Cmq (per rad of q L / (2 V), L = refLength)
 /// beyond what the flight core's CP-velocity damping already gives:
@@ -84,7 +84,7 @@ double extraPitchDamping(const AeroResult& a, double cg);
 double stabilityMargin(const AeroResult& a, double cg);
 
 struct DesignWarning {
-    std::string code;             ///< "unstable", "marginal", "low-thrust-to-weight", "rail-exit-speed", ...
+    std::string code; ///< "unstable", "marginal", "low-thrust-to-weight", "rail-exit-speed", ...
     std::string message;
 };
 /// Warnings of a margin (< 0 unstable, < 1 marginal), of a thrust-to-weight

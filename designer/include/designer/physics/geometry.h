@@ -16,11 +16,11 @@ double profileRadius(NoseShape shape, double param, double length, double r0, do
 /// One component with its position resolved.
 struct PlacedComponent {
     const Component* component = nullptr;
-    const Component* parent = nullptr;  ///< nullptr for a stage's body component
-    int stage = 0;                      ///< index into Rocket::stages
-    int depth = 0;                      ///< 0 = body component
-    double top = 0.0;                   ///< m from the nose tip of the rocket
-    double length = 0.0;                ///< axial extent, m
+    const Component* parent = nullptr; ///< nullptr for a stage's body component
+    int stage = 0;                     ///< index into Rocket::stages
+    int depth = 0;                     ///< 0 = body component
+    double top = 0.0;                  ///< m from the nose tip of the rocket
+    double length = 0.0;               ///< axial extent, m
 };
 
 /// Every component of the rocket in tree order (pre-order, stages top to
@@ -57,18 +57,18 @@ void setSweepAngleDeg(TrapezoidalFinSet& f, double angleDeg);
 /// Planform area (one fin), m^2, span (height), root chord and the
 /// mean-aerodynamic-chord data of a fin set.
 struct FinGeometry {
-    double area = 0.0;           ///< one fin, m^2
-    double span = 0.0;           ///< m
+    double area = 0.0; ///< one fin, m^2
+    double span = 0.0; ///< m
     double rootChord = 0.0;
     double tipChord = 0.0;
-    double midChordSweep = 0.0;  ///< rad, sweep of the mid-chord line (Barrowman)
+    double midChordSweep = 0.0;    ///< rad, sweep of the mid-chord line (Barrowman)
     double leadingEdgeSweep = 0.0; ///< rad, root leading edge to tip leading edge
-    double macLength = 0.0;      ///< mean aerodynamic chord, m
-    double macLead = 0.0;        ///< x of the MAC leading edge from the root leading edge
-    double macSpanPos = 0.0;     ///< y of the MAC from the root
-    double cgX = 0.0;            ///< planform centroid x from the root leading edge
-    double cgY = 0.0;            ///< planform centroid y from the root
-    double wettedArea = 0.0;     ///< both sides of one fin, m^2
+    double macLength = 0.0;        ///< mean aerodynamic chord, m
+    double macLead = 0.0;          ///< x of the MAC leading edge from the root leading edge
+    double macSpanPos = 0.0;       ///< y of the MAC from the root
+    double cgX = 0.0;              ///< planform centroid x from the root leading edge
+    double cgY = 0.0;              ///< planform centroid y from the root
+    double wettedArea = 0.0;       ///< both sides of one fin, m^2
     double thickness = 0.0;
     int count = 0;
     /// Spanwise strips (for the supersonic / general method): y, chord, leading-edge x.

@@ -17,10 +17,10 @@
 namespace designer {
 
 struct MassProperties {
-    double mass = 0.0;                                  ///< kg
-    double cg = 0.0;                                    ///< m from the nose tip
-    double radialX = 0.0, radialY = 0.0;                ///< CG off the axis, m (asymmetric parts)
-    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< kg m^2 about the CG
+    double mass = 0.0;                                 ///< kg
+    double cg = 0.0;                                   ///< m from the nose tip
+    double radialX = 0.0, radialY = 0.0;               ///< CG off the axis, m (asymmetric parts)
+    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero(); ///< kg m^2 about the CG
 
     /// Add `o` (parallel-axis theorem: both tensors are about their own CGs).
     MassProperties& operator+=(const MassProperties& o);
@@ -58,11 +58,11 @@ MassBreakdown structureMass(const Rocket& r, StageSelection sel = {});
 struct PlacedMotor {
     const Component* mount = nullptr;
     int stage = 0;
-    double top = 0.0;                  ///< m from the nose tip (forward end of the motor)
-    int copies = 1;                    ///< cluster count
-    std::vector<double> offX, offY;    ///< radial positions of the copies, m
+    double top = 0.0;               ///< m from the nose tip (forward end of the motor)
+    int copies = 1;                 ///< cluster count
+    std::vector<double> offX, offY; ///< radial positions of the copies, m
     const simcore::MotorCurve* curve = nullptr;
-    double ignitionDelay = 0.0;        ///< from the mount
+    double ignitionDelay = 0.0; ///< from the mount
 };
 std::vector<PlacedMotor> placedMotors(const Rocket& r, StageSelection sel = {});
 

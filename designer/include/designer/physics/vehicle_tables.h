@@ -17,8 +17,8 @@ namespace designer {
 
 struct VehicleTableOptions {
     /// Mach points of the aerodynamic tables.
-    std::vector<double> machs{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 1.0,
-                              1.05, 1.1, 1.2, 1.3, 1.5, 1.75, 2.0, 2.5, 3.0};
+    std::vector<double> machs{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.3,
+        1.5, 1.75, 2.0, 2.5, 3.0};
     /// At least this many time points through each burn (curve points are kept).
     int minBurnPoints = 60;
     /// While a motor burns, the part of the base its nozzle exit covers has
@@ -31,15 +31,14 @@ struct VehicleTableOptions {
 /// The tables of one body: the stages [0, bottomStage] of the design flying
 /// together (`spent` = stage `bottomStage` alone with burnt motors, positions
 /// from its own top). Time from the ignition of stage `bottomStage`.
-simcore::BodyTables buildBodyTables(const Rocket& r, int bottomStage, bool spent,
-                                    const VehicleTableOptions& opt = {},
-                                    std::vector<std::string>* warnings = nullptr);
+simcore::BodyTables buildBodyTables(const Rocket& r, int bottomStage, bool spent, const VehicleTableOptions& opt = {},
+    std::vector<std::string>* warnings = nullptr);
 
 /// All stages. Throws std::invalid_argument for a design that cannot fly
 /// (no stage, no body component, a motor mount without a motor curve is a
 /// warning instead).
-simcore::Vehicle buildVehicle(const Rocket& r, const VehicleTableOptions& opt = {},
-                              std::vector<std::string>* warnings = nullptr);
+simcore::Vehicle buildVehicle(
+    const Rocket& r, const VehicleTableOptions& opt = {}, std::vector<std::string>* warnings = nullptr);
 
 /// Lift-off figures used by `inspect` and the GUI.
 struct LiftoffSummary {

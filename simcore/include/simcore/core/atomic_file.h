@@ -13,7 +13,7 @@ namespace simcore {
 class AtomicFile {
 public:
     explicit AtomicFile(std::string path);
-    ~AtomicFile();                       ///< discards (removes the temporary) unless committed
+    ~AtomicFile(); ///< discards (removes the temporary) unless committed
     AtomicFile(const AtomicFile&) = delete;
     AtomicFile& operator=(const AtomicFile&) = delete;
 
@@ -29,7 +29,7 @@ private:
     std::string mPath, mTmp;
     std::ofstream mOut;
     bool mDone = false;
-    bool mDirect = false;   ///< special file: written in place, no rename
+    bool mDirect = false; ///< special file: written in place, no rename
 };
 
 /// Write `content` to `path` atomically; throws std::runtime_error on failure.

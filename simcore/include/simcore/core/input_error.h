@@ -14,13 +14,13 @@ public:
     InputError(std::string file, int line, std::string element, std::string message);
 
     const std::string& file() const { return mFile; }
-    int line() const { return mLine; }          ///< 1-based; 0 = unknown
+    int line() const { return mLine; }                      ///< 1-based; 0 = unknown
     const std::string& element() const { return mElement; } ///< XML element or CSV column; may be empty
     const std::string& message() const { return mMessage; }
 
     /// Compose the what() text from the parts.
-    static std::string format(const std::string& file, int line, const std::string& element,
-                              const std::string& message);
+    static std::string format(
+        const std::string& file, int line, const std::string& element, const std::string& message);
 
 private:
     std::string mFile;

@@ -25,8 +25,8 @@ std::vector<double> parseNumberList(std::string_view text, const ListSource& src
 /// Rows separated by ';' (the last ';' optional), values by ','. Rows may
 /// differ in length (the caller checks the shape). If `rowLines` is given it
 /// receives the line on which each row starts.
-std::vector<std::vector<double>> parseNumberTable(std::string_view text, const ListSource& src,
-                                                  std::vector<int>* rowLines = nullptr);
+std::vector<std::vector<double>> parseNumberTable(
+    std::string_view text, const ListSource& src, std::vector<int>* rowLines = nullptr);
 
 /// A single finite number (surrounding whitespace and one trailing ';'
 /// allowed).

@@ -22,7 +22,11 @@ struct Table1D {
     /// Same, starting the search from *hint (updated); for monotone sweeps.
     double eval(double xq, std::size_t* hint) const;
     /// Multiply every y by s.
-    void scale(double s) { for (double& v : y) v *= s; }
+    void scale(double s)
+    {
+        for (double& v : y)
+            v *= s;
+    }
 };
 
 /// z(x, y) on a rectangular grid, z stored row-major: z[i * y.size() + j]

@@ -10,16 +10,16 @@ namespace simcore {
 
 /// One point of a trajectory, as in the CSV export (Table 2 of the paper).
 struct TrackPoint {
-    double time = 0.0;       ///< s
+    double time = 0.0;                              ///< s
     double east = 0.0, north = 0.0, altitude = 0.0; ///< m (altitude above the launch site)
-    double distance = 0.0;   ///< path length flown so far, m
-    int phase = 0;           ///< EVENT_INT
+    double distance = 0.0;                          ///< path length flown so far, m
+    int phase = 0;                                  ///< EVENT_INT
 };
 
 /// One body's path in one run.
 struct Track {
-    int run = 0;             ///< ID_STR (0 = nominal)
-    std::string stage;       ///< ID_STAGE_STR ("SingleStage", ...)
+    int run = 0;       ///< ID_STR (0 = nominal)
+    std::string stage; ///< ID_STAGE_STR ("SingleStage", ...)
     std::vector<TrackPoint> points;
 };
 

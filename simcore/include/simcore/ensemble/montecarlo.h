@@ -20,8 +20,8 @@ namespace simcore {
 struct RunRecord {
     int run = 0;
     FlightStatus status = FlightStatus::Ok;
-    std::string failureReason;          ///< set when status == Failed
-    SampledInputs inputs;               ///< the draws (wind offset vectors cleared to save memory)
+    std::string failureReason; ///< set when status == Failed
+    SampledInputs inputs;      ///< the draws (wind offset vectors cleared to save memory)
     FlightSummary summary;
     std::vector<FlightEvent> events;
     /// One compact track per body (ID_STAGE_STR = body name), resampled
@@ -36,15 +36,15 @@ struct RunRecord {
 using FlightFunction = std::function<FlightResult(const SimulationCase&, const FlightOptions&)>;
 
 struct EnsembleOptions {
-    long runs = 100;                    ///< total runs including the nominal run 0
+    long runs = 100; ///< total runs including the nominal run 0
     /// Fly only runs [runBegin, runEnd) of the `runs` (runEnd < 0: to the
     /// end), each with the same draws as in the whole ensemble: the slice of
     /// an MPI rank or a shard. onFlight then starts at run runBegin.
     long runBegin = 0, runEnd = -1;
-    std::uint64_t seed = 1;             ///< master seed
-    int threads = 0;                    ///< 0 = all hardware threads
-    bool keepTracks = true;             ///< keep the compact resampled tracks for the statistics
-    int pointsPerPhase = 40;            ///< points kept per flight phase and body (>= 2)
+    std::uint64_t seed = 1;  ///< master seed
+    int threads = 0;         ///< 0 = all hardware threads
+    bool keepTracks = true;  ///< keep the compact resampled tracks for the statistics
+    int pointsPerPhase = 40; ///< points kept per flight phase and body (>= 2)
     /// Progress: (runs finished, total). Called from worker threads, serialised.
     std::function<void(long done, long total)> progress;
     /// Set to true (from any thread) to stop: finished runs are kept.
@@ -55,17 +55,17 @@ struct EnsembleOptions {
     /// it is full). The flight then records every integrator step.
     std::function<void(int run, const SampledInputs& inputs, const FlightResult& flight)> onFlight;
     int reorderWindow = 64;
-    FlightFunction flight;              ///< empty = simulateFlight
+    FlightFunction flight; ///< empty = simulateFlight
 };
 
 struct EnsembleResult {
-    std::vector<RunRecord> runs;        ///< the finished runs, in run order (gaps only if cancelled)
-    long requested = 0;                 ///< runs asked for
-    long completed = 0;                 ///< runs finished (Ok or Failed)
-    long failed = 0;                    ///< runs with status Failed
-    bool cancelled = false;             ///< stopped before all runs finished
+    std::vector<RunRecord> runs; ///< the finished runs, in run order (gaps only if cancelled)
+    long requested = 0;          ///< runs asked for
+    long completed = 0;          ///< runs finished (Ok or Failed)
+    long failed = 0;             ///< runs with status Failed
+    bool cancelled = false;      ///< stopped before all runs finished
     std::uint64_t seed = 0;
-    int threads = 1;                    ///< threads actually used
+    int threads = 1; ///< threads actually used
     double wallSeconds = 0.0;
 
     /// The kept tracks of all successful runs (nominal first), for the

@@ -22,8 +22,8 @@ class Rng;
 /// One normally distributed input. sigma = 0 disables it.
 struct NormalInput {
     double sigma = 0.0;
-    bool truncated = false;      ///< reject draws beyond `bound` sigmas
-    double bound = 3.0;          ///< truncation bound, in sigmas
+    bool truncated = false; ///< reject draws beyond `bound` sigmas
+    double bound = 3.0;     ///< truncation bound, in sigmas
 
     NormalInput() = default;
     NormalInput(double s, bool t = false, double b = 3.0) : sigma(s), truncated(t), bound(b) {}
@@ -39,14 +39,14 @@ struct NormalInput {
 /// (the original extrapolated linearly above the top: a defect). W' is added
 /// to the wind profile's FROM-vector (m/s).
 struct StochasticWind {
-    bool enabled = true;             ///< false: no stochastic wind even if the matrices are present
-    std::vector<double> mu;          ///< K, the mean of the weights
-    std::vector<double> hScale;      ///< H altitudes above the launch site, m, increasing
-    Eigen::MatrixXd sigma;           ///< K x K covariance of the weights (kept for the file; sampling uses E, Lambda)
-    Eigen::MatrixXd eigenvectors;    ///< K x K, columns = eigenvectors E
-    Eigen::VectorXd eigenvalues;     ///< K, Lambda (stored as a diagonal matrix in the file)
-    Eigen::MatrixXd phi;             ///< H x K basis functions at hScale
-    double scale = 1.0;              ///< multiplies the whole perturbation (extension; 1 = original)
+    bool enabled = true;          ///< false: no stochastic wind even if the matrices are present
+    std::vector<double> mu;       ///< K, the mean of the weights
+    std::vector<double> hScale;   ///< H altitudes above the launch site, m, increasing
+    Eigen::MatrixXd sigma;        ///< K x K covariance of the weights (kept for the file; sampling uses E, Lambda)
+    Eigen::MatrixXd eigenvectors; ///< K x K, columns = eigenvectors E
+    Eigen::VectorXd eigenvalues;  ///< K, Lambda (stored as a diagonal matrix in the file)
+    Eigen::MatrixXd phi;          ///< H x K basis functions at hScale
+    double scale = 1.0;           ///< multiplies the whole perturbation (extension; 1 = original)
 
     /// True when the model has consistent matrices (K >= 1, H >= 1).
     bool valid() const;
@@ -60,22 +60,23 @@ struct StochasticWind {
 /// paper's scalar values but no wind model (its matrices are empty); use
 /// paperDefaults() for the complete defaults including the original's wind.
 struct UncertaintySpec {
-    std::string type = "Default";                 ///< the file's <Type>
-    NormalInput cd{0.2};                          ///< drag coefficient, x   (file: CD)
-    NormalInput cp{0.1};                          ///< centre of pressure, x (file: CoP)
-    NormalInput cn{0.1};                          ///< normal-force coefficient, x (file: CN)
-    NormalInput firstChute{0.1};                  ///< CdA of the first canopy, x (file: CDd)
-    NormalInput otherChutes{0.1};                 ///< CdA of the other canopies, x (file: CDp)
-    NormalInput thrust{0.01};                     ///< whole thrust curve, x (file: Thrust)
-    NormalInput declinationDeg{1.0};              ///< rail declination, + deg (file: LaunchDeclination)
-    NormalInput azimuthDeg{1.0};                  ///< rail azimuth, + deg (extension element LaunchAzimuth; the original never applied it)
-    NormalInput mass{0.0};                        ///< launch mass and inertia, x (extension: Mass)
-    NormalInput windSpeed{0.0};                   ///< scales the nominal wind profile, x (extension: WindSpeed)
-    NormalInput windDirectionDeg{0.0};            ///< rotates the nominal wind profile, + deg (extension: WindDirection)
-    StochasticWind wind;                          ///< the original's wind model (file: Mu HScale Sigma Eigenvectors Eigenvalues PHI)
+    std::string type = "Default";    ///< the file's <Type>
+    NormalInput cd{0.2};             ///< drag coefficient, x   (file: CD)
+    NormalInput cp{0.1};             ///< centre of pressure, x (file: CoP)
+    NormalInput cn{0.1};             ///< normal-force coefficient, x (file: CN)
+    NormalInput firstChute{0.1};     ///< CdA of the first canopy, x (file: CDd)
+    NormalInput otherChutes{0.1};    ///< CdA of the other canopies, x (file: CDp)
+    NormalInput thrust{0.01};        ///< whole thrust curve, x (file: Thrust)
+    NormalInput declinationDeg{1.0}; ///< rail declination, + deg (file: LaunchDeclination)
+    NormalInput azimuthDeg{
+        1.0};              ///< rail azimuth, + deg (extension element LaunchAzimuth; the original never applied it)
+    NormalInput mass{0.0}; ///< launch mass and inertia, x (extension: Mass)
+    NormalInput windSpeed{0.0};        ///< scales the nominal wind profile, x (extension: WindSpeed)
+    NormalInput windDirectionDeg{0.0}; ///< rotates the nominal wind profile, + deg (extension: WindDirection)
+    StochasticWind wind; ///< the original's wind model (file: Mu HScale Sigma Eigenvectors Eigenvalues PHI)
     /// Probability that canopy i (index in each body's parachute list) fails
     /// to open; indices beyond the list use the last value; empty = never.
-    std::vector<double> chuteFailureProbability;  ///< (extension: ParachuteFailure)
+    std::vector<double> chuteFailureProbability; ///< (extension: ParachuteFailure)
 
     /// The paper's defaults including the bundled wind model of the
     /// original's Uncertainty.xml.

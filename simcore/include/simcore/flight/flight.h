@@ -14,15 +14,15 @@ namespace simcore {
 /// Per-run multiplicative / additive perturbations applied by the models
 /// (so a Monte Carlo run needs no copy of the tables). Defaults = nominal.
 struct Dispersion {
-    double cdScale = 1.0;            ///< multiplies every drag coefficient
-    double cpScale = 1.0;            ///< multiplies the CP distance from the nose
-    double cnScale = 1.0;            ///< multiplies CNa
-    double firstChuteScale = 1.0;    ///< multiplies CdA of the first canopy to open
-    double otherChuteScale = 1.0;    ///< multiplies CdA of the others
-    double thrustScale = 1.0;        ///< multiplies the whole thrust curve
-    double massScale = 1.0;          ///< multiplies mass and inertia
-    double declinationDeltaDeg = 0.0;///< added to the rail declination
-    double azimuthDeltaDeg = 0.0;    ///< added to the rail azimuth
+    double cdScale = 1.0;             ///< multiplies every drag coefficient
+    double cpScale = 1.0;             ///< multiplies the CP distance from the nose
+    double cnScale = 1.0;             ///< multiplies CNa
+    double firstChuteScale = 1.0;     ///< multiplies CdA of the first canopy to open
+    double otherChuteScale = 1.0;     ///< multiplies CdA of the others
+    double thrustScale = 1.0;         ///< multiplies the whole thrust curve
+    double massScale = 1.0;           ///< multiplies mass and inertia
+    double declinationDeltaDeg = 0.0; ///< added to the rail declination
+    double azimuthDeltaDeg = 0.0;     ///< added to the rail azimuth
     /// Wind offset (FROM-vector, m/s) added to the wind profile, at altitudes
     /// `windOffsetAltitude` (empty = none). Interpolated, held above the top.
     std::vector<double> windOffsetAltitude, windOffsetEast, windOffsetNorth;
@@ -36,40 +36,48 @@ struct Dispersion {
 /// canopy deployment. For a single stage with one canopy: 0 launch->apogee,
 /// 1 apogee->deployment, 2 under canopy->landing, as in the original.
 enum class EventKind {
-    Launch, RailExit, Burnout, Separation, Ignition, Apogee, Deployment, Landing,
-    ThrustCapped, Failure
+    Launch,
+    RailExit,
+    Burnout,
+    Separation,
+    Ignition,
+    Apogee,
+    Deployment,
+    Landing,
+    ThrustCapped,
+    Failure
 };
 const char* eventName(EventKind k);
 
 struct FlightEvent {
     EventKind kind;
-    double time;                    ///< s from launch
-    int body = 0;                   ///< index into FlightResult::bodies
-    std::string detail;             ///< e.g. the canopy's name
+    double time;                                        ///< s from launch
+    int body = 0;                                       ///< index into FlightResult::bodies
+    std::string detail;                                 ///< e.g. the canopy's name
     Eigen::Vector3d position = Eigen::Vector3d::Zero(); ///< ENU from the launch site
 };
 
 /// One recorded state of one body.
 struct TrajectorySample {
-    double time = 0.0;              ///< s from launch
+    double time = 0.0;                                  ///< s from launch
     Eigen::Vector3d position = Eigen::Vector3d::Zero(); ///< m ENU from the launch site (not offset by site east/north)
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero(); ///< m/s ground-relative
     Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity(); ///< body -> world
-    Eigen::Vector3d omega = Eigen::Vector3d::Zero();    ///< rad/s, body frame
-    Eigen::Vector3d acceleration = Eigen::Vector3d::Zero(); ///< m/s^2 world, ground-relative
+    Eigen::Vector3d omega = Eigen::Vector3d::Zero();              ///< rad/s, body frame
+    Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();       ///< m/s^2 world, ground-relative
     double mach = 0.0;
-    double angleOfAttack = 0.0;     ///< rad
+    double angleOfAttack = 0.0;                         ///< rad
     double thrust = 0.0, drag = 0.0, normalForce = 0.0; ///< N
     double mass = 0.0;
-    double stabilityCal = 0.0;      ///< (CP - CG) / reference diameter
-    double distance = 0.0;          ///< path length flown so far, m
-    int phase = 0;                  ///< EVENT_INT
+    double stabilityCal = 0.0; ///< (CP - CG) / reference diameter
+    double distance = 0.0;     ///< path length flown so far, m
+    int phase = 0;             ///< EVENT_INT
 };
 
 enum class FlightStatus { Ok, Failed, Cancelled };
 
 struct BodyResult {
-    std::string name;               ///< ID_STAGE_STR
+    std::string name; ///< ID_STAGE_STR
     std::vector<TrajectorySample> samples;
     bool landed = false;
     double landingTime = 0.0;
@@ -80,23 +88,23 @@ struct BodyResult {
 };
 
 struct FlightSummary {
-    double apogee = 0.0;            ///< m above the launch site (top stage)
+    double apogee = 0.0; ///< m above the launch site (top stage)
     double apogeeTime = 0.0;
     double maxSpeed = 0.0, maxMach = 0.0, maxAcceleration = 0.0;
     double railExitSpeed = 0.0, railExitTime = 0.0;
     double burnoutTime = 0.0;
     double landingEast = 0.0, landingNorth = 0.0, landingTime = 0.0, landingSpeed = 0.0;
-    double minStabilityCal = 0.0;   ///< minimum margin after rail exit, powered flight
+    double minStabilityCal = 0.0; ///< minimum margin after rail exit, powered flight
 };
 
 struct FlightResult {
     FlightStatus status = FlightStatus::Ok;
-    std::string failureReason;      ///< set when status != Ok
-    std::vector<BodyResult> bodies; ///< body 0 is the top (last) stage: its summary is the flight's
-    std::vector<FlightEvent> events;///< time-ordered
+    std::string failureReason;       ///< set when status != Ok
+    std::vector<BodyResult> bodies;  ///< body 0 is the top (last) stage: its summary is the flight's
+    std::vector<FlightEvent> events; ///< time-ordered
     std::vector<std::string> warnings;
     FlightSummary summary;
-    long steps = 0;                 ///< accepted integrator steps (all bodies)
+    long steps = 0; ///< accepted integrator steps (all bodies)
     long rejectedSteps = 0;
 };
 

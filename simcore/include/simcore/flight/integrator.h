@@ -21,11 +21,11 @@ namespace simcore {
 struct DormandPrinceOptions {
     double relTol = 1e-8;
     double absTol = 1e-6;
-    double maxStep = 0.0;      ///< 0 = unlimited
+    double maxStep = 0.0; ///< 0 = unlimited
     double safety = 0.9;
-    double minFactor = 0.2;    ///< smallest step ratio h_new/h
-    double maxFactor = 10.0;   ///< largest step ratio h_new/h
-    double beta = 0.04;        ///< PI controller memory (0 = classical I controller)
+    double minFactor = 0.2;  ///< smallest step ratio h_new/h
+    double maxFactor = 10.0; ///< largest step ratio h_new/h
+    double beta = 0.04;      ///< PI controller memory (0 = classical I controller)
     /// Components [0, errorComponents) enter the error norm; 0 = all. Lets a
     /// caller integrate a monitored quantity (e.g. path length) without
     /// letting it steer the step size.
@@ -35,9 +35,9 @@ struct DormandPrinceOptions {
 };
 
 enum class StepStatus {
-    Accepted,          ///< one step accepted; t() advanced
-    StepSizeCollapse,  ///< the step size fell below the floor (error never met)
-    NonFinite          ///< the state or its derivative stayed non-finite
+    Accepted,         ///< one step accepted; t() advanced
+    StepSizeCollapse, ///< the step size fell below the floor (error never met)
+    NonFinite         ///< the state or its derivative stayed non-finite
 };
 
 class DormandPrince {
@@ -70,8 +70,7 @@ public:
     /// Start, or restart after a discontinuity, at (t0, y0): evaluates f
     /// once (the FSAL derivative) and chooses a step: hInit if > 0, else by
     /// the Hairer-Wanner initial step estimate (one more evaluation).
-    template <class F>
-    void start(F& f, double t0, const double* y0, double hInit = 0.0)
+    template <class F> void start(F& f, double t0, const double* y0, double hInit = 0.0)
     {
         t_ = t0;
         std::copy(y0, y0 + n_, ymut());
@@ -92,8 +91,7 @@ public:
     /// Take one accepted step that does not pass tLimit (it is shortened
     /// to end on tLimit exactly when it would). Rejected attempts are
     /// retried internally with smaller steps.
-    template <class F>
-    StepStatus step(F& f, double tLimit = std::numeric_limits<double>::infinity())
+    template <class F> StepStatus step(F& f, double tLimit = std::numeric_limits<double>::infinity())
     {
         bool nonFinite = false;
         for (;;) {
@@ -146,8 +144,7 @@ public:
 
     /// One step of exactly h with no error control (convergence studies);
     /// dense output is valid afterwards.
-    template <class F>
-    void fixedStep(F& f, double h)
+    template <class F> void fixedStep(F& f, double h)
     {
         stages(f, h);
         lastErr_ = errorNorm(h);
@@ -204,8 +201,7 @@ private:
     double* k(int i) { return p_[kK0 + i]; }
     const double* k(int i) const { return p_[kK0 + i]; }
 
-    template <class F>
-    double initialStep(F& f)
+    template <class F> double initialStep(F& f)
     {
         // Hairer, Norsett & Wanner, II.4 (the DOPRI5 code's hinit).
         const double* y0 = p_[kY];
@@ -245,15 +241,13 @@ private:
 
     std::size_t errN() const { return opt_.errorComponents > 0 ? std::min(opt_.errorComponents, n_) : n_; }
 
-    template <class F>
-    void stages(F& f, double h)
+    template <class F> void stages(F& f, double h)
     {
         static constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
         static constexpr double a21 = 1.0 / 5;
         static constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
         static constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
-        static constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
-                                a54 = -212.0 / 729;
+        static constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
         static constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
                                 a65 = -5103.0 / 18656;
         static constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
@@ -262,7 +256,7 @@ private:
         const double* y0 = p_[kY];
         double* yt = p_[kTmp];
         double* yn = p_[kYNew];
-        const double *k1 = k(0);
+        const double* k1 = k(0);
         double *k2 = p_[kK1], *k3 = p_[kK2], *k4 = p_[kK3], *k5 = p_[kK4], *k6 = p_[kK5], *k7 = p_[kK6];
         for (std::size_t i = 0; i < n; ++i)
             yt[i] = y0[i] + h * a21 * k1[i];
@@ -361,8 +355,7 @@ private:
 /// tol (absolute) or g vanishes. Returns the end of the final bracket on
 /// the side of b's sign (so the "after" side of a crossing when b is the
 /// later time), which callers use to be sure an event has happened.
-template <class G>
-double brentRoot(G&& g, double a, double b, double ga, double gb, double tol, int maxIter = 200)
+template <class G> double brentRoot(G&& g, double a, double b, double ga, double gb, double tol, int maxIter = 200)
 {
     if (ga == 0.0)
         return a;
@@ -377,8 +370,12 @@ double brentRoot(G&& g, double a, double b, double ga, double gb, double tol, in
             d = e = b - a;
         }
         if (std::abs(gc) < std::abs(gb)) {
-            a = b; b = c; c = a;
-            ga = gb; gb = gc; gc = ga;
+            a = b;
+            b = c;
+            c = a;
+            ga = gb;
+            gb = gc;
+            gc = ga;
         }
         const double tol1 = 2.0 * std::numeric_limits<double>::epsilon() * std::abs(b) + 0.5 * tol;
         const double xm = 0.5 * (c - b);

@@ -16,11 +16,11 @@
 namespace simcore {
 
 // ---------------------------------------------------------------- constants
-constexpr double kStandardGravity = 9.80665;    ///< g0, m/s^2
-constexpr double kEarthRadius = 6371000.0;      ///< m, for the inverse-square gravity
+constexpr double kStandardGravity = 9.80665; ///< g0, m/s^2
+constexpr double kEarthRadius = 6371000.0;   ///< m, for the inverse-square gravity
 constexpr double kGammaAir = 1.4;
-constexpr double kGasConstantAir = 287.05287;   ///< J/(kg K), R*/M0 of US 1976
-constexpr double kUs1976EarthRadius = 6356766.0;///< r0 of the geopotential altitude, m
+constexpr double kGasConstantAir = 287.05287;    ///< J/(kg K), R*/M0 of US 1976
+constexpr double kUs1976EarthRadius = 6356766.0; ///< r0 of the geopotential altitude, m
 
 /// Gravity magnitude at `altitudeAsl` metres above sea level:
 /// g0 (R / (R + h))^2.
@@ -50,11 +50,11 @@ inline double originalCompressibility(double mach)
 }
 
 struct AtmosphereState {
-    double temperature = 0.0;   ///< K (kinetic)
-    double pressure = 0.0;      ///< Pa
-    double density = 0.0;       ///< kg/m^3
-    double speedOfSound = 0.0;  ///< m/s
-    double viscosity = 0.0;     ///< Pa s (Sutherland)
+    double temperature = 0.0;  ///< K (kinetic)
+    double pressure = 0.0;     ///< Pa
+    double density = 0.0;      ///< kg/m^3
+    double speedOfSound = 0.0; ///< m/s
+    double viscosity = 0.0;    ///< Pa s (Sutherland)
 };
 
 /// Geopotential altitude (m) of a geometric altitude above sea level.
@@ -78,7 +78,7 @@ public:
 
 private:
     const AtmosphereSpec* spec_ = nullptr;
-    std::vector<double> inv_;   ///< 1 / (altitude[i+1] - altitude[i])
+    std::vector<double> inv_; ///< 1 / (altitude[i+1] - altitude[i])
     bool table_ = false;
     double siteAltitude_ = 0.0;
     mutable std::size_t hint_ = 0;
@@ -106,7 +106,7 @@ struct MassPoint {
     double thrust = 0.0, mass = 0.0;
     double ixx = 0.0, iyy = 0.0, izz = 0.0, ixy = 0.0, ixz = 0.0, iyz = 0.0;
     double cg = 0.0, jetDamping = 0.0;
-    double massRate = 0.0;  ///< dm/dt of the interval (kg/s)
+    double massRate = 0.0; ///< dm/dt of the interval (kg/s)
 };
 
 /// The time tables of one body merged into one row-major array (one
@@ -129,7 +129,7 @@ public:
 private:
     static constexpr int kCols = 10;
     std::vector<double> time_;
-    std::vector<double> data_;   ///< time_.size() x kCols
+    std::vector<double> data_; ///< time_.size() x kCols
     double burnout_ = -1.0;
     bool products_ = false;
     mutable std::size_t hint_ = 0;

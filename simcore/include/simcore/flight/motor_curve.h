@@ -9,24 +9,24 @@
 namespace simcore {
 
 struct MotorCurve {
-    std::string name;          ///< e.g. "C6" (the file's designation field, delays stripped)
-    std::string manufacturer;  ///< as written in the file, e.g. "ES", "Estes"
-    std::string designation;   ///< e.g. "C6-5" or "C6" (common name with delay if the file had one)
-    double length = 0.0;       ///< m
-    double diameter = 0.0;     ///< m
-    double loadedMass = 0.0;   ///< kg, motor with propellant at ignition
-    double dryMass = 0.0;      ///< kg, empty casing after burnout
-    std::vector<double> delays;///< s, available ejection delays; empty = plugged / none
-    std::vector<double> time;  ///< s, strictly increasing, starts at 0 (a 0,0 point is added if missing)
-    std::vector<double> thrust;///< N, >= 0
+    std::string name;           ///< e.g. "C6" (the file's designation field, delays stripped)
+    std::string manufacturer;   ///< as written in the file, e.g. "ES", "Estes"
+    std::string designation;    ///< e.g. "C6-5" or "C6" (common name with delay if the file had one)
+    double length = 0.0;        ///< m
+    double diameter = 0.0;      ///< m
+    double loadedMass = 0.0;    ///< kg, motor with propellant at ignition
+    double dryMass = 0.0;       ///< kg, empty casing after burnout
+    std::vector<double> delays; ///< s, available ejection delays; empty = plugged / none
+    std::vector<double> time;   ///< s, strictly increasing, starts at 0 (a 0,0 point is added if missing)
+    std::vector<double> thrust; ///< N, >= 0
 
     // --- optional (additive) ---
     /// Propellant CG against `time`, m from the motor's forward end (.rse
     /// `cg`); empty = propellant centred in the motor.
     std::vector<double> propellantCg;
-    bool plugged = false;      ///< the file lists "P" (no ejection charge)
-    std::string sourceFile;    ///< where it was read from
-    int sourceLine = 0;        ///< line of its header in that file
+    bool plugged = false;   ///< the file lists "P" (no ejection charge)
+    std::string sourceFile; ///< where it was read from
+    int sourceLine = 0;     ///< line of its header in that file
 };
 
 } // namespace simcore

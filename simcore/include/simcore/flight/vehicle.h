@@ -28,25 +28,25 @@ enum class DeployTrigger {
 
 struct Parachute {
     std::string name;
-    double cdA = 0.0;       ///< drag coefficient x reference area, m^2
+    double cdA = 0.0; ///< drag coefficient x reference area, m^2
     DeployTrigger trigger = DeployTrigger::Apogee;
-    double altitude = 0.0;  ///< for Altitude
-    double delay = 0.0;     ///< for ApogeeDelay / BurnoutDelay
+    double altitude = 0.0; ///< for Altitude
+    double delay = 0.0;    ///< for ApogeeDelay / BurnoutDelay
 };
 
 /// Mass, propulsion and aerodynamic tables of one flying body (a stage stack
 /// or a spent booster). Time is measured from the ignition of this body's
 /// motor (or from the body's creation if it has none).
 struct BodyTables {
-    std::string name;              ///< e.g. "SingleStage", "Booster", "Sustainer"
+    std::string name; ///< e.g. "SingleStage", "Booster", "Sustainer"
 
     // --- intab1: against time ---
-    std::vector<double> time;      ///< s, increasing, time[0] usually 0
-    std::vector<double> thrust;    ///< N along the body axis
-    std::vector<double> mass;      ///< kg
+    std::vector<double> time;                         ///< s, increasing, time[0] usually 0
+    std::vector<double> thrust;                       ///< N along the body axis
+    std::vector<double> mass;                         ///< kg
     std::vector<double> ixx, iyy, izz, ixy, ixz, iyz; ///< kg m^2 about the CG; z = roll (long) axis as in the original
-    std::vector<double> cg;        ///< m from the nose tip
-    std::vector<double> jetDamping;///< jet damping coefficient (N m s), the original ThrustDampingCoefficient
+    std::vector<double> cg;                           ///< m from the nose tip
+    std::vector<double> jetDamping; ///< jet damping coefficient (N m s), the original ThrustDampingCoefficient
 
     // --- aerodynamics ---
     /// Axial drag coefficient against angle of attack (rad, x) and Reynolds
@@ -70,9 +70,9 @@ struct BodyTables {
     /// rad of q*L/(2V)), against Mach; empty = only the CP-velocity damping
     /// of the original.
     Table1D pitchDamping;
-    double refLength = 0.0;        ///< m (rocket length in the original; Reynolds length)
-    double refArea = 0.0;          ///< m^2 (cross-section)
-    double refDiameter = 0.0;      ///< m; 0 -> derived from refArea
+    double refLength = 0.0;   ///< m (rocket length in the original; Reynolds length)
+    double refArea = 0.0;     ///< m^2 (cross-section)
+    double refDiameter = 0.0; ///< m; 0 -> derived from refArea
 
     std::vector<Parachute> parachutes;
 
@@ -95,11 +95,11 @@ struct Stage {
 };
 
 struct LaunchSite {
-    double east = 0.0, north = 0.0;  ///< m, reported positions are offset by these
-    double altitude = 0.0;           ///< m above sea level of the launch site
-    double railLength = 1.0;         ///< m travelled along the rail before release
-    double azimuthDeg = 0.0;         ///< launch direction, degrees from north towards east
-    double declinationDeg = 0.0;     ///< rail angle from vertical, degrees
+    double east = 0.0, north = 0.0; ///< m, reported positions are offset by these
+    double altitude = 0.0;          ///< m above sea level of the launch site
+    double railLength = 1.0;        ///< m travelled along the rail before release
+    double azimuthDeg = 0.0;        ///< launch direction, degrees from north towards east
+    double declinationDeg = 0.0;    ///< rail angle from vertical, degrees
 };
 
 /// Wind profile: components against altitude above the launch site (m).
@@ -121,14 +121,14 @@ enum class AtmosphereKind { StandardAtmosphere1976, Table };
 /// Atmosphere: the US Standard Atmosphere 1976 (default) or a table.
 struct AtmosphereSpec {
     AtmosphereKind kind = AtmosphereKind::StandardAtmosphere1976;
-    std::vector<double> altitude;     ///< m above the launch site (for Table)
-    std::vector<double> density;      ///< kg/m^3
-    std::vector<double> temperature;  ///< K
+    std::vector<double> altitude;    ///< m above the launch site (for Table)
+    std::vector<double> density;     ///< kg/m^3
+    std::vector<double> temperature; ///< K
 };
 
 /// A complete deterministic flight problem.
 struct Vehicle {
-    std::vector<Stage> stages;        ///< at least one
+    std::vector<Stage> stages; ///< at least one
 };
 
 /// How a mass that changes during the burn enters the translational motion.
@@ -155,7 +155,7 @@ struct FlightSettings {
     /// Record a trajectory sample every accepted step (false: only events,
     /// summary and resampled output at `outputInterval`).
     bool recordSteps = true;
-    double outputInterval = 0.0;      ///< s; > 0 records dense output at this spacing instead of steps
+    double outputInterval = 0.0; ///< s; > 0 records dense output at this spacing instead of steps
     /// Translational equation during the burn (see MassFlowForm). Momentum
     /// for the original system's inputs; the designer's own motors (measured
     /// static thrust curves) fly with Velocity.

@@ -25,7 +25,7 @@ namespace simcore {
 enum class CrsFunction { OneStageFlight, TwoStageFlight, OneStageMonte, TwoStageMonte };
 const char* crsFunctionName(CrsFunction f);
 bool isMonteCarlo(CrsFunction f);
-int stageCount(CrsFunction f);   ///< 1 or 2
+int stageCount(CrsFunction f); ///< 1 or 2
 
 /// ParachuteSwitchAltitude codes.
 constexpr double kCrsDeployAtApogee = 1.0e6; ///< ">= 1e6": open at apogee
@@ -33,11 +33,11 @@ constexpr double kCrsNeverDeploy = -1.0;     ///< "< 0": never opens
 
 /// Everything a SimulationInput.xml holds.
 struct SimulationInput {
-    std::string timeStamp;            ///< <Time>, kept as text
+    std::string timeStamp; ///< <Time>, kept as text
     CrsFunction function = CrsFunction::OneStageFlight;
-    bool shortData = true;            ///< short (positions only) or long output XML
-    long iterations = 1;              ///< NumberOfIterations (Monte functions)
-    SimulationCase sc;                ///< vehicle, site, atmosphere (Table), wind, settings
+    bool shortData = true; ///< short (positions only) or long output XML
+    long iterations = 1;   ///< NumberOfIterations (Monte functions)
+    SimulationCase sc;     ///< vehicle, site, atmosphere (Table), wind, settings
 };
 
 /// Read a SimulationInput.xml. Throws InputError (file, line, element) on

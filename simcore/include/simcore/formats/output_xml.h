@@ -27,7 +27,7 @@
 namespace simcore {
 
 struct OutputXmlOptions {
-    bool longForm = false;                 ///< the original's ShortData = false
+    bool longForm = false;                   ///< the original's ShortData = false
     std::string function = "OneStageFlight"; ///< written as <Function>
     double siteEast = 0.0, siteNorth = 0.0;  ///< added to every position
     /// Written as <Time>; empty by default so that equal runs give
@@ -60,18 +60,18 @@ private:
 
 /// One body of one run, as read back.
 struct OutputBody {
-    std::string name;                  ///< "" for the run's main body (the original has no name)
+    std::string name; ///< "" for the run's main body (the original has no name)
     Eigen::Vector3d apogee = Eigen::Vector3d::Zero(), landing = Eigen::Vector3d::Zero();
     std::vector<double> events;
     double ascentTime = 0.0;
     std::vector<double> time;
     std::vector<Eigen::Vector3d> position;
-    std::vector<int> phase;            ///< from <Phase>, else derived from the events
+    std::vector<int> phase; ///< from <Phase>, else derived from the events
 };
 
 struct OutputRun {
-    int number = 0;                    ///< as written (1 = nominal)
-    std::vector<OutputBody> bodies;    ///< main body first
+    int number = 0;                 ///< as written (1 = nominal)
+    std::vector<OutputBody> bodies; ///< main body first
 };
 
 struct SimulationOutput {

@@ -93,20 +93,20 @@ std::vector<RunRecord> deserialiseRunRecords(std::string_view blob, const std::s
 /// and what it must agree on with the other shards to be merged.
 struct ShardHeader {
     int formatVersion = kShardFormatVersion;
-    std::string inputDigest;          ///< fnv1a64 of the input file (hex)
-    std::string caseDigest;           ///< caseDigest() of the loaded case
-    std::string uncertaintyDigest;    ///< fnv1a64 of the effective uncertainty XML (hex)
-    std::string optionsDigest;        ///< fnv1a64 of the options that change results (hex)
-    long runs = 0;                    ///< N, the whole ensemble
-    int shardCount = 1;               ///< M
-    int shardIndex = 1;               ///< K, 1-based
-    std::uint64_t seed = 1;           ///< master seed
-    long runBegin = 0, runEnd = 0;    ///< the slice [begin, end) this shard flew
-    long completed = 0, failed = 0;   ///< of the slice
-    bool cancelled = false;           ///< the shard stopped before its slice was done
+    std::string inputDigest;        ///< fnv1a64 of the input file (hex)
+    std::string caseDigest;         ///< caseDigest() of the loaded case
+    std::string uncertaintyDigest;  ///< fnv1a64 of the effective uncertainty XML (hex)
+    std::string optionsDigest;      ///< fnv1a64 of the options that change results (hex)
+    long runs = 0;                  ///< N, the whole ensemble
+    int shardCount = 1;             ///< M
+    int shardIndex = 1;             ///< K, 1-based
+    std::uint64_t seed = 1;         ///< master seed
+    long runBegin = 0, runEnd = 0;  ///< the slice [begin, end) this shard flew
+    long completed = 0, failed = 0; ///< of the slice
+    bool cancelled = false;         ///< the shard stopped before its slice was done
     bool hasCsv = false, hasXml = false;
-    long csvRows = 0;                 ///< rows in the csv section
-    Json context;                     ///< free-form (input path, options, XML prolog) for the merger
+    long csvRows = 0; ///< rows in the csv section
+    Json context;     ///< free-form (input path, options, XML prolog) for the merger
 
     Json toJson() const;
     /// Throws InputError naming `source` and the key.
@@ -115,7 +115,7 @@ struct ShardHeader {
 
 /// A byte range of a file, copied into a shard section without loading it.
 struct FileRange {
-    std::string path;                 ///< empty = empty section
+    std::string path; ///< empty = empty section
     std::uint64_t offset = 0;
     std::uint64_t length = 0;
 };
@@ -123,7 +123,7 @@ struct FileRange {
 /// Write a shard file atomically. The csv / xml sections are copied from
 /// the given file ranges in chunks (constant memory).
 void writeShardFile(const std::string& path, const ShardHeader& header, const std::vector<RunRecord>& records,
-                    const FileRange& csv = {}, const FileRange& xml = {});
+    const FileRange& csv = {}, const FileRange& xml = {});
 
 /// An opened shard: header and records read and checked, the csv / xml
 /// sections located (read them with streamSection).
@@ -139,7 +139,7 @@ struct ShardFile {
 ShardFile readShardFile(const std::string& path);
 
 /// Feed a file range to `sink` in chunks of at most `chunk` bytes.
-void streamFileRange(const FileRange& range, const std::function<void(std::string_view)>& sink,
-                     std::size_t chunk = 1 << 20);
+void streamFileRange(
+    const FileRange& range, const std::function<void(std::string_view)>& sink, std::size_t chunk = 1 << 20);
 
 } // namespace simcore

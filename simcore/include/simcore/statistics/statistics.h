@@ -24,26 +24,23 @@ struct EnsembleResult;
 // ------------------------------------------------------------ alignment
 
 struct AlignmentOptions {
-    int points = 100;          ///< M, resampled points per track (>= 2)
-    std::string stage;         ///< ID_STAGE_STR to analyse; "" = the nominal's first track's stage
-    int nominalRun = 0;        ///< the run whose phase times set the cues (missing -> first track)
+    int points = 100;   ///< M, resampled points per track (>= 2)
+    std::string stage;  ///< ID_STAGE_STR to analyse; "" = the nominal's first track's stage
+    int nominalRun = 0; ///< the run whose phase times set the cues (missing -> first track)
 };
 
 /// All tracks of one stage, aligned and resampled.
 struct AlignedEnsemble {
-    int points = 0;                       ///< M
+    int points = 0; ///< M
     std::string stage;
-    std::vector<double> tau;              ///< M normalised times
-    std::vector<double> phaseTau;         ///< the nominal's phase boundaries (normalised; first 0, last 1)
-    std::vector<int> runs;                ///< run id of each row
+    std::vector<double> tau;      ///< M normalised times
+    std::vector<double> phaseTau; ///< the nominal's phase boundaries (normalised; first 0, last 1)
+    std::vector<int> runs;        ///< run id of each row
     /// N x 3M, row n = [x_0..x_{M-1}, y_0..y_{M-1}, z_0..z_{M-1}] (the paper's v hat):
     /// x east, y north, z altitude, m.
     Eigen::MatrixXd data;
     long size() const { return static_cast<long>(data.rows()); }
-    Eigen::Vector3d point(long n, int j) const
-    {
-        return {data(n, j), data(n, points + j), data(n, 2 * points + j)};
-    }
+    Eigen::Vector3d point(long n, int j) const { return {data(n, j), data(n, points + j), data(n, 2 * points + j)}; }
 };
 
 /// Align and resample. Tracks with fewer than 2 points are skipped. A track
@@ -63,20 +60,21 @@ struct StatisticsOptions {
 
 struct TrajectoryStatistics {
     int points = 0;
-    long count = 0;                               ///< N
+    long count = 0; ///< N
     std::vector<double> tau;
     std::vector<double> phaseTau;
-    std::vector<Eigen::Vector3d> mean;            ///< M (east, north, altitude)
+    std::vector<Eigen::Vector3d> mean;                 ///< M (east, north, altitude)
     std::vector<Eigen::Matrix3d> populationCovariance; ///< M blocks, /N, raw
     std::vector<Eigen::Matrix3d> sampleCovariance;     ///< M blocks, /(N-1), raw (zero if N < 2)
-    std::vector<Eigen::Matrix3d> covariance;      ///< M blocks used for ellipsoids: the chosen one, eigenvalue-floored (positive definite)
-    Eigen::MatrixXd fullCovariance;               ///< 3M x 3M population covariance, if asked
+    std::vector<Eigen::Matrix3d>
+        covariance; ///< M blocks used for ellipsoids: the chosen one, eigenvalue-floored (positive definite)
+    Eigen::MatrixXd fullCovariance; ///< 3M x 3M population covariance, if asked
 };
 
 TrajectoryStatistics computeStatistics(const AlignedEnsemble& a, const StatisticsOptions& opt = {});
 /// Convenience: align + statistics.
-TrajectoryStatistics trajectoryStatistics(const TrackSet& set, const AlignmentOptions& al = {},
-                                          const StatisticsOptions& opt = {});
+TrajectoryStatistics trajectoryStatistics(
+    const TrackSet& set, const AlignmentOptions& al = {}, const StatisticsOptions& opt = {});
 
 /// Symmetrise and raise eigenvalues to max(lambda, floor + rel * lambda_max).
 Eigen::Matrix3d makePositiveDefinite(const Eigen::Matrix3d& c, double floor, double rel);
@@ -86,8 +84,8 @@ Eigen::Matrix3d makePositiveDefinite(const Eigen::Matrix3d& c, double floor, dou
 /// { c + k L u : |u| <= 1 },  L L^T = covariance.
 struct Ellipsoid {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    Eigen::Vector3d radii = Eigen::Vector3d::Zero();      ///< k sqrt(eigenvalues), ascending
-    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();   ///< columns: unit principal directions
+    Eigen::Vector3d radii = Eigen::Vector3d::Zero();    ///< k sqrt(eigenvalues), ascending
+    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity(); ///< columns: unit principal directions
     bool contains(const Eigen::Vector3d& p) const;
 };
 Ellipsoid sigmaEllipsoid(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov, double k);
@@ -137,7 +135,7 @@ private:
     std::vector<Eigen::Matrix3d> mHullU;
     std::vector<Eigen::Vector3d> mHullSigma, mHullE;
     std::vector<double> mHullRadius;
-    std::vector<Eigen::Matrix3d> mChol;    ///< lower Cholesky factors
+    std::vector<Eigen::Matrix3d> mChol; ///< lower Cholesky factors
     std::vector<Eigen::Matrix3d> mCov;
     std::vector<Eigen::Vector3d> mSegLo, mSegHi;
 };
@@ -145,8 +143,8 @@ private:
 /// A closed polygon in the east-north plane (first vertex not repeated).
 struct Polygon2D {
     std::vector<Eigen::Vector2d> vertices;
-    bool contains(const Eigen::Vector2d& p) const;  ///< even-odd rule
-    double area() const;                             ///< signed (counter-clockwise positive)
+    bool contains(const Eigen::Vector2d& p) const; ///< even-odd rule
+    double area() const;                           ///< signed (counter-clockwise positive)
 };
 
 /// Constant-altitude slice of the tube: its boundary as closed loops
@@ -158,7 +156,7 @@ std::vector<Polygon2D> tubeSlice(const SigmaTube& tube, double altitude, double 
 
 struct QuantityStats {
     long count = 0;
-    double mean = 0.0, std = 0.0;     ///< std: sample (N-1)
+    double mean = 0.0, std = 0.0; ///< std: sample (N-1)
     double min = 0.0, max = 0.0;
     double p05 = 0.0, p50 = 0.0, p95 = 0.0;
 };
@@ -167,23 +165,23 @@ QuantityStats quantityStats(std::vector<double> v);
 double percentile(std::vector<double> v, double p); ///< p in [0, 100]
 
 struct DispersionEllipse {
-    double k = 1.0;                   ///< sigmas (Mahalanobis radius)
-    double semiMajor = 0.0, semiMinor = 0.0;   ///< m
-    double angleDeg = 0.0;            ///< major axis from east, counter-clockwise (towards north), in (-90, 90]
-    double azimuthDeg = 0.0;          ///< the same axis as a bearing: clockwise from north, in [0, 180)
-    double probability = 0.0;         ///< 1 - exp(-k^2/2): share of a 2-D normal inside
+    double k = 1.0;                          ///< sigmas (Mahalanobis radius)
+    double semiMajor = 0.0, semiMinor = 0.0; ///< m
+    double angleDeg = 0.0;                   ///< major axis from east, counter-clockwise (towards north), in (-90, 90]
+    double azimuthDeg = 0.0;                 ///< the same axis as a bearing: clockwise from north, in [0, 180)
+    double probability = 0.0;                ///< 1 - exp(-k^2/2): share of a 2-D normal inside
 };
 
 struct LandingStatistics {
     long count = 0;
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();     ///< east, north
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();       ///< east, north
     Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero(); ///< sample (N-1)
-    std::vector<DispersionEllipse> ellipses;            ///< k = 1, 2, 3
+    std::vector<DispersionEllipse> ellipses;              ///< k = 1, 2, 3
     QuantityStats east, north;
-    QuantityStats range;                                 ///< distance from the `origin`, m
+    QuantityStats range; ///< distance from the `origin`, m
 };
-LandingStatistics landingStatistics(const std::vector<Eigen::Vector2d>& points,
-                                    const Eigen::Vector2d& origin = Eigen::Vector2d::Zero());
+LandingStatistics landingStatistics(
+    const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& origin = Eigen::Vector2d::Zero());
 /// Landing points (last point) of the tracks of one stage ("" = first stage seen).
 std::vector<Eigen::Vector2d> landingPoints(const TrackSet& set, const std::string& stage = {});
 
@@ -191,17 +189,17 @@ std::vector<Eigen::Vector2d> landingPoints(const TrackSet& set, const std::strin
 
 struct ClusterOptions {
     int maxClusters = 4;
-    double separation = 4.0;          ///< Ashman's D needed to split (modes ~D sigmas apart)
-    double minFraction = 0.01;        ///< a cluster holds at least this share (and 3 tracks)
+    double separation = 4.0;   ///< Ashman's D needed to split (modes ~D sigmas apart)
+    double minFraction = 0.01; ///< a cluster holds at least this share (and 3 tracks)
     int pcaDimensions = 6;
 };
 struct Cluster {
-    std::vector<int> runs;                        ///< run ids
-    std::vector<long> rows;                       ///< rows of the AlignedEnsemble
-    std::vector<Eigen::Vector3d> meanTrack;       ///< M points
+    std::vector<int> runs;                  ///< run ids
+    std::vector<long> rows;                 ///< rows of the AlignedEnsemble
+    std::vector<Eigen::Vector3d> meanTrack; ///< M points
 };
 struct ClusterResult {
-    std::vector<Cluster> clusters;                ///< largest first; one cluster = not multi-modal
+    std::vector<Cluster> clusters; ///< largest first; one cluster = not multi-modal
     bool multiModal() const { return clusters.size() > 1; }
 };
 /// Bisecting k-means on PCA-reduced aligned tracks: a cluster is split in
@@ -213,19 +211,19 @@ ClusterResult findClusters(const AlignedEnsemble& a, const ClusterOptions& opt =
 
 struct ProbabilityEstimate {
     long hits = 0, total = 0;
-    double p = 0.0;                 ///< hits / total
-    double low = 0.0, high = 0.0;   ///< Wilson score interval
+    double p = 0.0;               ///< hits / total
+    double low = 0.0, high = 0.0; ///< Wilson score interval
     double confidence = 0.95;
 };
 /// Wilson score interval for `hits` of `total` at the given confidence.
 ProbabilityEstimate wilsonInterval(long hits, long total, double confidence = 0.95);
 
 struct SafetyReport {
-    std::vector<ProbabilityEstimate> insideZone;  ///< per user polygon: landing inside
-    ProbabilityEstimate insideAnyZone;            ///< inside at least one
-    ProbabilityEstimate outsideRecovery;          ///< landing outside the recovery area (total = 0 if none given)
+    std::vector<ProbabilityEstimate> insideZone; ///< per user polygon: landing inside
+    ProbabilityEstimate insideAnyZone;           ///< inside at least one
+    ProbabilityEstimate outsideRecovery;         ///< landing outside the recovery area (total = 0 if none given)
 };
 SafetyReport safetyReport(const std::vector<Eigen::Vector2d>& landings, const std::vector<Polygon2D>& zones,
-                          const Polygon2D* recoveryArea = nullptr, double confidence = 0.95);
+    const Polygon2D* recoveryArea = nullptr, double confidence = 0.95);
 
 } // namespace simcore

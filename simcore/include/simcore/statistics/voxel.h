@@ -45,7 +45,7 @@ VoxelSet voxelizeTube(const SigmaTube& tube, double block, std::size_t maxCells 
 
 struct VoxelComparison {
     double block = 0.0;
-    long first = 0, second = 0;     ///< cells of scenario A / B
+    long first = 0, second = 0; ///< cells of scenario A / B
     long added = 0, removed = 0, unchanged = 0;
     double addedPct = 0.0, removedPct = 0.0, unchangedPct = 0.0; ///< of A's cells; removed + unchanged = 100
 };
@@ -53,8 +53,8 @@ VoxelComparison compareVoxels(const VoxelSet& a, const VoxelSet& b);
 
 /// Table 5: the k-sigma tubes of A and B voxelised at each block size.
 std::vector<VoxelComparison> compareScenarios(const TrajectoryStatistics& a, const TrajectoryStatistics& b,
-                                              double k = 1.0, const std::vector<double>& blocks = {100, 50, 20},
-                                              TubeMembership membership = TubeMembership::Swept);
+    double k = 1.0, const std::vector<double>& blocks = {100, 50, 20},
+    TubeMembership membership = TubeMembership::Swept);
 
 /// {"blocks": {"100": {"added_pct", "removed_pct", "unchanged_pct",
 /// "first_cells", "second_cells", "added", "removed", "unchanged"}, ...}}
