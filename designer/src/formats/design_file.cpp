@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,7 +12,6 @@
 
 #include <tinyxml2.h>
 
-#include "designer/physics/vehicle_tables.h"
 #include "simcore/core/atomic_file.h"
 #include "simcore/core/input_error.h"
 
@@ -577,13 +577,6 @@ void writeInputs(Writer& w, const std::vector<std::pair<std::string, simcore::No
     }
 }
 
-std::vector<std::pair<std::string, simcore::NormalInput*>> uncertaintyInputs(simcore::UncertaintySpec& u)
-{
-    return {{"cd", &u.cd}, {"cp", &u.cp}, {"cn", &u.cn}, {"firstChute", &u.firstChute}, {"otherChutes", &u.otherChutes},
-        {"thrust", &u.thrust}, {"declinationDeg", &u.declinationDeg}, {"azimuthDeg", &u.azimuthDeg}, {"mass", &u.mass},
-        {"windSpeed", &u.windSpeed}, {"windDirectionDeg", &u.windDirectionDeg}};
-}
-
 std::string joinNumbers(const std::vector<double>& v)
 {
     std::string s;
@@ -774,28 +767,7 @@ std::vector<std::pair<std::string, simcore::NormalInput>> readInputs(const Reade
 
 } // namespace
 
-bool Scenario::operator==(const Scenario& o) const
-{
-    auto sameWind = [](const simcore::WindProfile& a, const simcore::WindProfile& b) {
-        return a.name == b.name && a.altitude == b.altitude && a.east == b.east && a.north == b.north && a.up == b.up &&
-            a.density == b.density && a.temperature == b.temperature;
-    };
-    if (inputOverrides.size() != o.inputOverrides.size())
-        return false;
-    for (std::size_t i = 0; i < inputOverrides.size(); ++i) {
-        const auto& a = inputOverrides[i];
-        const auto& b = o.inputOverrides[i];
-        if (a.first != b.first || a.second.sigma != b.second.sigma || a.second.truncated != b.second.truncated ||
-            a.second.bound != b.second.bound)
-            return false;
-    }
-    return name == o.name && comment == o.comment && overrideWind == o.overrideWind &&
-        (!overrideWind || sameWind(wind, o.wind)) && parachuteFailure == o.parachuteFailure &&
-        overrideChuteFailure == o.overrideChuteFailure && chuteFailureProbability == o.chuteFailureProbability &&
-        windModelScale == o.windModelScale;
-}
-
-std::string designToXml(const Design& d)
+std::string projectToXml(const Project& d)
 {
     Writer w;
     w.open("RocketSimDesign");
@@ -847,6 +819,10 @@ std::string designToXml(const Design& d)
     w.attr("railLength", d.site.railLength);
     w.attr("azimuthDeg", d.site.azimuthDeg);
     w.attr("declinationDeg", d.site.declinationDeg);
+    if (d.position) {
+        w.attr("latitudeDeg", d.position->latitudeDeg);
+        w.attr("longitudeDeg", d.position->longitudeDeg);
+    }
     w.close();
 
     w.open("Atmosphere");
@@ -896,6 +872,15 @@ std::string designToXml(const Design& d)
         w.close();
     }
 
+    // Only a non-default ensemble is written, so that files without one
+    // (the bundled examples) stay canonical.
+    if (d.ensemble != EnsembleSettings{}) {
+        w.open("Ensemble");
+        w.attr("runs", std::to_string(d.ensemble.runs));
+        w.attr("seed", std::to_string(d.ensemble.seed));
+        w.close();
+    }
+
     if (!d.scenarios.empty()) {
         w.open("Scenarios");
         for (const Scenario& s : d.scenarios) {
@@ -922,7 +907,7 @@ std::string designToXml(const Design& d)
     return w.str();
 }
 
-Design parseDesign(const std::string& text, const std::string& fileName)
+Project parseProject(const std::string& text, const std::string& fileName)
 {
     tinyxml2::XMLDocument doc;
     if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
@@ -935,7 +920,7 @@ Design parseDesign(const std::string& text, const std::string& fileName)
     if (version != 1)
         r.fail(root, "unsupported design file version " + std::to_string(version) + " (this program reads version 1)");
 
-    Design d;
+    Project d;
     d.fileName = fileName;
     const tinyxml2::XMLElement* re = r.child(root, "Rocket", true);
     Rocket& rk = d.rocket;
@@ -1000,6 +985,21 @@ Design parseDesign(const std::string& text, const std::string& fileName)
         d.site.declinationDeg = r.number(ls, "declinationDeg", Check::Any, false, 0);
         if (d.site.declinationDeg < 0 || d.site.declinationDeg >= 90)
             r.fail(ls, "attribute 'declinationDeg': must be in [0, 90)");
+        const bool hasLat = r.has(ls, "latitudeDeg"), hasLon = r.has(ls, "longitudeDeg");
+        if (hasLat != hasLon)
+            r.fail(ls,
+                hasLat ? "missing attribute 'longitudeDeg' (latitudeDeg is given)"
+                       : "missing attribute 'latitudeDeg' (longitudeDeg is given)");
+        if (hasLat) {
+            GeoPosition g;
+            g.latitudeDeg = r.number(ls, "latitudeDeg", Check::Any, true, 0);
+            g.longitudeDeg = r.number(ls, "longitudeDeg", Check::Any, true, 0);
+            if (std::abs(g.latitudeDeg) > 90)
+                r.fail(ls, "attribute 'latitudeDeg': must be a number from -90 to 90");
+            if (std::abs(g.longitudeDeg) > 180)
+                r.fail(ls, "attribute 'longitudeDeg': must be a number from -180 to 180");
+            d.position = g;
+        }
     }
     if (auto* at = r.child(root, "Atmosphere", false)) {
         const std::string model = r.str(at, "model", false, "standard1976");
@@ -1076,6 +1076,25 @@ Design parseDesign(const std::string& text, const std::string& fileName)
                     *tp = val;
         d.uncertainty = u;
     }
+    // <Ensemble>; files saved by older desktop programs have the same
+    // attributes on <GuiEnsemble> (read when there is no <Ensemble>).
+    const tinyxml2::XMLElement* en = r.child(root, "Ensemble", false);
+    if (!en)
+        en = r.child(root, "GuiEnsemble", false);
+    if (en) {
+        const double runs = r.number(en, "runs", Check::Any, false, static_cast<double>(d.ensemble.runs));
+        if (runs < 1 || runs > 1e9 || runs != std::floor(runs))
+            r.fail(en, "attribute 'runs': must be a whole number from 1 to 1000000000");
+        d.ensemble.runs = static_cast<long>(runs);
+        if (const char* sv = en->Attribute("seed")) {
+            std::uint64_t seed = 0;
+            const char* end = sv + std::strlen(sv);
+            const auto res = std::from_chars(sv, end, seed);
+            if (res.ec != std::errc{} || res.ptr != end)
+                r.fail(en, std::string("attribute 'seed': must be a whole number from 0 to 2^64-1, got '") + sv + "'");
+            d.ensemble.seed = seed;
+        }
+    }
     if (auto* sc = r.child(root, "Scenarios", false)) {
         for (auto* s = sc->FirstChildElement("Scenario"); s; s = s->NextSiblingElement("Scenario")) {
             Scenario x;
@@ -1101,124 +1120,34 @@ Design parseDesign(const std::string& text, const std::string& fileName)
     return d;
 }
 
-Design loadDesign(const std::string& path)
+Project loadProject(const std::string& path)
 {
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw simcore::InputError(path, 0, "", "cannot open the design file");
     std::ostringstream ss;
     ss << in.rdbuf();
-    return parseDesign(ss.str(), path);
+    return parseProject(ss.str(), path);
 }
 
-void saveDesign(const Design& d, const std::string& path) { simcore::writeFileAtomic(path, designToXml(d)); }
-
-const char* massFlowFormName(simcore::MassFlowForm form)
+void saveProject(const Project& d, const std::string& path)
 {
-    return form == simcore::MassFlowForm::Momentum ? "momentum" : "velocity";
+    if (d.imported)
+        throw std::invalid_argument(path +
+            ": the vehicle tables imported from the original system are not a component design and cannot be "
+            "saved as a design file; export them as SimulationInput.xml instead");
+    simcore::writeFileAtomic(path, projectToXml(d));
 }
 
-std::optional<simcore::MassFlowForm> massFlowFormFromName(const std::string& name)
-{
-    if (name == "velocity")
-        return simcore::MassFlowForm::Velocity;
-    if (name == "momentum")
-        return simcore::MassFlowForm::Momentum;
-    return std::nullopt;
-}
-
-simcore::FlightSettings designFlightSettings()
-{
-    simcore::FlightSettings s;
-    s.massFlow = simcore::MassFlowForm::Velocity;
-    return s;
-}
-
-int Design::findScenario(const std::string& name) const
-{
-    for (std::size_t i = 0; i < scenarios.size(); ++i)
-        if (scenarios[i].name == name)
-            return static_cast<int>(i);
-    return -1;
-}
-
-simcore::SimulationCase Design::simulationCase(int scenario, std::vector<std::string>* warnings) const
-{
-    simcore::SimulationCase sc;
-    sc.vehicle = buildVehicle(rocket, {}, warnings);
-    sc.site = site;
-    sc.atmosphere = atmosphere;
-    sc.wind = wind;
-    sc.settings = settings;
-    if (scenario >= 0 && scenario < static_cast<int>(scenarios.size())) {
-        const Scenario& s = scenarios[scenario];
-        if (s.overrideWind)
-            sc.wind = s.wind;
-        if (s.parachuteFailure)
-            sc.settings.ballisticFailure = true;
-    }
-    return sc;
-}
-
-simcore::UncertaintySpec Design::uncertaintyFor(int scenario) const
-{
-    simcore::UncertaintySpec u = hasUncertainty ? uncertainty : simcore::UncertaintySpec::paperDefaults();
-    if (scenario >= 0 && scenario < static_cast<int>(scenarios.size())) {
-        const Scenario& s = scenarios[scenario];
-        auto targets = uncertaintyInputs(u);
-        for (const auto& [name, val] : s.inputOverrides)
-            for (auto& [tn, tp] : targets)
-                if (tn == name)
-                    *tp = val;
-        if (s.overrideChuteFailure)
-            u.chuteFailureProbability = s.chuteFailureProbability;
-        if (s.windModelScale >= 0)
-            u.wind.scale = s.windModelScale;
-    }
-    return u;
-}
-
-bool sameDesign(const Design& a, const Design& b)
+bool sameProject(const Project& a, const Project& b)
 {
     // Everything the file holds is compared through its canonical text,
-    // plus the component model itself.
-    return a.rocket == b.rocket && a.scenarios == b.scenarios && designToXml(a) == designToXml(b);
-}
-
-simcore::SimulationInput toSimulationInput(
-    const Design& d, bool monteCarlo, long iterations, int scenario, std::vector<std::string>* warnings)
-{
-    simcore::SimulationInput in;
-    in.sc = d.simulationCase(scenario, warnings);
-    const std::size_t n = in.sc.vehicle.stages.size();
-    if (n > 2)
-        throw std::invalid_argument(
-            "the original's SimulationInput.xml holds at most two stages (design has " + std::to_string(n) + ")");
-    if (n == 2) {
-        // The original's layout: body 0 continues as the upper stage.
-        in.sc.vehicle.stages[0].stack.name = "UpperStage";
-        in.sc.vehicle.stages[0].spent.name = "Booster";
-        in.sc.vehicle.stages[1].stack.name = "UpperStage";
-        in.function = monteCarlo ? simcore::CrsFunction::TwoStageMonte : simcore::CrsFunction::TwoStageFlight;
-    } else {
-        in.function = monteCarlo ? simcore::CrsFunction::OneStageMonte : simcore::CrsFunction::OneStageFlight;
-    }
-    in.iterations = iterations;
-    in.shortData = true;
-    // The format has no such setting and its reader gives dP/dt = F, so the
-    // export read back flies a higher burn than the design (+7 % apogee on
-    // an Estes C6); say so rather than change its meaning silently.
-    if (warnings && in.sc.settings.massFlow == simcore::MassFlowForm::Velocity)
-        warnings->push_back("the original's SimulationInput.xml has no mass-flow setting: read back, it flies "
-                            "dP/dt = F (the original's form), the design m dv/dt = F");
-    return in;
-}
-
-std::string examplesDirectory()
-{
-    if (const char* env = std::getenv("ROCKETSIM_RESOURCES_DIR"))
-        return std::string(env) + "/examples";
-    return std::string(ROCKETSIM_RESOURCES_DIR) + "/examples";
+    // plus the component model, scenarios, position and ensemble field by
+    // field, and which tables were imported.
+    const bool sameTables = a.imported.has_value() == b.imported.has_value() &&
+        (!a.imported || a.imported->sourceFile == b.imported->sourceFile);
+    return a.rocket == b.rocket && a.scenarios == b.scenarios && a.position == b.position && a.ensemble == b.ensemble &&
+        sameTables && projectToXml(a) == projectToXml(b);
 }
 
 } // namespace designer
