@@ -8,6 +8,8 @@
 
 #include "designer/formats/design_file.h"
 #include "designer/formats/ork_import.h"
+#include "designer/formats/rasaero.h"
+#include "designer/formats/rocksim_import.h"
 #include "simcore/core/input_error.h"
 #include "simcore/formats/crs_io.h"
 
@@ -129,6 +131,41 @@ void openOrk(const std::string& path, const OpenOptions& opt, OpenedInput& out)
                     "' flies without it");
 }
 
+// ------------------------------------------------------------ RockSim, RASAero II
+bool sniffRockSim(const std::string& head) { return head.find("<RockSimDocument") != std::string::npos; }
+bool sniffRasAero(const std::string& head) { return head.find("<RASAeroDocument") != std::string::npos; }
+
+/// A RockSim or RASAero import as a project: its first stored simulation's
+/// motors and launch conditions (K > 0 is not offered: warning).
+void openForeign(const ForeignImport& imp, const std::string& path, const OpenOptions& opt, OpenedInput& out)
+{
+    Project& p = out.project;
+    p.fileName = path;
+    p.rocket = imp.design;
+    p.settings = designFlightSettings();
+    p.site = imp.site;
+    if (imp.windSpeed > 0.0) {
+        // One average speed without a direction: from the north, constant.
+        p.wind.name = imp.format + " average wind";
+        p.wind.altitude = {0.0};
+        p.wind.east = {0.0};
+        p.wind.north = {imp.windSpeed};
+        p.wind.up = {0.0};
+    }
+    out.warnings = imp.warnings;
+    if (opt.simulation > 0)
+        out.warnings.push_back(path + ": --simulation applies to OpenRocket inputs and design scenarios only; the "
+                                      "first stored simulation's motors and conditions are flown");
+}
+void openRockSim(const std::string& path, const OpenOptions& opt, OpenedInput& out)
+{
+    openForeign(importRockSim(path, opt.motors), path, opt, out);
+}
+void openRasAero(const std::string& path, const OpenOptions& opt, OpenedInput& out)
+{
+    openForeign(importRasAero(path, opt.motors), path, opt, out);
+}
+
 // ------------------------------------------------------------ SimulationInput.xml
 
 bool sniffCrs(const std::string& head) { return head.find("<SimulationInput") != std::string::npos; }
@@ -162,6 +199,8 @@ const std::vector<InputFormat>& inputFormats()
     static const std::vector<InputFormat> formats = {
         {"design", ".rsim", sniffDesign, openDesign},
         {"ork", ".ork", sniffOrk, openOrk},
+        {"rocksim", ".rkt", sniffRockSim, openRockSim},
+        {"rasaero", ".cdx1", sniffRasAero, openRasAero},
         {"crs", ".xml", sniffCrs, openCrs},
     };
     return formats;

@@ -2,7 +2,9 @@
 // One way in: openInput() opens any input both programs accept as a
 // designer::Project, chosen by a small table of formats (extension first,
 // then the content). Today: the project's design file (.rsim), OpenRocket
-// (.ork) and the original system's SimulationInput.xml.
+// (.ork), RockSim (.rkt), RASAero II (.CDX1) and the original system's
+// SimulationInput.xml. RockSim and RASAero files fly their first stored
+// simulation's motors and launch conditions (rocksim_import.h, rasaero.h).
 //
 // The rule for an OpenRocket file's case (also in docs/openrocket-import.md
 // and docs/cli.md):
@@ -37,7 +39,7 @@ struct OpenOptions {
 struct OpenedInput {
     Project project;
     std::string path;
-    std::string kind; ///< "design" (.rsim), "ork", "crs" (SimulationInput.xml)
+    std::string kind; ///< "design" (.rsim), "ork", "rocksim" (.rkt), "rasaero" (.CDX1), "crs" (SimulationInput.xml)
     /// The input's warnings (import, vehicle tables are not built yet: see
     /// Project::flightCase).
     std::vector<std::string> warnings;
@@ -52,7 +54,7 @@ struct OpenedInput {
 
 /// Open `path`. Throws simcore::InputError (design file, SimulationInput.xml:
 /// "FILE:LINE: element <X>: message"), OrkError (an unreadable OpenRocket
-/// file) or std::invalid_argument naming the file (a simulation or scenario
+/// file), ForeignFileError (an unreadable RockSim or RASAero file) or std::invalid_argument naming the file (a simulation or scenario
 /// out of range).
 OpenedInput openInput(const std::string& path, const OpenOptions& options = {});
 
