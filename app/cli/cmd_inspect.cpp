@@ -8,6 +8,8 @@
 #include "args.h"
 #include "commands.h"
 #include "designer/physics/aero.h"
+#include "designer/formats/open_input.h"
+#include "designer/formats/rasaero.h"
 #include "designer/formats/design_file.h"
 #include "designer/physics/geometry.h"
 #include "designer/physics/mass.h"
@@ -26,12 +28,15 @@ namespace cli {
 namespace {
 
 const char* kInspectUsage =
-    "Usage: rocketsim-cli inspect DESIGN [--json F] [--simulation K]\n"
-    "  DESIGN            a design file (.rsim) or an OpenRocket file (.ork)\n"
+    "Usage: rocketsim-cli inspect DESIGN [--json F] [--simulation K] [--cdx1 F]\n"
+    "  DESIGN            a design file (.rsim), an OpenRocket (.ork), RockSim (.rkt) or RASAero II\n"
+    "                    (.CDX1) file\n"
     "  --json F          also write the figures as JSON ('-' = standard output)\n"
     "  --simulation K    OpenRocket: the stored simulation whose motors and rail to use (1-based;\n"
     "                    default 0 = the file's default motor configuration, as OpenRocket shows it)\n"
     "  --crs-xml F       .rsim: also write the design as the original system's SimulationInput.xml\n"
+    "  --cdx1 F          also write the design as a RASAero II file (.CDX1) with its motors, lift-off\n"
+    "                    weight and CG and launch rail\n"
     "Prints the lift-off mass, CG, CP and CNa (Mach 0.3), the static margin, CD at\n"
     "Mach 0.3 (power off), the motor, and per-component mass, CG and CP.\n"
     "Exit status: 0 success, 2 bad usage or bad input.\n";
@@ -82,14 +87,23 @@ Loaded loadForInspect(const std::string& path, int simulation)
         throw simcore::InputError(path, 0, "", "OpenRocket import is not available in this build");
 #endif
     }
-    throw UsageError(path + ": not a design file (expected .rsim or .ork)");
+    if (ext == ".rkt" || ext == ".cdx1") {
+        // RockSim and RASAero II: through the one way in (open_input.h).
+        designer::OpenedInput oi = designer::openInput(path);
+        l.rocket = std::move(oi.project.rocket);
+        l.railLength = oi.project.site.railLength;
+        l.declinationDeg = oi.project.site.declinationDeg;
+        l.warnings = std::move(oi.warnings);
+        return l;
+    }
+    throw UsageError(path + ": not a design file (expected .rsim, .ork, .rkt or .CDX1)");
 }
 
 } // namespace
 
 int cmdInspect(const Args& argv)
 {
-    const ParsedArgs args = parseArgs(argv, {"json", "simulation", "crs-xml"}, {"help"});
+    const ParsedArgs args = parseArgs(argv, {"json", "simulation", "crs-xml", "cdx1"}, {"help"});
     if (args.flags.count("help")) {
         std::fputs(kInspectUsage, stdout);
         return 0;
@@ -210,6 +224,21 @@ int cmdInspect(const Args& argv)
                 w.push_back(x);
             for (const std::string& x : w)
                 std::fprintf(stderr, "rocketsim-cli inspect: --crs-xml: %s\n", x.c_str());
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "rocketsim-cli inspect: %s\n", e.what());
+            return 2;
+        }
+    }
+
+    if (auto cdxPath = args.get("cdx1")) {
+        try {
+            designer::RasAeroExportOptions opt;
+            opt.site.railLength = in.railLength;
+            opt.site.declinationDeg = in.declinationDeg;
+            std::vector<std::string> w;
+            designer::saveRasAero(*cdxPath, r, opt, &w);
+            for (const std::string& x : w)
+                std::fprintf(stderr, "rocketsim-cli inspect: --cdx1: %s\n", x.c_str());
         } catch (const std::exception& e) {
             std::fprintf(stderr, "rocketsim-cli inspect: %s\n", e.what());
             return 2;

@@ -25,7 +25,8 @@ namespace {
 const char* kRunUsage =
     "Usage: rocketsim-cli run INPUT [options]\n"
     "  INPUT                 SimulationInput.xml (the original system's input file), a design\n"
-    "                        file (.rsim) or an OpenRocket file (.ork)\n"
+    "                        file (.rsim), an OpenRocket (.ork), RockSim (.rkt) or RASAero II\n"
+    "                        (.CDX1) file\n"
     "  --runs N              1 = the nominal flight alone; N > 1 = Monte Carlo ensemble of N runs\n"
     "                        (run 0 is the nominal). Default: the input's Function and\n"
     "                        NumberOfIterations\n"

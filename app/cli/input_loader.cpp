@@ -8,6 +8,7 @@
 #include "run_context.h"
 #include "designer/formats/design_file.h"
 #include "designer/formats/ork_case.h"
+#include "designer/formats/open_input.h"
 #include "simcore/formats/crs_io.h"
 #include "simcore/core/input_error.h"
 #include "simcore/ensemble/uncertainty.h"
@@ -63,6 +64,20 @@ LoadedInput loadInput(const std::string& path, int simulation)
         in.kind = "ork";
         in.sc = std::move(oc.simulation);
         in.warnings = std::move(oc.warnings);
+        return in;
+    }
+
+    if (ext == ".rkt" || ext == ".cdx1") {
+        // RockSim and RASAero II: through the one way in (open_input.h); the
+        // first stored simulation's motors and launch conditions.
+        designer::OpenedInput oi = designer::openInput(path, designer::OpenOptions{simulation, nullptr});
+        in.kind = oi.kind;
+        in.warnings = std::move(oi.warnings);
+        try {
+            in.sc = oi.project.flightCase(-1, &in.warnings);
+        } catch (const std::invalid_argument& e) {
+            throw simcore::InputError(path, 0, "Rocket", e.what());
+        }
         return in;
     }
 

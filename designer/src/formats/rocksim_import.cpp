@@ -127,8 +127,16 @@ void RkImporter::readCommon(const XMLElement* e, Component& c, bool external, do
     fig.name = c.name;
     fig.element = name(e);
     fig.line = e->GetLineNum();
-    fig.mass = mX.num(e, "CalcMass", -1.0 / kG, kG, false);
-    fig.cg = mX.num(e, "CalcCG", -1.0 / kMm, kMm, false);
+    // RockSim's own results are informational: one it could not compute
+    // ("nan.") is recorded as absent, not an error.
+    auto figure = [&](const char* tag, double scale) {
+        const std::string t = XmlReader::text(e, tag);
+        char* end = nullptr;
+        const double v = std::strtod(t.c_str(), &end);
+        return !t.empty() && end == t.c_str() + t.size() && std::isfinite(v) ? v * scale : -1.0;
+    };
+    fig.mass = figure("CalcMass", kG);
+    fig.cg = figure("CalcCG", kMm);
     fig.overridden = c.massOverride.overrideMass;
     mOut.figures.push_back(fig);
     if (const XMLElement* sn = XmlReader::child(e, "SerialNo"); sn)
@@ -145,8 +153,11 @@ double RkImporter::surfaceDensity(const XMLElement* e, double thickness, double 
         return density * 10.0; // g/cm^2 -> kg/m^2
     }
     // A RockSim quirk: some canopies store no density; take it from the mass RockSim computed.
-    const double calc = mX.num(e, "CalcMass", 0.0, kG);
-    return area > 0.0 ? calc / area : 0.0;
+    const std::string t = XmlReader::text(e, "CalcMass");
+    char* end = nullptr;
+    const double calc = std::strtod(t.c_str(), &end) * kG;
+    const bool ok = !t.empty() && end == t.c_str() + t.size() && std::isfinite(calc) && calc > 0.0;
+    return ok && area > 0.0 ? calc / area : 0.0;
 }
 
 void RkImporter::add(Component& parent, Component child, const XMLElement* e)
@@ -164,7 +175,12 @@ double RkImporter::subtreeMass(const XMLElement* e) const
     double m = 0.0;
     if (XmlReader::child(e, "CalcMass") || XmlReader::child(e, "KnownMass")) {
         const bool known = name(e) == "MassObject" || mX.integer(e, "UseKnownCG", 0) == 1;
-        m += known ? mX.num(e, "KnownMass", 0.0, kG, false) : mX.num(e, "CalcMass", 0.0, kG, false);
+        const char* tag = known ? "KnownMass" : "CalcMass";
+        const std::string t = XmlReader::text(e, tag);
+        char* end = nullptr;
+        const double v = std::strtod(t.c_str(), &end);
+        if (!t.empty() && end == t.c_str() + t.size() && std::isfinite(v) && v > 0.0)
+            m += v * kG;
     }
     for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
         m += subtreeMass(c);
