@@ -64,6 +64,8 @@ seed() {
     fuzz_rse) find "$here/tests/data" "$here/resources/motors" -name '*.rse' ;;
     fuzz_design) find "$here/tests/data" "$here/resources" -name '*.rsim' ;;
     fuzz_ork) find "$here/tests/data" -name '*.ork' -size -256k ;;
+    fuzz_rocksim) find "$here/tests/data" -name '*.rkt' ;;
+    fuzz_rasaero) find "$here/tests/data" -name '*.CDX1' ;;
     fuzz_drag_csv) find "$here/tests/data" -iname '*drag*.csv' ;;
     fuzz_shard) find "$build/seeds/fuzz_shard" -type f ;;
     fuzz_json) find "$build/seeds/fuzz_json" -type f ;;
