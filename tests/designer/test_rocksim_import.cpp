@@ -96,12 +96,14 @@ private slots:
     void cpNearRockSim()
     {
         int compared = 0;
-        for (const char* f : {"FinsOnTransitions.rkt", "PodFins.rkt", "SubAssemblyTest.rkt", "rocksimTestRocket1.rkt"}) {
+        for (const char* f :
+            {"FinsOnTransitions.rkt", "PodFins.rkt", "SubAssemblyTest.rkt", "rocksimTestRocket1.rkt"}) {
             const ForeignImport imp = importRockSim(rkt(f));
             QVERIFY2(imp.referenceCp > 0.0, f);
             const LiftoffSummary s = liftoffSummary(imp.design);
             QVERIFY2(std::abs(s.cp - imp.referenceCp) <= 0.06 * rocketLength(imp.design),
-                (std::string(f) + " ours " + std::to_string(s.cp) + " RockSim " + std::to_string(imp.referenceCp)).c_str());
+                (std::string(f) + " ours " + std::to_string(s.cp) + " RockSim " + std::to_string(imp.referenceCp))
+                    .c_str());
             ++compared;
         }
         QCOMPARE(compared, 4);

@@ -5,13 +5,16 @@
 namespace designer {
 
 ForeignFileError::ForeignFileError(std::string file, int line, std::string element, const std::string& message)
-    : std::runtime_error(file + ":" + std::to_string(line) + ": " + (element.empty() ? "" : "<" + element + ">: ") +
-          message),
-      mFile(std::move(file)), mLine(line), mElement(std::move(element))
+    : std::runtime_error(
+          file + ":" + std::to_string(line) + ": " + (element.empty() ? "" : "<" + element + ">: ") + message),
+      mFile(std::move(file)),
+      mLine(line),
+      mElement(std::move(element))
 {
 }
 
-simcore::SimulationCase foreignCase(const ForeignImport& imp, const std::string& name, std::vector<std::string>* warnings)
+simcore::SimulationCase foreignCase(
+    const ForeignImport& imp, const std::string& name, std::vector<std::string>* warnings)
 {
     simcore::SimulationCase sc;
     // Measured static thrust curves: the propellant leaves with the rocket's

@@ -154,8 +154,9 @@ void openForeign(const ForeignImport& imp, const std::string& path, const OpenOp
     }
     out.warnings = imp.warnings;
     if (opt.simulation > 0)
-        out.warnings.push_back(path + ": --simulation applies to OpenRocket inputs and design scenarios only; the "
-                                      "first stored simulation's motors and conditions are flown");
+        out.warnings.push_back(path +
+            ": --simulation applies to OpenRocket inputs and design scenarios only; the "
+            "first stored simulation's motors and conditions are flown");
 }
 void openRockSim(const std::string& path, const OpenOptions& opt, OpenedInput& out)
 {

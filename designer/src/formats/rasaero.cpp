@@ -226,8 +226,7 @@ ForeignImport RaImporter::run(const std::string& xml)
     // Simulations first: whether the parts carry mass depends on them.
     if (const XMLElement* list = XmlReader::child(root, "SimulationList")) {
         int k = 0;
-        for (const XMLElement* s = list->FirstChildElement("Simulation"); s;
-             s = s->NextSiblingElement("Simulation")) {
+        for (const XMLElement* s = list->FirstChildElement("Simulation"); s; s = s->NextSiblingElement("Simulation")) {
             ForeignSimulation sim;
             sim.name = "Simulation " + std::to_string(++k);
             static const char* prefixes[] = {"Sustainer", "Booster1", "Booster2"};
@@ -257,8 +256,9 @@ ForeignImport RaImporter::run(const std::string& xml)
     mMassless = !mOut.simulations.empty() && !mOut.simulations.front().stageLaunchMass.empty() &&
         mOut.simulations.front().stageLaunchMass.front() > 0.0;
     if (!mMassless)
-        mOut.warnings.push_back(mX.file() + ": no simulation with a launch weight: the parts get default materials "
-                                            "(RASAero stores no masses of its own)");
+        mOut.warnings.push_back(mX.file() +
+            ": no simulation with a launch weight: the parts get default materials "
+            "(RASAero stores no masses of its own)");
 
     Rocket& r = mOut.design;
     r = Rocket{};
@@ -271,7 +271,8 @@ ForeignImport RaImporter::run(const std::string& xml)
     double expected = 0.0; // where the next part should start, m
     auto check = [&](const XMLElement* e, double at) {
         if (std::abs(at - expected) > 0.5 * kIn / 10)
-            warn(e, "Location " + std::to_string(at / kIn) + " in differs from the end of the part before (" +
+            warn(e,
+                "Location " + std::to_string(at / kIn) + " in differs from the end of the part before (" +
                     std::to_string(expected / kIn) + " in): parts placed end to end");
     };
     auto lastRadius = [&]() {
@@ -303,8 +304,7 @@ ForeignImport RaImporter::run(const std::string& xml)
             else if (shape == "Parabolic")
                 n.shape = NoseShape::PowerSeries, n.shapeParameter = 0.5;
             else if (shape == "Power Law")
-                n.shape = NoseShape::PowerSeries,
-                n.shapeParameter = std::clamp(mX.num(e, "PowerLaw", 0.5), 0.0, 1.0);
+                n.shape = NoseShape::PowerSeries, n.shapeParameter = std::clamp(mX.num(e, "PowerLaw", 0.5), 0.0, 1.0);
             else if (shape == "Elliptical")
                 n.shape = NoseShape::Ellipsoid, n.shapeParameter = 0.0;
             else
@@ -369,16 +369,18 @@ ForeignImport RaImporter::run(const std::string& xml)
             c.name = "Fin can";
             readTubeExtras(e, c);
             comps.push_back(std::move(c));
-            warn(e, "fin can carried over as the tube before it shortened by " +
-                    std::to_string((l + sh) / kIn) + " in, a shoulder and a tube of its diameter");
+            warn(e,
+                "fin can carried over as the tube before it shortened by " + std::to_string((l + sh) / kIn) +
+                    " in, a shoulder and a tube of its diameter");
         } else if (tag == "BoatTail") {
             const XMLElement* next = e->NextSiblingElement();
             while (next && name(next) != "Booster" && name(next) != "BodyTube" && name(next) != "Transition" &&
                 name(next) != "FinCan" && name(next) != "NoseCone")
                 next = next->NextSiblingElement();
             if (next && name(next) == "Booster") {
-                warn(e, "boattail recessed into the booster behind it: not part of the stacked outline "
-                        "(nor after separation), its fins dropped");
+                warn(e,
+                    "boattail recessed into the booster behind it: not part of the stacked outline "
+                    "(nor after separation), its fins dropped");
                 continue;
             }
             Component c = make(ComponentKind::Transition);
@@ -508,8 +510,9 @@ ForeignImport RaImporter::run(const std::string& xml)
         mOut.site.declinationDeg = mX.num(site, "RodAngle", 0.0, 1.0, false);
         mOut.windSpeed = mX.num(site, "WindSpeed", 0.0, kMph);
         if (mX.num(site, "Pressure", 0.0) > 0.0)
-            warn(site, "site pressure and temperature not carried over: the standard atmosphere at the site's "
-                       "altitude is used");
+            warn(site,
+                "site pressure and temperature not carried over: the standard atmosphere at the site's "
+                "altitude is used");
     }
     for (ForeignSimulation& s : mOut.simulations)
         s.site = mOut.site, s.windSpeed = mOut.windSpeed;
@@ -518,14 +521,14 @@ ForeignImport RaImporter::run(const std::string& xml)
         const ForeignSimulation& first = mOut.simulations.front();
         const std::size_t flown = std::max<std::size_t>(1, first.stageLaunchMass.size());
         if (r.stages.size() > flown) {
-            mOut.warnings.push_back(mX.file() + ": simulation '" + first.name + "' flies without the booster(s): " +
-                std::to_string(r.stages.size() - flown) + " stage(s) removed");
+            mOut.warnings.push_back(mX.file() + ": simulation '" + first.name +
+                "' flies without the booster(s): " + std::to_string(r.stages.size() - flown) + " stage(s) removed");
             r.stages.resize(flown);
         }
         applySimulation(first);
         if (mOut.simulations.size() > 1)
-            mOut.warnings.push_back(mX.file() + ": " + std::to_string(mOut.simulations.size()) +
-                " stored simulations: the first is flown");
+            mOut.warnings.push_back(
+                mX.file() + ": " + std::to_string(mOut.simulations.size()) + " stored simulations: the first is flown");
     }
     return std::move(mOut);
 }
@@ -609,13 +612,14 @@ std::string rasAeroDocument(const Rocket& r, const RasAeroExportOptions& opt, st
         if (!t && !finGeometry(f, &g))
             return;
         w.open("Fin");
-        double root = t ? t->rootChord : g.rootChord, tip = t ? t->tipChord : g.tipChord,
-               span = t ? t->span : g.span, sweep = t ? t->sweepLength : g.span * std::tan(g.leadingEdgeSweep);
-        const FinCommon& fc = t ? t->fins
+        double root = t ? t->rootChord : g.rootChord, tip = t ? t->tipChord : g.tipChord, span = t ? t->span : g.span,
+               sweep = t ? t->sweepLength : g.span * std::tan(g.leadingEdgeSweep);
+        const FinCommon& fc = t        ? t->fins
             : f.as<EllipticalFinSet>() ? f.as<EllipticalFinSet>()->fins
                                        : f.as<FreeformFinSet>()->fins;
         if (!t)
-            warn.push_back(f.name + ": " + kindLabel(f.kind()) + " written as the trapezoid of the same root, tip, "
+            warn.push_back(f.name + ": " + kindLabel(f.kind()) +
+                " written as the trapezoid of the same root, tip, "
                 "span and sweep");
         w.field("Count", std::to_string(fc.count));
         w.field("Chord", root / kIn);
@@ -627,15 +631,24 @@ std::string rasAeroDocument(const Rocket& r, const RasAeroExportOptions& opt, st
         // Leading edge forward of the tube's aft end.
         double top = 0.0;
         switch (f.placement.method) {
-        case AxialMethod::Top: top = f.placement.offset; break;
-        case AxialMethod::Middle: top = (parentLen - root) / 2 + f.placement.offset; break;
-        case AxialMethod::Bottom: top = parentLen - root + f.placement.offset; break;
-        default: top = parentLen - root; warn.push_back(f.name + ": placement written as at the aft end");
+        case AxialMethod::Top:
+            top = f.placement.offset;
+            break;
+        case AxialMethod::Middle:
+            top = (parentLen - root) / 2 + f.placement.offset;
+            break;
+        case AxialMethod::Bottom:
+            top = parentLen - root + f.placement.offset;
+            break;
+        default:
+            top = parentLen - root;
+            warn.push_back(f.name + ": placement written as at the aft end");
         }
         w.field("Location", (parentLen - top) / kIn);
-        w.field("AirfoilSection", fc.crossSection == FinCrossSection::Rounded ? "Rounded"
-                : fc.crossSection == FinCrossSection::Airfoil                 ? "Subsonic NACA"
-                                                                              : "Square");
+        w.field("AirfoilSection",
+            fc.crossSection == FinCrossSection::Rounded       ? "Rounded"
+                : fc.crossSection == FinCrossSection::Airfoil ? "Subsonic NACA"
+                                                              : "Square");
         w.field("FX1", 0.0);
         w.field("FX3", 0.0);
         w.close("Fin");
@@ -690,8 +703,9 @@ std::string rasAeroDocument(const Rocket& r, const RasAeroExportOptions& opt, st
                 else if (c.as<Transition>() && tube && !tail)
                     tail = &c;
                 else
-                    warn.push_back(s.name + ": " + c.name + " does not fit RASAero's booster (shoulder, tube, "
-                                                            "boattail); not written");
+                    warn.push_back(s.name + ": " + c.name +
+                        " does not fit RASAero's booster (shoulder, tube, "
+                        "boattail); not written");
             }
             if (!tube) {
                 warn.push_back(s.name + ": no body tube; the stage is not written");
@@ -727,9 +741,15 @@ std::string rasAeroDocument(const Rocket& r, const RasAeroExportOptions& opt, st
                 std::string shape = "Tangent Ogive";
                 double power = -1;
                 switch (n->shape) {
-                case NoseShape::Conical: shape = "Conical"; break;
-                case NoseShape::Ellipsoid: shape = "Elliptical"; break;
-                case NoseShape::Haack: shape = n->shapeParameter > 1.0 / 6 ? "LV-Haack" : "Von Karman Ogive"; break;
+                case NoseShape::Conical:
+                    shape = "Conical";
+                    break;
+                case NoseShape::Ellipsoid:
+                    shape = "Elliptical";
+                    break;
+                case NoseShape::Haack:
+                    shape = n->shapeParameter > 1.0 / 6 ? "LV-Haack" : "Von Karman Ogive";
+                    break;
                 case NoseShape::PowerSeries:
                     if (std::abs(n->shapeParameter - 0.5) < 1e-9)
                         shape = "Parabolic";
@@ -851,8 +871,8 @@ std::string rasAeroDocument(const Rocket& r, const RasAeroExportOptions& opt, st
                 if (engine.empty())
                     engine = ref.designation + "  (" + abbreviation(ref.manufacturer) + ")";
                 else
-                    warn.push_back(r.stages[si].name + ": RASAero holds one motor per stage; " + ref.designation +
-                        " not written");
+                    warn.push_back(
+                        r.stages[si].name + ": RASAero holds one motor per stage; " + ref.designation + " not written");
             }
         double mass = 0.0, cg = 0.0;
         if (present) {

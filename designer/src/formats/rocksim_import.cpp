@@ -19,8 +19,8 @@ using foreign::trim;
 using foreign::XmlReader;
 using tinyxml2::XMLElement;
 
-constexpr double kMm = 1e-3;  // RockSim lengths are mm
-constexpr double kG = 1e-3;   // masses are g
+constexpr double kMm = 1e-3;          // RockSim lengths are mm
+constexpr double kG = 1e-3;           // masses are g
 constexpr double kDeg = 180.0 / M_PI; // angles are radians
 
 std::string name(const XMLElement* e) { return std::string(e->Name()); }
@@ -163,8 +163,8 @@ double RkImporter::surfaceDensity(const XMLElement* e, double thickness, double 
 void RkImporter::add(Component& parent, Component child, const XMLElement* e)
 {
     if (!canContain(parent.kind(), child.kind())) {
-        carryMass(e, parent, std::string(kindLabel(child.kind())) + " cannot be attached to a " +
-                kindLabel(parent.kind()));
+        carryMass(
+            e, parent, std::string(kindLabel(child.kind())) + " cannot be attached to a " + kindLabel(parent.kind()));
         return;
     }
     parent.children.push_back(std::move(child));
@@ -199,13 +199,13 @@ void RkImporter::carryMass(const XMLElement* e, Component& parent, const std::st
     mc.mass = m;
     double l = len(e, "Len", 0.0);
     if (l <= 0.0) // a pod: the length of its first tube
-        for (const XMLElement* ap = XmlReader::child(e, "AttachedParts"); ap && l <= 0.0;
-             ap = nullptr)
+        for (const XMLElement* ap = XmlReader::child(e, "AttachedParts"); ap && l <= 0.0; ap = nullptr)
             for (const XMLElement* k = ap->FirstChildElement(); k && l <= 0.0; k = k->NextSiblingElement())
                 l = len(k, "Len", 0.0);
     mc.length = l > 0.0 ? l : 0.02;
     mc.radius = 0.0;
-    warn(e, why + ": carried over as a mass component of " + std::to_string(m * 1e3).substr(0, 6) +
+    warn(e,
+        why + ": carried over as a mass component of " + std::to_string(m * 1e3).substr(0, 6) +
             " g at its place; its drag and lift are not modelled");
     if (canContain(parent.kind(), ComponentKind::MassComponent))
         parent.children.push_back(std::move(c));
@@ -226,14 +226,33 @@ Component RkImporter::readBody(const XMLElement* e)
         const int shape = mX.integer(e, "ShapeCode", 1);
         const double param = mX.num(e, "ShapeParameter", 0.0, 1.0, false);
         switch (shape) {
-        case 0: n.shape = NoseShape::Conical; n.shapeParameter = 0.0; break;
-        case 1: n.shape = NoseShape::Ogive; n.shapeParameter = 1.0; break;
+        case 0:
+            n.shape = NoseShape::Conical;
+            n.shapeParameter = 0.0;
+            break;
+        case 1:
+            n.shape = NoseShape::Ogive;
+            n.shapeParameter = 1.0;
+            break;
         case 2: // RockSim's "parabolic" is closest to an ellipsoid (OpenRocket's reading)
-        case 3: n.shape = NoseShape::Ellipsoid; n.shapeParameter = 0.0; break;
-        case 4: n.shape = NoseShape::PowerSeries; n.shapeParameter = std::clamp(param, 0.0, 1.0); break;
-        case 5: n.shape = NoseShape::Parabolic; n.shapeParameter = std::clamp(param, 0.0, 1.0); break;
-        case 6: n.shape = NoseShape::Haack; n.shapeParameter = std::clamp(param, 0.0, 1.0 / 3.0); break;
-        default: warn(e, "unknown ShapeCode " + std::to_string(shape) + ": ogive used");
+        case 3:
+            n.shape = NoseShape::Ellipsoid;
+            n.shapeParameter = 0.0;
+            break;
+        case 4:
+            n.shape = NoseShape::PowerSeries;
+            n.shapeParameter = std::clamp(param, 0.0, 1.0);
+            break;
+        case 5:
+            n.shape = NoseShape::Parabolic;
+            n.shapeParameter = std::clamp(param, 0.0, 1.0);
+            break;
+        case 6:
+            n.shape = NoseShape::Haack;
+            n.shapeParameter = std::clamp(param, 0.0, 1.0 / 3.0);
+            break;
+        default:
+            warn(e, "unknown ShapeCode " + std::to_string(shape) + ": ogive used");
         }
         n.filled = mX.integer(e, "ConstructionType", 1) == 0;
         n.thickness = n.filled ? n.baseRadius : len(e, "WallThickness", n.thickness);
@@ -256,14 +275,31 @@ Component RkImporter::readBody(const XMLElement* e)
         const int shape = mX.integer(e, "ShapeCode", 0);
         const double param = mX.num(e, "ShapeParameter", 0.0, 1.0, false);
         switch (shape) {
-        case 0: t.shape = NoseShape::Conical; break;
-        case 1: t.shape = NoseShape::Ogive; t.shapeParameter = 1.0; break;
+        case 0:
+            t.shape = NoseShape::Conical;
+            break;
+        case 1:
+            t.shape = NoseShape::Ogive;
+            t.shapeParameter = 1.0;
+            break;
         case 2:
-        case 3: t.shape = NoseShape::Ellipsoid; break;
-        case 4: t.shape = NoseShape::PowerSeries; t.shapeParameter = std::clamp(param, 0.0, 1.0); break;
-        case 5: t.shape = NoseShape::Parabolic; t.shapeParameter = std::clamp(param, 0.0, 1.0); break;
-        case 6: t.shape = NoseShape::Haack; t.shapeParameter = std::clamp(param, 0.0, 1.0 / 3.0); break;
-        default: warn(e, "unknown ShapeCode " + std::to_string(shape) + ": conical used");
+        case 3:
+            t.shape = NoseShape::Ellipsoid;
+            break;
+        case 4:
+            t.shape = NoseShape::PowerSeries;
+            t.shapeParameter = std::clamp(param, 0.0, 1.0);
+            break;
+        case 5:
+            t.shape = NoseShape::Parabolic;
+            t.shapeParameter = std::clamp(param, 0.0, 1.0);
+            break;
+        case 6:
+            t.shape = NoseShape::Haack;
+            t.shapeParameter = std::clamp(param, 0.0, 1.0 / 3.0);
+            break;
+        default:
+            warn(e, "unknown ShapeCode " + std::to_string(shape) + ": conical used");
         }
         t.filled = mX.integer(e, "ConstructionType", 1) == 0;
         t.thickness = t.filled ? std::max(t.foreRadius, t.aftRadius) : len(e, "WallThickness", t.thickness);
@@ -304,7 +340,9 @@ void RkImporter::readFins(const XMLElement* e, Component& parent)
         mX.fail(XmlReader::child(e, "FinCount"), "fin count " + std::to_string(f.count) + " outside 1..8");
     f.thickness = len(e, "Thickness", f.thickness);
     const int tip = mX.integer(e, "TipShapeCode", 0);
-    f.crossSection = tip == 1 ? FinCrossSection::Rounded : tip == 2 ? FinCrossSection::Airfoil : FinCrossSection::Square;
+    f.crossSection = tip == 1 ? FinCrossSection::Rounded
+        : tip == 2            ? FinCrossSection::Airfoil
+                              : FinCrossSection::Square;
     f.cantDeg = mX.num(e, "CantAngle", 0.0, kDeg, false);
     f.rotationDeg = mX.num(e, "RadialAngle", 0.0, kDeg, false);
     const int shape = mX.integer(e, "ShapeCode", 0);
@@ -334,8 +372,8 @@ void RkImporter::readFins(const XMLElement* e, Component& parent)
         if (!ff.points.empty() && ff.points.back() == FinPoint{0, 0})
             std::reverse(ff.points.begin(), ff.points.end());
         if (ff.points.size() < 3)
-            mX.fail(pl ? pl : e, "a custom fin needs at least 3 points, the file gives " +
-                    std::to_string(ff.points.size()));
+            mX.fail(pl ? pl : e,
+                "a custom fin needs at least 3 points, the file gives " + std::to_string(ff.points.size()));
         if (ff.points.front() != FinPoint{0, 0} || std::abs(ff.points.back().y) > 1e-9) {
             warn(e, "fin outline does not start at the root leading edge and end on the root: closed along the root");
             if (ff.points.front() != FinPoint{0, 0})
@@ -630,7 +668,8 @@ void RkImporter::readSimulations(const XMLElement* doc, int stageCount)
                         }
                     }
                     m.mount = marked ? marked : anyTube;
-                    warn(es, "motor mount SerialNo " + std::to_string(serial) +
+                    warn(es,
+                        "motor mount SerialNo " + std::to_string(serial) +
                             " is not a tube of the design: the stage's motor mount used");
                 }
                 if (mX.integer(es, "EngineCount", 1) > 1)
@@ -756,8 +795,8 @@ ForeignImport RkImporter::run(const std::string& xml)
             for (Component& k : c->children)
                 todo.push_back(&k);
             Deployment* d = c->as<Parachute>() ? &c->as<Parachute>()->deploy
-                : c->as<Streamer>()           ? &c->as<Streamer>()->deploy
-                                              : nullptr;
+                : c->as<Streamer>()            ? &c->as<Streamer>()->deploy
+                                               : nullptr;
             if (d && d->event == DeployEvent::Ejection)
                 d->event = DeployEvent::Apogee;
         }

@@ -30,12 +30,12 @@ private:
 
 /// RockSim's own mass figures of one component (CalcMass, CalcCG).
 struct ForeignComponentFigures {
-    ComponentId id = 0;   ///< the component made from it (0 = not carried over as a component)
-    std::string name;     ///< the file's <Name>
-    std::string element;  ///< "NoseCone", "Ring", ...
-    int line = 0;         ///< of the element
-    double mass = -1.0;   ///< kg, RockSim's computed mass (< 0 = not stored)
-    double cg = -1.0;     ///< m from the component's own fore end (< 0 = not stored)
+    ComponentId id = 0;      ///< the component made from it (0 = not carried over as a component)
+    std::string name;        ///< the file's <Name>
+    std::string element;     ///< "NoseCone", "Ring", ...
+    int line = 0;            ///< of the element
+    double mass = -1.0;      ///< kg, RockSim's computed mass (< 0 = not stored)
+    double cg = -1.0;        ///< m from the component's own fore end (< 0 = not stored)
     bool overridden = false; ///< RockSim flew KnownMass/KnownCG instead (UseKnownCG)
 };
 
@@ -54,25 +54,25 @@ struct ForeignSimulation {
     std::string name;
     std::vector<ForeignStageMotor> motors;
     simcore::LaunchSite site;
-    double windSpeed = 0.0;     ///< m/s (the other program's average wind)
-    double launchMass = -1.0;   ///< kg, total at lift-off (< 0 = not stored)
-    double launchCg = -1.0;     ///< m from the nose tip (< 0 = not stored)
-    double maxAltitude = -1.0;  ///< m above the launch site (< 0 = not stored)
-    double maxVelocity = -1.0;  ///< m/s
+    double windSpeed = 0.0;              ///< m/s (the other program's average wind)
+    double launchMass = -1.0;            ///< kg, total at lift-off (< 0 = not stored)
+    double launchCg = -1.0;              ///< m from the nose tip (< 0 = not stored)
+    double maxAltitude = -1.0;           ///< m above the launch site (< 0 = not stored)
+    double maxVelocity = -1.0;           ///< m/s
     std::vector<double> stageLaunchMass; ///< RASAero: kg of the stack down to stage i (motors included)
     std::vector<double> stageLaunchCg;   ///< RASAero: m from the nose tip, same stacks
 };
 
 struct ForeignImport {
-    std::string format;      ///< "RockSim" or "RASAero II"
-    std::string fileVersion; ///< the file's <FileVersion>
-    Rocket design;           ///< the first simulation's motors mounted
+    std::string format;       ///< "RockSim" or "RASAero II"
+    std::string fileVersion;  ///< the file's <FileVersion>
+    Rocket design;            ///< the first simulation's motors mounted
     simcore::LaunchSite site; ///< the first simulation's (RASAero: the file's launch site)
-    double windSpeed = 0.0;  ///< m/s
+    double windSpeed = 0.0;   ///< m/s
     std::vector<ForeignSimulation> simulations;
     std::vector<ForeignComponentFigures> figures;
-    double referenceCp = -1.0;        ///< m from the nose tip: RockSim's Barrowman CP of the whole rocket
-    double referenceCpRockSim = -1.0; ///< m: RockSim's own CP method
+    double referenceCp = -1.0;              ///< m from the nose tip: RockSim's Barrowman CP of the whole rocket
+    double referenceCpRockSim = -1.0;       ///< m: RockSim's own CP method
     std::vector<std::string> missingMotors; ///< "Apogee E6": named in the file, not in the motor database
     std::vector<std::string> warnings;      ///< "<file>:<line>: <element>: <message>"
 };
@@ -81,7 +81,7 @@ struct ForeignImport {
 /// site, flown with m dv/dt = F (the motors are measured static thrust
 /// curves). Warnings of building the vehicle are appended to `warnings`.
 /// Throws std::invalid_argument naming `name` for a design that cannot fly.
-simcore::SimulationCase foreignCase(const ForeignImport& imp, const std::string& name,
-    std::vector<std::string>* warnings = nullptr);
+simcore::SimulationCase foreignCase(
+    const ForeignImport& imp, const std::string& name, std::vector<std::string>* warnings = nullptr);
 
 } // namespace designer

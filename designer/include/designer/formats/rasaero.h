@@ -29,7 +29,8 @@ class MotorDatabase;
 /// for files that cannot be read.
 ForeignImport importRasAero(const std::string& path, const MotorDatabase* motors = nullptr);
 /// Same from the bytes of a file (`name` is used in messages).
-ForeignImport importRasAeroData(const std::string& data, const std::string& name, const MotorDatabase* motors = nullptr);
+ForeignImport importRasAeroData(
+    const std::string& data, const std::string& name, const MotorDatabase* motors = nullptr);
 
 struct RasAeroExportOptions {
     simcore::LaunchSite site; ///< rod length, angle and site altitude are written
@@ -41,8 +42,8 @@ struct RasAeroExportOptions {
 /// simulation with the mounted motors and the stacks' lift-off weight and
 /// CG. What the format cannot hold (a second fin set on a tube, inner parts
 /// other than mass, freeform fins, clusters, ...) is listed in `warnings`.
-std::string rasAeroDocument(const Rocket& rocket, const RasAeroExportOptions& options,
-    std::vector<std::string>* warnings = nullptr);
+std::string rasAeroDocument(
+    const Rocket& rocket, const RasAeroExportOptions& options, std::vector<std::string>* warnings = nullptr);
 /// Write rasAeroDocument() to `path` atomically; throws std::runtime_error naming the file.
 void saveRasAero(const std::string& path, const Rocket& rocket, const RasAeroExportOptions& options,
     std::vector<std::string>* warnings = nullptr);

@@ -28,6 +28,7 @@ class MotorDatabase;
 /// dimensions).
 ForeignImport importRockSim(const std::string& path, const MotorDatabase* motors = nullptr);
 /// Same from the bytes of a file (`name` is used in messages).
-ForeignImport importRockSimData(const std::string& data, const std::string& name, const MotorDatabase* motors = nullptr);
+ForeignImport importRockSimData(
+    const std::string& data, const std::string& name, const MotorDatabase* motors = nullptr);
 
 } // namespace designer
