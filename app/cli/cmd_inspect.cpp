@@ -8,7 +8,8 @@
 #include "args.h"
 #include "commands.h"
 #include "designer/physics/aero.h"
-#include "designer/formats/design_file.h"
+#include "designer/formats/crs_export.h"
+#include "designer/formats/open_input.h"
 #include "designer/physics/geometry.h"
 #include "designer/physics/mass.h"
 #include "designer/physics/vehicle_tables.h"
@@ -16,10 +17,6 @@
 #include "simcore/formats/crs_io.h"
 #include "simcore/core/input_error.h"
 #include "simcore/core/json.h"
-#if __has_include("designer/formats/ork_case.h")
-#include "designer/formats/ork_case.h"
-#define ROCKETSIM_INSPECT_ORK 1
-#endif
 
 namespace cli {
 
@@ -30,27 +27,16 @@ const char* kInspectUsage =
     "  DESIGN            a design file (.rsim) or an OpenRocket file (.ork)\n"
     "  --json F          also write the figures as JSON ('-' = standard output)\n"
     "  --simulation K    OpenRocket: the stored simulation whose motors and rail to use (1-based;\n"
-    "                    default 0 = the file's default motor configuration, as OpenRocket shows it)\n"
+    "                    default 0 = the file's default motor configuration, as OpenRocket shows it,\n"
+    "                    on the rail of the first simulation flying it, else of the first)\n"
     "  --crs-xml F       .rsim: also write the design as the original system's SimulationInput.xml\n"
     "Prints the lift-off mass, CG, CP and CNa (Mach 0.3), the static margin, CD at\n"
     "Mach 0.3 (power off), the motor, and per-component mass, CG and CP.\n"
     "Exit status: 0 success, 2 bad usage or bad input.\n";
 
-std::string lowerExtension(const std::string& path)
-{
-    const auto slash = path.find_last_of('/');
-    const auto dot = path.find_last_of('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-        return "";
-    std::string e = path.substr(dot);
-    for (char& c : e)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return e;
-}
-
 struct Loaded {
     designer::Rocket rocket;
-    designer::Design design; ///< .rsim only
+    designer::Project design; ///< .rsim only
     bool isDesign = false;
     double railLength = 1.0;
     double declinationDeg = 0.0;
@@ -59,30 +45,23 @@ struct Loaded {
 
 Loaded loadForInspect(const std::string& path, int simulation)
 {
+    // The one way in (designer::openInput): an OpenRocket file's default
+    // case, or stored simulation K, by the rule of open_input.h.
+    const std::string kind = designer::inputKind(path);
+    if (kind != "design" && kind != "ork")
+        throw UsageError(path + ": not a design file (expected .rsim or .ork)");
+    designer::OpenOptions oo;
+    oo.simulation = kind == "ork" ? simulation : 0;
+    designer::OpenedInput in = designer::openInput(path, oo);
     Loaded l;
-    const std::string ext = lowerExtension(path);
-    if (ext == ".rsim") {
-        l.design = designer::loadDesign(path);
-        l.isDesign = true;
-        l.rocket = l.design.rocket;
-        l.railLength = l.design.site.railLength;
-        l.declinationDeg = l.design.site.declinationDeg;
-        return l;
-    }
-    if (ext == ".ork") {
-#ifdef ROCKETSIM_INSPECT_ORK
-        designer::OrkCase oc = designer::loadOrkCase(path, simulation);
-        l.rocket = std::move(oc.design);
-        l.railLength = oc.simulation.site.railLength;
-        l.declinationDeg = oc.simulation.site.declinationDeg;
-        l.warnings = oc.warnings;
-        return l;
-#else
-        (void)simulation;
-        throw simcore::InputError(path, 0, "", "OpenRocket import is not available in this build");
-#endif
-    }
-    throw UsageError(path + ": not a design file (expected .rsim or .ork)");
+    l.isDesign = in.kind == "design";
+    l.rocket = in.project.rocket;
+    l.railLength = in.project.site.railLength;
+    l.declinationDeg = in.project.site.declinationDeg;
+    l.warnings = std::move(in.warnings);
+    if (l.isDesign)
+        l.design = std::move(in.project);
+    return l;
 }
 
 } // namespace

@@ -10,13 +10,13 @@
 
 #include "args.h"
 #include "commands.h"
-#include "designer/formats/design_file.h"
+#include "designer/formats/open_input.h"
+#include "designer/results/run_summary.h"
 #include "run_context.h"
 #include "simcore/core/atomic_file.h"
 #include "simcore/formats/csv.h"
 #include "simcore/core/input_error.h"
 #include "simcore/formats/output_xml.h"
-#include "simcore/formats/wind_io.h"
 
 namespace cli {
 
@@ -26,17 +26,22 @@ const char* kRunUsage =
     "Usage: rocketsim-cli run INPUT [options]\n"
     "  INPUT                 SimulationInput.xml (the original system's input file), a design\n"
     "                        file (.rsim) or an OpenRocket file (.ork)\n"
+    "  --ensemble            fly the project's Monte Carlo ensemble (a design's <Ensemble runs seed>,\n"
+    "                        default 500 runs, seed 1)\n"
     "  --runs N              1 = the nominal flight alone; N > 1 = Monte Carlo ensemble of N runs\n"
-    "                        (run 0 is the nominal). Default: the input's Function and\n"
-    "                        NumberOfIterations\n"
-    "  --seed S              random seed of the ensemble\n"
+    "                        in all (run 0 is the nominal). Default: --ensemble's, else the input's\n"
+    "                        Function and NumberOfIterations, else 1\n"
+    "  --seed S              random seed of the ensemble (default: the project's, else 1)\n"
     "  --threads T           worker threads of the ensemble (0 = all cores)\n"
     "  --xml F               write SimulationOutput.xml\n"
     "  --csv F               write the trajectory CSV\n"
     "  --summary F           write the JSON summary ('-' or /dev/stdout: standard output)\n"
-    "  --uncertainty F       uncertainty XML for the ensemble (default: the original's defaults)\n"
+    "  --uncertainty F       uncertainty XML for the ensemble (default: a design's own, else the\n"
+    "                        original's defaults)\n"
     "  --wind F              replace the input's wind profile (WindProfile XML or wind CSV)\n"
-    "  --simulation K        stored simulation of an OpenRocket input (1-based)\n"
+    "  --simulation K        OpenRocket: stored simulation K's motors and launch conditions (1-based;\n"
+    "                        default: the default motor configuration in the conditions of the first\n"
+    "                        simulation flying it, else of the first); design: scenario K\n"
     "  --mass-flow velocity|momentum   the burn's equation: velocity = m dv/dt = F (default for\n"
     "                        .rsim and .ork), momentum = dP/dt = F (default for SimulationInput.xml,\n"
     "                        the original core's; adds |dm/dt| v of thrust during the burn)\n"
@@ -108,7 +113,7 @@ int cmdRun(const Args& args)
             "shard", "out-shard",
             // ground polygons for the landing probabilities (ensembles)
             "keep-out", "recovery-area"},
-        {"long", "help", "quiet"});
+        {"long", "help", "quiet", "ensemble"});
     if (a.has("help")) {
         std::fputs(kRunUsage, stdout);
         return 0;
@@ -119,77 +124,61 @@ int cmdRun(const Args& args)
     const long simulation = a.getInt("simulation", 0);
     if (simulation < 0)
         throw UsageError("--simulation: expected a number >= 1");
-    std::optional<long> runsOpt;
+    designer::RunOptions ro;
+    ro.ensemble = a.has("ensemble");
     if (a.has("runs")) {
-        runsOpt = a.getInt("runs", 1);
-        if (*runsOpt < 1)
+        ro.runs = a.getInt("runs", 1);
+        if (*ro.runs < 1)
             throw UsageError("--runs: expected a number >= 1");
     }
     if (a.has("threads") && a.getInt("threads", 0) < 0)
         throw UsageError("--threads: expected a number >= 0");
-    (void)a.getInt("seed", 0); // checked here so that a bad seed is a usage error for every branch
-    (void)massFlowOption(a);   // likewise, before the input is read
+    ro.threads = static_cast<int>(a.getInt("threads", 0));
+    // Checked here so that a bad seed is a usage error for every branch.
+    if (a.has("seed")) {
+        const long seed = a.getInt("seed", 1);
+        if (seed < 0)
+            throw UsageError("--seed: must not be negative");
+        ro.seed = static_cast<std::uint64_t>(seed);
+    }
+    ro.massFlow = massFlowOption(a); // likewise, before the input is read
+    ro.uncertaintyFile = a.get("uncertainty", "");
+    ro.windFile = a.get("wind", "");
 
-    // --- input ---
-    LoadedInput in;
+    // --- input: the one way in, and the run the options ask for ---
+    designer::OpenedInput in;
+    designer::PreparedRun run;
     try {
-        in = loadInput(a.positional[0], static_cast<int>(simulation));
-        if (auto w = a.get("wind")) {
-            const simcore::WindProfile wind = simcore::readWindProfile(*w);
-            const auto problems = simcore::validateWindProfile(wind);
-            if (!problems.empty())
-                throw simcore::InputError(*w, 0, "", problems.front());
-            simcore::applyWindProfile(in.sc, wind, false);
-            in.warnings.push_back("wind profile replaced by " + *w);
-        }
-        applyMassFlowOption(a, in);
+        designer::OpenOptions oo;
+        oo.simulation = static_cast<int>(simulation);
+        in = designer::openInput(a.positional[0], oo);
+        run = designer::prepareRun(in, ro);
     } catch (const simcore::InputError& e) {
         return inputError(e.what());
     } catch (const std::runtime_error& e) {
         return inputError(e.what());
     }
-    if (auto u = a.get("uncertainty"))
-        in.uncertaintyPath = *u;
     if (a.has("long"))
-        in.shortData = false;
+        run.shortData = false;
 
-    const long runs = runsOpt ? *runsOpt : (in.monteCarlo ? std::max(1L, in.iterations) : 1L);
-    if (runs > 1 || a.has("shard")) // a shard of a 1-run ensemble is still a shard
-        return runEnsemble(in, a, runs);
+    if (run.runs > 1 || a.has("shard")) // a shard of a 1-run ensemble is still a shard
+        return runEnsemble(in, std::move(run), a);
 
     // --- the nominal flight ---
-    const auto problems = simcore::validateCase(in.sc);
+    const auto problems = simcore::validateCase(run.sc);
     if (!problems.empty()) {
-        std::string msg = in.path + ": the vehicle tables are inconsistent:";
+        std::string msg = run.path + ": the vehicle tables are inconsistent:";
         for (const std::string& p : problems)
             msg += "\n  " + p;
         return inputError(msg);
     }
     simcore::FlightResult r;
     try {
-        r = simcore::simulateFlight(in.sc);
+        r = simcore::simulateFlight(run.sc);
     } catch (const std::invalid_argument& e) {
-        return inputError(in.path + ": " + e.what());
+        return inputError(run.path + ": " + e.what());
     }
-
-    simcore::Json summary = simcore::Json::object();
-    summary["input"] = in.path;
-    summary["kind"] = in.kind;
-    summary["function"] = in.function;
-    summary["mass_flow"] = designer::massFlowFormName(in.sc.settings.massFlow);
-    summary["runs"] = 1;
-    summary["status"] = r.status == simcore::FlightStatus::Ok ? "ok" : "failed";
-    simcore::Json site = simcore::Json::object();
-    site["east_m"] = in.sc.site.east;
-    site["north_m"] = in.sc.site.north;
-    site["altitude_m"] = in.sc.site.altitude;
-    summary["site"] = std::move(site);
-    summary["nominal"] = nominalSummary(r);
-    simcore::Json warnings = simcore::Json::array();
-    for (const std::string& w : in.warnings)
-        warnings.push(w);
-    summary["warnings"] = std::move(warnings);
-    const std::string summaryText = summary.dump(2) + "\n";
+    const std::string summaryText = designer::summaryText(designer::nominalRunSummary(run, r));
 
     const auto xmlPath = a.get("xml");
     const auto csvPath = a.get("csv");
@@ -199,7 +188,7 @@ int cmdRun(const Args& args)
 
     if (r.status != simcore::FlightStatus::Ok) {
         std::fprintf(
-            stderr, "rocketsim-cli run: %s: the flight failed: %s\n", in.path.c_str(), r.failureReason.c_str());
+            stderr, "rocketsim-cli run: %s: the flight failed: %s\n", run.path.c_str(), r.failureReason.c_str());
         if (summaryPath) {
             Output out(*summaryPath);
             out.write(summaryText);
@@ -215,19 +204,19 @@ int cmdRun(const Args& args)
         std::unique_ptr<Output> sum;
         if (xmlPath) {
             simcore::OutputXmlOptions opt;
-            opt.longForm = !in.shortData;
-            opt.function = !in.function.empty()   ? in.function
-                : in.sc.vehicle.stages.size() > 1 ? "TwoStageFlight"
-                                                  : "OneStageFlight";
-            opt.siteEast = in.sc.site.east;
-            opt.siteNorth = in.sc.site.north;
+            opt.longForm = !run.shortData;
+            opt.function = !run.function.empty()   ? run.function
+                : run.sc.vehicle.stages.size() > 1 ? "TwoStageFlight"
+                                                   : "OneStageFlight";
+            opt.siteEast = run.sc.site.east;
+            opt.siteNorth = run.sc.site.north;
             xml = std::make_unique<simcore::SimulationOutputWriter>(*xmlPath, opt);
             xml->begin();
             xml->addRun(0, r);
         }
         if (csvPath) {
             csv = std::make_unique<simcore::TrajectoryCsvWriter>(*csvPath);
-            csv->addRun(0, r, in.sc.site);
+            csv->addRun(0, r, run.sc.site);
         }
         if (summaryPath) {
             sum = std::make_unique<Output>(*summaryPath);

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "designer/formats/design_file.h"
+#include "designer/results/run_summary.h"
 #include "run_context.h"
 #include "shard_distribution.h"
 #include "simcore/core/atomic_file.h"
@@ -95,50 +95,25 @@ simcore::Json safetySummary(const simcore::EnsembleResult& res, const ParsedArgs
 
 } // namespace
 
-// Declared in run_context.h.
-simcore::UncertaintySpec ensembleUncertainty(const LoadedInput& in, const ParsedArgs& args, std::string* source)
+int runEnsemble(const designer::OpenedInput& opened, designer::PreparedRun in, const ParsedArgs& args)
 {
-    std::string path = args.get("uncertainty", in.uncertaintyPath);
-    if (!path.empty()) {
-        if (source)
-            *source = path;
-        return simcore::readUncertaintyFile(path);
-    }
-    if (in.uncertainty) {
-        if (source) {
-            // Appended piecewise: GCC 12 gives a false -Wrestrict on "a" + s + "b".
-            *source = "design (";
-            source->append(in.path).append(")");
-        }
-        return *in.uncertainty;
-    }
-    if (source)
-        *source = "default (paper Table 4 + original wind model)";
-    return simcore::UncertaintySpec::paperDefaults();
-}
-
-int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
-{
+    const long runs = in.runs;
     if (runs < 1)
         throw UsageError("--runs: must be at least 1");
-    const long seedArg = args.getInt("seed", 1);
-    if (seedArg < 0)
-        throw UsageError("--seed: must not be negative");
-    const long threads = args.getInt("threads", 0);
-    if (threads < 0)
-        throw UsageError("--threads: must not be negative");
     // Bad polygons are usage errors before any run is flown.
     for (const char* o : {"keep-out", "recovery-area"})
         if (auto v = args.get(o))
             (void)parsePolygons(o, *v);
 
-    std::string source;
-    const simcore::UncertaintySpec u = ensembleUncertainty(in, args, &source);
+    // A shard of a 1-run ensemble: prepareRun left the uncertainty out.
+    if (in.uncertaintySource.empty())
+        in.uncertainty = designer::ensembleUncertainty(opened, args.get("uncertainty", ""), &in.uncertaintySource);
+    const simcore::UncertaintySpec& u = in.uncertainty;
 
     simcore::EnsembleOptions opt;
     opt.runs = runs;
-    opt.seed = static_cast<std::uint64_t>(seedArg);
-    opt.threads = static_cast<int>(threads);
+    opt.seed = in.seed;
+    opt.threads = in.threads;
     opt.keepTracks = false; // the summary needs only the run summaries
     opt.cancel = &gCancel;
     // Which part of the ensemble this process flies (all of it, an MPI
@@ -221,30 +196,10 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
         nominal = simcore::simulateFlight(in.sc, fo);
     }
 
-    simcore::Json j = simcore::Json::object();
-    j["input"] = in.path;
-    j["runs"] = runs;
-    j["seed"] = static_cast<double>(opt.seed);
-    j["threads"] = res.threads;
-    j["uncertainty"] = source;
-    j["mass_flow"] = designer::massFlowFormName(in.sc.settings.massFlow);
-    j["nominal"] = nominalSummary(nominal);
-    const simcore::Json e = simcore::ensembleSummaryJson(res);
-    for (const auto& [k, v] : e.toObject())
-        j[k] = v;
-    j["wall_s"] = res.wallSeconds;
-    j["runs_per_s"] = res.wallSeconds > 0 ? res.completed / res.wallSeconds : 0.0;
-    simcore::Json site = simcore::Json::object();
-    site["east_m"] = in.sc.site.east;
-    site["north_m"] = in.sc.site.north;
-    site["altitude_m"] = in.sc.site.altitude;
-    j["site"] = std::move(site);
+    simcore::Json safety;
     if (args.has("keep-out") || args.has("recovery-area"))
-        j["safety"] = safetySummary(res, args);
-    simcore::Json warnings = simcore::Json::array();
-    for (const std::string& w : in.warnings)
-        warnings.push(w);
-    j["warnings"] = std::move(warnings);
+        safety = safetySummary(res, args);
+    const simcore::Json j = designer::ensembleRunSummary(in, res, nominal, safety.isNull() ? nullptr : &safety);
     // --summary F ('-' or /dev/stdout: standard output); with no output at
     // all asked for, the summary goes to standard output, like a single run.
     std::string summaryPath = args.get("summary", "");

@@ -1,84 +1,26 @@
-// Loading any supported input of 'run' into a SimulationCase.
-#include <algorithm>
-#include <cctype>
-#include <stdexcept>
+// The CLI's adapter on designer::openInput: one way in for every command.
 #include <string>
 #include <vector>
 
+#include "designer/formats/open_input.h"
+#include "designer/results/run_summary.h"
 #include "run_context.h"
-#include "designer/formats/design_file.h"
-#include "designer/formats/ork_case.h"
-#include "simcore/formats/crs_io.h"
-#include "simcore/core/input_error.h"
-#include "simcore/ensemble/uncertainty.h"
 
 namespace cli {
 
-namespace {
-
-std::string lowerExtension(const std::string& path)
-{
-    const auto slash = path.find_last_of('/');
-    const auto dot = path.find_last_of('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-        return "";
-    std::string e = path.substr(dot);
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return e;
-}
-
-} // namespace
-
 LoadedInput loadInput(const std::string& path, int simulation)
 {
+    designer::OpenOptions oo;
+    oo.simulation = simulation;
     LoadedInput in;
-    in.path = path;
-    const std::string ext = lowerExtension(path);
-
-    if (ext == ".rsim") {
-        // Design branch (designer engineer): the design's own site, wind,
-        // atmosphere and settings (the burn in m dv/dt = F unless the file
-        // says momentum); `simulation` K > 0 picks scenario K.
-        const designer::Design d = designer::loadDesign(path);
-        in.kind = "design";
-        int scenario = -1;
-        if (simulation > 0) {
-            if (simulation > static_cast<int>(d.scenarios.size()))
-                throw simcore::InputError(path, 0, "Scenarios",
-                    "--simulation " + std::to_string(simulation) + ": the design has " +
-                        std::to_string(d.scenarios.size()) + " scenario(s)");
-            scenario = simulation - 1;
-        }
-        try {
-            in.sc = d.simulationCase(scenario, &in.warnings);
-        } catch (const std::invalid_argument& e) {
-            throw simcore::InputError(path, 0, "Rocket", e.what());
-        }
-        if (d.hasUncertainty || scenario >= 0)
-            in.uncertainty = d.uncertaintyFor(scenario);
-        return in;
-    }
-    if (ext == ".ork") {
-        designer::OrkCase oc = designer::loadOrkCase(path, simulation);
-        in.kind = "ork";
-        in.sc = std::move(oc.simulation);
-        in.warnings = std::move(oc.warnings);
-        return in;
-    }
-
-    // Everything else must be the original system's SimulationInput.xml
-    // (the reader checks the root element and names the file otherwise).
-    // Its tables fly dP/dt = F (the reader's FlightSettings default), what
-    // the original core made of them.
-    const simcore::SimulationInput si = simcore::readSimulationInput(path);
-    in.kind = "crs";
-    in.sc = si.sc;
-    in.function = simcore::crsFunctionName(si.function);
-    in.monteCarlo = simcore::isMonteCarlo(si.function);
-    in.iterations = si.iterations;
-    in.shortData = si.shortData;
-    if (simulation > 0)
-        in.warnings.push_back("--simulation applies to OpenRocket inputs only; ignored for " + path);
+    in.opened = designer::openInput(path, oo);
+    designer::PreparedRun run = designer::prepareRun(in.opened);
+    in.path = run.path;
+    in.kind = run.kind;
+    in.sc = std::move(run.sc);
+    in.function = run.function;
+    in.shortData = run.shortData;
+    in.warnings = std::move(run.warnings);
     return in;
 }
 
@@ -101,6 +43,11 @@ void applyMassFlowOption(const ParsedArgs& args, LoadedInput& in)
     in.warnings.push_back(std::string("mass flow: ") + designer::massFlowFormName(*form) +
         " (--mass-flow) instead of the input's " + designer::massFlowFormName(in.sc.settings.massFlow));
     in.sc.settings.massFlow = *form;
+}
+
+simcore::UncertaintySpec ensembleUncertainty(const LoadedInput& in, const ParsedArgs& args, std::string* source)
+{
+    return designer::ensembleUncertainty(in.opened, args.get("uncertainty", in.uncertaintyPath), source);
 }
 
 } // namespace cli

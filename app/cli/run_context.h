@@ -1,36 +1,39 @@
 #pragma once
-// What the 'run' command shares between its parts: loading any supported
-// input into a SimulationCase (input_loader.cpp), the nominal JSON summary
-// (summary_json.cpp) and the Monte Carlo branch (ensemble_cli.cpp).
+// What the 'run' command shares between its parts: opening an input and
+// preparing its run (input_loader.cpp, on designer::openInput and
+// designer::prepareRun) and the Monte Carlo branch (ensemble_cli.cpp). The
+// JSON summary is built by designer/results/run_summary.h, shared with the
+// desktop program.
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "args.h"
-#include "simcore/flight/flight.h"
+#include "designer/formats/open_input.h"
+#include "designer/results/run_summary.h"
 #include "simcore/core/json.h"
 #include "simcore/ensemble/uncertainty.h"
+#include "simcore/flight/flight.h"
 
 namespace cli {
 
+/// An opened input with its nominal case, for the commands that fly an
+/// input their own way (render, study).
 struct LoadedInput {
+    designer::OpenedInput opened;
     std::string path;
     std::string kind;            ///< "crs" (SimulationInput.xml), "design" (.rsim), "ork"
     simcore::SimulationCase sc;  ///< the nominal case
     std::string function;        ///< CRS Function (OneStageFlight, ...); "" for designs
-    bool monteCarlo = false;     ///< the input itself asks for a Monte Carlo ensemble
-    long iterations = 1;         ///< the input's NumberOfIterations (Monte functions)
     bool shortData = true;       ///< CRS ShortData: short or long output XML
     std::string uncertaintyPath; ///< uncertainty file to use (--uncertainty); "" = none given
-    /// The input's own uncertainty settings (a design file's, with the
-    /// chosen scenario's overrides); used when no file is given.
-    std::optional<simcore::UncertaintySpec> uncertainty;
     std::vector<std::string> warnings;
 };
 
-/// Load a SimulationInput.xml, a design file (.rsim) or an OpenRocket file
-/// (.ork; `simulation` = the 1-based stored simulation whose conditions and
-/// motor to use, 0 = the first). Throws simcore::InputError (or
+/// Open a SimulationInput.xml, a design file (.rsim) or an OpenRocket file
+/// (.ork) with designer::openInput (`simulation` = its 1-based stored
+/// simulation or scenario, 0 = the default case; the rule in
+/// designer/formats/open_input.h). Throws simcore::InputError (or
 /// std::runtime_error) naming the file, line and element.
 LoadedInput loadInput(const std::string& path, int simulation);
 
@@ -46,17 +49,16 @@ std::optional<simcore::MassFlowForm> massFlowOption(const ParsedArgs& args);
 /// changes the input's form.
 void applyMassFlowOption(const ParsedArgs& args, LoadedInput& in);
 
-/// The "nominal" object of the JSON summary (keys in docs/cli.md).
-simcore::Json nominalSummary(const simcore::FlightResult& r);
-
 /// The uncertainty an ensemble of `in` uses: --uncertainty FILE, else
 /// in.uncertaintyPath, else the input's own settings, else the paper's
-/// defaults. `source` (optional) receives a description for the summary.
+/// defaults (designer::ensembleUncertainty). `source` (optional) receives a
+/// description for the summary.
 simcore::UncertaintySpec ensembleUncertainty(const LoadedInput& in, const ParsedArgs& args, std::string* source);
 
-/// The Monte Carlo branch of 'run': fly `runs` runs of `in` with the parsed
-/// options (--runs --seed --threads --xml --csv --summary --uncertainty),
-/// write the files asked for, return the exit status.
-int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs);
+/// The Monte Carlo branch of 'run': fly `run` (its runs, seed, threads and
+/// uncertainty) with the parsed options (--xml --csv --summary --shard
+/// --keep-out --recovery-area ...), write the files asked for, return the
+/// exit status.
+int runEnsemble(const designer::OpenedInput& in, designer::PreparedRun run, const ParsedArgs& args);
 
 } // namespace cli

@@ -99,6 +99,14 @@ Track compactTrack(const BodyResult& body, int run, int pointsPerPhase);
 /// dispersed runs}. Statistics use the Ok runs (nominal included).
 Json ensembleSummaryJson(const EnsembleResult& r);
 
+/// The "nominal" object of the CLI's JSON summary (keys in docs/cli.md):
+/// status, failure_reason, apogee_m, apogee_time_s, max_speed_mps,
+/// max_mach, max_acceleration_mps2, rail_exit_speed_mps, rail_exit_time_s,
+/// burnout_time_s, landing_east_m, landing_north_m, landing_time_s,
+/// landing_speed_mps, min_stability_cal, bodies [...], events [...],
+/// warnings [...], steps, rejected_steps.
+Json nominalSummaryJson(const FlightResult& r);
+
 /// Peak resident set size of this process so far, bytes (getrusage).
 long long peakRssBytes();
 
