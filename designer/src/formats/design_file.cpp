@@ -1,5 +1,7 @@
 #include "designer/formats/design_file.h"
 
+#include "designer/model/component_fields.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -124,8 +126,6 @@ private:
 
 // ------------------------------------------------------------ reading
 
-enum class Check { Any, NonNeg, Pos };
-
 class Reader {
 public:
     explicit Reader(std::string file) : mFile(std::move(file)) {}
@@ -221,30 +221,35 @@ private:
 };
 
 // ------------------------------------------------- field descriptions
-// One description per struct serves both directions: `io` is a WriteIO or
-// a ReadIO.
+
+// The two directions of the field descriptions of
+// designer/model/component_fields.h. A freeform fin's points are child
+// elements, written and read where the file places them (after the
+// material), so `points` does nothing here.
 
 struct WriteIO {
     Writer& w;
-    void num(const char* n, double& v, Check = Check::Any) { w.attr(n, v); }
-    void integer(const char* n, int& v, int = 0) { w.attr(n, v); }
-    void flag(const char* n, bool& v) { w.attr(n, v); }
-    void text(const char* n, std::string& v) { w.attr(n, v); }
-    template <class E, std::size_t N> void choice(const char* n, E& v, const char* const (&names)[N])
+    void num(const Field& f, double& v) { w.attr(f.key, v); }
+    void integer(const Field& f, int& v) { w.attr(f.key, v); }
+    void flag(const Field& f, bool& v) { w.attr(f.key, v); }
+    void text(const Field& f, std::string& v) { w.attr(f.key, v); }
+    template <class E, std::size_t N> void choice(const Field& f, E& v, const char* const (&names)[N])
     {
-        w.attr(n, names[static_cast<int>(v)]);
+        w.attr(f.key, names[static_cast<int>(v)]);
     }
+    void points(const Field&, std::vector<FinPoint>&) {}
 };
 
 struct ReadIO {
     const Reader& r;
     const tinyxml2::XMLElement* e;
-    void num(const char* n, double& v, Check c = Check::Any) { v = r.number(e, n, c, true, 0.0); }
-    void integer(const char* n, int& v, int minValue = 0) { v = r.integer(e, n, minValue, true, 0); }
-    void flag(const char* n, bool& v) { v = r.boolean(e, n, true, false); }
-    void text(const char* n, std::string& v) { v = r.str(e, n, false, ""); }
-    template <class E, std::size_t N> void choice(const char* n, E& v, const char* const (&names)[N])
+    void num(const Field& f, double& v) { v = r.number(e, f.key, f.check, true, 0.0); }
+    void integer(const Field& f, int& v) { v = r.integer(e, f.key, f.minimum, true, 0); }
+    void flag(const Field& f, bool& v) { v = r.boolean(e, f.key, true, false); }
+    void text(const Field& f, std::string& v) { v = r.str(e, f.key, false, ""); }
+    template <class E, std::size_t N> void choice(const Field& f, E& v, const char* const (&names)[N])
     {
+        const char* n = f.key;
         const std::string s = r.str(e, n, true);
         for (std::size_t i = 0; i < N; ++i)
             if (s == names[i]) {
@@ -256,186 +261,8 @@ struct ReadIO {
             all += (i ? ", " : "") + std::string(names[i]);
         r.fail(e, std::string("attribute '") + n + "': unknown value '" + s + "' (expected one of " + all + ")");
     }
+    void points(const Field&, std::vector<FinPoint>&) {}
 };
-
-const char* const kShapes[] = {"conical", "ogive", "ellipsoid", "parabolic", "power", "haack"};
-const char* const kCrossSections[] = {"square", "rounded", "airfoil"};
-const char* const kMethods[] = {"top", "middle", "bottom", "after", "absolute"};
-const char* const kDeployEvents[] = {"apogee", "altitude", "apogeedelay", "ejection", "never"};
-const char* const kSeparations[] = {"burnout", "ejection", "time", "never"};
-const char* const kMaterialTypes[] = {"bulk", "surface", "line"};
-
-template <class IO> void fields(IO& io, NoseCone& n)
-{
-    io.choice("shape", n.shape, kShapes);
-    io.num("shapeParameter", n.shapeParameter);
-    io.num("length", n.length, Check::NonNeg);
-    io.num("baseRadius", n.baseRadius, Check::NonNeg);
-    io.num("thickness", n.thickness, Check::NonNeg);
-    io.flag("filled", n.filled);
-    io.num("shoulderLength", n.shoulderLength, Check::NonNeg);
-    io.num("shoulderRadius", n.shoulderRadius, Check::NonNeg);
-    io.num("shoulderThickness", n.shoulderThickness, Check::NonNeg);
-    io.flag("shoulderCapped", n.shoulderCapped);
-}
-template <class IO> void fields(IO& io, BodyTube& b)
-{
-    io.num("length", b.length, Check::NonNeg);
-    io.num("outerRadius", b.outerRadius, Check::NonNeg);
-    io.num("thickness", b.thickness, Check::NonNeg);
-    io.flag("filled", b.filled);
-}
-template <class IO> void fields(IO& io, Transition& t)
-{
-    io.choice("shape", t.shape, kShapes);
-    io.num("shapeParameter", t.shapeParameter);
-    io.num("length", t.length, Check::NonNeg);
-    io.num("foreRadius", t.foreRadius, Check::NonNeg);
-    io.num("aftRadius", t.aftRadius, Check::NonNeg);
-    io.num("thickness", t.thickness, Check::NonNeg);
-    io.flag("filled", t.filled);
-    io.num("foreShoulderLength", t.foreShoulderLength, Check::NonNeg);
-    io.num("foreShoulderRadius", t.foreShoulderRadius, Check::NonNeg);
-    io.num("foreShoulderThickness", t.foreShoulderThickness, Check::NonNeg);
-    io.num("aftShoulderLength", t.aftShoulderLength, Check::NonNeg);
-    io.num("aftShoulderRadius", t.aftShoulderRadius, Check::NonNeg);
-    io.num("aftShoulderThickness", t.aftShoulderThickness, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, FinCommon& f)
-{
-    io.integer("count", f.count, 1);
-    io.num("thickness", f.thickness, Check::NonNeg);
-    io.choice("crossSection", f.crossSection, kCrossSections);
-    io.num("cantDeg", f.cantDeg);
-    io.num("rotationDeg", f.rotationDeg);
-    io.num("filletRadius", f.filletRadius, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, TrapezoidalFinSet& f)
-{
-    fields(io, f.fins);
-    io.num("rootChord", f.rootChord, Check::NonNeg);
-    io.num("tipChord", f.tipChord, Check::NonNeg);
-    io.num("span", f.span, Check::NonNeg);
-    io.num("sweepLength", f.sweepLength);
-}
-template <class IO> void fields(IO& io, EllipticalFinSet& f)
-{
-    fields(io, f.fins);
-    io.num("rootChord", f.rootChord, Check::NonNeg);
-    io.num("span", f.span, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, FreeformFinSet& f) { fields(io, f.fins); }
-template <class IO> void fields(IO& io, TubeFinSet& t)
-{
-    io.integer("count", t.count, 1);
-    io.num("length", t.length, Check::NonNeg);
-    io.num("outerRadius", t.outerRadius, Check::NonNeg);
-    io.num("thickness", t.thickness, Check::NonNeg);
-    io.num("rotationDeg", t.rotationDeg);
-}
-template <class IO> void fields(IO& io, LaunchLug& l)
-{
-    io.num("length", l.length, Check::NonNeg);
-    io.num("outerRadius", l.outerRadius, Check::NonNeg);
-    io.num("thickness", l.thickness, Check::NonNeg);
-    io.num("angleDeg", l.angleDeg);
-}
-template <class IO> void fields(IO& io, RailButton& b)
-{
-    io.integer("count", b.count, 1);
-    io.num("spacing", b.spacing, Check::NonNeg);
-    io.num("outerDiameter", b.outerDiameter, Check::NonNeg);
-    io.num("height", b.height, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, InnerTube& t)
-{
-    io.num("length", t.length, Check::NonNeg);
-    io.num("outerRadius", t.outerRadius, Check::NonNeg);
-    io.num("thickness", t.thickness, Check::NonNeg);
-    io.num("radialOffset", t.radialOffset, Check::NonNeg);
-    io.integer("clusterCount", t.cluster.count, 1);
-    io.num("clusterSpacing", t.cluster.spacing, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, Coupler& c)
-{
-    io.num("length", c.length, Check::NonNeg);
-    io.num("outerRadius", c.outerRadius, Check::NonNeg);
-    io.num("thickness", c.thickness, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, CenteringRing& c)
-{
-    io.num("length", c.length, Check::NonNeg);
-    io.num("outerRadius", c.outerRadius, Check::NonNeg);
-    io.num("innerRadius", c.innerRadius, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, Bulkhead& b)
-{
-    io.num("length", b.length, Check::NonNeg);
-    io.num("outerRadius", b.outerRadius, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, EngineBlock& b)
-{
-    io.num("length", b.length, Check::NonNeg);
-    io.num("outerRadius", b.outerRadius, Check::NonNeg);
-    io.num("thickness", b.thickness, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, Parachute& p)
-{
-    io.num("diameter", p.diameter, Check::NonNeg);
-    io.num("cd", p.cd, Check::NonNeg);
-    io.num("packedLength", p.packedLength, Check::NonNeg);
-    io.num("packedRadius", p.packedRadius, Check::NonNeg);
-    io.integer("lineCount", p.lineCount, 0);
-    io.num("lineLength", p.lineLength, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, Streamer& s)
-{
-    io.num("stripLength", s.stripLength, Check::NonNeg);
-    io.num("stripWidth", s.stripWidth, Check::NonNeg);
-    io.num("cd", s.cd, Check::NonNeg);
-    io.num("packedLength", s.packedLength, Check::NonNeg);
-    io.num("packedRadius", s.packedRadius, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, ShockCord& s)
-{
-    io.num("cordLength", s.cordLength, Check::NonNeg);
-    io.num("packedLength", s.packedLength, Check::NonNeg);
-    io.num("packedRadius", s.packedRadius, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, MassComponent& m)
-{
-    io.num("mass", m.mass, Check::NonNeg);
-    io.num("length", m.length, Check::NonNeg);
-    io.num("radius", m.radius, Check::NonNeg);
-    io.num("radialPosition", m.radialPosition, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, Deployment& d)
-{
-    io.choice("event", d.event, kDeployEvents);
-    io.num("altitude", d.altitude);
-    io.num("delay", d.delay, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, Material& m)
-{
-    io.text("name", m.name);
-    io.choice("type", m.type, kMaterialTypes);
-    io.num("density", m.density, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, MotorMount& m)
-{
-    io.num("overhang", m.overhang);
-    io.num("ignitionDelay", m.ignitionDelay, Check::NonNeg);
-    io.text("manufacturer", m.motor.manufacturer);
-    io.text("designation", m.motor.designation);
-    io.num("delay", m.motor.delay);
-    io.flag("ejectionDeploys", m.motor.ejectionDeploys);
-}
-template <class IO> void fields(IO& io, simcore::NormalInput& n)
-{
-    io.num("sigma", n.sigma, Check::NonNeg);
-    io.flag("truncated", n.truncated);
-    io.num("bound", n.bound, Check::Pos);
-}
 
 // ------------------------------------------------------------ writer
 
@@ -482,7 +309,7 @@ void writeComponent(Writer& w, const Component& c)
         },
         c.data);
     w.open("Placement");
-    w.attr("method", kMethods[static_cast<int>(c.placement.method)]);
+    w.attr("method", kAxialMethodNames[static_cast<int>(c.placement.method)]);
     w.attr("offset", c.placement.offset);
     w.close();
     writeMaterial(w, "Material", c.material);
@@ -661,7 +488,7 @@ Component readComponent(const Reader& r, const tinyxml2::XMLElement* e)
         c.data);
     if (auto* p = r.child(e, "Placement", true)) {
         ReadIO io{r, p};
-        io.choice("method", c.placement.method, kMethods);
+        io.choice({"method", "Position relative to", Quantity::Choice}, c.placement.method, kAxialMethodNames);
         c.placement.offset = r.number(p, "offset", Check::Any, true, 0);
     }
     c.material = readMaterial(r, r.child(e, "Material", true));
@@ -803,7 +630,7 @@ std::string projectToXml(const Project& d)
         w.open("Stage");
         w.attr("id", std::to_string(s.id));
         w.attr("name", s.name);
-        w.attr("separation", kSeparations[static_cast<int>(s.separationEvent)]);
+        w.attr("separation", kSeparationNames[static_cast<int>(s.separationEvent)]);
         w.attr("separationDelay", s.separationDelay);
         w.attr("ignitionDelay", s.ignitionDelay);
         for (const Component& c : s.components)
@@ -957,7 +784,7 @@ Project parseProject(const std::string& text, const std::string& fileName)
         s.id = r.id(se, "id", 0);
         s.name = r.str(se, "name", false, "Stage");
         ReadIO io{r, se};
-        io.choice("separation", s.separationEvent, kSeparations);
+        io.choice({"separation", "Separation", Quantity::Choice}, s.separationEvent, kSeparationNames);
         s.separationDelay = r.number(se, "separationDelay", Check::NonNeg, false, 0);
         s.ignitionDelay = r.number(se, "ignitionDelay", Check::NonNeg, false, 0);
         for (auto* ce = se->FirstChildElement(); ce; ce = ce->NextSiblingElement()) {
