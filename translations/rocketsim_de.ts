@@ -551,8 +551,8 @@
         <translation>Ö&amp;ffnen…</translation>
     </message>
     <message>
-        <source>Open a design (.rsim), OpenRocket (.ork) or SimulationInput.xml file</source>
-        <translation>Einen Entwurf (.rsim), eine OpenRocket-Datei (.ork) oder SimulationInput.xml öffnen</translation>
+        <source>Open a design (.rsim), OpenRocket (.ork), RockSim (.rkt), RASAero II (.CDX1) or SimulationInput.xml file</source>
+        <translation>Einen Entwurf (.rsim), eine OpenRocket- (.ork), RockSim- (.rkt) oder RASAero-II-Datei (.CDX1) oder SimulationInput.xml öffnen</translation>
     </message>
     <message>
         <source>Open &amp;recent</source>
@@ -561,6 +561,38 @@
     <message>
         <source>Import &amp;OpenRocket design…</source>
         <translation>&amp;OpenRocket-Entwurf importieren…</translation>
+    </message>
+    <message>
+        <source>Import &amp;RockSim or RASAero II design…</source>
+        <translation>&amp;RockSim- oder RASAero-II-Entwurf importieren…</translation>
+    </message>
+    <message>
+        <source>Import a RockSim .rkt or RASAero II .CDX1 file</source>
+        <translation>Eine RockSim-Datei (.rkt) oder RASAero-II-Datei (.CDX1) importieren</translation>
+    </message>
+    <message>
+        <source>&amp;RASAero II design (.CDX1)…</source>
+        <translation>&amp;RASAero-II-Entwurf (.CDX1)…</translation>
+    </message>
+    <message>
+        <source>The outline, fins, motors and lift-off weight and CG for RASAero II</source>
+        <translation>Kontur, Flossen, Motoren sowie Startgewicht und Schwerpunkt für RASAero II</translation>
+    </message>
+    <message>
+        <source>Import RockSim or RASAero II design</source>
+        <translation>RockSim- oder RASAero-II-Entwurf importieren</translation>
+    </message>
+    <message>
+        <source>RockSim or RASAero II (*.rkt *.CDX1 *.cdx1)</source>
+        <translation>RockSim oder RASAero II (*.rkt *.CDX1 *.cdx1)</translation>
+    </message>
+    <message>
+        <source>Export RASAero II design</source>
+        <translation>RASAero-II-Entwurf exportieren</translation>
+    </message>
+    <message>
+        <source>RASAero II (*.CDX1)</source>
+        <translation>RASAero II (*.CDX1)</translation>
     </message>
     <message>
         <source>Ctrl+I</source>
@@ -797,8 +829,8 @@
 %2</translation>
     </message>
     <message>
-        <source>All supported (*.rsim *.ork *.xml);;Designs (*.rsim);;OpenRocket (*.ork);;Original input (*.xml)</source>
-        <translation>Alle unterstützten (*.rsim *.ork *.xml);;Entwürfe (*.rsim);;OpenRocket (*.ork);;Original-Eingabe (*.xml)</translation>
+        <source>All supported (*.rsim *.ork *.rkt *.CDX1 *.cdx1 *.xml);;Designs (*.rsim);;OpenRocket (*.ork);;RockSim (*.rkt);;RASAero II (*.CDX1 *.cdx1);;Original input (*.xml)</source>
+        <translation>Alle unterstützten (*.rsim *.ork *.rkt *.CDX1 *.cdx1 *.xml);;Entwürfe (*.rsim);;OpenRocket (*.ork);;RockSim (*.rkt);;RASAero II (*.CDX1 *.cdx1);;Original-Eingabe (*.xml)</translation>
     </message>
     <message>
         <source>Import OpenRocket design</source>
@@ -2537,8 +2569,8 @@
         <translation>Sprache der Oberfläche: en, de, fr.</translation>
     </message>
     <message>
-        <source>Design (.rsim), OpenRocket (.ork) or SimulationInput.xml to open.</source>
-        <translation>Zu öffnender Entwurf (.rsim), OpenRocket-Datei (.ork) oder SimulationInput.xml.</translation>
+        <source>Design (.rsim), OpenRocket (.ork), RockSim (.rkt), RASAero II (.CDX1) or SimulationInput.xml to open.</source>
+        <translation>Zu öffnender Entwurf (.rsim), OpenRocket- (.ork), RockSim- (.rkt) oder RASAero-II-Datei (.CDX1) oder SimulationInput.xml.</translation>
     </message>
     <message>
         <source>Results chart to show: altitude, speed, acceleration, aoa, stability, landing.</source>

@@ -551,8 +551,8 @@
         <translation>&amp;Ouvrir…</translation>
     </message>
     <message>
-        <source>Open a design (.rsim), OpenRocket (.ork) or SimulationInput.xml file</source>
-        <translation>Ouvrir une conception (.rsim), un fichier OpenRocket (.ork) ou un SimulationInput.xml</translation>
+        <source>Open a design (.rsim), OpenRocket (.ork), RockSim (.rkt), RASAero II (.CDX1) or SimulationInput.xml file</source>
+        <translation>Ouvrir un projet (.rsim), un fichier OpenRocket (.ork), RockSim (.rkt), RASAero II (.CDX1) ou SimulationInput.xml</translation>
     </message>
     <message>
         <source>Open &amp;recent</source>
@@ -561,6 +561,38 @@
     <message>
         <source>Import &amp;OpenRocket design…</source>
         <translation>Importer une conception &amp;OpenRocket…</translation>
+    </message>
+    <message>
+        <source>Import &amp;RockSim or RASAero II design…</source>
+        <translation>Importer un projet &amp;RockSim ou RASAero II…</translation>
+    </message>
+    <message>
+        <source>Import a RockSim .rkt or RASAero II .CDX1 file</source>
+        <translation>Importer un fichier RockSim .rkt ou RASAero II .CDX1</translation>
+    </message>
+    <message>
+        <source>&amp;RASAero II design (.CDX1)…</source>
+        <translation>Projet &amp;RASAero II (.CDX1)…</translation>
+    </message>
+    <message>
+        <source>The outline, fins, motors and lift-off weight and CG for RASAero II</source>
+        <translation>Le profil, les ailerons, les moteurs, la masse et le centre de gravité au décollage pour RASAero II</translation>
+    </message>
+    <message>
+        <source>Import RockSim or RASAero II design</source>
+        <translation>Importer un projet RockSim ou RASAero II</translation>
+    </message>
+    <message>
+        <source>RockSim or RASAero II (*.rkt *.CDX1 *.cdx1)</source>
+        <translation>RockSim ou RASAero II (*.rkt *.CDX1 *.cdx1)</translation>
+    </message>
+    <message>
+        <source>Export RASAero II design</source>
+        <translation>Exporter un projet RASAero II</translation>
+    </message>
+    <message>
+        <source>RASAero II (*.CDX1)</source>
+        <translation>RASAero II (*.CDX1)</translation>
     </message>
     <message>
         <source>Ctrl+I</source>
@@ -797,8 +829,8 @@
 %2</translation>
     </message>
     <message>
-        <source>All supported (*.rsim *.ork *.xml);;Designs (*.rsim);;OpenRocket (*.ork);;Original input (*.xml)</source>
-        <translation>Tous les formats pris en charge (*.rsim *.ork *.xml);;Conceptions (*.rsim);;OpenRocket (*.ork);;Entrée originale (*.xml)</translation>
+        <source>All supported (*.rsim *.ork *.rkt *.CDX1 *.cdx1 *.xml);;Designs (*.rsim);;OpenRocket (*.ork);;RockSim (*.rkt);;RASAero II (*.CDX1 *.cdx1);;Original input (*.xml)</source>
+        <translation>Tous les formats pris en charge (*.rsim *.ork *.rkt *.CDX1 *.cdx1 *.xml);;Projets (*.rsim);;OpenRocket (*.ork);;RockSim (*.rkt);;RASAero II (*.CDX1 *.cdx1);;Entrée originale (*.xml)</translation>
     </message>
     <message>
         <source>Import OpenRocket design</source>
@@ -2537,8 +2569,8 @@
         <translation>Langue de l'interface : en, de, fr.</translation>
     </message>
     <message>
-        <source>Design (.rsim), OpenRocket (.ork) or SimulationInput.xml to open.</source>
-        <translation>Conception (.rsim), fichier OpenRocket (.ork) ou SimulationInput.xml à ouvrir.</translation>
+        <source>Design (.rsim), OpenRocket (.ork), RockSim (.rkt), RASAero II (.CDX1) or SimulationInput.xml to open.</source>
+        <translation>Projet (.rsim), fichier OpenRocket (.ork), RockSim (.rkt), RASAero II (.CDX1) ou SimulationInput.xml à ouvrir.</translation>
     </message>
     <message>
         <source>Results chart to show: altitude, speed, acceleration, aoa, stability, landing.</source>

@@ -64,7 +64,8 @@ int runApplication(QApplication& a)
         "language", QCoreApplication::translate("main", "User interface language: en, de, fr."), "CODE");
     p.addOptions({shot, tab, size, run, runs, chart, compare, lang});
     p.addPositionalArgument("file",
-        QCoreApplication::translate("main", "Design (.rsim), OpenRocket (.ork) or SimulationInput.xml to open."));
+        QCoreApplication::translate("main",
+            "Design (.rsim), OpenRocket (.ork), RockSim (.rkt), RASAero II (.CDX1) or SimulationInput.xml to open."));
     p.process(a);
 
     const QString code = p.isSet(lang) ? p.value(lang) : QSettings().value("language", "en").toString();

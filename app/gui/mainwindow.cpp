@@ -225,11 +225,14 @@ void MainWindow::buildMenus()
     };
     add(file, tr("&New"), &MainWindow::newDocument, QKeySequence::New, tr("Start a new, empty design"));
     add(file, tr("&Open…"), &MainWindow::open, QKeySequence::Open,
-        tr("Open a design (.rsim), OpenRocket (.ork) or SimulationInput.xml file"));
+        tr("Open a design (.rsim), OpenRocket (.ork), RockSim (.rkt), RASAero II (.CDX1) or SimulationInput.xml "
+           "file"));
     mRecentMenu = file->addMenu(tr("Open &recent"));
     refreshRecentMenu();
     add(file, tr("Import &OpenRocket design…"), &MainWindow::importOrk, QKeySequence(tr("Ctrl+I")),
         tr("Import an OpenRocket .ork file"));
+    add(file, tr("Import &RockSim or RASAero II design…"), &MainWindow::importForeign, {},
+        tr("Import a RockSim .rkt or RASAero II .CDX1 file"));
     add(file, tr("Import original &SimulationInput.xml…"), &MainWindow::importCrs, {},
         tr("Import the vehicle tables and conditions of the original system"));
     file->addSeparator();
@@ -238,6 +241,8 @@ void MainWindow::buildMenus()
     QMenu* exp = file->addMenu(tr("&Export"));
     add(exp, tr("Original &SimulationInput.xml…"), &MainWindow::exportSimulationInput, {},
         tr("Vehicle tables and conditions in the original system's format"));
+    add(exp, tr("&RASAero II design (.CDX1)…"), &MainWindow::exportRasAero, {},
+        tr("The outline, fins, motors and lift-off weight and CG for RASAero II"));
     add(exp, tr("Trajectories as &CSV…"), &MainWindow::exportCsv, {}, tr("The paper's CSV columns, every run"));
     add(exp, tr("Original output &XML…"), &MainWindow::exportOutputXml, {},
         tr("SimulationOutput.xml of the nominal flight or the ensemble"));
@@ -426,7 +431,8 @@ void MainWindow::open()
     if (!maybeSave())
         return;
     const QString path = QFileDialog::getOpenFileName(this, tr("Open"), QSettings().value("lastDir").toString(),
-        tr("All supported (*.rsim *.ork *.xml);;Designs (*.rsim);;OpenRocket (*.ork);;Original input (*.xml)"));
+        tr("All supported (*.rsim *.ork *.rkt *.CDX1 *.cdx1 *.xml);;Designs (*.rsim);;OpenRocket (*.ork);;RockSim "
+           "(*.rkt);;RASAero II (*.CDX1 *.cdx1);;Original input (*.xml)"));
     if (path.isEmpty())
         return;
     QSettings().setValue("lastDir", QFileInfo(path).absolutePath());
@@ -441,6 +447,33 @@ void MainWindow::importOrk()
         this, tr("Import OpenRocket design"), QSettings().value("lastDir").toString(), tr("OpenRocket (*.ork)"));
     if (!path.isEmpty())
         openFile(path);
+}
+
+void MainWindow::importForeign()
+{
+    if (!maybeSave())
+        return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import RockSim or RASAero II design"),
+        QSettings().value("lastDir").toString(), tr("RockSim or RASAero II (*.rkt *.CDX1 *.cdx1)"));
+    if (!path.isEmpty())
+        openFile(path);
+}
+
+void MainWindow::exportRasAero()
+{
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export RASAero II design"), QStringLiteral("design.CDX1"), tr("RASAero II (*.CDX1)"));
+    if (path.isEmpty())
+        return;
+    try {
+        QStringList warnings;
+        app::exportRasAero(*mDoc, path, &warnings);
+        statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
+        if (!warnings.isEmpty() && !property("noDialogs").toBool())
+            QMessageBox::information(this, tr("Exported with approximations"), warnings.join(QLatin1Char('\n')));
+    } catch (const std::exception& e) {
+        showError(tr("Export"), tr("Cannot export %1:\n%2").arg(path, QString::fromStdString(e.what())));
+    }
 }
 
 void MainWindow::importCrs()

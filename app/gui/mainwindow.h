@@ -70,6 +70,8 @@ public slots:
     bool saveAs();
     void importOrk();
     void importCrs();
+    void importForeign();
+    void exportRasAero();
     void exportSimulationInput();
     void exportCsv();
     void exportOutputXml();

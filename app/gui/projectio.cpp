@@ -8,7 +8,9 @@
 #include <tinyxml2.h>
 
 #include "designer/formats/design_file.h"
+#include "designer/formats/open_input.h"
 #include "designer/formats/ork_import.h"
+#include "designer/formats/rasaero.h"
 #include "fileio.h"
 #include "document.h"
 #include "simcore/formats/crs_io.h"
@@ -59,6 +61,36 @@ ProjectData loadOrk(const QString& path)
         p.warnings << QString::fromStdString(w);
     p.keepPath = false;
     return p;
+}
+
+ProjectData loadForeign(const QString& path)
+{
+    // RockSim and RASAero II through the one way in: the first stored
+    // simulation's motors, rail and site.
+    designer::OpenedInput in = designer::openInput(path.toStdString());
+    ProjectData p;
+    p.rocket.rocket = in.project.rocket;
+    p.site.site = in.project.site;
+    if (!in.project.wind.empty())
+        p.wind = in.project.wind;
+    for (const auto& w : in.warnings)
+        p.warnings << QString::fromStdString(w);
+    p.keepPath = false;
+    return p;
+}
+
+void exportRasAero(const Document& doc, const QString& path, QStringList* warnings)
+{
+    if (doc.rocket().useImportedTables)
+        throw std::runtime_error(
+            path.toStdString() + ": the vehicle tables imported from the original system are not a component design");
+    designer::RasAeroExportOptions opt;
+    opt.site = doc.site().site;
+    std::vector<std::string> w;
+    designer::saveRasAero(path.toStdString(), doc.rocket().rocket, opt, &w);
+    if (warnings)
+        for (const auto& x : w)
+            *warnings << QString::fromStdString(x);
 }
 
 namespace {
@@ -185,6 +217,8 @@ ProjectData loadProject(const QString& path)
         throw std::runtime_error(path.toStdString() + ": no such file");
     if (ext == QLatin1String("ork"))
         return loadOrk(path);
+    if (ext == QLatin1String("rkt") || ext == QLatin1String("cdx1"))
+        return loadForeign(path);
     if (ext == QLatin1String("xml"))
         return loadCrsInput(path);
     return loadDesign(path);

@@ -26,10 +26,15 @@ struct ProjectData {
     bool keepPath = true; ///< false for imports (Save asks for a new name)
 };
 
-/// Any supported file, chosen by extension (.rsim, .ork, .xml).
+/// Any supported file, chosen by extension (.rsim, .ork, .rkt, .CDX1, .xml).
 ProjectData loadProject(const QString& path);
 ProjectData loadCrsInput(const QString& path);
 ProjectData loadOrk(const QString& path);
+/// RockSim (.rkt) or RASAero II (.CDX1) through designer::openInput.
+ProjectData loadForeign(const QString& path);
+/// Write the design as a RASAero II file (designer::saveRasAero); what the
+/// format cannot hold goes to `warnings`. Throws std::runtime_error.
+void exportRasAero(const Document& doc, const QString& path, QStringList* warnings);
 ProjectData loadDesign(const QString& path);
 
 /// Save the document as a design file; atomic. Throws std::runtime_error.

@@ -185,6 +185,35 @@ private slots:
         QVERIFY2(error.contains("bad.rsim"), qPrintable(error));
     }
 
+    // RockSim and RASAero II open as imports (with the first stored
+    // simulation's rail), and the design exports to .CDX1 and back.
+    void rockSimAndRasAero()
+    {
+        MainWindow w;
+        w.setProperty("noDialogs", true);
+        QString error;
+        QVERIFY2(w.openFile(ROCKETSIM_TEST_DATA_DIR "/rocksim/TubeFins2.rkt", &error), qPrintable(error));
+        QVERIFY(w.document()->filePath().isEmpty());
+        QCOMPARE(w.document()->rocket().rocket.name, std::string("Airplane Look-A-Like Design"));
+        QCOMPARE(w.document()->site().site.railLength, 0.9144); // LaunchGuideLen 914.4 mm
+        QVERIFY2(w.openFile(ROCKETSIM_TEST_DATA_DIR "/rasaero/Complex.Two-Stage.CDX1", &error), qPrintable(error));
+        QCOMPARE(w.document()->rocket().rocket.stages.size(), std::size_t(2));
+        QTemporaryDir dir;
+        const QString out = dir.filePath("x.CDX1");
+        QStringList warnings;
+        app::exportRasAero(*w.document(), out, &warnings);
+        QVERIFY2(w.openFile(out, &error), qPrintable(error));
+        QCOMPARE(w.document()->rocket().rocket.stages.size(), std::size_t(2));
+        // A damaged file names itself and its line.
+        QFile bad(dir.filePath("bad.CDX1"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("<RASAeroDocument>\n<RocketDesign>\n<NoseCone><Length>x</Length></NoseCone>\n</RocketDesign>\n</"
+                  "RASAeroDocument>\n");
+        bad.close();
+        QVERIFY(!w.openFile(bad.fileName(), &error));
+        QVERIFY2(error.contains("bad.CDX1:3"), qPrintable(error));
+    }
+
     void badGuiExtrasNamed_data()
     {
         QTest::addColumn<QString>("from");
