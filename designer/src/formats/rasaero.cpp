@@ -165,6 +165,13 @@ void RaImporter::applySimulation(const ForeignSimulation& sim)
     double prevW = 0.0, prevMoment = 0.0;
     for (std::size_t i = 0; i < r.stages.size() && i < sim.stageLaunchMass.size(); ++i) {
         const double W = sim.stageLaunchMass[i], X = sim.stageLaunchCg[i];
+        Stage& s = r.stages[i];
+        if (W <= 0.0) {
+            mOut.warnings.push_back(mX.file() + ": simulation '" + sim.name +
+                "' gives no launch weight for the stack down to " + s.name +
+                ": its parts weigh nothing, its motor only");
+            continue;
+        }
         const double w = W - prevW, moment = W * X - prevMoment;
         prevW = W;
         prevMoment = W * X;
@@ -175,7 +182,6 @@ void RaImporter::applySimulation(const ForeignSimulation& sim)
                 motorMoment += pm.copies * pm.curve->loadedMass * (pm.top + pm.curve->length / 2);
             }
         const double ms = w - mMotor;
-        Stage& s = r.stages[i];
         if (ms <= 0.0) {
             mOut.warnings.push_back(mX.file() + ": simulation '" + sim.name + "': stage " + s.name + " weighs " +
                 std::to_string(w) + " kg, not more than its motor (" + std::to_string(mMotor) +
