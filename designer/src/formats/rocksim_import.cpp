@@ -535,7 +535,9 @@ void RkImporter::readAttachedOne(const XMLElement* e, Component& parent)
         c = makeComponent(ComponentKind::Parachute);
         Parachute& p = *c.as<Parachute>();
         p.diameter = len(e, "Dia", p.diameter);
-        const int n = mX.integer(e, "ChuteCount", 1);
+        const int n = std::max(1, mX.integer(e, "ChuteCount", 1)); // 0 = one
+        if (n < 1 || n > 100)
+            mX.fail(XmlReader::child(e, "ChuteCount"), "parachute count " + std::to_string(n) + " outside 0..100");
         const double area = M_PI * p.diameter * p.diameter / 4.0;
         if (n > 1) {
             // Same drag area: one canopy of sqrt(n) times the diameter.
@@ -543,7 +545,10 @@ void RkImporter::readAttachedOne(const XMLElement* e, Component& parent)
             p.diameter *= std::sqrt(static_cast<double>(n));
         }
         p.cd = mX.num(e, "DragCoefficient", p.cd);
-        p.lineCount = mX.integer(e, "ShroudLineCount", p.lineCount) * std::max(n, 1);
+        const int lines = mX.integer(e, "ShroudLineCount", p.lineCount);
+        if (lines < 0 || lines > 1000)
+            mX.fail(XmlReader::child(e, "ShroudLineCount"), "line count " + std::to_string(lines) + " outside 0..1000");
+        p.lineCount = lines * n;
         p.lineLength = len(e, "ShroudLineLen", p.lineLength);
         p.lineMaterial = Material{XmlReader::text(e, "ShroudLineMaterial"), MaterialType::Line,
             mX.num(e, "ShroudLineMassPerMM", 0.0)}; // g/mm = kg/m
@@ -554,7 +559,7 @@ void RkImporter::readAttachedOne(const XMLElement* e, Component& parent)
         if (len(e, "SpillHoleDia", 0.0) > 0.0)
             warn(e, "spill hole not modelled");
         c.material = Material{XmlReader::text(e, "Material"), MaterialType::Surface,
-            surfaceDensity(e, len(e, "Thickness", 0.0), area * std::max(n, 1))};
+            surfaceDensity(e, len(e, "Thickness", 0.0), area * n)};
         c.id = mOut.design.newId();
         c.placement = placement(e);
         readCommon(e, c, false);
@@ -564,7 +569,9 @@ void RkImporter::readAttachedOne(const XMLElement* e, Component& parent)
         s.stripLength = len(e, "Len", s.stripLength);
         s.stripWidth = len(e, "Width", s.stripWidth);
         s.cd = mX.integer(e, "AutoCalcCd", 0) == 1 ? 0.0 : mX.num(e, "DragCoefficient", 0.0);
-        const int n = mX.integer(e, "StreamerCount", 1);
+        const int n = std::max(1, mX.integer(e, "StreamerCount", 1)); // 0 = one
+        if (n < 1 || n > 100)
+            mX.fail(XmlReader::child(e, "StreamerCount"), "streamer count " + std::to_string(n) + " outside 0..100");
         if (n > 1) {
             warn(e, std::to_string(n) + " streamers carried over as one of the same total length");
             s.stripLength *= n;
