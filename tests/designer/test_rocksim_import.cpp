@@ -106,7 +106,7 @@ private slots:
                     .c_str());
             ++compared;
         }
-        QCOMPARE(compared, 4);
+        QCOMPARE(compared, 5);
     }
 
     // TubeFins2 flies Estes C6-5 from a 914.4 mm rail at 10 degrees.
