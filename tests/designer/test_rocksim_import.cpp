@@ -96,8 +96,8 @@ private slots:
     void cpNearRockSim()
     {
         int compared = 0;
-        for (const char* f :
-            {"FinsOnTransitions.rkt", "PodFins.rkt", "SubAssemblyTest.rkt", "rocksimTestRocket1.rkt"}) {
+        for (const char* f : {"FinsOnTransitions.rkt", "PodFins.rkt", "SubAssemblyTest.rkt", "rocksimTestRocket1.rkt",
+                 "rocksimTestRocket2.rkt"}) {
             const ForeignImport imp = importRockSim(rkt(f));
             QVERIFY2(imp.referenceCp > 0.0, f);
             const LiftoffSummary s = liftoffSummary(imp.design);
