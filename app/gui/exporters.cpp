@@ -111,11 +111,11 @@ QByteArray summaryJson(const RunOutcome& o)
         "landingSpeed_mps", "minStability_cal"};
     Json nominal = Json::object(), mean = Json::object(), sigma = Json::object();
     for (int q = 0; q < ResultsTab::QuantityCount; ++q) {
-        const auto s = ResultsTab::statistic(o, ResultsTab::Quantity(q));
-        nominal[keys[q]] = s.nominal;
+        nominal[keys[q]] = ResultsTab::nominalValue(o, ResultsTab::Quantity(q));
         if (o.ensemble) {
+            const auto s = ResultsTab::ensembleStats(o, ResultsTab::Quantity(q));
             mean[keys[q]] = s.mean;
-            sigma[keys[q]] = s.sigma;
+            sigma[keys[q]] = s.std;
         }
     }
     root["nominal"] = nominal;
@@ -137,9 +137,7 @@ void writeKml(const RunOutcome& o, const SiteSettings& site, const QString& path
     k.siteAltitude = site.site.altitude;
     std::vector<Eigen::Vector2d> pts;
     if (o.ensemble) {
-        for (const auto& r : o.ensembleResult.runs)
-            if (r.ok() && r.run != 0)
-                pts.emplace_back(r.summary.landingEast, r.summary.landingNorth);
+        pts = ResultsTab::landingPoints(o);
         for (int s = 1; s <= 3; ++s)
             k.ellipses.push_back(viz::landingEllipse(pts, s));
         k.landings = pts;

@@ -460,7 +460,8 @@ bool MainWindow::saveTo(const QString& path, QString* error)
         mDoc->setFilePath(path);
         mDoc->undoStack()->setClean();
         addRecent(path);
-        QFile::remove(recoveryPath());
+        if (!property("headless").toBool()) // the recovery file is an interactive session's
+            QFile::remove(recoveryPath());
         statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
         return true;
     } catch (const std::exception& e) {
@@ -498,6 +499,8 @@ bool MainWindow::saveAs()
 
 void MainWindow::addRecent(const QString& path)
 {
+    if (property("headless").toBool())
+        return; // a scripted command is not the user's history
     QSettings s;
     QStringList list = s.value("recentFiles").toStringList();
     const QString abs = QFileInfo(path).absoluteFilePath();

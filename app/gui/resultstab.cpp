@@ -215,26 +215,27 @@ QString ResultsTab::quantityUnit(Quantity q)
     }
 }
 
-ResultsTab::Stat ResultsTab::statistic(const RunOutcome& o, Quantity q)
+double ResultsTab::nominalValue(const RunOutcome& o, Quantity q) { return summaryValue(o.nominal.summary, q); }
+
+simcore::QuantityStats ResultsTab::ensembleStats(const RunOutcome& o, Quantity q)
 {
-    Stat s;
-    s.nominal = summaryValue(o.nominal.summary, q);
     if (!o.ensemble)
-        return s;
-    double sum = 0, sq = 0;
-    for (const auto& r : o.ensembleResult.runs) {
-        if (!r.ok())
-            continue;
-        const double v = summaryValue(r.summary, q);
-        sum += v;
-        sq += v * v;
-        ++s.n;
-    }
-    if (s.n > 0) {
-        s.mean = sum / s.n;
-        s.sigma = std::sqrt(std::max(0.0, sq / s.n - s.mean * s.mean));
-    }
-    return s;
+        return {};
+    std::vector<double> v;
+    v.reserve(o.ensembleResult.runs.size());
+    for (const auto& r : o.ensembleResult.runs)
+        if (r.ok())
+            v.push_back(summaryValue(r.summary, q));
+    return simcore::quantityStats(std::move(v));
+}
+
+std::vector<Eigen::Vector2d> ResultsTab::landingPoints(const RunOutcome& o)
+{
+    std::vector<Eigen::Vector2d> pts;
+    for (const auto& r : o.ensembleResult.runs)
+        if (r.ok())
+            pts.emplace_back(r.summary.landingEast, r.summary.landingNorth);
+    return pts;
 }
 
 void ResultsTab::showOutcome(int index)
@@ -275,12 +276,12 @@ void ResultsTab::fillSummary(const RunOutcome& o)
 {
     mSummary->clearContents();
     for (int q = 0; q < QuantityCount; ++q) {
-        const Stat s = statistic(o, Quantity(q));
         const int dec = (q == MaxMach || q == MinStability) ? 3 : 2;
-        mSummary->setItem(q, 0, new QTableWidgetItem(QString::number(s.nominal, 'f', dec)));
-        if (o.ensemble && s.n > 0) {
+        mSummary->setItem(q, 0, new QTableWidgetItem(QString::number(nominalValue(o, Quantity(q)), 'f', dec)));
+        const simcore::QuantityStats s = ensembleStats(o, Quantity(q));
+        if (o.ensemble && s.count > 0) {
             mSummary->setItem(q, 1, new QTableWidgetItem(QString::number(s.mean, 'f', dec)));
-            mSummary->setItem(q, 2, new QTableWidgetItem(QString::number(s.sigma, 'f', dec)));
+            mSummary->setItem(q, 2, new QTableWidgetItem(QString::number(s.std, 'f', dec)));
         }
     }
 }
@@ -393,18 +394,19 @@ void ResultsTab::fillLanding(const RunOutcome& o)
         s->attachAxis(ax);
         s->attachAxis(ay);
     };
-    std::vector<Eigen::Vector2d> points;
     if (o.ensemble) {
         auto* scatter = new QScatterSeries;
         scatter->setName(tr("Runs"));
         scatter->setMarkerSize(6);
+        // Run 0 is drawn as the nominal below; the ellipses include it, as
+        // simcore's landing statistics do.
         for (const auto& r : o.ensembleResult.runs) {
             if (!r.ok() || r.run == 0)
                 continue;
             scatter->append(r.summary.landingEast, r.summary.landingNorth);
-            points.emplace_back(r.summary.landingEast, r.summary.landingNorth);
             grow(r.summary.landingEast, r.summary.landingNorth);
         }
+        const std::vector<Eigen::Vector2d> points = landingPoints(o);
         attach(scatter);
         const QColor colours[3] = {QColor(30, 160, 30), QColor(220, 160, 0), QColor(210, 30, 30)};
         for (int k = 1; k <= 3; ++k) {

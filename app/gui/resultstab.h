@@ -6,6 +6,7 @@
 #include <QWidget>
 
 #include "runner.h"
+#include "simcore/statistics/statistics.h"
 
 class QChartView;
 class QComboBox;
@@ -33,11 +34,6 @@ public:
     QWidget* currentChartWidget() const;
     QChartView* landingChart() const { return mLanding; }
 
-    /// Ensemble statistics used by the summary and the exports.
-    struct Stat {
-        double nominal = 0.0, mean = 0.0, sigma = 0.0;
-        int n = 0;
-    };
     enum Quantity {
         Apogee,
         ApogeeTime,
@@ -53,7 +49,16 @@ public:
         MinStability,
         QuantityCount
     };
-    static Stat statistic(const RunOutcome& o, Quantity q);
+    /// The nominal flight's value of a quantity.
+    static double nominalValue(const RunOutcome& o, Quantity q);
+    /// simcore's statistics of a quantity over the ensemble's successful
+    /// runs (sample standard deviation, n - 1): the figures rocketsim-cli's
+    /// summary gives. Empty (count 0) for a nominal outcome.
+    static simcore::QuantityStats ensembleStats(const RunOutcome& o, Quantity q);
+    /// Landing points (east, north; m from the site) of the ensemble's
+    /// successful runs, the nominal run 0 included, as simcore's landing
+    /// statistics and the command line's summary take them.
+    static std::vector<Eigen::Vector2d> landingPoints(const RunOutcome& o);
     static QString quantityName(Quantity q);
     static QString quantityUnit(Quantity q);
 

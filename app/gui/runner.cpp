@@ -75,7 +75,8 @@ public:
                 const double m = mSum[q][k] / n;
                 out[q]->time.push_back(double(k) * mDt);
                 out[q]->mean.push_back(m);
-                out[q]->sigma.push_back(std::sqrt(std::max(0.0, mSq[q][k] / n - m * m)));
+                // Sample standard deviation (n - 1), as simcore::quantityStats.
+                out[q]->sigma.push_back(std::sqrt(std::max(0.0, (mSq[q][k] - n * m * m) / (n - 1.0))));
             }
         }
         return b;
@@ -150,7 +151,8 @@ void SimulationRunner::startNext()
     mRunning = true;
     mCancel = false;
     const Job job = mQueue.takeFirst();
-    const long total = job.ensemble ? long(job.u.runs) + 1 : 1;
+    // N runs in all, run 0 the nominal: what `rocketsim-cli run --runs N` flies.
+    const long total = job.ensemble ? long(job.u.runs) : 1;
     mClock.start();
     emit jobStarted(job.label, total);
     emit progress(0, total, 0.0, -1.0);

@@ -18,7 +18,7 @@
 namespace app {
 
 /// Per-time statistics of a few flight quantities across an ensemble (for
-/// the chart bands): on a fixed time grid, mean and standard deviation of
+/// the chart bands): on a fixed time grid, mean and sample standard deviation of
 /// the runs still flying at that time.
 struct BandSeries {
     std::vector<double> time;
@@ -50,8 +50,8 @@ public:
     ~SimulationRunner() override;
 
     bool isRunning() const { return mRunning; }
-    /// Queue a nominal flight (ensemble = false) or an ensemble of
-    /// u.runs runs plus the nominal run.
+    /// Queue a nominal flight (ensemble = false) or an ensemble of u.runs
+    /// runs in all, run 0 being the nominal (as rocketsim-cli --runs N).
     void enqueue(const simcore::SimulationCase& sc, const UncertaintySettings& u, bool ensemble, const QString& label,
         int scenario);
     /// Threads used by the ensemble (0 = all cores).

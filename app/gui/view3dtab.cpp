@@ -1,5 +1,7 @@
 #include "view3dtab.h"
 
+#include "resultstab.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QSignalBlocker>
@@ -176,10 +178,7 @@ void View3DTab::rebuildScene()
         } catch (const std::exception& e) {
             mInfo->setText(tr("No sigma volume: %1").arg(QString::fromStdString(e.what())));
         }
-        std::vector<Eigen::Vector2d> pts;
-        for (const auto& r : o.ensembleResult.runs)
-            if (r.ok() && r.run != 0)
-                pts.emplace_back(r.summary.landingEast, r.summary.landingNorth);
+        const std::vector<Eigen::Vector2d> pts = ResultsTab::landingPoints(o);
         const QColor colours[3] = {QColor(30, 160, 30), QColor(220, 160, 0), QColor(210, 30, 30)};
         for (int k = 1; k <= 3; ++k) {
             viz::GroundOutline g;

@@ -1,5 +1,7 @@
 #include "viz/sigma_tube.h"
 
+#include "simcore/statistics/statistics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -289,15 +291,10 @@ Polyline2D landingEllipse(const std::vector<Eigen::Vector2d>& points, double k, 
 {
     if (points.size() < 2)
         return {};
-    Eigen::Vector2d m = Eigen::Vector2d::Zero();
-    for (const auto& p : points)
-        m += p;
-    m /= static_cast<double>(points.size());
-    Eigen::Matrix2d c = Eigen::Matrix2d::Zero();
-    for (const auto& p : points)
-        c += (p - m) * (p - m).transpose();
-    c /= static_cast<double>(points.size()); // population covariance, as the paper's statistics
-    return ellipseOutline(m, c, k, segments);
+    // simcore's landing statistics (sample covariance, n - 1): the ellipse
+    // drawn is the one the summaries report.
+    const simcore::LandingStatistics ls = simcore::landingStatistics(points);
+    return ellipseOutline(ls.mean, ls.covariance, k, segments);
 }
 
 } // namespace viz

@@ -84,7 +84,7 @@ private:
 Polyline2D ellipseOutline(
     const Eigen::Vector2d& centre, const Eigen::Matrix2d& covariance, double k, int segments = 72);
 
-/// Mean and population covariance of 2-D landing points; the k-sigma ellipse as a
+/// Mean and sample covariance (simcore::landingStatistics) of 2-D landing points; the k-sigma ellipse as a
 /// closed polyline of `segments` points. Fewer than 2 points give {}.
 Polyline2D landingEllipse(const std::vector<Eigen::Vector2d>& points, double k, int segments = 72);
 
