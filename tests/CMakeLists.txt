@@ -15,6 +15,11 @@ function(rocketsim_add_module_tests module)
       ROCKETSIM_BINARY_DIR="${CMAKE_BINARY_DIR}"
       ROCKETSIM_CLI="$<TARGET_FILE:rocketsim-cli>")
     set_target_properties(${target} PROPERTIES AUTOMOC ON)
+    if(module STREQUAL "app" AND TARGET rocketsim)
+      # The headless tests run both programs.
+      target_compile_definitions(${target} PRIVATE ROCKETSIM_GUI="$<TARGET_FILE:rocketsim>")
+      add_dependencies(${target} rocketsim rocketsim-cli)
+    endif()
     add_test(NAME ${target} COMMAND ${target})
     set_tests_properties(${target} PROPERTIES LABELS ${module} TIMEOUT 900)
   endforeach()

@@ -3,6 +3,7 @@
 // and landing ellipses (viz::EnsembleScene) in the viz module's interactive
 // OpenGL view (drag to orbit, wheel to zoom, click a trajectory to pick it).
 #include <QWidget>
+#include <map>
 #include <memory>
 
 #include "runner.h"
@@ -34,6 +35,10 @@ public:
     QImage image();
     viz::ViewWidget* view() const { return mView; }
     viz::EnsembleScene* scene() const { return mScene.get(); }
+    /// The flight phases (EVENT_INT) of a flight's top body named as a user
+    /// says them, from its events: "Ascent (powered and coast)", "Falling
+    /// after apogee", "Under <canopy>", "After separation".
+    static std::map<int, QString> phaseNames(const simcore::FlightResult& flight);
 
 protected:
     void showEvent(QShowEvent* e) override;

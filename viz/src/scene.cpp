@@ -559,8 +559,11 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         }
     }
     if (colorMode == ColorMode::Phase && (!shown.empty() || !nominal.empty())) {
-        for (int p : phases)
-            entries.push_back({trScene("Phase %1").arg(p), phaseColour(p), false});
+        for (int p : phases) {
+            const auto name = phaseNames.find(p);
+            entries.push_back(
+                {name != phaseNames.end() ? name->second : trScene("Phase %1").arg(p), phaseColour(p), false});
+        }
     }
     if (!nominal.empty() && emphasiseNominal) {
         auto pd = tracksPolyData(nominal, colorMode, lo, hi);
@@ -944,6 +947,11 @@ void EnsembleScene::setColorMode(ColorMode mode)
     d->touch();
 }
 ColorMode EnsembleScene::colorMode() const { return d->colorMode; }
+void EnsembleScene::setPhaseNames(const std::map<int, QString>& names)
+{
+    d->phaseNames = names;
+    d->touch();
+}
 void EnsembleScene::setEmphasiseNominal(bool on)
 {
     d->emphasiseNominal = on;

@@ -1,6 +1,7 @@
 #pragma once
 // The VTK side of viz::EnsembleScene, shared by the views in viz/src only.
 #include <array>
+#include <map>
 #include <vector>
 
 #include <vtkSmartPointer.h>
@@ -49,6 +50,7 @@ struct EnsembleScene::Impl {
     std::vector<int> shownRuns;
     int trackCount = 0;
     ColorMode colorMode = ColorMode::Phase;
+    std::map<int, QString> phaseNames; ///< legend text per phase; missing = "Phase N"
     bool emphasiseNominal = true;
     std::vector<Eigen::Vector3d> mean;
     QString meanLabel;

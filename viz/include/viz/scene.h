@@ -8,6 +8,7 @@
 // VTK props from it, so the widget and the PNG export show the same thing.
 // No VTK type appears here: the VTK side lives in viz/src.
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -86,6 +87,10 @@ public:
 
     void setColorMode(ColorMode mode);
     ColorMode colorMode() const;
+    /// Legend text of the flight phases in ColorMode::Phase, by phase
+    /// index (EVENT_INT), e.g. "Under drogue"; a phase without a name is
+    /// "Phase N".
+    void setPhaseNames(const std::map<int, QString>& names);
     /// Draw the nominal (run 0) track emphasised (default true).
     void setEmphasiseNominal(bool on);
 
