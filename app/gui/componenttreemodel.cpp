@@ -27,7 +27,7 @@ QModelIndex ComponentTreeModel::index(int row, int column, const QModelIndex& pa
 {
     if (row < 0 || column != 0)
         return {};
-    const designer::Rocket& r = mDoc->rocket().rocket;
+    const designer::Rocket& r = mDoc->rocket();
     if (!parent.isValid()) {
         if (row >= int(r.stages.size()))
             return {};
@@ -41,7 +41,7 @@ QModelIndex ComponentTreeModel::index(int row, int column, const QModelIndex& pa
 
 QModelIndex ComponentTreeModel::parent(const QModelIndex& child) const
 {
-    const designer::Rocket& r = mDoc->rocket().rocket;
+    const designer::Rocket& r = mDoc->rocket();
     const ComponentId id = idOf(child);
     if (!id || isStage(r, id))
         return {};
@@ -53,7 +53,7 @@ QModelIndex ComponentTreeModel::parent(const QModelIndex& child) const
 
 int ComponentTreeModel::rowCount(const QModelIndex& parent) const
 {
-    const designer::Rocket& r = mDoc->rocket().rocket;
+    const designer::Rocket& r = mDoc->rocket();
     if (!parent.isValid())
         return int(r.stages.size());
     auto* list = childList(const_cast<designer::Rocket&>(r), idOf(parent));
@@ -64,7 +64,7 @@ int ComponentTreeModel::columnCount(const QModelIndex&) const { return 1; }
 
 QVariant ComponentTreeModel::data(const QModelIndex& index, int role) const
 {
-    const designer::Rocket& r = mDoc->rocket().rocket;
+    const designer::Rocket& r = mDoc->rocket();
     const ComponentId id = idOf(index);
     if (isStage(r, id)) {
         const auto& s = r.stages[std::size_t(index.row())];
@@ -96,12 +96,12 @@ bool ComponentTreeModel::setData(const QModelIndex& index, const QVariant& value
     const QString name = value.toString().trimmed();
     if (name.isEmpty())
         return false;
-    RocketDesign d = mDoc->rocket();
+    designer::Rocket d = mDoc->rocket();
     const ComponentId id = idOf(index);
-    for (auto& s : d.rocket.stages)
+    for (auto& s : d.stages)
         if (s.id == id)
             s.name = name.toStdString();
-    if (auto* c = designer::findComponent(d.rocket, id))
+    if (auto* c = designer::findComponent(d, id))
         c->name = name.toStdString();
     mDoc->setRocket(d, tr("Rename %1").arg(name));
     return true;
@@ -112,7 +112,7 @@ Qt::ItemFlags ComponentTreeModel::flags(const QModelIndex& index) const
     Qt::ItemFlags f = QAbstractItemModel::flags(index) | Qt::ItemIsDropEnabled;
     if (index.isValid()) {
         f |= Qt::ItemIsEditable;
-        if (!isStage(mDoc->rocket().rocket, idOf(index)))
+        if (!isStage(mDoc->rocket(), idOf(index)))
             f |= Qt::ItemIsDragEnabled;
     }
     return f;
@@ -137,8 +137,8 @@ bool ComponentTreeModel::canDropMimeData(
     if (!data || !data->hasFormat(QString::fromLatin1(kMime)) || !parent.isValid())
         return false;
     const ComponentId id = data->data(QString::fromLatin1(kMime)).toULongLong();
-    const designer::Component* c = designer::findComponent(mDoc->rocket().rocket, id);
-    return c && canHold(mDoc->rocket().rocket, idOf(parent), c->kind());
+    const designer::Component* c = designer::findComponent(mDoc->rocket(), id);
+    return c && canHold(mDoc->rocket(), idOf(parent), c->kind());
 }
 
 bool ComponentTreeModel::dropMimeData(
@@ -147,10 +147,10 @@ bool ComponentTreeModel::dropMimeData(
     if (!canDropMimeData(data, action, row, column, parent))
         return false;
     const ComponentId id = data->data(QString::fromLatin1(kMime)).toULongLong();
-    RocketDesign d = mDoc->rocket();
-    if (!moveComponent(d.rocket, id, idOf(parent), row))
+    designer::Rocket d = mDoc->rocket();
+    if (!moveComponent(d, id, idOf(parent), row))
         return false;
-    const designer::Component* c = designer::findComponent(d.rocket, id);
+    const designer::Component* c = designer::findComponent(d, id);
     mDoc->setRocket(d, tr("Move %1").arg(c ? QString::fromStdString(c->name) : QString()));
     // The document reset the model; tell the view nothing is left to remove.
     return false;
@@ -158,7 +158,7 @@ bool ComponentTreeModel::dropMimeData(
 
 QModelIndex ComponentTreeModel::indexOf(designer::ComponentId id) const
 {
-    const designer::Rocket& r = mDoc->rocket().rocket;
+    const designer::Rocket& r = mDoc->rocket();
     if (!id)
         return {};
     const int row = rowOf(r, id);

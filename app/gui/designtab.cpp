@@ -60,7 +60,7 @@ DesignTab::DesignTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
     }
     connect(mAddMenu, &QMenu::aboutToShow, this, [this] {
         // Grey out what cannot go anywhere near the selection.
-        const Rocket& r = mDoc->rocket().rocket;
+        const Rocket& r = mDoc->rocket();
         for (QAction* a : mAddMenu->actions()) {
             ComponentKind k;
             if (a->isSeparator() || !kindFromName(a->objectName().mid(4).toStdString(), &k))
@@ -161,7 +161,7 @@ DesignTab::DesignTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
     connect(doc, &Document::rocketChanged, this, &DesignTab::refreshFigures);
     connect(doc, &Document::documentReset, this, [this] {
         // A new or opened document: start with its first body component selected.
-        const Rocket& r = mDoc->rocket().rocket;
+        const Rocket& r = mDoc->rocket();
         for (const Stage& s : r.stages)
             if (!s.components.empty()) {
                 mPendingSelection = 0;
@@ -189,8 +189,8 @@ void DesignTab::select(ComponentId id)
 void DesignTab::updateActions()
 {
     const ComponentId id = selectedId();
-    const bool comp = id && !isStage(mDoc->rocket().rocket, id);
-    const bool removableStage = id && isStage(mDoc->rocket().rocket, id) && mDoc->rocket().rocket.stages.size() > 1;
+    const bool comp = id && !isStage(mDoc->rocket(), id);
+    const bool removableStage = id && isStage(mDoc->rocket(), id) && mDoc->rocket().stages.size() > 1;
     mRemove->setEnabled(comp || removableStage);
     mCopy->setEnabled(comp);
     mCut->setEnabled(comp);
@@ -201,56 +201,53 @@ void DesignTab::updateActions()
 
 ComponentId DesignTab::addComponent(ComponentKind kind)
 {
-    RocketDesign d = mDoc->rocket();
-    d.useImportedTables = false;
-    if (d.rocket.stages.empty())
-        d.rocket = makeEmptyRocket();
-    const auto [parent, row] = placeFor(d.rocket, selectedId(), kind);
+    designer::Rocket d = mDoc->rocket();
+    if (d.stages.empty())
+        d = makeEmptyRocket();
+    const auto [parent, row] = placeFor(d, selectedId(), kind);
     if (!parent)
         return 0;
     Component c = makeComponent(kind);
     c.name = kindDisplayName(kind).toStdString();
-    assignFreshIds(c, d.rocket);
+    assignFreshIds(c, d);
     const ComponentId id = c.id;
-    if (!insertComponent(d.rocket, parent, row, std::move(c)))
+    if (!insertComponent(d, parent, row, std::move(c)))
         return 0;
     mPendingSelection = id;
-    mDoc->setRocket(d, tr("Add %1").arg(kindDisplayName(kind)));
+    mDoc->setRocket(d, tr("Add %1").arg(kindDisplayName(kind)), 0, true);
     return id;
 }
 
 void DesignTab::addStage()
 {
-    RocketDesign d = mDoc->rocket();
-    d.useImportedTables = false;
+    designer::Rocket d = mDoc->rocket();
     Stage s;
-    s.id = d.rocket.newId();
-    s.name = tr("Booster %1").arg(d.rocket.stages.size()).toStdString();
+    s.id = d.newId();
+    s.name = tr("Booster %1").arg(d.stages.size()).toStdString();
     const ComponentId id = s.id;
-    d.rocket.stages.push_back(std::move(s));
+    d.stages.push_back(std::move(s));
     mPendingSelection = id;
-    mDoc->setRocket(d, tr("Add stage"));
+    mDoc->setRocket(d, tr("Add stage"), 0, true);
 }
 
 void DesignTab::removeSelected()
 {
     const ComponentId id = selectedId();
-    RocketDesign d = mDoc->rocket();
-    if (id && isStage(d.rocket, id)) {
-        if (d.rocket.stages.size() < 2)
+    designer::Rocket d = mDoc->rocket();
+    if (id && isStage(d, id)) {
+        if (d.stages.size() < 2)
             return; // a rocket keeps at least one stage
-        auto it =
-            std::find_if(d.rocket.stages.begin(), d.rocket.stages.end(), [id](const Stage& s) { return s.id == id; });
+        auto it = std::find_if(d.stages.begin(), d.stages.end(), [id](const Stage& s) { return s.id == id; });
         const QString name = QString::fromStdString(it->name);
-        d.rocket.stages.erase(it);
-        mPendingSelection = d.rocket.stages.front().id;
+        d.stages.erase(it);
+        mPendingSelection = d.stages.front().id;
         mDoc->setRocket(d, tr("Delete stage %1").arg(name));
         return;
     }
     if (!id)
         return;
-    const ComponentId parent = parentOf(d.rocket, id);
-    auto taken = takeComponent(d.rocket, id);
+    const ComponentId parent = parentOf(d, id);
+    auto taken = takeComponent(d, id);
     if (!taken)
         return;
     mPendingSelection = parent;
@@ -259,7 +256,7 @@ void DesignTab::removeSelected()
 
 void DesignTab::copySelected()
 {
-    const Component* c = findComponent(mDoc->rocket().rocket, selectedId());
+    const Component* c = findComponent(mDoc->rocket(), selectedId());
     if (c)
         sClipboard = *c;
     updateActions();
@@ -275,33 +272,33 @@ void DesignTab::paste()
 {
     if (!sClipboard)
         return;
-    RocketDesign d = mDoc->rocket();
-    if (d.rocket.stages.empty())
-        d.rocket = makeEmptyRocket();
+    designer::Rocket d = mDoc->rocket();
+    if (d.stages.empty())
+        d = makeEmptyRocket();
     Component c = *sClipboard;
-    assignFreshIds(c, d.rocket);
-    const auto [parent, row] = placeFor(d.rocket, selectedId(), c.kind());
+    assignFreshIds(c, d);
+    const auto [parent, row] = placeFor(d, selectedId(), c.kind());
     if (!parent) {
         QMessageBox::information(this, tr("Paste"), tr("A %1 cannot go here.").arg(kindDisplayName(c.kind())));
         return;
     }
     const ComponentId id = c.id;
     const QString name = QString::fromStdString(c.name);
-    if (!insertComponent(d.rocket, parent, row, std::move(c)))
+    if (!insertComponent(d, parent, row, std::move(c)))
         return;
     mPendingSelection = id;
-    mDoc->setRocket(d, tr("Paste %1").arg(name));
+    mDoc->setRocket(d, tr("Paste %1").arg(name), 0, true);
 }
 
 void DesignTab::moveSelected(int delta)
 {
     const ComponentId id = selectedId();
-    RocketDesign d = mDoc->rocket();
-    if (!id || isStage(d.rocket, id))
+    designer::Rocket d = mDoc->rocket();
+    if (!id || isStage(d, id))
         return;
-    const ComponentId parent = parentOf(d.rocket, id);
-    const int row = rowOf(d.rocket, id);
-    auto* list = childList(d.rocket, parent);
+    const ComponentId parent = parentOf(d, id);
+    const int row = rowOf(d, id);
+    auto* list = childList(d, parent);
     const int target = row + delta;
     if (!list || target < 0 || target >= int(list->size()))
         return;
@@ -313,7 +310,7 @@ void DesignTab::moveSelected(int delta)
 void DesignTab::chooseMotor(ComponentId mountId)
 {
     MotorDialog dlg(MotorDatabase::standard(), this);
-    const Component* c = findComponent(mDoc->rocket().rocket, mountId);
+    const Component* c = findComponent(mDoc->rocket(), mountId);
     if (!c || !motorMountOf(*c))
         return;
     const MotorMount* mount = motorMountOf(*c);
@@ -323,8 +320,8 @@ void DesignTab::chooseMotor(ComponentId mountId)
     if (dlg.exec() != QDialog::Accepted || !dlg.selected())
         return;
     const MotorEntry& m = *dlg.selected();
-    RocketDesign d = mDoc->rocket();
-    Component* target = findComponent(d.rocket, mountId);
+    designer::Rocket d = mDoc->rocket();
+    Component* target = findComponent(d, mountId);
     MotorMount* mm = motorMountOf(*target);
     mm->isMotorMount = true;
     mm->motor.manufacturer = m.manufacturer;
@@ -338,8 +335,8 @@ void DesignTab::chooseMotor(ComponentId mountId)
 QString DesignTab::figuresText() const
 {
     const DesignFigures& f = mFigures;
-    if (mDoc->rocket().useImportedTables)
-        return tr("Vehicle tables imported from %1").arg(mDoc->rocket().importedFrom);
+    if (mDoc->hasImportedTables())
+        return tr("Vehicle tables imported from %1").arg(mDoc->importedFrom());
     if (!f.valid)
         return tr("Length %1 mm, diameter %2 mm — %3")
             .arg(f.length * 1000, 0, 'f', 0)

@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "designer/model/components.h"
-#include "vehiclebuilder.h"
+#include "designfigures.h"
 
 class QAction;
 class QLabel;

@@ -1,16 +1,15 @@
 #pragma once
-// The open project: the rocket design and the flight conditions, owned by a
-// QObject with a QUndoStack. Views read through the const getters and
-// change the model ONLY through the set* functions, which push undoable
-// commands (as the Tiled editor does); the apply* functions are for the
-// commands themselves.
+// The open project: a designer::Project (the one model both programs share,
+// designer/model/project.h) owned by a QObject with a QUndoStack. Views read
+// the project's parts through the const getters and change them ONLY
+// through the set* functions, which push undoable commands that replace one
+// part of the project (as the Tiled editor does with its map).
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
-#include <QVector>
+#include <vector>
 
-#include "model.h"
-#include "rocketmodel.h"
+#include "designer/model/project.h"
 
 namespace app {
 
@@ -22,29 +21,51 @@ public:
 
     QUndoStack* undoStack() { return &mUndo; }
 
-    const SiteSettings& site() const { return mSite; }
-    const simcore::AtmosphereSpec& atmosphere() const { return mAtmosphere; }
-    const simcore::WindProfile& wind() const { return mWind; }
-    const UncertaintySettings& uncertainty() const { return mUncertainty; }
-    const QVector<Scenario>& scenarios() const { return mScenarios; }
-    const RocketDesign& rocket() const { return mRocket; }
+    /// The whole project (what is flown and saved).
+    const designer::Project& project() const { return mProject; }
 
-    /// Undoable edits. `mergeKey` != 0: consecutive edits with the same key
-    /// merge into one undo step (a spin box being dragged).
-    void setSite(const SiteSettings& s, const QString& text, int mergeKey = 0);
+    // The parts an edit replaces.
+    const designer::Rocket& rocket() const { return mProject.rocket; }
+    /// True for a project opened from a SimulationInput.xml: its vehicle
+    /// tables are flown, the component design is empty.
+    bool hasImportedTables() const { return mProject.imported.has_value(); }
+    /// The file name the imported tables came from ("" without).
+    QString importedFrom() const;
+    const simcore::LaunchSite& site() const { return mProject.site; }
+    /// The site's geodetic position; a project without one shows (and KML
+    /// places it at) defaultPosition().
+    designer::GeoPosition position() const { return mProject.position.value_or(defaultPosition()); }
+    const simcore::AtmosphereSpec& atmosphere() const { return mProject.atmosphere; }
+    const simcore::WindProfile& wind() const { return mProject.wind; }
+    const simcore::FlightSettings& settings() const { return mProject.settings; }
+    const simcore::UncertaintySpec& uncertainty() const { return mProject.uncertainty; }
+    const designer::EnsembleSettings& ensemble() const { return mProject.ensemble; }
+    const std::vector<designer::Scenario>& scenarios() const { return mProject.scenarios; }
+    int scenarioCount() const { return int(mProject.scenarios.size()); }
+
+    /// Undoable edits. `mergeKey` != 0: consecutive edits of the same part
+    /// with the same key merge into one undo step (a spin box being dragged).
+    /// `dropImportedTables`: the edit turns a project of imported tables
+    /// into a component design (the first component added to it).
+    void setRocket(const designer::Rocket& r, const QString& text, int mergeKey = 0, bool dropImportedTables = false);
+    void setSite(const simcore::LaunchSite& s, const QString& text, int mergeKey = 0);
+    void setPosition(const designer::GeoPosition& p, const QString& text, int mergeKey = 0);
     void setAtmosphere(const simcore::AtmosphereSpec& a, const QString& text);
     void setWind(const simcore::WindProfile& w, const QString& text, int mergeKey = 0);
-    void setUncertainty(const UncertaintySettings& u, const QString& text, int mergeKey = 0);
-    void setScenarios(const QVector<Scenario>& s, const QString& text, int mergeKey = 0);
-    void setRocket(const RocketDesign& r, const QString& text, int mergeKey = 0);
+    void setSettings(const simcore::FlightSettings& s, const QString& text, int mergeKey = 0);
+    /// The uncertainty of the nominal project. `source`: where its
+    /// stochastic wind model comes from (File: the uncertainty file
+    /// `windModelFile`); without one it stays where it came from, switched
+    /// on or off by `u.wind.enabled` (off: the design file's
+    /// windModel="none"; back on: the original's model).
+    void setUncertainty(const simcore::UncertaintySpec& u, const QString& text, int mergeKey = 0,
+        std::optional<designer::WindModelSource> source = {}, const QString& windModelFile = {});
+    void setEnsemble(const designer::EnsembleSettings& e, const QString& text, int mergeKey = 0);
+    void setScenarios(const std::vector<designer::Scenario>& s, const QString& text, int mergeKey = 0);
 
-    /// Used by the undo commands (and by loading): no undo entry.
-    void applySite(const SiteSettings& s);
-    void applyAtmosphere(const simcore::AtmosphereSpec& a);
-    void applyWind(const simcore::WindProfile& w);
-    void applyUncertainty(const UncertaintySettings& u);
-    void applyScenarios(const QVector<Scenario>& s);
-    void applyRocket(const RocketDesign& r);
+    /// Replace a part without an undo entry (command-line settings such as
+    /// `rocketsim --runs N`, and the undo commands themselves).
+    void applyEnsemble(const designer::EnsembleSettings& e);
 
     QString filePath() const { return mFilePath; }
     void setFilePath(const QString& path);
@@ -54,22 +75,26 @@ public:
 
     /// Replace everything (new document or a loaded file); clears the undo
     /// stack and marks the document clean.
-    void reset(const RocketDesign& rocket, const SiteSettings& site, const simcore::AtmosphereSpec& atm,
-        const simcore::WindProfile& wind, const UncertaintySettings& unc, const QVector<Scenario>& scenarios,
-        const QString& path);
+    void reset(const designer::Project& project, const QString& path);
 
-    /// The nominal simulation case of the base scenario (or of `scenario`
-    /// if >= 0). Throws std::runtime_error with the reason when the design
-    /// cannot be flown (no motor, no tables).
-    simcore::SimulationCase simulationCase(int scenario = -1) const;
-    /// The uncertainty of the base case or of a scenario.
-    UncertaintySettings uncertaintyFor(int scenario) const;
+    /// The flight problem of the nominal project (or of scenario
+    /// `scenario` if >= 0): designer::Project::flightCase. Throws
+    /// std::runtime_error with the reason when the design cannot be flown.
+    simcore::SimulationCase flightCase(int scenario = -1, std::vector<std::string>* warnings = nullptr) const;
+    /// The uncertainty of the nominal project or of a scenario.
+    simcore::UncertaintySpec uncertaintyFor(int scenario) const { return mProject.uncertaintyFor(scenario); }
+
+    /// What File > New holds: an empty design flown in the original
+    /// system's light northerly wind (wpNtherly01, the paper's Figure 5).
+    static designer::Project newProject();
+    /// Cambridge, where the original system was written.
+    static designer::GeoPosition defaultPosition() { return {52.2053, 0.1218}; }
 
 signals:
-    void siteChanged();
+    void siteChanged(); ///< site, position or flight settings
     void atmosphereChanged();
     void windChanged();
-    void uncertaintyChanged();
+    void uncertaintyChanged(); ///< uncertainty or ensemble
     void scenariosChanged();
     void rocketChanged();
     /// Any part changed.
@@ -80,13 +105,13 @@ signals:
     void documentReset();
 
 private:
+    /// Push a command that replaces the part `get` reads with `value`.
+    template <class T, class Get, class Set>
+    void pushPart(Get get, Set set, const T& value, const QString& text, int part, int mergeKey);
+    void changed(void (Document::*signal)());
+
     QUndoStack mUndo;
-    SiteSettings mSite;
-    simcore::AtmosphereSpec mAtmosphere;
-    simcore::WindProfile mWind;
-    UncertaintySettings mUncertainty;
-    QVector<Scenario> mScenarios;
-    RocketDesign mRocket;
+    designer::Project mProject;
     QString mFilePath;
 };
 

@@ -128,13 +128,13 @@ QByteArray summaryJson(const RunOutcome& o)
 
 void writeSummaryJson(const RunOutcome& o, const QString& path) { writeTextFile(path, summaryJson(o)); }
 
-void writeKml(const RunOutcome& o, const SiteSettings& site, const QString& path)
+void writeKml(const RunOutcome& o, const designer::GeoPosition& position, double siteAltitude, const QString& path)
 {
     KmlContent k;
     k.name = o.label;
-    k.latitudeDeg = site.latitudeDeg;
-    k.longitudeDeg = site.longitudeDeg;
-    k.siteAltitude = site.site.altitude;
+    k.latitudeDeg = position.latitudeDeg;
+    k.longitudeDeg = position.longitudeDeg;
+    k.siteAltitude = siteAltitude;
     std::vector<Eigen::Vector2d> pts;
     if (o.ensemble) {
         pts = ResultsTab::landingPoints(o);

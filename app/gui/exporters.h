@@ -5,7 +5,7 @@
 // throw std::runtime_error naming the file.
 #include <QString>
 
-#include "model.h"
+#include "designer/model/project.h"
 #include "runner.h"
 
 class QWidget;
@@ -16,7 +16,9 @@ void writeTrajectoryCsv(const RunOutcome& o, const QString& path);
 void writeOutputXml(const RunOutcome& o, const QString& path);
 QByteArray summaryJson(const RunOutcome& o);
 void writeSummaryJson(const RunOutcome& o, const QString& path);
-void writeKml(const RunOutcome& o, const SiteSettings& site, const QString& path);
+/// KML of the landing ellipses and the mean trajectory, placed at the
+/// launch site's position (`siteAltitude`: m above sea level).
+void writeKml(const RunOutcome& o, const designer::GeoPosition& position, double siteAltitude, const QString& path);
 /// Grab a widget (QOpenGLWidget: its framebuffer) to a PNG.
 void writeWidgetPng(QWidget* w, const QString& path);
 

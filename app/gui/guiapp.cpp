@@ -70,7 +70,7 @@ int runAndWait(MainWindow& w, const QString& what)
     else if (what == QLatin1String("ensemble"))
         w.runEnsemble();
     else if (what == QLatin1String("scenarios")) {
-        if (w.document()->scenarios().isEmpty())
+        if (w.document()->scenarios().empty())
             w.scenariosTab()->addPaperScenarios();
         w.runEnsemble();
         w.runAllScenarios();
@@ -107,8 +107,10 @@ int runApplication(QApplication& a)
         "NAME");
     QCommandLineOption size(
         "size", QCoreApplication::translate("main", "Window size for the screenshot."), "WxH", "1280x820");
-    QCommandLineOption run(
-        "run", QCoreApplication::translate("main", "Fly before the screenshot or the summary: nominal, ensemble or scenarios."), "WHAT");
+    QCommandLineOption run("run",
+        QCoreApplication::translate(
+            "main", "Fly before the screenshot or the summary: nominal, ensemble or scenarios."),
+        "WHAT");
     QCommandLineOption runs(
         "runs", QCoreApplication::translate("main", "Runs of the ensemble (overrides the design's)."), "N");
     QCommandLineOption chart("chart",
@@ -178,7 +180,7 @@ int runApplication(QApplication& a)
     }
     // Command-line settings of the ensemble, not edits.
     if (p.isSet(runs) || p.isSet(seed)) {
-        UncertaintySettings u = w.document()->uncertainty();
+        designer::EnsembleSettings u = w.document()->ensemble();
         if (p.isSet(runs)) {
             bool ok = false;
             const int n = p.value(runs).toInt(&ok);
@@ -197,7 +199,7 @@ int runApplication(QApplication& a)
             }
             u.seed = s;
         }
-        w.document()->applyUncertainty(u);
+        w.document()->applyEnsemble(u);
     }
 
     if (headless) {

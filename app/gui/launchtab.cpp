@@ -100,7 +100,7 @@ LaunchTab::LaunchTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
     // The burn's translational equation (simcore::MassFlowForm), saved in
     // the design file: a component design's motors are measured static
     // thrust curves, so m dv/dt = F by default. Imported tables of the
-    // original system always fly its dP/dt = F (Document::simulationCase),
+    // original system always fly its dP/dt = F (designer::defaultMassFlow),
     // so the choice is disabled for them.
     mMassFlow = new QComboBox;
     mMassFlow->setObjectName("massFlow");
@@ -110,12 +110,12 @@ LaunchTab::LaunchTab(Document* doc, QWidget* parent) : QWidget(parent), mDoc(doc
                              "static thrust curves, as OpenRocket; dP/dt = F adds a forward force |dm/dt| v, as the "
                              "original system did. Tables imported from the original system always fly dP/dt = F."));
     connect(mMassFlow, &QComboBox::activated, this, [this](int i) {
-        SiteSettings s = mDoc->site();
+        simcore::FlightSettings s = mDoc->settings();
         const auto form = static_cast<simcore::MassFlowForm>(mMassFlow->itemData(i).toInt());
         if (form == s.massFlow)
             return;
         s.massFlow = form;
-        mDoc->setSite(s, tr("Change mass flow"));
+        mDoc->setSettings(s, tr("Change mass flow"));
     });
     atmForm->addRow(tr("Atmosphere:"), mAtmosphere);
     atmForm->addRow(tr("Maximum time:"), mMaxTime);
@@ -214,70 +214,76 @@ QDoubleSpinBox* LaunchTab::addSpin(const QString& objectName, double min, double
 
 void LaunchTab::siteFieldEdited(int key, double v)
 {
-    SiteSettings s = mDoc->site();
+    simcore::LaunchSite site = mDoc->site();
+    designer::GeoPosition pos = mDoc->position();
+    simcore::FlightSettings settings = mDoc->settings();
     QString text;
     switch (key) {
     case KAltitude:
-        s.site.altitude = v;
+        site.altitude = v;
         text = tr("Change site altitude");
         break;
     case KEast:
-        s.site.east = v;
+        site.east = v;
         text = tr("Change site eastings");
         break;
     case KNorth:
-        s.site.north = v;
+        site.north = v;
         text = tr("Change site northings");
         break;
     case KLatitude:
-        s.latitudeDeg = v;
+        pos.latitudeDeg = v;
         text = tr("Change latitude");
         break;
     case KLongitude:
-        s.longitudeDeg = v;
+        pos.longitudeDeg = v;
         text = tr("Change longitude");
         break;
     case KRail:
-        s.site.railLength = v;
+        site.railLength = v;
         text = tr("Change rail length");
         break;
     case KDeclination:
-        s.site.declinationDeg = v;
+        site.declinationDeg = v;
         text = tr("Change declination");
         break;
     case KAzimuth:
-        s.site.azimuthDeg = v;
+        site.azimuthDeg = v;
         text = tr("Change azimuth");
         break;
     case KMaxTime:
-        s.maxTime = v;
+        settings.maxTime = v;
         text = tr("Change maximum time");
         break;
     }
-    mDoc->setSite(s, text, key);
+    if (key == KLatitude || key == KLongitude)
+        mDoc->setPosition(pos, text, key);
+    else if (key == KMaxTime)
+        mDoc->setSettings(settings, text, key);
+    else
+        mDoc->setSite(site, text, key);
 }
 
 void LaunchTab::refreshSite()
 {
-    const SiteSettings& s = mDoc->site();
+    const simcore::LaunchSite& s = mDoc->site();
+    const designer::GeoPosition pos = mDoc->position();
     auto set = [](QDoubleSpinBox* b, double v) {
         const QSignalBlocker block(b);
         b->setValue(v);
     };
-    set(mAltitude, s.site.altitude);
-    set(mEast, s.site.east);
-    set(mNorth, s.site.north);
-    set(mLatitude, s.latitudeDeg);
-    set(mLongitude, s.longitudeDeg);
-    set(mRail, s.site.railLength);
-    set(mDeclination, s.site.declinationDeg);
-    set(mAzimuth, s.site.azimuthDeg);
-    set(mMaxTime, s.maxTime);
+    set(mAltitude, s.altitude);
+    set(mEast, s.east);
+    set(mNorth, s.north);
+    set(mLatitude, pos.latitudeDeg);
+    set(mLongitude, pos.longitudeDeg);
+    set(mRail, s.railLength);
+    set(mDeclination, s.declinationDeg);
+    set(mAzimuth, s.azimuthDeg);
+    set(mMaxTime, mDoc->settings().maxTime);
     const QSignalBlocker block(mMassFlow);
-    const bool imported = mDoc->rocket().useImportedTables;
-    const auto shown = imported ? simcore::MassFlowForm::Momentum : s.massFlow;
-    mMassFlow->setCurrentIndex(mMassFlow->findData(int(shown)));
-    mMassFlow->setEnabled(!imported);
+    mMassFlow->setCurrentIndex(mMassFlow->findData(int(mDoc->settings().massFlow)));
+    mMassFlow->setEnabled(!mDoc->hasImportedTables());
 }
 
 void LaunchTab::refreshAtmosphere()

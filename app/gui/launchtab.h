@@ -44,7 +44,7 @@ private:
     Document* mDoc;
     QDoubleSpinBox *mAltitude, *mEast, *mNorth, *mLatitude, *mLongitude, *mRail, *mDeclination, *mAzimuth, *mMaxTime;
     QComboBox* mAtmosphere;
-    QComboBox* mMassFlow; ///< SiteSettings::massFlow
+    QComboBox* mMassFlow; ///< FlightSettings::massFlow
     QTableView* mWindTable;
     WindTableModel* mWindModel;
     QChartView* mChartView;

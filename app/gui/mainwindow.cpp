@@ -388,8 +388,7 @@ void MainWindow::newDocument()
 {
     if (!maybeSave())
         return;
-    ProjectData p;
-    mDoc->reset(p.rocket, p.site, p.atmosphere, p.wind, p.uncertainty, p.scenarios, QString());
+    mDoc->reset(Document::newProject(), QString());
     mOutcomes.clear();
     mResults->clear();
     statusBar()->showMessage(tr("New design"), 3000);
@@ -398,8 +397,8 @@ void MainWindow::newDocument()
 bool MainWindow::openFile(const QString& path, QString* error)
 {
     try {
-        ProjectData p = loadProject(path);
-        mDoc->reset(p.rocket, p.site, p.atmosphere, p.wind, p.uncertainty, p.scenarios, p.keepPath ? path : QString());
+        const OpenedProject p = openProject(path);
+        mDoc->reset(p.project, p.keepPath ? path : QString());
         mOutcomes.clear();
         mResults->clear();
         if (p.keepPath)
@@ -456,7 +455,7 @@ void MainWindow::importCrs()
 bool MainWindow::saveTo(const QString& path, QString* error)
 {
     try {
-        saveDesign(*mDoc, path);
+        saveProject(*mDoc, path);
         mDoc->setFilePath(path);
         mDoc->undoStack()->setClean();
         addRecent(path);
@@ -487,7 +486,7 @@ bool MainWindow::saveAs()
     QString suggestion = mDoc->filePath();
     if (suggestion.isEmpty())
         suggestion = QDir(QSettings().value("lastDir").toString())
-                         .filePath(QString::fromStdString(mDoc->rocket().rocket.name) + ".rsim");
+                         .filePath(QString::fromStdString(mDoc->rocket().name) + ".rsim");
     QString path = QFileDialog::getSaveFileName(this, tr("Save design"), suggestion, tr("Designs (*.rsim)"));
     if (path.isEmpty())
         return false;
@@ -539,10 +538,10 @@ QString MainWindow::recoveryPath()
 
 void MainWindow::autosave()
 {
-    if (!mDoc->isModified() || mDoc->rocket().useImportedTables)
+    if (!mDoc->isModified() || mDoc->hasImportedTables())
         return;
     try {
-        saveDesign(*mDoc, recoveryPath());
+        saveProject(*mDoc, recoveryPath());
         QSettings().setValue("recoveryOf", mDoc->filePath());
     } catch (const std::exception& e) {
         statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())), 5000);
@@ -560,9 +559,8 @@ void MainWindow::offerRecovery()
               tr("The program did not close normally last time. Restore the unsaved design?"));
     if (answer == QMessageBox::Yes) {
         try {
-            ProjectData p = loadProject(rec);
-            mDoc->reset(p.rocket, p.site, p.atmosphere, p.wind, p.uncertainty, p.scenarios,
-                QSettings().value("recoveryOf").toString());
+            const OpenedProject p = openProject(rec);
+            mDoc->reset(p.project, QSettings().value("recoveryOf").toString());
             // The recovered state is not on disk under its own name.
             mDoc->undoStack()->resetClean();
             statusBar()->showMessage(tr("Recovered the unsaved design"), 5000);
@@ -577,10 +575,10 @@ void MainWindow::offerRecovery()
 bool MainWindow::enqueueRun(int scenario, bool ensemble)
 {
     try {
-        const simcore::SimulationCase sc = mDoc->simulationCase(scenario);
-        const UncertaintySettings u = mDoc->uncertaintyFor(scenario);
-        const QString label = scenario >= 0 ? mDoc->scenarios()[scenario].name : tr("Base case");
-        mRunner->enqueue(sc, u, ensemble, label, scenario);
+        const simcore::SimulationCase sc = mDoc->flightCase(scenario);
+        const QString label =
+            scenario >= 0 ? QString::fromStdString(mDoc->scenarios()[std::size_t(scenario)].name) : tr("Base case");
+        mRunner->enqueue(sc, mDoc->uncertaintyFor(scenario), mDoc->ensemble(), ensemble, label, scenario);
         return true;
     } catch (const std::exception& e) {
         showError(tr("Run"), tr("The design cannot be flown:\n%1").arg(QString::fromStdString(e.what())));
@@ -594,11 +592,11 @@ void MainWindow::runScenario(int index) { enqueueRun(index, true); }
 
 void MainWindow::runAllScenarios()
 {
-    if (mDoc->scenarios().isEmpty()) {
+    if (mDoc->scenarios().empty()) {
         showError(tr("Scenarios"), tr("There are no scenarios: add some in the Scenarios tab."));
         return;
     }
-    for (int i = 0; i < mDoc->scenarios().size(); ++i)
+    for (int i = 0; i < mDoc->scenarioCount(); ++i)
         if (!enqueueRun(i, true))
             return;
 }
@@ -686,7 +684,7 @@ void MainWindow::exportKml()
         return;
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Export KML"), QStringLiteral("landing.kml"), tr("KML (*.kml)"));
-    runExport(this, tr("Export KML"), path, [&] { writeKml(*o, mDoc->site(), path); });
+    runExport(this, tr("Export KML"), path, [&] { writeKml(*o, mDoc->position(), mDoc->site().altitude, path); });
 }
 
 void MainWindow::exportPng()

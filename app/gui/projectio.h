@@ -1,42 +1,34 @@
 #pragma once
-// Loading and saving whole projects: the design file (.rsim, through the
-// designer library, with the launch conditions, uncertainty and scenarios),
-// OpenRocket import (.ork) and the original system's SimulationInput.xml
-// (import and export). Errors: std::runtime_error naming the file, line and
-// field.
+// Opening and saving whole projects, through the designer library: any
+// input by designer::openInput (the design file .rsim, OpenRocket .ork, the
+// original system's SimulationInput.xml: the same way in as rocketsim-cli),
+// saving by designer::projectToXml written atomically, and the export to
+// the original's SimulationInput.xml. Errors: std::runtime_error (or the
+// designer's InputError) naming the file, line and field.
 #include <QString>
 #include <QStringList>
-#include <QVector>
 
-#include "model.h"
-#include "rocketmodel.h"
+#include "designer/model/project.h"
 
 namespace app {
 
 class Document;
 
-struct ProjectData {
-    RocketDesign rocket;
-    SiteSettings site;
-    simcore::AtmosphereSpec atmosphere;
-    simcore::WindProfile wind = defaultWind();
-    UncertaintySettings uncertainty;
-    QVector<Scenario> scenarios;
+struct OpenedProject {
+    designer::Project project;
     QStringList warnings;
     bool keepPath = true; ///< false for imports (Save asks for a new name)
 };
 
-/// Any supported file, chosen by extension (.rsim, .ork, .xml).
-ProjectData loadProject(const QString& path);
-ProjectData loadCrsInput(const QString& path);
-ProjectData loadOrk(const QString& path);
-ProjectData loadDesign(const QString& path);
+/// Any supported file (designer::openInput, its default case).
+OpenedProject openProject(const QString& path);
 
-/// Save the document as a design file; atomic. Throws std::runtime_error.
-void saveDesign(const Document& doc, const QString& path);
+/// Save the document's project as a design file; atomic (QSaveFile).
+/// Throws std::runtime_error, also for a project of imported tables.
+void saveProject(const Document& doc, const QString& path);
 
-/// Export the base case as the original's SimulationInput.xml; returns the
-/// format's warnings (what it cannot hold).
+/// Export the nominal project as the original's SimulationInput.xml;
+/// returns the format's warnings (what it cannot hold).
 QStringList exportSimulationInput(const Document& doc, const QString& path, bool monteCarlo);
 
 } // namespace app

@@ -74,7 +74,7 @@ PropertyEditor::PropertyEditor(Document* doc, QWidget* parent) : QWidget(parent)
     layout->addWidget(holder);
     layout->addStretch(1);
     connect(doc, &Document::rocketChanged, this, [this] {
-        const Rocket& r = mDoc->rocket().rocket;
+        const Rocket& r = mDoc->rocket();
         const bool stage =
             std::any_of(r.stages.begin(), r.stages.end(), [this](const Stage& st) { return st.id == mId; });
         if (stage) // a stage's fields are few: rebuild, after the edit that caused it has returned
@@ -100,8 +100,8 @@ void PropertyEditor::edit(const std::function<void(Component&)>& change, const Q
 {
     if (mRebuilding)
         return;
-    RocketDesign d = mDoc->rocket();
-    Component* c = findComponent(d.rocket, mId);
+    designer::Rocket d = mDoc->rocket();
+    Component* c = findComponent(d, mId);
     if (!c)
         return;
     const Component before = *c;
@@ -116,8 +116,8 @@ void PropertyEditor::editStage(const std::function<void(Stage&)>& change, const 
 {
     if (mRebuilding)
         return;
-    RocketDesign d = mDoc->rocket();
-    for (Stage& st : d.rocket.stages)
+    designer::Rocket d = mDoc->rocket();
+    for (Stage& st : d.stages)
         if (st.id == mId) {
             const Stage before = st;
             change(st);
@@ -130,7 +130,7 @@ void PropertyEditor::editStage(const std::function<void(Stage&)>& change, const 
 
 void PropertyEditor::buildStageEditor(const Stage& stage)
 {
-    const Rocket& r = mDoc->rocket().rocket;
+    const Rocket& r = mDoc->rocket();
     int index = 0;
     while (r.stages[std::size_t(index)].id != stage.id)
         ++index;
@@ -246,7 +246,7 @@ void PropertyEditor::addCheck(const QString& objectName, const QString& label, c
 
 void PropertyEditor::refreshValues()
 {
-    const Component* c = findComponent(mDoc->rocket().rocket, mId);
+    const Component* c = findComponent(mDoc->rocket(), mId);
     if (!c)
         return;
     mRebuilding = true;
@@ -262,13 +262,13 @@ void PropertyEditor::rebuild()
         mForm->removeRow(0);
     mRefreshers.clear();
     mFieldCount = 0;
-    for (const Stage& st : mDoc->rocket().rocket.stages)
+    for (const Stage& st : mDoc->rocket().stages)
         if (st.id == mId) {
             buildStageEditor(st);
             mRebuilding = false;
             return;
         }
-    const Component* comp = findComponent(mDoc->rocket().rocket, mId);
+    const Component* comp = findComponent(mDoc->rocket(), mId);
     if (!comp) {
         mTitle->setText(tr("Select a component to edit its properties."));
         mRebuilding = false;

@@ -105,10 +105,10 @@ SimulationRunner::~SimulationRunner()
     QThreadPool::globalInstance()->waitForDone();
 }
 
-void SimulationRunner::enqueue(
-    const simcore::SimulationCase& sc, const UncertaintySettings& u, bool ensemble, const QString& label, int scenario)
+void SimulationRunner::enqueue(const simcore::SimulationCase& sc, const simcore::UncertaintySpec& u,
+    const designer::EnsembleSettings& runs, bool ensemble, const QString& label, int scenario)
 {
-    mQueue.push_back(Job{sc, u, ensemble, label, scenario});
+    mQueue.push_back(Job{sc, u, runs, ensemble, label, scenario});
     if (!mRunning)
         startNext();
 }
@@ -152,7 +152,7 @@ void SimulationRunner::startNext()
     mCancel = false;
     const Job job = mQueue.takeFirst();
     // N runs in all, run 0 the nominal: what `rocketsim-cli run --runs N` flies.
-    const long total = job.ensemble ? long(job.u.runs) : 1;
+    const long total = job.ensemble ? job.runs.runs : 1;
     mClock.start();
     emit jobStarted(job.label, total);
     emit progress(0, total, 0.0, -1.0);
@@ -181,6 +181,7 @@ void SimulationRunner::startNext()
         out->ensemble = job.ensemble;
         out->sc = job.sc;
         out->uncertainty = job.u;
+        out->ensembleSettings = job.runs;
         QString error;
         const auto t0 = std::chrono::steady_clock::now();
         try {
@@ -197,7 +198,7 @@ void SimulationRunner::startNext()
                 BandAccumulator acc(std::max(0.05, landing / 300.0));
                 simcore::EnsembleOptions eo;
                 eo.runs = total;
-                eo.seed = job.u.seed;
+                eo.seed = job.runs.seed;
                 eo.threads = threads;
                 eo.cancel = cancel;
                 auto last = std::make_shared<std::chrono::steady_clock::time_point>();
@@ -211,7 +212,7 @@ void SimulationRunner::startNext()
                 };
                 eo.onFlight = [&acc](
                                   int, const simcore::SampledInputs&, const simcore::FlightResult& f) { acc.add(f); };
-                out->ensembleResult = simcore::runMonteCarlo(job.sc, job.u.spec, eo);
+                out->ensembleResult = simcore::runMonteCarlo(job.sc, job.u, eo);
                 out->bands = acc.finish();
             } else if (error.isEmpty()) {
                 post([](SimulationRunner* r) { r->reportProgress(1, 1); });

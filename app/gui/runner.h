@@ -11,7 +11,7 @@
 #include <atomic>
 #include <memory>
 
-#include "model.h"
+#include "designer/model/project.h"
 #include "simcore/flight/flight.h"
 #include "simcore/ensemble/montecarlo.h"
 
@@ -34,11 +34,12 @@ struct RunOutcome {
     QString label;     ///< "Base case", a scenario's name
     int scenario = -1; ///< -1 = base case
     bool ensemble = false;
-    simcore::SimulationCase sc; ///< what was flown (nominal)
-    UncertaintySettings uncertainty;
-    simcore::FlightResult nominal;          ///< full nominal flight
-    simcore::EnsembleResult ensembleResult; ///< only if ensemble
-    EnsembleBands bands;                    ///< only if ensemble
+    simcore::SimulationCase sc;                  ///< what was flown (nominal)
+    simcore::UncertaintySpec uncertainty;        ///< of the ensemble
+    designer::EnsembleSettings ensembleSettings; ///< runs and seed asked for
+    simcore::FlightResult nominal;               ///< full nominal flight
+    simcore::EnsembleResult ensembleResult;      ///< only if ensemble
+    EnsembleBands bands;                         ///< only if ensemble
     double wallSeconds = 0.0;
 };
 using RunOutcomePtr = std::shared_ptr<const RunOutcome>;
@@ -50,10 +51,10 @@ public:
     ~SimulationRunner() override;
 
     bool isRunning() const { return mRunning; }
-    /// Queue a nominal flight (ensemble = false) or an ensemble of u.runs
+    /// Queue a nominal flight (ensemble = false) or an ensemble of runs.runs
     /// runs in all, run 0 being the nominal (as rocketsim-cli --runs N).
-    void enqueue(const simcore::SimulationCase& sc, const UncertaintySettings& u, bool ensemble, const QString& label,
-        int scenario);
+    void enqueue(const simcore::SimulationCase& sc, const simcore::UncertaintySpec& u,
+        const designer::EnsembleSettings& runs, bool ensemble, const QString& label, int scenario);
     /// Threads used by the ensemble (0 = all cores).
     void setThreads(int t) { mThreads = t; }
     /// Block until the queue is empty (for tests and --screenshot).
@@ -75,7 +76,8 @@ signals:
 private:
     struct Job {
         simcore::SimulationCase sc;
-        UncertaintySettings u;
+        simcore::UncertaintySpec u;
+        designer::EnsembleSettings runs;
         bool ensemble = false;
         QString label;
         int scenario = -1;

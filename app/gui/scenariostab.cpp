@@ -48,6 +48,33 @@ simcore::WindProfile builtinWindProfile(const QString& name)
     return simcore::parseWindProfileXml(f.readAll().toStdString(), name.toStdString() + ".xml");
 }
 
+bool hasOwnUncertainty(const designer::Scenario& s)
+{
+    return !s.inputOverrides.empty() || s.windModelScale >= 0.0 || s.overrideChuteFailure;
+}
+
+void setScenarioUncertainty(
+    designer::Scenario& s, const simcore::UncertaintySpec& base, const simcore::UncertaintySpec& u)
+{
+    simcore::UncertaintySpec b = base, v = u;
+    const auto baseInputs = designer::uncertaintyInputs(b);
+    const auto inputs = designer::uncertaintyInputs(v);
+    std::vector<std::pair<std::string, simcore::NormalInput>> overrides;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        const std::string& name = inputs[i].first;
+        const simcore::NormalInput& now = *inputs[i].second;
+        const simcore::NormalInput& was = *baseInputs[i].second;
+        const bool before = std::any_of(
+            s.inputOverrides.begin(), s.inputOverrides.end(), [&](const auto& o) { return o.first == name; });
+        const bool differs = now.sigma != was.sigma || now.truncated != was.truncated || now.bound != was.bound;
+        if (before || differs)
+            overrides.emplace_back(name, now);
+    }
+    s.inputOverrides = std::move(overrides);
+    if (s.windModelScale >= 0.0 || u.wind.scale != base.wind.scale)
+        s.windModelScale = u.wind.scale;
+}
+
 QVector<ComparisonRow> compareOutcomes(
     const RunOutcome& base, const RunOutcome& other, const QVector<double>& blocks, double k)
 {
@@ -139,6 +166,7 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
     edLayout->addLayout(form);
     mUncertainty = new UncertaintyEditor;
     mUncertainty->setObjectName("scenarioUncertainty");
+    mUncertainty->setWindModelSwitchable(false);
     edLayout->addWidget(mUncertainty);
 
     auto* cmpBox = new QGroupBox(tr("Comparison with the base case (1-sigma region, paper Table 5)"));
@@ -171,15 +199,15 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
 
     connect(add, &QPushButton::clicked, this, [this] {
         auto list = mDoc->scenarios();
-        Scenario s;
+        designer::Scenario s;
         int n = int(list.size()) + 1;
         auto taken = [&](const QString& name) {
-            return std::any_of(list.begin(), list.end(), [&](const Scenario& o) { return o.name == name; });
+            return std::any_of(
+                list.begin(), list.end(), [&](const designer::Scenario& o) { return o.name == name.toStdString(); });
         };
         while (taken(tr("Scenario %1").arg(n)))
             ++n;
-        s.name = tr("Scenario %1").arg(n);
-        s.uncertainty = mDoc->uncertainty();
+        s.name = tr("Scenario %1").arg(n).toStdString();
         list.push_back(s);
         mDoc->setScenarios(list, tr("Add scenario"));
         mList->setCurrentRow(int(list.size()) - 1);
@@ -189,11 +217,14 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
         if (i < 0)
             return;
         auto list = mDoc->scenarios();
-        Scenario s = list[i];
-        s.name = tr("%1 (copy)").arg(s.name);
-        while (std::any_of(list.begin(), list.end(), [&](const Scenario& o) { return o.name == s.name; }))
-            s.name = tr("%1 (copy)").arg(s.name);
-        list.insert(i + 1, s);
+        designer::Scenario s = list[std::size_t(i)];
+        auto copyName = [this](const std::string& n) {
+            return tr("%1 (copy)").arg(QString::fromStdString(n)).toStdString();
+        };
+        s.name = copyName(s.name);
+        while (std::any_of(list.begin(), list.end(), [&](const designer::Scenario& o) { return o.name == s.name; }))
+            s.name = copyName(s.name);
+        list.insert(list.begin() + i + 1, s);
         mDoc->setScenarios(list, tr("Duplicate scenario"));
         mList->setCurrentRow(i + 1);
     });
@@ -202,7 +233,7 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
         if (i < 0)
             return;
         auto list = mDoc->scenarios();
-        list.removeAt(i);
+        list.erase(list.begin() + i);
         mDoc->setScenarios(list, tr("Remove scenario"));
     });
     connect(paper, &QPushButton::clicked, this, &ScenariosTab::addPaperScenarios);
@@ -214,19 +245,19 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
     connect(mList, &QListWidget::currentRowChanged, this, &ScenariosTab::refreshEditor);
     connect(mName, &QLineEdit::editingFinished, this, [this] {
         const QString n = mName->text().trimmed();
-        if (currentIndex() < 0 || n.isEmpty() || n == mDoc->scenarios()[currentIndex()].name)
+        if (currentIndex() < 0 || n.isEmpty() || n.toStdString() == mDoc->scenarios()[currentIndex()].name)
             return;
-        for (const Scenario& s : mDoc->scenarios())
-            if (s.name == n) {
+        for (const designer::Scenario& s : mDoc->scenarios())
+            if (s.name == n.toStdString()) {
                 QMessageBox::warning(this, tr("Rename scenario"), tr("There is already a scenario named '%1'.").arg(n));
                 refreshEditor();
                 return;
             }
-        editCurrent([n](Scenario& s) { s.name = n; }, tr("Rename scenario"));
+        editCurrent([n](designer::Scenario& s) { s.name = n.toStdString(); }, tr("Rename scenario"));
     });
     connect(mOverrideWind, &QCheckBox::toggled, this, [this](bool on) {
         editCurrent(
-            [this, on](Scenario& s) {
+            [this, on](designer::Scenario& s) {
                 s.overrideWind = on;
                 if (on && s.wind.empty())
                     s.wind = mDoc->wind();
@@ -254,7 +285,7 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
                 w = builtinWindProfile(chosen->data().toString());
             }
             editCurrent(
-                [w](Scenario& s) {
+                [w](designer::Scenario& s) {
                     s.overrideWind = true;
                     s.wind = w;
                 },
@@ -264,18 +295,28 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
         }
     });
     connect(mChuteFailure, &QCheckBox::toggled, this, [this](bool on) {
-        editCurrent([on](Scenario& s) { s.parachuteFailure = on; }, tr("Change parachute failure"));
+        editCurrent([on](designer::Scenario& s) { s.parachuteFailure = on; }, tr("Change parachute failure"));
     });
     connect(mOverrideUncertainty, &QCheckBox::toggled, this, [this](bool on) {
-        editCurrent([on](Scenario& s) { s.overrideUncertainty = on; }, tr("Change scenario uncertainty"));
+        editCurrent(
+            [this, on](designer::Scenario& s) {
+                s.inputOverrides.clear();
+                s.windModelScale = -1.0;
+                s.overrideChuteFailure = false;
+                s.chuteFailureProbability.clear();
+                if (on) {
+                    // Its own copy of every input, starting from the base case's.
+                    simcore::UncertaintySpec base = mDoc->uncertaintyFor(-1);
+                    for (const auto& [name, input] : designer::uncertaintyInputs(base))
+                        s.inputOverrides.emplace_back(name, *input);
+                    s.windModelScale = base.wind.scale;
+                }
+            },
+            tr("Change scenario uncertainty"));
     });
     connect(mUncertainty, &UncertaintyEditor::edited, this,
-        [this](const UncertaintySettings& u, const QString& text, int key) {
-            editCurrent(
-                [u](Scenario& s) {
-                    s.uncertainty = u;
-                    s.overrideUncertainty = true;
-                },
+        [this](const simcore::UncertaintySpec& u, const QString& text, int key) {
+            editCurrent([this, u](designer::Scenario& s) { setScenarioUncertainty(s, mDoc->uncertaintyFor(-1), u); },
                 text, key);
         });
     connect(compareButton, &QPushButton::clicked, this, [this] { compare(false); });
@@ -309,16 +350,16 @@ ScenariosTab::ScenariosTab(Document* doc, QWidget* parent) : QWidget(parent), mD
 int ScenariosTab::currentIndex() const
 {
     const int i = mList->currentRow();
-    return i >= 0 && i < mDoc->scenarios().size() ? i : -1;
+    return i >= 0 && i < mDoc->scenarioCount() ? i : -1;
 }
 
-void ScenariosTab::editCurrent(const std::function<void(Scenario&)>& change, const QString& text, int key)
+void ScenariosTab::editCurrent(const std::function<void(designer::Scenario&)>& change, const QString& text, int key)
 {
     const int i = currentIndex();
     if (i < 0)
         return;
     auto list = mDoc->scenarios();
-    change(list[i]);
+    change(list[std::size_t(i)]);
     mDoc->setScenarios(list, text, key > 0 ? 1000 * (i + 1) + key : 0);
 }
 
@@ -328,8 +369,8 @@ void ScenariosTab::refreshList()
     {
         const QSignalBlocker block(mList);
         mList->clear();
-        for (const Scenario& s : mDoc->scenarios())
-            mList->addItem(s.name);
+        for (const designer::Scenario& s : mDoc->scenarios())
+            mList->addItem(QString::fromStdString(s.name));
         if (mList->count() > 0)
             mList->setCurrentRow(std::clamp(keep, 0, mList->count() - 1));
     }
@@ -348,44 +389,43 @@ void ScenariosTab::refreshEditor()
         mWindLabel->clear();
         return;
     }
-    const Scenario& s = mDoc->scenarios()[i];
+    const designer::Scenario& s = mDoc->scenarios()[std::size_t(i)];
     const QSignalBlocker b1(mName), b2(mOverrideWind), b3(mChuteFailure), b4(mOverrideUncertainty);
-    mName->setText(s.name);
+    mName->setText(QString::fromStdString(s.name));
     mOverrideWind->setChecked(s.overrideWind);
     mWindLabel->setText(s.overrideWind
             ? QString::fromStdString(s.wind.name.empty() ? std::string("custom") : s.wind.name)
             : tr("(base case's)"));
     mChuteFailure->setChecked(s.parachuteFailure);
-    mOverrideUncertainty->setChecked(s.overrideUncertainty);
-    mUncertainty->setValue(s.overrideUncertainty ? s.uncertainty : mDoc->uncertainty());
+    mOverrideUncertainty->setChecked(hasOwnUncertainty(s));
+    mUncertainty->setValue(mDoc->uncertaintyFor(i));
 }
 
 void ScenariosTab::addPaperScenarios()
 {
     auto list = mDoc->scenarios();
-    Scenario wind;
-    wind.name = tr("Southerly wind");
+    designer::Scenario wind;
+    wind.name = tr("Southerly wind").toStdString();
     wind.overrideWind = true;
     try {
         wind.wind = builtinWindProfile("wpSrtherly01");
     } catch (const std::exception&) {
         wind.overrideWind = false;
     }
-    wind.uncertainty = mDoc->uncertainty();
-    Scenario chute;
-    chute.name = tr("Parachute failure");
+    designer::Scenario chute;
+    chute.name = tr("Parachute failure").toStdString();
     chute.parachuteFailure = true;
-    chute.uncertainty = mDoc->uncertainty();
-    Scenario thrust;
-    thrust.name = tr("Thrust 5 %");
-    thrust.overrideUncertainty = true;
-    thrust.uncertainty = mDoc->uncertainty();
-    thrust.uncertainty.spec.thrust.sigma = 0.05;
+    designer::Scenario thrust;
+    thrust.name = tr("Thrust 5 %").toStdString();
+    simcore::NormalInput t = mDoc->uncertaintyFor(-1).thrust;
+    t.sigma = 0.05;
+    thrust.inputOverrides.emplace_back("thrust", t);
     // Names are unique within a design: skip the ones it already has.
-    for (const Scenario& s : {wind, chute, thrust}) {
-        const bool exists = std::any_of(list.begin(), list.end(), [&](const Scenario& o) { return o.name == s.name; });
+    for (const designer::Scenario& s : {wind, chute, thrust}) {
+        const bool exists =
+            std::any_of(list.begin(), list.end(), [&](const designer::Scenario& o) { return o.name == s.name; });
         if (!exists)
-            list << s;
+            list.push_back(s);
     }
     if (list.size() == mDoc->scenarios().size())
         return;

@@ -7,6 +7,7 @@
 #include <QFutureWatcher>
 #include <QWidget>
 
+#include "designer/model/project.h"
 #include "runner.h"
 
 class QCheckBox;
@@ -39,6 +40,15 @@ QVector<ComparisonRow> compareOutcomes(
 QStringList builtinWindProfiles();
 simcore::WindProfile builtinWindProfile(const QString& name);
 
+/// Whether a scenario has uncertainty of its own (input, chute-failure or
+/// wind-scale overrides).
+bool hasOwnUncertainty(const designer::Scenario& s);
+/// `s` with its uncertainty overrides set so that it flies `u` where the
+/// nominal project flies `base`: an input is overridden when it differs
+/// from the base or was overridden before.
+void setScenarioUncertainty(
+    designer::Scenario& s, const simcore::UncertaintySpec& base, const simcore::UncertaintySpec& u);
+
 class ScenariosTab : public QWidget {
     Q_OBJECT
 public:
@@ -62,7 +72,7 @@ signals:
 private:
     void refreshList();
     void refreshEditor();
-    void editCurrent(const std::function<void(Scenario&)>& change, const QString& text, int key = 0);
+    void editCurrent(const std::function<void(designer::Scenario&)>& change, const QString& text, int key = 0);
     int currentIndex() const;
 
     Document* mDoc;

@@ -37,14 +37,14 @@ void SideView::paintEvent(QPaintEvent*)
 {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
-    const Rocket& r = mDoc->rocket().rocket;
+    const Rocket& r = mDoc->rocket();
     const double length = rocketLength(r);
     const double radius = maxBodyRadius(r);
     if (length <= 0.0 || radius <= 0.0) {
         p.setPen(palette().color(QPalette::PlaceholderText));
         p.drawText(rect(), Qt::AlignCenter,
-            mDoc->rocket().useImportedTables
-                ? tr("Vehicle tables imported from %1 (no component design)").arg(mDoc->rocket().importedFrom)
+            mDoc->hasImportedTables()
+                ? tr("Vehicle tables imported from %1 (no component design)").arg(mDoc->importedFrom())
                 : tr("Empty design: add a nose cone and a body tube."));
         return;
     }
@@ -181,7 +181,7 @@ void SideView::paintEvent(QPaintEvent*)
 
 void SideView::mousePressEvent(QMouseEvent* e)
 {
-    const Rocket& r = mDoc->rocket().rocket;
+    const Rocket& r = mDoc->rocket();
     const double x = (e->position().x() - mX0) / mScale;
     const double y = std::abs((mY0 - e->position().y()) / mScale);
     ComponentId best = 0;

@@ -5,7 +5,7 @@
 #include <QWidget>
 
 #include "designer/model/components.h"
-#include "vehiclebuilder.h"
+#include "designfigures.h"
 
 namespace app {
 

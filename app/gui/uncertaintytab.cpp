@@ -74,39 +74,14 @@ UncertaintyEditor::UncertaintyEditor(QWidget* parent) : QWidget(parent)
     windForm->addRow(tr("Scale:"), mWindScale);
     layout->addWidget(windBox);
     connect(mWindModel, &QCheckBox::toggled, this, [this](bool on) {
-        mValue.spec.wind.enabled = on;
+        mValue.wind.enabled = on;
         emitEdit(on ? tr("Enable wind model") : tr("Disable wind model"), 0);
     });
     connect(mWindScale, &QDoubleSpinBox::valueChanged, this, [this](double v) {
-        mValue.spec.wind.scale = v;
+        mValue.wind.scale = v;
         emitEdit(tr("Change wind model scale"), 50);
     });
 
-    auto* runBox = new QGroupBox(tr("Ensemble"));
-    auto* runForm = new QFormLayout(runBox);
-    mRuns = new QSpinBox;
-    mRuns->setObjectName("runs");
-    mRuns->setRange(1, 1000000);
-    mRuns->setToolTip(tr("Number of Monte Carlo runs (the nominal flight comes in addition)"));
-    mRuns->setKeyboardTracking(false);
-    mSeed = new QLineEdit;
-    mSeed->setObjectName("seed");
-    mSeed->setToolTip(tr("Master seed: the same seed gives the same ensemble"));
-    mSeed->setValidator(new QRegularExpressionValidator(QRegularExpression("[0-9]{1,19}"), mSeed));
-    runForm->addRow(tr("Runs:"), mRuns);
-    runForm->addRow(tr("Seed:"), mSeed);
-    layout->addWidget(runBox);
-    connect(mRuns, &QSpinBox::valueChanged, this, [this](int v) {
-        mValue.runs = v;
-        emitEdit(tr("Change number of runs"), 51);
-    });
-    connect(mSeed, &QLineEdit::editingFinished, this, [this] {
-        const quint64 s = mSeed->text().toULongLong();
-        if (s == mValue.seed)
-            return;
-        mValue.seed = s;
-        emitEdit(tr("Change seed"), 52);
-    });
     layout->addStretch(1);
 }
 
@@ -139,37 +114,43 @@ void UncertaintyEditor::addRow(QGridLayout* grid, int row, const QString& name, 
     grid->addWidget(new QLabel(applied), row, 4);
     const int key = row;
     connect(r.sigma, &QDoubleSpinBox::valueChanged, this, [this, field, label, key](double v) {
-        (mValue.spec.*field).sigma = v;
+        (mValue.*field).sigma = v;
         emitEdit(tr("Change sigma of %1").arg(label), key);
     });
     connect(r.truncated, &QCheckBox::toggled, this, [this, field, label](bool on) {
-        (mValue.spec.*field).truncated = on;
+        (mValue.*field).truncated = on;
         emitEdit(tr("Change truncation of %1").arg(label), 0);
     });
     connect(r.bound, &QDoubleSpinBox::valueChanged, this, [this, field, label, key](double v) {
-        (mValue.spec.*field).bound = v;
+        (mValue.*field).bound = v;
         emitEdit(tr("Change bound of %1").arg(label), 20 + key);
     });
     mRows.push_back(r);
 }
 
-void UncertaintyEditor::setValue(const UncertaintySettings& u)
+void UncertaintyEditor::setWindModelSwitchable(bool on)
+{
+    mWindSwitchable = on;
+    mWindModel->setEnabled(on && mValue.wind.valid());
+}
+
+void UncertaintyEditor::setValue(const simcore::UncertaintySpec& u)
 {
     mValue = u;
     for (const Row& r : mRows) {
-        const simcore::NormalInput& in = u.spec.*(r.field);
+        const simcore::NormalInput& in = u.*(r.field);
         const QSignalBlocker b1(r.sigma), b2(r.truncated), b3(r.bound);
         r.sigma->setValue(in.sigma);
         r.truncated->setChecked(in.truncated);
         r.bound->setValue(in.bound);
         r.bound->setEnabled(in.truncated);
     }
-    const QSignalBlocker b1(mWindModel), b2(mWindScale), b3(mRuns), b4(mSeed);
-    mWindModel->setChecked(u.spec.wind.enabled);
-    mWindModel->setEnabled(u.spec.wind.valid());
-    mWindScale->setValue(u.spec.wind.scale);
-    mRuns->setValue(u.runs);
-    mSeed->setText(QString::number(u.seed));
+    const QSignalBlocker b1(mWindModel), b2(mWindScale);
+    mWindModel->setChecked(u.wind.enabled);
+    // Off, the matrices stay (the design file's windModel="none"), so the
+    // model can be switched back on.
+    mWindModel->setEnabled(mWindSwitchable);
+    mWindScale->setValue(u.wind.scale);
 }
 
 void UncertaintyEditor::emitEdit(const QString& text, int key) { emit edited(mValue, text, key); }
@@ -193,13 +174,51 @@ UncertaintyTab::UncertaintyTab(Document* doc, QWidget* parent) : QWidget(parent)
     layout->addLayout(buttons);
     mEditor = new UncertaintyEditor;
     layout->addWidget(mEditor, 1);
+    auto* runBox = new QGroupBox(tr("Ensemble"));
+    auto* runForm = new QFormLayout(runBox);
+    mRuns = new QSpinBox;
+    mRuns->setObjectName("runs");
+    mRuns->setRange(1, 1000000);
+    mRuns->setToolTip(
+        tr("Number of Monte Carlo runs in all, the nominal flight (run 0) included, as rocketsim-cli --runs N"));
+    mRuns->setKeyboardTracking(false);
+    mSeed = new QLineEdit;
+    mSeed->setObjectName("seed");
+    mSeed->setToolTip(tr("Master seed: the same seed gives the same ensemble"));
+    mSeed->setValidator(new QRegularExpressionValidator(QRegularExpression("[0-9]{1,19}"), mSeed));
+    runForm->addRow(tr("Runs:"), mRuns);
+    runForm->addRow(tr("Seed:"), mSeed);
+    layout->addWidget(runBox);
+    connect(mRuns, &QSpinBox::valueChanged, this, [this](int v) {
+        designer::EnsembleSettings e = mDoc->ensemble();
+        e.runs = v;
+        mDoc->setEnsemble(e, tr("Change number of runs"), 51);
+    });
+    connect(mSeed, &QLineEdit::editingFinished, this, [this] {
+        designer::EnsembleSettings e = mDoc->ensemble();
+        const quint64 s = mSeed->text().toULongLong();
+        if (s == e.seed)
+            return;
+        e.seed = s;
+        mDoc->setEnsemble(e, tr("Change seed"), 52);
+    });
+
     connect(load, &QPushButton::clicked, this, &UncertaintyTab::loadFile);
     connect(save, &QPushButton::clicked, this, &UncertaintyTab::saveFile);
     connect(defaults, &QPushButton::clicked, this, &UncertaintyTab::restoreDefaults);
     connect(mEditor, &UncertaintyEditor::edited, this,
-        [this](const UncertaintySettings& u, const QString& text, int key) { mDoc->setUncertainty(u, text, key); });
-    connect(doc, &Document::uncertaintyChanged, this, [this] { mEditor->setValue(mDoc->uncertainty()); });
-    mEditor->setValue(doc->uncertainty());
+        [this](
+            const simcore::UncertaintySpec& u, const QString& text, int key) { mDoc->setUncertainty(u, text, key); });
+    connect(doc, &Document::uncertaintyChanged, this, &UncertaintyTab::refresh);
+    refresh();
+}
+
+void UncertaintyTab::refresh()
+{
+    mEditor->setValue(mDoc->uncertainty());
+    const QSignalBlocker b1(mRuns), b2(mSeed);
+    mRuns->setValue(int(std::min<long>(mDoc->ensemble().runs, mRuns->maximum())));
+    mSeed->setText(QString::number(mDoc->ensemble().seed));
 }
 
 void UncertaintyTab::loadFile()
@@ -209,9 +228,10 @@ void UncertaintyTab::loadFile()
     if (path.isEmpty())
         return;
     try {
-        UncertaintySettings u = mDoc->uncertainty();
-        u.spec = simcore::readUncertaintyFile(path.toStdString());
-        mDoc->setUncertainty(u, tr("Load uncertainty file"));
+        const simcore::UncertaintySpec u = simcore::readUncertaintyFile(path.toStdString());
+        // Its wind model is the file's (windModel="file" in the design).
+        mDoc->setUncertainty(u, tr("Load uncertainty file"), 0,
+            u.wind.valid() ? designer::WindModelSource::File : designer::WindModelSource::None, path);
     } catch (const std::exception& e) {
         QMessageBox::critical(
             this, tr("Load uncertainty file"), tr("Cannot load %1:\n%2").arg(path, QString::fromStdString(e.what())));
@@ -225,7 +245,7 @@ void UncertaintyTab::saveFile()
     if (path.isEmpty())
         return;
     try {
-        simcore::writeUncertaintyFile(mDoc->uncertainty().spec, path.toStdString());
+        simcore::writeUncertaintyFile(mDoc->uncertainty(), path.toStdString());
     } catch (const std::exception& e) {
         QMessageBox::critical(
             this, tr("Save uncertainty file"), tr("Cannot save %1:\n%2").arg(path, QString::fromStdString(e.what())));
@@ -234,9 +254,8 @@ void UncertaintyTab::saveFile()
 
 void UncertaintyTab::restoreDefaults()
 {
-    UncertaintySettings u = mDoc->uncertainty();
-    u.spec = simcore::UncertaintySpec::paperDefaults();
-    mDoc->setUncertainty(u, tr("Restore paper defaults"));
+    mDoc->setUncertainty(
+        simcore::UncertaintySpec::paperDefaults(), tr("Restore paper defaults"), 0, designer::WindModelSource::Paper);
 }
 
 } // namespace app

@@ -1,11 +1,12 @@
 #pragma once
 // Uncertainty tab: every stochastic input with its sigma and truncation
 // (defaults: the paper's Table 4), the stochastic wind model, the number of
-// runs and the seed. Also used by the scenario editor for overrides.
+// runs and the seed. The editor of the inputs is also used by the scenario
+// editor for overrides.
 #include <QWidget>
 #include <functional>
 
-#include "model.h"
+#include "simcore/ensemble/uncertainty.h"
 
 class QCheckBox;
 class QGridLayout;
@@ -17,17 +18,20 @@ namespace app {
 
 class Document;
 
-/// Edits an UncertaintySettings value; emits edited() with the new value
-/// and a merge key (the field) for undo merging. Shows values with setValue().
+/// Edits a simcore::UncertaintySpec; emits edited() with the new value and
+/// a merge key (the field) for undo merging. Shows values with setValue().
 class UncertaintyEditor : public QWidget {
     Q_OBJECT
 public:
     explicit UncertaintyEditor(QWidget* parent = nullptr);
-    void setValue(const UncertaintySettings& u);
-    const UncertaintySettings& value() const { return mValue; }
+    void setValue(const simcore::UncertaintySpec& u);
+    const simcore::UncertaintySpec& value() const { return mValue; }
+    /// A scenario's editor: the wind model is the base case's (a scenario
+    /// may scale it, not switch it).
+    void setWindModelSwitchable(bool on);
 
 signals:
-    void edited(const app::UncertaintySettings& u, const QString& text, int key);
+    void edited(const simcore::UncertaintySpec& u, const QString& text, int key);
 
 private:
     struct Row {
@@ -40,12 +44,11 @@ private:
         const QString& tip, simcore::NormalInput simcore::UncertaintySpec::*field, double maxSigma);
     void emitEdit(const QString& text, int key);
 
-    UncertaintySettings mValue;
+    simcore::UncertaintySpec mValue;
     std::vector<Row> mRows;
     QCheckBox* mWindModel;
     QDoubleSpinBox* mWindScale;
-    QSpinBox* mRuns;
-    QLineEdit* mSeed;
+    bool mWindSwitchable = true;
 };
 
 class UncertaintyTab : public QWidget {
@@ -60,8 +63,12 @@ public slots:
     void restoreDefaults();
 
 private:
+    void refresh();
+
     Document* mDoc;
     UncertaintyEditor* mEditor;
+    QSpinBox* mRuns;
+    QLineEdit* mSeed;
 };
 
 } // namespace app

@@ -1,19 +1,13 @@
 #pragma once
-// From the document's rocket to what the flight core and the live figures
-// need: the vehicle tables (through the designer library) and the design's
-// mass / CG / CP / stability at lift-off.
+// The live figures of the document's rocket shown in the design tab and
+// the status bar: mass / CG / CP / stability at lift-off (through the
+// designer library).
 #include <QString>
 
-#include "rocketmodel.h"
-#include "simcore/flight/vehicle.h"
+#include "designer/model/components.h"
 
 namespace app {
 
-/// The vehicle tables to fly. Throws std::runtime_error with the reason
-/// (no stages, no motor, unresolved motor...).
-simcore::Vehicle buildVehicle(const RocketDesign& design);
-
-/// Live figures of the design shown in the design tab and the status bar.
 struct DesignFigures {
     bool valid = false;
     QString problem;          ///< why not valid
@@ -25,6 +19,6 @@ struct DesignFigures {
     double margin = 0.0;      ///< calibres: (CP - CG) / max diameter
     double cna = 0.0;         ///< normal-force slope per rad
 };
-DesignFigures designFigures(const RocketDesign& design);
+DesignFigures designFigures(const designer::Rocket& rocket);
 
 } // namespace app

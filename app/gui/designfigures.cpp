@@ -1,8 +1,7 @@
-#include "vehiclebuilder.h"
+#include "designfigures.h"
 
 #include <QCoreApplication>
 #include <cmath>
-#include <stdexcept>
 
 #include "designer/physics/aero.h"
 #include "designer/physics/geometry.h"
@@ -11,24 +10,9 @@
 
 namespace app {
 
-simcore::Vehicle buildVehicle(const RocketDesign& design)
-{
-    if (design.useImportedTables) {
-        if (design.importedVehicle.stages.empty())
-            throw std::runtime_error("the imported vehicle has no stage");
-        return design.importedVehicle;
-    }
-    try {
-        return designer::buildVehicle(design.rocket);
-    } catch (const std::invalid_argument& e) {
-        throw std::runtime_error(e.what());
-    }
-}
-
-DesignFigures designFigures(const RocketDesign& design)
+DesignFigures designFigures(const designer::Rocket& r)
 {
     DesignFigures f;
-    const designer::Rocket& r = design.rocket;
     f.length = designer::rocketLength(r);
     f.maxDiameter = 2.0 * designer::maxBodyRadius(r);
     if (f.length <= 0.0 || f.maxDiameter <= 0.0) {
