@@ -248,6 +248,33 @@ QString Document::displayName() const { return mFilePath.isEmpty() ? tr("Untitle
 
 void Document::reset(const designer::Project& project, const QString& path)
 {
+    mInputPath = path.toStdString();
+    mInputKind = "design";
+    mInputWarnings.clear();
+    resetTo(project, path);
+}
+
+void Document::reset(const designer::OpenedInput& input, const QString& path)
+{
+    mInputPath = input.path;
+    mInputKind = input.kind;
+    mInputWarnings = input.warnings;
+    resetTo(input.project, path);
+}
+
+designer::OpenedInput Document::asOpenedInput(int scenario) const
+{
+    designer::OpenedInput in;
+    in.project = mProject;
+    in.path = mInputPath;
+    in.kind = mInputKind;
+    in.warnings = mInputWarnings;
+    in.scenario = scenario;
+    return in;
+}
+
+void Document::resetTo(const designer::Project& project, const QString& path)
+{
     mUndo.clear();
     mProject = project;
     setFilePath(path);

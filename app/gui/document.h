@@ -9,6 +9,7 @@
 #include <QUndoStack>
 #include <vector>
 
+#include "designer/formats/open_input.h"
 #include "designer/model/project.h"
 
 namespace app {
@@ -74,8 +75,16 @@ public:
     QString displayName() const;
 
     /// Replace everything (new document or a loaded file); clears the undo
-    /// stack and marks the document clean.
+    /// stack and marks the document clean. `input`: the file opened (also an
+    /// import, whose `path` is then empty), its kind ("design", "ork",
+    /// "crs") and its warnings, which the run summary reports.
     void reset(const designer::Project& project, const QString& path);
+    void reset(const designer::OpenedInput& input, const QString& path);
+
+    /// The input as opened (the project as it is now, the file it came
+    /// from, its kind and warnings) with `scenario`: what the command line
+    /// would have opened, for designer::prepareRun.
+    designer::OpenedInput asOpenedInput(int scenario = -1) const;
 
     /// The flight problem of the nominal project (or of scenario
     /// `scenario` if >= 0): designer::Project::flightCase. Throws
@@ -109,10 +118,13 @@ private:
     template <class T, class Get, class Set>
     void pushPart(Get get, Set set, const T& value, const QString& text, int part, int mergeKey);
     void changed(void (Document::*signal)());
+    void resetTo(const designer::Project& project, const QString& path);
 
     QUndoStack mUndo;
     designer::Project mProject;
     QString mFilePath;
+    std::string mInputPath, mInputKind = "design";
+    std::vector<std::string> mInputWarnings;
 };
 
 } // namespace app

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "designer/results/run_summary.h"
+#include "document.h"
 #include "fileio.h"
 #include "resultstab.h"
 #include "simcore/formats/csv.h"
@@ -93,40 +95,31 @@ void writeOutputXml(const RunOutcome& o, const QString& path)
     w.finish();
 }
 
-QByteArray summaryJson(const RunOutcome& o)
+QByteArray summaryJson(const RunOutcome& o, const Document& doc)
 {
-    using simcore::Json;
-    Json root = Json::object();
-    root["label"] = o.label.toStdString();
-    root["ensemble"] = o.ensemble;
+    // The command line's header from the project (input, kind, function,
+    // position, warnings), the figures from what was flown.
+    designer::RunOptions ro;
+    ro.runs = o.ensemble ? o.ensembleSettings.runs : 1;
+    ro.seed = o.ensembleSettings.seed;
+    designer::PreparedRun run = designer::prepareRun(doc.asOpenedInput(o.scenario), ro);
+    run.sc = o.sc;
+    simcore::Json j;
     if (o.ensemble) {
-        root["runsRequested"] = o.ensembleResult.requested;
-        root["runsCompleted"] = o.ensembleResult.completed;
-        root["runsFailed"] = o.ensembleResult.failed;
-        root["cancelled"] = o.ensembleResult.cancelled;
-        root["seed"] = static_cast<double>(o.ensembleResult.seed);
+        run.uncertainty = o.uncertainty;
+        simcore::EnsembleResult res = o.ensembleResult;
+        res.requested = run.runs;
+        j = designer::ensembleRunSummary(run, res, o.nominal);
+    } else {
+        j = designer::nominalRunSummary(run, o.nominal);
     }
-    const char* keys[] = {"apogee_m", "apogeeTime_s", "railExitSpeed_mps", "maxSpeed_mps", "maxMach",
-        "maxAcceleration_mps2", "landingEast_m", "landingNorth_m", "landingDistance_m", "landingTime_s",
-        "landingSpeed_mps", "minStability_cal"};
-    Json nominal = Json::object(), mean = Json::object(), sigma = Json::object();
-    for (int q = 0; q < ResultsTab::QuantityCount; ++q) {
-        nominal[keys[q]] = ResultsTab::nominalValue(o, ResultsTab::Quantity(q));
-        if (o.ensemble) {
-            const auto s = ResultsTab::ensembleStats(o, ResultsTab::Quantity(q));
-            mean[keys[q]] = s.mean;
-            sigma[keys[q]] = s.std;
-        }
-    }
-    root["nominal"] = nominal;
-    if (o.ensemble) {
-        root["mean"] = mean;
-        root["sigma"] = sigma;
-    }
-    return QByteArray::fromStdString(root.dump(2) + "\n");
+    return QByteArray::fromStdString(designer::summaryText(j));
 }
 
-void writeSummaryJson(const RunOutcome& o, const QString& path) { writeTextFile(path, summaryJson(o)); }
+void writeSummaryJson(const RunOutcome& o, const Document& doc, const QString& path)
+{
+    writeTextFile(path, summaryJson(o, doc));
+}
 
 void writeKml(const RunOutcome& o, const designer::GeoPosition& position, double siteAltitude, const QString& path)
 {

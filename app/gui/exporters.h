@@ -12,10 +12,15 @@ class QWidget;
 
 namespace app {
 
+class Document;
+
 void writeTrajectoryCsv(const RunOutcome& o, const QString& path);
 void writeOutputXml(const RunOutcome& o, const QString& path);
-QByteArray summaryJson(const RunOutcome& o);
-void writeSummaryJson(const RunOutcome& o, const QString& path);
+/// The run summary of `rocketsim-cli run ... --summary` (one schema,
+/// docs/cli.md; designer/results/run_summary.h) of an outcome flown from
+/// `doc`'s project.
+QByteArray summaryJson(const RunOutcome& o, const Document& doc);
+void writeSummaryJson(const RunOutcome& o, const Document& doc, const QString& path);
 /// KML of the landing ellipses and the mean trajectory, placed at the
 /// launch site's position (`siteAltitude`: m above sea level).
 void writeKml(const RunOutcome& o, const designer::GeoPosition& position, double siteAltitude, const QString& path);

@@ -219,7 +219,7 @@ int runApplication(QApplication& a)
                 return 1;
             }
             try {
-                writeSummaryJson(*o, p.value(exportSummary));
+                writeSummaryJson(*o, *w.document(), p.value(exportSummary));
             } catch (const std::exception& e) {
                 std::fprintf(stderr, "rocketsim: %s\n", e.what());
                 return 1;

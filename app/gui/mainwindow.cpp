@@ -398,7 +398,7 @@ bool MainWindow::openFile(const QString& path, QString* error)
 {
     try {
         const OpenedProject p = openProject(path);
-        mDoc->reset(p.project, p.keepPath ? path : QString());
+        mDoc->reset(p.input, p.keepPath ? path : QString());
         mOutcomes.clear();
         mResults->clear();
         if (p.keepPath)
@@ -560,7 +560,7 @@ void MainWindow::offerRecovery()
     if (answer == QMessageBox::Yes) {
         try {
             const OpenedProject p = openProject(rec);
-            mDoc->reset(p.project, QSettings().value("recoveryOf").toString());
+            mDoc->reset(p.input.project, QSettings().value("recoveryOf").toString());
             // The recovered state is not on disk under its own name.
             mDoc->undoStack()->resetClean();
             statusBar()->showMessage(tr("Recovered the unsaved design"), 5000);
@@ -674,7 +674,7 @@ void MainWindow::exportSummaryJson()
         return;
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Export summary"), QStringLiteral("summary.json"), tr("JSON (*.json)"));
-    runExport(this, tr("Export JSON"), path, [&] { writeSummaryJson(*o, path); });
+    runExport(this, tr("Export JSON"), path, [&] { writeSummaryJson(*o, *mDoc, path); });
 }
 
 void MainWindow::exportKml()

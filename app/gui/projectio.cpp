@@ -16,13 +16,12 @@ OpenedProject openProject(const QString& path)
 {
     if (!QFileInfo::exists(path))
         throw std::runtime_error(path.toStdString() + ": no such file");
-    designer::OpenedInput in = designer::openInput(path.toStdString());
     OpenedProject out;
-    out.project = std::move(in.project);
-    for (const auto& w : in.warnings)
+    out.input = designer::openInput(path.toStdString());
+    for (const auto& w : out.input.warnings)
         out.warnings << QString::fromStdString(w);
     // Only a design file is saved back where it came from.
-    out.keepPath = in.kind == "design";
+    out.keepPath = out.input.kind == "design";
     return out;
 }
 

@@ -8,14 +8,14 @@
 #include <QString>
 #include <QStringList>
 
-#include "designer/model/project.h"
+#include "designer/formats/open_input.h"
 
 namespace app {
 
 class Document;
 
 struct OpenedProject {
-    designer::Project project;
+    designer::OpenedInput input; ///< the project, the file, its kind and warnings
     QStringList warnings;
     bool keepPath = true; ///< false for imports (Save asks for a new name)
 };

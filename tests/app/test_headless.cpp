@@ -19,8 +19,8 @@ struct Result {
 /// Run `program` with `args` in an environment without a display (no
 /// DISPLAY, no WAYLAND_DISPLAY, no QT_QPA_PLATFORM unless `platform` is
 /// given) and a settings directory of its own.
-Result runProgram(const QString& program, const QStringList& args, const QString& configDir,
-    const QString& platform = {})
+Result runProgram(
+    const QString& program, const QStringList& args, const QString& configDir, const QString& platform = {})
 {
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.remove("DISPLAY");
@@ -73,9 +73,12 @@ class TestHeadless : public QObject {
         QStringList gArgs{"--export-summary", g};
         QStringList cArgs{"run", input, "--summary", c, "--quiet", "--runs", QString::number(runs)};
         if (runs == 1)
-            gArgs << "--run" << "nominal";
+            gArgs << "--run"
+                  << "nominal";
         else {
-            gArgs << "--run" << "ensemble" << "--runs" << QString::number(runs) << "--seed" << QString::number(seed);
+            gArgs << "--run"
+                  << "ensemble"
+                  << "--runs" << QString::number(runs) << "--seed" << QString::number(seed);
             cArgs << "--seed" << QString::number(seed);
         }
         gArgs << input;
@@ -120,8 +123,8 @@ private slots:
         Result r = runProgram(gui(), {"--export-summary", mDir.filePath("x.json"), in}, mDir.path());
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("--run"));
-        r = runProgram(gui(), {"--export-summary", mDir.filePath("x.json"), "--run", "ensemble", "--runs", "0", in},
-            mDir.path());
+        r = runProgram(
+            gui(), {"--export-summary", mDir.filePath("x.json"), "--run", "ensemble", "--runs", "0", in}, mDir.path());
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("--runs"));
         QVERIFY(!QFile::exists(mDir.filePath("x.json")));
