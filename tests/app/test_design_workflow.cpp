@@ -75,7 +75,7 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         DesignTab* d = w.designTab();
         Document* doc = w.document();
-        const designer::Rocket empty = doc->rocket().rocket;
+        const designer::Rocket empty = doc->rocket();
         QCOMPARE(d->treeModel()->rowCount(d->treeModel()->index(0, 0)), 0);
         QVERIFY(!d->figures().valid);
 
@@ -89,13 +89,13 @@ private slots:
         setProperty(d, "propBaseRadius", 12.4);
 
         // Body tube 300 mm, same radius, selected stage -> added after the nose.
-        selectInTree(d, doc->rocket().rocket.stages.front().id);
+        selectInTree(d, doc->rocket().stages.front().id);
         addAction(d, "bodytube")->trigger();
         const designer::ComponentId tubeId = d->selectedId();
         QVERIFY(tubeId != noseId);
         setProperty(d, "propLength", 300.0);
         setProperty(d, "propOuterRadius", 12.4);
-        QCOMPARE(doc->rocket().rocket.stages.front().components.size(), std::size_t(2));
+        QCOMPARE(doc->rocket().stages.front().components.size(), std::size_t(2));
 
         // Fins inside the tube, at its aft end.
         selectInTree(d, tubeId);
@@ -115,7 +115,7 @@ private slots:
         auto* mountBox = d->propertyEditor()->findChild<QCheckBox*>("propMotorMount");
         QVERIFY(mountBox);
         mountBox->click();
-        QVERIFY(designer::findComponent(doc->rocket().rocket, mountId)->as<designer::InnerTube>()->mount.isMotorMount);
+        QVERIFY(designer::findComponent(doc->rocket(), mountId)->as<designer::InnerTube>()->mount.isMotorMount);
         // The motor chooser is modal: drive it from a timer.
         bool dialogSeen = false;
         QTimer::singleShot(200, this, [&] {
@@ -134,7 +134,7 @@ private slots:
         QVERIFY(choose && choose->isEnabled());
         choose->click();
         QVERIFY(dialogSeen);
-        const auto* mount = designer::motorMountOf(*designer::findComponent(doc->rocket().rocket, mountId));
+        const auto* mount = designer::motorMountOf(*designer::findComponent(doc->rocket(), mountId));
         QVERIFY(!mount->motor.curve.time.empty());
         QVERIFY(QString::fromStdString(mount->motor.designation).startsWith("C6"));
 
@@ -144,7 +144,7 @@ private slots:
         setProperty(d, "propDiameter", 300.0);
 
         // Live figures: the label and the figures agree with the designer's own lift-off summary.
-        const designer::LiftoffSummary ref = designer::liftoffSummary(doc->rocket().rocket);
+        const designer::LiftoffSummary ref = designer::liftoffSummary(doc->rocket());
         QVERIFY(d->figures().valid);
         QCOMPARE(d->figures().margin, ref.margin);
         QCOMPARE(d->figures().mass, ref.mass);
@@ -166,12 +166,12 @@ private slots:
         d->findChild<QAction*>("copyComponent")->trigger();
         selectInTree(d, tubeId);
         d->findChild<QAction*>("pasteComponent")->trigger();
-        QCOMPARE(designer::findComponent(doc->rocket().rocket, tubeId)->children.size(), std::size_t(4));
+        QCOMPARE(designer::findComponent(doc->rocket(), tubeId)->children.size(), std::size_t(4));
         d->findChild<QAction*>("removeComponent")->trigger();
-        QCOMPARE(designer::findComponent(doc->rocket().rocket, tubeId)->children.size(), std::size_t(3));
+        QCOMPARE(designer::findComponent(doc->rocket(), tubeId)->children.size(), std::size_t(3));
         QCOMPARE(doc->undoStack()->count(), undoBefore + 2);
 
-        const double finalMass = designer::liftoffSummary(doc->rocket().rocket).mass;
+        const double finalMass = designer::liftoffSummary(doc->rocket()).mass;
         QVERIFY(finalMass > ref.mass); // the bigger fins weigh more
         // The document is modified; undo everything through the Edit menu action.
         QVERIFY(doc->isModified());
@@ -184,7 +184,7 @@ private slots:
             QVERIFY(steps < 1000);
         }
         QVERIFY2(steps >= 15, qPrintable(QString::number(steps)));
-        QVERIFY(doc->rocket().rocket == empty);
+        QVERIFY(doc->rocket() == empty);
         QVERIFY(!doc->isModified());
         QCOMPARE(d->treeModel()->rowCount(d->treeModel()->index(0, 0)), 0);
         QVERIFY(!d->figures().valid);
@@ -193,7 +193,7 @@ private slots:
         QAction* redo = w.findChild<QAction*>("redoAction");
         while (redo->isEnabled())
             redo->trigger();
-        QCOMPARE(designer::liftoffSummary(doc->rocket().rocket).mass, finalMass);
+        QCOMPARE(designer::liftoffSummary(doc->rocket()).mass, finalMass);
         QVERIFY(doc->isModified());
     }
 
@@ -205,43 +205,43 @@ private slots:
         DesignTab* d = w.designTab();
         Document* doc = w.document();
         d->findChild<QAction*>("addStage")->trigger();
-        QCOMPARE(doc->rocket().rocket.stages.size(), std::size_t(2));
-        const designer::ComponentId booster = doc->rocket().rocket.stages.back().id;
+        QCOMPARE(doc->rocket().stages.size(), std::size_t(2));
+        const designer::ComponentId booster = doc->rocket().stages.back().id;
         QCOMPARE(d->selectedId(), booster);
         QTRY_VERIFY(d->propertyEditor()->findChild<QDoubleSpinBox*>("stageSeparationDelay"));
         // The bottom stage has no ignition delay (it burns first); the top one no separation.
         QVERIFY(!d->propertyEditor()->findChild<QDoubleSpinBox*>("stageIgnitionDelay"));
         auto* sep = d->propertyEditor()->findChild<QDoubleSpinBox*>("stageSeparationDelay");
         sep->setValue(1.5);
-        QCOMPARE(doc->rocket().rocket.stages.back().separationDelay, 1.5);
+        QCOMPARE(doc->rocket().stages.back().separationDelay, 1.5);
         // A body tube added with the booster selected goes into the booster.
         const designer::ComponentId tube = d->addComponent(designer::ComponentKind::BodyTube);
         QVERIFY(tube);
-        QCOMPARE(doc->rocket().rocket.stages.back().components.size(), std::size_t(1));
-        QCOMPARE(doc->rocket().rocket.stages.back().components.front().id, tube);
+        QCOMPARE(doc->rocket().stages.back().components.size(), std::size_t(1));
+        QCOMPARE(doc->rocket().stages.back().components.front().id, tube);
         // Delete the stage, then undo everything.
         d->select(booster);
         d->findChild<QAction*>("removeComponent")->trigger();
-        QCOMPARE(doc->rocket().rocket.stages.size(), std::size_t(1));
+        QCOMPARE(doc->rocket().stages.size(), std::size_t(1));
         while (doc->undoStack()->canUndo())
             doc->undoStack()->undo();
-        QCOMPARE(doc->rocket().rocket.stages.size(), std::size_t(1));
-        QVERIFY(doc->rocket().rocket == designer::makeEmptyRocket());
+        QCOMPARE(doc->rocket().stages.size(), std::size_t(1));
+        QVERIFY(doc->rocket() == designer::makeEmptyRocket());
     }
 
     void dragAndDropRules()
     {
         Document doc;
         ComponentTreeModel model(&doc);
-        RocketDesign d = doc.rocket();
+        designer::Rocket d = doc.rocket();
         designer::Component tube = designer::makeComponent(designer::ComponentKind::BodyTube);
         designer::Component fins = designer::makeComponent(designer::ComponentKind::TrapezoidalFinSet);
         designer::Component nose = designer::makeComponent(designer::ComponentKind::NoseCone);
-        designer::assignFreshIds(tube, d.rocket);
-        designer::assignFreshIds(fins, d.rocket);
-        designer::assignFreshIds(nose, d.rocket);
-        d.rocket.stages.front().components = {nose, tube};
-        d.rocket.stages.front().components[1].children = {fins};
+        designer::assignFreshIds(tube, d);
+        designer::assignFreshIds(fins, d);
+        designer::assignFreshIds(nose, d);
+        d.stages.front().components = {nose, tube};
+        d.stages.front().components[1].children = {fins};
         doc.setRocket(d, "setup");
         const QModelIndex stageIndex = model.index(0, 0);
         const QModelIndex tubeIndex = model.indexOf(tube.id);
@@ -256,9 +256,9 @@ private slots:
         QVERIFY(model.canDropMimeData(tubeData.get(), Qt::MoveAction, 0, 0, stageIndex));
         QVERIFY(!model.canDropMimeData(tubeData.get(), Qt::MoveAction, -1, 0, tubeIndex));
         model.dropMimeData(tubeData.get(), Qt::MoveAction, 0, 0, model.index(0, 0));
-        QCOMPARE(doc.rocket().rocket.stages.front().components.front().id, tube.id);
+        QCOMPARE(doc.rocket().stages.front().components.front().id, tube.id);
         doc.undoStack()->undo();
-        QCOMPARE(doc.rocket().rocket.stages.front().components.front().id, nose.id);
+        QCOMPARE(doc.rocket().stages.front().components.front().id, nose.id);
     }
 };
 

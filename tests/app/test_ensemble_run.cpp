@@ -34,7 +34,7 @@ class TestEnsembleRun : public QObject {
         auto* spin = w.uncertaintyTab()->findChild<QSpinBox*>("runs");
         QVERIFY(spin);
         spin->setValue(runs);
-        QCOMPARE(w.document()->uncertainty().runs, runs);
+        QCOMPARE(w.document()->ensemble().runs, long(runs));
     }
 
 private slots:
@@ -60,12 +60,15 @@ private slots:
         QVERIFY(finished.wait(120000));
         const auto o = finished.takeFirst().at(0).value<RunOutcomePtr>();
         QVERIFY(o->ensemble);
-        QCOMPARE(o->ensembleResult.requested, 51L);
-        QCOMPARE(o->ensembleResult.completed, 51L);
+        // 50 runs in all, the nominal run 0 among them, as rocketsim-cli --runs 50
+        // (issue 12: the desktop program flew 51).
+        QCOMPARE(o->ensembleResult.requested, 50L);
+        QCOMPARE(o->ensembleResult.completed, 50L);
+        QCOMPARE(o->ensembleResult.failed, 0L);
         QVERIFY(!o->ensembleResult.cancelled);
         QVERIFY(progress.count() >= 2);
         // The last progress report says all runs are done.
-        QCOMPARE(progress.last().at(0).toLongLong(), 51LL);
+        QCOMPARE(progress.last().at(0).toLongLong(), 50LL);
         QTRY_VERIFY(!w.progressBar()->isVisible());
 
         // The results tab shows the ensemble: nominal apogee of the original's
@@ -73,14 +76,26 @@ private slots:
         // mean and sigma filled in.
         ResultsTab* r = w.resultsTab();
         QCOMPARE(r->current(), o);
-        const auto apogee = ResultsTab::statistic(*o, ResultsTab::Apogee);
-        QVERIFY2(std::abs(apogee.nominal - 2613.0) < 0.02 * 2613.0, qPrintable(QString::number(apogee.nominal)));
-        QCOMPARE(apogee.n, 51);
-        QVERIFY(apogee.sigma > 0.0);
+        const double nominalApogee = ResultsTab::nominalValue(*o, ResultsTab::Apogee);
+        QVERIFY2(std::abs(nominalApogee - 2613.0) < 0.02 * 2613.0, qPrintable(QString::number(nominalApogee)));
+        const simcore::QuantityStats apogee = ResultsTab::ensembleStats(*o, ResultsTab::Apogee);
+        QCOMPARE(apogee.count, 50L);
+        // The sample standard deviation (n - 1), computed here by hand from
+        // the runs' apogees, as simcore::quantityStats and rocketsim-cli give it.
+        double sum = 0.0, sq = 0.0;
+        for (const auto& run : o->ensembleResult.runs)
+            sum += run.summary.apogee;
+        const double mean = sum / 50.0;
+        for (const auto& run : o->ensembleResult.runs)
+            sq += (run.summary.apogee - mean) * (run.summary.apogee - mean);
+        const double sampleSigma = std::sqrt(sq / 49.0);
+        QVERIFY(sampleSigma > 0.0);
+        QVERIFY2(std::abs(apogee.std - sampleSigma) < 1e-9 * sampleSigma, qPrintable(QString::number(apogee.std)));
+        QVERIFY(std::abs(apogee.mean - mean) < 1e-9 * mean);
         QTableWidget* t = r->summaryTable();
-        QCOMPARE(t->item(ResultsTab::Apogee, 0)->text(), QString::number(apogee.nominal, 'f', 2));
-        QCOMPARE(t->item(ResultsTab::Apogee, 1)->text(), QString::number(apogee.mean, 'f', 2));
-        QCOMPARE(t->item(ResultsTab::Apogee, 2)->text(), QString::number(apogee.sigma, 'f', 2));
+        QCOMPARE(t->item(ResultsTab::Apogee, 0)->text(), QString::number(nominalApogee, 'f', 2));
+        QCOMPARE(t->item(ResultsTab::Apogee, 1)->text(), QString::number(mean, 'f', 2));
+        QCOMPARE(t->item(ResultsTab::Apogee, 2)->text(), QString::number(sampleSigma, 'f', 2));
         // Bands were accumulated from the runs.
         QVERIFY(o->bands.altitude.time.size() > 100);
 
@@ -89,21 +104,24 @@ private slots:
         const QString csv = dir.filePath("t.csv");
         writeTrajectoryCsv(*o, csv);
         const simcore::TrackSet back = simcore::readTrajectoryCsv(csv.toStdString());
-        QCOMPARE(int(back.tracks.size()), 51);
+        QCOMPARE(int(back.tracks.size()), 50);
         // The output XML holds every run (Number = run + 1), readable back.
         const QString xml = dir.filePath("out.xml");
         writeOutputXml(*o, xml);
         const simcore::SimulationOutput out = simcore::readSimulationOutput(xml.toStdString());
-        QCOMPARE(int(out.runs.size()), 51);
+        QCOMPARE(int(out.runs.size()), 50);
         QCOMPARE(out.runs.front().number, 1);
-        QCOMPARE(out.runs.back().number, 51);
+        QCOMPARE(out.runs.back().number, 50);
         // Run 7's landing in the file is the engine's record of it.
         const auto& rec = o->ensembleResult.runs[7];
         QCOMPARE(rec.run, 7);
         QVERIFY(std::abs(out.runs[7].bodies.front().landing.x() - rec.tracks.front().points.back().east) < 1e-6);
-        const auto json = simcore::Json::parse(summaryJson(*o).toStdString());
-        QCOMPARE(json.find("runsCompleted")->toNumber(), 51.0);
-        QCOMPARE(json.find("nominal")->find("apogee_m")->toNumber(), apogee.nominal);
+        // The summary in the command line's schema (docs/cli.md).
+        const auto json = simcore::Json::parse(summaryJson(*o, *w.document()).toStdString());
+        QCOMPARE(json.find("completed")->toNumber(), 50.0);
+        QCOMPARE(json.find("runs")->toNumber(), 50.0);
+        QCOMPARE(json.find("nominal")->find("apogee_m")->toNumber(), nominalApogee);
+        QCOMPARE(json.find("ensemble")->find("apogee_m")->find("std")->toNumber(), apogee.std);
     }
 
     void cancelMidway()

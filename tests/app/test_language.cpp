@@ -86,7 +86,7 @@ private slots:
         QAction* undo = w.findChild<QAction*>("undoAction");
         QVERIFY2(undo->text().startsWith(QStringLiteral("&Rückgängig")), qPrintable(undo->text()));
         undo->trigger();
-        QCOMPARE(w.document()->site().site.railLength, 5.0);
+        QCOMPARE(w.document()->site().railLength, 5.0);
 
         w.findChild<QAction*>("language_fr")->trigger();
         QCOMPARE(w.tabs()->tabText(0), QStringLiteral("&Conception"));

@@ -8,10 +8,12 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QDirIterator>
 #include <QFile>
 #include <QSpinBox>
 
 #include "designer/formats/design_file.h"
+#include "designer/formats/open_input.h"
 #include "document.h"
 #include "exporters.h"
 #include "fileio.h"
@@ -53,7 +55,7 @@ private slots:
         QVERIFY2(w.openFile(example(), &error), qPrintable(error));
         Document* doc = w.document();
         QVERIFY(!doc->isModified());
-        const auto rocket = doc->rocket().rocket;
+        const auto rocket = doc->rocket();
         type(w.launchTab(), "railDeclination", 7.5);
         type(w.launchTab(), "railLength", 6.0);
         type(w.launchTab(), "siteLatitude", 57.123456);
@@ -71,32 +73,75 @@ private slots:
         w2.setProperty("noDialogs", true);
         QVERIFY2(w2.openFile(path, &error), qPrintable(error));
         Document* d2 = w2.document();
-        QVERIFY(d2->rocket().rocket == rocket);
-        QCOMPARE(d2->site().site.declinationDeg, 7.5);
-        QCOMPARE(d2->site().site.railLength, 6.0);
-        QCOMPARE(d2->site().latitudeDeg, 57.123456);
-        QCOMPARE(d2->site().longitudeDeg, -4.5);
-        QCOMPARE(d2->uncertainty().spec.thrust.sigma, 0.05);
-        QCOMPARE(d2->uncertainty().runs, 321);
+        QVERIFY(d2->rocket() == rocket);
+        QCOMPARE(d2->site().declinationDeg, 7.5);
+        QCOMPARE(d2->site().railLength, 6.0);
+        QCOMPARE(d2->position().latitudeDeg, 57.123456);
+        QCOMPARE(d2->position().longitudeDeg, -4.5);
+        QCOMPARE(d2->uncertainty().thrust.sigma, 0.05);
+        QCOMPARE(d2->ensemble().runs, 321L);
         // The example has three scenarios, one of them "Parachute failure":
         // the paper's set adds the two it lacks.
-        QCOMPARE(doc->scenarios().size(), 5);
-        QCOMPARE(d2->scenarios().size(), 5);
+        QCOMPARE(doc->scenarios().size(), std::size_t(5));
+        QCOMPARE(d2->scenarios().size(), std::size_t(5));
         for (int i = 0; i < 5; ++i) {
             QCOMPARE(d2->scenarios()[i].name, doc->scenarios()[i].name);
             QCOMPARE(d2->scenarios()[i].overrideWind, doc->scenarios()[i].overrideWind);
             QCOMPARE(d2->scenarios()[i].parachuteFailure, doc->scenarios()[i].parachuteFailure);
-            QCOMPARE(d2->uncertaintyFor(i).spec.thrust.sigma, doc->uncertaintyFor(i).spec.thrust.sigma);
-            QCOMPARE(d2->uncertaintyFor(i).spec.cd.sigma, doc->uncertaintyFor(i).spec.cd.sigma);
+            QCOMPARE(d2->uncertaintyFor(i).thrust.sigma, doc->uncertaintyFor(i).thrust.sigma);
+            QCOMPARE(d2->uncertaintyFor(i).cd.sigma, doc->uncertaintyFor(i).cd.sigma);
         }
-        const Scenario& south = d2->scenarios()[3];
-        QCOMPARE(south.name, QStringLiteral("Southerly wind"));
+        const designer::Scenario& south = d2->scenarios()[3];
+        QCOMPARE(south.name, std::string("Southerly wind"));
         QVERIFY(south.overrideWind);
         QCOMPARE(south.wind.name, std::string("wpSrtherly01"));
-        QCOMPARE(d2->scenarios()[4].name, QStringLiteral("Thrust 5 %"));
-        // The designer's own reader accepts the file (the GUI's extras are ignored).
-        const designer::Design back = designer::loadDesign(path.toStdString());
+        QCOMPARE(d2->scenarios()[4].name, std::string("Thrust 5 %"));
+        // The designer's own reader reads the same project.
+        const designer::Project back = designer::loadDesign(path.toStdString());
         QCOMPARE(back.scenarios.size(), std::size_t(5));
+    }
+
+    void everyDesignSurvivesOpenAndSave_data()
+    {
+        // Every bundled design, every design and OpenRocket file of the tests.
+        QTest::addColumn<QString>("path");
+        QStringList paths;
+        for (const char* dir : {ROCKETSIM_RESOURCES_DIR "/examples", ROCKETSIM_TEST_DATA_DIR}) {
+            QDirIterator it(QString::fromUtf8(dir), {"*.rsim", "*.ork"}, QDir::Files, QDirIterator::Subdirectories);
+            while (it.hasNext())
+                paths << it.next();
+        }
+        paths.sort();
+        QVERIFY(paths.size() >= 3 + 17);
+        for (const QString& p : paths)
+            QTest::newRow(qPrintable(QFileInfo(p).fileName())) << p;
+    }
+    void everyDesignSurvivesOpenAndSave()
+    {
+        // Opened and saved by the desktop program through its document, a
+        // file is the project the designer opens from it, field by field
+        // (designer::sameProject): nothing lost, nothing added.
+        QFETCH(QString, path);
+        const designer::Project reference = designer::openInput(path.toStdString()).project;
+        MainWindow w;
+        w.setProperty("noDialogs", true);
+        QString error;
+        QVERIFY2(w.openFile(path, &error), qPrintable(error));
+        QVERIFY(designer::sameProject(w.document()->project(), reference));
+        QTemporaryDir dir;
+        const QString out = dir.filePath("saved.rsim");
+        QVERIFY2(w.saveTo(out, &error), qPrintable(error));
+        const designer::Project back = designer::loadProject(out.toStdString());
+        QVERIFY(designer::sameProject(back, reference));
+        // ... and saved again, the same bytes.
+        const QString again = dir.filePath("again.rsim");
+        MainWindow w2;
+        w2.setProperty("noDialogs", true);
+        QVERIFY2(w2.openFile(out, &error), qPrintable(error));
+        QVERIFY2(w2.saveTo(again, &error), qPrintable(error));
+        QFile a(out), b(again);
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+        QCOMPARE(b.readAll(), a.readAll());
     }
 
     void readOnlySaveKeepsModified()
@@ -150,7 +195,7 @@ private slots:
         MainWindow w;
         w.setProperty("noDialogs", true);
         w.offerRecovery();
-        QCOMPARE(w.document()->site().site.declinationDeg, 12.0);
+        QCOMPARE(w.document()->site().declinationDeg, 12.0);
         QVERIFY(w.document()->isModified());
         QCOMPARE(w.document()->filePath(), example());
         QVERIFY(!QFile::exists(MainWindow::recoveryPath()));
@@ -162,7 +207,7 @@ private slots:
         w.setProperty("noDialogs", true);
         QString error;
         QVERIFY2(w.openFile(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml", &error), qPrintable(error));
-        QVERIFY(w.document()->rocket().useImportedTables);
+        QVERIFY(w.document()->hasImportedTables());
         QVERIFY(w.document()->filePath().isEmpty()); // an import: Save asks for a name
         QCOMPARE(w.document()->wind().altitude.size(), std::size_t(100));
         // Imported tables cannot become a design file: a clear refusal.
@@ -171,8 +216,8 @@ private slots:
         QVERIFY(error.contains("SimulationInput"));
         QVERIFY2(
             w.openFile(ROCKETSIM_TEST_DATA_DIR "/openrocket/A_simple_model_rocket.ork", &error), qPrintable(error));
-        QVERIFY(!w.document()->rocket().useImportedTables);
-        QVERIFY(!w.document()->rocket().rocket.stages.front().components.empty());
+        QVERIFY(!w.document()->hasImportedTables());
+        QVERIFY(!w.document()->rocket().stages.front().components.empty());
         // A missing file names itself.
         QVERIFY(!w.openFile(dir.filePath("nothere.rsim"), &error));
         QVERIFY(error.contains("nothere.rsim"));
@@ -191,10 +236,10 @@ private slots:
         QTest::addColumn<QString>("to");
         QTest::addColumn<QString>("attribute");
         QTest::newRow("latitude NaN") << "<LaunchSite "
-                                      << "<LaunchSite latitudeDeg=\"nan\" "
+                                      << "<LaunchSite latitudeDeg=\"nan\" longitudeDeg=\"0\" "
                                       << "latitudeDeg";
         QTest::newRow("longitude 200") << "<LaunchSite "
-                                       << "<LaunchSite longitudeDeg=\"200\" "
+                                       << "<LaunchSite latitudeDeg=\"0\" longitudeDeg=\"200\" "
                                        << "longitudeDeg";
         QTest::newRow("runs 0") << "</RocketSimDesign>"
                                 << "<GuiEnsemble runs=\"0\"/></RocketSimDesign>"
@@ -205,9 +250,10 @@ private slots:
     }
     void badGuiExtrasNamed()
     {
-        // The desktop program's own attributes of a design file are checked
-        // like the designer's: file, line, element and attribute named, and
-        // the open document is kept.
+        // The site's position and the ensemble (first-class attributes of the
+        // design file now, read by the designer; <GuiEnsemble> of older files
+        // too) are checked: file, line, element and attribute named, and the
+        // open document is kept.
         QFETCH(QString, from);
         QFETCH(QString, to);
         QFETCH(QString, attribute);
@@ -240,8 +286,8 @@ private slots:
         auto* combo = w.launchTab()->findChild<QComboBox*>("massFlow");
         QVERIFY(combo);
         QVERIFY2(w.openFile(example(), &error), qPrintable(error));
-        QVERIFY(w.document()->simulationCase().settings.massFlow == simcore::MassFlowForm::Velocity);
-        QVERIFY(w.document()->simulationCase(0).settings.massFlow == simcore::MassFlowForm::Velocity);
+        QVERIFY(w.document()->flightCase().settings.massFlow == simcore::MassFlowForm::Velocity);
+        QVERIFY(w.document()->flightCase(0).settings.massFlow == simcore::MassFlowForm::Velocity);
         QVERIFY(combo->isEnabled());
         QCOMPARE(combo->currentData().toInt(), int(simcore::MassFlowForm::Velocity));
         {
@@ -257,8 +303,8 @@ private slots:
         QVERIFY(momentum >= 0);
         combo->setCurrentIndex(momentum);
         emit combo->activated(momentum);
-        QVERIFY(w.document()->site().massFlow == simcore::MassFlowForm::Momentum);
-        QVERIFY(w.document()->simulationCase().settings.massFlow == simcore::MassFlowForm::Momentum);
+        QVERIFY(w.document()->settings().massFlow == simcore::MassFlowForm::Momentum);
+        QVERIFY(w.document()->flightCase().settings.massFlow == simcore::MassFlowForm::Momentum);
         QVERIFY(w.document()->isModified());
         QTemporaryDir dir;
         const QString path = dir.filePath("momentum.rsim");
@@ -267,22 +313,22 @@ private slots:
         MainWindow w2;
         w2.setProperty("noDialogs", true);
         QVERIFY2(w2.openFile(path, &error), qPrintable(error));
-        QVERIFY(w2.document()->simulationCase().settings.massFlow == simcore::MassFlowForm::Momentum);
+        QVERIFY(w2.document()->flightCase().settings.massFlow == simcore::MassFlowForm::Momentum);
         QCOMPARE(w2.launchTab()->findChild<QComboBox*>("massFlow")->currentData().toInt(),
             int(simcore::MassFlowForm::Momentum));
         w.document()->undoStack()->undo();
-        QVERIFY(w.document()->site().massFlow == simcore::MassFlowForm::Velocity);
+        QVERIFY(w.document()->settings().massFlow == simcore::MassFlowForm::Velocity);
         QCOMPARE(combo->currentData().toInt(), int(simcore::MassFlowForm::Velocity));
 
         // The original's SimulationInput.xml: its own form, not to be chosen.
         QVERIFY2(w.openFile(ROCKETSIM_TEST_DATA_DIR "/crs/SimulationInput.xml", &error), qPrintable(error));
-        QVERIFY(w.document()->simulationCase().settings.massFlow == simcore::MassFlowForm::Momentum);
+        QVERIFY(w.document()->flightCase().settings.massFlow == simcore::MassFlowForm::Momentum);
         QVERIFY(!combo->isEnabled());
         QCOMPARE(combo->currentData().toInt(), int(simcore::MassFlowForm::Momentum));
         // An OpenRocket import is a design: the rocket equation, as loadOrkCase.
         QVERIFY2(
             w.openFile(ROCKETSIM_TEST_DATA_DIR "/openrocket/A_simple_model_rocket.ork", &error), qPrintable(error));
-        QVERIFY(w.document()->simulationCase().settings.massFlow == simcore::MassFlowForm::Velocity);
+        QVERIFY(w.document()->flightCase().settings.massFlow == simcore::MassFlowForm::Velocity);
         QVERIFY(combo->isEnabled());
     }
 

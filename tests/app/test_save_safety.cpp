@@ -131,7 +131,7 @@ private slots:
         MainWindow w;
         w.setProperty("noDialogs", true);
         w.offerRecovery();
-        QCOMPARE(w.document()->site().site.declinationDeg, kEditedDeclination);
+        QCOMPARE(w.document()->site().declinationDeg, kEditedDeclination);
         QVERIFY(w.document()->isModified());
         QCOMPARE(w.document()->filePath(), target);
         QVERIFY(!QFile::exists(MainWindow::recoveryPath()));

@@ -39,21 +39,21 @@ private slots:
         w.uncertaintyTab()->findChild<QSpinBox*>("runs")->setValue(60);
         ScenariosTab* s = w.scenariosTab();
         s->findChild<QPushButton*>("paperScenarios")->click();
-        QCOMPARE(w.document()->scenarios().size(), 3);
+        QCOMPARE(w.document()->scenarios().size(), std::size_t(3));
         QCOMPARE(s->list()->count(), 3);
         // Pressing it again adds nothing: the names are taken.
         s->findChild<QPushButton*>("paperScenarios")->click();
-        QCOMPARE(w.document()->scenarios().size(), 3);
-        const Scenario& wind = w.document()->scenarios()[0];
+        QCOMPARE(w.document()->scenarios().size(), std::size_t(3));
+        const designer::Scenario& wind = w.document()->scenarios()[0];
         QVERIFY(wind.overrideWind);
         QCOMPARE(wind.wind.name, std::string("wpSrtherly01"));
         QVERIFY(w.document()->scenarios()[1].parachuteFailure);
-        QCOMPARE(w.document()->uncertaintyFor(2).spec.thrust.sigma, 0.05);
-        QCOMPARE(w.document()->uncertaintyFor(2).runs, 60);
+        QCOMPARE(w.document()->uncertaintyFor(2).thrust.sigma, 0.05);
+        QCOMPARE(w.document()->ensemble().runs, 60L); // the base case's, for every scenario
         // The cases differ as asked.
-        QVERIFY(w.document()->simulationCase(1).settings.ballisticFailure);
-        QVERIFY(!w.document()->simulationCase(-1).settings.ballisticFailure);
-        QCOMPARE(w.document()->simulationCase(0).wind.name, std::string("wpSrtherly01"));
+        QVERIFY(w.document()->flightCase(1).settings.ballisticFailure);
+        QVERIFY(!w.document()->flightCase(-1).settings.ballisticFailure);
+        QCOMPARE(w.document()->flightCase(0).wind.name, std::string("wpSrtherly01"));
 
         // Toggle parachute failure off and on through the editor: two undo steps.
         s->list()->setCurrentRow(1);
@@ -71,7 +71,7 @@ private slots:
         QTRY_VERIFY(!w.runner()->isRunning());
         for (const auto& args : finished) {
             const auto o = args.at(0).value<RunOutcomePtr>();
-            QCOMPARE(o->ensembleResult.completed, 61L);
+            QCOMPARE(o->ensembleResult.completed, 60L); // runs in all, as rocketsim-cli --runs 60
         }
         s->compare(true);
         QTableWidget* t = s->comparisonTable();
