@@ -14,7 +14,7 @@
 #include "designer/model/components.h"
 #include "designer/physics/mass.h"
 #include "designer/motors/motor_database.h"
-#include "designer/formats/ork_case.h"
+#include "designer/formats/open_input.h"
 #include "designer/physics/vehicle_tables.h"
 #include "designer/formats/ork_import.h"
 #include "designer/formats/zip_reader.h"
@@ -710,45 +710,64 @@ private slots:
         }
     }
 
+    /// Open `file` as rocketsim-cli run does, with stored simulation `k`.
+    OpenedInput openOrk(const char* file, int k)
+    {
+        OpenOptions o;
+        o.simulation = k;
+        o.motors = &mDb;
+        return openInput(orkPath(file), o);
+    }
+
     void orkCase()
     {
-        const OrkCase c = loadOrkCase(orkPath("A_simple_model_rocket.ork"), 4, &mDb);
-        QCOMPARE(c.simulationIndex, 4);
-        QCOMPARE(c.configurationIndex, 3);
-        QCOMPARE(QString::fromStdString(c.simulationName), QString("Simulation 4"));
-        QCOMPARE(c.simulation.vehicle.stages.size(), std::size_t(1));
-        const simcore::BodyTables& b = c.simulation.vehicle.stages[0].stack;
+        const OpenedInput c = openOrk("A_simple_model_rocket.ork", 4);
+        const simcore::SimulationCase sc = c.project.flightCase();
+        QCOMPARE(c.kind, std::string("ork"));
+        QCOMPARE(c.orkSimulation, 4);
+        QCOMPARE(c.orkConfiguration, 3);
+        QCOMPARE(QString::fromStdString(c.orkCaseName), QString("Simulation 4"));
+        QCOMPARE(sc.vehicle.stages.size(), std::size_t(1));
+        const simcore::BodyTables& b = sc.vehicle.stages[0].stack;
         QVERIFY(!b.thrust.empty());
-        QVERIFY(std::abs(b.mass.front() - liftoffSummary(c.design).mass) < 1e-9);
+        QVERIFY(std::abs(b.mass.front() - liftoffSummary(c.project.rocket).mass) < 1e-9);
         QCOMPARE(b.parachutes.size(), std::size_t(1));
         QCOMPARE(b.parachutes[0].trigger, simcore::DeployTrigger::BurnoutDelay);
         QCOMPARE(b.parachutes[0].delay, 5.0);
         QVERIFY(std::abs(b.parachutes[0].cdA - 0.8 * M_PI * 0.15 * 0.15) < 1e-9);
-        QCOMPARE(c.simulation.site.railLength, 1.0);
-        QVERIFY(std::abs(c.simulation.wind.east[0] - 2.0) < 1e-12);
-        QVERIFY(simcore::validateCase(c.simulation).empty());
+        QCOMPARE(sc.site.railLength, 1.0);
+        QVERIFY(std::abs(sc.wind.east[0] - 2.0) < 1e-12);
+        QVERIFY(simcore::validateCase(sc).empty());
         // simulation 1 flies the A8-3
-        const OrkCase a8 = loadOrkCase(orkPath("A_simple_model_rocket.ork"), 1, &mDb);
-        QCOMPARE(a8.configurationIndex, 0);
-        QCOMPARE(a8.simulation.vehicle.stages[0].stack.parachutes[0].delay, 3.0);
-        QVERIFY(a8.simulation.vehicle.stages[0].stack.mass.front() < b.mass.front());
-        // 0 = the default configuration without stored conditions
-        const OrkCase d = loadOrkCase(orkPath("A_simple_model_rocket.ork"), 0, &mDb);
-        QCOMPARE(d.configurationIndex, 3);
-        QVERIFY(d.simulation.wind.empty());
+        const OpenedInput a8 = openOrk("A_simple_model_rocket.ork", 1);
+        const simcore::SimulationCase a8c = a8.project.flightCase();
+        QCOMPARE(a8.orkConfiguration, 0);
+        QCOMPARE(a8c.vehicle.stages[0].stack.parachutes[0].delay, 3.0);
+        QVERIFY(a8c.vehicle.stages[0].stack.mass.front() < b.mass.front());
+        // 0 = the default configuration (the C6-5, index 3), in the
+        // conditions of the first stored simulation flying it (simulation 4,
+        // as the file lists them: its 2 m/s wind); issue 12 changed this
+        // from no stored conditions at all.
+        const OpenedInput d = openOrk("A_simple_model_rocket.ork", 0);
+        QCOMPARE(d.orkConfiguration, 3);
+        QCOMPARE(d.orkSimulation, 4);
+        QCOMPARE(d.orkConfigurationName, std::string("C6-5"));
+        QVERIFY(std::abs(d.project.flightCase().wind.east.at(0) - 2.0) < 1e-12);
         bool threw = false;
         try {
-            loadOrkCase(orkPath("A_simple_model_rocket.ork"), 6, &mDb);
+            openOrk("A_simple_model_rocket.ork", 6);
         } catch (const std::invalid_argument& e) {
             threw = QString(e.what()).contains("simulation 6 does not exist (the file stores 5 simulations");
         }
         QVERIFY(threw);
         // a missing motor: the case builds, with a warning naming it
-        const OrkCase e12 = loadOrkCase(orkPath("Base_drag_hack_short-wide.ork"), 3, &mDb);
+        const OpenedInput e12 = openOrk("Base_drag_hack_short-wide.ork", 3);
         bool named = false;
         for (const auto& w : e12.warnings)
             named = named || w.find("Estes E12") != std::string::npos;
         QVERIFY(named);
+        std::vector<std::string> w;
+        QVERIFY(!e12.project.flightCase(-1, &w).vehicle.stages.empty());
     }
 
     void simpleModelRocketFlights()
@@ -761,15 +780,16 @@ private slots:
         const double orApogee[] = {50.59, 135.07, 278.66, 316.58, 319.75};
         std::vector<double> apogees;
         for (int k = 1; k <= 5; ++k) {
-            const OrkCase c = loadOrkCase(orkPath("A_simple_model_rocket.ork"), k, &mDb);
-            QVERIFY(c.simulation.settings.massFlow == simcore::MassFlowForm::Velocity);
-            const simcore::FlightResult r = simcore::simulateFlight(c.simulation);
+            const OpenedInput c = openOrk("A_simple_model_rocket.ork", k);
+            const simcore::SimulationCase sc = c.project.flightCase();
+            QVERIFY(sc.settings.massFlow == simcore::MassFlowForm::Velocity);
+            const simcore::FlightResult r = simcore::simulateFlight(sc);
             QCOMPARE(r.status, simcore::FlightStatus::Ok);
             const double dev = (r.summary.apogee - orApogee[k - 1]) / orApogee[k - 1] * 100.0;
             qInfo("simulation %d (%s): apogee %.2f m at %.2f s (OpenRocket %.2f m, %+.2f %%), max speed %.2f m/s, "
                   "rail exit %.2f m/s, landing %.1f s",
-                k, c.import.configurations[c.configurationIndex].name.c_str(), r.summary.apogee, r.summary.apogeeTime,
-                orApogee[k - 1], dev, r.summary.maxSpeed, r.summary.railExitSpeed, r.summary.landingTime);
+                k, c.orkConfigurationName.c_str(), r.summary.apogee, r.summary.apogeeTime, orApogee[k - 1], dev,
+                r.summary.maxSpeed, r.summary.railExitSpeed, r.summary.landingTime);
             // Measured +0.23 % (A8) to +0.84 % (C6-5) at 08:30 UTC: the
             // same motors (OpenRocket's digests match the bundled curves),
             // m dv/dt = F as OpenRocket, our power-on base drag.
@@ -790,9 +810,9 @@ private slots:
         // What the gap of +7.4 % was: the original core's momentum form
         // (dP/dt = F) lets the burnt propellant push the rocket with
         // |dm/dt| v, 8 m/s more at the C6's burnout.
-        OrkCase c = loadOrkCase(orkPath("A_simple_model_rocket.ork"), 4, &mDb);
-        c.simulation.settings.massFlow = simcore::MassFlowForm::Momentum;
-        const simcore::FlightResult m = simcore::simulateFlight(c.simulation);
+        simcore::SimulationCase c = openOrk("A_simple_model_rocket.ork", 4).project.flightCase();
+        c.settings.massFlow = simcore::MassFlowForm::Momentum;
+        const simcore::FlightResult m = simcore::simulateFlight(c);
         QCOMPARE(m.status, simcore::FlightStatus::Ok);
         qInfo("C6-5 in the momentum form: apogee %.2f m, max speed %.2f m/s", m.summary.apogee, m.summary.maxSpeed);
         QVERIFY(m.summary.apogee > 1.05 * orApogee[3]);

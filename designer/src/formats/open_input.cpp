@@ -120,6 +120,8 @@ void openOrk(const std::string& path, const OpenOptions& opt, OpenedInput& out)
     }
     out.orkSimulation = conditions;
     out.orkConfiguration = configuration;
+    if (configuration >= 0)
+        out.orkConfigurationName = imp.configurations[static_cast<std::size_t>(configuration)].name;
     out.warnings = imp.warnings;
     if (configuration >= 0)
         for (const auto& m : imp.configurations[static_cast<std::size_t>(configuration)].motors)

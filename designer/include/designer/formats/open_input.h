@@ -45,9 +45,10 @@ struct OpenedInput {
     int scenario = -1;
 
     // OpenRocket only: what the rule chose.
-    int orkSimulation = 0;     ///< 1-based stored simulation whose conditions are flown (0 = defaults)
-    int orkConfiguration = -1; ///< index of the motor configuration mounted (-1 = none)
-    std::string orkCaseName;   ///< "Simulation 4", or "default configuration"
+    int orkSimulation = 0;            ///< 1-based stored simulation whose conditions are flown (0 = defaults)
+    int orkConfiguration = -1;        ///< index of the motor configuration mounted (-1 = none)
+    std::string orkConfigurationName; ///< its name ("C6-5"), "" if none
+    std::string orkCaseName;          ///< "Simulation 4", or "default configuration, conditions of '...'"
 };
 
 /// Open `path`. Throws simcore::InputError (design file, SimulationInput.xml:
