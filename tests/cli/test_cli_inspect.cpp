@@ -50,7 +50,7 @@ private slots:
         for (const char* key : {"mass_kg", "cg_m", "cp_m", "cna", "margin_cal", "cd_mach03", "components", "warnings"})
             QVERIFY2(j.contains(key), key);
         // The same figures as the library computes.
-        const designer::Design d = designer::loadDesign(example("example.rsim").toStdString());
+        const designer::Project d = designer::loadProject(example("example.rsim").toStdString());
         const designer::LiftoffSummary s = designer::liftoffSummary(d.rocket);
         QCOMPARE_LE(std::fabs(j["mass_kg"].toDouble() - s.mass), 1e-9);
         QCOMPARE_LE(std::fabs(j["cp_m"].toDouble() - s.cp), 1e-9);
@@ -83,14 +83,14 @@ private slots:
     void warnsWhenUnstable()
     {
         // Move the payload of the example to the tail: the margin goes negative.
-        designer::Design d = designer::loadDesign(example("example.rsim").toStdString());
+        designer::Project d = designer::loadProject(example("example.rsim").toStdString());
         d.rocket.stages[0].components[0].children[0].placement = {designer::AxialMethod::Absolute, 1.0};
         auto& tube = d.rocket.stages[0].components[1];
         tube.children.push_back(d.rocket.stages[0].components[0].children[0]);
         d.rocket.stages[0].components[0].children.clear();
         QTemporaryDir dir;
         const QString path = dir.filePath("unstable.rsim");
-        designer::saveDesign(d, path.toStdString());
+        designer::saveProject(d, path.toStdString());
         const Run r = runCli({"inspect", path, "--json", "-"});
         QCOMPARE(r.code, 0);
         const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();

@@ -28,7 +28,7 @@ std::string readAll(const std::string& path)
 std::string errorOf(const std::string& xml, int* line = nullptr, std::string* element = nullptr)
 {
     try {
-        parseDesign(xml, "bad.rsim");
+        parseProject(xml, "bad.rsim");
     } catch (const simcore::InputError& e) {
         if (line)
             *line = e.line();
@@ -60,7 +60,7 @@ class TestDesignFile : public QObject {
 private slots:
     void examplesLoad()
     {
-        const Design d = loadDesign(example("example.rsim"));
+        const Project d = loadProject(example("example.rsim"));
         QCOMPARE(d.rocket.stages.size(), std::size_t(1));
         QCOMPARE(d.rocket.stages[0].components.size(), std::size_t(2));
         QVERIFY(std::fabs(rocketLength(d.rocket) - 1.161) < 1e-9);
@@ -72,7 +72,7 @@ private slots:
         QVERIFY(d.scenarios[0].parachuteFailure);
         QCOMPARE(d.uncertaintyFor(2).thrust.sigma, 0.05);
         QCOMPARE(d.uncertaintyFor(-1).thrust.sigma, 0.01);
-        const Design s = loadDesign(example("small_model_rocket.rsim"));
+        const Project s = loadProject(example("small_model_rocket.rsim"));
         QCOMPARE(s.rocket.name, std::string("Small model rocket"));
     }
 
@@ -87,24 +87,24 @@ private slots:
     {
         QFETCH(QString, file);
         const std::string path = example(file.toStdString().c_str());
-        const Design a = loadDesign(path);
+        const Project a = loadProject(path);
         QTemporaryDir dir;
         const std::string p1 = dir.filePath("one.rsim").toStdString();
         const std::string p2 = dir.filePath("two.rsim").toStdString();
-        saveDesign(a, p1);
-        const Design b = loadDesign(p1);
-        saveDesign(b, p2);
+        saveProject(a, p1);
+        const Project b = loadProject(p1);
+        saveProject(b, p2);
         QCOMPARE(readAll(p1), readAll(p2)); // byte streams
         QVERIFY(a.rocket == b.rocket);      // the model
         QVERIFY(a.scenarios == b.scenarios);
-        QVERIFY(sameDesign(a, b));
+        QVERIFY(sameProject(a, b));
         // The bundled files are in canonical form already.
         QCOMPARE(readAll(p1), readAll(path));
     }
 
     void roundTripOfEveryKindAndExactNumbers()
     {
-        Design d;
+        Project d;
         d.rocket = makeEmptyRocket();
         Component nose = makeComponent(ComponentKind::NoseCone);
         std::get<NoseCone>(nose.data).shapeParameter = 0.1 + 0.2; // not a short decimal
@@ -152,12 +152,12 @@ private slots:
         s.chuteFailureProbability = {0.5};
         d.scenarios.push_back(s);
 
-        const std::string text = designToXml(d);
-        const Design b = parseDesign(text, "mem.rsim");
+        const std::string text = projectToXml(d);
+        const Project b = parseProject(text, "mem.rsim");
         QVERIFY(d.rocket == b.rocket);
         QCOMPARE(std::get<NoseCone>(b.rocket.stages[0].components[0].data).shapeParameter, 0.1 + 0.2);
         QCOMPARE(b.rocket.stages[0].components[1].children[0].comment, std::string("line one\nline <two> & \"three\""));
-        QCOMPARE(designToXml(b), text);
+        QCOMPARE(projectToXml(b), text);
         QCOMPARE(b.atmosphere.density.at(1), 1.1);
         QCOMPARE(b.uncertainty.chuteFailureProbability.size(), std::size_t(2));
         QVERIFY(!b.uncertainty.wind.active());
@@ -251,23 +251,23 @@ private slots:
     void missingFileAndAtomicSave()
     {
         try {
-            loadDesign("/nonexistent/dir/x.rsim");
+            loadProject("/nonexistent/dir/x.rsim");
             QFAIL("no error");
         } catch (const simcore::InputError& e) {
             QVERIFY(std::string(e.what()).find("/nonexistent/dir/x.rsim") != std::string::npos);
         }
-        const Design d = loadDesign(example("small_model_rocket.rsim"));
-        QVERIFY_THROWS_EXCEPTION(std::runtime_error, saveDesign(d, "/nonexistent/dir/x.rsim"));
+        const Project d = loadProject(example("small_model_rocket.rsim"));
+        QVERIFY_THROWS_EXCEPTION(std::runtime_error, saveProject(d, "/nonexistent/dir/x.rsim"));
         // A failed save leaves the previous file intact.
         QTemporaryDir dir;
         const std::string p = dir.filePath("keep.rsim").toStdString();
-        saveDesign(d, p);
+        saveProject(d, p);
         const std::string before = readAll(p);
         std::filesystem::permissions(
             dir.path().toStdString(), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
         bool threw = false;
         try {
-            saveDesign(loadDesign(example("example.rsim")), p);
+            saveProject(loadProject(example("example.rsim")), p);
         } catch (const std::exception&) {
             threw = true;
         }
@@ -278,7 +278,7 @@ private slots:
 
     void exportAsOriginalSimulationInput()
     {
-        const Design d = loadDesign(example("example.rsim"));
+        const Project d = loadProject(example("example.rsim"));
         std::vector<std::string> warnings, designWarnings;
         const simcore::SimulationInput si = toSimulationInput(d, true, 50, -1, &designWarnings);
         QVERIFY(si.function == simcore::CrsFunction::OneStageMonte);
@@ -304,32 +304,32 @@ private slots:
     {
         // A design flies m dv/dt = F: in code, from a file written before
         // the attribute existed (all the bundled ones), and in its case.
-        QVERIFY(Design{}.settings.massFlow == simcore::MassFlowForm::Velocity);
+        QVERIFY(Project{}.settings.massFlow == simcore::MassFlowForm::Velocity);
         const std::string path = example("small_model_rocket.rsim");
         QVERIFY(readAll(path).find("massFlow") == std::string::npos);
-        Design d = loadDesign(path);
+        Project d = loadProject(path);
         QVERIFY(d.settings.massFlow == simcore::MassFlowForm::Velocity);
-        QVERIFY(d.simulationCase().settings.massFlow == simcore::MassFlowForm::Velocity);
-        QVERIFY(d.simulationCase(0).settings.massFlow == simcore::MassFlowForm::Velocity);
+        QVERIFY(d.flightCase().settings.massFlow == simcore::MassFlowForm::Velocity);
+        QVERIFY(d.flightCase(0).settings.massFlow == simcore::MassFlowForm::Velocity);
         // The default is not written (the bundled files stay canonical) ...
-        QVERIFY(designToXml(d).find("massFlow") == std::string::npos);
+        QVERIFY(projectToXml(d).find("massFlow") == std::string::npos);
         // ... the momentum form is, and survives load -> save -> load.
         d.settings.massFlow = simcore::MassFlowForm::Momentum;
         QTemporaryDir dir;
         const std::string p1 = dir.filePath("one.rsim").toStdString();
         const std::string p2 = dir.filePath("two.rsim").toStdString();
-        saveDesign(d, p1);
+        saveProject(d, p1);
         QVERIFY2(
             readAll(p1).find("outputInterval=\"0\" massFlow=\"momentum\"/>") != std::string::npos, readAll(p1).c_str());
-        const Design b = loadDesign(p1);
+        const Project b = loadProject(p1);
         QVERIFY(b.settings.massFlow == simcore::MassFlowForm::Momentum);
-        QVERIFY(b.simulationCase().settings.massFlow == simcore::MassFlowForm::Momentum);
-        saveDesign(b, p2);
+        QVERIFY(b.flightCase().settings.massFlow == simcore::MassFlowForm::Momentum);
+        saveProject(b, p2);
         QCOMPARE(readAll(p2), readAll(p1));
-        QVERIFY(sameDesign(d, b));
+        QVERIFY(sameProject(d, b));
         // an explicit "velocity" reads as the default
-        const Design v =
-            parseDesign(mutated("outputInterval=\"0\"", "outputInterval=\"0\" massFlow=\"velocity\""), "v.rsim");
+        const Project v =
+            parseProject(mutated("outputInterval=\"0\"", "outputInterval=\"0\" massFlow=\"velocity\""), "v.rsim");
         QVERIFY(v.settings.massFlow == simcore::MassFlowForm::Velocity);
         QVERIFY(massFlowFormFromName("momentum") == simcore::MassFlowForm::Momentum);
         QVERIFY(!massFlowFormFromName("Momentum"));
@@ -343,8 +343,8 @@ private slots:
         // form, 2444.38 m in the momentum form (what the design flew until
         // designs took the velocity form: +7.5 %); max speed 257.7 against
         // 276.7 m/s.
-        const Design d = loadDesign(example("example.rsim"));
-        simcore::SimulationCase sc = d.simulationCase();
+        const Project d = loadProject(example("example.rsim"));
+        simcore::SimulationCase sc = d.flightCase();
         QVERIFY(sc.settings.massFlow == simcore::MassFlowForm::Velocity);
         const simcore::FlightResult v = simcore::simulateFlight(sc);
         sc.settings.massFlow = simcore::MassFlowForm::Momentum;
@@ -359,14 +359,14 @@ private slots:
 
     void simulationCaseFromDesign()
     {
-        const Design d = loadDesign(example("example.rsim"));
-        const simcore::SimulationCase nominal = d.simulationCase();
+        const Project d = loadProject(example("example.rsim"));
+        const simcore::SimulationCase nominal = d.flightCase();
         QCOMPARE(nominal.vehicle.stages.size(), std::size_t(1));
         QVERIFY(nominal.wind.empty());
         QVERIFY(!nominal.settings.ballisticFailure);
-        const simcore::SimulationCase failure = d.simulationCase(0);
+        const simcore::SimulationCase failure = d.flightCase(0);
         QVERIFY(failure.settings.ballisticFailure);
-        const simcore::SimulationCase west = d.simulationCase(1);
+        const simcore::SimulationCase west = d.flightCase(1);
         QCOMPARE(west.wind.altitude.size(), std::size_t(3));
     }
 };

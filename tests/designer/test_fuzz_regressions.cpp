@@ -9,7 +9,7 @@ namespace {
 QString whatParseSays(const std::string& text, const std::string& name)
 {
     try {
-        (void)designer::parseDesign(text, name);
+        (void)designer::parseProject(text, name);
     } catch (const std::runtime_error& e) {
         return QString::fromStdString(e.what());
     }

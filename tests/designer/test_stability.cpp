@@ -25,7 +25,7 @@ class TestStability : public QObject {
 private slots:
     void marginIsCpMinusCgInCalibres()
     {
-        const Design d = loadDesign(example("example.rsim"));
+        const Project d = loadProject(example("example.rsim"));
         const LiftoffSummary s = liftoffSummary(d.rocket);
         QVERIFY(std::fabs(s.margin - (s.cp - s.cg) / 0.11) < 1e-12);
         QVERIFY(s.margin > 1.0 && s.margin < 2.0);
@@ -33,7 +33,7 @@ private slots:
 
     void marginAgainstTimeGrowsAsPropellantBurns()
     {
-        const Design d = loadDesign(example("example.rsim"));
+        const Project d = loadProject(example("example.rsim"));
         const auto m = designer::marginAgainstTime(d.rocket, 0.3);
         QVERIFY(m.size() > 10);
         QVERIFY(std::fabs(m.front().second - liftoffSummary(d.rocket).margin) < 1e-9);
@@ -42,7 +42,7 @@ private slots:
 
     void marginAgainstMach()
     {
-        const Design d = loadDesign(example("example.rsim"));
+        const Project d = loadProject(example("example.rsim"));
         const auto m = designer::marginAgainstMach(d.rocket, {0.1, 0.5, 0.9, 2.0});
         QCOMPARE(m.size(), std::size_t(4));
         // Prandtl-Glauert raises the fins' share as Mach grows subsonically: CP moves aft.
@@ -62,7 +62,7 @@ private slots:
 
     void thrustToWeightAndRailExit()
     {
-        const Design d = loadDesign(example("example.rsim"));
+        const Project d = loadProject(example("example.rsim"));
         const LiftoffSummary s = liftoffSummary(d.rocket);
         // K570: 2062 N s over 3.59 s against 6.79 kg.
         QVERIFY(std::fabs(s.thrustToWeight - s.totalImpulse / s.burnTime / (s.mass * 9.80665)) < 1e-12);

@@ -23,7 +23,7 @@ class TestVehicleTables : public QObject {
 private slots:
     void singleStageTables()
     {
-        const Design d = loadDesign(example("example.rsim"));
+        const Project d = loadProject(example("example.rsim"));
         std::vector<std::string> warnings;
         const simcore::Vehicle v = buildVehicle(d.rocket, {}, &warnings);
         QCOMPARE(v.stages.size(), std::size_t(1));
@@ -90,7 +90,7 @@ private slots:
 
     void ejectionDeployment()
     {
-        const Design d = loadDesign(example("small_model_rocket.rsim"));
+        const Project d = loadProject(example("small_model_rocket.rsim"));
         const simcore::Vehicle v = buildVehicle(d.rocket);
         QCOMPARE(v.stages[0].stack.parachutes.size(), std::size_t(1));
         QVERIFY(v.stages[0].stack.parachutes[0].trigger == simcore::DeployTrigger::BurnoutDelay);
@@ -100,7 +100,7 @@ private slots:
     void twoStages()
     {
         // The small rocket on top of a booster of the same tube and motor.
-        Design d = loadDesign(example("small_model_rocket.rsim"));
+        Project d = loadProject(example("small_model_rocket.rsim"));
         Stage booster = d.rocket.stages[0];
         booster.name = "Booster";
         booster.components.erase(booster.components.begin()); // no nose
@@ -140,7 +140,7 @@ private slots:
         QCOMPARE(cd.size(), std::size_t(200));
         QCOMPARE(cd.x.front(), 0.01);
         QCOMPARE(cd.y.back(), 0.511890654);
-        Design d = loadDesign(example("example.rsim"));
+        Project d = loadProject(example("example.rsim"));
         d.rocket.dragOverride.enabled = true;
         d.rocket.dragOverride.cdPowerOff = cd;
         d.rocket.dragOverride.source = "calisto_drag_curve.csv";
@@ -151,7 +151,7 @@ private slots:
         d.rocket.dragOverride.cdPowerOn = simcore::Table1D::constant(0.3);
         QVERIFY(std::fabs(buildVehicle(d.rocket).stages[0].stack.cdMachPowerOn.eval(0.5) - 0.3) < 1e-12);
         // The override survives the design file.
-        const Design back = parseDesign(designToXml(d), "mem.rsim");
+        const Project back = parseProject(projectToXml(d), "mem.rsim");
         QVERIFY(back.rocket.dragOverride == d.rocket.dragOverride);
     }
 
@@ -179,7 +179,7 @@ private slots:
 
     void designWithoutMotor()
     {
-        Design d = loadDesign(example("small_model_rocket.rsim"));
+        Project d = loadProject(example("small_model_rocket.rsim"));
         auto& mount = std::get<InnerTube>(d.rocket.stages[0].components[1].children[2].data).mount;
         mount.motor.curve = simcore::MotorCurve{};
         std::vector<std::string> warnings;
