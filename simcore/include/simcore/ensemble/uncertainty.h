@@ -13,7 +13,8 @@
 
 #include <Eigen/Core>
 
-#include "simcore/flight/flight.h"
+#include "simcore/flight/dispersion.h"
+#include "simcore/flight/vehicle.h"
 
 namespace simcore {
 

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "simcore/flight/flight.h"
+#include "simcore/flight/dispersion.h"
 #include "simcore/flight/vehicle.h"
 
 namespace simcore {
