@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -359,7 +360,21 @@ private:
 
     Body makeBody(const BodyTables& tab, int index, double tOrigin, double tIgnition, double tCreate);
     void initChutes(Body& b, double tCreate);
+    /// The roots of the state-event functions in the last step (inf = none).
+    struct EventRoots {
+        double rail = kInf, apogee = kInf, landing = kInf, altitude = kInf;
+        double earliest = kInf;
+    };
+
     Outcome fly(Body& b, double& t, State& y, double tSep);
+    std::optional<Outcome> handleTimeEvents(Body& b, double t, State& y, double tSep, double eps, bool& restart);
+    double nextTimeStop(const Body& b, double tSep) const;
+    void restartIntegrator(const Body& b, const Rhs& f, double t, State& y);
+    std::optional<Outcome> takeStep(const Body& b, const Rhs& f, double t, double tStop, State& y);
+    EventRoots findStateEvents(const Body& b) const;
+    void recordDenseOutput(Body& b, double tEnd, double tEv);
+    std::optional<Outcome> handleStateEvents(
+        Body& b, const Rhs& f, const EventRoots& r, double& t, State& y, bool& restart);
     TrajectorySample makeSample(const Body& b, double t, const double* y, const Diag& d) const;
     TrajectorySample sampleAt(Body& b, double t, const double* y);
     void record(Body& b, double t, const double* y);
@@ -614,8 +629,6 @@ void FlightSim::reachApogee(Body& b, double t, State& y, bool& restart)
 FlightSim::Outcome FlightSim::fly(Body& b, double& t, State& y, double tSep)
 {
     Rhs f{this, &b};
-    const double maxTime = sc_.settings.maxTime;
-    const std::string& name = res_.bodies[static_cast<std::size_t>(b.index)].name;
     bool restart = true;
 
     for (;;) {
@@ -627,69 +640,11 @@ FlightSim::Outcome FlightSim::fly(Body& b, double& t, State& y, double tSep)
             return Outcome::Cancelled;
         }
         const double eps = 1e-12 * std::max(1.0, std::abs(t));
-
-        // ---- time events due now
-        if (!b.ignited && t >= b.tIgnition - eps) {
-            b.ignited = true;
-            restart = true;
-            if (b.ignitionEvent) {
-                addEvent(EventKind::Ignition, t, b, y.data(), name);
-                record(b, t, y.data());
-            }
-        }
-        while (b.nextNode < b.nodesAbs.size() && b.nodesAbs[b.nextNode] <= t + eps)
-            ++b.nextNode;
-        if (!b.burnoutDone && t >= b.burnoutAbs - eps) {
-            b.burnoutDone = true;
-            restart = true;
-            addEvent(EventKind::Burnout, t, b, y.data(), name);
-            record(b, t, y.data());
-            if (b.isTop)
-                res_.summary.burnoutTime = t;
-        }
-        for (std::size_t i = 0; i < b.chutes.size(); ++i)
-            if (b.chuteState[i] == ChuteState::Pending && b.chuteTimer[i] <= t + eps)
-                deploy(b, i, t, y, restart);
-        if (t >= tSep - eps)
-            return Outcome::Separated;
-        if (t >= maxTime - eps) {
-            std::ostringstream os;
-            os << "no landing before the maximum time of " << maxTime << " s (" << name << ")";
-            fail(os.str(), t, b, y.data());
-            return Outcome::Failed;
-        }
-        if (b.mode == Mode::Rail && b.burnoutDone && t > b.tIgnition &&
-            y[iP6] * rail_.x() + y[iP6 + 1] * rail_.y() + y[iP6 + 2] * rail_.z() <= 0.0) {
-            fail("the rocket did not leave the launch rail (thrust never exceeded the weight component along it)", t, b,
-                y.data());
-            return Outcome::Failed;
-        }
-
-        // ---- next time stop
-        double tStop = std::min(tSep, maxTime);
-        if (!b.ignited)
-            tStop = std::min(tStop, b.tIgnition);
-        if (!b.burnoutDone)
-            tStop = std::min(tStop, b.burnoutAbs);
-        if (b.nextNode < b.nodesAbs.size())
-            tStop = std::min(tStop, b.nodesAbs[b.nextNode]);
-        for (std::size_t i = 0; i < b.chutes.size(); ++i)
-            if (b.chuteState[i] == ChuteState::Pending)
-                tStop = std::min(tStop, b.chuteTimer[i]);
-
+        if (const auto end = handleTimeEvents(b, t, y, tSep, eps, restart))
+            return *end;
+        const double tStop = nextTimeStop(b, tSep);
         if (restart) {
-            const std::size_t n = static_cast<std::size_t>(dim(b.mode));
-            if (dp_.size() != n)
-                dp_.resize(n);
-            dp_.options().errorComponents = n - 1; // path length does not steer the step
-            if (b.mode != Mode::Chute) {
-                // keep the quaternion on the unit sphere at every restart
-                const double qn =
-                    std::sqrt(y[iQ] * y[iQ] + y[iQ + 1] * y[iQ + 1] + y[iQ + 2] * y[iQ + 2] + y[iQ + 3] * y[iQ + 3]);
-                for (int k = 0; k < 4; ++k)
-                    y[iQ + k] /= qn;
-            }
-            dp_.start(f, t, y.data());
+            restartIntegrator(b, f, t, y);
             restart = false;
         }
         if (tStop - t <= eps) {
@@ -699,163 +654,277 @@ FlightSim::Outcome FlightSim::fly(Body& b, double& t, State& y, double tSep)
             restart = true;
             continue;
         }
+        if (const auto end = takeStep(b, f, t, tStop, y))
+            return *end;
 
-        // ---- one step
-        if (res_.steps + res_.rejectedSteps > stepBudget_) {
-            fail("integrator step budget exhausted", t, b, y.data());
-            return Outcome::Failed;
-        }
-        const long acc0 = dp_.accepted(), rej0 = dp_.rejected();
-        capTime_ = kInf;
-        const StepStatus st = dp_.step(f, tStop);
-        res_.steps += dp_.accepted() - acc0;
-        res_.rejectedSteps += dp_.rejected() - rej0;
-        if (st != StepStatus::Accepted) {
-            std::ostringstream os;
-            if (st == StepStatus::NonFinite)
-                os << "non-finite state or forces at t = " << t << " s (" << name << ")";
-            else
-                os << "step size collapse at t = " << t << " s (" << name << ")";
-            fail(os.str(), t, b, y.data());
-            return Outcome::Failed;
-        }
-        if (capTime_ != kInf)
-            noteCap(b);
-        const double t0 = dp_.tPrev(), t1 = dp_.t();
-        const double* y0 = dp_.yPrev();
-        const double* y1 = dp_.y();
-        const std::size_t n = dp_.size();
-        for (std::size_t i = 0; i < n; ++i)
-            if (!std::isfinite(y1[i])) {
-                std::ostringstream os;
-                os << "non-finite state at t = " << t1 << " s (" << name << ")";
-                fail(os.str(), t0, b, y0);
-                return Outcome::Failed;
-            }
-
-        // ---- state events in (t0, t1]: the earliest root of any event
-        // function g (an event happens when g goes from > 0 to <= 0), by
-        // Brent's method on the dense output.
-        const Diag dEnd = d_; // the FSAL evaluation at (t1, y1)
-        auto root = [&](double g0, double g1, auto&& g) -> double {
-            if (!(g0 > 0.0 && g1 <= 0.0))
-                return kInf;
-            return brentRoot(g, t0, t1, g0, g1, 0.0);
-        };
-        const int ip = momentumIndex(b.mode);
-        auto railG = [&](const double* s) {
-            return railLength_ - (s[0] * rail_.x() + s[1] * rail_.y() + s[2] * rail_.z());
-        };
-        double rootRail = kInf, rootApo = kInf, rootLand = kInf, rootAlt = kInf;
-        if (b.mode == Mode::Rail) {
-            rootRail = root(railG(y0), railG(y1), [&](double tq) {
-                const double s[3] = {dp_.denseComponent(tq, 0), dp_.denseComponent(tq, 1), dp_.denseComponent(tq, 2)};
-                return railG(s);
-            });
-        } else {
-            const std::size_t iz = static_cast<std::size_t>(ip + 2);
-            if (!b.apogee)
-                rootApo = root(y0[iz], y1[iz], [&](double tq) { return dp_.denseComponent(tq, iz); });
-            rootLand = root(y0[2], y1[2], [&](double tq) { return dp_.denseComponent(tq, 2); });
-            if (!(y0[2] > 0.0) && y1[2] < y0[2])
-                rootLand = t0; // already on the ground and going down: land here
-            if (b.apogee)
-                for (std::size_t i = 0; i < b.chutes.size(); ++i) {
-                    if (b.chuteState[i] != ChuteState::Pending || b.chutes[i].trigger != DeployTrigger::Altitude)
-                        continue;
-                    const double h = b.chutes[i].altitude;
-                    rootAlt = std::min(
-                        rootAlt, root(y0[2] - h, y1[2] - h, [&](double tq) { return dp_.denseComponent(tq, 2) - h; }));
-                }
-        }
-        const double tEv = std::min({rootRail, rootApo, rootLand, rootAlt});
-        const double tEnd = std::min(tEv, t1);
-
-        // ---- dense-output samples up to the event (or the step end)
-        if (interval_ > 0.0) {
-            while (b.nextOutput <= tEnd && (b.nextOutput < tEnd || tEv == kInf)) {
-                if (b.nextOutput > t0) {
-                    State ys{};
-                    dp_.dense(b.nextOutput, ys.data());
-                    record(b, b.nextOutput, ys.data());
-                }
-                ++b.outputIndex;
-                b.nextOutput = static_cast<double>(b.outputIndex) * interval_;
-            }
-        }
-
-        if (tEv == kInf) {
+        // The FSAL evaluation at the step end, taken before the event search
+        // and the re-integration below evaluate the right-hand side again.
+        const Diag dEnd = d_;
+        const EventRoots roots = findStateEvents(b);
+        recordDenseOutput(b, std::min(roots.earliest, dp_.t()), roots.earliest);
+        if (roots.earliest == kInf) {
             // no state event: the step stands
-            std::copy(y1, y1 + n, y.begin());
-            t = t1;
+            const std::size_t n = dp_.size();
+            std::copy(dp_.y(), dp_.y() + n, y.begin());
+            t = dp_.t();
             // sample and statistics from the FSAL evaluation at the step end
             updateStats(b, t, y.data(), dEnd);
             if (recordSteps_)
                 recordSample(b, makeSample(b, t, y.data(), dEnd));
             continue;
         }
+        if (const auto end = handleStateEvents(b, f, roots, t, y, restart))
+            return *end;
+    }
+}
 
-        // ---- state event(s) at tEv
-        State ye{};
-        dp_.dense(tEv, ye.data());
-        if (tEv > t0) {
-            // The path length's integrand |v| has a kink where the speed
-            // passes through zero (the apogee of a vertical flight), so the
-            // step's dense output is not accurate for it beyond the event:
-            // integrate it anew over [t0, tEv] with one step.
-            aux_.resize(n);
-            aux_.options() = dp_.options();
-            aux_.start(f, t0, y0, tEv - t0);
-            aux_.fixedStep(f, tEv - t0);
-            const int is = distanceIndex(b.mode);
-            ye[is] = aux_.y()[is];
+// Events due at time t that the clock decides (ignition, table nodes,
+// burnout, timed deployments), then the ends of the flight at t (separation,
+// maximum time, a rocket that never left the rail). An Outcome ends the body.
+std::optional<FlightSim::Outcome> FlightSim::handleTimeEvents(
+    Body& b, double t, State& y, double tSep, double eps, bool& restart)
+{
+    const double maxTime = sc_.settings.maxTime;
+    const std::string& name = res_.bodies[static_cast<std::size_t>(b.index)].name;
+    if (!b.ignited && t >= b.tIgnition - eps) {
+        b.ignited = true;
+        restart = true;
+        if (b.ignitionEvent) {
+            addEvent(EventKind::Ignition, t, b, y.data(), name);
+            record(b, t, y.data());
         }
-        t = tEv;
-        y = ye;
-        const double tolEv = 1e-12 * std::max(1.0, std::abs(tEv));
-        if (b.mode == Mode::Rail) {
-            if (std::abs(rootRail - tEv) <= tolEv) {
-                b.mode = Mode::Free;
-                restart = true;
-                railExitSeen_ = true;
-                railExitTime_ = t;
-                const double speed = Eigen::Vector3d(y[iP6], y[iP6 + 1], y[iP6 + 2]).norm();
-                MassPoint mp;
-                massAt(b, t, mp);
-                if (b.isTop) {
-                    res_.summary.railExitTime = t;
-                    res_.summary.railExitSpeed = speed / mp.mass;
-                }
-                addEvent(EventKind::RailExit, t, b, y.data());
-                record(b, t, y.data());
-                if (y[iP6 + 2] <= 0.0 && !b.apogee)
-                    reachApogee(b, t, y, restart);
-                if (y[2] <= 0.0 && y[iP6 + 2] <= 0.0) {
-                    // a horizontal rail: on the ground as it leaves
-                    y[2] = 0.0;
-                    return land(b, t, y);
-                }
-            }
-            continue;
+    }
+    while (b.nextNode < b.nodesAbs.size() && b.nodesAbs[b.nextNode] <= t + eps)
+        ++b.nextNode;
+    if (!b.burnoutDone && t >= b.burnoutAbs - eps) {
+        b.burnoutDone = true;
+        restart = true;
+        addEvent(EventKind::Burnout, t, b, y.data(), name);
+        record(b, t, y.data());
+        if (b.isTop)
+            res_.summary.burnoutTime = t;
+    }
+    for (std::size_t i = 0; i < b.chutes.size(); ++i)
+        if (b.chuteState[i] == ChuteState::Pending && b.chuteTimer[i] <= t + eps)
+            deploy(b, i, t, y, restart);
+    if (t >= tSep - eps)
+        return Outcome::Separated;
+    if (t >= maxTime - eps) {
+        std::ostringstream os;
+        os << "no landing before the maximum time of " << maxTime << " s (" << name << ")";
+        fail(os.str(), t, b, y.data());
+        return Outcome::Failed;
+    }
+    if (b.mode == Mode::Rail && b.burnoutDone && t > b.tIgnition &&
+        y[iP6] * rail_.x() + y[iP6 + 1] * rail_.y() + y[iP6 + 2] * rail_.z() <= 0.0) {
+        fail("the rocket did not leave the launch rail (thrust never exceeded the weight component along it)", t, b,
+            y.data());
+        return Outcome::Failed;
+    }
+    return std::nullopt;
+}
+
+// The next time the clock stops the integrator: the earliest pending time
+// event, separation or the maximum time.
+double FlightSim::nextTimeStop(const Body& b, double tSep) const
+{
+    double tStop = std::min(tSep, sc_.settings.maxTime);
+    if (!b.ignited)
+        tStop = std::min(tStop, b.tIgnition);
+    if (!b.burnoutDone)
+        tStop = std::min(tStop, b.burnoutAbs);
+    if (b.nextNode < b.nodesAbs.size())
+        tStop = std::min(tStop, b.nodesAbs[b.nextNode]);
+    for (std::size_t i = 0; i < b.chutes.size(); ++i)
+        if (b.chuteState[i] == ChuteState::Pending)
+            tStop = std::min(tStop, b.chuteTimer[i]);
+    return tStop;
+}
+
+// Start the integrator afresh at (t, y): after a discontinuity of the
+// right-hand side (event, mode change) the step history no longer holds.
+void FlightSim::restartIntegrator(const Body& b, const Rhs& f, double t, State& y)
+{
+    const std::size_t n = static_cast<std::size_t>(dim(b.mode));
+    if (dp_.size() != n)
+        dp_.resize(n);
+    dp_.options().errorComponents = n - 1; // path length does not steer the step
+    if (b.mode != Mode::Chute) {
+        // keep the quaternion on the unit sphere at every restart
+        const double qn =
+            std::sqrt(y[iQ] * y[iQ] + y[iQ + 1] * y[iQ + 1] + y[iQ + 2] * y[iQ + 2] + y[iQ + 3] * y[iQ + 3]);
+        for (int k = 0; k < 4; ++k)
+            y[iQ + k] /= qn;
+    }
+    dp_.start(f, t, y.data());
+}
+
+// One accepted integrator step towards tStop, or the failure that ends the
+// body (step budget, step size collapse, non-finite state).
+std::optional<FlightSim::Outcome> FlightSim::takeStep(const Body& b, const Rhs& f, double t, double tStop, State& y)
+{
+    const std::string& name = res_.bodies[static_cast<std::size_t>(b.index)].name;
+    if (res_.steps + res_.rejectedSteps > stepBudget_) {
+        fail("integrator step budget exhausted", t, b, y.data());
+        return Outcome::Failed;
+    }
+    const long acc0 = dp_.accepted(), rej0 = dp_.rejected();
+    capTime_ = kInf;
+    const StepStatus st = dp_.step(f, tStop);
+    res_.steps += dp_.accepted() - acc0;
+    res_.rejectedSteps += dp_.rejected() - rej0;
+    if (st != StepStatus::Accepted) {
+        std::ostringstream os;
+        if (st == StepStatus::NonFinite)
+            os << "non-finite state or forces at t = " << t << " s (" << name << ")";
+        else
+            os << "step size collapse at t = " << t << " s (" << name << ")";
+        fail(os.str(), t, b, y.data());
+        return Outcome::Failed;
+    }
+    if (capTime_ != kInf)
+        noteCap(b);
+    const double* y1 = dp_.y();
+    for (std::size_t i = 0; i < dp_.size(); ++i)
+        if (!std::isfinite(y1[i])) {
+            std::ostringstream os;
+            os << "non-finite state at t = " << dp_.t() << " s (" << name << ")";
+            fail(os.str(), dp_.tPrev(), b, dp_.yPrev());
+            return Outcome::Failed;
         }
-        if (!b.apogee && std::abs(rootApo - tEv) <= tolEv) {
-            y[ip + 2] = std::min(y[ip + 2], 0.0);
-            reachApogee(b, t, y, restart);
-        }
+    return std::nullopt;
+}
+
+// State events in the last step (t0, t1]: the earliest root of any event
+// function g (an event happens when g goes from > 0 to <= 0), by Brent's
+// method on the dense output.
+FlightSim::EventRoots FlightSim::findStateEvents(const Body& b) const
+{
+    const double t0 = dp_.tPrev(), t1 = dp_.t();
+    const double* y0 = dp_.yPrev();
+    const double* y1 = dp_.y();
+    auto root = [&](double g0, double g1, auto&& g) -> double {
+        if (!(g0 > 0.0 && g1 <= 0.0))
+            return kInf;
+        return brentRoot(g, t0, t1, g0, g1, 0.0);
+    };
+    auto railG = [&](const double* s) {
+        return railLength_ - (s[0] * rail_.x() + s[1] * rail_.y() + s[2] * rail_.z());
+    };
+    EventRoots r;
+    if (b.mode == Mode::Rail) {
+        r.rail = root(railG(y0), railG(y1), [&](double tq) {
+            const double s[3] = {dp_.denseComponent(tq, 0), dp_.denseComponent(tq, 1), dp_.denseComponent(tq, 2)};
+            return railG(s);
+        });
+    } else {
+        const std::size_t iz = static_cast<std::size_t>(momentumIndex(b.mode) + 2);
+        if (!b.apogee)
+            r.apogee = root(y0[iz], y1[iz], [&](double tq) { return dp_.denseComponent(tq, iz); });
+        r.landing = root(y0[2], y1[2], [&](double tq) { return dp_.denseComponent(tq, 2); });
+        if (!(y0[2] > 0.0) && y1[2] < y0[2])
+            r.landing = t0; // already on the ground and going down: land here
         if (b.apogee)
             for (std::size_t i = 0; i < b.chutes.size(); ++i) {
                 if (b.chuteState[i] != ChuteState::Pending || b.chutes[i].trigger != DeployTrigger::Altitude)
                     continue;
-                if (y[2] <= b.chutes[i].altitude + 1e-9)
-                    deploy(b, i, t, y, restart);
+                const double h = b.chutes[i].altitude;
+                r.altitude = std::min(
+                    r.altitude, root(y0[2] - h, y1[2] - h, [&](double tq) { return dp_.denseComponent(tq, 2) - h; }));
             }
-        if (std::abs(rootLand - tEv) <= tolEv || y[2] <= 0.0) {
-            if (std::abs(y[2]) < 1e-9)
-                y[2] = 0.0; // the root's residual (~1e-12 m): the ground is z = 0
-            return land(b, t, y);
-        }
-        restart = true;
     }
+    r.earliest = std::min({r.rail, r.apogee, r.landing, r.altitude});
+    return r;
+}
+
+// Dense-output samples at the fixed output interval, in the last step up to
+// tEnd (the event, or the step end when there is none: tEv = inf).
+void FlightSim::recordDenseOutput(Body& b, double tEnd, double tEv)
+{
+    if (!(interval_ > 0.0))
+        return;
+    const double t0 = dp_.tPrev();
+    while (b.nextOutput <= tEnd && (b.nextOutput < tEnd || tEv == kInf)) {
+        if (b.nextOutput > t0) {
+            State ys{};
+            dp_.dense(b.nextOutput, ys.data());
+            record(b, b.nextOutput, ys.data());
+        }
+        ++b.outputIndex;
+        b.nextOutput = static_cast<double>(b.outputIndex) * interval_;
+    }
+}
+
+// Move the body to the earliest state event of the last step and act on it
+// (rail exit, apogee, altitude deployments, landing). An Outcome ends the body.
+std::optional<FlightSim::Outcome> FlightSim::handleStateEvents(
+    Body& b, const Rhs& f, const EventRoots& r, double& t, State& y, bool& restart)
+{
+    const double tEv = r.earliest;
+    const double t0 = dp_.tPrev();
+    const double* y0 = dp_.yPrev();
+    const std::size_t n = dp_.size();
+    State ye{};
+    dp_.dense(tEv, ye.data());
+    if (tEv > t0) {
+        // The path length's integrand |v| has a kink where the speed
+        // passes through zero (the apogee of a vertical flight), so the
+        // step's dense output is not accurate for it beyond the event:
+        // integrate it anew over [t0, tEv] with one step.
+        aux_.resize(n);
+        aux_.options() = dp_.options();
+        aux_.start(f, t0, y0, tEv - t0);
+        aux_.fixedStep(f, tEv - t0);
+        const int is = distanceIndex(b.mode);
+        ye[is] = aux_.y()[is];
+    }
+    t = tEv;
+    y = ye;
+    const double tolEv = 1e-12 * std::max(1.0, std::abs(tEv));
+    if (b.mode == Mode::Rail) {
+        if (std::abs(r.rail - tEv) <= tolEv) {
+            b.mode = Mode::Free;
+            restart = true;
+            railExitSeen_ = true;
+            railExitTime_ = t;
+            const double speed = Eigen::Vector3d(y[iP6], y[iP6 + 1], y[iP6 + 2]).norm();
+            MassPoint mp;
+            massAt(b, t, mp);
+            if (b.isTop) {
+                res_.summary.railExitTime = t;
+                res_.summary.railExitSpeed = speed / mp.mass;
+            }
+            addEvent(EventKind::RailExit, t, b, y.data());
+            record(b, t, y.data());
+            if (y[iP6 + 2] <= 0.0 && !b.apogee)
+                reachApogee(b, t, y, restart);
+            if (y[2] <= 0.0 && y[iP6 + 2] <= 0.0) {
+                // a horizontal rail: on the ground as it leaves
+                y[2] = 0.0;
+                return land(b, t, y);
+            }
+        }
+        return std::nullopt;
+    }
+    const int ip = momentumIndex(b.mode);
+    if (!b.apogee && std::abs(r.apogee - tEv) <= tolEv) {
+        y[ip + 2] = std::min(y[ip + 2], 0.0);
+        reachApogee(b, t, y, restart);
+    }
+    if (b.apogee)
+        for (std::size_t i = 0; i < b.chutes.size(); ++i) {
+            if (b.chuteState[i] != ChuteState::Pending || b.chutes[i].trigger != DeployTrigger::Altitude)
+                continue;
+            if (y[2] <= b.chutes[i].altitude + 1e-9)
+                deploy(b, i, t, y, restart);
+        }
+    if (std::abs(r.landing - tEv) <= tolEv || y[2] <= 0.0) {
+        if (std::abs(y[2]) < 1e-9)
+            y[2] = 0.0; // the root's residual (~1e-12 m): the ground is z = 0
+        return land(b, t, y);
+    }
+    restart = true;
+    return std::nullopt;
 }
 
 FlightSim::Outcome FlightSim::land(Body& b, double t, State& y)
