@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "simcore/core/xml_escape.h"
 #include "simcore/formats/wind_io.h"
 
 namespace app {
@@ -48,7 +49,7 @@ QString formatKml(const KmlContent& k)
     };
     s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n"
-      << "<name>" << k.name.toHtmlEscaped() << "</name>\n"
+      << "<name>" << QString::fromStdString(simcore::xmlEscape(k.name.toStdString())) << "</name>\n"
       << "<Style id=\"track\"><LineStyle><color>ff0000ff</color><width>3</width></LineStyle></Style>\n"
       << "<Style "
          "id=\"e1\"><LineStyle><color>ff00ff00</color><width>2</width></LineStyle><PolyStyle><color>4000ff00</color></"

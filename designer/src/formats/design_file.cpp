@@ -14,6 +14,7 @@
 #include "designer/physics/vehicle_tables.h"
 #include "simcore/core/atomic_file.h"
 #include "simcore/core/input_error.h"
+#include "simcore/core/xml_escape.h"
 
 namespace designer {
 
@@ -29,39 +30,6 @@ std::string num(double v)
     return std::string(buf, res.ptr);
 }
 
-std::string escape(const std::string& s)
-{
-    std::string o;
-    for (char c : s) {
-        switch (c) {
-        case '&':
-            o += "&amp;";
-            break;
-        case '<':
-            o += "&lt;";
-            break;
-        case '>':
-            o += "&gt;";
-            break;
-        case '"':
-            o += "&quot;";
-            break;
-        case '\n':
-            o += "&#10;";
-            break;
-        case '\t':
-            o += "&#9;";
-            break;
-        case '\r':
-            o += "&#13;";
-            break;
-        default:
-            o += c;
-        }
-    }
-    return o;
-}
-
 class Writer {
 public:
     void open(const std::string& tag)
@@ -73,7 +41,10 @@ public:
         mStack.push_back(tag);
         mHasChildren.push_back(false);
     }
-    void attr(const std::string& name, const std::string& value) { mOut += " " + name + "=\"" + escape(value) + "\""; }
+    void attr(const std::string& name, const std::string& value)
+    {
+        mOut += " " + name + "=\"" + simcore::xmlEscape(value, simcore::XmlContext::Attribute) + "\"";
+    }
     void attr(const std::string& name, double v) { attr(name, num(v)); }
     void attr(const std::string& name, int v) { attr(name, std::to_string(v)); }
     void attr(const std::string& name, bool v) { attr(name, std::string(v ? "true" : "false")); }
@@ -98,7 +69,8 @@ public:
         if (body.empty())
             return;
         open(tag);
-        mOut += ">" + escape(body) + "</" + tag + ">\n";
+        // The attribute escape on text too: line ends stay character references.
+        mOut += ">" + simcore::xmlEscape(body, simcore::XmlContext::Attribute) + "</" + tag + ">\n";
         mPending = false;
         mStack.pop_back();
         mHasChildren.pop_back();

@@ -9,6 +9,8 @@
 
 #include <tinyxml2.h>
 
+#include "simcore/core/sniff.h"
+
 namespace designer {
 
 namespace {
@@ -393,10 +395,8 @@ std::vector<simcore::MotorCurve> loadMotorFile(const std::string& path, std::vec
             c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     }
     bool xml = ext == "rse";
-    if (ext != "eng" && ext != "rse") {
-        const auto first = text.find_first_not_of(" \t\r\n");
-        xml = first != std::string::npos && text[first] == '<';
-    }
+    if (ext != "eng" && ext != "rse")
+        xml = simcore::looksLikeXml(text);
     return xml ? parseRse(text, path, problems) : parseEng(text, path, problems);
 }
 

@@ -7,6 +7,7 @@
 
 #include "crs_xml_util.h"
 #include "simcore/core/atomic_file.h"
+#include "simcore/core/xml_escape.h"
 
 namespace simcore {
 
@@ -485,7 +486,7 @@ std::string formatSimulationInput(const SimulationInput& in, std::vector<std::st
     const std::string intab4 = formatIntab4(in.sc, warnings);
 
     std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n<SimulationInput>\n";
-    el(s, "Time", escape(in.timeStamp));
+    el(s, "Time", xmlEscape(in.timeStamp));
     s += '\n';
     el(s, "Function", crsFunctionName(f));
     s += "\n<SimulationSettings>";

@@ -127,21 +127,4 @@ void requireLength(const std::vector<double>& v, std::size_t n, const tinyxml2::
         fail(e, file, "has " + std::to_string(v.size()) + " values but <" + refName + "> has " + std::to_string(n));
 }
 
-std::string escape(const std::string& s)
-{
-    std::string r;
-    r.reserve(s.size());
-    for (char c : s) {
-        if (c == '&')
-            r += "&amp;";
-        else if (c == '<')
-            r += "&lt;";
-        else if (c == '>')
-            r += "&gt;";
-        else
-            r += c;
-    }
-    return r;
-}
-
 } // namespace simcore::crsxml

@@ -65,7 +65,4 @@ void requirePositive(
 void requireLength(const std::vector<double>& v, std::size_t n, const tinyxml2::XMLElement* e, const std::string& file,
     const std::string& refName);
 
-/// Escape &, <, > for element text.
-std::string escape(const std::string& s);
-
 } // namespace simcore::crsxml

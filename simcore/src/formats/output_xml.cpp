@@ -5,6 +5,8 @@
 #include <charconv>
 
 #include "crs_xml_util.h"
+#include "simcore/core/sniff.h"
+#include "simcore/core/xml_escape.h"
 #include "simcore/formats/csv.h"
 
 namespace simcore {
@@ -88,9 +90,9 @@ void SimulationOutputWriter::begin()
     mBegun = true;
     mBuffer += "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<SimulationOutput><Version>Rocketry Simulator "
                "(Cambridge Rocketry Simulator v3 format)</Version><Time>";
-    mBuffer += escape(mOpt.timeStamp);
+    mBuffer += xmlEscape(mOpt.timeStamp);
     mBuffer += "</Time><Function>";
-    mBuffer += escape(mOpt.function);
+    mBuffer += xmlEscape(mOpt.function);
     mBuffer += "</Function><Runs>\n";
 }
 
@@ -106,14 +108,14 @@ void SimulationOutputWriter::addRun(int runId, const FlightResult& r)
         s += "<Status>";
         s += r.status == FlightStatus::Failed ? "failed" : "cancelled";
         s += "</Status><FailureReason>";
-        s += escape(r.failureReason);
+        s += xmlEscape(r.failureReason);
         s += "</FailureReason>";
     }
     for (std::size_t bi = 0; bi < r.bodies.size(); ++bi) {
         const BodyResult& b = r.bodies[bi];
         if (bi > 0) {
             s += "\n<Body><Name>";
-            s += escape(b.name);
+            s += xmlEscape(b.name);
             s += "</Name>";
         }
         // Stats: apogee and landing positions, phase-change times then landing.
@@ -299,12 +301,7 @@ TrackSet tracksFromOutput(const SimulationOutput& out, const std::string& mainNa
 TrackSet readTrackFile(const std::string& path)
 {
     const std::string text = readFile(path);
-    std::size_t i = 0;
-    if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF)
-        i = 3;
-    while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r' || text[i] == '\n'))
-        ++i;
-    if (i < text.size() && text[i] == '<')
+    if (looksLikeXml(text))
         return tracksFromOutput(parseSimulationOutput(text, path));
     return parseTrajectoryCsv(text, path);
 }

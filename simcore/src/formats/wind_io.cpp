@@ -5,6 +5,7 @@
 
 #include "crs_xml_util.h"
 #include "simcore/core/atomic_file.h"
+#include "simcore/core/sniff.h"
 
 namespace simcore {
 
@@ -241,12 +242,7 @@ WindProfile readWindCsv(const std::string& path)
 WindProfile readWindProfile(const std::string& path)
 {
     const std::string text = readFile(path);
-    std::size_t i = 0;
-    if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF)
-        i = 3;
-    while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r' || text[i] == '\n'))
-        ++i;
-    if (i < text.size() && text[i] == '<')
+    if (looksLikeXml(text))
         return parseWindProfileXml(text, path);
     WindProfile w = parseWindCsv(text, path);
     std::string n = path.substr(path.find_last_of('/') + 1);
