@@ -394,6 +394,251 @@ double alphaDragFactor(double alpha)
     return 1.3 * (1.0 - (3 * v * v - 2 * v * v * v));
 }
 
+namespace {
+
+/// What every component's coefficients depend on at one flight condition.
+struct Flow {
+    double mach = 0.0;
+    double aref = 0.0;         ///< reference area, m^2
+    double length = 0.0;       ///< reference length (the selection's extent), m
+    double re = 0.0;           ///< Reynolds number on `length`
+    double cfRocket = 0.0;     ///< skin friction coefficient at the rocket's finish
+    double bodyForm = 1.0;     ///< body form factor of the friction drag
+    double liftPerAlpha = 0.0; ///< body lift at angle of attack per unit planform (Galejs)
+};
+
+/// One component's share, being built: its coefficients and the moment of
+/// its normal force about the nose (for its CP).
+struct Share {
+    ComponentAero ca;
+    double cnaMoment = 0.0;
+    bool relevant = false;
+};
+
+/// The aft radius of the last body met, carried down the body of revolution
+/// for the step at each fore face and the base drag at the aft end.
+struct BodyChain {
+    double prevAft = 0.0;
+    double lastAftRadius = 0.0;
+};
+
+// A body of revolution (nose, tube, transition): Barrowman normal force,
+// Galejs body lift, friction, fore-face step, forebody pressure or boattail.
+void addBody(Share& s, BodyChain& chain, const Flow& fl, double top, double cf, NoseShape shape, double param,
+    double len, double r0, double r1)
+{
+    ComponentAero& ca = s.ca;
+    const double aref = fl.aref, mach = fl.mach;
+    s.relevant = true;
+    const ShapeIntegrals si = shapeIntegrals(shape, param, len, r0, r1);
+    const double a0 = kPi * r0 * r0, a1 = kPi * r1 * r1;
+    // Barrowman: CNa = 2 (A1 - A0)/Aref at xcp = (L A1 - V)/(A1 - A0).
+    if (std::fabs(a1 - a0) > 1e-15) {
+        const double cna = 2.0 * (a1 - a0) / aref;
+        const double xcp = (len * a1 - si.volume) / (a1 - a0);
+        ca.cna += cna;
+        s.cnaMoment += cna * (top + xcp);
+    }
+    // Body lift at angle of attack (Galejs): 1.1 Aplan/Aref sin^2(alpha).
+    if (fl.liftPerAlpha != 0.0) {
+        const double cnl = fl.liftPerAlpha * si.planformArea / aref;
+        ca.cna += cnl;
+        s.cnaMoment += cnl * (top + si.planformCenter);
+    }
+    ca.cdFriction = cf * si.wettedArea * fl.bodyForm / aref;
+    // Fore face / step handling against the previous body's aft end.
+    const double prevAft = chain.prevAft;
+    if (r0 > prevAft)
+        ca.cdPressure += stagnationDrag(mach) * kPi * (r0 * r0 - prevAft * prevAft) / aref;
+    else if (r0 < prevAft)
+        ca.cdBase += baseDrag(mach) * kPi * (prevAft * prevAft - r0 * r0) / aref;
+    if (r1 > r0) {
+        ca.cdPressure += forebodyPressure(shape, param, len, r0, r1, mach) * (a1 - a0) / aref;
+    } else if (r1 < r0) {
+        // Boattail: a fraction of the base drag on the area lost,
+        // 1 for gamma = L/(d0 - d1) < 1 down to 0 at gamma > 3.
+        const double gamma = len / (2.0 * (r0 - r1));
+        const double f = gamma < 1 ? 1.0 : gamma > 3 ? 0.0 : (3.0 - gamma) / 2.0;
+        ca.cdPressure += f * baseDrag(mach) * (a0 - a1) / aref;
+    }
+    chain.prevAft = r1;
+    chain.lastAftRadius = r1;
+}
+
+// A planar fin set (trapezoidal, elliptical, freeform): Barrowman fin
+// normal force with fin-body interference, friction, edge drag.
+void addFinSet(
+    Share& s, const PlacedComponent& p, const std::map<const Component*, double>& tops, const Flow& fl, double cf)
+{
+    const Component& c = *p.component;
+    ComponentAero& ca = s.ca;
+    const double aref = fl.aref, mach = fl.mach;
+    FinGeometry g;
+    if (!finGeometry(c, &g) || g.count <= 0)
+        return;
+    s.relevant = true;
+    const FinCommon* fc = nullptr;
+    if (auto* t = c.as<TrapezoidalFinSet>())
+        fc = &t->fins;
+    if (auto* e = c.as<EllipticalFinSet>())
+        fc = &e->fins;
+    if (auto* f = c.as<FreeformFinSet>())
+        fc = &f->fins;
+    double bodyR = 0.0;
+    if (p.parent) {
+        const auto it = tops.find(p.parent);
+        const double ptop = it != tops.end() ? it->second : 0.0;
+        if (const NoseCone* n = p.parent->as<NoseCone>())
+            bodyR = profileRadius(n->shape, n->shapeParameter, n->length, 0, n->baseRadius,
+                std::clamp(p.top + g.rootChord / 2 - ptop, 0.0, n->length));
+        else if (const Transition* t = p.parent->as<Transition>())
+            bodyR = profileRadius(t->shape, t->shapeParameter, t->length, t->foreRadius, t->aftRadius,
+                std::clamp(p.top + g.rootChord / 2 - ptop, 0.0, t->length));
+        else
+            bodyR = aftRadius(*p.parent);
+    }
+    // Barrowman's fin-body interference factor 1 + r/(s + r).
+    const double kfb = 1.0 + bodyR / (g.span + bodyR);
+    const double cna = finCnaSingle(mach, g.area, g.span, g.midChordSweep, aref) * finCountFactor(g.count) * kfb;
+    const double ar = 2.0 * g.span * g.span / g.area;
+    const double xcp = p.top + g.macLead + g.macLength * finCpFraction(mach, ar);
+    ca.cna = cna;
+    s.cnaMoment = cna * xcp;
+    ca.cdFriction = cf * (1.0 + 2.0 * g.thickness / std::max(1e-9, g.macLength)) * g.wettedArea * g.count / aref;
+    // Leading and trailing edges on the frontal area of the fins.
+    const double frontal = g.span * g.thickness * g.count;
+    const double leSweep = g.leadingEdgeSweep;
+    double le = 0, te = 0;
+    switch (fc->crossSection) {
+    case FinCrossSection::Square:
+        le = stagnationDrag(mach);
+        te = baseDrag(mach);
+        break;
+    case FinCrossSection::Rounded:
+        le = roundedLeadingEdge(mach);
+        te = baseDrag(mach) / 2;
+        break;
+    case FinCrossSection::Airfoil:
+        le = roundedLeadingEdge(mach);
+        te = 0.0;
+        break;
+    }
+    ca.cdPressure = (le * sq(std::cos(leSweep)) + te) * frontal / aref;
+}
+
+// OpenRocket's tube fins: each tube a ring airfoil (Ribner 1947),
+// CNa = 2 (A'/(1 + A')) pi^2 r_i L / Aref with A' = 2 (2 r_i / L)/pi,
+// CP at the quarter chord (moving aft supersonically as for fins);
+// friction on the exposed half of the outer surface less the body
+// area the tubes mask; stagnation + base drag on the tube walls
+// and on the interstices between tubes and body.
+void addTubeFins(Share& s, const PlacedComponent& p, const TubeFinSet& tf, const Flow& fl, double cf)
+{
+    ComponentAero& ca = s.ca;
+    const double aref = fl.aref, mach = fl.mach;
+    s.relevant = true;
+    const double bodyR = p.parent ? aftRadius(*p.parent) : 0.0;
+    const int n = std::max(1, tf.count);
+    const double ro = tf.outerRadius, ri = std::max(0.0, ro - tf.thickness), len = tf.length;
+    if (ri > 0 && len > 0) {
+        const double ar = 2.0 * ri / len;
+        const double arp = 2.0 * ar / kPi;
+        const double cna = n * 2.0 * (arp / (1.0 + arp)) * kPi * kPi * ri * len / aref;
+        ca.cna = cna;
+        s.cnaMoment = cna * (p.top + len * finCpFraction(mach, ar));
+    }
+    const double wetPerTube = std::max(0.0, len * kPi * ro - len * 2.0 * kPi * bodyR / n);
+    ca.cdFriction = cf * wetPerTube * n / aref;
+    const double ring = kPi * (sq(ro) - sq(ri)) * n;
+    const double interstice = std::max(0.0, kPi * sq(bodyR + ro) - n * kPi * sq(ro) / 2.0 - kPi * sq(bodyR));
+    ca.cdPressure = stagnationDrag(mach) * (ring + interstice) / aref;
+    ca.cdBase = baseDrag(mach) * (ring + interstice) / aref;
+}
+
+// A launch lug: friction on its outside, stagnation and base drag on its ring.
+void addLaunchLug(Share& s, const LaunchLug& l, const Flow& fl, double cf)
+{
+    ComponentAero& ca = s.ca;
+    s.relevant = true;
+    const double ri = std::max(0.0, l.outerRadius - l.thickness);
+    const double ring = kPi * (sq(l.outerRadius) - sq(ri));
+    ca.cdFriction = cf * 2.0 * kPi * l.outerRadius * l.length / fl.aref;
+    ca.cdPressure = stagnationDrag(fl.mach) * ring / fl.aref;
+    ca.cdBase = baseDrag(fl.mach) * ring / fl.aref;
+}
+
+// Rail buttons: a short cylinder in cross flow, CD ~ 1.2 on its side area,
+// scaled with the stagnation pressure for compressibility.
+void addRailButtons(Share& s, const RailButton& rb, const Flow& fl)
+{
+    s.relevant = true;
+    const double frontal = rb.outerDiameter * rb.height * std::max(1, rb.count);
+    s.ca.cdPressure = 1.2 * stagnationDrag(fl.mach) / stagnationDrag(0.0) * frontal / fl.aref;
+}
+
+// One component's share of the coefficients (relevant = false: it has none).
+Share componentShare(
+    const PlacedComponent& p, const std::map<const Component*, double>& tops, const Flow& fl, BodyChain& chain)
+{
+    const Component& c = *p.component;
+    // A component with its own finish gets its own roughness limit.
+    const double cf =
+        c.surfaceRoughness >= 0 ? skinFriction(fl.re, fl.mach, c.surfaceRoughness, fl.length) : fl.cfRocket;
+    Share s;
+    s.ca.id = c.id;
+    s.ca.name = c.name;
+    s.ca.kind = c.kind();
+    s.ca.stage = p.stage;
+    if (const NoseCone* n = c.as<NoseCone>())
+        addBody(s, chain, fl, p.top, cf, n->shape, n->shapeParameter, n->length, 0.0, n->baseRadius);
+    else if (const BodyTube* b = c.as<BodyTube>())
+        addBody(s, chain, fl, p.top, cf, NoseShape::Conical, 0.0, b->length, b->outerRadius, b->outerRadius);
+    else if (const Transition* t = c.as<Transition>())
+        addBody(s, chain, fl, p.top, cf, t->shape, t->shapeParameter, t->length, t->foreRadius, t->aftRadius);
+    else if (c.as<TrapezoidalFinSet>() || c.as<EllipticalFinSet>() || c.as<FreeformFinSet>())
+        addFinSet(s, p, tops, fl, cf);
+    else if (const TubeFinSet* tf = c.as<TubeFinSet>())
+        addTubeFins(s, p, *tf, fl, cf);
+    else if (const LaunchLug* l = c.as<LaunchLug>())
+        addLaunchLug(s, *l, fl, cf);
+    else if (const RailButton* rb = c.as<RailButton>())
+        addRailButtons(s, *rb, fl);
+    if (c.cdOverride >= 0.0) {
+        s.relevant = true;
+        s.ca.cdFriction = 0.0;
+        s.ca.cdBase = 0.0;
+        s.ca.cdPressure = c.cdOverride;
+    }
+    return s;
+}
+
+// Sum the components' shares into the rocket's coefficients, add the base
+// drag of the aft end, then apply the design's own drag table if it has one.
+void combine(AeroResult& out, const Rocket& r, const AeroConditions& cond, double mach, double cdBaseAft)
+{
+    double cnaSum = 0.0, moment = 0.0;
+    for (const ComponentAero& ca : out.components) {
+        cnaSum += ca.cna;
+        moment += ca.cna * ca.cp;
+        out.cdFriction += ca.cdFriction;
+        out.cdPressure += ca.cdPressure;
+        out.cdBase += ca.cdBase;
+    }
+    out.cdBase += cdBaseAft;
+    out.cna = cnaSum;
+    out.cp = cnaSum != 0.0 ? moment / cnaSum : 0.0;
+    out.cdZeroAlpha = out.cdFriction + out.cdPressure + out.cdBase;
+    out.cd = out.cdZeroAlpha * alphaDragFactor(cond.alpha);
+    if (r.dragOverride.enabled && !r.dragOverride.cdPowerOff.empty()) {
+        const simcore::Table1D& t =
+            cond.powerOn && !r.dragOverride.cdPowerOn.empty() ? r.dragOverride.cdPowerOn : r.dragOverride.cdPowerOff;
+        out.cdZeroAlpha = t.eval(mach);
+        out.cd = out.cdZeroAlpha * alphaDragFactor(cond.alpha);
+    }
+}
+
+} // namespace
+
 AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelection sel)
 {
     AeroResult out;
@@ -414,213 +659,46 @@ AeroResult computeAero(const Rocket& r, const AeroConditions& cond, StageSelecti
     }
     if (rmax <= 0.0 || xEnd <= xFront)
         return out;
-    const double aref = kPi * rmax * rmax;
-    const double length = xEnd - xFront;
-    out.refArea = aref;
+    Flow fl;
+    fl.mach = mach;
+    fl.aref = kPi * rmax * rmax;
+    fl.length = xEnd - xFront;
+    out.refArea = fl.aref;
     out.refDiameter = 2.0 * rmax;
-    out.refLength = length;
+    out.refLength = fl.length;
     // Reynolds number from Mach at sea level; held at its Mach 0.05 value
     // below (about the rail exit speed of a model rocket) so that the Mach 0
     // entry of a drag table is the low-speed flight value, not Re -> 0.
-    const double re = cond.reynolds > 0 ? cond.reynolds : std::max(0.05, mach) * kSoundSpeed * length / kKinViscosity;
-    out.reynolds = re;
-    const double cfRocket = skinFriction(re, mach, r.surfaceRoughness, length);
+    fl.re = cond.reynolds > 0 ? cond.reynolds : std::max(0.05, mach) * kSoundSpeed * fl.length / kKinViscosity;
+    out.reynolds = fl.re;
+    fl.cfRocket = skinFriction(fl.re, mach, r.surfaceRoughness, fl.length);
     // OpenRocket's fineness for the body form factor is length / max RADIUS.
-    const double fineness = length / rmax;
-    const double bodyForm = 1.0 + 1.0 / (2.0 * fineness);
+    const double fineness = fl.length / rmax;
+    fl.bodyForm = 1.0 + 1.0 / (2.0 * fineness);
     const double sinA = std::sin(cond.alpha);
-    const double liftPerAlpha = std::fabs(cond.alpha) > 1e-9 ? 1.1 * sinA * sinA / cond.alpha : 0.0;
+    fl.liftPerAlpha = std::fabs(cond.alpha) > 1e-9 ? 1.1 * sinA * sinA / cond.alpha : 0.0;
 
-    double prevAft = 0.0;
-    double lastAftRadius = 0.0;
+    BodyChain chain;
     for (const PlacedComponent& p : all) {
         if (!sel.includes(p.stage, nStages))
             continue;
-        const Component& c = *p.component;
-        // A component with its own finish gets its own roughness limit.
-        const double cf = c.surfaceRoughness >= 0 ? skinFriction(re, mach, c.surfaceRoughness, length) : cfRocket;
-        ComponentAero ca;
-        ca.id = c.id;
-        ca.name = c.name;
-        ca.kind = c.kind();
-        ca.stage = p.stage;
-        bool relevant = false;
-        double cnaMoment = 0.0;
-
-        auto addBody = [&](NoseShape shape, double param, double len, double r0, double r1) {
-            relevant = true;
-            const ShapeIntegrals si = shapeIntegrals(shape, param, len, r0, r1);
-            const double a0 = kPi * r0 * r0, a1 = kPi * r1 * r1;
-            // Barrowman: CNa = 2 (A1 - A0)/Aref at xcp = (L A1 - V)/(A1 - A0).
-            if (std::fabs(a1 - a0) > 1e-15) {
-                const double cna = 2.0 * (a1 - a0) / aref;
-                const double xcp = (len * a1 - si.volume) / (a1 - a0);
-                ca.cna += cna;
-                cnaMoment += cna * (p.top + xcp);
-            }
-            // Body lift at angle of attack (Galejs): 1.1 Aplan/Aref sin^2(alpha).
-            if (liftPerAlpha != 0.0) {
-                const double cnl = liftPerAlpha * si.planformArea / aref;
-                ca.cna += cnl;
-                cnaMoment += cnl * (p.top + si.planformCenter);
-            }
-            ca.cdFriction = cf * si.wettedArea * bodyForm / aref;
-            // Fore face / step handling against the previous body's aft end.
-            if (r0 > prevAft)
-                ca.cdPressure += stagnationDrag(mach) * kPi * (r0 * r0 - prevAft * prevAft) / aref;
-            else if (r0 < prevAft)
-                ca.cdBase += baseDrag(mach) * kPi * (prevAft * prevAft - r0 * r0) / aref;
-            if (r1 > r0) {
-                ca.cdPressure += forebodyPressure(shape, param, len, r0, r1, mach) * (a1 - a0) / aref;
-            } else if (r1 < r0) {
-                // Boattail: a fraction of the base drag on the area lost,
-                // 1 for gamma = L/(d0 - d1) < 1 down to 0 at gamma > 3.
-                const double gamma = len / (2.0 * (r0 - r1));
-                const double f = gamma < 1 ? 1.0 : gamma > 3 ? 0.0 : (3.0 - gamma) / 2.0;
-                ca.cdPressure += f * baseDrag(mach) * (a0 - a1) / aref;
-            }
-            prevAft = r1;
-            lastAftRadius = r1;
-        };
-
-        if (const NoseCone* n = c.as<NoseCone>()) {
-            addBody(n->shape, n->shapeParameter, n->length, 0.0, n->baseRadius);
-        } else if (const BodyTube* b = c.as<BodyTube>()) {
-            addBody(NoseShape::Conical, 0.0, b->length, b->outerRadius, b->outerRadius);
-        } else if (const Transition* t = c.as<Transition>()) {
-            addBody(t->shape, t->shapeParameter, t->length, t->foreRadius, t->aftRadius);
-        } else if (c.as<TrapezoidalFinSet>() || c.as<EllipticalFinSet>() || c.as<FreeformFinSet>()) {
-            FinGeometry g;
-            if (finGeometry(c, &g) && g.count > 0) {
-                relevant = true;
-                const FinCommon* fc = nullptr;
-                if (auto* t = c.as<TrapezoidalFinSet>())
-                    fc = &t->fins;
-                if (auto* e = c.as<EllipticalFinSet>())
-                    fc = &e->fins;
-                if (auto* f = c.as<FreeformFinSet>())
-                    fc = &f->fins;
-                double bodyR = 0.0;
-                if (p.parent) {
-                    const double ptop = tops[p.parent];
-                    if (const NoseCone* n = p.parent->as<NoseCone>())
-                        bodyR = profileRadius(n->shape, n->shapeParameter, n->length, 0, n->baseRadius,
-                            std::clamp(p.top + g.rootChord / 2 - ptop, 0.0, n->length));
-                    else if (const Transition* t = p.parent->as<Transition>())
-                        bodyR = profileRadius(t->shape, t->shapeParameter, t->length, t->foreRadius, t->aftRadius,
-                            std::clamp(p.top + g.rootChord / 2 - ptop, 0.0, t->length));
-                    else
-                        bodyR = aftRadius(*p.parent);
-                }
-                // Barrowman's fin-body interference factor 1 + r/(s + r).
-                const double kfb = 1.0 + bodyR / (g.span + bodyR);
-                const double cna =
-                    finCnaSingle(mach, g.area, g.span, g.midChordSweep, aref) * finCountFactor(g.count) * kfb;
-                const double ar = 2.0 * g.span * g.span / g.area;
-                const double xcp = p.top + g.macLead + g.macLength * finCpFraction(mach, ar);
-                ca.cna = cna;
-                cnaMoment = cna * xcp;
-                ca.cdFriction =
-                    cf * (1.0 + 2.0 * g.thickness / std::max(1e-9, g.macLength)) * g.wettedArea * g.count / aref;
-                // Leading and trailing edges on the frontal area of the fins.
-                const double frontal = g.span * g.thickness * g.count;
-                const double leSweep = g.leadingEdgeSweep;
-                double le = 0, te = 0;
-                switch (fc->crossSection) {
-                case FinCrossSection::Square:
-                    le = stagnationDrag(mach);
-                    te = baseDrag(mach);
-                    break;
-                case FinCrossSection::Rounded:
-                    le = roundedLeadingEdge(mach);
-                    te = baseDrag(mach) / 2;
-                    break;
-                case FinCrossSection::Airfoil:
-                    le = roundedLeadingEdge(mach);
-                    te = 0.0;
-                    break;
-                }
-                ca.cdPressure = (le * sq(std::cos(leSweep)) + te) * frontal / aref;
-            }
-        } else if (const TubeFinSet* tf = c.as<TubeFinSet>()) {
-            // OpenRocket's tube fins: each tube a ring airfoil (Ribner 1947),
-            // CNa = 2 (A'/(1 + A')) pi^2 r_i L / Aref with A' = 2 (2 r_i / L)/pi,
-            // CP at the quarter chord (moving aft supersonically as for fins);
-            // friction on the exposed half of the outer surface less the body
-            // area the tubes mask; stagnation + base drag on the tube walls
-            // and on the interstices between tubes and body.
-            relevant = true;
-            const double bodyR = p.parent ? aftRadius(*p.parent) : 0.0;
-            const int n = std::max(1, tf->count);
-            const double ro = tf->outerRadius, ri = std::max(0.0, ro - tf->thickness), len = tf->length;
-            if (ri > 0 && len > 0) {
-                const double ar = 2.0 * ri / len;
-                const double arp = 2.0 * ar / kPi;
-                const double cna = n * 2.0 * (arp / (1.0 + arp)) * kPi * kPi * ri * len / aref;
-                ca.cna = cna;
-                cnaMoment = cna * (p.top + len * finCpFraction(mach, ar));
-            }
-            const double wetPerTube = std::max(0.0, len * kPi * ro - len * 2.0 * kPi * bodyR / n);
-            ca.cdFriction = cf * wetPerTube * n / aref;
-            const double ring = kPi * (sq(ro) - sq(ri)) * n;
-            const double interstice = std::max(0.0, kPi * sq(bodyR + ro) - n * kPi * sq(ro) / 2.0 - kPi * sq(bodyR));
-            ca.cdPressure = stagnationDrag(mach) * (ring + interstice) / aref;
-            ca.cdBase = baseDrag(mach) * (ring + interstice) / aref;
-        } else if (const LaunchLug* l = c.as<LaunchLug>()) {
-            relevant = true;
-            const double ri = std::max(0.0, l->outerRadius - l->thickness);
-            const double ring = kPi * (sq(l->outerRadius) - sq(ri));
-            ca.cdFriction = cf * 2.0 * kPi * l->outerRadius * l->length / aref;
-            ca.cdPressure = stagnationDrag(mach) * ring / aref;
-            ca.cdBase = baseDrag(mach) * ring / aref;
-        } else if (const RailButton* rb = c.as<RailButton>()) {
-            relevant = true;
-            // A short cylinder in cross flow: CD ~ 1.2 on its side area,
-            // scaled with the stagnation pressure for compressibility.
-            const double frontal = rb->outerDiameter * rb->height * std::max(1, rb->count);
-            ca.cdPressure = 1.2 * stagnationDrag(mach) / stagnationDrag(0.0) * frontal / aref;
-        }
-        if (c.cdOverride >= 0.0) {
-            relevant = true;
-            ca.cdFriction = 0.0;
-            ca.cdBase = 0.0;
-            ca.cdPressure = c.cdOverride;
-        }
-        if (!relevant)
+        Share s = componentShare(p, tops, fl, chain);
+        if (!s.relevant)
             continue;
-        ca.cp = ca.cna != 0.0 ? cnaMoment / ca.cna : 0.0;
-        out.components.push_back(ca);
+        s.ca.cp = s.ca.cna != 0.0 ? s.cnaMoment / s.ca.cna : 0.0;
+        out.components.push_back(s.ca);
     }
 
     // Base drag of the aft end; while the motor burns its exhaust fills the
     // part of the base the motor nozzle(s) occupy.
-    double baseArea = kPi * lastAftRadius * lastAftRadius;
+    double baseArea = kPi * chain.lastAftRadius * chain.lastAftRadius;
     if (cond.powerOn) {
         for (const PlacedMotor& m : placedMotors(r, sel))
             baseArea -= kPi * sq(m.curve->diameter / 2.0) * m.copies;
         baseArea = std::max(0.0, baseArea);
     }
-    const double cdBaseAft = baseDrag(mach) * baseArea / aref;
-
-    double cnaSum = 0.0, moment = 0.0;
-    for (const ComponentAero& ca : out.components) {
-        cnaSum += ca.cna;
-        moment += ca.cna * ca.cp;
-        out.cdFriction += ca.cdFriction;
-        out.cdPressure += ca.cdPressure;
-        out.cdBase += ca.cdBase;
-    }
-    out.cdBase += cdBaseAft;
-    out.cna = cnaSum;
-    out.cp = cnaSum != 0.0 ? moment / cnaSum : 0.0;
-    out.cdZeroAlpha = out.cdFriction + out.cdPressure + out.cdBase;
-    out.cd = out.cdZeroAlpha * alphaDragFactor(cond.alpha);
-    if (r.dragOverride.enabled && !r.dragOverride.cdPowerOff.empty()) {
-        const simcore::Table1D& t =
-            cond.powerOn && !r.dragOverride.cdPowerOn.empty() ? r.dragOverride.cdPowerOn : r.dragOverride.cdPowerOff;
-        out.cdZeroAlpha = t.eval(mach);
-        out.cd = out.cdZeroAlpha * alphaDragFactor(cond.alpha);
-    }
+    const double cdBaseAft = baseDrag(mach) * baseArea / fl.aref;
+    combine(out, r, cond, mach, cdBaseAft);
     return out;
 }
 
