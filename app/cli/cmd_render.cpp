@@ -113,60 +113,61 @@ simcore::TrackSet replicate(const simcore::TrackSet& in, long n)
 
 std::vector<Eigen::Vector2d> landings(const simcore::TrackSet& set) { return simcore::landingPoints(set); }
 
-} // namespace
-#endif
+/// The checked options of one render (everything read before any input).
+struct RenderOptions {
+    std::string input, png;
+    Size size;
+    double k = 1.0;     ///< sigma of the regions
+    double block = 20.; ///< comparison block edge, m
+    long runs = 50;     ///< trajectories drawn (0 = all)
+    viz::ViewPreset view = viz::ViewPreset::Isometric;
+    viz::ColorMode colour = viz::ColorMode::Phase;
+    QString labelA, labelB;
+};
 
-int cmdRender(const Args& argv)
+RenderOptions parseRenderOptions(const ParsedArgs& a)
 {
-#ifndef ROCKETSIM_HAVE_VIZ
-    (void)argv;
-    std::fputs("rocketsim-cli render: this build has no visualisation module (ROCKETSIM_BUILD_VIZ=OFF)\n", stderr);
-    return 2;
-#else
-    const ParsedArgs a = parseArgs(argv,
-        {"png", "size", "view", "compare", "block", "sigma", "runs", "color", "slice", "label", "label-compare",
-            "title", "keep-out", "benchmark", "replicate", "scale", "ensemble", "seed", "mass-flow"},
-        {"help", "no-volume", "no-legend", "no-tracks", "volumes"});
-    if (a.has("help")) {
-        std::fputs(kUsage, stdout);
-        return 0;
-    }
+    RenderOptions o;
     if (a.positional.size() != 1)
         throw UsageError(std::string("expected one INPUT\n") + kUsage);
-    const std::string input = a.positional[0];
-    const std::string png = a.get("png", "");
-    if (png.empty() && !a.has("benchmark"))
+    o.input = a.positional[0];
+    o.png = a.get("png", "");
+    if (o.png.empty() && !a.has("benchmark"))
         throw UsageError(std::string("--png OUT.png is required\n") + kUsage);
-    const Size size = a.has("size") ? parseSize(*a.get("size")) : Size{};
-    const double k = a.getDouble("sigma", 1.0);
-    if (!(k > 0 && k <= 10))
+    o.size = a.has("size") ? parseSize(*a.get("size")) : Size{};
+    o.k = a.getDouble("sigma", 1.0);
+    if (!(o.k > 0 && o.k <= 10))
         throw UsageError("--sigma: expected a number of standard deviations in (0, 10]");
-    const double block = a.getDouble("block", 20.0);
-    if (!(block > 0))
+    o.block = a.getDouble("block", 20.0);
+    if (!(o.block > 0))
         throw UsageError("--block: expected a positive block size in m");
-    const long runs = a.getInt("runs", 50);
-    if (runs < 0)
+    o.runs = a.getInt("runs", 50);
+    if (o.runs < 0)
         throw UsageError("--runs: expected 0 (all) or a positive number");
-    viz::ViewPreset view = viz::ViewPreset::Isometric;
     const std::string v = a.get("view", "iso");
     if (v == "side")
-        view = viz::ViewPreset::Side;
+        o.view = viz::ViewPreset::Side;
     else if (v == "top")
-        view = viz::ViewPreset::Top;
+        o.view = viz::ViewPreset::Top;
     else if (v != "iso" && v != "isometric")
         throw UsageError("--view: expected iso, side or top, got '" + v + "'");
-    viz::ColorMode colour = viz::ColorMode::Phase;
     const std::string c = a.get("color", "phase");
     if (c == "time")
-        colour = viz::ColorMode::Time;
+        o.colour = viz::ColorMode::Time;
     else if (c == "altitude")
-        colour = viz::ColorMode::Altitude;
+        o.colour = viz::ColorMode::Altitude;
     else if (c == "run")
-        colour = viz::ColorMode::Run;
+        o.colour = viz::ColorMode::Run;
     else if (c != "phase")
         throw UsageError("--color: expected phase, time, altitude or run, got '" + c + "'");
     (void)massFlowOption(a); // checked before any input is read
+    return o;
+}
 
+// The trajectories to draw: read from a trajectory file, or flown from a
+// simulation input. False (after a message) if a flown ensemble has none.
+bool readOrFlyTracks(const ParsedArgs& a, const std::string& input, simcore::TrackSet& set)
+{
     auto isCsv = [](const std::string& p) {
         return p.size() > 4 && (p.compare(p.size() - 4, 4, ".csv") == 0 || p.compare(p.size() - 4, 4, ".CSV") == 0);
     };
@@ -180,88 +181,60 @@ int cmdRender(const Args& argv)
         head.resize(static_cast<size_t>(f.gcount()));
         return head.find("<SimulationOutput") != std::string::npos || head.find("<Runs") != std::string::npos;
     };
-    simcore::TrackSet set;
     if (isCsv(input) || isOutputXml(input)) {
         set = simcore::readTrackFile(input);
-    } else {
-        // A simulation input: fly an ensemble with the Monte Carlo engine
-        // (its own uncertainty file, else the paper's defaults).
-        LoadedInput in = loadInput(input, 0);
-        applyMassFlowOption(a, in);
-        const long n = a.getInt("ensemble", 100);
-        if (n < 1 || n > 100000)
-            throw UsageError("--ensemble: expected 1..100000 runs");
-        const simcore::UncertaintySpec u = ensembleUncertainty(in, a, nullptr);
-        simcore::EnsembleOptions opt;
-        opt.runs = n;
-        opt.seed = static_cast<std::uint64_t>(a.getInt("seed", 1));
-        const simcore::EnsembleResult res = simcore::runMonteCarlo(in.sc, u, opt);
-        set = res.trackSet();
-        std::printf(
-            "flew %ld runs of %s (%ld failed) in %.1f s\n", res.completed, input.c_str(), res.failed, res.wallSeconds);
-        if (set.tracks.empty()) {
-            std::fprintf(stderr, "rocketsim-cli render: %s: no successful run to draw\n", input.c_str());
-            return 1;
-        }
+        return true;
     }
-    if (a.has("replicate"))
-        set = replicate(set, a.getInt("replicate", 0));
-    const QString labelA = QString::fromStdString(a.get("label", "A"));
-    const QString labelB = QString::fromStdString(a.get("label-compare", "B"));
-
-    simcore::TrajectoryStatistics stA = simcore::trajectoryStatistics(set);
-    simcore::TrackSet setB;
-    simcore::TrajectoryStatistics stB;
-    const bool compare = a.has("compare");
-    if (compare) {
-        setB = simcore::readTrackFile(*a.get("compare"));
-        stB = simcore::trajectoryStatistics(setB);
+    // A simulation input: fly an ensemble with the Monte Carlo engine
+    // (its own uncertainty file, else the paper's defaults).
+    LoadedInput in = loadInput(input, 0);
+    applyMassFlowOption(a, in);
+    const long n = a.getInt("ensemble", 100);
+    if (n < 1 || n > 100000)
+        throw UsageError("--ensemble: expected 1..100000 runs");
+    const simcore::UncertaintySpec u = ensembleUncertainty(in, a, nullptr);
+    simcore::EnsembleOptions opt;
+    opt.runs = n;
+    opt.seed = static_cast<std::uint64_t>(a.getInt("seed", 1));
+    const simcore::EnsembleResult res = simcore::runMonteCarlo(in.sc, u, opt);
+    set = res.trackSet();
+    std::printf(
+        "flew %ld runs of %s (%ld failed) in %.1f s\n", res.completed, input.c_str(), res.failed, res.wallSeconds);
+    if (set.tracks.empty()) {
+        std::fprintf(stderr, "rocketsim-cli render: %s: no successful run to draw\n", input.c_str());
+        return false;
     }
+    return true;
+}
 
-    // Qt: fonts for the charts and tr(); the platform must not need a
-    // display that OpenGL does not need anyway.
-    int qargc = 1;
-    char qname[] = "rocketsim-cli";
-    char* qargv[] = {qname, nullptr};
-    if (!std::getenv("DISPLAY") && !std::getenv("QT_QPA_PLATFORM"))
-        setenv("QT_QPA_PLATFORM", "offscreen", 1);
-    std::unique_ptr<QApplication> app;
-    if (!QCoreApplication::instance())
-        app = std::make_unique<QApplication>(qargc, qargv);
-
+// --slice: the constant-altitude chart of one or both scenarios.
+int writeSliceChart(const ParsedArgs& a, const RenderOptions& o, const simcore::TrajectoryStatistics& stA,
+    const simcore::TrajectoryStatistics* stB)
+{
+    const double k = o.k;
+    const double alt = a.getDouble("slice", 0.0);
+    std::vector<viz::SliceScenario> sc;
+    sc.push_back(viz::sliceScenario(stA, k, alt, o.labelA, QColor(50, 90, 210)));
+    if (stB)
+        sc.push_back(viz::sliceScenario(*stB, k, alt, o.labelB, QColor(210, 40, 40)));
+    const QString title = a.has("title")
+        ? QString::fromStdString(*a.get("title"))
+        : QCoreApplication::translate("cli", "%1-sigma region at %2 m altitude").arg(k).arg(alt);
+    const QImage img = viz::renderSliceChart(title, sc, o.size.w, o.size.h);
     QString err;
-    if (a.has("slice")) {
-        const double alt = a.getDouble("slice", 0.0);
-        std::vector<viz::SliceScenario> sc;
-        sc.push_back(viz::sliceScenario(stA, k, alt, labelA, QColor(50, 90, 210)));
-        if (compare)
-            sc.push_back(viz::sliceScenario(stB, k, alt, labelB, QColor(210, 40, 40)));
-        const QString title = a.has("title")
-            ? QString::fromStdString(*a.get("title"))
-            : QCoreApplication::translate("cli", "%1-sigma region at %2 m altitude").arg(k).arg(alt);
-        const QImage img = viz::renderSliceChart(title, sc, size.w, size.h);
-        if (!viz::writePng(img, QString::fromStdString(png), &err)) {
-            std::fprintf(stderr, "rocketsim-cli render: %s\n", err.toUtf8().constData());
-            return 1;
-        }
-        for (size_t i = 0; i < sc.size(); ++i)
-            std::printf(
-                "%s: %zu outline loop(s) at %.1f m\n", sc[i].label.toUtf8().constData(), sc[i].outline.size(), alt);
-        std::printf("wrote %s (%dx%d)\n", png.c_str(), size.w, size.h);
-        return 0;
+    if (!viz::writePng(img, QString::fromStdString(o.png), &err)) {
+        std::fprintf(stderr, "rocketsim-cli render: %s\n", err.toUtf8().constData());
+        return 1;
     }
+    for (size_t i = 0; i < sc.size(); ++i)
+        std::printf("%s: %zu outline loop(s) at %.1f m\n", sc[i].label.toUtf8().constData(), sc[i].outline.size(), alt);
+    std::printf("wrote %s (%dx%d)\n", o.png.c_str(), o.size.w, o.size.h);
+    return 0;
+}
 
-    viz::EnsembleScene scene;
-    scene.setColorMode(colour);
-    if (!a.has("no-tracks"))
-        scene.setTracks(set, static_cast<int>(runs));
-    const std::string scaling = a.get("scale", "auto");
-    if (scaling == "true")
-        scene.setAxisScaling(viz::AxisScaling::TrueShape);
-    else if (scaling == "cube")
-        scene.setAxisScaling(viz::AxisScaling::FillCube);
-    else if (scaling != "auto")
-        throw UsageError("--scale: expected auto, true or cube, got '" + scaling + "'");
+// The ground: landing points, their k-sigma ellipse and the keep-out zones.
+void addGround(viz::EnsembleScene& scene, const ParsedArgs& a, const simcore::TrackSet& set, double k)
+{
     const auto land = landings(set);
     scene.setLandingPoints(land);
     if (land.size() >= 2) {
@@ -281,17 +254,25 @@ int cmdRender(const Args& argv)
             scene.addGroundPolygon(poly);
         }
     }
-    scene.setMeanTrajectory(
-        stA.mean, compare ? QCoreApplication::translate("cli", "Mean (%1)").arg(labelA) : QString());
-    if (compare && a.has("volumes")) {
+}
+
+// The regions: one scenario's sigma volume, both as surfaces (--volumes), or
+// the block comparison of two.
+void addRegions(viz::EnsembleScene& scene, const ParsedArgs& a, const RenderOptions& o,
+    const simcore::TrajectoryStatistics& stA, const simcore::TrajectoryStatistics* stB)
+{
+    const double k = o.k;
+    const QString& labelA = o.labelA;
+    const QString& labelB = o.labelB;
+    if (stB && a.has("volumes")) {
         // Both scenarios' regions as translucent surfaces instead of blocks.
         const QString region = QCoreApplication::translate("cli", "%1-sigma region (%2)");
         scene.setSigmaVolume(viz::tubeData(stA, k), QColor(50, 90, 210), 0.3, 0.0, region.arg(k).arg(labelA));
-        scene.setSecondSigmaVolume(viz::tubeData(stB, k), QColor(210, 40, 40), 0.3, 0.0, region.arg(k).arg(labelB));
+        scene.setSecondSigmaVolume(viz::tubeData(*stB, k), QColor(210, 40, 40), 0.3, 0.0, region.arg(k).arg(labelB));
         scene.setMeanTrajectory(stA.mean, QCoreApplication::translate("cli", "Mean (%1)").arg(labelA));
-    } else if (compare) {
-        const simcore::VoxelSet va = simcore::voxelizeTube(simcore::SigmaTube(stA, k), block);
-        const simcore::VoxelSet vb = simcore::voxelizeTube(simcore::SigmaTube(stB, k), block);
+    } else if (stB) {
+        const simcore::VoxelSet va = simcore::voxelizeTube(simcore::SigmaTube(stA, k), o.block);
+        const simcore::VoxelSet vb = simcore::voxelizeTube(simcore::SigmaTube(*stB, k), o.block);
         viz::ComparisonBlocks blocks = viz::comparisonBlocks(va, vb);
         const simcore::VoxelComparison cmp = simcore::compareVoxels(va, vb);
         blocks.addedLabel =
@@ -300,46 +281,121 @@ int cmdRender(const Args& argv)
             QCoreApplication::translate("cli", "Removed (%1 only): %2%").arg(labelA).arg(cmp.removedPct, 0, 'f', 1);
         blocks.unchangedLabel = QCoreApplication::translate("cli", "Unchanged: %1%").arg(cmp.unchangedPct, 0, 'f', 1);
         scene.setComparison(blocks);
-        std::printf("blocks of %.0f m: A %ld, B %ld; added %.1f%%, removed %.1f%%, unchanged %.1f%%\n", block,
+        std::printf("blocks of %.0f m: A %ld, B %ld; added %.1f%%, removed %.1f%%, unchanged %.1f%%\n", o.block,
             cmp.first, cmp.second, cmp.addedPct, cmp.removedPct, cmp.unchangedPct);
     } else if (!a.has("no-volume")) {
         scene.setSigmaVolume(viz::tubeData(stA, k));
     }
+}
+
+// --benchmark: frame times with the camera orbiting, interactive and still.
+void runBenchmark(viz::EnsembleScene& scene, const ParsedArgs& a, const RenderOptions& o)
+{
+    const long frames = a.getInt("benchmark", 20);
+    if (frames < 1)
+        throw UsageError("--benchmark: expected a number of frames >= 1");
+    viz::OffscreenView ov(scene, o.size.w, o.size.h);
+    ov.render(); // builds the props, first upload
+    auto measure = [&](bool interactive) {
+        std::vector<double> ms;
+        for (long i = 0; i < frames; ++i)
+            ms.push_back(ov.timeFrame(2.0, interactive));
+        std::sort(ms.begin(), ms.end());
+        return ms;
+    };
+    const auto inter = measure(true), still = measure(false);
+    std::printf("{\"trajectories_in_ensemble\": %d, \"trajectories_drawn\": %zu, \"sigma_triangles\": %ld, "
+                "\"size\": \"%dx%d\", \"frames\": %ld, \"interactive_median_ms\": %.2f, \"interactive_min_ms\": %.2f, "
+                "\"still_median_ms\": %.2f, \"still_min_ms\": %.2f}\n",
+        scene.trackCount(), scene.shownRuns().size(), scene.sigmaSurfaceTriangles(), o.size.w, o.size.h, frames,
+        inter[inter.size() / 2], inter.front(), still[still.size() / 2], still.front());
+}
+
+} // namespace
+#endif
+
+int cmdRender(const Args& argv)
+{
+#ifndef ROCKETSIM_HAVE_VIZ
+    (void)argv;
+    std::fputs("rocketsim-cli render: this build has no visualisation module (ROCKETSIM_BUILD_VIZ=OFF)\n", stderr);
+    return 2;
+#else
+    const ParsedArgs a = parseArgs(argv,
+        {"png", "size", "view", "compare", "block", "sigma", "runs", "color", "slice", "label", "label-compare",
+            "title", "keep-out", "benchmark", "replicate", "scale", "ensemble", "seed", "mass-flow"},
+        {"help", "no-volume", "no-legend", "no-tracks", "volumes"});
+    if (a.has("help")) {
+        std::fputs(kUsage, stdout);
+        return 0;
+    }
+    RenderOptions o = parseRenderOptions(a);
+
+    simcore::TrackSet set;
+    if (!readOrFlyTracks(a, o.input, set))
+        return 1;
+    if (a.has("replicate"))
+        set = replicate(set, a.getInt("replicate", 0));
+    o.labelA = QString::fromStdString(a.get("label", "A"));
+    o.labelB = QString::fromStdString(a.get("label-compare", "B"));
+
+    simcore::TrajectoryStatistics stA = simcore::trajectoryStatistics(set);
+    simcore::TrackSet setB;
+    simcore::TrajectoryStatistics stB;
+    const bool compare = a.has("compare");
+    if (compare) {
+        setB = simcore::readTrackFile(*a.get("compare"));
+        stB = simcore::trajectoryStatistics(setB);
+    }
+    const simcore::TrajectoryStatistics* second = compare ? &stB : nullptr;
+
+    // Qt: fonts for the charts and tr(); the platform must not need a
+    // display that OpenGL does not need anyway.
+    int qargc = 1;
+    char qname[] = "rocketsim-cli";
+    char* qargv[] = {qname, nullptr};
+    if (!std::getenv("DISPLAY") && !std::getenv("QT_QPA_PLATFORM"))
+        setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    std::unique_ptr<QApplication> app;
+    if (!QCoreApplication::instance())
+        app = std::make_unique<QApplication>(qargc, qargv);
+
+    if (a.has("slice"))
+        return writeSliceChart(a, o, stA, second);
+
+    viz::EnsembleScene scene;
+    scene.setColorMode(o.colour);
+    if (!a.has("no-tracks"))
+        scene.setTracks(set, static_cast<int>(o.runs));
+    const std::string scaling = a.get("scale", "auto");
+    if (scaling == "true")
+        scene.setAxisScaling(viz::AxisScaling::TrueShape);
+    else if (scaling == "cube")
+        scene.setAxisScaling(viz::AxisScaling::FillCube);
+    else if (scaling != "auto")
+        throw UsageError("--scale: expected auto, true or cube, got '" + scaling + "'");
+    addGround(scene, a, set, o.k);
+    scene.setMeanTrajectory(
+        stA.mean, compare ? QCoreApplication::translate("cli", "Mean (%1)").arg(o.labelA) : QString());
+    addRegions(scene, a, o, stA, second);
     scene.setShowLegend(!a.has("no-legend"));
     if (a.has("title"))
         scene.setTitle(QString::fromStdString(*a.get("title")));
-    scene.setView(view);
+    scene.setView(o.view);
 
     if (a.has("benchmark")) {
-        const long frames = a.getInt("benchmark", 20);
-        if (frames < 1)
-            throw UsageError("--benchmark: expected a number of frames >= 1");
-        viz::OffscreenView ov(scene, size.w, size.h);
-        ov.render(); // builds the props, first upload
-        auto measure = [&](bool interactive) {
-            std::vector<double> ms;
-            for (long i = 0; i < frames; ++i)
-                ms.push_back(ov.timeFrame(2.0, interactive));
-            std::sort(ms.begin(), ms.end());
-            return ms;
-        };
-        const auto inter = measure(true), still = measure(false);
-        std::printf(
-            "{\"trajectories_in_ensemble\": %d, \"trajectories_drawn\": %zu, \"sigma_triangles\": %ld, "
-            "\"size\": \"%dx%d\", \"frames\": %ld, \"interactive_median_ms\": %.2f, \"interactive_min_ms\": %.2f, "
-            "\"still_median_ms\": %.2f, \"still_min_ms\": %.2f}\n",
-            scene.trackCount(), scene.shownRuns().size(), scene.sigmaSurfaceTriangles(), size.w, size.h, frames,
-            inter[inter.size() / 2], inter.front(), still[still.size() / 2], still.front());
-        if (png.empty())
+        runBenchmark(scene, a, o);
+        if (o.png.empty())
             return 0;
     }
 
-    if (!viz::renderToPng(scene, QString::fromStdString(png), size.w, size.h, view, &err)) {
+    QString err;
+    if (!viz::renderToPng(scene, QString::fromStdString(o.png), o.size.w, o.size.h, o.view, &err)) {
         std::fprintf(stderr, "rocketsim-cli render: %s\n", err.toUtf8().constData());
         return 1;
     }
-    std::printf("wrote %s (%dx%d): %ld runs, %zu drawn, sigma surface %ld triangles\n", png.c_str(), size.w, size.h,
-        stA.count, scene.shownRuns().size(), scene.sigmaSurfaceTriangles());
+    std::printf("wrote %s (%dx%d): %ld runs, %zu drawn, sigma surface %ld triangles\n", o.png.c_str(), o.size.w,
+        o.size.h, stA.count, scene.shownRuns().size(), scene.sigmaSurfaceTriangles());
     return 0;
 #endif
 }
