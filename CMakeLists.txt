@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.21)
-# C is enabled because VTK's package config needs MPI::MPI_C (shared/notes/vtk-in-qt6.md).
+# C is enabled because VTK's package config needs MPI::MPI_C (docs/viz.md, "VTK 9.1 inside Qt 6").
 project(RocketrySimulator VERSION 0.1.0 LANGUAGES C CXX)
 
 option(ROCKETSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

@@ -1,4 +1,4 @@
-// vtk_glew.h must come before any Qt OpenGL header (shared/notes/vtk-in-qt6.md).
+// vtk_glew.h must come before any Qt OpenGL header (docs/viz.md, "VTK 9.1 inside Qt 6").
 #include <vtk_glew.h>
 
 #include "viz/view_widget.h"

@@ -1,6 +1,6 @@
 #pragma once
 // SimulationOutput.xml, the original system's result file
-// (shared/reference/crs/SimulationOutput-sample.xml):
+// (a sample: tests/data/crs/SimulationOutput-sample.xml):
 //   SimulationOutput{Version, Time, Function, Runs{Run{Number,
 //     FlightStats{Apogee "e, n, z;", Landing "e, n, z;", Events "t1, t2, ...;",
 //                 AscentTime},

@@ -1,6 +1,6 @@
 #pragma once
 // Wind profile files: the original system's WindProfile XML
-// (shared/reference/crs/Atmospheres/*.xml) and a CSV form. Conventions (see
+// (samples: tests/data/crs/Atmospheres/*.xml) and a CSV form. Conventions (see
 // docs/formats.md): altitudes in m above the launch site; the east / north /
 // up components are the original's XWind / YWind / ZWind, i.e. the vector
 // the wind blows FROM (simcore::WindProfile's convention).
