@@ -426,38 +426,77 @@ void EnsembleScene::Impl::buildSigma(
     s.surface->DeepCopy(normals->GetOutput());
 }
 
-ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
-{
-    ViewProps vp;
-    ren->RemoveAllViewProps();
-    double bg[3];
-    setRgb(bg, background);
-    ren->SetBackground(bg);
-    ren->SetActiveCamera(cam);
-    auto add = [&](vtkProp* p) {
-        vp.props.emplace_back(p);
-        ren->AddViewProp(p);
-    };
-    const auto b = dataBounds();
-    const Eigen::Vector3d sc = effectiveScale();
-    // Sizes of markers and offsets, in metres of the largest drawn axis.
-    const double ext = std::max({(b[1] - b[0]) * sc.x(), (b[3] - b[2]) * sc.y(), (b[5] - b[4]) * sc.z()});
-    const double ey = ext / sc.y(); // the same, in metres along north
-    // Every 3-D actor is drawn with the axis scale; the axes label true metres.
-    auto add3d = [&](vtkActor* a) {
-        a->SetScale(sc.x(), sc.y(), sc.z());
-        add(a);
-    };
-
-    auto legend = vtkSmartPointer<vtkLegendBoxActor>::New();
+/// What populate() builds up, shared by its sections: the props, the legend
+/// entries, and the sizes derived from the data bounds.
+struct EnsembleScene::Impl::PropBuilder {
     struct Entry {
         QString text;
         QColor colour;
         bool box;
     };
+    vtkRenderer* ren = nullptr;
+    vtkCamera* cam = nullptr;
+    ViewProps vp;
+    vtkSmartPointer<vtkLegendBoxActor> legend;
     std::vector<Entry> entries;
+    std::array<double, 6> b{};
+    Eigen::Vector3d sc;
+    double ext = 0.0;  ///< sizes of markers and offsets, in metres of the largest drawn axis
+    double ey = 0.0;   ///< the same, in metres along north
+    double lift = 0.0; ///< metres of altitude, drawn above the grid
 
+    void add(vtkProp* p)
+    {
+        vp.props.emplace_back(p);
+        ren->AddViewProp(p);
+    }
+    // Every 3-D actor is drawn with the axis scale; the axes label true metres.
+    void add3d(vtkActor* a)
+    {
+        a->SetScale(sc.x(), sc.y(), sc.z());
+        add(a);
+    }
+};
+
+ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
+{
+    PropBuilder pb;
+    pb.ren = ren;
+    pb.cam = cam;
+    ren->RemoveAllViewProps();
+    double bg[3];
+    setRgb(bg, background);
+    ren->SetBackground(bg);
+    ren->SetActiveCamera(cam);
+    pb.b = dataBounds();
+    pb.sc = effectiveScale();
+    const auto& b = pb.b;
+    const Eigen::Vector3d& sc = pb.sc;
+    pb.ext = std::max({(b[1] - b[0]) * sc.x(), (b[3] - b[2]) * sc.y(), (b[5] - b[4]) * sc.z()});
+    pb.ey = pb.ext / sc.y();
+    pb.legend = vtkSmartPointer<vtkLegendBoxActor>::New();
+    pb.lift = 0.002 * pb.ext / sc.z();
+
+    // Drawn in this order: later props draw over earlier ones.
+    addGrid(pb);
+    addGroundItems(pb);
+    addTrajectories(pb);
+    addLaunchAndLandings(pb);
+    addBlocks(pb);
+    addRocketModel(pb);
+    addSigmaSurfaces(pb);
+    addScaleBar(pb);
+    addAxes(pb);
+    addLegend(pb);
+    addScaleNote(pb);
+    addTitle(pb);
+    return pb.vp;
+}
+
+void EnsembleScene::Impl::addGrid(PropBuilder& pb) const
+{
     // Ground grid at a nice spacing over the padded footprint.
+    const std::array<double, 6>& b = pb.b;
     if (showGrid) {
         const double step = niceStep(std::max(b[1] - b[0], b[3] - b[2]) / 8.0);
         const double x0 = std::floor(b[0] / step) * step, x1 = std::ceil(b[1] / step) * step;
@@ -477,11 +516,14 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         }
         pd->SetPoints(pts);
         pd->SetLines(lines);
-        add3d(actorFor(pd, QColor(200, 200, 200), 1.0));
+        pb.add3d(actorFor(pd, QColor(200, 200, 200), 1.0));
     }
+}
 
+void EnsembleScene::Impl::addGroundItems(PropBuilder& pb) const
+{
     // Keep-out polygons (filled, translucent) and outlines, just above the grid.
-    const double lift = 0.002 * ext / sc.z(); // metres of altitude, drawn above the grid
+    const double lift = pb.lift;
     for (const auto& poly : polygons) {
         if (poly.vertices.size() < 3)
             continue;
@@ -493,21 +535,24 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
             cells->InsertCellPoint(pts->InsertNextPoint(v.x(), v.y(), lift));
         pd->SetPoints(pts);
         pd->SetPolys(cells);
-        add3d(actorFor(pd, poly.colour, 1.0, 0.35));
+        pb.add3d(actorFor(pd, poly.colour, 1.0, 0.35));
         std::vector<Eigen::Vector3d> ring;
         for (const auto& v : poly.vertices)
             ring.emplace_back(v.x(), v.y(), 2 * lift);
-        add3d(actorFor(linePolyData(ring, true), poly.colour, 2.0));
-        entries.push_back({poly.label.isEmpty() ? trScene("Keep-out zone") : poly.label, poly.colour, true});
+        pb.add3d(actorFor(linePolyData(ring, true), poly.colour, 2.0));
+        pb.entries.push_back({poly.label.isEmpty() ? trScene("Keep-out zone") : poly.label, poly.colour, true});
     }
     for (const auto& o : outlines) {
         std::vector<Eigen::Vector3d> ring;
         for (const auto& v : o.points)
             ring.emplace_back(v.x(), v.y(), 2 * lift);
-        add3d(actorFor(linePolyData(ring), o.colour, 2.0));
-        entries.push_back({o.label.isEmpty() ? trScene("Landing ellipse") : o.label, o.colour, false});
+        pb.add3d(actorFor(linePolyData(ring), o.colour, 2.0));
+        pb.entries.push_back({o.label.isEmpty() ? trScene("Landing ellipse") : o.label, o.colour, false});
     }
+}
 
+void EnsembleScene::Impl::addTrajectories(PropBuilder& pb) const
+{
     // Trajectories: the subset first (thin), then nominal and mean on top.
     double lo = 0, hi = 1;
     if (colorMode == ColorMode::Time || colorMode == ColorMode::Altitude) {
@@ -539,13 +584,13 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         actor->SetMapper(mapper);
         actor->GetProperty()->SetLineWidth(1.0f);
         actor->GetProperty()->LightingOff();
-        add3d(actor);
+        pb.add3d(actor);
         return actor;
     };
     if (!shown.empty()) {
         auto actor = trackActor(shown);
-        vp.pickable.push_back(actor);
-        vp.tracksFull = actor;
+        pb.vp.pickable.push_back(actor);
+        pb.vp.tracksFull = actor;
         // Level of detail for interactive frames of big ensembles: every
         // k-th track, at most kInteractiveTracks (the still frame draws all).
         if (shown.size() > kInteractiveTracks) {
@@ -555,23 +600,23 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
                 lod.push_back(shown[i]);
             auto lodActor = trackActor(lod);
             lodActor->VisibilityOff();
-            vp.tracksLod = lodActor;
+            pb.vp.tracksLod = lodActor;
         }
     }
     if (colorMode == ColorMode::Phase && (!shown.empty() || !nominal.empty())) {
         for (int p : phases)
-            entries.push_back({trScene("Phase %1").arg(p), phaseColour(p), false});
+            pb.entries.push_back({trScene("Phase %1").arg(p), phaseColour(p), false});
     }
     if (!nominal.empty() && emphasiseNominal) {
         auto pd = tracksPolyData(nominal, colorMode, lo, hi);
         auto a = actorFor(pd, QColor(0, 0, 0), 3.0);
-        add3d(a);
-        vp.pickable.push_back(a);
-        entries.push_back({trScene("Nominal flight"), QColor(0, 0, 0), false});
+        pb.add3d(a);
+        pb.vp.pickable.push_back(a);
+        pb.entries.push_back({trScene("Nominal flight"), QColor(0, 0, 0), false});
     }
     if (mean.size() >= 2) {
-        add3d(actorFor(linePolyData(mean), QColor(200, 0, 0), 3.0));
-        entries.push_back({meanLabel.isEmpty() ? trScene("Mean trajectory") : meanLabel, QColor(200, 0, 0), false});
+        pb.add3d(actorFor(linePolyData(mean), QColor(200, 0, 0), 3.0));
+        pb.entries.push_back({meanLabel.isEmpty() ? trScene("Mean trajectory") : meanLabel, QColor(200, 0, 0), false});
     }
     if (colorMode == ColorMode::Time || colorMode == ColorMode::Altitude) {
         auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
@@ -587,10 +632,16 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         bar->GetTitleTextProperty()->SetFontSize(12);
         bar->GetLabelTextProperty()->SetFontSize(11);
         bar->UnconstrainedFontSizeOn();
-        add(bar);
+        pb.add(bar);
     }
+}
 
+void EnsembleScene::Impl::addLaunchAndLandings(PropBuilder& pb) const
+{
     // Launch site and landing points (not for a rocket model alone).
+    const Eigen::Vector3d& sc = pb.sc;
+    const double ext = pb.ext;
+    const double lift = pb.lift;
     const bool flightScene = !shown.empty() || !nominal.empty() || mean.size() >= 2 || hasBlocks ||
         (sigma[0].surface && sigma[0].surface->GetNumberOfCells() > 0) || !landing.empty();
     if (flightScene) {
@@ -602,8 +653,8 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         sphere->Update();
         auto a = actorFor(sphere->GetOutput(), QColor(20, 20, 20), 1.0);
         a->GetProperty()->LightingOn();
-        add(a);
-        entries.push_back({trScene("Launch site"), QColor(20, 20, 20), true});
+        pb.add(a);
+        pb.entries.push_back({trScene("Launch site"), QColor(20, 20, 20), true});
     }
     if (showLanding && !landing.empty()) {
         auto pd = vtkSmartPointer<vtkPolyData>::New();
@@ -617,10 +668,13 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         pd->SetVerts(verts);
         auto a = actorFor(pd, QColor(90, 60, 20), 1.0);
         a->GetProperty()->SetPointSize(4.0f);
-        add3d(a);
-        entries.push_back({trScene("Landing points"), QColor(90, 60, 20), true});
+        pb.add3d(a);
+        pb.entries.push_back({trScene("Landing points"), QColor(90, 60, 20), true});
     }
+}
 
+void EnsembleScene::Impl::addBlocks(PropBuilder& pb) const
+{
     // Comparison blocks: one cube glyph per block, instanced on the GPU.
     if (hasBlocks) {
         struct Kind {
@@ -660,11 +714,14 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
             a->GetProperty()->SetColor(rgb);
             a->GetProperty()->SetAmbient(0.35);
             a->GetProperty()->SetDiffuse(0.7);
-            add3d(a);
-            entries.push_back({k.label, k.colour, true});
+            pb.add3d(a);
+            pb.entries.push_back({k.label, k.colour, true});
         }
     }
+}
 
+void EnsembleScene::Impl::addRocketModel(PropBuilder& pb) const
+{
     // The rocket model: lit, opaque surfaces.
     {
         const struct {
@@ -680,11 +737,14 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
             a->GetProperty()->LightingOn();
             a->GetProperty()->SetSpecular(0.3);
             a->GetProperty()->SetSpecularPower(20);
-            add3d(a);
-            entries.push_back({trScene(part.label), part.colour, true});
+            pb.add3d(a);
+            pb.entries.push_back({trScene(part.label), part.colour, true});
         }
     }
+}
 
+void EnsembleScene::Impl::addSigmaSurfaces(PropBuilder& pb) const
+{
     // Translucent sigma surfaces last among the 3-D props, so that the
     // opaque trajectories show through them.
     for (const auto& s : sigma) {
@@ -701,12 +761,19 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         a->GetProperty()->SetOpacity(s.opacity);
         a->GetProperty()->SetSpecular(0.2);
         a->GetProperty()->SetAmbient(0.25);
-        add3d(a);
+        pb.add3d(a);
         QString k = QString::number(sigmaK, 'g', 3);
-        entries.push_back({s.label.isEmpty() ? trScene("%1-sigma region").arg(k) : s.label, s.colour, true});
+        pb.entries.push_back({s.label.isEmpty() ? trScene("%1-sigma region").arg(k) : s.label, s.colour, true});
     }
+}
 
+void EnsembleScene::Impl::addScaleBar(PropBuilder& pb) const
+{
     // Scale bar on the ground along the south edge, west end.
+    const std::array<double, 6>& b = pb.b;
+    const Eigen::Vector3d& sc = pb.sc;
+    const double ey = pb.ey;
+    const double lift = pb.lift;
     if (showScaleBar) {
         const double len = niceStep((b[1] - b[0]) / 4.0);
         // Inside the south-west corner of the grid, clear of the axis labels.
@@ -714,8 +781,8 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         std::vector<Eigen::Vector3d> bar = {
             {x0, y + 0.015 * ey, lift}, {x0, y, lift}, {x0 + len, y, lift}, {x0 + len, y + 0.015 * ey, lift}};
         auto barActor = actorFor(linePolyData(bar), QColor(0, 0, 0), 3.0);
-        add3d(barActor);
-        vp.scaleBar.push_back(barActor);
+        pb.add3d(barActor);
+        pb.vp.scaleBar.push_back(barActor);
         auto text = vtkSmartPointer<vtkBillboardTextActor3D>::New();
         text->SetInput(trScene("%1 m").arg(len, 0, 'g', 6).toUtf8().constData());
         text->SetPosition((x0 + len / 2) * sc.x(), (y - 0.01 * ey) * sc.y(), lift * sc.z());
@@ -723,10 +790,17 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         text->GetTextProperty()->SetFontSize(14);
         text->GetTextProperty()->SetJustificationToCentered();
         text->GetTextProperty()->SetVerticalJustificationToTop();
-        add(text);
-        vp.scaleBar.push_back(text);
+        pb.add(text);
+        pb.vp.scaleBar.push_back(text);
     }
+}
 
+void EnsembleScene::Impl::addAxes(PropBuilder& pb) const
+{
+    // Axes along the outer edges of the data, labelled in true metres.
+    const std::array<double, 6>& b = pb.b;
+    const Eigen::Vector3d& sc = pb.sc;
+    const double ext = pb.ext;
     if (showAxes) {
         auto axes = vtkSmartPointer<SceneCubeAxes>::New();
         axes->setTitleOffsets2D(-48.0, -62.0);
@@ -734,7 +808,7 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         axes->SetXAxisRange(b[0], b[1]);
         axes->SetYAxisRange(b[2], b[3]);
         axes->SetZAxisRange(b[4], b[5]);
-        axes->SetCamera(cam);
+        axes->SetCamera(pb.cam);
         axes->SetXTitle(trScene("East (m)").toUtf8().constData());
         axes->SetYTitle(trScene("North (m)").toUtf8().constData());
         axes->SetZTitle(trScene("Altitude (m)").toUtf8().constData());
@@ -765,14 +839,18 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         axes->GetXAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
         axes->GetYAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
         axes->GetZAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
-        add(axes);
-        vp.axes = axes;
+        pb.add(axes);
+        pb.vp.axes = axes;
     }
+}
 
-    if (showLegend && !entries.empty()) {
-        legend->SetNumberOfEntries(static_cast<int>(entries.size()));
-        for (size_t i = 0; i < entries.size(); ++i) {
-            const Entry& e = entries[i];
+void EnsembleScene::Impl::addLegend(PropBuilder& pb) const
+{
+    // The legend: one entry per drawn item that has one.
+    if (showLegend && !pb.entries.empty()) {
+        pb.legend->SetNumberOfEntries(static_cast<int>(pb.entries.size()));
+        for (size_t i = 0; i < pb.entries.size(); ++i) {
+            const PropBuilder::Entry& e = pb.entries[i];
             vtkSmartPointer<vtkPolyData> symbol;
             if (e.box) {
                 auto cube = vtkSmartPointer<vtkCubeSource>::New();
@@ -787,22 +865,27 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
             }
             double rgb[3];
             setRgb(rgb, e.colour);
-            legend->SetEntry(static_cast<int>(i), symbol, e.text.toUtf8().constData(), rgb);
+            pb.legend->SetEntry(static_cast<int>(i), symbol, e.text.toUtf8().constData(), rgb);
         }
-        legend->GetEntryTextProperty()->SetColor(0, 0, 0);
-        legend->GetEntryTextProperty()->SetFontSize(12);
-        legend->UseBackgroundOn();
-        legend->SetBackgroundColor(1, 1, 1);
-        legend->SetBackgroundOpacity(0.85);
-        legend->BorderOn();
-        legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-        legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
-        const double h = std::min(0.042 * static_cast<double>(entries.size()), 0.6);
-        legend->GetPositionCoordinate()->SetValue(0.01, 0.97 - h);
-        legend->GetPosition2Coordinate()->SetValue(0.22, h);
-        add(legend);
+        pb.legend->GetEntryTextProperty()->SetColor(0, 0, 0);
+        pb.legend->GetEntryTextProperty()->SetFontSize(12);
+        pb.legend->UseBackgroundOn();
+        pb.legend->SetBackgroundColor(1, 1, 1);
+        pb.legend->SetBackgroundOpacity(0.85);
+        pb.legend->BorderOn();
+        pb.legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+        pb.legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
+        const double h = std::min(0.042 * static_cast<double>(pb.entries.size()), 0.6);
+        pb.legend->GetPositionCoordinate()->SetValue(0.01, 0.97 - h);
+        pb.legend->GetPosition2Coordinate()->SetValue(0.22, h);
+        pb.add(pb.legend);
     }
+}
 
+void EnsembleScene::Impl::addScaleNote(PropBuilder& pb) const
+{
+    // A note when the axes are drawn at different scales.
+    const Eigen::Vector3d& sc = pb.sc;
     if ((sc - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff() > 1e-6) {
         auto t = vtkSmartPointer<vtkTextActor>::New();
         const QString note = scaling == AxisScaling::FillCube
@@ -814,9 +897,13 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         t->GetTextProperty()->SetJustificationToRight();
         t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
         t->GetPositionCoordinate()->SetValue(0.99, 0.01);
-        add(t);
+        pb.add(t);
     }
+}
 
+void EnsembleScene::Impl::addTitle(PropBuilder& pb) const
+{
+    // The title, centred at the top.
     if (!title.isEmpty()) {
         auto t = vtkSmartPointer<vtkTextActor>::New();
         t->SetInput(title.toUtf8().constData());
@@ -826,9 +913,8 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
         t->GetTextProperty()->SetVerticalJustificationToTop();
         t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
         t->GetPositionCoordinate()->SetValue(0.5, 0.98);
-        add(t);
+        pb.add(t);
     }
-    return vp;
 }
 
 void ViewProps::setInteractive(bool on) const

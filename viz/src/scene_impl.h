@@ -88,6 +88,22 @@ struct EnsembleScene::Impl {
     /// left), or -1.
     static int pick(vtkRenderer* ren, const ViewProps& props, int x, int y, int height);
     void buildSigma(int slot, const SigmaTubeData& tube, const QColor& colour, double opacity, double resolution);
+
+private:
+    // The sections of populate(), in drawing order (scene.cpp).
+    struct PropBuilder;
+    void addGrid(PropBuilder& pb) const;
+    void addGroundItems(PropBuilder& pb) const;
+    void addTrajectories(PropBuilder& pb) const;
+    void addLaunchAndLandings(PropBuilder& pb) const;
+    void addBlocks(PropBuilder& pb) const;
+    void addRocketModel(PropBuilder& pb) const;
+    void addSigmaSurfaces(PropBuilder& pb) const;
+    void addScaleBar(PropBuilder& pb) const;
+    void addAxes(PropBuilder& pb) const;
+    void addLegend(PropBuilder& pb) const;
+    void addScaleNote(PropBuilder& pb) const;
+    void addTitle(PropBuilder& pb) const;
 };
 
 } // namespace viz
