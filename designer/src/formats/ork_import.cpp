@@ -116,6 +116,22 @@ struct PendingAuto {
     int line = 0;
 };
 
+// OpenRocket's "override for all subcomponents" of a drag override: the
+// component's CD stands for its whole subtree, whose own drag is zero.
+void zeroSubtreeDrag(Component& c)
+{
+    std::vector<Component*> stack;
+    for (auto& ch : c.children)
+        stack.push_back(&ch);
+    while (!stack.empty()) {
+        Component* x = stack.back();
+        stack.pop_back();
+        x->cdOverride = 0.0;
+        for (auto& ch : x->children)
+            stack.push_back(&ch);
+    }
+}
+
 class Importer {
 public:
     Importer(std::string file, const MotorDatabase& db) : mFile(std::move(file)), mDb(db) {}
@@ -256,6 +272,31 @@ private:
     void readRocket(const XMLElement* rocket);
     void readStage(const XMLElement* stage, int index);
     bool readComponent(const XMLElement* e, Component& out, ComponentKind parentKind, bool atStageLevel);
+    // The fields of each kind of component (readComponent's dispatch).
+    static void markHandled(std::set<std::string>& handled, std::initializer_list<const char*> tags);
+    void readNoseShape(const XMLElement* e, NoseShape& shape, const char* fallback);
+    void readSubcomponents(const XMLElement* e, Component& c, ComponentKind kind);
+    void readFields(
+        ComponentKind kind, const XMLElement* e, Component& c, PendingAuto& pend, std::set<std::string>& handled);
+    void readDeploymentConfigurations(const XMLElement* e, ComponentId id, const Deployment& deploy);
+    void readNoseCone(const XMLElement* e, Component& c, PendingAuto& pend, std::set<std::string>& handled);
+    void readBodyTube(const XMLElement* e, Component& c, PendingAuto& pend, std::set<std::string>& handled);
+    void readTransition(const XMLElement* e, Component& c, PendingAuto& pend, std::set<std::string>& handled);
+    void readTrapezoidalFins(const XMLElement* e, Component& c, std::set<std::string>& handled);
+    void readEllipticalFins(const XMLElement* e, Component& c, std::set<std::string>& handled);
+    void readFreeformFins(const XMLElement* e, Component& c, std::set<std::string>& handled);
+    void readTubeFins(const XMLElement* e, Component& c, PendingAuto& pend, std::set<std::string>& handled);
+    void readLaunchLug(const XMLElement* e, Component& c, std::set<std::string>& handled);
+    void readRailButton(const XMLElement* e, Component& c, std::set<std::string>& handled);
+    void readInnerTube(const XMLElement* e, Component& c, std::set<std::string>& handled);
+    void readCoupler(const XMLElement* e, Component& c, std::set<std::string>& handled);
+    void readCenteringRing(const XMLElement* e, Component& c, std::set<std::string>& handled);
+    void readBulkhead(const XMLElement* e, Component& c, std::set<std::string>& handled);
+    void readEngineBlock(const XMLElement* e, Component& c, std::set<std::string>& handled);
+    void readParachute(const XMLElement* e, Component& c, std::set<std::string>& handled);
+    void readStreamer(const XMLElement* e, Component& c, std::set<std::string>& handled);
+    void readShockCord(const XMLElement* e, Component& c, std::set<std::string>& handled);
+    void readMassComponent(const XMLElement* e, Component& c, std::set<std::string>& handled);
     bool readPod(const XMLElement* e, Component& out, ComponentKind parentKind, bool atStageLevel);
     void readCommon(const XMLElement* e, Component& c, const std::set<std::string>& handled);
     Material readMaterial(const XMLElement* comp, const char* tag, MaterialType expected, Material def);
@@ -531,6 +572,498 @@ void Importer::readMotorMount(
     mMounts.push_back(std::move(rec));
 }
 
+// Tags a component reader has read (the others are checked by readCommon).
+void Importer::markHandled(std::set<std::string>& handled, std::initializer_list<const char*> tags)
+{
+    for (auto* s : tags)
+        handled.insert(s);
+}
+
+// The <shape> of a nose cone or transition; an unknown name keeps `shape`
+// (named `fallback` in the warning).
+void Importer::readNoseShape(const XMLElement* e, NoseShape& shape, const char* fallback)
+{
+    const std::string name = lower(text(e, "shape"));
+    if (name == "conical")
+        shape = NoseShape::Conical;
+    else if (name == "ogive")
+        shape = NoseShape::Ogive;
+    else if (name == "ellipsoid")
+        shape = NoseShape::Ellipsoid;
+    else if (name == "power")
+        shape = NoseShape::PowerSeries;
+    else if (name == "parabolic")
+        shape = NoseShape::Parabolic;
+    else if (name == "haack")
+        shape = NoseShape::Haack;
+    else if (!name.empty())
+        warn(e, child(e, "shape"), "unknown shape '" + name + "', " + fallback + " used");
+}
+
+// A recovery device's per-configuration deployments (<deploymentconfiguration
+// configid=...>), each defaulting to the component's own `deploy`.
+void Importer::readDeploymentConfigurations(const XMLElement* e, ComponentId id, const Deployment& deploy)
+{
+    DeploymentRecord dr{id, {}};
+    for (const XMLElement* dc = e->FirstChildElement("deploymentconfiguration"); dc;
+         dc = dc->NextSiblingElement("deploymentconfiguration"))
+        if (const char* cid = dc->Attribute("configid"))
+            dr.perConfig[cid] = readDeployment(e, dc, deploy);
+    if (!dr.perConfig.empty())
+        mDeployments.push_back(std::move(dr));
+}
+
+void Importer::readNoseCone(const XMLElement* e, Component& c, PendingAuto& pend, std::set<std::string>& handled)
+{
+    auto& d = std::get<NoseCone>(c.data);
+    markHandled(handled,
+        {"length", "thickness", "shape", "shapeparameter", "shapeclipped", "aftradius", "aftshoulderradius",
+            "aftshoulderlength", "aftshoulderthickness", "aftshouldercapped", "isflipped", "filled", "foreradius",
+            "foreshoulderradius", "foreshoulderlength", "foreshoulderthickness", "foreshouldercapped"});
+    c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
+    d.length = num(e, "length", d.length);
+    d.filled = boolean(e, "filled", false);
+    d.thickness = thickness(e, d.thickness, &d.filled);
+    readNoseShape(e, d.shape, "ogive");
+    d.shapeParameter = num(e, "shapeparameter", d.shape == NoseShape::Ogive ? 1.0 : 0.0, false);
+    const AutoNum r = autoNum(e, "aftradius");
+    if (r.hasValue)
+        d.baseRadius = r.value;
+    pend.aft = r.isAuto;
+    pend.stored = pend.stored || (r.isAuto && r.hasValue);
+    d.shoulderRadius = num(e, "aftshoulderradius", 0.0);
+    d.shoulderLength = num(e, "aftshoulderlength", 0.0);
+    d.shoulderThickness = num(e, "aftshoulderthickness", d.shoulderThickness);
+    d.shoulderCapped = boolean(e, "aftshouldercapped", false);
+    if (boolean(e, "isflipped", false)) {
+        // A flipped nose cone is a tail cone: the same profile growing from
+        // the aft end, i.e. a transition from the base radius to 0 (the
+        // shoulder moves to the fore end).
+        Transition t;
+        t.shape = d.shape;
+        t.shapeParameter = d.shapeParameter;
+        t.length = d.length;
+        t.foreRadius = d.baseRadius;
+        t.aftRadius = 0.0;
+        t.thickness = d.thickness;
+        t.filled = d.filled;
+        t.foreShoulderLength = d.shoulderLength;
+        t.foreShoulderRadius = d.shoulderRadius;
+        t.foreShoulderThickness = d.shoulderThickness;
+        t.aftShoulderLength = 0.0;
+        if (pend.aft) {
+            pend.aft = false;
+            pend.fore = true;
+        }
+        c.data = t;
+        warn(e, child(e, "isflipped"),
+            "flipped nose cone imported as a transition (tail cone) from radius " + fmt(t.foreRadius * 1000) +
+                " mm to 0");
+    }
+}
+
+void Importer::readBodyTube(const XMLElement* e, Component& c, PendingAuto& pend, std::set<std::string>& handled)
+{
+    auto& d = std::get<BodyTube>(c.data);
+    markHandled(handled, {"length", "radius", "outerradius", "thickness", "filled", "motormount"});
+    c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
+    d.length = num(e, "length", d.length);
+    AutoNum r = autoNum(e, "radius");
+    if (!r.present)
+        r = autoNum(e, "outerradius");
+    if (r.hasValue)
+        d.outerRadius = r.value;
+    pend.radius = r.isAuto;
+    pend.stored = pend.stored || (r.isAuto && r.hasValue);
+    d.filled = boolean(e, "filled", false);
+    d.thickness = thickness(e, d.thickness, &d.filled);
+    if (const XMLElement* mm = child(e, "motormount"))
+        readMotorMount(e, mm, d.mount, c.id, text(e, "name"));
+}
+
+void Importer::readTransition(const XMLElement* e, Component& c, PendingAuto& pend, std::set<std::string>& handled)
+{
+    auto& d = std::get<Transition>(c.data);
+    markHandled(handled,
+        {"length", "thickness", "shape", "shapeparameter", "shapeclipped", "foreradius", "aftradius",
+            "foreshoulderradius", "foreshoulderlength", "foreshoulderthickness", "foreshouldercapped",
+            "aftshoulderradius", "aftshoulderlength", "aftshoulderthickness", "aftshouldercapped", "filled"});
+    c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
+    d.length = num(e, "length", d.length);
+    d.filled = boolean(e, "filled", false);
+    d.thickness = thickness(e, d.thickness, &d.filled);
+    readNoseShape(e, d.shape, "conical");
+    d.shapeParameter = num(e, "shapeparameter", 0.0, false);
+    const AutoNum fr = autoNum(e, "foreradius"), ar = autoNum(e, "aftradius");
+    if (fr.hasValue)
+        d.foreRadius = fr.value;
+    if (ar.hasValue)
+        d.aftRadius = ar.value;
+    pend.fore = fr.isAuto;
+    pend.aft = ar.isAuto;
+    pend.stored = pend.stored || (fr.isAuto && fr.hasValue) || (ar.isAuto && ar.hasValue);
+    d.foreShoulderRadius = num(e, "foreshoulderradius", 0.0);
+    d.foreShoulderLength = num(e, "foreshoulderlength", 0.0);
+    d.foreShoulderThickness = num(e, "foreshoulderthickness", d.foreShoulderThickness);
+    d.aftShoulderRadius = num(e, "aftshoulderradius", 0.0);
+    d.aftShoulderLength = num(e, "aftshoulderlength", 0.0);
+    d.aftShoulderThickness = num(e, "aftshoulderthickness", d.aftShoulderThickness);
+    if (boolean(e, "shapeclipped", false) && d.shape != NoseShape::Conical)
+        warn(e, child(e, "shapeclipped"), "clipped transition shape is not supported: the full shape is used");
+}
+
+void Importer::readTrapezoidalFins(const XMLElement* e, Component& c, std::set<std::string>& handled)
+{
+    auto& d = std::get<TrapezoidalFinSet>(c.data);
+    markHandled(handled,
+        {"fincount", "instancecount", "thickness", "crosssection", "cant", "rotation", "angleoffset", "filletradius",
+            "filletmaterial", "tabheight", "tablength", "tabposition", "radiusoffset", "rootchord", "tipchord",
+            "sweeplength", "sweepangle", "height"});
+    c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
+    readFinCommon(e, d.fins);
+    d.rootChord = num(e, "rootchord", d.rootChord);
+    d.tipChord = num(e, "tipchord", d.tipChord);
+    d.span = num(e, "height", d.span);
+    d.sweepLength = num(e, "sweeplength", d.sweepLength, false);
+    if (!has(e, "sweeplength") && has(e, "sweepangle"))
+        d.sweepLength = d.span * std::tan(num(e, "sweepangle", 0.0, false) * kDeg);
+}
+
+void Importer::readEllipticalFins(const XMLElement* e, Component& c, std::set<std::string>& handled)
+{
+    auto& d = std::get<EllipticalFinSet>(c.data);
+    markHandled(handled,
+        {"fincount", "instancecount", "thickness", "crosssection", "cant", "rotation", "angleoffset", "filletradius",
+            "filletmaterial", "tabheight", "tablength", "tabposition", "radiusoffset", "rootchord", "height"});
+    c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
+    readFinCommon(e, d.fins);
+    d.rootChord = num(e, "rootchord", d.rootChord);
+    d.span = num(e, "height", d.span);
+}
+
+void Importer::readFreeformFins(const XMLElement* e, Component& c, std::set<std::string>& handled)
+{
+    auto& d = std::get<FreeformFinSet>(c.data);
+    markHandled(handled,
+        {"fincount", "instancecount", "thickness", "crosssection", "cant", "rotation", "angleoffset", "filletradius",
+            "filletmaterial", "tabheight", "tablength", "tabposition", "radiusoffset", "finpoints"});
+    c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
+    readFinCommon(e, d.fins);
+    if (const XMLElement* fp = child(e, "finpoints")) {
+        d.points.clear();
+        for (const XMLElement* p = fp->FirstChildElement("point"); p; p = p->NextSiblingElement("point")) {
+            const char* x = p->Attribute("x");
+            const char* y = p->Attribute("y");
+            if (!x || !y)
+                fail(e, p, "fin point without x or y");
+            d.points.push_back({parseValue(e, p, trim(x)), parseValue(e, p, trim(y))});
+        }
+        if (d.points.size() < 3)
+            fail(e, fp, "a freeform fin needs at least 3 points");
+        for (const auto& p : d.points)
+            if (p.y < -1e-9) {
+                warn(e, fp, "fin point below the root line clipped to the root");
+                break;
+            }
+        for (auto& p : d.points)
+            p.y = std::max(0.0, p.y);
+    } else {
+        warn(e, nullptr, "freeform fin set without <finpoints>: default outline used");
+    }
+}
+
+void Importer::readTubeFins(const XMLElement* e, Component& c, PendingAuto& pend, std::set<std::string>& handled)
+{
+    auto& d = std::get<TubeFinSet>(c.data);
+    markHandled(handled,
+        {"fincount", "instancecount", "length", "radius", "outerradius", "thickness", "rotation", "angleoffset",
+            "radiusoffset"});
+    c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
+    d.count = has(e, "fincount") ? integer(e, "fincount", 6) : integer(e, "instancecount", 6);
+    if (d.count < 1 || d.count > 64)
+        fail(e, child(e, "fincount"), "tube fin count must be 1..64");
+    d.length = num(e, "length", d.length);
+    AutoNum r = autoNum(e, "radius");
+    if (!r.present)
+        r = autoNum(e, "outerradius");
+    if (r.hasValue)
+        d.outerRadius = r.value;
+    pend.radius = r.isAuto && !r.hasValue;
+    d.thickness = num(e, "thickness", d.thickness);
+    d.rotationDeg = has(e, "angleoffset") ? num(e, "angleoffset", 0.0, false) : num(e, "rotation", 0.0, false);
+}
+
+void Importer::readLaunchLug(const XMLElement* e, Component& c, std::set<std::string>& handled)
+{
+    auto& d = std::get<LaunchLug>(c.data);
+    markHandled(handled,
+        {"radius", "outerradius", "length", "thickness", "angleoffset", "instancecount", "instanceseparation"});
+    c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
+    d.length = num(e, "length", d.length);
+    d.outerRadius = has(e, "radius") ? num(e, "radius", d.outerRadius) : num(e, "outerradius", d.outerRadius);
+    d.thickness = num(e, "thickness", d.thickness);
+    d.angleDeg = has(e, "angleoffset") ? num(e, "angleoffset", 0.0, false) : num(e, "radialdirection", 0.0, false);
+    if (integer(e, "instancecount", 1) > 1)
+        warn(e, child(e, "instancecount"),
+            "several lugs in one component: imported as one lug (mass of the others missing)");
+}
+
+void Importer::readRailButton(const XMLElement* e, Component& c, std::set<std::string>& handled)
+{
+    auto& d = std::get<RailButton>(c.data);
+    markHandled(handled,
+        {"outerdiameter", "innerdiameter", "height", "baseheight", "flangeheight", "screwheight", "instancecount",
+            "instanceseparation", "angleoffset", "radialposition", "screwmass", "nutmass"});
+    c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
+    d.count = integer(e, "instancecount", 1);
+    if (d.count > 100)
+        fail(e, child(e, "instancecount"), "more than 100 rail buttons");
+    d.spacing = num(e, "instanceseparation", 0.0);
+    d.outerDiameter = num(e, "outerdiameter", d.outerDiameter);
+    d.height = num(e, "height", d.height);
+    if (has(e, "innerdiameter") || has(e, "flangeheight"))
+        warn(e, nullptr, "rail button profile (inner diameter, base and flange heights) simplified to a cylinder");
+}
+
+void Importer::readInnerTube(const XMLElement* e, Component& c, std::set<std::string>& handled)
+{
+    auto& d = std::get<InnerTube>(c.data);
+    markHandled(handled,
+        {"length", "outerradius", "thickness", "radialposition", "clusterconfiguration", "clusterscale",
+            "clusterrotation", "motormount"});
+    c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
+    d.length = num(e, "length", d.length);
+    const AutoNum r = autoNum(e, "outerradius");
+    if (r.hasValue)
+        d.outerRadius = r.value;
+    else if (r.isAuto)
+        warn(e, child(e, "outerradius"),
+            "automatic inner tube radius: the default " + fmt(d.outerRadius * 1000) + " mm used");
+    d.thickness = num(e, "thickness", d.thickness);
+    d.radialOffset = num(e, "radialposition", 0.0);
+    const std::string cl = lower(text(e, "clusterconfiguration"));
+    int count = 1;
+    if (cl.empty() || cl == "single")
+        count = 1;
+    else if (cl == "double")
+        count = 2;
+    else if (cl == "triangle")
+        count = 3;
+    else if (cl == "square")
+        count = 4;
+    else if (std::isdigit(static_cast<unsigned char>(cl[0])))
+        count = cl[0] - '0';
+    else
+        warn(e, child(e, "clusterconfiguration"), "unknown cluster '" + cl + "': single tube used");
+    if (cl == "3-row" || cl == "4-row" || cl == "4-ring" || cl == "5-ring" || cl == "6-ring" || cl == "6-star" ||
+        cl == "7-star" || cl == "8-star" || cl == "9-star" || cl == "3-star")
+        warn(e, child(e, "clusterconfiguration"),
+            "cluster arrangement '" + cl + "' taken as " + std::to_string(count) + " tubes on a ring");
+    if (count > 1 && std::abs(num(e, "clusterrotation", 0.0, false)) > 1e-9)
+        warn(e, child(e, "clusterrotation"),
+            "cluster rotation " + text(e, "clusterrotation") + " deg ignored (tubes placed from angle 0)");
+    d.cluster.count = count;
+    d.cluster.spacing = count > 1 ? num(e, "clusterscale", 1.0) * 2.0 * d.outerRadius : 0.0;
+    if (const XMLElement* mm = child(e, "motormount"))
+        readMotorMount(e, mm, d.mount, c.id, text(e, "name"));
+}
+
+void Importer::readCoupler(const XMLElement* e, Component& c, std::set<std::string>& handled)
+{
+    auto& d = std::get<Coupler>(c.data);
+    markHandled(handled, {"length", "outerradius", "thickness", "radialposition"});
+    c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
+    d.length = num(e, "length", d.length);
+    const AutoNum r = autoNum(e, "outerradius");
+    d.outerRadius = (r.isAuto || !r.hasValue) ? 0.0 : r.value;
+    d.thickness = num(e, "thickness", d.thickness);
+}
+
+void Importer::readCenteringRing(const XMLElement* e, Component& c, std::set<std::string>& handled)
+{
+    auto& d = std::get<CenteringRing>(c.data);
+    markHandled(
+        handled, {"length", "outerradius", "innerradius", "radialposition", "instancecount", "instanceseparation"});
+    c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
+    d.length = num(e, "length", d.length);
+    const AutoNum o = autoNum(e, "outerradius"), i = autoNum(e, "innerradius");
+    d.outerRadius = (o.isAuto || !o.hasValue) ? 0.0 : o.value;
+    d.innerRadius = (i.isAuto || !i.hasValue) ? 0.0 : i.value;
+}
+
+void Importer::readBulkhead(const XMLElement* e, Component& c, std::set<std::string>& handled)
+{
+    auto& d = std::get<Bulkhead>(c.data);
+    markHandled(handled, {"length", "outerradius", "radialposition", "instancecount", "instanceseparation"});
+    c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
+    d.length = num(e, "length", d.length);
+    const AutoNum o = autoNum(e, "outerradius");
+    d.outerRadius = (o.isAuto || !o.hasValue) ? 0.0 : o.value;
+}
+
+void Importer::readEngineBlock(const XMLElement* e, Component& c, std::set<std::string>& handled)
+{
+    auto& d = std::get<EngineBlock>(c.data);
+    markHandled(handled, {"length", "outerradius", "thickness", "radialposition"});
+    c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
+    d.length = num(e, "length", d.length);
+    const AutoNum o = autoNum(e, "outerradius");
+    d.outerRadius = (o.isAuto || !o.hasValue) ? 0.0 : o.value;
+    d.thickness = num(e, "thickness", d.thickness);
+}
+
+void Importer::readParachute(const XMLElement* e, Component& c, std::set<std::string>& handled)
+{
+    auto& d = std::get<Parachute>(c.data);
+    markHandled(handled,
+        {"diameter", "cd", "packedlength", "packedradius", "linecount", "linelength", "linematerial", "deployevent",
+            "deployaltitude", "deploydelay", "deploymentconfiguration", "radialposition", "spilldiameter"});
+    c.material = readMaterial(e, "material", MaterialType::Surface, defaultSurfaceMaterial());
+    d.diameter = num(e, "diameter", d.diameter);
+    const AutoNum cd = autoNum(e, "cd");
+    d.cd = cd.hasValue && !cd.isAuto ? cd.value : 0.8; // OpenRocket's automatic parachute CD
+    d.packedLength = num(e, "packedlength", d.packedLength);
+    d.packedRadius = num(e, "packedradius", d.packedRadius);
+    d.lineCount = integer(e, "linecount", d.lineCount);
+    d.lineLength = num(e, "linelength", d.lineLength);
+    d.lineMaterial = readMaterial(e, "linematerial", MaterialType::Line, defaultLineMaterial());
+    d.deploy = readDeployment(e, e, d.deploy);
+    if (num(e, "spilldiameter", 0.0) > 0.0)
+        warn(e, child(e, "spilldiameter"), "spill hole not modelled (canopy area not reduced)");
+    readDeploymentConfigurations(e, c.id, d.deploy);
+}
+
+void Importer::readStreamer(const XMLElement* e, Component& c, std::set<std::string>& handled)
+{
+    auto& d = std::get<Streamer>(c.data);
+    markHandled(handled,
+        {"striplength", "stripwidth", "cd", "packedlength", "packedradius", "deployevent", "deployaltitude",
+            "deploydelay", "deploymentconfiguration", "radialposition"});
+    c.material = readMaterial(e, "material", MaterialType::Surface, defaultSurfaceMaterial());
+    d.stripLength = num(e, "striplength", d.stripLength);
+    d.stripWidth = num(e, "stripwidth", d.stripWidth);
+    const AutoNum cd = autoNum(e, "cd");
+    d.cd = cd.hasValue && !cd.isAuto ? cd.value : 0.0;
+    d.packedLength = num(e, "packedlength", d.packedLength);
+    d.packedRadius = num(e, "packedradius", d.packedRadius);
+    d.deploy = readDeployment(e, e, d.deploy);
+    readDeploymentConfigurations(e, c.id, d.deploy);
+}
+
+void Importer::readShockCord(const XMLElement* e, Component& c, std::set<std::string>& handled)
+{
+    auto& d = std::get<ShockCord>(c.data);
+    markHandled(handled, {"cordlength", "packedlength", "packedradius", "radialposition"});
+    c.material = readMaterial(e, "material", MaterialType::Line, defaultLineMaterial());
+    d.cordLength = num(e, "cordlength", d.cordLength);
+    d.packedLength = num(e, "packedlength", d.packedLength);
+    d.packedRadius = num(e, "packedradius", d.packedRadius);
+}
+
+void Importer::readMassComponent(const XMLElement* e, Component& c, std::set<std::string>& handled)
+{
+    auto& d = std::get<MassComponent>(c.data);
+    markHandled(handled, {"mass", "packedlength", "packedradius", "radialposition", "masscomponenttype"});
+    d.mass = num(e, "mass", d.mass);
+    d.length = num(e, "packedlength", d.length);
+    d.radius = num(e, "packedradius", d.radius);
+    d.radialPosition = num(e, "radialposition", 0.0);
+}
+
+// The children of `c` (of kind `kind`) in <subcomponents>: centring rings
+// and bulkheads with several instances become several components; the
+// siblings a child adds (fin tab masses) follow it.
+void Importer::readSubcomponents(const XMLElement* e, Component& c, ComponentKind kind)
+{
+    const XMLElement* subs = child(e, "subcomponents");
+    if (!subs)
+        return;
+    for (const XMLElement* s = subs->FirstChildElement(); s; s = s->NextSiblingElement()) {
+        Component ch;
+        if (readComponent(s, ch, kind, false)) {
+            int copies = (ch.kind() == ComponentKind::CenteringRing || ch.kind() == ComponentKind::Bulkhead)
+                ? std::max(1, integer(s, "instancecount", 1))
+                : 1;
+            if (copies > 100)
+                fail(s, child(s, "instancecount"), "more than 100 instances");
+            const double sep = num(s, "instanceseparation", 0.0);
+            for (int k = 1; k < copies; ++k) {
+                Component dup = ch;
+                dup.id = mOut.design.newId();
+                dup.placement.offset += k * sep;
+                dup.name += " #" + std::to_string(k + 1);
+                c.children.push_back(std::move(dup));
+            }
+            c.children.insert(c.children.end() - (copies - 1), std::move(ch));
+        }
+        for (auto& sib : mSiblings)
+            c.children.push_back(std::move(sib));
+        mSiblings.clear();
+    }
+}
+
+// The fields of a component of kind `kind` into `c` (made of that kind).
+void Importer::readFields(
+    ComponentKind kind, const XMLElement* e, Component& c, PendingAuto& pend, std::set<std::string>& handled)
+{
+    switch (kind) {
+    case ComponentKind::NoseCone:
+        readNoseCone(e, c, pend, handled);
+        break;
+    case ComponentKind::BodyTube:
+        readBodyTube(e, c, pend, handled);
+        break;
+    case ComponentKind::Transition:
+        readTransition(e, c, pend, handled);
+        break;
+    case ComponentKind::TrapezoidalFinSet:
+        readTrapezoidalFins(e, c, handled);
+        break;
+    case ComponentKind::EllipticalFinSet:
+        readEllipticalFins(e, c, handled);
+        break;
+    case ComponentKind::FreeformFinSet:
+        readFreeformFins(e, c, handled);
+        break;
+    case ComponentKind::TubeFinSet:
+        readTubeFins(e, c, pend, handled);
+        break;
+    case ComponentKind::LaunchLug:
+        readLaunchLug(e, c, handled);
+        break;
+    case ComponentKind::RailButton:
+        readRailButton(e, c, handled);
+        break;
+    case ComponentKind::InnerTube:
+        readInnerTube(e, c, handled);
+        break;
+    case ComponentKind::Coupler:
+        readCoupler(e, c, handled);
+        break;
+    case ComponentKind::CenteringRing:
+        readCenteringRing(e, c, handled);
+        break;
+    case ComponentKind::Bulkhead:
+        readBulkhead(e, c, handled);
+        break;
+    case ComponentKind::EngineBlock:
+        readEngineBlock(e, c, handled);
+        break;
+    case ComponentKind::Parachute:
+        readParachute(e, c, handled);
+        break;
+    case ComponentKind::Streamer:
+        readStreamer(e, c, handled);
+        break;
+    case ComponentKind::ShockCord:
+        readShockCord(e, c, handled);
+        break;
+    case ComponentKind::MassComponent:
+        readMassComponent(e, c, handled);
+        break;
+    }
+}
+
 bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind parentKind, bool atStageLevel)
 {
     const std::string tag = e->Name();
@@ -566,385 +1099,12 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
     c.id = mOut.design.newId();
     c.children.clear();
     std::set<std::string> handled;
-    auto H = [&](std::initializer_list<const char*> l) {
-        for (auto* s : l)
-            handled.insert(s);
-    };
     c.placement = readPlacement(e, c.placement.method);
     PendingAuto pend;
     pend.id = c.id;
     pend.line = e->GetLineNum();
 
-    auto length = [&](double def) { return num(e, "length", def); };
-    switch (kind) {
-    case ComponentKind::NoseCone: {
-        auto& d = std::get<NoseCone>(c.data);
-        H({"length", "thickness", "shape", "shapeparameter", "shapeclipped", "aftradius", "aftshoulderradius",
-            "aftshoulderlength", "aftshoulderthickness", "aftshouldercapped", "isflipped", "filled", "foreradius",
-            "foreshoulderradius", "foreshoulderlength", "foreshoulderthickness", "foreshouldercapped"});
-        c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
-        d.length = length(d.length);
-        d.filled = boolean(e, "filled", false);
-        d.thickness = thickness(e, d.thickness, &d.filled);
-        const std::string shape = lower(text(e, "shape"));
-        if (shape == "conical")
-            d.shape = NoseShape::Conical;
-        else if (shape == "ogive")
-            d.shape = NoseShape::Ogive;
-        else if (shape == "ellipsoid")
-            d.shape = NoseShape::Ellipsoid;
-        else if (shape == "power")
-            d.shape = NoseShape::PowerSeries;
-        else if (shape == "parabolic")
-            d.shape = NoseShape::Parabolic;
-        else if (shape == "haack")
-            d.shape = NoseShape::Haack;
-        else if (!shape.empty())
-            warn(e, child(e, "shape"), "unknown shape '" + shape + "', ogive used");
-        d.shapeParameter = num(e, "shapeparameter", d.shape == NoseShape::Ogive ? 1.0 : 0.0, false);
-        const AutoNum r = autoNum(e, "aftradius");
-        if (r.hasValue)
-            d.baseRadius = r.value;
-        pend.aft = r.isAuto;
-        pend.stored = pend.stored || (r.isAuto && r.hasValue);
-        d.shoulderRadius = num(e, "aftshoulderradius", 0.0);
-        d.shoulderLength = num(e, "aftshoulderlength", 0.0);
-        d.shoulderThickness = num(e, "aftshoulderthickness", d.shoulderThickness);
-        d.shoulderCapped = boolean(e, "aftshouldercapped", false);
-        if (boolean(e, "isflipped", false)) {
-            // A flipped nose cone is a tail cone: the same profile growing from
-            // the aft end, i.e. a transition from the base radius to 0 (the
-            // shoulder moves to the fore end).
-            Transition t;
-            t.shape = d.shape;
-            t.shapeParameter = d.shapeParameter;
-            t.length = d.length;
-            t.foreRadius = d.baseRadius;
-            t.aftRadius = 0.0;
-            t.thickness = d.thickness;
-            t.filled = d.filled;
-            t.foreShoulderLength = d.shoulderLength;
-            t.foreShoulderRadius = d.shoulderRadius;
-            t.foreShoulderThickness = d.shoulderThickness;
-            t.aftShoulderLength = 0.0;
-            if (pend.aft) {
-                pend.aft = false;
-                pend.fore = true;
-            }
-            c.data = t;
-            warn(e, child(e, "isflipped"),
-                "flipped nose cone imported as a transition (tail cone) from radius " + fmt(t.foreRadius * 1000) +
-                    " mm to 0");
-        }
-        break;
-    }
-    case ComponentKind::BodyTube: {
-        auto& d = std::get<BodyTube>(c.data);
-        H({"length", "radius", "outerradius", "thickness", "filled", "motormount"});
-        c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
-        d.length = length(d.length);
-        AutoNum r = autoNum(e, "radius");
-        if (!r.present)
-            r = autoNum(e, "outerradius");
-        if (r.hasValue)
-            d.outerRadius = r.value;
-        pend.radius = r.isAuto;
-        pend.stored = pend.stored || (r.isAuto && r.hasValue);
-        d.filled = boolean(e, "filled", false);
-        d.thickness = thickness(e, d.thickness, &d.filled);
-        if (const XMLElement* mm = child(e, "motormount"))
-            readMotorMount(e, mm, d.mount, c.id, text(e, "name"));
-        break;
-    }
-    case ComponentKind::Transition: {
-        auto& d = std::get<Transition>(c.data);
-        H({"length", "thickness", "shape", "shapeparameter", "shapeclipped", "foreradius", "aftradius",
-            "foreshoulderradius", "foreshoulderlength", "foreshoulderthickness", "foreshouldercapped",
-            "aftshoulderradius", "aftshoulderlength", "aftshoulderthickness", "aftshouldercapped", "filled"});
-        c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
-        d.length = length(d.length);
-        d.filled = boolean(e, "filled", false);
-        d.thickness = thickness(e, d.thickness, &d.filled);
-        const std::string shape = lower(text(e, "shape"));
-        if (shape == "conical")
-            d.shape = NoseShape::Conical;
-        else if (shape == "ogive")
-            d.shape = NoseShape::Ogive;
-        else if (shape == "ellipsoid")
-            d.shape = NoseShape::Ellipsoid;
-        else if (shape == "power")
-            d.shape = NoseShape::PowerSeries;
-        else if (shape == "parabolic")
-            d.shape = NoseShape::Parabolic;
-        else if (shape == "haack")
-            d.shape = NoseShape::Haack;
-        else if (!shape.empty())
-            warn(e, child(e, "shape"), "unknown shape '" + shape + "', conical used");
-        d.shapeParameter = num(e, "shapeparameter", 0.0, false);
-        const AutoNum fr = autoNum(e, "foreradius"), ar = autoNum(e, "aftradius");
-        if (fr.hasValue)
-            d.foreRadius = fr.value;
-        if (ar.hasValue)
-            d.aftRadius = ar.value;
-        pend.fore = fr.isAuto;
-        pend.aft = ar.isAuto;
-        pend.stored = pend.stored || (fr.isAuto && fr.hasValue) || (ar.isAuto && ar.hasValue);
-        d.foreShoulderRadius = num(e, "foreshoulderradius", 0.0);
-        d.foreShoulderLength = num(e, "foreshoulderlength", 0.0);
-        d.foreShoulderThickness = num(e, "foreshoulderthickness", d.foreShoulderThickness);
-        d.aftShoulderRadius = num(e, "aftshoulderradius", 0.0);
-        d.aftShoulderLength = num(e, "aftshoulderlength", 0.0);
-        d.aftShoulderThickness = num(e, "aftshoulderthickness", d.aftShoulderThickness);
-        if (boolean(e, "shapeclipped", false) && d.shape != NoseShape::Conical)
-            warn(e, child(e, "shapeclipped"), "clipped transition shape is not supported: the full shape is used");
-        break;
-    }
-    case ComponentKind::TrapezoidalFinSet: {
-        auto& d = std::get<TrapezoidalFinSet>(c.data);
-        H({"fincount", "instancecount", "thickness", "crosssection", "cant", "rotation", "angleoffset", "filletradius",
-            "filletmaterial", "tabheight", "tablength", "tabposition", "radiusoffset", "rootchord", "tipchord",
-            "sweeplength", "sweepangle", "height"});
-        c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
-        readFinCommon(e, d.fins);
-        d.rootChord = num(e, "rootchord", d.rootChord);
-        d.tipChord = num(e, "tipchord", d.tipChord);
-        d.span = num(e, "height", d.span);
-        d.sweepLength = num(e, "sweeplength", d.sweepLength, false);
-        if (!has(e, "sweeplength") && has(e, "sweepangle"))
-            d.sweepLength = d.span * std::tan(num(e, "sweepangle", 0.0, false) * kDeg);
-        break;
-    }
-    case ComponentKind::EllipticalFinSet: {
-        auto& d = std::get<EllipticalFinSet>(c.data);
-        H({"fincount", "instancecount", "thickness", "crosssection", "cant", "rotation", "angleoffset", "filletradius",
-            "filletmaterial", "tabheight", "tablength", "tabposition", "radiusoffset", "rootchord", "height"});
-        c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
-        readFinCommon(e, d.fins);
-        d.rootChord = num(e, "rootchord", d.rootChord);
-        d.span = num(e, "height", d.span);
-        break;
-    }
-    case ComponentKind::FreeformFinSet: {
-        auto& d = std::get<FreeformFinSet>(c.data);
-        H({"fincount", "instancecount", "thickness", "crosssection", "cant", "rotation", "angleoffset", "filletradius",
-            "filletmaterial", "tabheight", "tablength", "tabposition", "radiusoffset", "finpoints"});
-        c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
-        readFinCommon(e, d.fins);
-        if (const XMLElement* fp = child(e, "finpoints")) {
-            d.points.clear();
-            for (const XMLElement* p = fp->FirstChildElement("point"); p; p = p->NextSiblingElement("point")) {
-                const char* x = p->Attribute("x");
-                const char* y = p->Attribute("y");
-                if (!x || !y)
-                    fail(e, p, "fin point without x or y");
-                d.points.push_back({parseValue(e, p, trim(x)), parseValue(e, p, trim(y))});
-            }
-            if (d.points.size() < 3)
-                fail(e, fp, "a freeform fin needs at least 3 points");
-            for (const auto& p : d.points)
-                if (p.y < -1e-9) {
-                    warn(e, fp, "fin point below the root line clipped to the root");
-                    break;
-                }
-            for (auto& p : d.points)
-                p.y = std::max(0.0, p.y);
-        } else {
-            warn(e, nullptr, "freeform fin set without <finpoints>: default outline used");
-        }
-        break;
-    }
-    case ComponentKind::TubeFinSet: {
-        auto& d = std::get<TubeFinSet>(c.data);
-        H({"fincount", "instancecount", "length", "radius", "outerradius", "thickness", "rotation", "angleoffset",
-            "radiusoffset"});
-        c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
-        d.count = has(e, "fincount") ? integer(e, "fincount", 6) : integer(e, "instancecount", 6);
-        if (d.count < 1 || d.count > 64)
-            fail(e, child(e, "fincount"), "tube fin count must be 1..64");
-        d.length = length(d.length);
-        AutoNum r = autoNum(e, "radius");
-        if (!r.present)
-            r = autoNum(e, "outerradius");
-        if (r.hasValue)
-            d.outerRadius = r.value;
-        pend.radius = r.isAuto && !r.hasValue;
-        d.thickness = num(e, "thickness", d.thickness);
-        d.rotationDeg = has(e, "angleoffset") ? num(e, "angleoffset", 0.0, false) : num(e, "rotation", 0.0, false);
-        break;
-    }
-    case ComponentKind::LaunchLug: {
-        auto& d = std::get<LaunchLug>(c.data);
-        H({"radius", "outerradius", "length", "thickness", "angleoffset", "instancecount", "instanceseparation"});
-        c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
-        d.length = length(d.length);
-        d.outerRadius = has(e, "radius") ? num(e, "radius", d.outerRadius) : num(e, "outerradius", d.outerRadius);
-        d.thickness = num(e, "thickness", d.thickness);
-        d.angleDeg = has(e, "angleoffset") ? num(e, "angleoffset", 0.0, false) : num(e, "radialdirection", 0.0, false);
-        if (integer(e, "instancecount", 1) > 1)
-            warn(e, child(e, "instancecount"),
-                "several lugs in one component: imported as one lug (mass of the others missing)");
-        break;
-    }
-    case ComponentKind::RailButton: {
-        auto& d = std::get<RailButton>(c.data);
-        H({"outerdiameter", "innerdiameter", "height", "baseheight", "flangeheight", "screwheight", "instancecount",
-            "instanceseparation", "angleoffset", "radialposition", "screwmass", "nutmass"});
-        c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
-        d.count = integer(e, "instancecount", 1);
-        if (d.count > 100)
-            fail(e, child(e, "instancecount"), "more than 100 rail buttons");
-        d.spacing = num(e, "instanceseparation", 0.0);
-        d.outerDiameter = num(e, "outerdiameter", d.outerDiameter);
-        d.height = num(e, "height", d.height);
-        if (has(e, "innerdiameter") || has(e, "flangeheight"))
-            warn(e, nullptr, "rail button profile (inner diameter, base and flange heights) simplified to a cylinder");
-        break;
-    }
-    case ComponentKind::InnerTube: {
-        auto& d = std::get<InnerTube>(c.data);
-        H({"length", "outerradius", "thickness", "radialposition", "clusterconfiguration", "clusterscale",
-            "clusterrotation", "motormount"});
-        c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
-        d.length = length(d.length);
-        const AutoNum r = autoNum(e, "outerradius");
-        if (r.hasValue)
-            d.outerRadius = r.value;
-        else if (r.isAuto)
-            warn(e, child(e, "outerradius"),
-                "automatic inner tube radius: the default " + fmt(d.outerRadius * 1000) + " mm used");
-        d.thickness = num(e, "thickness", d.thickness);
-        d.radialOffset = num(e, "radialposition", 0.0);
-        const std::string cl = lower(text(e, "clusterconfiguration"));
-        int count = 1;
-        if (cl.empty() || cl == "single")
-            count = 1;
-        else if (cl == "double")
-            count = 2;
-        else if (cl == "triangle")
-            count = 3;
-        else if (cl == "square")
-            count = 4;
-        else if (std::isdigit(static_cast<unsigned char>(cl[0])))
-            count = cl[0] - '0';
-        else
-            warn(e, child(e, "clusterconfiguration"), "unknown cluster '" + cl + "': single tube used");
-        if (cl == "3-row" || cl == "4-row" || cl == "4-ring" || cl == "5-ring" || cl == "6-ring" || cl == "6-star" ||
-            cl == "7-star" || cl == "8-star" || cl == "9-star" || cl == "3-star")
-            warn(e, child(e, "clusterconfiguration"),
-                "cluster arrangement '" + cl + "' taken as " + std::to_string(count) + " tubes on a ring");
-        if (count > 1 && std::abs(num(e, "clusterrotation", 0.0, false)) > 1e-9)
-            warn(e, child(e, "clusterrotation"),
-                "cluster rotation " + text(e, "clusterrotation") + " deg ignored (tubes placed from angle 0)");
-        d.cluster.count = count;
-        d.cluster.spacing = count > 1 ? num(e, "clusterscale", 1.0) * 2.0 * d.outerRadius : 0.0;
-        if (const XMLElement* mm = child(e, "motormount"))
-            readMotorMount(e, mm, d.mount, c.id, text(e, "name"));
-        break;
-    }
-    case ComponentKind::Coupler: {
-        auto& d = std::get<Coupler>(c.data);
-        H({"length", "outerradius", "thickness", "radialposition"});
-        c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
-        d.length = length(d.length);
-        const AutoNum r = autoNum(e, "outerradius");
-        d.outerRadius = (r.isAuto || !r.hasValue) ? 0.0 : r.value;
-        d.thickness = num(e, "thickness", d.thickness);
-        break;
-    }
-    case ComponentKind::CenteringRing: {
-        auto& d = std::get<CenteringRing>(c.data);
-        H({"length", "outerradius", "innerradius", "radialposition", "instancecount", "instanceseparation"});
-        c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
-        d.length = length(d.length);
-        const AutoNum o = autoNum(e, "outerradius"), i = autoNum(e, "innerradius");
-        d.outerRadius = (o.isAuto || !o.hasValue) ? 0.0 : o.value;
-        d.innerRadius = (i.isAuto || !i.hasValue) ? 0.0 : i.value;
-        break;
-    }
-    case ComponentKind::Bulkhead: {
-        auto& d = std::get<Bulkhead>(c.data);
-        H({"length", "outerradius", "radialposition", "instancecount", "instanceseparation"});
-        c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
-        d.length = length(d.length);
-        const AutoNum o = autoNum(e, "outerradius");
-        d.outerRadius = (o.isAuto || !o.hasValue) ? 0.0 : o.value;
-        break;
-    }
-    case ComponentKind::EngineBlock: {
-        auto& d = std::get<EngineBlock>(c.data);
-        H({"length", "outerradius", "thickness", "radialposition"});
-        c.material = readMaterial(e, "material", MaterialType::Bulk, c.material);
-        d.length = length(d.length);
-        const AutoNum o = autoNum(e, "outerradius");
-        d.outerRadius = (o.isAuto || !o.hasValue) ? 0.0 : o.value;
-        d.thickness = num(e, "thickness", d.thickness);
-        break;
-    }
-    case ComponentKind::Parachute: {
-        auto& d = std::get<Parachute>(c.data);
-        H({"diameter", "cd", "packedlength", "packedradius", "linecount", "linelength", "linematerial", "deployevent",
-            "deployaltitude", "deploydelay", "deploymentconfiguration", "radialposition", "spilldiameter"});
-        c.material = readMaterial(e, "material", MaterialType::Surface, defaultSurfaceMaterial());
-        d.diameter = num(e, "diameter", d.diameter);
-        const AutoNum cd = autoNum(e, "cd");
-        d.cd = cd.hasValue && !cd.isAuto ? cd.value : 0.8; // OpenRocket's automatic parachute CD
-        d.packedLength = num(e, "packedlength", d.packedLength);
-        d.packedRadius = num(e, "packedradius", d.packedRadius);
-        d.lineCount = integer(e, "linecount", d.lineCount);
-        d.lineLength = num(e, "linelength", d.lineLength);
-        d.lineMaterial = readMaterial(e, "linematerial", MaterialType::Line, defaultLineMaterial());
-        d.deploy = readDeployment(e, e, d.deploy);
-        if (num(e, "spilldiameter", 0.0) > 0.0)
-            warn(e, child(e, "spilldiameter"), "spill hole not modelled (canopy area not reduced)");
-        DeploymentRecord dr{c.id, {}};
-        for (const XMLElement* dc = e->FirstChildElement("deploymentconfiguration"); dc;
-             dc = dc->NextSiblingElement("deploymentconfiguration"))
-            if (const char* cid = dc->Attribute("configid"))
-                dr.perConfig[cid] = readDeployment(e, dc, d.deploy);
-        if (!dr.perConfig.empty())
-            mDeployments.push_back(std::move(dr));
-        break;
-    }
-    case ComponentKind::Streamer: {
-        auto& d = std::get<Streamer>(c.data);
-        H({"striplength", "stripwidth", "cd", "packedlength", "packedradius", "deployevent", "deployaltitude",
-            "deploydelay", "deploymentconfiguration", "radialposition"});
-        c.material = readMaterial(e, "material", MaterialType::Surface, defaultSurfaceMaterial());
-        d.stripLength = num(e, "striplength", d.stripLength);
-        d.stripWidth = num(e, "stripwidth", d.stripWidth);
-        const AutoNum cd = autoNum(e, "cd");
-        d.cd = cd.hasValue && !cd.isAuto ? cd.value : 0.0;
-        d.packedLength = num(e, "packedlength", d.packedLength);
-        d.packedRadius = num(e, "packedradius", d.packedRadius);
-        d.deploy = readDeployment(e, e, d.deploy);
-        DeploymentRecord dr{c.id, {}};
-        for (const XMLElement* dc = e->FirstChildElement("deploymentconfiguration"); dc;
-             dc = dc->NextSiblingElement("deploymentconfiguration"))
-            if (const char* cid = dc->Attribute("configid"))
-                dr.perConfig[cid] = readDeployment(e, dc, d.deploy);
-        if (!dr.perConfig.empty())
-            mDeployments.push_back(std::move(dr));
-        break;
-    }
-    case ComponentKind::ShockCord: {
-        auto& d = std::get<ShockCord>(c.data);
-        H({"cordlength", "packedlength", "packedradius", "radialposition"});
-        c.material = readMaterial(e, "material", MaterialType::Line, defaultLineMaterial());
-        d.cordLength = num(e, "cordlength", d.cordLength);
-        d.packedLength = num(e, "packedlength", d.packedLength);
-        d.packedRadius = num(e, "packedradius", d.packedRadius);
-        break;
-    }
-    case ComponentKind::MassComponent: {
-        auto& d = std::get<MassComponent>(c.data);
-        H({"mass", "packedlength", "packedradius", "radialposition", "masscomponenttype"});
-        d.mass = num(e, "mass", d.mass);
-        d.length = num(e, "packedlength", d.length);
-        d.radius = num(e, "packedradius", d.radius);
-        d.radialPosition = num(e, "radialposition", 0.0);
-        break;
-    }
-    }
+    readFields(kind, e, c, pend, handled);
     kind = c.kind(); // a flipped nose cone became a transition
     if (isFinSet(kind) && kind != ComponentKind::TubeFinSet)
         addFinTab(e, c);
@@ -957,44 +1117,9 @@ bool Importer::readComponent(const XMLElement* e, Component& c, ComponentKind pa
     if (pend.fore || pend.aft || pend.radius)
         mPending.push_back(pend);
 
-    if (const XMLElement* subs = child(e, "subcomponents")) {
-        for (const XMLElement* s = subs->FirstChildElement(); s; s = s->NextSiblingElement()) {
-            Component ch;
-            if (readComponent(s, ch, kind, false)) {
-                int copies = (ch.kind() == ComponentKind::CenteringRing || ch.kind() == ComponentKind::Bulkhead)
-                    ? std::max(1, integer(s, "instancecount", 1))
-                    : 1;
-                if (copies > 100)
-                    fail(s, child(s, "instancecount"), "more than 100 instances");
-                const double sep = num(s, "instanceseparation", 0.0);
-                for (int k = 1; k < copies; ++k) {
-                    Component dup = ch;
-                    dup.id = mOut.design.newId();
-                    dup.placement.offset += k * sep;
-                    dup.name += " #" + std::to_string(k + 1);
-                    c.children.push_back(std::move(dup));
-                }
-                c.children.insert(c.children.end() - (copies - 1), std::move(ch));
-            }
-            for (auto& sib : mSiblings)
-                c.children.push_back(std::move(sib));
-            mSiblings.clear();
-        }
-    }
-    // OpenRocket's "override for all subcomponents" of a drag override: the
-    // component's CD stands for its whole subtree, whose own drag is zero.
-    if (c.cdOverride >= 0.0 && boolean(e, "overridesubcomponentscd", false)) {
-        std::vector<Component*> stack;
-        for (auto& ch : c.children)
-            stack.push_back(&ch);
-        while (!stack.empty()) {
-            Component* x = stack.back();
-            stack.pop_back();
-            x->cdOverride = 0.0;
-            for (auto& ch : x->children)
-                stack.push_back(&ch);
-        }
-    }
+    readSubcomponents(e, c, kind);
+    if (c.cdOverride >= 0.0 && boolean(e, "overridesubcomponentscd", false))
+        zeroSubtreeDrag(c);
     return true;
 }
 
