@@ -57,7 +57,7 @@ private slots:
         QVERIFY(looksLikeXml("<?xml version=\"1.0\"?><WindProfile/>"));
         QVERIFY(looksLikeXml("<SimulationOutput>"));
         QVERIFY(looksLikeXml(" \t\r\n\n<a/>"));
-        QVERIFY(looksLikeXml("\xEF\xBB\xBF<a/>"));      // UTF-8 byte order mark
+        QVERIFY(looksLikeXml("\xEF\xBB\xBF<a/>"));       // UTF-8 byte order mark
         QVERIFY(looksLikeXml("\xEF\xBB\xBF\r\n  <a/>")); // mark, then blank lines
     }
 
