@@ -1,7 +1,8 @@
 #pragma once
 // The one guess of the project at a text file's kind: the readers that take
 // either the original system's XML or a CSV table (wind profiles, trajectory
-// files) and motor files (RockSim XML or RASP text) ask it.
+// files) ask it, and so does the motor reader for a file named neither .eng
+// nor .rse (RockSim XML or RASP text).
 #include <string_view>
 
 namespace simcore {
