@@ -1,6 +1,7 @@
 #include "propertyeditor.h"
 
 #include <QCheckBox>
+#include <QCoreApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -8,16 +9,110 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalBlocker>
+#include <QSpinBox>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 
+#include "designer/model/component_fields.h"
 #include "designer/physics/geometry.h"
 #include "document.h"
 
 namespace app {
 
 using namespace designer;
+
+/// A choice field seen through an int (its enum's index) and its names.
+struct FieldChoice {
+    int value = 0;
+    const char* const* names = nullptr;
+    std::size_t count = 0;
+};
+
+namespace {
+
+/// Adapts designer's field visitor protocol (component_fields.h) to one
+/// generic callable `fn(const Field&, T& value)`.
+template <class Fn> struct FieldAdapter {
+    Fn& fn;
+    void num(const Field& f, double& v) { fn(f, v); }
+    void integer(const Field& f, int& v) { fn(f, v); }
+    void flag(const Field& f, bool& v) { fn(f, v); }
+    void text(const Field& f, std::string& v) { fn(f, v); }
+    void points(const Field& f, std::vector<FinPoint>& v) { fn(f, v); }
+    template <class E, std::size_t N> void choice(const Field& f, E& v, const char* const (&names)[N])
+    {
+        FieldChoice c{static_cast<int>(v), names, N};
+        fn(f, c);
+        v = static_cast<E>(c.value);
+    }
+};
+
+/// Every field the design file has for `c`'s kind: the kind's own, its
+/// deployment (recovery devices) and its motor mount (tubes).
+template <class Fn> void kindFields(Component& c, Fn&& fn)
+{
+    FieldAdapter<Fn> io{fn};
+    std::visit(
+        [&io](auto& d) {
+            if constexpr (requires { designer::fields(io, d); })
+                designer::fields(io, d);
+            if constexpr (requires { d.deploy; })
+                designer::fields(io, d.deploy);
+        },
+        c.data);
+    if (MotorMount* m = motorMountOf(c))
+        designer::fields(io, *m);
+}
+
+/// Call `fn(field, value&)` for the `index`-th field of kindFields(c).
+template <class Fn> void withField(Component& c, int index, Fn&& fn)
+{
+    int i = 0;
+    kindFields(c, [&](const Field& f, auto& v) {
+        if (i++ == index)
+            fn(f, v);
+    });
+}
+
+/// "rootChord" -> "propRootChord": the widget's object name.
+QString objectNameOf(const Field& f)
+{
+    QString key = QString::fromLatin1(f.key);
+    key[0] = key[0].toUpper();
+    return QStringLiteral("prop") + key;
+}
+
+QString fieldLabel(const Field& f) { return QCoreApplication::translate("designer::Field", f.label); }
+
+/// Fin outline points as text, "x, y; x, y; ..." in millimetres.
+QString pointsText(const std::vector<FinPoint>& pts)
+{
+    QStringList parts;
+    for (const FinPoint& p : pts)
+        parts << QStringLiteral("%1, %2").arg(p.x * 1000.0, 0, 'g', 10).arg(p.y * 1000.0, 0, 'g', 10);
+    return parts.join(QStringLiteral("; "));
+}
+
+/// The inverse of pointsText; false for text that is not pairs of numbers.
+bool parsePoints(const QString& text, std::vector<FinPoint>* out)
+{
+    std::vector<FinPoint> pts;
+    for (const QString& part : text.split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
+        const QStringList xy = part.split(QLatin1Char(','));
+        bool okX = false, okY = false;
+        if (xy.size() != 2)
+            return false;
+        const double x = xy[0].trimmed().toDouble(&okX), y = xy[1].trimmed().toDouble(&okY);
+        if (!okX || !okY || !std::isfinite(x) || !std::isfinite(y))
+            return false;
+        pts.push_back({x / 1000.0, y / 1000.0});
+    }
+    *out = std::move(pts);
+    return true;
+}
+
+} // namespace
 
 QString kindDisplayName(ComponentKind k)
 {
@@ -275,7 +370,20 @@ void PropertyEditor::rebuild()
         return;
     }
     mTitle->setText(tr("<b>%1</b>").arg(kindDisplayName(comp->kind())));
-    const QString mm = tr("mm"), g = tr("g"), deg = tr("°"), m = tr("m"), s = tr("s");
+    addCommonFields(*comp);
+    addKindFields(*comp);
+    if (motorMountOf(*comp))
+        addMotorChooser();
+
+    addMassOverride();
+
+    mRebuilding = false;
+    refreshValues();
+}
+
+void PropertyEditor::addCommonFields(const Component& comp)
+{
+    const QString mm = tr("mm");
 
     // Name.
     auto* name = new QLineEdit;
@@ -293,7 +401,7 @@ void PropertyEditor::rebuild()
     mForm->addRow(tr("Name:"), name);
 
     // Position.
-    const bool body = isExternalBody(comp->kind());
+    const bool body = isExternalBody(comp.kind());
     if (!body) {
         addChoice(
             "propPlacement", tr("Position relative to"),
@@ -311,7 +419,7 @@ void PropertyEditor::rebuild()
         auto* box = new QComboBox;
         box->setObjectName("propMaterial");
         box->setToolTip(tr("Material (density)"));
-        const MaterialType type = comp->material.type;
+        const MaterialType type = comp.material.type;
         std::vector<Material> mats;
         for (const Material& mat : builtinMaterials())
             if (mat.type == type)
@@ -334,262 +442,227 @@ void PropertyEditor::rebuild()
         if (!mats.empty())
             mForm->addRow(tr("Material:"), box);
     }
+}
 
-    const QStringList shapes{
-        tr("Conical"), tr("Ogive"), tr("Ellipsoid"), tr("Parabolic"), tr("Power series"), tr("Haack")};
-    const QStringList events{
-        tr("At apogee"), tr("At altitude"), tr("Delay after apogee"), tr("Motor ejection"), tr("Never")};
+void PropertyEditor::addKindFields(const Component& comp)
+{
+    // One widget per field of the design file (designer::fields), in file
+    // order; the motor's manufacturer and designation are the motor
+    // chooser's.
+    Component copy = comp;
+    int index = 0;
+    kindFields(copy, [&](const Field& f, auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        const int i = index++;
+        if constexpr (std::is_same_v<T, std::string>)
+            return;
+        else
+            addField(f, i, v);
+    });
+}
 
-    switch (comp->kind()) {
-    case ComponentKind::NoseCone:
-        addChoice(
-            "propShape", tr("Shape"), shapes, tr("Profile of the nose cone"),
-            [](const Component& c) { return int(c.as<NoseCone>()->shape); },
-            [](Component& c, int i) { c.as<NoseCone>()->shape = NoseShape(i); });
-        addNumber(
-            "propShapeParameter", tr("Shape parameter"), QString(), 1, 0, 1, 3, tr("Shape parameter (0..1)"),
-            [](const Component& c) { return c.as<NoseCone>()->shapeParameter; },
-            [](Component& c, double v) { c.as<NoseCone>()->shapeParameter = v; });
-        addNumber(
-            "propLength", tr("Length"), mm, 1000, 1, 10000, 1, tr("Length of the nose cone"),
-            [](const Component& c) { return c.as<NoseCone>()->length; },
-            [](Component& c, double v) { c.as<NoseCone>()->length = v; });
-        addNumber(
-            "propBaseRadius", tr("Base radius"), mm, 1000, 1, 2000, 2, tr("Radius at the aft end"),
-            [](const Component& c) { return c.as<NoseCone>()->baseRadius; },
-            [](Component& c, double v) { c.as<NoseCone>()->baseRadius = v; });
-        addNumber(
-            "propThickness", tr("Wall thickness"), mm, 1000, 0, 100, 2, tr("Wall thickness"),
-            [](const Component& c) { return c.as<NoseCone>()->thickness; },
-            [](Component& c, double v) { c.as<NoseCone>()->thickness = v; });
-        addNumber(
-            "propShoulderLength", tr("Shoulder length"), mm, 1000, 0, 1000, 1, tr("Length of the shoulder"),
-            [](const Component& c) { return c.as<NoseCone>()->shoulderLength; },
-            [](Component& c, double v) { c.as<NoseCone>()->shoulderLength = v; });
+void PropertyEditor::addField(const Field& f, int index, double)
+{
+    QString unit;
+    double scale = 1.0;
+    int decimals = 3;
+    switch (f.quantity) {
+    case Quantity::Length:
+        unit = tr("mm");
+        scale = 1000.0;
+        decimals = 2;
         break;
-    case ComponentKind::BodyTube:
-        addNumber(
-            "propLength", tr("Length"), mm, 1000, 1, 20000, 1, tr("Length of the tube"),
-            [](const Component& c) { return c.as<BodyTube>()->length; },
-            [](Component& c, double v) { c.as<BodyTube>()->length = v; });
-        addNumber(
-            "propOuterRadius", tr("Outer radius"), mm, 1000, 1, 2000, 2, tr("Outer radius of the tube"),
-            [](const Component& c) { return c.as<BodyTube>()->outerRadius; },
-            [](Component& c, double v) { c.as<BodyTube>()->outerRadius = v; });
-        addNumber(
-            "propThickness", tr("Wall thickness"), mm, 1000, 0, 100, 2, tr("Wall thickness"),
-            [](const Component& c) { return c.as<BodyTube>()->thickness; },
-            [](Component& c, double v) { c.as<BodyTube>()->thickness = v; });
+    case Quantity::Mass:
+        unit = tr("g");
+        scale = 1000.0;
+        decimals = 1;
         break;
-    case ComponentKind::Transition:
-        addChoice(
-            "propShape", tr("Shape"), shapes, tr("Profile of the transition"),
-            [](const Component& c) { return int(c.as<Transition>()->shape); },
-            [](Component& c, int i) { c.as<Transition>()->shape = NoseShape(i); });
-        addNumber(
-            "propLength", tr("Length"), mm, 1000, 1, 10000, 1, tr("Length of the transition"),
-            [](const Component& c) { return c.as<Transition>()->length; },
-            [](Component& c, double v) { c.as<Transition>()->length = v; });
-        addNumber(
-            "propForeRadius", tr("Fore radius"), mm, 1000, 0, 2000, 2, tr("Radius at the fore end"),
-            [](const Component& c) { return c.as<Transition>()->foreRadius; },
-            [](Component& c, double v) { c.as<Transition>()->foreRadius = v; });
-        addNumber(
-            "propAftRadius", tr("Aft radius"), mm, 1000, 0, 2000, 2, tr("Radius at the aft end"),
-            [](const Component& c) { return c.as<Transition>()->aftRadius; },
-            [](Component& c, double v) { c.as<Transition>()->aftRadius = v; });
-        addNumber(
-            "propThickness", tr("Wall thickness"), mm, 1000, 0, 100, 2, tr("Wall thickness"),
-            [](const Component& c) { return c.as<Transition>()->thickness; },
-            [](Component& c, double v) { c.as<Transition>()->thickness = v; });
+    case Quantity::Angle:
+        unit = tr("°");
+        decimals = 2;
         break;
-    case ComponentKind::TrapezoidalFinSet:
-        addNumber(
-            "propFinCount", tr("Number of fins"), QString(), 1, 1, 8, 0, tr("Fins in the set"),
-            [](const Component& c) { return double(c.as<TrapezoidalFinSet>()->fins.count); },
-            [](Component& c, double v) { c.as<TrapezoidalFinSet>()->fins.count = int(std::lround(v)); });
-        addNumber(
-            "propRootChord", tr("Root chord"), mm, 1000, 1, 5000, 1, tr("Chord at the body"),
-            [](const Component& c) { return c.as<TrapezoidalFinSet>()->rootChord; },
-            [](Component& c, double v) { c.as<TrapezoidalFinSet>()->rootChord = v; });
-        addNumber(
-            "propTipChord", tr("Tip chord"), mm, 1000, 0, 5000, 1, tr("Chord at the tip"),
-            [](const Component& c) { return c.as<TrapezoidalFinSet>()->tipChord; },
-            [](Component& c, double v) { c.as<TrapezoidalFinSet>()->tipChord = v; });
-        addNumber(
-            "propSpan", tr("Height"), mm, 1000, 1, 5000, 1, tr("Span of one fin, root to tip"),
-            [](const Component& c) { return c.as<TrapezoidalFinSet>()->span; },
-            [](Component& c, double v) { c.as<TrapezoidalFinSet>()->span = v; });
-        addNumber(
-            "propSweep", tr("Sweep length"), mm, 1000, -5000, 5000, 1,
-            tr("Root leading edge to tip leading edge, aft positive"),
-            [](const Component& c) { return c.as<TrapezoidalFinSet>()->sweepLength; },
-            [](Component& c, double v) { c.as<TrapezoidalFinSet>()->sweepLength = v; });
-        addNumber(
-            "propFinThickness", tr("Thickness"), mm, 1000, 0.1, 100, 2, tr("Fin thickness"),
-            [](const Component& c) { return c.as<TrapezoidalFinSet>()->fins.thickness; },
-            [](Component& c, double v) { c.as<TrapezoidalFinSet>()->fins.thickness = v; });
-        addNumber(
-            "propCant", tr("Cant"), deg, 1, -15, 15, 2, tr("Cant angle of the fins"),
-            [](const Component& c) { return c.as<TrapezoidalFinSet>()->fins.cantDeg; },
-            [](Component& c, double v) { c.as<TrapezoidalFinSet>()->fins.cantDeg = v; });
+    case Quantity::Time:
+        unit = tr("s");
+        decimals = 2;
         break;
-    case ComponentKind::EllipticalFinSet:
-        addNumber(
-            "propFinCount", tr("Number of fins"), QString(), 1, 1, 8, 0, tr("Fins in the set"),
-            [](const Component& c) { return double(c.as<EllipticalFinSet>()->fins.count); },
-            [](Component& c, double v) { c.as<EllipticalFinSet>()->fins.count = int(std::lround(v)); });
-        addNumber(
-            "propRootChord", tr("Root chord"), mm, 1000, 1, 5000, 1, tr("Chord at the body"),
-            [](const Component& c) { return c.as<EllipticalFinSet>()->rootChord; },
-            [](Component& c, double v) { c.as<EllipticalFinSet>()->rootChord = v; });
-        addNumber(
-            "propSpan", tr("Height"), mm, 1000, 1, 5000, 1, tr("Span of one fin, root to tip"),
-            [](const Component& c) { return c.as<EllipticalFinSet>()->span; },
-            [](Component& c, double v) { c.as<EllipticalFinSet>()->span = v; });
-        break;
-    case ComponentKind::TubeFinSet:
-        addNumber(
-            "propFinCount", tr("Number of fins"), QString(), 1, 1, 12, 0, tr("Tubes in the set"),
-            [](const Component& c) { return double(c.as<TubeFinSet>()->count); },
-            [](Component& c, double v) { c.as<TubeFinSet>()->count = int(std::lround(v)); });
-        addNumber(
-            "propLength", tr("Length"), mm, 1000, 1, 5000, 1, tr("Length of the tubes"),
-            [](const Component& c) { return c.as<TubeFinSet>()->length; },
-            [](Component& c, double v) { c.as<TubeFinSet>()->length = v; });
-        addNumber(
-            "propOuterRadius", tr("Outer radius"), mm, 1000, 1, 500, 2, tr("Outer radius of the tubes"),
-            [](const Component& c) { return c.as<TubeFinSet>()->outerRadius; },
-            [](Component& c, double v) { c.as<TubeFinSet>()->outerRadius = v; });
-        break;
-    case ComponentKind::LaunchLug:
-        addNumber(
-            "propLength", tr("Length"), mm, 1000, 1, 5000, 1, tr("Length of the lug"),
-            [](const Component& c) { return c.as<LaunchLug>()->length; },
-            [](Component& c, double v) { c.as<LaunchLug>()->length = v; });
-        addNumber(
-            "propOuterRadius", tr("Outer radius"), mm, 1000, 0.5, 100, 2, tr("Outer radius of the lug"),
-            [](const Component& c) { return c.as<LaunchLug>()->outerRadius; },
-            [](Component& c, double v) { c.as<LaunchLug>()->outerRadius = v; });
-        break;
-    case ComponentKind::InnerTube:
-        addNumber(
-            "propLength", tr("Length"), mm, 1000, 1, 5000, 1, tr("Length of the tube"),
-            [](const Component& c) { return c.as<InnerTube>()->length; },
-            [](Component& c, double v) { c.as<InnerTube>()->length = v; });
-        addNumber(
-            "propOuterRadius", tr("Outer radius"), mm, 1000, 0.5, 1000, 2, tr("Outer radius of the tube"),
-            [](const Component& c) { return c.as<InnerTube>()->outerRadius; },
-            [](Component& c, double v) { c.as<InnerTube>()->outerRadius = v; });
-        addNumber(
-            "propThickness", tr("Wall thickness"), mm, 1000, 0, 100, 2, tr("Wall thickness"),
-            [](const Component& c) { return c.as<InnerTube>()->thickness; },
-            [](Component& c, double v) { c.as<InnerTube>()->thickness = v; });
-        break;
-    case ComponentKind::Coupler:
-    case ComponentKind::CenteringRing:
-    case ComponentKind::Bulkhead:
-    case ComponentKind::EngineBlock:
-        addNumber(
-            "propLength", tr("Length"), mm, 1000, 0.1, 5000, 1, tr("Axial length"),
-            [](const Component& c) { return componentLength(c); },
-            [](Component& c, double v) {
-                std::visit(
-                    [v](auto& d) {
-                        if constexpr (requires { d.length; })
-                            d.length = v;
-                    },
-                    c.data);
-            });
-        break;
-    case ComponentKind::Parachute:
-        addNumber(
-            "propDiameter", tr("Diameter"), mm, 1000, 10, 20000, 0, tr("Canopy diameter"),
-            [](const Component& c) { return c.as<designer::Parachute>()->diameter; },
-            [](Component& c, double v) { c.as<designer::Parachute>()->diameter = v; });
-        addNumber(
-            "propCd", tr("Drag coefficient"), QString(), 1, 0.1, 3, 2, tr("Drag coefficient on the canopy area"),
-            [](const Component& c) { return c.as<designer::Parachute>()->cd; },
-            [](Component& c, double v) { c.as<designer::Parachute>()->cd = v; });
-        addChoice(
-            "propDeploy", tr("Deploys"), events, tr("When the canopy opens"),
-            [](const Component& c) { return int(c.as<designer::Parachute>()->deploy.event); },
-            [](Component& c, int i) { c.as<designer::Parachute>()->deploy.event = DeployEvent(i); });
-        addNumber(
-            "propDeployAltitude", tr("Deployment altitude"), m, 1, 0, 30000, 0,
-            tr("Altitude above the launch site (for 'At altitude')"),
-            [](const Component& c) { return c.as<designer::Parachute>()->deploy.altitude; },
-            [](Component& c, double v) { c.as<designer::Parachute>()->deploy.altitude = v; });
-        addNumber(
-            "propDeployDelay", tr("Deployment delay"), s, 1, 0, 600, 1, tr("Delay after the event"),
-            [](const Component& c) { return c.as<designer::Parachute>()->deploy.delay; },
-            [](Component& c, double v) { c.as<designer::Parachute>()->deploy.delay = v; });
-        break;
-    case ComponentKind::Streamer:
-        addNumber(
-            "propLength", tr("Strip length"), mm, 1000, 10, 20000, 0, tr("Length of the strip"),
-            [](const Component& c) { return c.as<Streamer>()->stripLength; },
-            [](Component& c, double v) { c.as<Streamer>()->stripLength = v; });
-        addNumber(
-            "propWidth", tr("Strip width"), mm, 1000, 1, 5000, 0, tr("Width of the strip"),
-            [](const Component& c) { return c.as<Streamer>()->stripWidth; },
-            [](Component& c, double v) { c.as<Streamer>()->stripWidth = v; });
-        break;
-    case ComponentKind::MassComponent:
-        addNumber(
-            "propMass", tr("Mass"), g, 1000, 0, 1e6, 1, tr("Mass of the component"),
-            [](const Component& c) { return c.as<MassComponent>()->mass; },
-            [](Component& c, double v) { c.as<MassComponent>()->mass = v; });
-        addNumber(
-            "propLength", tr("Length"), mm, 1000, 0, 5000, 1, tr("Axial extent"),
-            [](const Component& c) { return c.as<MassComponent>()->length; },
-            [](Component& c, double v) { c.as<MassComponent>()->length = v; });
-        break;
-    case ComponentKind::ShockCord:
-        addNumber(
-            "propCordLength", tr("Cord length"), mm, 1000, 0, 50000, 0, tr("Length of the cord"),
-            [](const Component& c) { return c.as<ShockCord>()->cordLength; },
-            [](Component& c, double v) { c.as<ShockCord>()->cordLength = v; });
+    case Quantity::Density:
+        unit = tr("kg/m³");
+        decimals = 1;
         break;
     default:
         break;
     }
-
-    // Motor mount (body and inner tubes).
-    if (motorMountOf(*comp)) {
-        addCheck(
-            "propMotorMount", tr("Motor mount"), tr("This tube holds a motor"),
-            [](const Component& c) { return motorMountOf(c)->isMotorMount; },
-            [](Component& c, bool on) { motorMountOf(c)->isMotorMount = on; });
-        auto* motorLabel = new QLabel;
-        motorLabel->setObjectName("propMotorLabel");
-        auto* choose = new QPushButton(tr("Choose motor…"));
-        choose->setObjectName("chooseMotor");
-        choose->setToolTip(tr("Pick a motor from the motor database"));
-        connect(choose, &QPushButton::clicked, this, [this] { emit chooseMotorRequested(mId); });
-        mRefreshers.push_back([motorLabel, choose](const Component& c) {
-            const MotorMount* mnt = motorMountOf(c);
-            choose->setEnabled(mnt->isMotorMount);
-            motorLabel->setText(mnt->motor.designation.empty()
-                    ? tr("(no motor)")
-                    : tr("%1 %2").arg(QString::fromStdString(mnt->motor.manufacturer),
-                          QString::fromStdString(mnt->motor.designation)));
+    const double lowest = f.check == Check::Any ? -1e7 : 0.0;
+    addNumber(
+        objectNameOf(f), fieldLabel(f), unit, scale, lowest, 1e7, decimals, fieldLabel(f),
+        [index](const Component& c) {
+            double out = 0.0;
+            Component copy = c;
+            withField(copy, index, [&](const Field&, auto& v) {
+                if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>)
+                    out = v;
+            });
+            return out;
+        },
+        [index](Component& c, double value) {
+            withField(c, index, [&](const Field&, auto& v) {
+                if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>)
+                    v = value;
+            });
         });
-        mForm->addRow(tr("Motor:"), motorLabel);
-        mForm->addRow(QString(), choose);
-        addNumber(
-            "propMotorDelay", tr("Ejection delay"), s, 1, -1, 60, 1,
-            tr("Ejection charge delay after burnout (negative = plugged)"),
-            [](const Component& c) { return motorMountOf(c)->motor.delay; },
-            [](Component& c, double v) { motorMountOf(c)->motor.delay = v; });
-        addNumber(
-            "propOverhang", tr("Motor overhang"), mm, 1000, -1000, 1000, 1,
-            tr("Length the motor sticks out of the aft end"),
-            [](const Component& c) { return motorMountOf(c)->overhang; },
-            [](Component& c, double v) { motorMountOf(c)->overhang = v; });
-    }
+}
 
-    // Mass override.
+void PropertyEditor::addField(const Field& f, int index, int)
+{
+    auto* box = new QSpinBox;
+    box->setObjectName(objectNameOf(f));
+    box->setRange(f.minimum, 1000);
+    box->setToolTip(fieldLabel(f));
+    box->setKeyboardTracking(false);
+    const int field = ++mFieldCount;
+    connect(box, &QSpinBox::valueChanged, this, [this, f, index, field](int value) {
+        edit(
+            [&](Component& c) {
+                withField(c, index, [&](const Field&, auto& v) {
+                    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, int>)
+                        v = value;
+                });
+            },
+            tr("Change %1").arg(fieldLabel(f).toLower()), field);
+    });
+    mRefreshers.push_back([box, index](const Component& c) {
+        Component copy = c;
+        withField(copy, index, [&](const Field&, auto& v) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(v)>, int>) {
+                const QSignalBlocker b(box);
+                box->setValue(v);
+            }
+        });
+    });
+    mForm->addRow(fieldLabel(f) + QLatin1Char(':'), box);
+}
+
+void PropertyEditor::addField(const Field& f, int index, bool)
+{
+    addCheck(
+        objectNameOf(f), fieldLabel(f), fieldLabel(f),
+        [index](const Component& c) {
+            bool out = false;
+            Component copy = c;
+            withField(copy, index, [&](const Field&, auto& v) {
+                if constexpr (std::is_same_v<std::decay_t<decltype(v)>, bool>)
+                    out = v;
+            });
+            return out;
+        },
+        [index](Component& c, bool value) {
+            withField(c, index, [&](const Field&, auto& v) {
+                if constexpr (std::is_same_v<std::decay_t<decltype(v)>, bool>)
+                    v = value;
+            });
+        });
+}
+
+void PropertyEditor::addField(const Field& f, int index, const FieldChoice& choice)
+{
+    // The enumerations the editor showed before in words of its own; the
+    // others by their file names.
+    static const char* const shapeLabels[] = {QT_TR_NOOP("Conical"), QT_TR_NOOP("Ogive"), QT_TR_NOOP("Ellipsoid"),
+        QT_TR_NOOP("Parabolic"), QT_TR_NOOP("Power series"), QT_TR_NOOP("Haack")};
+    static const char* const eventLabels[] = {QT_TR_NOOP("At apogee"), QT_TR_NOOP("At altitude"),
+        QT_TR_NOOP("Delay after apogee"), QT_TR_NOOP("Motor ejection"), QT_TR_NOOP("Never")};
+    QStringList options;
+    for (std::size_t k = 0; k < choice.count; ++k) {
+        if (choice.names == kNoseShapeNames)
+            options << tr(shapeLabels[k]);
+        else if (choice.names == kDeployEventNames)
+            options << tr(eventLabels[k]);
+        else {
+            QString n = QString::fromLatin1(choice.names[k]);
+            n[0] = n[0].toUpper();
+            options << QCoreApplication::translate("designer::Field", qPrintable(n));
+        }
+    }
+    addChoice(
+        objectNameOf(f), fieldLabel(f), options, fieldLabel(f),
+        [index](const Component& c) {
+            int out = 0;
+            Component copy = c;
+            withField(copy, index, [&](const Field&, auto& v) {
+                if constexpr (std::is_same_v<std::decay_t<decltype(v)>, FieldChoice>)
+                    out = v.value;
+            });
+            return out;
+        },
+        [index](Component& c, int value) {
+            withField(c, index, [&](const Field&, auto& v) {
+                if constexpr (std::is_same_v<std::decay_t<decltype(v)>, FieldChoice>)
+                    v.value = value;
+            });
+        });
+}
+
+void PropertyEditor::addField(const Field& f, int index, const std::vector<FinPoint>&)
+{
+    // A freeform fin's outline: "x, y; x, y; ..." in mm, root leading edge first.
+    auto* line = new QLineEdit;
+    line->setObjectName(objectNameOf(f));
+    line->setToolTip(tr("Outline points x, y in mm (x aft of the root leading edge, y outward), separated by ';'"));
+    const int field = ++mFieldCount;
+    connect(line, &QLineEdit::editingFinished, this, [this, line, f, index, field] {
+        std::vector<FinPoint> pts;
+        if (!parsePoints(line->text(), &pts) || pts.size() < 3) {
+            refreshValues(); // not an outline: show the design's again
+            return;
+        }
+        edit(
+            [&](Component& c) {
+                withField(c, index, [&](const Field&, auto& v) {
+                    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::vector<FinPoint>>)
+                        v = pts;
+                });
+            },
+            tr("Change %1").arg(fieldLabel(f).toLower()), field);
+    });
+    mRefreshers.push_back([line, index](const Component& c) {
+        Component copy = c;
+        withField(copy, index, [&](const Field&, auto& v) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::vector<FinPoint>>) {
+                const QSignalBlocker b(line);
+                line->setText(pointsText(v));
+            }
+        });
+    });
+    mForm->addRow(fieldLabel(f) + QLatin1Char(':'), line);
+}
+
+void PropertyEditor::addMotorChooser()
+{
+    addCheck(
+        "propMotorMount", tr("Motor mount"), tr("This tube holds a motor"),
+        [](const Component& c) { return motorMountOf(c)->isMotorMount; },
+        [](Component& c, bool on) { motorMountOf(c)->isMotorMount = on; });
+    auto* motorLabel = new QLabel;
+    motorLabel->setObjectName("propMotorLabel");
+    auto* choose = new QPushButton(tr("Choose motor…"));
+    choose->setObjectName("chooseMotor");
+    choose->setToolTip(tr("Pick a motor from the motor database"));
+    connect(choose, &QPushButton::clicked, this, [this] { emit chooseMotorRequested(mId); });
+    mRefreshers.push_back([motorLabel, choose](const Component& c) {
+        const MotorMount* mnt = motorMountOf(c);
+        choose->setEnabled(mnt->isMotorMount);
+        motorLabel->setText(mnt->motor.designation.empty()
+                ? tr("(no motor)")
+                : tr("%1 %2").arg(
+                      QString::fromStdString(mnt->motor.manufacturer), QString::fromStdString(mnt->motor.designation)));
+    });
+    mForm->addRow(tr("Motor:"), motorLabel);
+    mForm->addRow(QString(), choose);
+}
+
+void PropertyEditor::addMassOverride()
+{
+    const QString g = tr("g");
     addCheck(
         "propOverrideMass", tr("Override mass"), tr("Use the mass below instead of the computed one"),
         [](const Component& c) { return c.massOverride.overrideMass; },
@@ -598,9 +671,6 @@ void PropertyEditor::rebuild()
         "propOverrideMassValue", tr("Mass override"), g, 1000, 0, 1e6, 1, tr("Mass used when the override is on"),
         [](const Component& c) { return c.massOverride.mass; },
         [](Component& c, double v) { c.massOverride.mass = v; });
-
-    mRebuilding = false;
-    refreshValues();
 }
 
 } // namespace app

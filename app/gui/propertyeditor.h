@@ -1,9 +1,10 @@
 #pragma once
 // Property editor of the selected component: name, position, material,
-// mass override and the kind's own dimensions, in display units (mm, g,
-// degrees) with the unit in the suffix and the tooltip. Edits are pushed
-// to the document as undoable commands (consecutive edits of one field
-// merge).
+// mass override and every field the design file has for the component's
+// kind (designer::fields, designer/model/component_fields.h: one widget per
+// field, so a field added there appears here), in display units (mm, g,
+// degrees). Edits are pushed to the document as undoable commands
+// (consecutive edits of one field merge).
 #include <QWidget>
 #include <functional>
 
@@ -12,9 +13,14 @@
 class QFormLayout;
 class QLabel;
 
+namespace designer {
+struct Field;
+}
+
 namespace app {
 
 class Document;
+struct FieldChoice;
 
 /// Translated name of a component kind.
 QString kindDisplayName(designer::ComponentKind k);
@@ -31,6 +37,16 @@ signals:
 
 private:
     void rebuild();
+    void addCommonFields(const designer::Component& comp);
+    /// One widget per designer::fields field of the component's kind.
+    void addKindFields(const designer::Component& comp);
+    void addField(const designer::Field& f, int index, double);
+    void addField(const designer::Field& f, int index, int);
+    void addField(const designer::Field& f, int index, bool);
+    void addField(const designer::Field& f, int index, const FieldChoice& choice);
+    void addField(const designer::Field& f, int index, const std::vector<designer::FinPoint>& points);
+    void addMotorChooser();
+    void addMassOverride();
     void buildStageEditor(const designer::Stage& stage);
     void editStage(const std::function<void(designer::Stage&)>& change, const QString& text, int field);
     void refreshValues();

@@ -18,6 +18,7 @@
 #include <QUndoStack>
 
 #include "componenttreemodel.h"
+#include "designer/model/component_fields.h"
 #include "designer/physics/vehicle_tables.h"
 #include "designtab.h"
 #include "document.h"
@@ -27,6 +28,25 @@
 #include "propertyeditor.h"
 
 using namespace app;
+
+/// The editor's object names of designer::fields' fields ("prop" + Key).
+struct FieldKeys {
+    QStringList keys;
+    void add(const designer::Field& f, bool skip = false)
+    {
+        if (!skip) {
+            QString k = QString::fromLatin1(f.key);
+            k[0] = k[0].toUpper();
+            keys << "prop" + k;
+        }
+    }
+    void num(const designer::Field& f, double&) { add(f); }
+    void integer(const designer::Field& f, int&) { add(f); }
+    void flag(const designer::Field& f, bool&) { add(f); }
+    void text(const designer::Field& f, std::string&) { add(f, true); }
+    void points(const designer::Field& f, std::vector<designer::FinPoint>&) { add(f); }
+    template <class E, std::size_t N> void choice(const designer::Field& f, E&, const char* const (&)[N]) { add(f); }
+};
 
 class TestDesignWorkflow : public QObject {
     Q_OBJECT
@@ -104,7 +124,7 @@ private slots:
         setProperty(d, "propRootChord", 60.0);
         setProperty(d, "propTipChord", 30.0);
         setProperty(d, "propSpan", 45.0);
-        setProperty(d, "propSweep", 30.0);
+        setProperty(d, "propSweepLength", 30.0);
 
         // Motor mount inner tube with a motor from the database.
         selectInTree(d, tubeId);
@@ -227,6 +247,76 @@ private slots:
             doc->undoStack()->undo();
         QCOMPARE(doc->rocket().stages.size(), std::size_t(1));
         QVERIFY(doc->rocket() == designer::makeEmptyRocket());
+    }
+
+    void editorShowsEveryField()
+    {
+        // The design using every part of the format: for every component,
+        // the property editor has a widget for each field designer::fields
+        // lists (the motor's names are the motor chooser's), and a freeform
+        // fin's outline and a nose cone's shoulder are edited through them.
+        MainWindow w;
+        w.setProperty("noDialogs", true);
+        QString error;
+        QVERIFY2(w.openFile(ROCKETSIM_TEST_DATA_DIR "/designs/every_field.rsim", &error), qPrintable(error));
+        DesignTab* d = w.designTab();
+        PropertyEditor* e = d->propertyEditor();
+        int checked = 0;
+        std::vector<designer::ComponentId> ids;
+        std::function<void(const designer::Component&)> collect = [&](const designer::Component& c) {
+            ids.push_back(c.id);
+            for (const auto& k : c.children)
+                collect(k);
+        };
+        for (const auto& st : w.document()->rocket().stages)
+            for (const auto& c : st.components)
+                collect(c);
+        QVERIFY(ids.size() >= 18);
+        for (designer::ComponentId id : ids) {
+            e->setComponent(id);
+            designer::Component c = *designer::findComponent(w.document()->rocket(), id);
+            FieldKeys k;
+            std::visit(
+                [&k](auto& data) {
+                    designer::fields(k, data);
+                    if constexpr (requires { data.deploy; })
+                        designer::fields(k, data.deploy);
+                },
+                c.data);
+            if (auto* m = designer::motorMountOf(c))
+                designer::fields(k, *m);
+            for (const QString& key : k.keys) {
+                QVERIFY2(e->findChild<QWidget*>(key), qPrintable(QString::fromStdString(c.name) + ": " + key));
+                ++checked;
+            }
+        }
+        QVERIFY(checked > 80);
+
+        // A nose cone's shoulder length (not editable before issue 12).
+        for (designer::ComponentId id : ids) {
+            const designer::Component* c = designer::findComponent(w.document()->rocket(), id);
+            if (c->kind() == designer::ComponentKind::NoseCone) {
+                selectInTree(d, id);
+                setProperty(d, "propShoulderLength", 42.0);
+                QCOMPARE(designer::findComponent(w.document()->rocket(), id)->as<designer::NoseCone>()->shoulderLength,
+                    0.042);
+            }
+            if (c->kind() == designer::ComponentKind::FreeformFinSet) {
+                selectInTree(d, id);
+                auto* line = e->findChild<QLineEdit*>("propFinPoint");
+                QVERIFY(line);
+                line->setText("0, 0; 50, 30; 80, 30; 100, 0");
+                emit line->editingFinished();
+                const std::vector<designer::FinPoint> pts =
+                    designer::findComponent(w.document()->rocket(), id)->as<designer::FreeformFinSet>()->points;
+                QCOMPARE(pts.size(), std::size_t(4));
+                QCOMPARE(pts[1].x, 0.05);
+                QCOMPARE(pts[1].y, 0.03);
+                w.document()->undoStack()->undo();
+                QVERIFY(
+                    designer::findComponent(w.document()->rocket(), id)->as<designer::FreeformFinSet>()->points != pts);
+            }
+        }
     }
 
     void dragAndDropRules()
