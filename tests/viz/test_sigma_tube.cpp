@@ -152,6 +152,11 @@ private slots:
             QVERIFY(std::abs(std::sqrt(d.dot(inv * d)) - 2.0) < 1e-9);
         }
         QVERIFY(landingEllipse({{1, 1}}, 1.0).empty());
+        // Four landings at (+-1, 0), (0, +-1): mean 0, sample covariance
+        // (n - 1 = 3) 2/3 on the diagonal, so the 1-sigma ellipse is a circle
+        // of radius sqrt(2/3) = 0.8165 (the population's would be 0.7071).
+        for (const auto& p : landingEllipse({{1, 0}, {-1, 0}, {0, 1}, {0, -1}}, 1.0, 36))
+            QVERIFY(std::abs(p.norm() - std::sqrt(2.0 / 3.0)) < 1e-12);
     }
     void badInputIsRejected()
     {
