@@ -1,5 +1,7 @@
 #include "view3dtab.h"
 
+#include "resultstab.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QSignalBlocker>
@@ -153,6 +155,37 @@ RunOutcomePtr View3DTab::baseEnsemble() const
     return nullptr;
 }
 
+std::map<int, QString> View3DTab::phaseNames(const simcore::FlightResult& flight)
+{
+    // The core increments a body's phase at its apogee, at each canopy it
+    // opens and at stage separation (simcore/flight/flight.h), so the top
+    // body's events in time order name its phases 1, 2, ...
+    std::map<int, QString> names;
+    names[0] = tr("Ascent (powered and coast)");
+    int phase = 0;
+    int canopies = 0;
+    for (const simcore::FlightEvent& e : flight.events) {
+        if (e.body != 0)
+            continue;
+        switch (e.kind) {
+        case simcore::EventKind::Apogee:
+            names[++phase] = tr("Falling after apogee");
+            break;
+        case simcore::EventKind::Deployment:
+            ++canopies;
+            names[++phase] = e.detail.empty() ? tr("Under canopy %1").arg(canopies)
+                                              : tr("Under %1").arg(QString::fromStdString(e.detail));
+            break;
+        case simcore::EventKind::Separation:
+            names[++phase] = tr("After separation");
+            break;
+        default:
+            break;
+        }
+    }
+    return names;
+}
+
 void View3DTab::rebuildScene()
 {
     auto scene = std::make_unique<viz::EnsembleScene>();
@@ -167,6 +200,7 @@ void View3DTab::rebuildScene()
         set = simcore::tracksFromResult(0, o.nominal, simcore::LaunchSite{});
     mScene->setTracks(set, 50);
     mScene->setColorMode(viz::ColorMode(mColour->currentIndex()));
+    mScene->setPhaseNames(phaseNames(o.nominal));
     mScene->setTitle(o.label);
     if (o.ensemble) {
         try {
@@ -176,10 +210,7 @@ void View3DTab::rebuildScene()
         } catch (const std::exception& e) {
             mInfo->setText(tr("No sigma volume: %1").arg(QString::fromStdString(e.what())));
         }
-        std::vector<Eigen::Vector2d> pts;
-        for (const auto& r : o.ensembleResult.runs)
-            if (r.ok() && r.run != 0)
-                pts.emplace_back(r.summary.landingEast, r.summary.landingNorth);
+        const std::vector<Eigen::Vector2d> pts = ResultsTab::landingPoints(o);
         const QColor colours[3] = {QColor(30, 160, 30), QColor(220, 160, 0), QColor(210, 30, 30)};
         for (int k = 1; k <= 3; ++k) {
             viz::GroundOutline g;

@@ -1,6 +1,7 @@
 #pragma once
 // The VTK side of viz::EnsembleScene, shared by the views in viz/src only.
 #include <array>
+#include <map>
 #include <vector>
 
 #include <vtkSmartPointer.h>
@@ -49,6 +50,7 @@ struct EnsembleScene::Impl {
     std::vector<int> shownRuns;
     int trackCount = 0;
     ColorMode colorMode = ColorMode::Phase;
+    std::map<int, QString> phaseNames; ///< legend text per phase; missing = "Phase N"
     bool emphasiseNominal = true;
     std::vector<Eigen::Vector3d> mean;
     QString meanLabel;
@@ -88,6 +90,22 @@ struct EnsembleScene::Impl {
     /// left), or -1.
     static int pick(vtkRenderer* ren, const ViewProps& props, int x, int y, int height);
     void buildSigma(int slot, const SigmaTubeData& tube, const QColor& colour, double opacity, double resolution);
+
+private:
+    // The sections of populate(), in drawing order (scene.cpp).
+    struct PropBuilder;
+    void addGrid(PropBuilder& pb) const;
+    void addGroundItems(PropBuilder& pb) const;
+    void addTrajectories(PropBuilder& pb) const;
+    void addLaunchAndLandings(PropBuilder& pb) const;
+    void addBlocks(PropBuilder& pb) const;
+    void addRocketModel(PropBuilder& pb) const;
+    void addSigmaSurfaces(PropBuilder& pb) const;
+    void addScaleBar(PropBuilder& pb) const;
+    void addAxes(PropBuilder& pb) const;
+    void addLegend(PropBuilder& pb) const;
+    void addScaleNote(PropBuilder& pb) const;
+    void addTitle(PropBuilder& pb) const;
 };
 
 } // namespace viz
