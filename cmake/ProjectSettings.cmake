@@ -4,6 +4,13 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Install layout (bin/, share/rocketsim/, share/doc/rocketsim/ under the
+# prefix); the programs find their data from it (designer/formats/data_directories.h).
+# (An empty cache entry is what GNUInstallDirs leaves for "default".)
+if(NOT CMAKE_INSTALL_DOCDIR)
+  set(CMAKE_INSTALL_DOCDIR "share/doc/rocketsim" CACHE PATH "Documentation (DOCDIR)" FORCE)
+endif()
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

@@ -12,6 +12,7 @@ function(rocketsim_add_module_tests module)
     target_compile_definitions(${target} PRIVATE
       ROCKETSIM_TEST_DATA_DIR="${ROCKETSIM_TEST_DATA_DIR}"
       ROCKETSIM_RESOURCES_DIR="${ROCKETSIM_RESOURCES_DIR}"
+      ROCKETSIM_SOURCE_TRANSLATIONS="${CMAKE_SOURCE_DIR}/translations"
       ROCKETSIM_BINARY_DIR="${CMAKE_BINARY_DIR}"
       ROCKETSIM_CLI="$<TARGET_FILE:rocketsim-cli>")
     set_target_properties(${target} PROPERTIES AUTOMOC ON)

@@ -10,10 +10,9 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include "args.h"
 #include "commands.h"
+#include "designer/formats/data_directories.h"
 #include "run_context.h"
 #include "simcore/core/atomic_file.h"
 #include "simcore/formats/csv.h"
@@ -34,9 +33,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// The bundled resources: --resources DIR, $ROCKETSIM_RESOURCES, or
-/// resources/ beside the executable (build tree: two levels up; install
-/// tree: ../share/rocketsim/resources), or ./resources.
+/// The bundled resources: --resources DIR, $ROCKETSIM_RESOURCES, the
+/// program's resources (designer::dataDirectories(): installed
+/// <prefix>/share/rocketsim, the build tree's resources/ or
+/// $ROCKETSIM_RESOURCES_DIR), or ./resources.
 fs::path findResources(const ParsedArgs& args)
 {
     std::vector<fs::path> candidates;
@@ -44,16 +44,7 @@ fs::path findResources(const ParsedArgs& args)
         return fs::path(*r);
     if (const char* env = std::getenv("ROCKETSIM_RESOURCES"))
         candidates.emplace_back(env);
-    char buf[4096];
-    const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-    if (n > 0) {
-        buf[n] = '\0';
-        const fs::path exe = fs::path(buf).parent_path();
-        candidates.push_back(exe / "resources");
-        candidates.push_back(exe / ".." / "resources");
-        candidates.push_back(exe / ".." / ".." / "resources");
-        candidates.push_back(exe / ".." / "share" / "rocketsim" / "resources");
-    }
+    candidates.push_back(designer::dataDirectories().resources);
     candidates.emplace_back("resources");
     for (const fs::path& c : candidates)
         if (fs::exists(c / "study" / "SimulationInput.xml"))

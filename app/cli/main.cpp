@@ -6,6 +6,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "simcore/core/version.h"
 
 static void usage()
 {
@@ -21,6 +22,7 @@ static void usage()
         "  study DIR                      run the bundled four-scenario study of the paper\n"
         "  render INPUT_OR_CSV --png OUT.png [--size WxH] [--view iso|side|top] [--compare OTHER.csv] [--sigma K]\n"
         "  merge SHARD... [--summary F] [--csv F] [--xml F]   join shard files\n"
+        "  --version                      print the version and exit\n"
         "Run 'rocketsim-cli COMMAND --help' for a command's options. See docs/cli.md.\n",
         stderr);
 }
@@ -46,6 +48,10 @@ int main(int argc, char** argv)
             return cli::cmdRender(args);
         if (cmd == "merge")
             return cli::cmdMerge(args);
+        if (cmd == "--version" || cmd == "-V") {
+            std::printf("rocketsim-cli %s\n", simcore::version());
+            return 0;
+        }
         if (cmd == "--help" || cmd == "-h" || cmd == "help") {
             usage();
             return 0;

@@ -18,6 +18,7 @@
 #include "resultstab.h"
 #include "runner.h"
 #include "scenariostab.h"
+#include "simcore/core/version.h"
 #include "view3dtab.h"
 
 namespace app {
@@ -26,7 +27,9 @@ void prepareApplication()
 {
     QCoreApplication::setOrganizationName(QStringLiteral("RocketrySimulator"));
     QCoreApplication::setApplicationName(QStringLiteral("rocketsim"));
-    QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+    QCoreApplication::setApplicationVersion(QString::fromLatin1(simcore::version()));
+    // Ties the windows to the installed desktop entry (Wayland, task bars).
+    QGuiApplication::setDesktopFileName(QStringLiteral("io.github.rocketsim.RocketrySimulator"));
     QGuiApplication::setHighDpiScaleFactorRoundingPolicy(Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
     QSurfaceFormat f;
     f.setVersion(3, 2);

@@ -25,6 +25,7 @@
 #include <QTranslator>
 #include <QUrl>
 
+#include "designer/formats/data_directories.h"
 #include "designtab.h"
 #include "document.h"
 #include "exporters.h"
@@ -59,8 +60,12 @@ bool installLanguage(const QString& code)
     }
     if (code.isEmpty() || code == QLatin1String("en"))
         return true;
+    // The installed .qm files first (a translator's update replaces them),
+    // else the copies compiled into the program.
     auto* t = new QTranslator;
-    if (!t->load(QStringLiteral(":/i18n/rocketsim_%1.qm").arg(code))) {
+    const QString installed = QString::fromStdString(designer::dataDirectories().translations.string());
+    if (!(!installed.isEmpty() && t->load(QStringLiteral("rocketsim_%1").arg(code), installed)) &&
+        !t->load(QStringLiteral(":/i18n/rocketsim_%1.qm").arg(code))) {
         delete t;
         return false;
     }
@@ -298,7 +303,8 @@ void MainWindow::buildMenus()
     add(
         help, tr("&User guide"),
         [this] {
-            const QString guide = QStringLiteral(ROCKETSIM_RESOURCES_DIR "/../docs/user-guide.md");
+            const QString guide =
+                QString::fromStdString((designer::dataDirectories().documentation / "user-guide.md").string());
             if (!QDesktopServices::openUrl(QUrl::fromLocalFile(QFileInfo(guide).absoluteFilePath())))
                 statusBar()->showMessage(tr("Cannot open %1").arg(guide), 5000);
         },

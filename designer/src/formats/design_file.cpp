@@ -11,6 +11,7 @@
 
 #include <tinyxml2.h>
 
+#include "designer/formats/data_directories.h"
 #include "designer/physics/vehicle_tables.h"
 #include "simcore/core/atomic_file.h"
 #include "simcore/core/input_error.h"
@@ -1214,11 +1215,6 @@ simcore::SimulationInput toSimulationInput(
     return in;
 }
 
-std::string examplesDirectory()
-{
-    if (const char* env = std::getenv("ROCKETSIM_RESOURCES_DIR"))
-        return std::string(env) + "/examples";
-    return std::string(ROCKETSIM_RESOURCES_DIR) + "/examples";
-}
+std::string examplesDirectory() { return (dataDirectories().resources / "examples").string(); }
 
 } // namespace designer

@@ -7,11 +7,8 @@
 #include <filesystem>
 #include <mutex>
 
+#include "designer/formats/data_directories.h"
 #include "designer/motors/motor.h"
-
-#ifndef ROCKETSIM_RESOURCES_DIR
-#define ROCKETSIM_RESOURCES_DIR "resources"
-#endif
 
 namespace designer {
 
@@ -223,24 +220,9 @@ const MotorEntry* MotorDatabase::find(
 
 std::string MotorDatabase::defaultDirectory()
 {
-    namespace fs = std::filesystem;
     if (const char* d = std::getenv("ROCKETSIM_MOTOR_DIR"); d && *d)
         return d;
-    if (const char* r = std::getenv("ROCKETSIM_RESOURCES_DIR"); r && *r)
-        return std::string(r) + "/motors";
-    const std::string built = std::string(ROCKETSIM_RESOURCES_DIR) + "/motors";
-    std::error_code ec;
-    if (fs::is_directory(built, ec))
-        return built;
-    // A moved or installed program: look beside the executable.
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        for (const fs::path& cand : {exe.parent_path() / "resources/motors", exe.parent_path() / "../resources/motors",
-                 exe.parent_path() / "../share/rocketsim/motors"})
-            if (fs::is_directory(cand, ec))
-                return fs::weakly_canonical(cand, ec).string();
-    }
-    return built;
+    return (dataDirectories().resources / "motors").string();
 }
 
 const MotorDatabase& MotorDatabase::standard()

@@ -1,7 +1,7 @@
 #pragma once
 // The motor database: every .eng / .rse file of a directory (by default
-// <resources>/motors, i.e. the ROCKETSIM_RESOURCES_DIR define, overridden at
-// run time by the environment variable ROCKETSIM_MOTOR_DIR or
+// <resources>/motors, see designer/formats/data_directories.h; overridden
+// at run time by the environment variable ROCKETSIM_MOTOR_DIR or
 // ROCKETSIM_RESOURCES_DIR), searchable by manufacturer, designation,
 // diameter and impulse class, and the lookup of a motor as OpenRocket
 // references it (manufacturer + designation; the digest is ignored).
@@ -61,9 +61,9 @@ public:
         double length = 0.0) const;
 
     /// Directory used by standard(): $ROCKETSIM_MOTOR_DIR, else
-    /// $ROCKETSIM_RESOURCES_DIR/motors, else the compiled-in resources/motors
-    /// if it exists, else resources/motors, ../resources/motors or
-    /// ../share/rocketsim/motors beside the executable.
+    /// dataDirectories().resources / "motors" (installed:
+    /// <prefix>/share/rocketsim/motors; build tree: resources/motors;
+    /// $ROCKETSIM_RESOURCES_DIR/motors when that is set).
     static std::string defaultDirectory();
     /// The database of defaultDirectory(), loaded once (thread-safe).
     static const MotorDatabase& standard();
