@@ -20,6 +20,9 @@ echo "== Release test suite"
 (cd "$build" && xvfb-run -a -s "-screen 0 1920x1080x24" ctest --output-on-failure -j2 "$@") | tee "$log"
 n_release=$(passed)
 
+echo "== Debian package (built, unpacked into a scratch root, run)"
+"$here/scripts/package.sh" "$build"
+
 if [ "${ROCKETSIM_QUICK:-0}" = "1" ]; then
   exit 0
 fi

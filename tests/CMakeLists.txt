@@ -31,6 +31,17 @@ if(ROCKETSIM_BUILD_GUI AND TARGET rocketsim_gui_lib)
   rocketsim_add_module_tests(app LIBS rocketsim_gui_lib)
 endif()
 
+# The installed tree (cmake --install into a scratch prefix): needs every
+# installed program built first.
+rocketsim_add_module_tests(install LIBS Qt6::Core)
+target_compile_definitions(install_test_install PRIVATE ROCKETSIM_CMAKE_COMMAND="${CMAKE_COMMAND}"
+  ROCKETSIM_PROJECT_VERSION="${PROJECT_VERSION}")
+add_dependencies(install_test_install rocketsim-cli)
+if(TARGET rocketsim)
+  add_dependencies(install_test_install rocketsim)
+  target_compile_definitions(install_test_install PRIVATE ROCKETSIM_HAVE_GUI=1)
+endif()
+
 # Sanitizer build: a preload library that keeps dlopen'ed libraries loaded,
 # for the leak check of the viz and app tests (see support/no_dlclose.cpp).
 if(ROCKETSIM_SANITIZE)
