@@ -60,9 +60,10 @@ private slots:
     {
         // fuzz_json: "\uzzzz" went to std::stoul, whose invalid_argument
         // (a logic_error) escaped the reader.
+        verifyCleanError([] { (void)Json::parse(bytes(QByteArray("{\"a\":\"\\uzzzz\"}"))); },
+            {"JSON line 1", "'\\u' must be followed by 4 hex digits"});
         verifyCleanError(
-            [] { (void)Json::parse(bytes(QByteArray("{\"a\":\"\\uzzzz\"}"))); }, {"JSON line 1", "bad \\u escape"});
-        verifyCleanError([] { (void)Json::parse(bytes(QByteArray("[\"\\u+1fx\"]"))); }, {"bad \\u escape"});
+            [] { (void)Json::parse(bytes(QByteArray("[\"\\u+1fx\"]"))); }, {"'\\u' must be followed by 4 hex digits"});
         // the valid forms still decode
         QCOMPARE(Json::parse("\"\\u0041\\u00e9\"").toString(), std::string("A\xc3\xa9"));
     }

@@ -1,9 +1,16 @@
 #include "simcore/core/json.h"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+// The JSON grammar, string escapes, UTF-8/UTF-16 decoding and the shortest
+// round-trip number format are nlohmann-json's. This file only converts
+// between simcore::Json (the value type the programs build summaries and
+// shard headers with) and that library: its SAX interface builds the value
+// while parsing, an ordered_json (insertion-ordered keys) is what is dumped.
 
 namespace simcore {
 
@@ -29,311 +36,151 @@ const Json* Json::find(const std::string& key) const
     return nullptr;
 }
 
-static void escapeTo(std::string& out, const std::string& s)
-{
-    out += '"';
-    for (unsigned char c : s) {
-        switch (c) {
-        case '"':
-            out += "\\\"";
-            break;
-        case '\\':
-            out += "\\\\";
-            break;
-        case '\n':
-            out += "\\n";
-            break;
-        case '\r':
-            out += "\\r";
-            break;
-        case '\t':
-            out += "\\t";
-            break;
-        default:
-            if (c < 0x20) {
-                char buf[8];
-                std::snprintf(buf, sizeof buf, "\\u%04x", c);
-                out += buf;
-            } else {
-                out += static_cast<char>(c);
-            }
-        }
-    }
-    out += '"';
-}
-
-static void numberTo(std::string& out, double v)
-{
-    if (!std::isfinite(v)) {
-        out += "null";
-        return;
-    }
-    if (v == std::floor(v) && std::fabs(v) < 1e15) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.0f", v);
-        out += buf;
-        return;
-    }
-    // Shortest representation that round-trips.
-    char buf[40];
-    for (int prec = 15; prec <= 17; ++prec) {
-        std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-        if (std::strtod(buf, nullptr) == v)
-            break;
-    }
-    out += buf;
-}
-
-void Json::dumpTo(std::string& out, int indent, int level) const
-{
-    auto newline = [&](int lvl) {
-        if (indent < 0)
-            return;
-        out += '\n';
-        out.append(static_cast<std::size_t>(indent * lvl), ' ');
-    };
-    if (isNull())
-        out += "null";
-    else if (isBool())
-        out += toBool() ? "true" : "false";
-    else if (isNumber())
-        numberTo(out, toNumber());
-    else if (isString())
-        escapeTo(out, toString());
-    else if (isArray()) {
-        const auto& a = toArray();
-        if (a.empty()) {
-            out += "[]";
-            return;
-        }
-        out += '[';
-        for (std::size_t i = 0; i < a.size(); ++i) {
-            if (i)
-                out += ',';
-            newline(level + 1);
-            a[i].dumpTo(out, indent, level + 1);
-        }
-        newline(level);
-        out += ']';
-    } else {
-        const auto& o = toObject();
-        if (o.empty()) {
-            out += "{}";
-            return;
-        }
-        out += '{';
-        for (std::size_t i = 0; i < o.size(); ++i) {
-            if (i)
-                out += ',';
-            newline(level + 1);
-            escapeTo(out, o[i].first);
-            out += indent < 0 ? ":" : ": ";
-            o[i].second.dumpTo(out, indent, level + 1);
-        }
-        newline(level);
-        out += '}';
-    }
-}
-
-std::string Json::dump(int indent) const
-{
-    std::string out;
-    dumpTo(out, indent, 0);
-    if (indent >= 0)
-        out += '\n';
-    return out;
-}
-
 namespace {
-struct Parser {
-    const std::string& s;
-    std::size_t i = 0;
-    int depth = 0;
 
-    [[noreturn]] void fail(const std::string& what) const
+using Ordered = nlohmann::ordered_json;
+
+// Whole numbers (counts, seeds, zero offsets) are written without a
+// fraction ("4", not "4.0"), the form the summaries have always had;
+// non-finite numbers become null (JSON has no NaN or infinity).
+Ordered toLibrary(const Json& j)
+{
+    if (j.isNull())
+        return nullptr;
+    if (j.isBool())
+        return j.toBool();
+    if (j.isNumber()) {
+        const double v = j.toNumber();
+        if (!std::isfinite(v))
+            return nullptr;
+        if (v == std::floor(v) && std::fabs(v) < 1e15)
+            return static_cast<std::int64_t>(v);
+        return v;
+    }
+    if (j.isString())
+        return j.toString();
+    if (j.isArray()) {
+        Ordered a = Ordered::array();
+        for (const Json& e : j.toArray())
+            a.push_back(toLibrary(e));
+        return a;
+    }
+    Ordered o = Ordered::object();
+    for (const auto& [k, v] : j.toObject())
+        o[k] = toLibrary(v);
+    return o;
+}
+
+// Builds a Json while nlohmann-json parses. Every number becomes a double
+// (the value type has one number type). Nesting is limited so that the
+// recursive Json destructor and dump stay within the stack on hostile input.
+class Builder : public nlohmann::json_sax<nlohmann::json> {
+public:
+    explicit Builder(const std::string& text) : mText(text) {}
+
+    Json result;
+
+    bool null() override { return put(Json()); }
+    bool boolean(bool v) override { return put(Json(v)); }
+    bool number_integer(number_integer_t v) override { return put(Json(static_cast<double>(v))); }
+    bool number_unsigned(number_unsigned_t v) override { return put(Json(static_cast<double>(v))); }
+    bool number_float(number_float_t v, const string_t&) override { return put(Json(v)); }
+    bool string(string_t& v) override { return put(Json(std::move(v))); }
+    bool binary(binary_t&) override { return put(Json()); } // not produced by the text parser
+    bool start_object(std::size_t) override { return open(Json::object()); }
+    bool key(string_t& k) override
     {
+        mKey = std::move(k);
+        return true;
+    }
+    bool end_object() override { return close(); }
+    bool start_array(std::size_t) override { return open(Json::array()); }
+    bool end_array() override { return close(); }
+    bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) override
+    {
+        // The library's message after its own "[json.exception...] parse
+        // error at line L, column C: " prefix; line and column are counted
+        // here, from the byte offset, the same way for every error.
+        std::string what = e.what();
+        if (const auto at = what.find(": "); what.rfind("[json.exception", 0) == 0 && at != std::string::npos)
+            what = what.substr(at + 2);
+        fail(position, what);
+    }
+
+private:
+    static constexpr int kMaxDepth = 200;
+
+    [[noreturn]] void fail(std::size_t position, const std::string& what) const
+    {
+        // position counts the bytes read, including the offending one
+        const std::size_t end = std::min(position > 0 ? position - 1 : 0, mText.size());
         int line = 1, col = 1;
-        for (std::size_t k = 0; k < i && k < s.size(); ++k) {
-            if (s[k] == '\n') {
+        for (std::size_t k = 0; k < end; ++k) {
+            if (mText[k] == '\n') {
                 ++line;
                 col = 1;
             } else
                 ++col;
         }
-        throw std::runtime_error("JSON line " + std::to_string(line) + ", column " + std::to_string(col) + ": " + what);
+        throw std::runtime_error("JSON line " + std::to_string(line) + ", column " + std::to_string(col) + " (byte " +
+            std::to_string(end) + "): " + what);
     }
-    void ws()
+    // Stores v in the innermost open container (or as the result).
+    Json* place(Json v)
     {
-        while (i < s.size() && (s[i] == ' ' || s[i] == '\n' || s[i] == '\r' || s[i] == '\t'))
-            ++i;
-    }
-    bool lit(const char* w)
-    {
-        std::size_t n = std::char_traits<char>::length(w);
-        if (s.compare(i, n, w) == 0) {
-            i += n;
-            return true;
+        if (mStack.empty()) {
+            result = std::move(v);
+            return &result;
         }
-        return false;
-    }
-    Json value()
-    {
-        if (++depth > 200)
-            fail("nesting too deep");
-        ws();
-        if (i >= s.size())
-            fail("unexpected end of input");
-        Json v;
-        char c = s[i];
-        if (c == '{') {
-            ++i;
-            v = Json::object();
-            ws();
-            if (i < s.size() && s[i] == '}') {
-                ++i;
-                --depth;
-                return v;
-            }
-            for (;;) {
-                ws();
-                if (i >= s.size() || s[i] != '"')
-                    fail("expected a string key");
-                std::string k = str();
-                ws();
-                if (i >= s.size() || s[i] != ':')
-                    fail("expected ':'");
-                ++i;
-                v[k] = value();
-                ws();
-                if (i < s.size() && s[i] == ',') {
-                    ++i;
-                    continue;
-                }
-                if (i < s.size() && s[i] == '}') {
-                    ++i;
-                    break;
-                }
-                fail("expected ',' or '}'");
-            }
-        } else if (c == '[') {
-            ++i;
-            v = Json::array();
-            ws();
-            if (i < s.size() && s[i] == ']') {
-                ++i;
-                --depth;
-                return v;
-            }
-            for (;;) {
-                v.push(value());
-                ws();
-                if (i < s.size() && s[i] == ',') {
-                    ++i;
-                    continue;
-                }
-                if (i < s.size() && s[i] == ']') {
-                    ++i;
-                    break;
-                }
-                fail("expected ',' or ']'");
-            }
-        } else if (c == '"') {
-            v = Json(str());
-        } else if (lit("true"))
-            v = Json(true);
-        else if (lit("false"))
-            v = Json(false);
-        else if (lit("null"))
-            v = Json();
-        else {
-            const char* b = s.c_str() + i;
-            char* e = nullptr;
-            double d = std::strtod(b, &e);
-            if (e == b)
-                fail("unexpected character");
-            i += static_cast<std::size_t>(e - b);
-            v = Json(d);
+        Json& top = *mStack.back();
+        if (top.isArray()) {
+            top.push(std::move(v));
+            return &top.toArray().back();
         }
-        --depth;
-        return v;
+        Json& slot = top[mKey];
+        slot = std::move(v);
+        return &slot;
     }
-    std::string str()
+    bool put(Json v)
     {
-        ++i; // opening quote
-        std::string out;
-        while (i < s.size() && s[i] != '"') {
-            char c = s[i++];
-            if (c == '\\') {
-                if (i >= s.size())
-                    fail("bad escape");
-                char e = s[i++];
-                switch (e) {
-                case 'n':
-                    out += '\n';
-                    break;
-                case 't':
-                    out += '\t';
-                    break;
-                case 'r':
-                    out += '\r';
-                    break;
-                case 'b':
-                    out += '\b';
-                    break;
-                case 'f':
-                    out += '\f';
-                    break;
-                case 'u': {
-                    // exactly four hex digits (std::stoul would throw
-                    // invalid_argument on "zzzz" and accept " +1f")
-                    if (i + 4 > s.size())
-                        fail("bad \\u escape");
-                    unsigned cp = 0;
-                    for (int k = 0; k < 4; ++k) {
-                        const char h = s[i + k];
-                        const int dgt = h >= '0' && h <= '9' ? h - '0'
-                            : h >= 'a' && h <= 'f'           ? h - 'a' + 10
-                            : h >= 'A' && h <= 'F'           ? h - 'A' + 10
-                                                             : -1;
-                        if (dgt < 0)
-                            fail("bad \\u escape");
-                        cp = cp * 16 + static_cast<unsigned>(dgt);
-                    }
-                    i += 4;
-                    if (cp < 0x80)
-                        out += static_cast<char>(cp);
-                    else if (cp < 0x800) {
-                        out += static_cast<char>(0xC0 | (cp >> 6));
-                        out += static_cast<char>(0x80 | (cp & 0x3F));
-                    } else {
-                        out += static_cast<char>(0xE0 | (cp >> 12));
-                        out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-                        out += static_cast<char>(0x80 | (cp & 0x3F));
-                    }
-                    break;
-                }
-                default:
-                    out += e;
-                }
-            } else
-                out += c;
-        }
-        if (i >= s.size())
-            fail("unterminated string");
-        ++i;
-        return out;
+        place(std::move(v));
+        return true;
     }
+    bool open(Json container)
+    {
+        if (static_cast<int>(mStack.size()) >= kMaxDepth)
+            throw std::runtime_error("JSON: nesting deeper than " + std::to_string(kMaxDepth) + " levels");
+        mStack.push_back(place(std::move(container)));
+        return true;
+    }
+    bool close()
+    {
+        mStack.pop_back();
+        return true;
+    }
+
+    const std::string& mText;
+    std::vector<Json*> mStack; // open containers; stable, since only the innermost grows
+    std::string mKey;
 };
+
 } // namespace
+
+std::string Json::dump(int indent) const
+{
+    // Invalid UTF-8 (a file name in another encoding) is replaced by U+FFFD
+    // rather than failing the whole summary.
+    std::string out = toLibrary(*this).dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+    if (indent >= 0)
+        out += '\n';
+    return out;
+}
 
 Json Json::parse(const std::string& text)
 {
-    Parser p{text};
-    Json v = p.value();
-    p.ws();
-    if (p.i != text.size())
-        p.fail("trailing characters");
-    return v;
+    Builder b(text);
+    nlohmann::json::sax_parse(text, &b);
+    return std::move(b.result);
 }
 
 } // namespace simcore

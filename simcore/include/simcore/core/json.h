@@ -1,7 +1,9 @@
 #pragma once
-// A minimal JSON value with a writer and a reader, enough for the CLI's
-// summaries and the shard files. Object keys keep insertion order so the
-// output is stable (byte-identical runs compare equal).
+// A small JSON value type for the CLI's summaries and the shard files,
+// read and written by nlohmann-json (src/core/json.cpp). Object keys keep
+// insertion order so the output is stable (byte-identical runs compare
+// equal); numbers are doubles, written in the shortest form that reads back
+// to the same double, whole numbers without a fraction.
 #include <map>
 #include <memory>
 #include <string>
@@ -53,13 +55,15 @@ public:
     const Json* find(const std::string& key) const;
     void push(Json v) { std::get<Array>(mValue).push_back(std::move(v)); }
 
-    /// Serialise; indent < 0 = compact. Non-finite numbers are written as null.
+    /// Serialise; indent < 0 = compact, else indented and ending in a
+    /// newline. Non-finite numbers are written as null, invalid UTF-8 as
+    /// U+FFFD.
     std::string dump(int indent = 2) const;
-    /// Parse; throws std::runtime_error with line and column on bad input.
+    /// Parse (strict JSON, at most 200 levels deep); throws
+    /// std::runtime_error "JSON line L, column C (byte B): what" on bad input.
     static Json parse(const std::string& text);
 
 private:
-    void dumpTo(std::string& out, int indent, int level) const;
     std::variant<std::nullptr_t, bool, double, std::string, Array, Object> mValue;
 };
 
