@@ -45,6 +45,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# libzip through pkg-config: Debian 12's libzip-config.cmake also demands
+# the zipcmp/zipmerge/ziptool programs, which libzip-dev does not install.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip>=1.7)
 find_package(Threads REQUIRED)
 
 if(ROCKETSIM_BUILD_GUI OR ROCKETSIM_BUILD_TESTS)

@@ -3,7 +3,7 @@
 file(GLOB_RECURSE DESIGNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(designer STATIC ${DESIGNER_SOURCES})
 target_include_directories(designer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(designer PUBLIC simcore PRIVATE ZLIB::ZLIB)
+target_link_libraries(designer PUBLIC simcore PRIVATE PkgConfig::LIBZIP ZLIB::ZLIB)
 # Only the data-directory lookup knows the trees and the install layout, so
 # that the other objects do not depend on where they are built.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/formats/data_directories.cpp PROPERTIES

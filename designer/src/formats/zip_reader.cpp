@@ -1,105 +1,99 @@
 #include "designer/formats/zip_reader.h"
 
-#include <algorithm>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 
+#include <zip.h>
 #include <zlib.h>
 
 namespace designer {
 
 namespace {
 
-constexpr std::uint32_t kLocalSig = 0x04034b50;
-constexpr std::uint32_t kCentralSig = 0x02014b50;
-constexpr std::uint32_t kEndSig = 0x06054b50;
 constexpr std::uint64_t kMaxEntrySize = 64u << 20; // refuse to inflate more than 64 MiB (a rocket.ork is ~20 kB)
 
-std::uint16_t le16(const std::string& d, std::size_t at)
+// libzip's error, in the words the import reports (a cut download is the
+// usual cause, so "truncated" is said where the library cannot tell).
+std::string describe(zip_error_t* err)
 {
-    return static_cast<std::uint16_t>(static_cast<unsigned char>(d[at]) | (static_cast<unsigned char>(d[at + 1]) << 8));
-}
-std::uint32_t le32(const std::string& d, std::size_t at)
-{
-    return static_cast<std::uint32_t>(le16(d, at)) | (static_cast<std::uint32_t>(le16(d, at + 2)) << 16);
-}
-
-/// Raw (headerless) deflate stream of a ZIP entry.
-std::string inflateRaw(const char* src, std::size_t srcLen, std::uint64_t expected, const std::string& what)
-{
-    std::string out;
-    out.resize(static_cast<std::size_t>(expected));
-    z_stream zs{};
-    if (inflateInit2(&zs, -MAX_WBITS) != Z_OK)
-        throw ArchiveError(what + ": zlib initialisation failed");
-    zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(src));
-    zs.avail_in = static_cast<uInt>(srcLen);
-    zs.next_out = reinterpret_cast<Bytef*>(out.data());
-    zs.avail_out = static_cast<uInt>(out.size());
-    const int rc = inflate(&zs, Z_FINISH);
-    const std::size_t produced = out.size() - zs.avail_out;
-    inflateEnd(&zs);
-    if (rc != Z_STREAM_END) {
-        if (rc == Z_BUF_ERROR && zs.avail_in == 0)
-            throw ArchiveError(what + ": compressed data is truncated");
-        if (rc == Z_BUF_ERROR)
-            throw ArchiveError(what + ": data larger than its recorded size");
-        throw ArchiveError(what + ": corrupt compressed data (" + (zs.msg ? zs.msg : "zlib error") + ")");
+    switch (zip_error_code_zip(err)) {
+    case ZIP_ER_NOZIP:
+        return "truncated or damaged ZIP archive (no end of central directory)";
+    case ZIP_ER_INCONS:
+        return "truncated or damaged ZIP archive (" + std::string(zip_error_strerror(err)) + ")";
+    case ZIP_ER_EOF:
+    case ZIP_ER_SEEK:
+    case ZIP_ER_READ:
+        return "truncated ZIP archive (" + std::string(zip_error_strerror(err)) + ")";
+    case ZIP_ER_CRC:
+        return "CRC mismatch (damaged archive)";
+    case ZIP_ER_MULTIDISK:
+        return "multi-disk ZIP archives are not supported";
+    case ZIP_ER_ENCRNOTSUPP:
+    case ZIP_ER_NOPASSWD:
+    case ZIP_ER_WRONGPASSWD:
+        return "encrypted ZIP entries are not supported";
+    case ZIP_ER_COMPNOTSUPP:
+        return "unsupported ZIP compression method";
+    case ZIP_ER_COMPRESSED_DATA:
+    case ZIP_ER_ZLIB:
+        return "corrupt compressed data (" + std::string(zip_error_strerror(err)) + ")";
+    default:
+        return zip_error_strerror(err);
     }
-    if (produced != expected)
-        throw ArchiveError(what + ": size differs from the central directory");
-    return out;
 }
 
 } // namespace
 
-ZipArchive::ZipArchive(std::string data, std::string name) : mData(std::move(data)), mName(std::move(name))
+void ZipArchive::Closer::operator()(zip_t* z) const { zip_discard(z); }
+
+ZipArchive::ZipArchive(std::string data, std::string name)
+    : mData(std::make_unique<std::string>(std::move(data))), mName(std::move(name))
 {
-    const std::size_t n = mData.size();
-    if (n < 22)
-        throw ArchiveError(mName + ": truncated ZIP archive (" + std::to_string(n) + " bytes)");
-    // End of central directory: the last 22 bytes plus a comment of up to 64 KiB.
-    std::size_t eocd = std::string::npos;
-    const std::size_t lowest = n > 22 + 65535 ? n - 22 - 65535 : 0;
-    for (std::size_t p = n - 22 + 1; p-- > lowest;) {
-        if (le32(mData, p) == kEndSig) {
-            eocd = p;
-            break;
-        }
+    // libzip opens zero bytes as a new, empty archive; here it is a cut file.
+    if (mData->empty())
+        throw ArchiveError(mName + ": truncated ZIP archive (0 bytes)");
+    zip_error_t err;
+    zip_error_init(&err);
+    // The source reads mData in place (freep = 0); the archive owns the
+    // source once opened, and discards it with itself.
+    zip_source_t* src = zip_source_buffer_create(mData->data(), mData->size(), 0, &err);
+    if (!src) {
+        const std::string what = describe(&err);
+        zip_error_fini(&err);
+        throw ArchiveError(mName + ": " + what);
     }
-    if (eocd == std::string::npos)
-        throw ArchiveError(mName + ": truncated or damaged ZIP archive (no end of central directory)");
-    const std::uint16_t count = le16(mData, eocd + 10);
-    const std::uint32_t cdSize = le32(mData, eocd + 12);
-    const std::uint32_t cdOffset = le32(mData, eocd + 16);
-    if (count == 0xffff || cdOffset == 0xffffffffu)
-        throw ArchiveError(mName + ": ZIP64 archives are not supported");
-    if (static_cast<std::uint64_t>(cdOffset) + cdSize > eocd)
-        throw ArchiveError(mName + ": truncated ZIP archive (central directory outside the file)");
-    std::size_t p = cdOffset;
-    for (std::uint16_t i = 0; i < count; ++i) {
-        if (p + 46 > eocd || le32(mData, p) != kCentralSig)
-            throw ArchiveError(mName + ": damaged ZIP central directory at entry " + std::to_string(i + 1));
+    zip_t* z = zip_open_from_source(src, ZIP_RDONLY | ZIP_CHECKCONS, &err);
+    if (!z) {
+        zip_source_free(src);
+        const std::string what = describe(&err);
+        zip_error_fini(&err);
+        throw ArchiveError(mName + ": " + what);
+    }
+    zip_error_fini(&err);
+    mZip.reset(z);
+
+    const zip_int64_t n = zip_get_num_entries(z, 0);
+    for (zip_int64_t i = 0; i < n; ++i) {
+        zip_stat_t st;
+        zip_stat_init(&st);
+        if (zip_stat_index(z, static_cast<zip_uint64_t>(i), 0, &st) != 0)
+            throw ArchiveError(mName + ": damaged ZIP central directory at entry " + std::to_string(i + 1) + " (" +
+                describe(zip_get_error(z)) + ")");
         ZipEntry e;
-        const std::uint16_t flags = le16(mData, p + 8);
-        e.method = le16(mData, p + 10);
-        e.crc32 = le32(mData, p + 16);
-        e.compressedSize = le32(mData, p + 20);
-        e.uncompressedSize = le32(mData, p + 24);
-        const std::uint16_t nameLen = le16(mData, p + 28);
-        const std::uint16_t extraLen = le16(mData, p + 30);
-        const std::uint16_t commentLen = le16(mData, p + 32);
-        e.localHeaderOffset = le32(mData, p + 42);
-        if (p + 46 + nameLen + extraLen + commentLen > eocd)
-            throw ArchiveError(mName + ": damaged ZIP central directory at entry " + std::to_string(i + 1));
-        e.name = mData.substr(p + 46, nameLen);
-        if (flags & 1u)
-            e.method = 0xfffe; // encrypted: refused on read
+        e.index = static_cast<std::uint64_t>(i);
+        e.name = (st.valid & ZIP_STAT_NAME) && st.name ? st.name : "";
+        e.method = static_cast<std::uint16_t>(st.comp_method);
+        e.crc32 = st.crc;
+        e.compressedSize = st.comp_size;
+        e.uncompressedSize = st.size;
+        e.encrypted = (st.valid & ZIP_STAT_ENCRYPTION_METHOD) && st.encryption_method != ZIP_EM_NONE;
         mEntries.push_back(std::move(e));
-        p += 46 + nameLen + extraLen + commentLen;
     }
 }
+
+ZipArchive::~ZipArchive() = default;
+ZipArchive::ZipArchive(ZipArchive&&) noexcept = default;
 
 ZipArchive ZipArchive::fromFile(const std::string& path) { return ZipArchive(readFileBytes(path), path); }
 
@@ -122,32 +116,39 @@ std::string ZipArchive::read(const std::string& entryName) const
 std::string ZipArchive::read(const ZipEntry& e) const
 {
     const std::string what = mName + " (" + e.name + ")";
-    const std::size_t h = static_cast<std::size_t>(e.localHeaderOffset);
-    if (h + 30 > mData.size() || le32(mData, h) != kLocalSig)
-        throw ArchiveError(what + ": truncated or damaged ZIP local header");
-    const std::size_t start = h + 30 + le16(mData, h + 26) + le16(mData, h + 28);
-    if (start + e.compressedSize > mData.size())
-        throw ArchiveError(what + ": truncated ZIP entry (" +
-            std::to_string(mData.size() - std::min(start, mData.size())) + " of " + std::to_string(e.compressedSize) +
-            " bytes)");
+    if (e.encrypted)
+        throw ArchiveError(what + ": encrypted ZIP entries are not supported");
+    if (e.method != ZIP_CM_STORE && e.method != ZIP_CM_DEFLATE)
+        throw ArchiveError(what + ": unsupported ZIP compression method " + std::to_string(e.method));
     if (e.uncompressedSize > kMaxEntrySize)
         throw ArchiveError(what + ": entry too large");
-    std::string out;
-    if (e.method == 0) {
-        if (e.compressedSize != e.uncompressedSize)
-            throw ArchiveError(what + ": stored entry with inconsistent sizes");
-        out = mData.substr(start, static_cast<std::size_t>(e.compressedSize));
-    } else if (e.method == 8) {
-        out = inflateRaw(mData.data() + start, static_cast<std::size_t>(e.compressedSize), e.uncompressedSize, what);
-    } else if (e.method == 0xfffe) {
-        throw ArchiveError(what + ": encrypted ZIP entries are not supported");
-    } else {
-        throw ArchiveError(what + ": unsupported ZIP compression method " + std::to_string(e.method));
+    zip_t* z = mZip.get();
+    zip_file_t* f = zip_fopen_index(z, e.index, 0);
+    if (!f)
+        throw ArchiveError(what + ": " + describe(zip_get_error(z)));
+    // Read to the end (libzip checks the CRC there), never past the size
+    // recorded in the central directory.
+    std::string out(static_cast<std::size_t>(e.uncompressedSize) + 1, '\0');
+    std::size_t got = 0;
+    for (;;) {
+        const zip_int64_t r = zip_fread(f, out.data() + got, out.size() - got);
+        if (r < 0) {
+            const std::string msg = describe(zip_file_get_error(f));
+            zip_fclose(f);
+            throw ArchiveError(what + ": " + msg);
+        }
+        if (r == 0)
+            break;
+        got += static_cast<std::size_t>(r);
+        if (got > e.uncompressedSize) {
+            zip_fclose(f);
+            throw ArchiveError(what + ": data larger than its recorded size");
+        }
     }
-    const auto crc = static_cast<std::uint32_t>(
-        crc32(0L, reinterpret_cast<const Bytef*>(out.data()), static_cast<uInt>(out.size())));
-    if (crc != e.crc32)
-        throw ArchiveError(what + ": CRC mismatch (damaged archive)");
+    zip_fclose(f);
+    if (got != e.uncompressedSize)
+        throw ArchiveError(what + ": size differs from the central directory");
+    out.resize(got);
     return out;
 }
 

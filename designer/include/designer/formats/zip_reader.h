@@ -1,13 +1,15 @@
 #pragma once
-// A small read-only ZIP reader (local headers + central directory; methods
-// "stored" and "deflate", via zlib) and gzip decompression, enough for
-// OpenRocket's .ork files. No ZIP64, no encryption. Every error names the
-// archive.
+// Reading OpenRocket's containers: ZIP archives through libzip (entries
+// "stored" or "deflate", CRC-checked; no encryption) and gzip through zlib.
+// Every error names the archive.
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
+
+struct zip; // libzip's archive (zip_t)
 
 namespace designer {
 
@@ -23,14 +25,17 @@ struct ZipEntry {
     std::uint32_t crc32 = 0;
     std::uint64_t compressedSize = 0;
     std::uint64_t uncompressedSize = 0;
-    std::uint64_t localHeaderOffset = 0;
+    std::uint64_t index = 0; ///< position in the central directory
+    bool encrypted = false;  ///< refused on read
 };
 
 class ZipArchive {
 public:
-    /// Parse the central directory of `data` (the archive's bytes); `name`
-    /// is used in messages. Throws ArchiveError.
+    /// Parse the central directory of `data` (the archive's bytes, kept);
+    /// `name` is used in messages. Throws ArchiveError.
     ZipArchive(std::string data, std::string name);
+    ~ZipArchive();
+    ZipArchive(ZipArchive&&) noexcept;
     /// Read a whole file; throws ArchiveError (also when it cannot be opened).
     static ZipArchive fromFile(const std::string& path);
 
@@ -43,9 +48,13 @@ public:
     const std::string& name() const { return mName; }
 
 private:
-    std::string mData;
+    struct Closer {
+        void operator()(struct zip* z) const;
+    };
+    std::unique_ptr<std::string> mData; // read in place by libzip: its address must not change
     std::string mName;
     std::vector<ZipEntry> mEntries;
+    std::unique_ptr<struct zip, Closer> mZip;
 };
 
 /// Decompress gzip data (one or more members). Throws ArchiveError naming
