@@ -49,6 +49,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # the zipcmp/zipmerge/ziptool programs, which libzip-dev does not install.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip>=1.7)
+# GeographicLib (ellipsoid geodesy: the site's local frame to WGS84).
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 find_package(Threads REQUIRED)
 
 if(ROCKETSIM_BUILD_GUI OR ROCKETSIM_BUILD_TESTS)

@@ -5,7 +5,8 @@ list(FILTER GUI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(rocketsim_gui_lib STATIC ${GUI_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/resources/gui.qrc)
 target_include_directories(rocketsim_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rocketsim_gui_lib PUBLIC simcore designer
-  Qt6::Widgets Qt6::Charts Qt6::Concurrent Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Svg)
+  Qt6::Widgets Qt6::Charts Qt6::Concurrent Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Svg
+  PRIVATE PkgConfig::GEOGRAPHICLIB)
 set_target_properties(rocketsim_gui_lib PROPERTIES AUTOMOC ON AUTORCC ON)
 if(ROCKETSIM_BUILD_VIZ AND TARGET viz)
   target_link_libraries(rocketsim_gui_lib PUBLIC viz)

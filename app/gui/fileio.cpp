@@ -5,9 +5,11 @@
 #include <functional>
 #include <QTextStream>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/LocalCartesian.hpp>
 
 #include "simcore/formats/wind_io.h"
 
@@ -24,15 +26,11 @@ simcore::WindProfile readWindFile(const QString& path)
 
 void localToGeodetic(double latDeg, double lonDeg, double east, double north, double* outLat, double* outLon)
 {
-    // WGS84 radii of curvature at the site: meridian M and prime vertical N.
-    constexpr double a = 6378137.0, e2 = 6.69437999014e-3;
-    const double phi = latDeg * std::numbers::pi / 180.0;
-    const double s = std::sin(phi);
-    const double w = std::sqrt(1.0 - e2 * s * s);
-    const double m = a * (1.0 - e2) / (w * w * w);
-    const double n = a / w;
-    *outLat = latDeg + north / m * 180.0 / std::numbers::pi;
-    *outLon = lonDeg + east / (n * std::cos(phi)) * 180.0 / std::numbers::pi;
+    // The site's east-north-up frame on the WGS84 ellipsoid, back to
+    // geodetic coordinates (the point on the local horizontal plane).
+    const GeographicLib::LocalCartesian site(latDeg, lonDeg, 0.0, GeographicLib::Geocentric::WGS84());
+    double h = 0.0;
+    site.Reverse(east, north, 0.0, *outLat, *outLon, h);
 }
 
 QString formatKml(const KmlContent& k)

@@ -15,8 +15,8 @@ namespace app {
 /// Original WindProfile XML or CSV (simcore::readWindProfile); validated.
 simcore::WindProfile readWindFile(const QString& path);
 
-/// Local east/north metres to WGS84 degrees around the site (an
-/// equirectangular approximation, good to centimetres over tens of km).
+/// Local east/north metres (the site's horizontal plane) to WGS84 degrees:
+/// GeographicLib's LocalCartesian, exact on the ellipsoid.
 void localToGeodetic(double latDeg, double lonDeg, double east, double north, double* outLat, double* outLon);
 
 struct KmlContent {
