@@ -11,6 +11,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 
 namespace {
@@ -119,6 +120,47 @@ private slots:
         const QByteArray m = mime.readAll();
         for (const char* glob : {"*.rsim", "*.ork", "*.rkt", "*.cdx1"})
             QVERIFY2(m.contains(QByteArray("<glob pattern=\"") + glob + "\"/>"), glob);
+    }
+
+    void desktopFilesValidate()
+    {
+        // The freedesktop tools, where installed (Debian: appstream,
+        // desktop-file-utils, shared-mime-info; scripts/package.sh installs them).
+        const QString appstream = QStandardPaths::findExecutable("appstreamcli");
+        const QString desktop = QStandardPaths::findExecutable("desktop-file-validate");
+        const QString mime = QStandardPaths::findExecutable("update-mime-database");
+        if (appstream.isEmpty() && desktop.isEmpty() && mime.isEmpty())
+            QSKIP("no appstreamcli, desktop-file-validate or update-mime-database");
+        if (!appstream.isEmpty()) {
+            const QString meta =
+                QDir(mPrefix + "/share/metainfo").entryInfoList({"*.metainfo.xml"}).value(0).filePath();
+            const Run r = run(appstream, {"validate", "--no-net", meta}, mElsewhere);
+            QVERIFY2(r.exitCode == 0, (r.out + r.err).constData());
+            QFile f(meta);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            QVERIFY(f.readAll().contains("<release version=\"" ROCKETSIM_PROJECT_VERSION "\""));
+        }
+        if (!desktop.isEmpty()) {
+            const QString entry =
+                QDir(mPrefix + "/share/applications").entryInfoList({"*.desktop"}).value(0).filePath();
+            const Run r = run(desktop, {entry}, mElsewhere);
+            QVERIFY2(r.exitCode == 0 && r.out.trimmed().isEmpty(), (r.out + r.err).constData());
+        }
+        if (!mime.isEmpty()) {
+            // Compile the installed package into a scratch database: each
+            // type with its pattern in the generated glob list.
+            const QString db = mRoot.filePath("mime");
+            QVERIFY(QDir().mkpath(db + "/packages"));
+            QVERIFY(QFile::copy(mPrefix + "/share/mime/packages/rocketsim.xml", db + "/packages/rocketsim.xml"));
+            const Run r = run(mime, {db}, mElsewhere);
+            QVERIFY2(r.exitCode == 0 && !r.err.contains("rocketsim.xml"), r.err.constData());
+            QFile globs(db + "/globs2");
+            QVERIFY(globs.open(QIODevice::ReadOnly));
+            const QByteArray g = globs.readAll();
+            for (const char* line : {"application/x-rocketsim-design:*.rsim", "application/x-openrocket:*.ork",
+                     "application/x-rocksim:*.rkt", "application/x-rasaero:*.cdx1"})
+                QVERIFY2(g.contains(line), line);
+        }
     }
 
     void installedCliPrintsTheProjectVersion()
