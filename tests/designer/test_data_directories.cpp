@@ -8,6 +8,7 @@
 #include <QTemporaryDir>
 
 #include "designer/formats/data_directories.h"
+#include "designer/resources.h"
 
 using designer::DataDirectories;
 using designer::dataDirectoriesFor;

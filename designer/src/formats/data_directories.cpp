@@ -80,6 +80,4 @@ DataDirectories dataDirectories()
     return d;
 }
 
-std::string resourcesDirectory() { return dataDirectories().resources.string(); }
-
 } // namespace designer

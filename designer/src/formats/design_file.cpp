@@ -1,9 +1,12 @@
 #include "designer/formats/design_file.h"
 
+#include "designer/model/component_fields.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,8 +14,6 @@
 
 #include <tinyxml2.h>
 
-#include "designer/formats/data_directories.h"
-#include "designer/physics/vehicle_tables.h"
 #include "simcore/core/atomic_file.h"
 #include "simcore/core/input_error.h"
 #include "simcore/core/xml_escape.h"
@@ -96,8 +97,6 @@ private:
 };
 
 // ------------------------------------------------------------ reading
-
-enum class Check { Any, NonNeg, Pos };
 
 class Reader {
 public:
@@ -194,30 +193,35 @@ private:
 };
 
 // ------------------------------------------------- field descriptions
-// One description per struct serves both directions: `io` is a WriteIO or
-// a ReadIO.
+
+// The two directions of the field descriptions of
+// designer/model/component_fields.h. A freeform fin's points are child
+// elements, written and read where the file places them (after the
+// material), so `points` does nothing here.
 
 struct WriteIO {
     Writer& w;
-    void num(const char* n, double& v, Check = Check::Any) { w.attr(n, v); }
-    void integer(const char* n, int& v, int = 0) { w.attr(n, v); }
-    void flag(const char* n, bool& v) { w.attr(n, v); }
-    void text(const char* n, std::string& v) { w.attr(n, v); }
-    template <class E, std::size_t N> void choice(const char* n, E& v, const char* const (&names)[N])
+    void num(const Field& f, double& v) { w.attr(f.key, v); }
+    void integer(const Field& f, int& v) { w.attr(f.key, v); }
+    void flag(const Field& f, bool& v) { w.attr(f.key, v); }
+    void text(const Field& f, std::string& v) { w.attr(f.key, v); }
+    template <class E, std::size_t N> void choice(const Field& f, E& v, const char* const (&names)[N])
     {
-        w.attr(n, names[static_cast<int>(v)]);
+        w.attr(f.key, names[static_cast<int>(v)]);
     }
+    void points(const Field&, std::vector<FinPoint>&) {}
 };
 
 struct ReadIO {
     const Reader& r;
     const tinyxml2::XMLElement* e;
-    void num(const char* n, double& v, Check c = Check::Any) { v = r.number(e, n, c, true, 0.0); }
-    void integer(const char* n, int& v, int minValue = 0) { v = r.integer(e, n, minValue, true, 0); }
-    void flag(const char* n, bool& v) { v = r.boolean(e, n, true, false); }
-    void text(const char* n, std::string& v) { v = r.str(e, n, false, ""); }
-    template <class E, std::size_t N> void choice(const char* n, E& v, const char* const (&names)[N])
+    void num(const Field& f, double& v) { v = r.number(e, f.key, f.check, true, 0.0); }
+    void integer(const Field& f, int& v) { v = r.integer(e, f.key, f.minimum, true, 0); }
+    void flag(const Field& f, bool& v) { v = r.boolean(e, f.key, true, false); }
+    void text(const Field& f, std::string& v) { v = r.str(e, f.key, false, ""); }
+    template <class E, std::size_t N> void choice(const Field& f, E& v, const char* const (&names)[N])
     {
+        const char* n = f.key;
         const std::string s = r.str(e, n, true);
         for (std::size_t i = 0; i < N; ++i)
             if (s == names[i]) {
@@ -229,186 +233,8 @@ struct ReadIO {
             all += (i ? ", " : "") + std::string(names[i]);
         r.fail(e, std::string("attribute '") + n + "': unknown value '" + s + "' (expected one of " + all + ")");
     }
+    void points(const Field&, std::vector<FinPoint>&) {}
 };
-
-const char* const kShapes[] = {"conical", "ogive", "ellipsoid", "parabolic", "power", "haack"};
-const char* const kCrossSections[] = {"square", "rounded", "airfoil"};
-const char* const kMethods[] = {"top", "middle", "bottom", "after", "absolute"};
-const char* const kDeployEvents[] = {"apogee", "altitude", "apogeedelay", "ejection", "never"};
-const char* const kSeparations[] = {"burnout", "ejection", "time", "never"};
-const char* const kMaterialTypes[] = {"bulk", "surface", "line"};
-
-template <class IO> void fields(IO& io, NoseCone& n)
-{
-    io.choice("shape", n.shape, kShapes);
-    io.num("shapeParameter", n.shapeParameter);
-    io.num("length", n.length, Check::NonNeg);
-    io.num("baseRadius", n.baseRadius, Check::NonNeg);
-    io.num("thickness", n.thickness, Check::NonNeg);
-    io.flag("filled", n.filled);
-    io.num("shoulderLength", n.shoulderLength, Check::NonNeg);
-    io.num("shoulderRadius", n.shoulderRadius, Check::NonNeg);
-    io.num("shoulderThickness", n.shoulderThickness, Check::NonNeg);
-    io.flag("shoulderCapped", n.shoulderCapped);
-}
-template <class IO> void fields(IO& io, BodyTube& b)
-{
-    io.num("length", b.length, Check::NonNeg);
-    io.num("outerRadius", b.outerRadius, Check::NonNeg);
-    io.num("thickness", b.thickness, Check::NonNeg);
-    io.flag("filled", b.filled);
-}
-template <class IO> void fields(IO& io, Transition& t)
-{
-    io.choice("shape", t.shape, kShapes);
-    io.num("shapeParameter", t.shapeParameter);
-    io.num("length", t.length, Check::NonNeg);
-    io.num("foreRadius", t.foreRadius, Check::NonNeg);
-    io.num("aftRadius", t.aftRadius, Check::NonNeg);
-    io.num("thickness", t.thickness, Check::NonNeg);
-    io.flag("filled", t.filled);
-    io.num("foreShoulderLength", t.foreShoulderLength, Check::NonNeg);
-    io.num("foreShoulderRadius", t.foreShoulderRadius, Check::NonNeg);
-    io.num("foreShoulderThickness", t.foreShoulderThickness, Check::NonNeg);
-    io.num("aftShoulderLength", t.aftShoulderLength, Check::NonNeg);
-    io.num("aftShoulderRadius", t.aftShoulderRadius, Check::NonNeg);
-    io.num("aftShoulderThickness", t.aftShoulderThickness, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, FinCommon& f)
-{
-    io.integer("count", f.count, 1);
-    io.num("thickness", f.thickness, Check::NonNeg);
-    io.choice("crossSection", f.crossSection, kCrossSections);
-    io.num("cantDeg", f.cantDeg);
-    io.num("rotationDeg", f.rotationDeg);
-    io.num("filletRadius", f.filletRadius, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, TrapezoidalFinSet& f)
-{
-    fields(io, f.fins);
-    io.num("rootChord", f.rootChord, Check::NonNeg);
-    io.num("tipChord", f.tipChord, Check::NonNeg);
-    io.num("span", f.span, Check::NonNeg);
-    io.num("sweepLength", f.sweepLength);
-}
-template <class IO> void fields(IO& io, EllipticalFinSet& f)
-{
-    fields(io, f.fins);
-    io.num("rootChord", f.rootChord, Check::NonNeg);
-    io.num("span", f.span, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, FreeformFinSet& f) { fields(io, f.fins); }
-template <class IO> void fields(IO& io, TubeFinSet& t)
-{
-    io.integer("count", t.count, 1);
-    io.num("length", t.length, Check::NonNeg);
-    io.num("outerRadius", t.outerRadius, Check::NonNeg);
-    io.num("thickness", t.thickness, Check::NonNeg);
-    io.num("rotationDeg", t.rotationDeg);
-}
-template <class IO> void fields(IO& io, LaunchLug& l)
-{
-    io.num("length", l.length, Check::NonNeg);
-    io.num("outerRadius", l.outerRadius, Check::NonNeg);
-    io.num("thickness", l.thickness, Check::NonNeg);
-    io.num("angleDeg", l.angleDeg);
-}
-template <class IO> void fields(IO& io, RailButton& b)
-{
-    io.integer("count", b.count, 1);
-    io.num("spacing", b.spacing, Check::NonNeg);
-    io.num("outerDiameter", b.outerDiameter, Check::NonNeg);
-    io.num("height", b.height, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, InnerTube& t)
-{
-    io.num("length", t.length, Check::NonNeg);
-    io.num("outerRadius", t.outerRadius, Check::NonNeg);
-    io.num("thickness", t.thickness, Check::NonNeg);
-    io.num("radialOffset", t.radialOffset, Check::NonNeg);
-    io.integer("clusterCount", t.cluster.count, 1);
-    io.num("clusterSpacing", t.cluster.spacing, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, Coupler& c)
-{
-    io.num("length", c.length, Check::NonNeg);
-    io.num("outerRadius", c.outerRadius, Check::NonNeg);
-    io.num("thickness", c.thickness, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, CenteringRing& c)
-{
-    io.num("length", c.length, Check::NonNeg);
-    io.num("outerRadius", c.outerRadius, Check::NonNeg);
-    io.num("innerRadius", c.innerRadius, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, Bulkhead& b)
-{
-    io.num("length", b.length, Check::NonNeg);
-    io.num("outerRadius", b.outerRadius, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, EngineBlock& b)
-{
-    io.num("length", b.length, Check::NonNeg);
-    io.num("outerRadius", b.outerRadius, Check::NonNeg);
-    io.num("thickness", b.thickness, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, Parachute& p)
-{
-    io.num("diameter", p.diameter, Check::NonNeg);
-    io.num("cd", p.cd, Check::NonNeg);
-    io.num("packedLength", p.packedLength, Check::NonNeg);
-    io.num("packedRadius", p.packedRadius, Check::NonNeg);
-    io.integer("lineCount", p.lineCount, 0);
-    io.num("lineLength", p.lineLength, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, Streamer& s)
-{
-    io.num("stripLength", s.stripLength, Check::NonNeg);
-    io.num("stripWidth", s.stripWidth, Check::NonNeg);
-    io.num("cd", s.cd, Check::NonNeg);
-    io.num("packedLength", s.packedLength, Check::NonNeg);
-    io.num("packedRadius", s.packedRadius, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, ShockCord& s)
-{
-    io.num("cordLength", s.cordLength, Check::NonNeg);
-    io.num("packedLength", s.packedLength, Check::NonNeg);
-    io.num("packedRadius", s.packedRadius, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, MassComponent& m)
-{
-    io.num("mass", m.mass, Check::NonNeg);
-    io.num("length", m.length, Check::NonNeg);
-    io.num("radius", m.radius, Check::NonNeg);
-    io.num("radialPosition", m.radialPosition, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, Deployment& d)
-{
-    io.choice("event", d.event, kDeployEvents);
-    io.num("altitude", d.altitude);
-    io.num("delay", d.delay, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, Material& m)
-{
-    io.text("name", m.name);
-    io.choice("type", m.type, kMaterialTypes);
-    io.num("density", m.density, Check::NonNeg);
-}
-template <class IO> void fields(IO& io, MotorMount& m)
-{
-    io.num("overhang", m.overhang);
-    io.num("ignitionDelay", m.ignitionDelay, Check::NonNeg);
-    io.text("manufacturer", m.motor.manufacturer);
-    io.text("designation", m.motor.designation);
-    io.num("delay", m.motor.delay);
-    io.flag("ejectionDeploys", m.motor.ejectionDeploys);
-}
-template <class IO> void fields(IO& io, simcore::NormalInput& n)
-{
-    io.num("sigma", n.sigma, Check::NonNeg);
-    io.flag("truncated", n.truncated);
-    io.num("bound", n.bound, Check::Pos);
-}
 
 // ------------------------------------------------------------ writer
 
@@ -455,7 +281,7 @@ void writeComponent(Writer& w, const Component& c)
         },
         c.data);
     w.open("Placement");
-    w.attr("method", kMethods[static_cast<int>(c.placement.method)]);
+    w.attr("method", kAxialMethodNames[static_cast<int>(c.placement.method)]);
     w.attr("offset", c.placement.offset);
     w.close();
     writeMaterial(w, "Material", c.material);
@@ -550,13 +376,6 @@ void writeInputs(Writer& w, const std::vector<std::pair<std::string, simcore::No
     }
 }
 
-std::vector<std::pair<std::string, simcore::NormalInput*>> uncertaintyInputs(simcore::UncertaintySpec& u)
-{
-    return {{"cd", &u.cd}, {"cp", &u.cp}, {"cn", &u.cn}, {"firstChute", &u.firstChute}, {"otherChutes", &u.otherChutes},
-        {"thrust", &u.thrust}, {"declinationDeg", &u.declinationDeg}, {"azimuthDeg", &u.azimuthDeg}, {"mass", &u.mass},
-        {"windSpeed", &u.windSpeed}, {"windDirectionDeg", &u.windDirectionDeg}};
-}
-
 std::string joinNumbers(const std::vector<double>& v)
 {
     std::string s;
@@ -641,7 +460,7 @@ Component readComponent(const Reader& r, const tinyxml2::XMLElement* e)
         c.data);
     if (auto* p = r.child(e, "Placement", true)) {
         ReadIO io{r, p};
-        io.choice("method", c.placement.method, kMethods);
+        io.choice({"method", "Position relative to", Quantity::Choice}, c.placement.method, kAxialMethodNames);
         c.placement.offset = r.number(p, "offset", Check::Any, true, 0);
     }
     c.material = readMaterial(r, r.child(e, "Material", true));
@@ -747,28 +566,7 @@ std::vector<std::pair<std::string, simcore::NormalInput>> readInputs(const Reade
 
 } // namespace
 
-bool Scenario::operator==(const Scenario& o) const
-{
-    auto sameWind = [](const simcore::WindProfile& a, const simcore::WindProfile& b) {
-        return a.name == b.name && a.altitude == b.altitude && a.east == b.east && a.north == b.north && a.up == b.up &&
-            a.density == b.density && a.temperature == b.temperature;
-    };
-    if (inputOverrides.size() != o.inputOverrides.size())
-        return false;
-    for (std::size_t i = 0; i < inputOverrides.size(); ++i) {
-        const auto& a = inputOverrides[i];
-        const auto& b = o.inputOverrides[i];
-        if (a.first != b.first || a.second.sigma != b.second.sigma || a.second.truncated != b.second.truncated ||
-            a.second.bound != b.second.bound)
-            return false;
-    }
-    return name == o.name && comment == o.comment && overrideWind == o.overrideWind &&
-        (!overrideWind || sameWind(wind, o.wind)) && parachuteFailure == o.parachuteFailure &&
-        overrideChuteFailure == o.overrideChuteFailure && chuteFailureProbability == o.chuteFailureProbability &&
-        windModelScale == o.windModelScale;
-}
-
-std::string designToXml(const Design& d)
+std::string projectToXml(const Project& d)
 {
     Writer w;
     w.open("RocketSimDesign");
@@ -804,7 +602,7 @@ std::string designToXml(const Design& d)
         w.open("Stage");
         w.attr("id", std::to_string(s.id));
         w.attr("name", s.name);
-        w.attr("separation", kSeparations[static_cast<int>(s.separationEvent)]);
+        w.attr("separation", kSeparationNames[static_cast<int>(s.separationEvent)]);
         w.attr("separationDelay", s.separationDelay);
         w.attr("ignitionDelay", s.ignitionDelay);
         for (const Component& c : s.components)
@@ -820,6 +618,10 @@ std::string designToXml(const Design& d)
     w.attr("railLength", d.site.railLength);
     w.attr("azimuthDeg", d.site.azimuthDeg);
     w.attr("declinationDeg", d.site.declinationDeg);
+    if (d.position) {
+        w.attr("latitudeDeg", d.position->latitudeDeg);
+        w.attr("longitudeDeg", d.position->longitudeDeg);
+    }
     w.close();
 
     w.open("Atmosphere");
@@ -869,6 +671,15 @@ std::string designToXml(const Design& d)
         w.close();
     }
 
+    // Only a non-default ensemble is written, so that files without one
+    // (the bundled examples) stay canonical.
+    if (d.ensemble != EnsembleSettings{}) {
+        w.open("Ensemble");
+        w.attr("runs", std::to_string(d.ensemble.runs));
+        w.attr("seed", std::to_string(d.ensemble.seed));
+        w.close();
+    }
+
     if (!d.scenarios.empty()) {
         w.open("Scenarios");
         for (const Scenario& s : d.scenarios) {
@@ -895,7 +706,7 @@ std::string designToXml(const Design& d)
     return w.str();
 }
 
-Design parseDesign(const std::string& text, const std::string& fileName)
+Project parseProject(const std::string& text, const std::string& fileName)
 {
     tinyxml2::XMLDocument doc;
     if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
@@ -908,7 +719,7 @@ Design parseDesign(const std::string& text, const std::string& fileName)
     if (version != 1)
         r.fail(root, "unsupported design file version " + std::to_string(version) + " (this program reads version 1)");
 
-    Design d;
+    Project d;
     d.fileName = fileName;
     const tinyxml2::XMLElement* re = r.child(root, "Rocket", true);
     Rocket& rk = d.rocket;
@@ -945,7 +756,7 @@ Design parseDesign(const std::string& text, const std::string& fileName)
         s.id = r.id(se, "id", 0);
         s.name = r.str(se, "name", false, "Stage");
         ReadIO io{r, se};
-        io.choice("separation", s.separationEvent, kSeparations);
+        io.choice({"separation", "Separation", Quantity::Choice}, s.separationEvent, kSeparationNames);
         s.separationDelay = r.number(se, "separationDelay", Check::NonNeg, false, 0);
         s.ignitionDelay = r.number(se, "ignitionDelay", Check::NonNeg, false, 0);
         for (auto* ce = se->FirstChildElement(); ce; ce = ce->NextSiblingElement()) {
@@ -973,6 +784,21 @@ Design parseDesign(const std::string& text, const std::string& fileName)
         d.site.declinationDeg = r.number(ls, "declinationDeg", Check::Any, false, 0);
         if (d.site.declinationDeg < 0 || d.site.declinationDeg >= 90)
             r.fail(ls, "attribute 'declinationDeg': must be in [0, 90)");
+        const bool hasLat = r.has(ls, "latitudeDeg"), hasLon = r.has(ls, "longitudeDeg");
+        if (hasLat != hasLon)
+            r.fail(ls,
+                hasLat ? "missing attribute 'longitudeDeg' (latitudeDeg is given)"
+                       : "missing attribute 'latitudeDeg' (longitudeDeg is given)");
+        if (hasLat) {
+            GeoPosition g;
+            g.latitudeDeg = r.number(ls, "latitudeDeg", Check::Any, true, 0);
+            g.longitudeDeg = r.number(ls, "longitudeDeg", Check::Any, true, 0);
+            if (std::abs(g.latitudeDeg) > 90)
+                r.fail(ls, "attribute 'latitudeDeg': must be a number from -90 to 90");
+            if (std::abs(g.longitudeDeg) > 180)
+                r.fail(ls, "attribute 'longitudeDeg': must be a number from -180 to 180");
+            d.position = g;
+        }
     }
     if (auto* at = r.child(root, "Atmosphere", false)) {
         const std::string model = r.str(at, "model", false, "standard1976");
@@ -1049,6 +875,25 @@ Design parseDesign(const std::string& text, const std::string& fileName)
                     *tp = val;
         d.uncertainty = u;
     }
+    // <Ensemble>; files saved by older desktop programs have the same
+    // attributes on <GuiEnsemble> (read when there is no <Ensemble>).
+    const tinyxml2::XMLElement* en = r.child(root, "Ensemble", false);
+    if (!en)
+        en = r.child(root, "GuiEnsemble", false);
+    if (en) {
+        const double runs = r.number(en, "runs", Check::Any, false, static_cast<double>(d.ensemble.runs));
+        if (runs < 1 || runs > 1e9 || runs != std::floor(runs))
+            r.fail(en, "attribute 'runs': must be a whole number from 1 to 1000000000");
+        d.ensemble.runs = static_cast<long>(runs);
+        if (const char* sv = en->Attribute("seed")) {
+            std::uint64_t seed = 0;
+            const char* end = sv + std::strlen(sv);
+            const auto res = std::from_chars(sv, end, seed);
+            if (res.ec != std::errc{} || res.ptr != end)
+                r.fail(en, std::string("attribute 'seed': must be a whole number from 0 to 2^64-1, got '") + sv + "'");
+            d.ensemble.seed = seed;
+        }
+    }
     if (auto* sc = r.child(root, "Scenarios", false)) {
         for (auto* s = sc->FirstChildElement("Scenario"); s; s = s->NextSiblingElement("Scenario")) {
             Scenario x;
@@ -1074,119 +919,34 @@ Design parseDesign(const std::string& text, const std::string& fileName)
     return d;
 }
 
-Design loadDesign(const std::string& path)
+Project loadProject(const std::string& path)
 {
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw simcore::InputError(path, 0, "", "cannot open the design file");
     std::ostringstream ss;
     ss << in.rdbuf();
-    return parseDesign(ss.str(), path);
+    return parseProject(ss.str(), path);
 }
 
-void saveDesign(const Design& d, const std::string& path) { simcore::writeFileAtomic(path, designToXml(d)); }
-
-const char* massFlowFormName(simcore::MassFlowForm form)
+void saveProject(const Project& d, const std::string& path)
 {
-    return form == simcore::MassFlowForm::Momentum ? "momentum" : "velocity";
+    if (d.imported)
+        throw std::invalid_argument(path +
+            ": the vehicle tables imported from the original system are not a component design and cannot be "
+            "saved as a design file; export them as SimulationInput.xml instead");
+    simcore::writeFileAtomic(path, projectToXml(d));
 }
 
-std::optional<simcore::MassFlowForm> massFlowFormFromName(const std::string& name)
-{
-    if (name == "velocity")
-        return simcore::MassFlowForm::Velocity;
-    if (name == "momentum")
-        return simcore::MassFlowForm::Momentum;
-    return std::nullopt;
-}
-
-simcore::FlightSettings designFlightSettings()
-{
-    simcore::FlightSettings s;
-    s.massFlow = simcore::MassFlowForm::Velocity;
-    return s;
-}
-
-int Design::findScenario(const std::string& name) const
-{
-    for (std::size_t i = 0; i < scenarios.size(); ++i)
-        if (scenarios[i].name == name)
-            return static_cast<int>(i);
-    return -1;
-}
-
-simcore::SimulationCase Design::simulationCase(int scenario, std::vector<std::string>* warnings) const
-{
-    simcore::SimulationCase sc;
-    sc.vehicle = buildVehicle(rocket, {}, warnings);
-    sc.site = site;
-    sc.atmosphere = atmosphere;
-    sc.wind = wind;
-    sc.settings = settings;
-    if (scenario >= 0 && scenario < static_cast<int>(scenarios.size())) {
-        const Scenario& s = scenarios[scenario];
-        if (s.overrideWind)
-            sc.wind = s.wind;
-        if (s.parachuteFailure)
-            sc.settings.ballisticFailure = true;
-    }
-    return sc;
-}
-
-simcore::UncertaintySpec Design::uncertaintyFor(int scenario) const
-{
-    simcore::UncertaintySpec u = hasUncertainty ? uncertainty : simcore::UncertaintySpec::paperDefaults();
-    if (scenario >= 0 && scenario < static_cast<int>(scenarios.size())) {
-        const Scenario& s = scenarios[scenario];
-        auto targets = uncertaintyInputs(u);
-        for (const auto& [name, val] : s.inputOverrides)
-            for (auto& [tn, tp] : targets)
-                if (tn == name)
-                    *tp = val;
-        if (s.overrideChuteFailure)
-            u.chuteFailureProbability = s.chuteFailureProbability;
-        if (s.windModelScale >= 0)
-            u.wind.scale = s.windModelScale;
-    }
-    return u;
-}
-
-bool sameDesign(const Design& a, const Design& b)
+bool sameProject(const Project& a, const Project& b)
 {
     // Everything the file holds is compared through its canonical text,
-    // plus the component model itself.
-    return a.rocket == b.rocket && a.scenarios == b.scenarios && designToXml(a) == designToXml(b);
+    // plus the component model, scenarios, position and ensemble field by
+    // field, and which tables were imported.
+    const bool sameTables = a.imported.has_value() == b.imported.has_value() &&
+        (!a.imported || a.imported->sourceFile == b.imported->sourceFile);
+    return a.rocket == b.rocket && a.scenarios == b.scenarios && a.position == b.position && a.ensemble == b.ensemble &&
+        sameTables && projectToXml(a) == projectToXml(b);
 }
-
-simcore::SimulationInput toSimulationInput(
-    const Design& d, bool monteCarlo, long iterations, int scenario, std::vector<std::string>* warnings)
-{
-    simcore::SimulationInput in;
-    in.sc = d.simulationCase(scenario, warnings);
-    const std::size_t n = in.sc.vehicle.stages.size();
-    if (n > 2)
-        throw std::invalid_argument(
-            "the original's SimulationInput.xml holds at most two stages (design has " + std::to_string(n) + ")");
-    if (n == 2) {
-        // The original's layout: body 0 continues as the upper stage.
-        in.sc.vehicle.stages[0].stack.name = "UpperStage";
-        in.sc.vehicle.stages[0].spent.name = "Booster";
-        in.sc.vehicle.stages[1].stack.name = "UpperStage";
-        in.function = monteCarlo ? simcore::CrsFunction::TwoStageMonte : simcore::CrsFunction::TwoStageFlight;
-    } else {
-        in.function = monteCarlo ? simcore::CrsFunction::OneStageMonte : simcore::CrsFunction::OneStageFlight;
-    }
-    in.iterations = iterations;
-    in.shortData = true;
-    // The format has no such setting and its reader gives dP/dt = F, so the
-    // export read back flies a higher burn than the design (+7 % apogee on
-    // an Estes C6); say so rather than change its meaning silently.
-    if (warnings && in.sc.settings.massFlow == simcore::MassFlowForm::Velocity)
-        warnings->push_back("the original's SimulationInput.xml has no mass-flow setting: read back, it flies "
-                            "dP/dt = F (the original's form), the design m dv/dt = F");
-    return in;
-}
-
-std::string examplesDirectory() { return (dataDirectories().resources / "examples").string(); }
 
 } // namespace designer

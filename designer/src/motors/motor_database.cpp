@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <mutex>
 
-#include "designer/formats/data_directories.h"
 #include "designer/motors/motor.h"
+#include "designer/resources.h"
 
 namespace designer {
 
@@ -222,7 +222,7 @@ std::string MotorDatabase::defaultDirectory()
 {
     if (const char* d = std::getenv("ROCKETSIM_MOTOR_DIR"); d && *d)
         return d;
-    return (dataDirectories().resources / "motors").string();
+    return resourcePath("motors");
 }
 
 const MotorDatabase& MotorDatabase::standard()

@@ -31,7 +31,7 @@ DataDirectories dataDirectoriesFor(const std::filesystem::path& exe);
 /// resources replaced by $ROCKETSIM_RESOURCES_DIR when that is set.
 DataDirectories dataDirectories();
 
-/// dataDirectories().resources as a string.
-std::string resourcesDirectory();
+// designer/resources.h gives resourcesDirectory(), resourcePath(sub) and
+// examplesDirectory() from dataDirectories().resources.
 
 } // namespace designer

@@ -1,0 +1,17 @@
+#pragma once
+// Where the bundled resources (example designs, motor curves) are: the
+// directory named by $ROCKETSIM_RESOURCES_DIR, else <prefix>/share/rocketsim
+// of an installed program, else the source tree's resources/ for a program
+// in its build tree (designer/formats/data_directories.h decides).
+#include <string>
+
+namespace designer {
+
+/// The resources directory (no trailing slash).
+std::string resourcesDirectory();
+/// resourcesDirectory() + "/" + sub.
+std::string resourcePath(const std::string& sub);
+/// The bundled example designs (resources/examples/*.rsim) directory.
+std::string examplesDirectory();
+
+} // namespace designer
