@@ -4,6 +4,13 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Install layout (bin/, share/rocketsim/, share/doc/rocketsim/ under the
+# prefix); the programs find their data from it (designer/formats/data_directories.h).
+# (An empty cache entry is what GNUInstallDirs leaves for "default".)
+if(NOT CMAKE_INSTALL_DOCDIR)
+  set(CMAKE_INSTALL_DOCDIR "share/doc/rocketsim" CACHE PATH "Documentation (DOCDIR)" FORCE)
+endif()
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -37,6 +44,13 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+# libzip through pkg-config: Debian 12's libzip-config.cmake also demands
+# the zipcmp/zipmerge/ziptool programs, which libzip-dev does not install.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip>=1.7)
+# GeographicLib (ellipsoid geodesy: the site's local frame to WGS84).
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 find_package(Threads REQUIRED)
 
 if(ROCKETSIM_BUILD_GUI OR ROCKETSIM_BUILD_TESTS)

@@ -12,6 +12,7 @@ function(rocketsim_add_module_tests module)
     target_compile_definitions(${target} PRIVATE
       ROCKETSIM_TEST_DATA_DIR="${ROCKETSIM_TEST_DATA_DIR}"
       ROCKETSIM_RESOURCES_DIR="${ROCKETSIM_RESOURCES_DIR}"
+      ROCKETSIM_SOURCE_TRANSLATIONS="${CMAKE_SOURCE_DIR}/translations"
       ROCKETSIM_BINARY_DIR="${CMAKE_BINARY_DIR}"
       ROCKETSIM_CLI="$<TARGET_FILE:rocketsim-cli>")
     set_target_properties(${target} PROPERTIES AUTOMOC ON)
@@ -33,6 +34,17 @@ if(ROCKETSIM_BUILD_VIZ)
 endif()
 if(ROCKETSIM_BUILD_GUI AND TARGET rocketsim_gui_lib)
   rocketsim_add_module_tests(app LIBS rocketsim_gui_lib)
+endif()
+
+# The installed tree (cmake --install into a scratch prefix): needs every
+# installed program built first.
+rocketsim_add_module_tests(install LIBS Qt6::Core)
+target_compile_definitions(install_test_install PRIVATE ROCKETSIM_CMAKE_COMMAND="${CMAKE_COMMAND}"
+  ROCKETSIM_PROJECT_VERSION="${PROJECT_VERSION}")
+add_dependencies(install_test_install rocketsim-cli)
+if(TARGET rocketsim)
+  add_dependencies(install_test_install rocketsim)
+  target_compile_definitions(install_test_install PRIVATE ROCKETSIM_HAVE_GUI=1)
 endif()
 
 # Sanitizer build: a preload library that keeps dlopen'ed libraries loaded,

@@ -1,7 +1,8 @@
 #pragma once
 // Where the bundled resources (example designs, motor curves) are: the
-// directory named by $ROCKETSIM_RESOURCES_DIR, else the source tree's
-// resources/ folder the program was built from.
+// directory named by $ROCKETSIM_RESOURCES_DIR, else <prefix>/share/rocketsim
+// of an installed program, else the source tree's resources/ for a program
+// in its build tree (designer/formats/data_directories.h decides).
 #include <string>
 
 namespace designer {
