@@ -38,6 +38,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+# Boost.Math (header-only): the quantile functions of the ensemble's distributions.
+find_package(Boost 1.71 REQUIRED)
 
 if(ROCKETSIM_BUILD_GUI OR ROCKETSIM_BUILD_TESTS)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets Test Concurrent Charts OpenGL OpenGLWidgets LinguistTools Svg)

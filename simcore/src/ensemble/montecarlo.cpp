@@ -123,6 +123,9 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
 {
     if (opt.runs < 1)
         throw std::invalid_argument("Monte Carlo: the number of runs must be at least 1");
+    if (const std::string p = u.problem(); !p.empty())
+        throw std::invalid_argument("Monte Carlo: uncertainty: " + p);
+    const bool perRunCase = static_cast<bool>(opt.caseBuilder) || hasCaseInputs(u);
     const FlightFunction fly = opt.flight ? opt.flight : defaultFlightFunction();
 
     const auto wall0 = std::chrono::steady_clock::now();
@@ -147,6 +150,8 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
     res.requested = n;
     res.seed = opt.seed;
     res.threads = threads;
+    for (const UncertainInput& in : u.inputs)
+        res.inputNames.push_back(in.name);
     std::vector<RunRecord> records(static_cast<std::size_t>(n));
     std::vector<char> finished(static_cast<std::size_t>(n), 0);
 
@@ -204,7 +209,15 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
                 fo.cancel = opt.cancel;
                 FlightResult fr;
                 try {
-                    fr = fly(sc, fo);
+                    if (perRunCase && i != 0) {
+                        // This run's own tables: the perturbed design, then
+                        // the motor / recovery / launcher inputs.
+                        SimulationCase rc = opt.caseBuilder ? opt.caseBuilder(sc, in) : sc;
+                        rc.settings = sc.settings;
+                        applyCaseInputs(u, in, rc);
+                        fr = fly(rc, fo);
+                    } else
+                        fr = fly(sc, fo);
                 } catch (const std::exception& e) {
                     fr = FlightResult{};
                     fr.status = FlightStatus::Failed;

@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "simcore/ensemble/montecarlo.h"
+#include "simcore/statistics/sensitivity.h"
 #include "simcore/statistics/statistics.h"
 #include "simcore/statistics/voxel.h"
 
@@ -47,24 +48,131 @@ double correlation(const std::vector<double>& x, const std::vector<double>& y)
     return sxy / std::sqrt(sxx * syy);
 }
 
-/// Correlation of each drawn scalar input with the main outcomes over the
-/// successful dispersed runs: which uncertainty drives what. Inputs that
-/// were not drawn (no spread) are left out.
-Json sensitivityJson(const EnsembleResult& r)
+/// The outputs whose spread the sensitivity explains, with their keys.
+struct OutputKey {
+    const char* name;
+    double (*get)(const FlightSummary&);
+};
+const OutputKey kOutputs[] = {
+    {"apogee_m", [](const FlightSummary& s) { return s.apogee; }},
+    {"apogee_time_s", [](const FlightSummary& s) { return s.apogeeTime; }},
+    {"landing_east_m", [](const FlightSummary& s) { return s.landingEast; }},
+    {"landing_north_m", [](const FlightSummary& s) { return s.landingNorth; }},
+    {"landing_distance_m", [](const FlightSummary& s) { return std::hypot(s.landingEast, s.landingNorth); }},
+    {"landing_time_s", [](const FlightSummary& s) { return s.landingTime; }},
+    {"max_speed_mps", [](const FlightSummary& s) { return s.maxSpeed; }},
+};
+
+/// The successful dispersed runs: what the sensitivity is computed from.
+std::vector<const RunRecord*> dispersedOkRuns(const EnsembleResult& r)
+{
+    std::vector<const RunRecord*> use;
+    for (const RunRecord& rec : r.runs)
+        if (rec.ok() && rec.run != 0)
+            use.push_back(&rec);
+    return use;
+}
+
+/// Every drawn input as a factor of the analysis: the paper's eleven, the
+/// extension inputs by name, and the stochastic wind model as one group
+/// of its 2K normals ("wind_model").
+std::vector<SensitivityFactor> sensitivityFactors(const EnsembleResult& r, const std::vector<const RunRecord*>& use)
 {
     struct In {
         const char* name;
         double SampledInputs::*field;
     };
-    const In inputs[] = {{"cd", &SampledInputs::cd}, {"cp", &SampledInputs::cp}, {"cn", &SampledInputs::cn},
+    const In paper[] = {{"cd", &SampledInputs::cd}, {"cp", &SampledInputs::cp}, {"cn", &SampledInputs::cn},
         {"first_chute", &SampledInputs::firstChute}, {"other_chutes", &SampledInputs::otherChutes},
         {"thrust", &SampledInputs::thrust}, {"mass", &SampledInputs::mass},
         {"declination_deg", &SampledInputs::declinationDeg}, {"azimuth_deg", &SampledInputs::azimuthDeg},
         {"wind_speed", &SampledInputs::windSpeed}, {"wind_direction_deg", &SampledInputs::windDirectionDeg}};
-    std::vector<const RunRecord*> use;
-    for (const RunRecord& rec : r.runs)
-        if (rec.ok() && rec.run != 0)
-            use.push_back(&rec);
+    const Eigen::Index n = static_cast<Eigen::Index>(use.size());
+    std::vector<SensitivityFactor> f;
+    for (const In& in : paper) {
+        SensitivityFactor s{in.name, Eigen::MatrixXd(n, 1)};
+        for (Eigen::Index i = 0; i < n; ++i)
+            s.x(i, 0) = use[static_cast<std::size_t>(i)]->inputs.*(in.field);
+        f.push_back(std::move(s));
+    }
+    for (std::size_t k = 0; k < r.inputNames.size(); ++k) {
+        SensitivityFactor s{r.inputNames[k], Eigen::MatrixXd(n, 1)};
+        bool complete = true;
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const auto& v = use[static_cast<std::size_t>(i)]->inputs.values;
+            complete = complete && k < v.size();
+            s.x(i, 0) = k < v.size() ? v[k] : 0.0;
+        }
+        if (complete)
+            f.push_back(std::move(s));
+    }
+    if (n > 0) {
+        const std::size_t k = use.front()->inputs.windNormals.size();
+        bool same = k > 0;
+        for (const RunRecord* rec : use)
+            same = same && rec->inputs.windNormals.size() == k;
+        if (same) {
+            SensitivityFactor s{"wind_model", Eigen::MatrixXd(n, static_cast<Eigen::Index>(k))};
+            for (Eigen::Index i = 0; i < n; ++i)
+                for (std::size_t j = 0; j < k; ++j)
+                    s.x(i, static_cast<Eigen::Index>(j)) = use[static_cast<std::size_t>(i)]->inputs.windNormals[j];
+            f.push_back(std::move(s));
+        }
+    }
+    return f;
+}
+
+/// "sensitivity": for each output, the variance share (SRC^2) of each drawn
+/// input ({"apogee_m": {"cd": 0.83, ...}}); and, kept from the first
+/// version of the summary, for each scalar input the Pearson correlation
+/// with apogee, landing east / north and time ({"cd": {"apogee_m": -0.9,
+/// ...}}). Output and input names never clash (UncertaintySpec::problem).
+/// "sensitivity_detail": per output, runs, R^2 and per input the SRC, the
+/// share and the first-order index with their 95 % bootstrap intervals.
+void sensitivityJson(const EnsembleResult& r, Json& sens, Json& detail)
+{
+    sens = Json::object();
+    detail = Json::object();
+    const std::vector<const RunRecord*> use = dispersedOkRuns(r);
+    const std::vector<SensitivityFactor> factors = sensitivityFactors(r, use);
+    std::vector<std::vector<double>> ys;
+    for (const OutputKey& o : kOutputs) {
+        std::vector<double> y;
+        for (const RunRecord* rec : use)
+            y.push_back(o.get(rec->summary));
+        ys.push_back(std::move(y));
+    }
+    const std::vector<OutputSensitivity> res = sensitivity(factors, ys);
+    auto finiteOrNull = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+    for (std::size_t k = 0; k < res.size(); ++k) {
+        Json shares = Json::object();
+        Json d = Json::object();
+        d["runs"] = res[k].runs;
+        d["r2"] = finiteOrNull(res[k].r2);
+        Json ins = Json::object();
+        for (const FactorSensitivity& f : res[k].factors) {
+            if (std::isfinite(f.share))
+                shares[f.name] = f.share;
+            Json o = Json::object();
+            o["src"] = finiteOrNull(f.src);
+            o["share"] = finiteOrNull(f.share);
+            Json ci = Json::array();
+            ci.push(finiteOrNull(f.shareLow));
+            ci.push(finiteOrNull(f.shareHigh));
+            o["share_ci95"] = std::move(ci);
+            o["first_order"] = finiteOrNull(f.firstOrder);
+            Json fci = Json::array();
+            fci.push(finiteOrNull(f.firstOrderLow));
+            fci.push(finiteOrNull(f.firstOrderHigh));
+            o["first_order_ci95"] = std::move(fci);
+            ins[f.name] = std::move(o);
+        }
+        d["inputs"] = std::move(ins);
+        sens[kOutputs[k].name] = std::move(shares);
+        detail[kOutputs[k].name] = std::move(d);
+    }
+
+    // The correlations of the first version (scalar inputs only).
     std::vector<double> apogee, east, north, time;
     for (const RunRecord* rec : use) {
         apogee.push_back(rec->summary.apogee);
@@ -72,11 +180,10 @@ Json sensitivityJson(const EnsembleResult& r)
         north.push_back(rec->summary.landingNorth);
         time.push_back(rec->summary.landingTime);
     }
-    Json out = Json::object();
-    for (const In& in : inputs) {
-        std::vector<double> x;
-        for (const RunRecord* rec : use)
-            x.push_back(rec->inputs.*(in.field));
+    for (const SensitivityFactor& f : factors) {
+        if (f.x.cols() != 1)
+            continue;
+        const std::vector<double> x(f.x.data(), f.x.data() + f.x.rows());
         const double ra = correlation(x, apogee);
         if (!std::isfinite(ra))
             continue;
@@ -85,9 +192,8 @@ Json sensitivityJson(const EnsembleResult& r)
         o["landing_east_m"] = correlation(x, east);
         o["landing_north_m"] = correlation(x, north);
         o["landing_time_s"] = correlation(x, time);
-        out[in.name] = std::move(o);
+        sens[f.name] = std::move(o);
     }
-    return out;
 }
 
 } // namespace
@@ -144,7 +250,10 @@ Json ensembleSummaryJson(const EnsembleResult& r)
     }
     j["landing_ellipse"] = std::move(el);
     j["failed"] = std::move(failed);
-    j["sensitivity"] = sensitivityJson(r);
+    Json sens, detail;
+    sensitivityJson(r, sens, detail);
+    j["sensitivity"] = std::move(sens);
+    j["sensitivity_detail"] = std::move(detail);
     return j;
 }
 

@@ -14,6 +14,7 @@
 #include "simcore/core/atomic_file.h"
 #include "simcore/core/input_error.h"
 #include "simcore/core/rng.h"
+#include "uncertainty_inputs.h"
 
 namespace simcore {
 
@@ -157,6 +158,8 @@ SampledInputs sampleInputs(const UncertaintySpec& u, const SimulationCase& nomin
     d.massScale = out.mass;
     d.declinationDeltaDeg = out.declinationDeg;
     d.azimuthDeltaDeg = out.azimuthDeg;
+    // The extension inputs (their own streams; compose into d).
+    detail::drawExtensionInputs(u, runSeed, out);
 
     // Wind offset: the stochastic model on its own altitudes, plus the change
     // that a speed scale / direction rotation makes to the nominal profile,
@@ -181,6 +184,8 @@ SampledInputs sampleInputs(const UncertaintySpec& u, const SimulationCase& nomin
             for (Eigen::Index i = 0; i < k; ++i)
                 nn[i] = rn.normal();
             const Eigen::VectorXd pe = u.wind.perturbation(ne), pn = u.wind.perturbation(nn);
+            out.windNormals.assign(ne.data(), ne.data() + k);
+            out.windNormals.insert(out.windNormals.end(), nn.data(), nn.data() + k);
             const std::vector<double> ve(pe.data(), pe.data() + pe.size()), vn(pn.data(), pn.data() + pn.size());
             for (std::size_t i = 0; i < alt.size(); ++i) {
                 // Held (not extrapolated) outside the model's altitudes.
@@ -362,6 +367,8 @@ UncertaintySpec parseUncertaintyXml(const std::string& text, const std::string& 
         }
     }
 
+    detail::readExtensionInputs(sc, file, u);
+
     // The wind model: all six elements or none.
     const char* names[] = {"Mu", "HScale", "Sigma", "Eigenvectors", "Eigenvalues", "PHI"};
     const tinyxml2::XMLElement* els[6];
@@ -517,6 +524,7 @@ std::string uncertaintyToXml(const UncertaintySpec& u)
             s += " scale=\"" + num(w.scale) + "\"";
         s += ">" + rowsText(w.phi) + "</PHI>\n";
     }
+    s += detail::extensionInputsXml(u);
     s += "\t</StochasticCoefficients>\n</Uncertainty>\n";
     return s;
 }

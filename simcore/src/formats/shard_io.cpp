@@ -285,6 +285,10 @@ void writeRunRecord(ByteWriter& w, const RunRecord& r)
             w.i64(p.phase);
         }
     }
+    // Version 2: the extension inputs' draws and the wind model's normals
+    // (the sensitivity and the per-run inputs CSV need them).
+    w.doubles(in.values);
+    w.doubles(in.windNormals);
 }
 
 RunRecord readRunRecord(ByteReader& rd)
@@ -362,6 +366,8 @@ RunRecord readRunRecord(ByteReader& rd)
         }
         r.tracks.push_back(std::move(t));
     }
+    in.values = rd.doubles();
+    in.windNormals = rd.doubles();
     return r;
 }
 

@@ -56,6 +56,13 @@ struct EnsembleOptions {
     std::function<void(int run, const SampledInputs& inputs, const FlightResult& flight)> onFlight;
     int reorderWindow = 64;
     FlightFunction flight; ///< empty = simulateFlight
+    /// Builds the case of a dispersed run from its draws, e.g. designer
+    /// re-building the vehicle tables of a design whose component fields
+    /// ("component:" inputs of UncertaintySpec::inputs) are perturbed. Not
+    /// called for the nominal run 0. Called from worker threads: must be
+    /// thread-safe. The motor, recovery and launcher inputs are applied on
+    /// top of what it returns (applyCaseInputs). Empty = the nominal case.
+    std::function<SimulationCase(const SimulationCase& nominal, const SampledInputs& inputs)> caseBuilder;
 };
 
 struct EnsembleResult {
@@ -66,6 +73,9 @@ struct EnsembleResult {
     bool cancelled = false;      ///< stopped before all runs finished
     std::uint64_t seed = 0;
     int threads = 1; ///< threads actually used
+    /// Names of the spec's extension inputs (UncertaintySpec::inputs), the
+    /// columns of each record's inputs.values.
+    std::vector<std::string> inputNames;
     double wallSeconds = 0.0;
 
     /// The kept tracks of all successful runs (nominal first), for the
@@ -75,7 +85,8 @@ struct EnsembleResult {
 };
 
 /// Fly the ensemble. Never throws for a failing run (it is recorded with its
-/// reason); throws std::invalid_argument for bad options (runs < 1).
+/// reason); throws std::invalid_argument for bad options (runs < 1) or an
+/// unusable spec (UncertaintySpec::problem()).
 EnsembleResult runMonteCarlo(const SimulationCase& sc, const UncertaintySpec& u, const EnsembleOptions& opt);
 
 /// The inputs run `run` of an ensemble with master seed `seed` flies with

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "simcore/ensemble/distribution.h"
 #include "simcore/flight/flight.h"
 
 namespace simcore {
@@ -56,6 +57,46 @@ struct StochasticWind {
     Eigen::VectorXd perturbation(const Eigen::VectorXd& n) const;
 };
 
+/// How the drawn value of an UncertainInput acts on its target.
+enum class InputMode {
+    Scale, ///< multiplies the nominal value (a factor; clamped at 0)
+    Offset ///< is added to the nominal value
+};
+
+/// One uncertain input beyond the paper's eleven (docs/statistics.md,
+/// "Any input"). The target says what it perturbs:
+///   cd, cp, cn, first_chute, other_chutes, thrust, mass (Scale; on top of
+///     the paper's draw of the same quantity),
+///   launcher.declination_deg, launcher.azimuth_deg (Offset, deg),
+///   launcher.rail_length_m (Offset, m),
+///   motor.impulse, motor.burn_time (Scale: total impulse and burn time
+///     separately; the thrust during the burn scales by impulse / burn time),
+///   motor.ignition_delay_s (Offset: the delay from separation to the next
+///     stage's ignition),
+///   recovery.deploy_delay_s (Offset: added to every canopy's delay; an
+///     at-apogee canopy opens that long after apogee; negative sums are 0),
+///   recovery.deploy_altitude_m (Offset: altitude-triggered canopies),
+///   recovery.canopy_cd (Scale: every canopy's CdA),
+///   component:<id or name>.<field> (a numeric field of a design's
+///     component, e.g. component:Fins.cant_deg; applied by the case builder
+///     of EnsembleOptions, i.e. by designer; mode chosen by the user).
+/// Each input draws from its own stream, keyed by its name: adding or
+/// removing another input never changes this one's draws.
+struct UncertainInput {
+    std::string name;   ///< unique; key of the sensitivity and CSV column
+    std::string target; ///< what it perturbs (above)
+    InputMode mode = InputMode::Offset;
+    Distribution distribution;
+};
+
+/// Sets `mode` to a built-in target's fixed mode and returns true; false
+/// for a component target (its mode is the input's own) or an unknown one.
+bool builtinTargetMode(const std::string& target, InputMode& mode);
+/// True for "component:<id or name>.<field>".
+bool isComponentTarget(const std::string& target);
+/// The built-in target names (for messages, the GUI and the docs).
+std::vector<std::string> builtinTargets();
+
 /// Everything uncertain in one ensemble. A default-constructed spec has the
 /// paper's scalar values but no wind model (its matrices are empty); use
 /// paperDefaults() for the complete defaults including the original's wind.
@@ -77,6 +118,17 @@ struct UncertaintySpec {
     /// Probability that canopy i (index in each body's parachute list) fails
     /// to open; indices beyond the list use the last value; empty = never.
     std::vector<double> chuteFailureProbability; ///< (extension: ParachuteFailure)
+    /// Inputs beyond the eleven, any distribution (extension: <Inputs>).
+    std::vector<UncertainInput> inputs;
+    /// Optional correlation between some of `inputs`, by name (extension:
+    /// <Correlation>).
+    InputCorrelation correlation;
+
+    /// "" if the extension inputs and their correlation are usable, else a
+    /// message naming the input at fault.
+    std::string problem() const;
+    /// Index of input `name` in `inputs`, -1 if none.
+    int inputIndex(const std::string& name) const;
 
     /// The paper's defaults including the bundled wind model of the
     /// original's Uncertainty.xml.
@@ -93,7 +145,21 @@ struct SampledInputs {
     Dispersion dispersion;
     double cd = 1.0, cp = 1.0, cn = 1.0, firstChute = 1.0, otherChutes = 1.0, thrust = 1.0, mass = 1.0;
     double declinationDeg = 0.0, azimuthDeg = 0.0, windSpeed = 1.0, windDirectionDeg = 0.0;
+    /// The value drawn for each UncertaintySpec::inputs entry (same order;
+    /// after the Scale clamp); empty for the nominal run.
+    std::vector<double> values;
+    /// The stochastic wind model's standard normals (K east, then K north);
+    /// empty when the model is off. They say how much of the spread the
+    /// wind model explains.
+    std::vector<double> windNormals;
 };
+
+/// Apply the drawn inputs whose targets change the case's tables (motor.*,
+/// recovery.*, launcher.rail_length_m) to `sc`; the others act through
+/// in.dispersion. Component targets are the case builder's.
+void applyCaseInputs(const UncertaintySpec& u, const SampledInputs& in, SimulationCase& sc);
+/// True when applyCaseInputs has anything to do for `u`.
+bool hasCaseInputs(const UncertaintySpec& u);
 
 /// Draw one run's inputs. `nominal` supplies the wind profile (for the
 /// speed / direction perturbation) and the canopy count.

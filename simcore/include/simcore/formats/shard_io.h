@@ -28,7 +28,7 @@
 
 namespace simcore {
 
-constexpr int kShardFormatVersion = 1;
+constexpr int kShardFormatVersion = 2; ///< 2: per-run extension input draws and wind normals
 
 /// 64-bit FNV-1a, incremental: pass the previous value as `h` to continue.
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h = 0xcbf29ce484222325ULL);
