@@ -40,6 +40,11 @@ const char* kRunUsage =
     "  --mass-flow velocity|momentum   the burn's equation: velocity = m dv/dt = F (default for\n"
     "                        .rsim and .ork), momentum = dP/dt = F (default for SimulationInput.xml,\n"
     "                        the original core's; adds |dm/dt| v of thrust during the burn)\n"
+    "  --inputs-csv F        write every run's drawn inputs and outputs, one CSV row per run\n"
+    "  --until-ci PCT        add runs (batches of 100, in run order) until the 95 % confidence\n"
+    "                        intervals of the apogee mean and of the landing ellipse's semi-axes\n"
+    "                        are within PCT % (--runs N: at most N runs, default 100000); the\n"
+    "                        result equals --runs with the count it stops at\n"
     "  --long                long-form output XML (velocities, attitude, forces per sample)\n"
     "  --quiet               no progress or result lines on stderr\n"
     "  --shard K/M --out-shard F   fly slice K of M of the ensemble into a shard file (see 'merge')\n"
@@ -107,7 +112,9 @@ int cmdRun(const Args& args)
             // the ensemble's distribution over processes (shard_distribution.h)
             "shard", "out-shard",
             // ground polygons for the landing probabilities (ensembles)
-            "keep-out", "recovery-area"},
+            "keep-out", "recovery-area",
+            // every run's draws; the confidence-driven run count (issue 17)
+            "inputs-csv", "until-ci"},
         {"long", "help", "quiet"});
     if (a.has("help")) {
         std::fputs(kRunUsage, stdout);
@@ -153,8 +160,10 @@ int cmdRun(const Args& args)
     if (a.has("long"))
         in.shortData = false;
 
-    const long runs = runsOpt ? *runsOpt : (in.monteCarlo ? std::max(1L, in.iterations) : 1L);
-    if (runs > 1 || a.has("shard")) // a shard of a 1-run ensemble is still a shard
+    long runs = runsOpt ? *runsOpt : (in.monteCarlo ? std::max(1L, in.iterations) : 1L);
+    if (a.has("until-ci") && !runsOpt)
+        runs = 100000;                                   // the cap; --runs N lowers it
+    if (runs > 1 || a.has("shard") || a.has("until-ci")) // a shard of a 1-run ensemble is still a shard
         return runEnsemble(in, a, runs);
 
     // --- the nominal flight ---

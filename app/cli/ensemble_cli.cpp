@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "designer/formats/design_file.h"
 #include "run_context.h"
@@ -93,6 +96,46 @@ simcore::Json safetySummary(const simcore::EnsembleResult& res, const ParsedArgs
     return j;
 }
 
+/// The sensitivity table of the text output: per output, the inputs that
+/// explain at least 1 % of its variance (largest first), with the 95 %
+/// interval, and what the linear model leaves unexplained.
+void printSensitivity(FILE* out, const simcore::Json& summary)
+{
+    const simcore::Json* detail = summary.find("sensitivity_detail");
+    if (!detail || !detail->isObject())
+        return;
+    bool header = false;
+    for (const auto& [output, d] : detail->toObject()) {
+        const simcore::Json* ins = d.find("inputs");
+        const simcore::Json* r2 = d.find("r2");
+        if (!ins || !r2 || !r2->isNumber())
+            continue;
+        std::vector<std::pair<double, std::string>> rows;
+        for (const auto& [name, v] : ins->toObject()) {
+            const simcore::Json* share = v.find("share");
+            if (!share || !share->isNumber() || share->toNumber() < 0.01)
+                continue;
+            const auto& ci = v.find("share_ci95")->toArray();
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "%s %.2f [%.2f, %.2f]", name.c_str(), share->toNumber(),
+                ci[0].isNumber() ? ci[0].toNumber() : NAN, ci[1].isNumber() ? ci[1].toNumber() : NAN);
+            rows.emplace_back(share->toNumber(), buf);
+        }
+        std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+        if (!header) {
+            std::fprintf(out, "sensitivity (share of the variance, SRC^2 [95 %% interval]):\n");
+            header = true;
+        }
+        std::string line = "  " + output + ":";
+        for (std::size_t i = 0; i < rows.size() && i < 5; ++i)
+            line += (i ? ", " : " ") + rows[i].second;
+        char rest[64];
+        std::snprintf(
+            rest, sizeof rest, "%s unexplained %.2f", rows.empty() ? "" : ";", std::max(0.0, 1.0 - r2->toNumber()));
+        std::fprintf(out, "%s%s\n", line.c_str(), rest);
+    }
+}
+
 } // namespace
 
 // Declared in run_context.h.
@@ -119,6 +162,7 @@ simcore::UncertaintySpec ensembleUncertainty(const LoadedInput& in, const Parsed
 
 int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
 {
+    // (runs becomes the stopping count under --until-ci)
     if (runs < 1)
         throw UsageError("--runs: must be at least 1");
     const long seedArg = args.getInt("seed", 1);
@@ -195,11 +239,30 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
         }
     };
 
+    // --until-ci PCT: batches in run order until the intervals are narrow
+    // enough; the count it stops at depends only on the runs' results.
+    std::optional<simcore::UntilCi> until;
+    simcore::ConvergenceStatus convergence;
+    if (args.has("until-ci")) {
+        if (dist.mode() != EnsembleDistribution::Mode::Single)
+            throw UsageError("--until-ci: not with --shard or under mpirun (the stopping point needs every run); "
+                             "fly the count it reports with --runs N there: the same runs, bit for bit");
+        until.emplace();
+        until->percent = args.getDouble("until-ci", 5.0);
+        if (!(until->percent > 0.0) || until->percent > 100.0)
+            throw UsageError("--until-ci: expected a percentage in (0, 100]");
+        until->maxRuns = runs;
+        until->minRuns = std::min(runs, until->batch);
+    }
+
     simcore::EnsembleResult res;
     {
         SignalGuard guard;
-        res = simcore::runMonteCarlo(in.sc, u, opt);
+        res = until ? simcore::runMonteCarloUntil(in.sc, u, opt, *until, &convergence)
+                    : simcore::runMonteCarlo(in.sc, u, opt);
     }
+    if (until)
+        runs = res.requested; // the count it stopped at
     if (!quiet && res.cancelled)
         std::fprintf(stderr, "\nrocketsim-cli run: cancelled after %ld of %ld runs\n", res.completed, res.requested);
     if (csv)
@@ -215,6 +278,11 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
     if (!dist.finish(res, id))
         return dist.exitCode();
     res.requested = runs;
+    res.inputNames.clear(); // after a merge or a gather too: the spec names the columns
+    for (const simcore::UncertainInput& x : u.inputs)
+        res.inputNames.push_back(x.name);
+    if (auto p = args.get("inputs-csv"))
+        simcore::writeFileAtomic(*p, simcore::runInputsCsv(res, u));
     if (!haveNominal) {
         simcore::FlightOptions fo;
         fo.cancel = nullptr;
@@ -241,6 +309,18 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
     j["site"] = std::move(site);
     if (args.has("keep-out") || args.has("recovery-area"))
         j["safety"] = safetySummary(res, args);
+    if (until) {
+        simcore::Json c = simcore::Json::object();
+        c["target_pct"] = until->percent;
+        c["runs"] = runs;
+        c["max_runs"] = until->maxRuns;
+        c["batch"] = until->batch;
+        c["met"] = convergence.within(until->percent);
+        c["apogee_mean_ci_pct"] = convergence.apogeeMeanPct;
+        c["semi_major_ci_pct"] = convergence.semiMajorPct;
+        c["semi_minor_ci_pct"] = convergence.semiMinorPct;
+        j["until_ci"] = std::move(c);
+    }
     simcore::Json warnings = simcore::Json::array();
     for (const std::string& w : in.warnings)
         warnings.push(w);
@@ -275,6 +355,13 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
             el.find("mean_east_m")->toNumber(), el.find("mean_north_m")->toNumber(),
             s1->find("semi_major_m")->toNumber(), s1->find("semi_minor_m")->toNumber(),
             el.find("angle_deg")->toNumber());
+    printSensitivity(human, j);
+    if (until)
+        std::fprintf(human,
+            "until-ci: %s after %ld runs: 95 %% intervals apogee mean %.2f %%, ellipse semi-axes %.2f %% / %.2f %% "
+            "(target %.2f %%)\n",
+            convergence.within(until->percent) ? "met" : "NOT met", runs, convergence.apogeeMeanPct,
+            convergence.semiMajorPct, convergence.semiMinorPct, until->percent);
     if (res.cancelled)
         return 1;
     return res.failed == res.completed ? 1 : 0;

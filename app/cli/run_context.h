@@ -55,8 +55,9 @@ simcore::Json nominalSummary(const simcore::FlightResult& r);
 simcore::UncertaintySpec ensembleUncertainty(const LoadedInput& in, const ParsedArgs& args, std::string* source);
 
 /// The Monte Carlo branch of 'run': fly `runs` runs of `in` with the parsed
-/// options (--runs --seed --threads --xml --csv --summary --uncertainty),
-/// write the files asked for, return the exit status.
+/// options (--runs --seed --threads --xml --csv --summary --uncertainty
+/// --inputs-csv; --until-ci PCT: at most `runs`), write the files asked
+/// for, return the exit status.
 int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs);
 
 } // namespace cli

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "simcore/ensemble/montecarlo.h"
@@ -255,6 +256,51 @@ Json ensembleSummaryJson(const EnsembleResult& r)
     j["sensitivity"] = std::move(sens);
     j["sensitivity_detail"] = std::move(detail);
     return j;
+}
+
+std::string runInputsCsv(const EnsembleResult& r, const UncertaintySpec& u)
+{
+    auto num = [](double v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.17g", v);
+        return std::string(buf);
+    };
+    // A name with a comma or a quote is quoted (RFC 4180).
+    auto field = [](const std::string& s) {
+        if (s.find_first_of(",\"\n") == std::string::npos)
+            return s;
+        std::string q = "\"";
+        for (char c : s)
+            q += c == '"' ? std::string("\"\"") : std::string(1, c);
+        return q + "\"";
+    };
+    std::string out = "run,status,cd,cp,cn,first_chute,other_chutes,thrust,mass,declination_deg,azimuth_deg,wind_speed,"
+                      "wind_direction_deg";
+    for (const UncertainInput& in : u.inputs)
+        out += "," + field(in.name);
+    out += ",apogee_m,apogee_time_s,landing_east_m,landing_north_m,landing_distance_m,landing_time_s,max_speed_mps,"
+           "max_mach,landing_speed_mps\n";
+    for (const RunRecord& rec : r.runs) {
+        const SampledInputs& in = rec.inputs;
+        out += std::to_string(rec.run) + "," + (rec.ok() ? "ok" : "failed");
+        for (double v : {in.cd, in.cp, in.cn, in.firstChute, in.otherChutes, in.thrust, in.mass, in.declinationDeg,
+                 in.azimuthDeg, in.windSpeed, in.windDirectionDeg})
+            out += "," + num(v);
+        for (std::size_t k = 0; k < u.inputs.size(); ++k) {
+            // The nominal draws nothing: it flies factor 1, offset 0.
+            const double nominal = u.inputs[k].mode == InputMode::Scale ? 1.0 : 0.0;
+            out += "," + num(k < in.values.size() ? in.values[k] : nominal);
+        }
+        const FlightSummary& s = rec.summary;
+        if (rec.ok())
+            for (double v : {s.apogee, s.apogeeTime, s.landingEast, s.landingNorth,
+                     std::hypot(s.landingEast, s.landingNorth), s.landingTime, s.maxSpeed, s.maxMach, s.landingSpeed})
+                out += "," + num(v);
+        else
+            out += ",,,,,,,,,";
+        out += "\n";
+    }
+    return out;
 }
 
 Json comparisonJson(const std::vector<VoxelComparison>& rows)

@@ -48,7 +48,8 @@ void resample(std::uint64_t seed, int b, long n, std::vector<long>& idx)
 /// of the resampled rows: the coefficients (column k of `b`) are the SRCs
 /// of output k. ok[k] false when output k has no spread in this resample;
 /// returns false when a column has none.
-bool fitSrc(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, const std::vector<long>& idx, Eigen::MatrixXd& b,
+bool fitSrc(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, const std::vector<long>& idx,
+    const std::vector<std::vector<Eigen::Index>>& groups, Eigen::MatrixXd& b, Eigen::MatrixXd& shares,
     Eigen::VectorXd& r2, std::vector<char>& ok)
 {
     const Eigen::Index n = static_cast<Eigen::Index>(idx.size()), p = x.cols(), m = y.cols();
@@ -86,6 +87,18 @@ bool fitSrc(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, const std::vecto
         if (!b.col(k).allFinite())
             ok[static_cast<std::size_t>(k)] = 0;
     }
+    // A factor's share: the variance of its part of the linear predictor,
+    // Var(Z_g b_g) / Var(y) = b_g^T R_gg b_g; b_i^2 for a single column.
+    // (The sum of a group's b_j^2 would count the in-sample correlation of
+    // its columns twice and can exceed 1.)
+    shares.resize(static_cast<Eigen::Index>(groups.size()), m);
+    for (std::size_t g = 0; g < groups.size(); ++g)
+        for (Eigen::Index k = 0; k < m; ++k) {
+            Eigen::VectorXd part = Eigen::VectorXd::Zero(n);
+            for (Eigen::Index j : groups[g])
+                part += z.col(j) * b(j, k);
+            shares(static_cast<Eigen::Index>(g), k) = part.squaredNorm() / static_cast<double>(n - 1);
+        }
     return true;
 }
 
@@ -201,9 +214,9 @@ std::vector<OutputSensitivity> sensitivity(const std::vector<SensitivityFactor>&
     std::vector<char> okOut;
     for (int b = 0; b <= resamples; ++b) {
         resample(opt.seed, b, n, idx);
-        Eigen::MatrixXd coef;
+        Eigen::MatrixXd coef, shares;
         Eigen::VectorXd r2;
-        const bool fitted = fitSrc(x, y, idx, coef, r2, okOut);
+        const bool fitted = fitSrc(x, y, idx, factorCols, coef, shares, r2, okOut);
         for (Eigen::Index k = 0; k < m; ++k) {
             const bool ok = fitted && okOut[static_cast<std::size_t>(k)];
             OutputSensitivity& o = out[static_cast<std::size_t>(k)];
@@ -211,11 +224,8 @@ std::vector<OutputSensitivity> sensitivity(const std::vector<SensitivityFactor>&
                 o.r2 = r2[k];
             for (std::size_t f = 0; f < nf; ++f) {
                 double share = FactorSensitivity::kNaN;
-                if (ok) {
-                    share = 0.0;
-                    for (Eigen::Index j : factorCols[f])
-                        share += coef(j, k) * coef(j, k);
-                }
+                if (ok)
+                    share = shares(static_cast<Eigen::Index>(f), k);
                 const double fo =
                     binOf[f].empty() ? FactorSensitivity::kNaN : firstOrderIndex(y.col(k), binOf[f], bins, idx);
                 if (b == 0) {

@@ -89,6 +89,38 @@ struct EnsembleResult {
 /// unusable spec (UncertaintySpec::problem()).
 EnsembleResult runMonteCarlo(const SimulationCase& sc, const UncertaintySpec& u, const EnsembleOptions& opt);
 
+/// How precisely an ensemble knows its main figures: the half-widths of
+/// the 95 % confidence intervals, in percent of the estimate, of the apogee
+/// mean and of the landing ellipse's semi-axes (square roots of the
+/// landing covariance's eigenvalues; their interval from the asymptotic
+/// variance of the eigenvalue, (m4 - lambda^2) / n along its axis, which
+/// needs no normality). From the Ok runs, nominal included (as the summary).
+struct ConvergenceStatus {
+    long runs = 0;
+    double apogeeMeanPct = 0.0, semiMajorPct = 0.0, semiMinorPct = 0.0;
+    bool within(double pct) const
+    {
+        return runs >= 3 && apogeeMeanPct <= pct && semiMajorPct <= pct && semiMinorPct <= pct;
+    }
+};
+ConvergenceStatus convergenceStatus(const EnsembleResult& r);
+
+/// Fly until the intervals of convergenceStatus are within `percent` %:
+/// runs 0, 1, 2, ... in batches that end at multiples of `batch` (at least
+/// `minRuns`), checked after each batch, at most `maxRuns`. The stopping
+/// point depends only on the runs' results, never on the thread count, and
+/// the result equals runMonteCarlo with runs = the final count.
+struct UntilCi {
+    double percent = 5.0;
+    long batch = 100;
+    long minRuns = 100;
+    long maxRuns = 100000;
+};
+/// opt.runs, runBegin and runEnd are ignored (the batches set them);
+/// `status` (optional) receives the last check.
+EnsembleResult runMonteCarloUntil(const SimulationCase& sc, const UncertaintySpec& u, const EnsembleOptions& opt,
+    const UntilCi& until, ConvergenceStatus* status = nullptr);
+
 /// The inputs run `run` of an ensemble with master seed `seed` flies with
 /// (run 0: nominal, no dispersion).
 SampledInputs sampleRunInputs(const UncertaintySpec& u, const SimulationCase& sc, std::uint64_t seed, long run);
@@ -109,6 +141,15 @@ Track compactTrack(const BodyResult& body, int run, int pointsPerPhase);
 /// correlation of each drawn scalar input with the outcome over the Ok
 /// dispersed runs}. Statistics use the Ok runs (nominal included).
 Json ensembleSummaryJson(const EnsembleResult& r);
+
+/// Every run's draws with its outputs, one CSV row per run in run order
+/// (header: run, status, the paper's eleven inputs as drawn (factors and
+/// offsets; the nominal run 0 has factors 1 and offsets 0), the extension
+/// inputs by name, then apogee_m, apogee_time_s, landing_east_m,
+/// landing_north_m, landing_distance_m, landing_time_s, max_speed_mps,
+/// max_mach, landing_speed_mps; a failed run's outputs are empty). Numbers
+/// with 17 significant digits: the values round-trip exactly.
+std::string runInputsCsv(const EnsembleResult& r, const UncertaintySpec& u);
 
 /// Peak resident set size of this process so far, bytes (getrusage).
 long long peakRssBytes();

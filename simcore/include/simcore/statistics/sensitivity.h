@@ -34,7 +34,7 @@ struct FactorSensitivity {
     static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     std::string name;
     double src = kNaN;   ///< standardised regression coefficient (one-column factors)
-    double share = kNaN; ///< SRC^2 (a group: the sum over its columns)
+    double share = kNaN; ///< SRC^2 (a group: b_g^T R_gg b_g)
     double shareLow = kNaN, shareHigh = kNaN;
     double firstOrder = kNaN; ///< first-order index (NaN where the sample does not allow it)
     double firstOrderLow = kNaN, firstOrderHigh = kNaN;
