@@ -85,6 +85,7 @@ private slots:
     void plainRunNeedsNoMpirun();
     void failingRankIsReportedWithItsRuns();
     void ranksWithDifferentChunkSizes();
+    void extensionInputsAcrossRanks();
 
 private:
     QString mMpirun;
@@ -225,6 +226,45 @@ void TestCliMpi::ranksWithDifferentChunkSizes()
     QVERIFY2(p.code == 0, qPrintable(p.err));
     QVERIFY(readAll(csv) == readAll(mDir.filePath("plain.csv")));
     QCOMPARE(stableSummary(json), stableSummary(mDir.filePath("plain.json")));
+}
+
+void TestCliMpi::extensionInputsAcrossRanks()
+{
+    // Inputs beyond the paper's eleven (motor, recovery, launcher, a
+    // correlation): 2 ranks give the plain run's summary (sensitivity
+    // included) and every run's draws in --inputs-csv.
+    const QString unc = mDir.filePath("ext.xml");
+    {
+        QFile f(unc);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("<Uncertainty><StochasticCoefficients><CD>0.1</CD><Inputs>"
+                "<Input name=\"impulse\" target=\"motor.impulse\" sd=\"0.03\"/>"
+                "<Input name=\"burn\" target=\"motor.burn_time\" distribution=\"triangular\" low=\"0.9\" "
+                "mode=\"1\" high=\"1.2\"/>"
+                "<Input name=\"delay\" target=\"recovery.deploy_delay_s\" distribution=\"uniform\" low=\"0\" "
+                "high=\"2\"/>"
+                "<Input name=\"tilt\" target=\"launcher.declination_deg\" sd=\"0.5\"/></Inputs>"
+                "<Correlation inputs=\"impulse,burn\">1,-0.5;-0.5,1;</Correlation>"
+                "</StochasticCoefficients></Uncertainty>\n");
+    }
+    const QStringList args = {QStringLiteral("run"), mInput, QStringLiteral("--runs"), QStringLiteral("10"),
+        QStringLiteral("--seed"), QStringLiteral("77"), QStringLiteral("--threads"), QStringLiteral("1"),
+        QStringLiteral("--uncertainty"), unc};
+    const Proc plain = runProgram(QStringLiteral(ROCKETSIM_CLI),
+        args +
+            QStringList{QStringLiteral("--inputs-csv"), mDir.filePath("ext.csv"), QStringLiteral("--summary"),
+                mDir.filePath("ext.json")},
+        cleanEnv());
+    QVERIFY2(plain.code == 0, qPrintable(plain.err));
+    const Proc p = runProgram(mMpirun,
+        mpirunPrefix(2) + QStringList{QStringLiteral(ROCKETSIM_CLI)} + args +
+            QStringList{QStringLiteral("--inputs-csv"), mDir.filePath("ext2.csv"), QStringLiteral("--summary"),
+                mDir.filePath("ext2.json")},
+        cleanEnv());
+    QVERIFY2(p.code == 0, qPrintable(p.err));
+    QVERIFY(readAll(mDir.filePath("ext.csv")).find("impulse,burn,delay,tilt") != std::string::npos);
+    QVERIFY(readAll(mDir.filePath("ext2.csv")) == readAll(mDir.filePath("ext.csv")));
+    QCOMPARE(stableSummary(mDir.filePath("ext2.json")), stableSummary(mDir.filePath("ext.json")));
 }
 
 QTEST_GUILESS_MAIN(TestCliMpi)
