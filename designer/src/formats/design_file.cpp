@@ -584,6 +584,65 @@ std::vector<std::pair<std::string, simcore::NormalInput*>> uncertaintyInputs(sim
         {"windSpeed", &u.windSpeed}, {"windDirectionDeg", &u.windDirectionDeg}};
 }
 
+// ---- issue 17: the uncertainty's inputs beyond the paper's eleven ----
+// <Uncertainty> holds <Inputs><Input name target apply distribution mean
+// sd low high mode/></Inputs> and <Correlation inputs="a,b">...</Correlation>,
+// the same elements as the uncertainty XML (simcore reads them for both).
+void writeUncertaintyExtensions(Writer& w, const simcore::UncertaintySpec& u)
+{
+    if (!u.inputs.empty()) {
+        w.open("Inputs");
+        for (const simcore::UncertainInput& in : u.inputs) {
+            const simcore::Distribution& d = in.distribution;
+            w.open("Input");
+            w.attr("name", in.name);
+            w.attr("target", in.target);
+            w.attr("apply", in.mode == simcore::InputMode::Scale ? "scale" : "offset");
+            w.attr("distribution", simcore::distributionKindName(d.kind));
+            switch (d.kind) {
+            case simcore::DistributionKind::Normal:
+            case simcore::DistributionKind::LogNormal:
+                w.attr("mean", d.mean);
+                w.attr("sd", d.sd);
+                break;
+            case simcore::DistributionKind::TruncatedNormal:
+                w.attr("mean", d.mean);
+                w.attr("sd", d.sd);
+                w.attr("low", d.low);
+                w.attr("high", d.high);
+                break;
+            case simcore::DistributionKind::Uniform:
+                w.attr("low", d.low);
+                w.attr("high", d.high);
+                break;
+            case simcore::DistributionKind::Triangular:
+                w.attr("low", d.low);
+                w.attr("mode", d.mode);
+                w.attr("high", d.high);
+                break;
+            }
+            w.close();
+        }
+        w.close();
+    }
+    if (!u.correlation.empty()) {
+        std::string names, rows;
+        for (const std::string& n : u.correlation.names)
+            names += (names.empty() ? "" : ",") + n;
+        const Eigen::MatrixXd& m = u.correlation.matrix;
+        for (Eigen::Index i = 0; i < m.rows(); ++i) {
+            for (Eigen::Index j = 0; j < m.cols(); ++j)
+                rows += (j ? "," : "") + num(m(i, j));
+            rows += ";";
+        }
+        w.open("Correlation");
+        w.attr("inputs", names);
+        w.attr("matrix", rows);
+        w.close();
+    }
+}
+// ---- end of issue 17's block ----
+
 std::string joinNumbers(const std::vector<double>& v)
 {
     std::string s;
@@ -893,6 +952,7 @@ std::string designToXml(const Design& d)
         for (auto& [name, p] : uncertaintyInputs(u))
             ins.push_back({name, *p});
         writeInputs(w, ins);
+        writeUncertaintyExtensions(w, u);
         w.close();
     }
 
@@ -1074,6 +1134,7 @@ Design parseDesign(const std::string& text, const std::string& fileName)
             for (auto& [tn, tp] : targets)
                 if (tn == name)
                     *tp = val;
+        simcore::readUncertaintyExtensions(ue, fileName, u); // inputs beyond the eleven (issue 17)
         d.uncertainty = u;
     }
     if (auto* sc = r.child(root, "Scenarios", false)) {

@@ -367,7 +367,7 @@ UncertaintySpec parseUncertaintyXml(const std::string& text, const std::string& 
         }
     }
 
-    detail::readExtensionInputs(sc, file, u);
+    readUncertaintyExtensions(sc, file, u);
 
     // The wind model: all six elements or none.
     const char* names[] = {"Mu", "HScale", "Sigma", "Eigenvectors", "Eigenvalues", "PHI"};

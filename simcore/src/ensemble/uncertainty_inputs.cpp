@@ -318,8 +318,6 @@ void applyCaseInputs(const UncertaintySpec& u, const SampledInputs& in, Simulati
 
 // ---------------------------------------------------------------- XML
 
-namespace detail {
-
 namespace {
 
 std::string num(double v)
@@ -384,7 +382,7 @@ std::string escapeAttr(const std::string& s)
 
 } // namespace
 
-void readExtensionInputs(const tinyxml2::XMLElement* parent, const std::string& file, UncertaintySpec& u)
+void readUncertaintyExtensions(const tinyxml2::XMLElement* parent, const std::string& file, UncertaintySpec& u)
 {
     if (const tinyxml2::XMLElement* list = parent->FirstChildElement("Inputs")) {
         for (const auto* e = list->FirstChildElement(); e; e = e->NextSiblingElement()) {
@@ -436,7 +434,9 @@ void readExtensionInputs(const tinyxml2::XMLElement* parent, const std::string& 
         u.correlation.names = splitNames(names);
         const Eigen::Index n = static_cast<Eigen::Index>(u.correlation.names.size());
         std::vector<double> vals;
-        const std::string text = c->GetText() ? c->GetText() : "";
+        // The rows as the element's text, or (a design file) its 'matrix' attribute.
+        const char* body = c->Attribute("matrix") ? c->Attribute("matrix") : c->GetText();
+        const std::string text = body ? body : "";
         std::string tok;
         for (char ch : text + ",") {
             if (ch == ',' || ch == ';') {
@@ -470,6 +470,8 @@ void readExtensionInputs(const tinyxml2::XMLElement* parent, const std::string& 
         throw InputError(file, at ? at->GetLineNum() : parent->GetLineNum(), at ? at->Name() : "Inputs", p);
     }
 }
+
+namespace detail {
 
 std::string extensionInputsXml(const UncertaintySpec& u)
 {

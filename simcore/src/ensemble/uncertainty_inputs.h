@@ -7,10 +7,6 @@
 
 #include "simcore/ensemble/uncertainty.h"
 
-namespace tinyxml2 {
-class XMLElement;
-}
-
 namespace simcore::detail {
 
 /// Draw every UncertaintySpec::inputs entry of one run into in.values and
@@ -18,8 +14,6 @@ namespace simcore::detail {
 /// into in.dispersion. `runSeed` is the run's stream seed.
 void drawExtensionInputs(const UncertaintySpec& u, std::uint64_t runSeed, SampledInputs& in);
 
-/// Read <Inputs> and <Correlation> under `parent` (StochasticCoefficients).
-void readExtensionInputs(const tinyxml2::XMLElement* parent, const std::string& file, UncertaintySpec& u);
 /// The same elements as XML text, indented for StochasticCoefficients ("" if none).
 std::string extensionInputsXml(const UncertaintySpec& u);
 

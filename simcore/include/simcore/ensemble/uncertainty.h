@@ -16,6 +16,10 @@
 #include "simcore/ensemble/distribution.h"
 #include "simcore/flight/flight.h"
 
+namespace tinyxml2 {
+class XMLElement;
+}
+
 namespace simcore {
 
 class Rng;
@@ -171,6 +175,18 @@ SampledInputs sampleInputs(const UncertaintySpec& u, const SimulationCase& nomin
 /// (or std::runtime_error) "FILE:LINE: element <X>: message".
 UncertaintySpec readUncertaintyFile(const std::string& path);
 UncertaintySpec parseUncertaintyXml(const std::string& text, const std::string& fileName);
+/// Read the extension elements <Inputs> (UncertaintySpec::inputs) and
+/// <Correlation> under `parent` (the uncertainty XML's
+/// StochasticCoefficients, or a design file's <Uncertainty>) into `u`, and
+/// check them (UncertaintySpec::problem). Throws simcore::InputError naming
+/// the file, line and element. Attributes of <Input>: name (default: the
+/// target), target, apply = scale | offset (component targets; default
+/// offset), distribution = normal | truncated_normal | uniform | lognormal
+/// | triangular, and its parameters mean, sd, low, high, mode.
+/// <Correlation inputs="a,b,...">r11,r12,...;r21,...;</Correlation> (or the
+/// rows in a 'matrix' attribute).
+void readUncertaintyExtensions(const tinyxml2::XMLElement* parent, const std::string& file, UncertaintySpec& u);
+
 /// Write in the original's format (extension elements only when they differ
 /// from the defaults of an original file); atomic.
 void writeUncertaintyFile(const UncertaintySpec& u, const std::string& path);
