@@ -14,7 +14,8 @@
 #include <Eigen/Core>
 
 #include "simcore/ensemble/distribution.h"
-#include "simcore/flight/flight.h"
+#include "simcore/flight/dispersion.h"
+#include "simcore/flight/vehicle.h"
 
 namespace tinyxml2 {
 class XMLElement;
