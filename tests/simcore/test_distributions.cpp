@@ -13,6 +13,7 @@
 #include "simcore/ensemble/distribution.h"
 #include "simcore/ensemble/montecarlo.h"
 #include "simcore/ensemble/uncertainty.h"
+#include "simcore/formats/crs_io.h"
 
 using namespace simcore;
 
@@ -369,6 +370,36 @@ private slots:
         SimulationCase nominal = sc;
         applyCaseInputs(u, sampleRunInputs(u, sc, 1, 0), nominal);
         QCOMPARE(nominal.vehicle.stages[0].stack.time, b.time);
+    }
+
+    void thrustMisalignmentTiltsTheFlight()
+    {
+        // The sample rocket on a vertical rail in still air lands near the
+        // pad; a 1 deg misaligned thrust line pushes it off to one side, and
+        // turning the tilt by 180 deg about the roll axis mirrors the drift.
+        SimulationCase sc = readSimulationInput(std::string(ROCKETSIM_TEST_DATA_DIR) + "/crs/SimulationInput.xml").sc;
+        sc.wind = WindProfile{};
+        sc.site.declinationDeg = 0.0;
+        sc.settings.recordSteps = false;
+        const FlightResult straight = simulateFlight(sc);
+        FlightOptions a, b;
+        a.dispersion.thrustMisalignmentDeg = b.dispersion.thrustMisalignmentDeg = 1.0;
+        b.dispersion.thrustMisalignmentRollDeg = 180.0;
+        const FlightResult fa = simulateFlight(sc, a), fb = simulateFlight(sc, b);
+        QCOMPARE(fa.status, FlightStatus::Ok);
+        QCOMPARE(fb.status, FlightStatus::Ok);
+        const Eigen::Vector2d p0(straight.summary.landingEast, straight.summary.landingNorth);
+        const Eigen::Vector2d pa(fa.summary.landingEast, fa.summary.landingNorth);
+        const Eigen::Vector2d pb(fb.summary.landingEast, fb.summary.landingNorth);
+        QVERIFY2(p0.norm() < 1.0, qPrintable(QString::number(p0.norm())));
+        QVERIFY2(pa.norm() > 10.0, qPrintable(QString::number(pa.norm())));
+        QVERIFY2((pa + pb).norm() < 0.05 * pa.norm(), qPrintable(QString("%1 %2").arg(pa.norm()).arg(pb.norm())));
+        QVERIFY(fa.summary.apogee < straight.summary.apogee); // a tilted climb peaks lower
+        // Through the ensemble: a drawn misalignment acts the same way.
+        UncertaintySpec u = UncertaintySpec::none();
+        u.inputs.push_back(input("mis", "motor.misalignment_deg", InputMode::Offset, Distribution::uniform(1.0, 1.0)));
+        const SampledInputs in = sampleRunInputs(u, sc, 1, 1);
+        QCOMPARE(in.dispersion.thrustMisalignmentDeg, 1.0);
     }
 };
 

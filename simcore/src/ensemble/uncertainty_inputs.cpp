@@ -38,6 +38,8 @@ constexpr Target kTargets[] = {
     {"launcher.declination_deg", InputMode::Offset, Where::Dispersion},
     {"launcher.azimuth_deg", InputMode::Offset, Where::Dispersion},
     {"launcher.rail_length_m", InputMode::Offset, Where::Case},
+    {"motor.misalignment_deg", InputMode::Offset, Where::Dispersion},
+    {"motor.misalignment_roll_deg", InputMode::Offset, Where::Dispersion},
     {"motor.impulse", InputMode::Scale, Where::Case},
     {"motor.burn_time", InputMode::Scale, Where::Case},
     {"motor.ignition_delay_s", InputMode::Offset, Where::Case},
@@ -211,6 +213,10 @@ void drawExtensionInputs(const UncertaintySpec& u, std::uint64_t runSeed, Sample
             d.declinationDeltaDeg += v;
         else if (t == "launcher.azimuth_deg")
             d.azimuthDeltaDeg += v;
+        else if (t == "motor.misalignment_deg")
+            d.thrustMisalignmentDeg += v;
+        else if (t == "motor.misalignment_roll_deg")
+            d.thrustMisalignmentRollDeg += v;
     }
 }
 

@@ -234,6 +234,18 @@ public:
         const double A = b.aero.refArea();
         const double axial = cd * qdyn * A;
         Eigen::Vector3d F = (thrust - (vax > 0.0 ? axial : (vax < 0.0 ? -axial : 0.0))) * ra;
+        // A misaligned thrust line: the part of the thrust across the body
+        // axis, and its moment about the CG from the nozzle at the tail.
+        Eigen::Vector3d thrustSide = Eigen::Vector3d::Zero();
+        if (disp_.thrustMisalignmentDeg != 0.0 && thrust > 0.0) {
+            const double delta = disp_.thrustMisalignmentDeg * std::numbers::pi / 180.0;
+            const double phi = disp_.thrustMisalignmentRollDeg * std::numbers::pi / 180.0;
+            const Eigen::Vector3d dirBody(
+                std::sin(delta) * std::cos(phi), std::sin(delta) * std::sin(phi), std::cos(delta));
+            const Eigen::Vector3d ft = thrust * (R * dirBody);
+            thrustSide = ft;
+            F += ft - thrust * ra;
+        }
 
         // Angular velocity from the angular momentum: w_b = I^-1 R^T L.
         const Eigen::Vector3d Lb = R.transpose() * L;
@@ -258,6 +270,8 @@ public:
         F += FN;
         F.z() -= m * g;
         Eigen::Vector3d tau = rcp.cross(FN);
+        if (thrustSide != Eigen::Vector3d::Zero())
+            tau += (-(b.aero.refLength() - mp.cg) * ra).cross(thrustSide);
         const Eigen::Vector3d wperp = ww - ww.dot(ra) * ra;
         tau -= mp.jetDamping * wperp;
         const double cmq = b.aero.pitchDamping(mach);
@@ -1147,7 +1161,7 @@ FlightResult simulateFlight(const SimulationCase& sc, const FlightOptions& opt)
     const Dispersion& d = opt.dispersion;
     auto finite = [](double v) { return std::isfinite(v); };
     const double scales[] = {d.cdScale, d.cpScale, d.cnScale, d.firstChuteScale, d.otherChuteScale, d.thrustScale,
-        d.massScale, d.declinationDeltaDeg, d.azimuthDeltaDeg};
+        d.massScale, d.declinationDeltaDeg, d.azimuthDeltaDeg, d.thrustMisalignmentDeg, d.thrustMisalignmentRollDeg};
     for (double v : scales)
         if (!finite(v)) {
             problems.push_back("dispersion: a scale or angle is not finite");

@@ -289,6 +289,8 @@ void writeRunRecord(ByteWriter& w, const RunRecord& r)
     // (the sensitivity and the per-run inputs CSV need them).
     w.doubles(in.values);
     w.doubles(in.windNormals);
+    w.f64(d.thrustMisalignmentDeg);
+    w.f64(d.thrustMisalignmentRollDeg);
 }
 
 RunRecord readRunRecord(ByteReader& rd)
@@ -368,6 +370,8 @@ RunRecord readRunRecord(ByteReader& rd)
     }
     in.values = rd.doubles();
     in.windNormals = rd.doubles();
+    d.thrustMisalignmentDeg = rd.f64();
+    d.thrustMisalignmentRollDeg = rd.f64();
     return r;
 }
 

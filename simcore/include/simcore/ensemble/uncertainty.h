@@ -78,6 +78,9 @@ enum class InputMode {
 ///     separately; the thrust during the burn scales by impulse / burn time),
 ///   motor.ignition_delay_s (Offset: the delay from separation to the next
 ///     stage's ignition),
+///   motor.misalignment_deg, motor.misalignment_roll_deg (Offset, deg: the
+///     thrust line's tilt from the body axis and the roll angle of the
+///     direction it tilts to; e.g. uniform 0..360 for the latter),
 ///   recovery.deploy_delay_s (Offset: added to every canopy's delay; an
 ///     at-apogee canopy opens that long after apogee; negative sums are 0),
 ///   recovery.deploy_altitude_m (Offset: altitude-triggered canopies),

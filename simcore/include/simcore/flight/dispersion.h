@@ -17,6 +17,12 @@ struct Dispersion {
     double massScale = 1.0;           ///< multiplies mass and inertia
     double declinationDeltaDeg = 0.0; ///< added to the rail declination
     double azimuthDeltaDeg = 0.0;     ///< added to the rail azimuth
+    /// Thrust misalignment: the thrust line tilted from the body axis by this
+    /// angle, towards the body direction at `thrustMisalignmentRollDeg`
+    /// about the roll axis (0 = body x), acting at the tail (refLength from
+    /// the nose); off the rail only (the rail holds the rocket).
+    double thrustMisalignmentDeg = 0.0;
+    double thrustMisalignmentRollDeg = 0.0;
     /// Wind offset (FROM-vector, m/s) added to the wind profile, at altitudes
     /// `windOffsetAltitude` (empty = none). Interpolated, held above the top.
     std::vector<double> windOffsetAltitude, windOffsetEast, windOffsetNorth;
