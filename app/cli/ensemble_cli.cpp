@@ -180,6 +180,18 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
     const simcore::UncertaintySpec u = ensembleUncertainty(in, args, &source);
 
     simcore::EnsembleOptions opt;
+    // "component:" inputs perturb the design itself: each run re-builds its
+    // vehicle tables from the perturbed design (designer).
+    if (std::any_of(u.inputs.begin(), u.inputs.end(),
+            [](const simcore::UncertainInput& x) { return simcore::isComponentTarget(x.target); })) {
+        if (!in.design)
+            throw simcore::InputError(source, 0, "Input",
+                "component:<id or name>.<field> inputs need a design (.rsim) input; " + in.path + " is not one");
+        const std::string problem = designer::componentInputsProblem(*in.design, u);
+        if (!problem.empty())
+            throw simcore::InputError(source, 0, "Input", problem);
+        opt.caseBuilder = designer::componentCaseBuilder(*in.design, u, in.scenario);
+    }
     opt.runs = runs;
     opt.seed = static_cast<std::uint64_t>(seedArg);
     opt.threads = static_cast<int>(threads);

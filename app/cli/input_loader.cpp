@@ -56,6 +56,8 @@ LoadedInput loadInput(const std::string& path, int simulation)
         }
         if (d.hasUncertainty || scenario >= 0)
             in.uncertainty = d.uncertaintyFor(scenario);
+        in.design = std::make_shared<const designer::Design>(d);
+        in.scenario = scenario;
         return in;
     }
     if (ext == ".ork") {

@@ -2,11 +2,13 @@
 // What the 'run' command shares between its parts: loading any supported
 // input into a SimulationCase (input_loader.cpp), the nominal JSON summary
 // (summary_json.cpp) and the Monte Carlo branch (ensemble_cli.cpp).
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "args.h"
+#include "designer/formats/design_file.h"
 #include "simcore/flight/flight.h"
 #include "simcore/core/json.h"
 #include "simcore/ensemble/uncertainty.h"
@@ -26,6 +28,10 @@ struct LoadedInput {
     /// chosen scenario's overrides); used when no file is given.
     std::optional<simcore::UncertaintySpec> uncertainty;
     std::vector<std::string> warnings;
+    /// A design input's model and scenario (-1 = none): the ensemble's
+    /// "component:" inputs perturb it run by run.
+    std::shared_ptr<const designer::Design> design;
+    int scenario = -1;
 };
 
 /// Load a SimulationInput.xml, a design file (.rsim) or an OpenRocket file

@@ -4,6 +4,7 @@
 // with the file, line and element.
 #include <QtTest>
 
+#include <cmath>
 #include <string>
 
 #include "designer/formats/design_file.h"
@@ -82,6 +83,52 @@ private slots:
             QVERIFY2(e.line() == line - 1 || e.line() == line, e.what()); // the <Inputs> line
             QVERIFY2(std::string(e.what()).find("unknown target 'motor.sparkle'") != std::string::npos, e.what());
         }
+    }
+
+    void componentFieldsPerturbTheTables()
+    {
+        // "component:" inputs: the payload mass (a mass component's own
+        // field, by name) and the body tube's length (by id 4).
+        const Design d = loadDesign(example("example.rsim"));
+        Design probe = d;
+        double* payload = componentField(probe, "component:Payload and avionics.mass");
+        QVERIFY(payload);
+        QCOMPARE(*payload, 2.554);
+        QVERIFY(componentField(probe, "component:4.length"));
+        QCOMPARE(*componentField(probe, "component:4.length"), 0.831);
+        QVERIFY(componentField(probe, "component:Nose cone.placement.offset"));
+        std::string why;
+        QVERIFY(!componentField(probe, "component:Nose cone.colour", &why));
+        QVERIFY2(why.find("no number field 'colour'") != std::string::npos, why.c_str());
+        QVERIFY(!componentField(probe, "component:Wing.length", &why));
+        QVERIFY2(why.find("no component with id or name 'Wing'") != std::string::npos, why.c_str());
+
+        simcore::UncertaintySpec u = simcore::UncertaintySpec::none();
+        u.inputs = {input("payload", "component:Payload and avionics.mass", simcore::InputMode::Offset,
+                        simcore::Distribution::uniform(0.5, 0.5)),
+            input("tube", "component:4.length", simcore::InputMode::Scale, simcore::Distribution::uniform(1.1, 1.1))};
+        QVERIFY(componentInputsProblem(d, u).empty());
+        const auto build = componentCaseBuilder(d, u);
+        QVERIFY(static_cast<bool>(build));
+        const simcore::SimulationCase nominal = d.simulationCase();
+        simcore::SampledInputs in;
+        in.values = {0.5, 1.1};
+        const simcore::SimulationCase rc = build(nominal, in);
+        const simcore::BodyTables& a = nominal.vehicle.stages[0].stack;
+        const simcore::BodyTables& b = rc.vehicle.stages[0].stack;
+        // 0.5 kg more payload, and the fibreglass tube (1850 kg/m^3, radii
+        // 0.055 / 0.053 m, 0.831 m long) 10 % longer: 0.1 x 1.044 kg more.
+        const double tubeMass = 1850.0 * M_PI * (0.055 * 0.055 - 0.053 * 0.053) * 0.831;
+        const double expected = 0.5 + 0.1 * tubeMass;
+        QVERIFY2(std::fabs(b.mass.front() - a.mass.front() - expected) < 0.002,
+            qPrintable(QString("%1 -> %2, expected +%3").arg(a.mass.front()).arg(b.mass.front()).arg(expected)));
+        QVERIFY2(std::fabs(b.refLength - a.refLength - 0.0831) < 1e-9,
+            qPrintable(QString("%1 -> %2").arg(a.refLength).arg(b.refLength)));
+        QCOMPARE(rc.site.railLength, nominal.site.railLength);
+        // A bad target is refused before any run.
+        u.inputs[1].target = "component:4.colour";
+        QVERIFY(componentInputsProblem(d, u).find("input 'tube'") != std::string::npos);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, componentCaseBuilder(d, u));
     }
 };
 

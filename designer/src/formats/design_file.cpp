@@ -613,6 +613,32 @@ void writeUncertaintyExtensions(Writer& w, const simcore::UncertaintySpec& u)
         w.close();
     }
 }
+/// Visits a component's fields like ReadIO / WriteIO and remembers the
+/// number field called `name`.
+struct FindFieldIO {
+    const std::string& name;
+    double* found = nullptr;
+    void num(const char* n, double& v, Check = Check::Any)
+    {
+        if (name == n)
+            found = &v;
+    }
+    void integer(const char*, int&, int = 0) {}
+    void flag(const char*, bool&) {}
+    void text(const char*, std::string&) {}
+    template <class E, std::size_t N> void choice(const char*, E&, const char* const (&)[N]) {}
+};
+
+Component* findComponentByIdOrName(std::vector<Component>& list, const std::string& key)
+{
+    for (Component& c : list) {
+        if (c.name == key || std::to_string(c.id) == key)
+            return &c;
+        if (Component* f = findComponentByIdOrName(c.children, key))
+            return f;
+    }
+    return nullptr;
+}
 // ---- end of issue 17's block ----
 
 std::string joinNumbers(const std::vector<double>& v)
@@ -1253,5 +1279,100 @@ std::string examplesDirectory()
         return std::string(env) + "/examples";
     return std::string(ROCKETSIM_RESOURCES_DIR) + "/examples";
 }
+
+// ---- issue 17: component fields as ensemble inputs ----
+
+double* componentField(Design& d, const std::string& target, std::string* problem)
+{
+    auto fail = [&](const std::string& m) -> double* {
+        if (problem)
+            *problem = "input target '" + target + "': " + m;
+        return nullptr;
+    };
+    const std::string prefix = "component:";
+    if (!simcore::isComponentTarget(target))
+        return fail("expected component:<id or name>.<field>");
+    const std::size_t dot = target.rfind('.');
+    std::string key = target.substr(prefix.size(), dot - prefix.size());
+    std::string field = target.substr(dot + 1);
+    // placement.offset, massOverride.mass / .cg: the last dot splits the
+    // component from the field, so take the group back into the field.
+    for (const char* group : {".placement", ".massOverride"}) {
+        const std::string g = group;
+        if (key.size() > g.size() && key.compare(key.size() - g.size(), g.size(), g) == 0) {
+            key.erase(key.size() - g.size());
+            field = g.substr(1) + "." + field;
+        }
+    }
+    Component* c = nullptr;
+    for (Stage& st : d.rocket.stages)
+        if (!c)
+            c = findComponentByIdOrName(st.components, key);
+    if (!c)
+        return fail("no component with id or name '" + key + "'");
+    if (field == "placement.offset")
+        return &c->placement.offset;
+    if (field == "massOverride.mass")
+        return c->massOverride.overrideMass ? &c->massOverride.mass
+                                            : fail("component '" + key + "' has no mass override to vary");
+    if (field == "massOverride.cg")
+        return c->massOverride.overrideCg ? &c->massOverride.cg
+                                          : fail("component '" + key + "' has no CG override to vary");
+    if (field == "surfaceRoughness")
+        return &c->surfaceRoughness;
+    if (field == "cdOverride")
+        return &c->cdOverride;
+    FindFieldIO io{field};
+    std::visit([&](auto& data) { fields(io, data); }, c->data);
+    if (!io.found)
+        if (MotorMount* mm = motorMountOf(*c); mm && mm->isMotorMount)
+            fields(io, *mm);
+    if (!io.found)
+        return fail("component '" + key + "' has no number field '" + field + "'");
+    return io.found;
+}
+
+std::string componentInputsProblem(const Design& d, const simcore::UncertaintySpec& u)
+{
+    Design copy = d;
+    for (const simcore::UncertainInput& in : u.inputs) {
+        if (!simcore::isComponentTarget(in.target))
+            continue;
+        std::string p;
+        if (!componentField(copy, in.target, &p))
+            return "input '" + in.name + "': " + p;
+    }
+    return "";
+}
+
+std::function<simcore::SimulationCase(const simcore::SimulationCase&, const simcore::SampledInputs&)>
+componentCaseBuilder(const Design& d, const simcore::UncertaintySpec& u, int scenario)
+{
+    std::vector<std::size_t> which;
+    for (std::size_t i = 0; i < u.inputs.size(); ++i)
+        if (simcore::isComponentTarget(u.inputs[i].target))
+            which.push_back(i);
+    if (which.empty())
+        return {};
+    const std::string p = componentInputsProblem(d, u);
+    if (!p.empty())
+        throw std::invalid_argument(p);
+    // Copies captured by value: every run works on its own copy of the design.
+    return [d, u, scenario, which](const simcore::SimulationCase& nominal, const simcore::SampledInputs& in) {
+        Design run = d;
+        for (std::size_t i : which) {
+            if (i >= in.values.size())
+                continue;
+            double* f = componentField(run, u.inputs[i].target);
+            if (f)
+                *f = u.inputs[i].mode == simcore::InputMode::Scale ? *f * in.values[i] : *f + in.values[i];
+        }
+        simcore::SimulationCase rc = nominal;
+        rc.vehicle = run.simulationCase(scenario).vehicle;
+        return rc;
+    };
+}
+
+// ---- end of issue 17's block ----
 
 } // namespace designer

@@ -7,6 +7,7 @@
 //
 // Saving is atomic and lossless: load -> save -> load gives the same model
 // and the same bytes (numbers are written in their shortest exact form).
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -106,6 +107,30 @@ void saveDesign(const Design& d, const std::string& path);
 /// which reports what the format cannot hold.
 simcore::SimulationInput toSimulationInput(const Design& d, bool monteCarlo = false, long iterations = 1,
     int scenario = -1, std::vector<std::string>* warnings = nullptr);
+
+/// The numeric field of a component for an ensemble input
+/// "component:<id or name>.<field>" (simcore::UncertainInput): `field` is a
+/// number attribute of the component's element in the design file
+/// (length, outerRadius, thickness, cantDeg, rootChord, span, cd, ...) or
+/// placement.offset, massOverride.mass, massOverride.cg (the component's
+/// mass / CG override, which must be set), surfaceRoughness, cdOverride.
+/// nullptr if there is no such component or field; `problem` (optional)
+/// then says which.
+double* componentField(Design& d, const std::string& target, std::string* problem = nullptr);
+
+/// "" if every "component:" input of `u` names an existing numeric field
+/// of `d`, else a message naming the first that does not.
+std::string componentInputsProblem(const Design& d, const simcore::UncertaintySpec& u);
+
+/// The Monte Carlo case builder (simcore::EnsembleOptions::caseBuilder)
+/// for the "component:" inputs of `u`: each run applies its drawn values to
+/// a copy of `d` (scale: multiplies the field; offset: adds to it) and
+/// re-builds the vehicle tables (scenario `scenario`); the rest of the
+/// nominal case (site, wind, atmosphere, settings) is kept. Empty when `u`
+/// has no component inputs. A perturbed design that cannot be built fails
+/// its run with the reason.
+std::function<simcore::SimulationCase(const simcore::SimulationCase&, const simcore::SampledInputs&)>
+componentCaseBuilder(const Design& d, const simcore::UncertaintySpec& u, int scenario = -1);
 
 /// The bundled example designs (resources/examples/*.rsim) directory.
 std::string examplesDirectory();
