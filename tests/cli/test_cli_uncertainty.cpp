@@ -129,6 +129,31 @@ private slots:
             r.err.contains("bad.xml:2") && r.err.contains("unknown target 'motor.thrust_colour'"), qPrintable(r.err));
     }
 
+    void componentInputsNeedADesign()
+    {
+        const QString u = mDir.filePath("component.xml");
+        std::ofstream(u.toStdString())
+            << "<Uncertainty><StochasticCoefficients><CD>0</CD><CoP>0</CoP><CN>0</CN><CDd>0</CDd><CDp>0</CDp>"
+               "<LaunchDeclination>0</LaunchDeclination><Thrust>0</Thrust><LaunchAzimuth>0</LaunchAzimuth><Inputs>"
+               "<Input name=\"payload\" target=\"component:Payload and avionics.mass\" distribution=\"uniform\" "
+               "low=\"0\" high=\"1\"/></Inputs></StochasticCoefficients></Uncertainty>\n";
+        const QString design = QStringLiteral(ROCKETSIM_RESOURCES_DIR "/examples/example.rsim");
+        const QString json = mDir.filePath("comp.json");
+        Run r = cli({"run", design, "--runs", "30", "--seed", "2", "--uncertainty", u, "--summary", json, "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        // Only the payload mass varies: a heavier rocket climbs less, so it
+        // explains nearly all of the apogee's spread, with a negative SRC.
+        const Json j = readJson(json);
+        const Json* pay = j.find("sensitivity_detail")->find("apogee_m")->find("inputs")->find("payload");
+        QVERIFY(pay);
+        QVERIFY2(pay->find("share")->toNumber() > 0.95, qPrintable(QString::number(pay->find("share")->toNumber())));
+        QVERIFY(pay->find("src")->toNumber() < 0.0);
+        // The original's input file has no components.
+        r = cli({"run", kSample, "--runs", "3", "--uncertainty", u, "--quiet"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("need a design (.rsim) input"), qPrintable(r.err));
+    }
+
     void untilCiIsReproducible()
     {
         // A loose target: stops at a multiple of 100 runs, at most 400.
