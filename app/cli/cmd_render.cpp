@@ -192,8 +192,10 @@ bool readOrFlyTracks(const ParsedArgs& a, const std::string& input, simcore::Tra
     const long n = a.getInt("ensemble", 100);
     if (n < 1 || n > 100000)
         throw UsageError("--ensemble: expected 1..100000 runs");
-    const simcore::UncertaintySpec u = ensembleUncertainty(in, a, nullptr);
+    std::string source;
+    const simcore::UncertaintySpec u = ensembleUncertainty(in, a, &source);
     simcore::EnsembleOptions opt;
+    useComponentInputs(in, u, source, opt);
     opt.runs = n;
     opt.seed = static_cast<std::uint64_t>(a.getInt("seed", 1));
     const simcore::EnsembleResult res = simcore::runMonteCarlo(in.sc, u, opt);

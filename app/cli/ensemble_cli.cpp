@@ -160,6 +160,24 @@ simcore::UncertaintySpec ensembleUncertainty(const LoadedInput& in, const Parsed
     return simcore::UncertaintySpec::paperDefaults();
 }
 
+// Declared in run_context.h.
+void useComponentInputs(
+    const LoadedInput& in, const simcore::UncertaintySpec& u, const std::string& source, simcore::EnsembleOptions& opt)
+{
+    // "component:" inputs perturb the design itself: each run re-builds its
+    // vehicle tables from the perturbed design (designer).
+    if (!std::any_of(u.inputs.begin(), u.inputs.end(),
+            [](const simcore::UncertainInput& x) { return simcore::isComponentTarget(x.target); }))
+        return;
+    if (!in.design)
+        throw simcore::InputError(source, 0, "Input",
+            "component:<id or name>.<field> inputs need a design (.rsim) input; " + in.path + " is not one");
+    const std::string problem = designer::componentInputsProblem(*in.design, u);
+    if (!problem.empty())
+        throw simcore::InputError(source, 0, "Input", problem);
+    opt.caseBuilder = designer::componentCaseBuilder(*in.design, u, in.scenario);
+}
+
 int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
 {
     // (runs becomes the stopping count under --until-ci)
@@ -180,18 +198,7 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
     const simcore::UncertaintySpec u = ensembleUncertainty(in, args, &source);
 
     simcore::EnsembleOptions opt;
-    // "component:" inputs perturb the design itself: each run re-builds its
-    // vehicle tables from the perturbed design (designer).
-    if (std::any_of(u.inputs.begin(), u.inputs.end(),
-            [](const simcore::UncertainInput& x) { return simcore::isComponentTarget(x.target); })) {
-        if (!in.design)
-            throw simcore::InputError(source, 0, "Input",
-                "component:<id or name>.<field> inputs need a design (.rsim) input; " + in.path + " is not one");
-        const std::string problem = designer::componentInputsProblem(*in.design, u);
-        if (!problem.empty())
-            throw simcore::InputError(source, 0, "Input", problem);
-        opt.caseBuilder = designer::componentCaseBuilder(*in.design, u, in.scenario);
-    }
+    useComponentInputs(in, u, source, opt);
     opt.runs = runs;
     opt.seed = static_cast<std::uint64_t>(seedArg);
     opt.threads = static_cast<int>(threads);

@@ -11,6 +11,7 @@
 #include "designer/formats/design_file.h"
 #include "simcore/flight/flight.h"
 #include "simcore/core/json.h"
+#include "simcore/ensemble/montecarlo.h"
 #include "simcore/ensemble/uncertainty.h"
 
 namespace cli {
@@ -59,6 +60,12 @@ simcore::Json nominalSummary(const simcore::FlightResult& r);
 /// in.uncertaintyPath, else the input's own settings, else the paper's
 /// defaults. `source` (optional) receives a description for the summary.
 simcore::UncertaintySpec ensembleUncertainty(const LoadedInput& in, const ParsedArgs& args, std::string* source);
+
+/// Wire the "component:" inputs of `u` (if any) into `opt` as designer's
+/// per-run case builder; throws simcore::InputError (naming `source`) when
+/// the input is not a design or a target names no component field.
+void useComponentInputs(
+    const LoadedInput& in, const simcore::UncertaintySpec& u, const std::string& source, simcore::EnsembleOptions& opt);
 
 /// The Monte Carlo branch of 'run': fly `runs` runs of `in` with the parsed
 /// options (--runs --seed --threads --xml --csv --summary --uncertainty
