@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "designer/formats/design_file.h"
+#include "designer/results/run_summary.h"
 #include "run_context.h"
 #include "shard_distribution.h"
 #include "simcore/core/atomic_file.h"
@@ -138,70 +139,48 @@ void printSensitivity(FILE* out, const simcore::Json& summary)
 
 } // namespace
 
-// Declared in run_context.h.
-simcore::UncertaintySpec ensembleUncertainty(const LoadedInput& in, const ParsedArgs& args, std::string* source)
-{
-    std::string path = args.get("uncertainty", in.uncertaintyPath);
-    if (!path.empty()) {
-        if (source)
-            *source = path;
-        return simcore::readUncertaintyFile(path);
-    }
-    if (in.uncertainty) {
-        if (source) {
-            // Appended piecewise: GCC 12 gives a false -Wrestrict on "a" + s + "b".
-            *source = "design (";
-            source->append(in.path).append(")");
-        }
-        return *in.uncertainty;
-    }
-    if (source)
-        *source = "default (paper Table 4 + original wind model)";
-    return simcore::UncertaintySpec::paperDefaults();
-}
+namespace {
 
-// Declared in run_context.h.
-void useComponentInputs(
-    const LoadedInput& in, const simcore::UncertaintySpec& u, const std::string& source, simcore::EnsembleOptions& opt)
+/// Wire the "component:" inputs of `u` (if any) into `opt` as designer's
+/// per-run case builder; the input must be a design (a project with
+/// components), every target an existing field.
+void useComponentInputs(const designer::OpenedInput& opened, const simcore::UncertaintySpec& u,
+    const std::string& source, simcore::EnsembleOptions& opt)
 {
-    // "component:" inputs perturb the design itself: each run re-builds its
-    // vehicle tables from the perturbed design (designer).
     if (!std::any_of(u.inputs.begin(), u.inputs.end(),
             [](const simcore::UncertainInput& x) { return simcore::isComponentTarget(x.target); }))
         return;
-    if (!in.design)
+    if (opened.kind != "design")
         throw simcore::InputError(source, 0, "Input",
-            "component:<id or name>.<field> inputs need a design (.rsim) input; " + in.path + " is not one");
-    const std::string problem = designer::componentInputsProblem(*in.design, u);
+            "component:<id or name>.<field> inputs need a design (.rsim) input; " + opened.path + " is not one");
+    const std::string problem = designer::componentInputsProblem(opened.project, u);
     if (!problem.empty())
         throw simcore::InputError(source, 0, "Input", problem);
-    opt.caseBuilder = designer::componentCaseBuilder(*in.design, u, in.scenario);
+    opt.caseBuilder = designer::componentCaseBuilder(opened.project, u, opened.scenario);
 }
 
-int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
+} // namespace
+
+int runEnsemble(const designer::OpenedInput& opened, designer::PreparedRun in, const ParsedArgs& args)
 {
-    // (runs becomes the stopping count under --until-ci)
+    long runs = in.runs; // becomes the stopping count under --until-ci
     if (runs < 1)
         throw UsageError("--runs: must be at least 1");
-    const long seedArg = args.getInt("seed", 1);
-    if (seedArg < 0)
-        throw UsageError("--seed: must not be negative");
-    const long threads = args.getInt("threads", 0);
-    if (threads < 0)
-        throw UsageError("--threads: must not be negative");
     // Bad polygons are usage errors before any run is flown.
     for (const char* o : {"keep-out", "recovery-area"})
         if (auto v = args.get(o))
             (void)parsePolygons(o, *v);
 
-    std::string source;
-    const simcore::UncertaintySpec u = ensembleUncertainty(in, args, &source);
+    // A shard of a 1-run ensemble: prepareRun left the uncertainty out.
+    if (in.uncertaintySource.empty())
+        in.uncertainty = designer::ensembleUncertainty(opened, args.get("uncertainty", ""), &in.uncertaintySource);
+    const simcore::UncertaintySpec& u = in.uncertainty;
 
     simcore::EnsembleOptions opt;
-    useComponentInputs(in, u, source, opt);
+    useComponentInputs(opened, u, in.uncertaintySource, opt);
     opt.runs = runs;
-    opt.seed = static_cast<std::uint64_t>(seedArg);
-    opt.threads = static_cast<int>(threads);
+    opt.seed = in.seed;
+    opt.threads = in.threads;
     opt.keepTracks = false; // the summary needs only the run summaries
     opt.cancel = &gCancel;
     // Which part of the ensemble this process flies (all of it, an MPI
@@ -308,26 +287,10 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
         nominal = simcore::simulateFlight(in.sc, fo);
     }
 
-    simcore::Json j = simcore::Json::object();
-    j["input"] = in.path;
-    j["runs"] = runs;
-    j["seed"] = static_cast<double>(opt.seed);
-    j["threads"] = res.threads;
-    j["uncertainty"] = source;
-    j["mass_flow"] = designer::massFlowFormName(in.sc.settings.massFlow);
-    j["nominal"] = nominalSummary(nominal);
-    const simcore::Json e = simcore::ensembleSummaryJson(res);
-    for (const auto& [k, v] : e.toObject())
-        j[k] = v;
-    j["wall_s"] = res.wallSeconds;
-    j["runs_per_s"] = res.wallSeconds > 0 ? res.completed / res.wallSeconds : 0.0;
-    simcore::Json site = simcore::Json::object();
-    site["east_m"] = in.sc.site.east;
-    site["north_m"] = in.sc.site.north;
-    site["altitude_m"] = in.sc.site.altitude;
-    j["site"] = std::move(site);
+    simcore::Json safety;
     if (args.has("keep-out") || args.has("recovery-area"))
-        j["safety"] = safetySummary(res, args);
+        safety = safetySummary(res, args);
+    simcore::Json j = designer::ensembleRunSummary(in, res, nominal, safety.isNull() ? nullptr : &safety);
     if (until) {
         simcore::Json c = simcore::Json::object();
         c["target_pct"] = until->percent;
@@ -340,10 +303,6 @@ int runEnsemble(const LoadedInput& in, const ParsedArgs& args, long runs)
         c["semi_minor_ci_pct"] = convergence.semiMinorPct;
         j["until_ci"] = std::move(c);
     }
-    simcore::Json warnings = simcore::Json::array();
-    for (const std::string& w : in.warnings)
-        warnings.push(w);
-    j["warnings"] = std::move(warnings);
     // --summary F ('-' or /dev/stdout: standard output); with no output at
     // all asked for, the summary goes to standard output, like a single run.
     std::string summaryPath = args.get("summary", "");

@@ -604,8 +604,11 @@ void EnsembleScene::Impl::addTrajectories(PropBuilder& pb) const
         }
     }
     if (colorMode == ColorMode::Phase && (!shown.empty() || !nominal.empty())) {
-        for (int p : phases)
-            pb.entries.push_back({trScene("Phase %1").arg(p), phaseColour(p), false});
+        for (int p : phases) {
+            const auto name = phaseNames.find(p);
+            pb.entries.push_back(
+                {name != phaseNames.end() ? name->second : trScene("Phase %1").arg(p), phaseColour(p), false});
+        }
     }
     if (!nominal.empty() && emphasiseNominal) {
         auto pd = tracksPolyData(nominal, colorMode, lo, hi);
@@ -1030,6 +1033,11 @@ void EnsembleScene::setColorMode(ColorMode mode)
     d->touch();
 }
 ColorMode EnsembleScene::colorMode() const { return d->colorMode; }
+void EnsembleScene::setPhaseNames(const std::map<int, QString>& names)
+{
+    d->phaseNames = names;
+    d->touch();
+}
 void EnsembleScene::setEmphasiseNominal(bool on)
 {
     d->emphasiseNominal = on;
