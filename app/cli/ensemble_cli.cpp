@@ -260,7 +260,7 @@ int runEnsemble(const designer::OpenedInput& opened, designer::PreparedRun in, c
                     : simcore::runMonteCarlo(in.sc, u, opt);
     }
     if (until)
-        runs = res.requested; // the count it stopped at
+        in.runs = runs = res.requested; // the count it stopped at (the summary's "runs")
     if (!quiet && res.cancelled)
         std::fprintf(stderr, "\nrocketsim-cli run: cancelled after %ld of %ld runs\n", res.completed, res.requested);
     if (csv)
