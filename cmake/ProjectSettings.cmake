@@ -52,6 +52,8 @@ pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip>=1.7)
 # GeographicLib (ellipsoid geodesy: the site's local frame to WGS84).
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 find_package(Threads REQUIRED)
+# Boost.Math (header-only): the quantile functions of the ensemble's distributions.
+find_package(Boost 1.71 REQUIRED)
 
 if(ROCKETSIM_BUILD_GUI OR ROCKETSIM_BUILD_TESTS)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets Test Concurrent Charts OpenGL OpenGLWidgets LinguistTools Svg)

@@ -376,6 +376,92 @@ void writeInputs(Writer& w, const std::vector<std::pair<std::string, simcore::No
     }
 }
 
+// ---- issue 17: the uncertainty's inputs beyond the paper's eleven ----
+// <Uncertainty> holds <Inputs><Input name target apply distribution mean
+// sd low high mode/></Inputs> and <Correlation inputs="a,b">...</Correlation>,
+// the same elements as the uncertainty XML (simcore reads them for both).
+void writeUncertaintyExtensions(Writer& w, const simcore::UncertaintySpec& u)
+{
+    if (!u.inputs.empty()) {
+        w.open("Inputs");
+        for (const simcore::UncertainInput& in : u.inputs) {
+            const simcore::Distribution& d = in.distribution;
+            w.open("Input");
+            w.attr("name", in.name);
+            w.attr("target", in.target);
+            w.attr("apply", in.mode == simcore::InputMode::Scale ? "scale" : "offset");
+            w.attr("distribution", simcore::distributionKindName(d.kind));
+            switch (d.kind) {
+            case simcore::DistributionKind::Normal:
+            case simcore::DistributionKind::LogNormal:
+                w.attr("mean", d.mean);
+                w.attr("sd", d.sd);
+                break;
+            case simcore::DistributionKind::TruncatedNormal:
+                w.attr("mean", d.mean);
+                w.attr("sd", d.sd);
+                w.attr("low", d.low);
+                w.attr("high", d.high);
+                break;
+            case simcore::DistributionKind::Uniform:
+                w.attr("low", d.low);
+                w.attr("high", d.high);
+                break;
+            case simcore::DistributionKind::Triangular:
+                w.attr("low", d.low);
+                w.attr("mode", d.mode);
+                w.attr("high", d.high);
+                break;
+            }
+            w.close();
+        }
+        w.close();
+    }
+    if (!u.correlation.empty()) {
+        std::string names, rows;
+        for (const std::string& n : u.correlation.names)
+            names += (names.empty() ? "" : ",") + n;
+        const Eigen::MatrixXd& m = u.correlation.matrix;
+        for (Eigen::Index i = 0; i < m.rows(); ++i) {
+            for (Eigen::Index j = 0; j < m.cols(); ++j)
+                rows += (j ? "," : "") + num(m(i, j));
+            rows += ";";
+        }
+        w.open("Correlation");
+        w.attr("inputs", names);
+        w.attr("matrix", rows);
+        w.close();
+    }
+}
+/// Visits a component's fields like ReadIO / WriteIO and remembers the
+/// number field called `name`.
+struct FindFieldIO {
+    const std::string& name;
+    double* found = nullptr;
+    void num(const Field& f, double& v)
+    {
+        if (name == f.key)
+            found = &v;
+    }
+    void integer(const Field&, int&) {}
+    void flag(const Field&, bool&) {}
+    void text(const Field&, std::string&) {}
+    template <class E, std::size_t N> void choice(const Field&, E&, const char* const (&)[N]) {}
+    void points(const Field&, std::vector<FinPoint>&) {}
+};
+
+Component* findComponentByIdOrName(std::vector<Component>& list, const std::string& key)
+{
+    for (Component& c : list) {
+        if (c.name == key || std::to_string(c.id) == key)
+            return &c;
+        if (Component* f = findComponentByIdOrName(c.children, key))
+            return f;
+    }
+    return nullptr;
+}
+// ---- end of issue 17's block ----
+
 std::string joinNumbers(const std::vector<double>& v)
 {
     std::string s;
@@ -668,6 +754,7 @@ std::string projectToXml(const Project& d)
         for (auto& [name, p] : uncertaintyInputs(u))
             ins.push_back({name, *p});
         writeInputs(w, ins);
+        writeUncertaintyExtensions(w, u);
         w.close();
     }
 
@@ -873,6 +960,7 @@ Project parseProject(const std::string& text, const std::string& fileName)
             for (auto& [tn, tp] : targets)
                 if (tn == name)
                     *tp = val;
+        simcore::readUncertaintyExtensions(ue, fileName, u); // inputs beyond the eleven (issue 17)
         d.uncertainty = u;
     }
     // <Ensemble>; files saved by older desktop programs have the same
@@ -948,5 +1036,100 @@ bool sameProject(const Project& a, const Project& b)
     return a.rocket == b.rocket && a.scenarios == b.scenarios && a.position == b.position && a.ensemble == b.ensemble &&
         sameTables && projectToXml(a) == projectToXml(b);
 }
+
+// ---- issue 17: component fields as ensemble inputs ----
+
+double* componentField(Project& d, const std::string& target, std::string* problem)
+{
+    auto fail = [&](const std::string& m) -> double* {
+        if (problem)
+            *problem = "input target '" + target + "': " + m;
+        return nullptr;
+    };
+    const std::string prefix = "component:";
+    if (!simcore::isComponentTarget(target))
+        return fail("expected component:<id or name>.<field>");
+    const std::size_t dot = target.rfind('.');
+    std::string key = target.substr(prefix.size(), dot - prefix.size());
+    std::string field = target.substr(dot + 1);
+    // placement.offset, massOverride.mass / .cg: the last dot splits the
+    // component from the field, so take the group back into the field.
+    for (const char* group : {".placement", ".massOverride"}) {
+        const std::string g = group;
+        if (key.size() > g.size() && key.compare(key.size() - g.size(), g.size(), g) == 0) {
+            key.erase(key.size() - g.size());
+            field = g.substr(1) + "." + field;
+        }
+    }
+    Component* c = nullptr;
+    for (Stage& st : d.rocket.stages)
+        if (!c)
+            c = findComponentByIdOrName(st.components, key);
+    if (!c)
+        return fail("no component with id or name '" + key + "'");
+    if (field == "placement.offset")
+        return &c->placement.offset;
+    if (field == "massOverride.mass")
+        return c->massOverride.overrideMass ? &c->massOverride.mass
+                                            : fail("component '" + key + "' has no mass override to vary");
+    if (field == "massOverride.cg")
+        return c->massOverride.overrideCg ? &c->massOverride.cg
+                                          : fail("component '" + key + "' has no CG override to vary");
+    if (field == "surfaceRoughness")
+        return &c->surfaceRoughness;
+    if (field == "cdOverride")
+        return &c->cdOverride;
+    FindFieldIO io{field};
+    std::visit([&](auto& data) { fields(io, data); }, c->data);
+    if (!io.found)
+        if (MotorMount* mm = motorMountOf(*c); mm && mm->isMotorMount)
+            fields(io, *mm);
+    if (!io.found)
+        return fail("component '" + key + "' has no number field '" + field + "'");
+    return io.found;
+}
+
+std::string componentInputsProblem(const Project& d, const simcore::UncertaintySpec& u)
+{
+    Project copy = d;
+    for (const simcore::UncertainInput& in : u.inputs) {
+        if (!simcore::isComponentTarget(in.target))
+            continue;
+        std::string p;
+        if (!componentField(copy, in.target, &p))
+            return "input '" + in.name + "': " + p;
+    }
+    return "";
+}
+
+std::function<simcore::SimulationCase(const simcore::SimulationCase&, const simcore::SampledInputs&)>
+componentCaseBuilder(const Project& d, const simcore::UncertaintySpec& u, int scenario)
+{
+    std::vector<std::size_t> which;
+    for (std::size_t i = 0; i < u.inputs.size(); ++i)
+        if (simcore::isComponentTarget(u.inputs[i].target))
+            which.push_back(i);
+    if (which.empty())
+        return {};
+    const std::string p = componentInputsProblem(d, u);
+    if (!p.empty())
+        throw std::invalid_argument(p);
+    // Copies captured by value: every run works on its own copy of the design.
+    return [d, u, scenario, which](const simcore::SimulationCase& nominal, const simcore::SampledInputs& in) {
+        Project run = d;
+        for (std::size_t i : which) {
+            if (i >= in.values.size())
+                continue;
+            double* f = componentField(run, u.inputs[i].target);
+            if (f)
+                *f = u.inputs[i].mode == simcore::InputMode::Scale ? *f * in.values[i] : *f + in.values[i];
+        }
+        simcore::SimulationCase rc = nominal;
+        rc.vehicle = run.flightCase(scenario).vehicle;
+        return rc;
+    };
+}
+
+// ---- end of issue 17's block ----
 
 } // namespace designer

@@ -285,6 +285,12 @@ void writeRunRecord(ByteWriter& w, const RunRecord& r)
             w.i64(p.phase);
         }
     }
+    // Version 2: the extension inputs' draws and the wind model's normals
+    // (the sensitivity and the per-run inputs CSV need them).
+    w.doubles(in.values);
+    w.doubles(in.windNormals);
+    w.f64(d.thrustMisalignmentDeg);
+    w.f64(d.thrustMisalignmentRollDeg);
 }
 
 RunRecord readRunRecord(ByteReader& rd)
@@ -362,6 +368,10 @@ RunRecord readRunRecord(ByteReader& rd)
         }
         r.tracks.push_back(std::move(t));
     }
+    in.values = rd.doubles();
+    in.windNormals = rd.doubles();
+    d.thrustMisalignmentDeg = rd.f64();
+    d.thrustMisalignmentRollDeg = rd.f64();
     return r;
 }
 

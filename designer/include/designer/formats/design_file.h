@@ -9,6 +9,7 @@
 //
 // Saving is atomic and lossless: load -> save -> load gives the same model
 // and the same bytes (numbers are written in their shortest exact form).
+#include <functional>
 #include <string>
 
 #include "designer/model/project.h"
@@ -45,6 +46,30 @@ inline Project loadDesign(const std::string& path) { return loadProject(path); }
 inline std::string designToXml(const Project& p) { return projectToXml(p); }
 inline void saveDesign(const Project& p, const std::string& path) { saveProject(p, path); }
 inline bool sameDesign(const Project& a, const Project& b) { return sameProject(a, b); }
+
+/// The numeric field of a component for an ensemble input
+/// "component:<id or name>.<field>" (simcore::UncertainInput): `field` is a
+/// number attribute of the component's element in the design file
+/// (length, outerRadius, thickness, cantDeg, rootChord, span, cd, ...) or
+/// placement.offset, massOverride.mass, massOverride.cg (the component's
+/// mass / CG override, which must be set), surfaceRoughness, cdOverride.
+/// nullptr if there is no such component or field; `problem` (optional)
+/// then says which.
+double* componentField(Project& d, const std::string& target, std::string* problem = nullptr);
+
+/// "" if every "component:" input of `u` names an existing numeric field
+/// of `d`, else a message naming the first that does not.
+std::string componentInputsProblem(const Project& d, const simcore::UncertaintySpec& u);
+
+/// The Monte Carlo case builder (simcore::EnsembleOptions::caseBuilder)
+/// for the "component:" inputs of `u`: each run applies its drawn values to
+/// a copy of `d` (scale: multiplies the field; offset: adds to it) and
+/// re-builds the vehicle tables (scenario `scenario`); the rest of the
+/// nominal case (site, wind, atmosphere, settings) is kept. Empty when `u`
+/// has no component inputs. A perturbed design that cannot be built fails
+/// its run with the reason.
+std::function<simcore::SimulationCase(const simcore::SimulationCase&, const simcore::SampledInputs&)>
+componentCaseBuilder(const Project& d, const simcore::UncertaintySpec& u, int scenario = -1);
 
 } // namespace designer
 

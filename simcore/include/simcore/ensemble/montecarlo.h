@@ -56,6 +56,13 @@ struct EnsembleOptions {
     std::function<void(int run, const SampledInputs& inputs, const FlightResult& flight)> onFlight;
     int reorderWindow = 64;
     FlightFunction flight; ///< empty = simulateFlight
+    /// Builds the case of a dispersed run from its draws, e.g. designer
+    /// re-building the vehicle tables of a design whose component fields
+    /// ("component:" inputs of UncertaintySpec::inputs) are perturbed. Not
+    /// called for the nominal run 0. Called from worker threads: must be
+    /// thread-safe. The motor, recovery and launcher inputs are applied on
+    /// top of what it returns (applyCaseInputs). Empty = the nominal case.
+    std::function<SimulationCase(const SimulationCase& nominal, const SampledInputs& inputs)> caseBuilder;
 };
 
 struct EnsembleResult {
@@ -66,6 +73,9 @@ struct EnsembleResult {
     bool cancelled = false;      ///< stopped before all runs finished
     std::uint64_t seed = 0;
     int threads = 1; ///< threads actually used
+    /// Names of the spec's extension inputs (UncertaintySpec::inputs), the
+    /// columns of each record's inputs.values.
+    std::vector<std::string> inputNames;
     double wallSeconds = 0.0;
 
     /// The kept tracks of all successful runs (nominal first), for the
@@ -75,8 +85,41 @@ struct EnsembleResult {
 };
 
 /// Fly the ensemble. Never throws for a failing run (it is recorded with its
-/// reason); throws std::invalid_argument for bad options (runs < 1).
+/// reason); throws std::invalid_argument for bad options (runs < 1) or an
+/// unusable spec (UncertaintySpec::problem()).
 EnsembleResult runMonteCarlo(const SimulationCase& sc, const UncertaintySpec& u, const EnsembleOptions& opt);
+
+/// How precisely an ensemble knows its main figures: the half-widths of
+/// the 95 % confidence intervals, in percent of the estimate, of the apogee
+/// mean and of the landing ellipse's semi-axes (square roots of the
+/// landing covariance's eigenvalues; their interval from the asymptotic
+/// variance of the eigenvalue, (m4 - lambda^2) / n along its axis, which
+/// needs no normality). From the Ok runs, nominal included (as the summary).
+struct ConvergenceStatus {
+    long runs = 0;
+    double apogeeMeanPct = 0.0, semiMajorPct = 0.0, semiMinorPct = 0.0;
+    bool within(double pct) const
+    {
+        return runs >= 3 && apogeeMeanPct <= pct && semiMajorPct <= pct && semiMinorPct <= pct;
+    }
+};
+ConvergenceStatus convergenceStatus(const EnsembleResult& r);
+
+/// Fly until the intervals of convergenceStatus are within `percent` %:
+/// runs 0, 1, 2, ... in batches that end at multiples of `batch` (at least
+/// `minRuns`), checked after each batch, at most `maxRuns`. The stopping
+/// point depends only on the runs' results, never on the thread count, and
+/// the result equals runMonteCarlo with runs = the final count.
+struct UntilCi {
+    double percent = 5.0;
+    long batch = 100;
+    long minRuns = 100;
+    long maxRuns = 100000;
+};
+/// opt.runs, runBegin and runEnd are ignored (the batches set them);
+/// `status` (optional) receives the last check.
+EnsembleResult runMonteCarloUntil(const SimulationCase& sc, const UncertaintySpec& u, const EnsembleOptions& opt,
+    const UntilCi& until, ConvergenceStatus* status = nullptr);
 
 /// The inputs run `run` of an ensemble with master seed `seed` flies with
 /// (run 0: nominal, no dispersion).
@@ -98,6 +141,15 @@ Track compactTrack(const BodyResult& body, int run, int pointsPerPhase);
 /// correlation of each drawn scalar input with the outcome over the Ok
 /// dispersed runs}. Statistics use the Ok runs (nominal included).
 Json ensembleSummaryJson(const EnsembleResult& r);
+
+/// Every run's draws with its outputs, one CSV row per run in run order
+/// (header: run, status, the paper's eleven inputs as drawn (factors and
+/// offsets; the nominal run 0 has factors 1 and offsets 0), the extension
+/// inputs by name, then apogee_m, apogee_time_s, landing_east_m,
+/// landing_north_m, landing_distance_m, landing_time_s, max_speed_mps,
+/// max_mach, landing_speed_mps; a failed run's outputs are empty). Numbers
+/// with 17 significant digits: the values round-trip exactly.
+std::string runInputsCsv(const EnsembleResult& r, const UncertaintySpec& u);
 
 /// The "nominal" object of the CLI's JSON summary (keys in docs/cli.md):
 /// status, failure_reason, apogee_m, apogee_time_s, max_speed_mps,
