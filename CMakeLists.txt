@@ -7,7 +7,7 @@ option(ROCKETSIM_BUILD_GUI "Build the Qt desktop application (needs Qt 6 Widgets
 option(ROCKETSIM_BUILD_VIZ "Build the VTK visualisation module" ON)
 option(ROCKETSIM_BUILD_TESTS "Build the test suite" ON)
 option(ROCKETSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-option(ROCKETSIM_WITH_MPI "Build MPI sharding of Monte Carlo ensembles when MPI is found" ON)
+option(ROCKETSIM_WITH_MPI "Build MPI sharding of Monte Carlo ensembles (needs MPI; OFF to build without)" ON)
 option(ROCKETSIM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 include(cmake/ProjectSettings.cmake)

@@ -53,7 +53,9 @@ if(ROCKETSIM_BUILD_VIZ)
 endif()
 
 if(ROCKETSIM_WITH_MPI)
-  find_package(MPI COMPONENTS CXX)
+  # REQUIRED: a build that silently lost MPI would skip its MPI tests and
+  # ship without --mpi; configure with -DROCKETSIM_WITH_MPI=OFF to opt out.
+  find_package(MPI COMPONENTS CXX REQUIRED)
 endif()
 
 if(ROCKETSIM_BUILD_BENCHMARKS)

@@ -16,10 +16,7 @@
 #include "simcore/formats/crs_io.h"
 #include "simcore/core/input_error.h"
 #include "simcore/core/json.h"
-#if __has_include("designer/formats/ork_case.h")
 #include "designer/formats/ork_case.h"
-#define ROCKETSIM_INSPECT_ORK 1
-#endif
 
 namespace cli {
 
@@ -70,17 +67,12 @@ Loaded loadForInspect(const std::string& path, int simulation)
         return l;
     }
     if (ext == ".ork") {
-#ifdef ROCKETSIM_INSPECT_ORK
         designer::OrkCase oc = designer::loadOrkCase(path, simulation);
         l.rocket = std::move(oc.design);
         l.railLength = oc.simulation.site.railLength;
         l.declinationDeg = oc.simulation.site.declinationDeg;
         l.warnings = oc.warnings;
         return l;
-#else
-        (void)simulation;
-        throw simcore::InputError(path, 0, "", "OpenRocket import is not available in this build");
-#endif
     }
     throw UsageError(path + ": not a design file (expected .rsim or .ork)");
 }

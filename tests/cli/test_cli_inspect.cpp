@@ -103,12 +103,9 @@ private slots:
 
     void openRocketFile()
     {
-        // Through the import engineer's .ork import (the CLI says so when
-        // the build has none: exit 2 with a message, never a crash).
+        // Through the .ork import (always built in: no feature switch).
         const QString ork = QString(ROCKETSIM_TEST_DATA_DIR) + "/openrocket/A_simple_model_rocket.ork";
         const Run r = runCli({"inspect", ork, "--json", "-"});
-        if (r.code == 2 && r.err.contains("not available"))
-            QSKIP("no OpenRocket import in this build");
         QVERIFY2(r.code == 0, qPrintable(r.err));
         const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
         // 40 cm, 25 mm, with the file's default configuration (C6-5): the

@@ -98,12 +98,15 @@ void TestCliMpi::initTestCase()
 {
     QDir(mDir.path()).mkpath(QStringLiteral("parts"));
     gPartDir = mDir.filePath("parts");
-    mMpirun = QStandardPaths::findExecutable(QStringLiteral("mpirun"));
-    if (mMpirun.isEmpty())
-        QSKIP("mpirun is not installed");
 #if !defined(ROCKETSIM_HAVE_MPI)
-    QSKIP("rocketsim-cli is built without MPI");
+    // Only an explicit -DROCKETSIM_WITH_MPI=OFF gets here (the option's
+    // find_package is REQUIRED).
+    QSKIP("rocketsim-cli is configured with ROCKETSIM_WITH_MPI=OFF");
 #endif
+    // Built with MPI, the launcher must be there (openmpi-bin in
+    // scripts/setup.sh): a missing one is a broken machine, not a skip.
+    mMpirun = QStandardPaths::findExecutable(QStringLiteral("mpirun"));
+    QVERIFY2(!mMpirun.isEmpty(), "rocketsim-cli is built with MPI but mpirun is not on PATH");
     mCommon = {QStringLiteral("run"), mInput, QStringLiteral("--runs"), QStringLiteral("12"), QStringLiteral("--seed"),
         QStringLiteral("2024")};
     const Proc plain = runProgram(QStringLiteral(ROCKETSIM_CLI),
@@ -112,8 +115,6 @@ void TestCliMpi::initTestCase()
                 mDir.filePath("plain.csv"), QStringLiteral("--xml"), mDir.filePath("plain.xml"),
                 QStringLiteral("--summary"), mDir.filePath("plain.json")},
         cleanEnv());
-    if (plain.code != 0 && plain.err.contains(QStringLiteral("not implemented")))
-        QSKIP("'run --runs N' is not implemented in this tree yet");
     QVERIFY2(plain.code == 0, qPrintable(plain.err));
     QVERIFY(readAll(mDir.filePath("plain.csv")).size() > 1000);
 }

@@ -466,8 +466,6 @@ void TestCliShard::shardsAndMergeEqualPlainRun()
     const Proc plain = runCli(common +
         QStringList{QStringLiteral("--xml"), dir.filePath("plain.xml"), QStringLiteral("--csv"),
             dir.filePath("plain.csv"), QStringLiteral("--summary"), dir.filePath("plain.json")});
-    if (plain.code != 0 && plain.err.contains(QStringLiteral("not implemented")))
-        QSKIP("'run --runs N' is not implemented in this tree yet");
     QVERIFY2(plain.code == 0, qPrintable(plain.err));
     QVERIFY(QFile::exists(dir.filePath("plain.csv")));
 
@@ -507,8 +505,6 @@ void TestCliShard::mergeRejectsBadShardSets()
             QStringLiteral("--out-shard"), dir.filePath(name)});
     };
     const Proc first = shard(1, 3, QStringLiteral("5"), QStringLiteral("a1.shard"));
-    if (first.code != 0 && first.err.contains(QStringLiteral("not implemented")))
-        QSKIP("'run --runs N' is not implemented in this tree yet");
     QVERIFY2(first.code == 0, qPrintable(first.err));
     QCOMPARE(shard(2, 3, QStringLiteral("5"), QStringLiteral("a2.shard")).code, 0);
     QCOMPARE(shard(3, 3, QStringLiteral("5"), QStringLiteral("a3.shard")).code, 0);
