@@ -9,6 +9,7 @@ function(rocketsim_add_module_tests module)
     set(target ${module}_${name})
     add_executable(${target} ${src})
     target_link_libraries(${target} PRIVATE Qt6::Test ${ARG_LIBS})
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_compile_definitions(${target} PRIVATE
       ROCKETSIM_TEST_DATA_DIR="${ROCKETSIM_TEST_DATA_DIR}"
       ROCKETSIM_RESOURCES_DIR="${ROCKETSIM_RESOURCES_DIR}"

@@ -2,6 +2,8 @@
 // examples, and errors that name the file, line and element.
 #include <QtTest>
 
+#include "write_failure.h"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -263,17 +265,28 @@ private slots:
         const std::string p = dir.filePath("keep.rsim").toStdString();
         saveDesign(d, p);
         const std::string before = readAll(p);
-        std::filesystem::permissions(
-            dir.path().toStdString(), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
-        bool threw = false;
-        try {
-            saveDesign(loadDesign(example("example.rsim")), p);
-        } catch (const std::exception&) {
-            threw = true;
-        }
-        std::filesystem::permissions(dir.path().toStdString(), std::filesystem::perms::owner_all);
-        if (threw)
-            QCOMPARE(readAll(p), before); // (root may write anyway: then nothing to check)
+        const Design other = loadDesign(example("example.rsim"));
+        // A read-only directory (r-x for everyone; the child drops root, which
+        // would write anyway) and a full disk: the save throws and the file
+        // keeps its bytes, with no temporary left behind.
+        namespace fs = std::filesystem;
+        fs::permissions(dir.path().toStdString(),
+            fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
+                fs::perms::others_read | fs::perms::others_exec);
+        const auto readOnly = testsupport::runWithWriteFailure(
+            testsupport::WriteFailure::ReadOnlyDirectory, [&] { saveDesign(other, p); });
+        fs::permissions(dir.path().toStdString(), fs::perms::owner_all);
+        QCOMPARE(readOnly, testsupport::ChildOutcome::Threw);
+        QCOMPARE(readAll(p), before);
+        // The example's file is some 10 kB; the limit cuts it at 4 kB.
+        const auto full =
+            testsupport::runWithWriteFailure(testsupport::WriteFailure::DiskFull, [&] { saveDesign(other, p); });
+        QCOMPARE(full, testsupport::ChildOutcome::Threw);
+        QCOMPARE(readAll(p), before);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{"keep.rsim"});
+        // Without a failure the same save goes through (the checks above can fail).
+        saveDesign(other, p);
+        QVERIFY(readAll(p) != before);
     }
 
     void exportAsOriginalSimulationInput()
