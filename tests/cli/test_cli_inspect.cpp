@@ -1,5 +1,6 @@
 // rocketsim-cli inspect on the bundled designs: the printed table, the JSON
-// keys and figures (against the designer library), and bad input.
+// keys and figures (against hand calculations and the original's sample
+// rocket), and bad input.
 #include <QtTest>
 
 #include <QJsonArray>
@@ -49,11 +50,32 @@ private slots:
         const QJsonObject j = QJsonDocument::fromJson(f.readAll()).object();
         for (const char* key : {"mass_kg", "cg_m", "cp_m", "cna", "margin_cal", "cd_mach03", "components", "warnings"})
             QVERIFY2(j.contains(key), key);
-        // The same figures as the library computes.
-        const designer::Design d = designer::loadDesign(example("example.rsim").toStdString());
-        const designer::LiftoffSummary s = designer::liftoffSummary(d.rocket);
-        QCOMPARE_LE(std::fabs(j["mass_kg"].toDouble() - s.mass), 1e-9);
-        QCOMPARE_LE(std::fabs(j["cp_m"].toDouble() - s.cp), 1e-9);
+        // CNa and CP at Mach 0.3 by hand from the design's dimensions: nose
+        // CNa 2 at its volume centroid L - V/A (tangent ogive, V by Simpson);
+        // four trapezoidal fins by OpenRocket's subsonic form of Barrowman
+        // (2 pi s^2/Aref / (1 + sqrt(1 + (beta s^2 / (Afin cos Gc))^2)) per
+        // fin pair, body interference 1 + R/(s + R)), at Barrowman's CP.
+        {
+            const double R = 0.055, L = 0.33, A = M_PI * R * R;
+            const double Ro = (R * R + L * L) / (2 * R);
+            auto area = [&](double x) { return M_PI * std::pow(std::sqrt(Ro * Ro - (L - x) * (L - x)) + R - Ro, 2); };
+            const int n = 2000;
+            double V = area(0) + area(L);
+            for (int i = 1; i < n; ++i)
+                V += (i % 2 ? 4 : 2) * area(i * L / n);
+            V *= L / n / 3;
+            const double xNose = L - V / A; // 0.15261 m
+            const double cr = 0.2, ct = 0.08, span = 0.06, sweep = 0.12, beta = std::sqrt(1 - 0.3 * 0.3);
+            const double afin = (cr + ct) / 2 * span, cosMid = std::cos(std::atan2(sweep + ct / 2 - cr / 2, span));
+            const double cnaFins = (1 + R / (span + R)) * 2 * 2 * M_PI * span * span / A /
+                (1 + std::sqrt(1 + std::pow(beta * span * span / (afin * cosMid), 2))); // 3.26526
+            const double xFins =
+                1.161 - cr + sweep * (cr + 2 * ct) / (3 * (cr + ct)) + (cr + ct - cr * ct / (cr + ct)) / 6;
+            QCOMPARE_LE(std::fabs(j["cna"].toDouble() - (2 + cnaFins)), 1e-6);
+            QCOMPARE_LE(std::fabs(j["cp_m"].toDouble() - (2 * xNose + cnaFins * xFins) / (2 + cnaFins)), 1e-6);
+            const double margin = (j["cp_m"].toDouble() - j["cg_m"].toDouble()) / 0.11;
+            QCOMPARE_LE(std::fabs(j["margin_cal"].toDouble() - margin), 1e-9);
+        }
         // The design resembles the original's sample rocket: 6.79 kg, CG 0.576 m.
         QCOMPARE_LE(std::fabs(j["mass_kg"].toDouble() - 6.794), 0.01);
         QCOMPARE_LE(std::fabs(j["cg_m"].toDouble() - 0.5758), 0.005);
