@@ -1,9 +1,11 @@
-// 'rocketsim-cli compare': Table 5 from two CSV exports, checked against
-// the library's own comparison, the identity case, a shifted copy of the
-// original's export, and bad input.
+// 'rocketsim-cli compare': Table 5 from two CSV exports: the identity case,
+// a copy of the original's export moved by whole cells (whose table follows
+// from A's cells alone), two path families, and bad input.
 #include <QtTest>
 
 #include "cli_runner.h"
+
+#include <set>
 
 #include "simcore/formats/csv.h"
 #include "simcore/core/json.h"
@@ -16,6 +18,7 @@ using namespace clitest;
 namespace {
 
 const QString kOriginal = QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/crs/rocket_trajectories.csv");
+const double kShiftEast = 50.0, kShiftUp = 100.0;
 
 } // namespace
 
@@ -29,15 +32,15 @@ private slots:
     void initTestCase()
     {
         QVERIFY(mDir.isValid());
-        // The original export moved 60 m east and 10 m up, written with
+        // The original export moved 50 m east and 100 m up, written with
         // this project's CSV writer.
         TrackSet s = readTrajectoryCsv(kOriginal.toStdString());
         mShifted = mDir.filePath("shifted.csv");
         TrajectoryCsvWriter w(mShifted.toStdString());
         for (Track t : s.tracks) {
             for (TrackPoint& p : t.points) {
-                p.east += 60.0;
-                p.altitude += 10.0;
+                p.east += kShiftEast;
+                p.altitude += kShiftUp;
             }
             w.addTrack(t);
         }
@@ -63,29 +66,57 @@ private slots:
         QCOMPARE(j.find("a_tracks")->toNumber(), 100.0);
     }
 
-    void shiftedEnsembleMatchesTheLibrary()
+    void shiftedEnsembleIsTheTranslatedTube()
     {
+        // B is A moved by whole cells (50 m east, 100 m up; blocks 50 and
+        // 25 m on a grid anchored at the origin), so B's tube is A's cells
+        // moved by (1, 0, 2) resp. (2, 0, 4) cells. The expected table is
+        // counted here from A's cells alone: |B| = |A|, unchanged = |A and
+        // (A + shift)|, removed = added = |A| - unchanged.
         const QString json = mDir.filePath("shift.json");
         const Run r = cli({"compare", kOriginal, mShifted, "--json", json, "--sigma", "2", "--blocks", "50,25"});
         QCOMPARE(r.code, 0);
         const Json j = readJson(json);
         QCOMPARE(j.find("sigma")->toNumber(), 2.0);
-        // The same numbers in-process.
         const TrajectoryStatistics a = trajectoryStatistics(readTrajectoryCsv(kOriginal.toStdString()));
-        const TrajectoryStatistics b = trajectoryStatistics(readTrajectoryCsv(mShifted.toStdString()));
-        const auto rows = compareScenarios(a, b, 2.0, {50, 25});
+        const SigmaTube tube(a, 2.0);
+        const double blocks[] = {50, 25};
         const char* keys[] = {"50", "25"};
-        for (int i = 0; i < 2; ++i) {
-            const Json* o = j.find("blocks")->find(keys[i]);
+        for (int b = 0; b < 2; ++b) {
+            const VoxelSet cells = voxelizeTube(tube, blocks[b]);
+            const int di = static_cast<int>(kShiftEast / blocks[b]), dk = static_cast<int>(kShiftUp / blocks[b]);
+            std::set<std::uint64_t> in(cells.keys().begin(), cells.keys().end());
+            long both = 0;
+            for (std::uint64_t key : cells.keys()) {
+                int i = 0, jj = 0, k = 0;
+                VoxelSet::unpack(key, i, jj, k);
+                both += in.count(VoxelSet::pack(i - di, jj, k - dk)); // this cell of B is A's (i - di, j, k - dk)
+            }
+            const double n = static_cast<double>(cells.size());
+            const Json* o = j.find("blocks")->find(keys[b]);
             QVERIFY(o);
-            QCOMPARE(o->find("unchanged_pct")->toNumber(), rows[i].unchangedPct);
-            QCOMPARE(o->find("added_pct")->toNumber(), rows[i].addedPct);
-            QCOMPARE(o->find("first_cells")->toNumber(), double(rows[i].first));
+            // The CSV rounds positions to 0.1 mm: a cell centre within that of
+            // the tube's surface may flip, a few in 10^4.
+            const double slack = std::max(2.0, 1e-3 * n);
+            const QString what = QString("%1 m: %2 cells, %3 kept by the shift; CLI %4 / %5 / %6")
+                                     .arg(keys[b])
+                                     .arg(n)
+                                     .arg(both)
+                                     .arg(o->find("first_cells")->toNumber())
+                                     .arg(o->find("second_cells")->toNumber())
+                                     .arg(o->find("unchanged")->toNumber());
+            qInfo("%s", qPrintable(what));
+            QVERIFY2(std::fabs(o->find("first_cells")->toNumber() - n) <= slack, qPrintable(what));
+            QVERIFY2(std::fabs(o->find("second_cells")->toNumber() - n) <= slack, qPrintable(what));
+            QVERIFY2(std::fabs(o->find("unchanged")->toNumber() - both) <= slack, qPrintable(what));
+            QVERIFY2(std::fabs(o->find("removed")->toNumber() - (n - both)) <= slack, qPrintable(what));
+            QVERIFY2(std::fabs(o->find("added")->toNumber() - (n - both)) <= slack, qPrintable(what));
+            QVERIFY2(std::fabs(o->find("unchanged_pct")->toNumber() - 100.0 * both / n) < 100.0 * slack / n,
+                qPrintable(what));
             QVERIFY(
                 std::fabs(o->find("removed_pct")->toNumber() + o->find("unchanged_pct")->toNumber() - 100.0) < 1e-9);
-            // A 60 m shift of a tube hundreds of metres wide changes some,
-            // not all, of it.
-            QVERIFY(rows[i].unchangedPct > 5.0 && rows[i].unchangedPct < 99.0);
+            // The check can fail: the shift keeps some cells, not all.
+            QVERIFY2(both > 0.2 * n && both < 0.98 * n, qPrintable(what));
         }
     }
 

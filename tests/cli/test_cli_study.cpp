@@ -1,6 +1,6 @@
 // 'rocketsim-cli study DIR' with a few runs per scenario: the four CSV
-// files, comparison.json's structure, agreement with 'compare' on the
-// written CSVs, and the scenarios' physics (parachute failure lands sooner).
+// files, comparison.json's structure and the scenarios' physics (parachute
+// failure lands sooner).
 #include <QtTest>
 
 #include "cli_runner.h"
@@ -59,29 +59,9 @@ private slots:
             const Json* c = scen->find(name)->find("clusters");
             QVERIFY2(c && c->isArray() && !c->toArray().empty(), name);
         }
-        // Regression against the original system: its 100-run export of the
-        // same standard scenario shares most of our 1-sigma tube.
-        {
-            const QString oj = mDir.filePath("orig.json");
-            const Run c = cli({"compare", ROCKETSIM_TEST_DATA_DIR "/crs/rocket_trajectories.csv", dir + "/standard.csv",
-                "--json", oj});
-            QCOMPARE(c.code, 0);
-            const double unch = readJson(oj).find("blocks")->find("50")->find("unchanged_pct")->toNumber();
-            qInfo("original export vs our standard scenario (16 runs): %.1f %% unchanged at 50 m", unch);
-            QVERIFY2(unch > 30.0, qPrintable(QString::number(unch)));
-        }
-
-        // 'compare' on the written CSVs gives the study's numbers.
-        const QString cj = mDir.filePath("cmp.json");
-        const Run c = cli({"compare", dir + "/standard.csv", dir + "/thrust.csv", "--json", cj});
-        QCOMPARE(c.code, 0);
-        const Json cmp = readJson(cj);
-        for (const char* b : {"100", "50", "20"}) {
-            const double a = cmp.find("blocks")->find(b)->find("unchanged_pct")->toNumber();
-            const double s = j.find("thrust")->find("blocks")->find(b)->find("unchanged_pct")->toNumber();
-            // The CSV holds positions rounded to 0.1 mm; cells may flip at the edge.
-            QVERIFY2(std::fabs(a - s) < 1.0, qPrintable(QString("%1: %2 vs %3").arg(b).arg(a).arg(s)));
-        }
+        // The figures themselves (Table 5 against the paper, the standard
+        // scenario against the original's 100-run export) are checked at the
+        // paper's 100 runs in test_cli_study_table5.
     }
 
     void badArguments()
