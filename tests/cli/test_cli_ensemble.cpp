@@ -5,6 +5,8 @@
 
 #include "cli_runner.h"
 
+#include <QFileInfo>
+
 #include <set>
 
 #include "simcore/formats/csv.h"
@@ -50,16 +52,23 @@ private slots:
         QVERIFY(j.find("cancelled") && !j.find("cancelled")->toBool());
         QVERIFY(j.find("failed") && j.find("failed")->isArray());
         const double nomApogee = num(j, {"nominal", "apogee_m"});
-        QVERIFY(nomApogee > 2000.0 && nomApogee < 3500.0);
+        // The original system flew this input's nominal to 2613.04 m (its
+        // SimulationOutput sample); this core is 0.3 % lower (2604.6 m; the
+        // original's RKF45 error control, docs/physics.md), within 1 %.
+        QVERIFY2(std::fabs(nomApogee - 2613.04) < 0.01 * 2613.04, qPrintable(QString::number(nomApogee)));
         for (const char* q : {"apogee_m", "landing_east_m", "landing_north_m", "landing_time_s"}) {
             const double mean = num(j, {"ensemble", q, "mean"}), sd = num(j, {"ensemble", q, "std"});
             const double p05 = num(j, {"ensemble", q, "p05"}), p95 = num(j, {"ensemble", q, "p95"});
             QVERIFY2(std::isfinite(mean) && std::isfinite(sd) && sd > 0.0, q);
             QVERIFY2(p05 <= mean && mean <= p95, q);
         }
-        // The dispersed apogees scatter around the nominal one.
-        QVERIFY(std::fabs(num(j, {"ensemble", "apogee_m", "mean"}) - nomApogee) <
-            3 * num(j, {"ensemble", "apogee_m", "std"}));
+        // The draws are symmetric about the nominal inputs, so the mean apogee
+        // is the nominal one up to second-order terms: 2000 runs (seed 11)
+        // gave 2604.1 +- 7.4 m against 2604.6 m. 24 runs' mean then lies
+        // within three standard errors sd / sqrt(24) (about 150 m).
+        const double sdApogee = num(j, {"ensemble", "apogee_m", "std"});
+        QVERIFY2(std::fabs(num(j, {"ensemble", "apogee_m", "mean"}) - nomApogee) < 3 * sdApogee / std::sqrt(24.0),
+            qPrintable(QString("%1 +- %2").arg(num(j, {"ensemble", "apogee_m", "mean"})).arg(sdApogee)));
         const double a1 = num(j, {"landing_ellipse", "sigma1", "semi_major_m"});
         const double a3 = num(j, {"landing_ellipse", "sigma3", "semi_major_m"});
         QVERIFY(a1 > 0.0 && std::fabs(a3 - 3 * a1) < 1e-6 * a3);
@@ -123,10 +132,12 @@ private slots:
         p.start(QStringLiteral(ROCKETSIM_CLI),
             {"run", kSample, "--runs", "200000", "--threads", "2", "--summary", json, "--csv", csv, "--quiet"});
         QVERIFY(p.waitForStarted());
-        // Wait until it is flying (the CSV's temporary file grows), then stop it.
-        QTRY_VERIFY_WITH_TIMEOUT(
-            QDir(mDir.path()).entryList({"cancel.csv*"}, QDir::Files | QDir::Hidden).size() > 0, 60000);
-        QTest::qWait(500);
+        // Wait until at least one run is in the CSV's temporary (it is
+        // written run by run, a run's rows at once; a run of the sample is
+        // some 100 kB), then stop it. A bounded wait on that state, not a
+        // sleep: on a loaded machine it just takes longer.
+        const QString tmp = csv + ".tmp-" + QString::number(p.processId());
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo(tmp).size() > 200000, 300000);
         p.terminate();
         QVERIFY(p.waitForFinished(120000));
         QCOMPARE(p.exitStatus(), QProcess::NormalExit);
@@ -137,6 +148,7 @@ private slots:
         QVERIFY2(done >= 1 && done < 200000, qPrintable(QString::number(done)));
         const TrackSet ts = readTrajectoryCsv(csv.toStdString());
         QCOMPARE(double(ts.tracks.size()), done);
+        QVERIFY(!ts.tracks.empty());
         QCOMPARE(ts.tracks.front().run, 0);
     }
 

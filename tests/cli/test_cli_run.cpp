@@ -12,6 +12,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include <algorithm>
 #include <set>
 
 #include "simcore/formats/csv.h"
@@ -232,7 +233,9 @@ private slots:
         QJsonParseError err;
         const QJsonDocument d = QJsonDocument::fromJson(r.out, &err);
         QVERIFY2(err.error == QJsonParseError::NoError, qPrintable(err.errorString()));
-        QVERIFY(d.object()["nominal"].toObject()["apogee_m"].toDouble() > 2000.0);
+        // The original's 2613.04 m for this input (0.3 % above this core's).
+        const double apogee = d.object()["nominal"].toObject()["apogee_m"].toDouble();
+        QVERIFY2(std::abs(apogee - 2613.04) < 0.01 * 2613.04, qPrintable(QString::number(apogee)));
     }
 
     void malformedInput_data()
@@ -300,13 +303,53 @@ private slots:
     {
         QTemporaryDir dir;
         const QString json = dir.filePath("w.json");
-        const Result r = runCli({kSample, "--runs", "1", "--summary", json, "--wind",
+        const QString csv = dir.filePath("w.csv");
+        const Result r = runCli({kSample, "--runs", "1", "--summary", json, "--csv", csv, "--wind",
             ROCKETSIM_TEST_DATA_DIR "/crs/Atmospheres/wpSWsterly02.xml"});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const QJsonObject n = QJsonDocument::fromJson(readAll(json)).object()["nominal"].toObject();
-        // A strong wind from the south-southwest: the rocket drifts far from the pad.
-        const double drift = std::hypot(n["landing_east_m"].toDouble(), n["landing_north_m"].toDouble());
-        QVERIFY2(drift > 500.0, qPrintable(QString::number(drift)));
+        // Under the canopy (open from apogee on) the rocket moves with the
+        // air: from apogee to the ground it drifts by the integral of the
+        // wind at its altitude over time. The profile's layers, typed from
+        // wpSWsterly02.xml (altitude m, east and north m/s of the vector the
+        // wind blows FROM, hence the minus below; linear between layers),
+        // integrated along the run's own descent by the trapezoid rule.
+        const double alt[] = {0.0, 304.88, 609.76, 1524.4, 3048.8, 5487.84, 7317.12};
+        const double we[] = {-0.776207354171179, -1.16431103125677, -3.82207510166436, -7.18315153824708,
+            -7.82250000000001, -12.2925, -9.17298024399445};
+        const double wn[] = {-4.40209065596457, -6.60313598394686, -10.5010650372825, -8.56054665185458,
+            -13.5489674422075, -21.2912345520404, -25.2025560894781};
+        auto wind = [&](double z) {
+            int i = 0;
+            while (i < 5 && z > alt[i + 1])
+                ++i;
+            const double f = std::clamp((z - alt[i]) / (alt[i + 1] - alt[i]), 0.0, 1.0);
+            return std::pair{we[i] + f * (we[i + 1] - we[i]), wn[i] + f * (wn[i + 1] - wn[i])};
+        };
+        const simcore::TrackSet ts = simcore::readTrajectoryCsv(csv.toStdString());
+        QCOMPARE(ts.tracks.size(), std::size_t(1));
+        const auto& pts = ts.tracks[0].points;
+        std::size_t top = 0;
+        for (std::size_t i = 0; i < pts.size(); ++i)
+            if (pts[i].altitude > pts[top].altitude)
+                top = i;
+        double de = 0, dn = 0;
+        for (std::size_t i = top + 1; i < pts.size(); ++i) {
+            const auto [e0, n0] = wind(pts[i - 1].altitude);
+            const auto [e1, n1] = wind(pts[i].altitude);
+            const double dt = pts[i].time - pts[i - 1].time;
+            de -= 0.5 * (e0 + e1) * dt;
+            dn -= 0.5 * (n0 + n1) * dt;
+        }
+        const double east = n["landing_east_m"].toDouble(), north = n["landing_north_m"].toDouble();
+        const double me = east - pts[top].east, mn = north - pts[top].north;
+        const QString what = QString("descent drift %1, %2 m; wind x time %3, %4 m").arg(me).arg(mn).arg(de).arg(dn);
+        qInfo("%s", qPrintable(what));
+        // The canopy takes up the wind within seconds of apogee (the rocket
+        // coasts over the top slowly); measured 2.2 m apart on 6,770 m: 1 %.
+        const double expected = std::hypot(de, dn);
+        QVERIFY2(std::hypot(me - de, mn - dn) < 0.01 * expected, qPrintable(what));
+        QVERIFY(expected > 1000.0); // a strong wind: the check is not vacuous
     }
 
     void failedFlight()
