@@ -107,6 +107,12 @@ double nonBackgroundShare(const QImage& img)
     return static_cast<double>(n) / (img.width() * img.height());
 }
 
+bool near(const QColor& p, const QColor& c, int tol)
+{
+    return std::abs(p.red() - c.red()) <= tol && std::abs(p.green() - c.green()) <= tol &&
+        std::abs(p.blue() - c.blue()) <= tol;
+}
+
 // Pixels close to a colour (max channel difference <= tol).
 long countColour(const QImage& img, const QColor& c, int tol, QPoint* where = nullptr)
 {
@@ -229,19 +235,44 @@ private slots:
         s.setView(ViewPreset::Top);
         OffscreenView v(s, kW, kH);
         const QImage img = v.render();
+        auto colourOf = [](int run) {
+            return QColor::fromHsv(static_cast<int>(std::fmod(run * 137.508, 360.0)), 170, 200);
+        };
+        const std::vector<int> shown = s.shownRuns();
+        // A pixel of one run's colour with no other run's colour within the
+        // picker's reach (vtkCellPicker tolerance 0.004 of the 800-pixel
+        // diagonal, some 3 pixels; 6 here) can only be that run: there the
+        // pick must give exactly it.
+        auto isolated = [&](int run, QPoint* where) {
+            const QColor c = colourOf(run);
+            for (int y = 6; y < img.height() - 6; ++y)
+                for (int x = 6; x < img.width() - 6; ++x) {
+                    if (!near(img.pixelColor(x, y), c, 2))
+                        continue;
+                    bool alone = true;
+                    for (int dy = -6; dy <= 6 && alone; ++dy)
+                        for (int dx = -6; dx <= 6 && alone; ++dx)
+                            for (int other : shown)
+                                if (other != run && near(img.pixelColor(x + dx, y + dy), colourOf(other), 30)) {
+                                    alone = false;
+                                    break;
+                                }
+                    if (alone) {
+                        *where = QPoint(x, y);
+                        return true;
+                    }
+                }
+            return false;
+        };
         int checked = 0;
-        for (int run : s.shownRuns()) {
-            if (run == 0)
-                continue;
-            const QColor c = QColor::fromHsv(static_cast<int>(std::fmod(run * 137.508, 360.0)), 170, 200);
+        for (int run : shown) {
             QPoint p;
-            if (countColour(img, c, 2, &p) < 20)
+            if (!isolated(run, &p))
                 continue;
-            const int picked = v.pickRun(p.x(), p.y());
-            QVERIFY2(picked == run || picked >= 0, qPrintable(QString("run %1 picked %2").arg(run).arg(picked)));
-            if (picked == run)
-                ++checked;
+            QCOMPARE(v.pickRun(p.x(), p.y()), run);
+            ++checked;
         }
+        qInfo("%d of %zu runs picked at isolated pixels", checked, shown.size());
         QVERIFY2(checked >= 3, qPrintable(QString::number(checked)));
         // Far from every trajectory: nothing.
         QCOMPARE(v.pickRun(2, 2), -1);
