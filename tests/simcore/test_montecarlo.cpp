@@ -6,8 +6,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <mutex>
-#include <thread>
+#include <set>
 
 #include "simcore/formats/crs_io.h"
 #include "simcore/ensemble/montecarlo.h"
@@ -20,12 +21,10 @@ namespace {
 /// A parabolic flight: apogee 1000 m x thrustScale / cdScale at t = 10 s,
 /// drift east by the declination delta; phase 0 up, 1 down. Fails when
 /// cdScale > failAbove (non-finite state, as the core would report).
-FlightResult fakeFlight(const SimulationCase&, const FlightOptions& o, double failAbove = 1e9, int sleepMicros = 0)
+FlightResult fakeFlight(const SimulationCase&, const FlightOptions& o, double failAbove = 1e9)
 {
     const Dispersion& d = o.dispersion;
     FlightResult r;
-    if (sleepMicros > 0)
-        std::this_thread::sleep_for(std::chrono::microseconds(sleepMicros));
     if (o.cancel && o.cancel->load()) {
         r.status = FlightStatus::Cancelled;
         return r;
@@ -97,6 +96,52 @@ bool sameRecord(const RunRecord& a, const RunRecord& b)
     return true;
 }
 
+/// Makes an ensemble's flights finish out of order by construction (no
+/// sleeps): with more than one thread, the k-th flight started (k even)
+/// waits until the (k+1)-th has finished, which another thread is flying.
+/// Runs are handed out in order and a waiting flight is always the earliest
+/// unfinished one, so its partner is never stuck behind a waiter (nor behind
+/// the writer's reorder window). The wait is bounded: a timeout is counted
+/// and fails the test instead of hanging it.
+struct PairSwap {
+    std::mutex m;
+    std::condition_variable cv;
+    std::set<int> finished;
+    int calls = 0, threads = 1, runs = 0, swapped = 0;
+    bool timedOut = false;
+
+    void reset(int threadCount, int runCount)
+    {
+        std::lock_guard lk(m);
+        finished.clear();
+        calls = swapped = 0;
+        threads = threadCount;
+        runs = runCount;
+    }
+    FlightResult fly(const SimulationCase& c, const FlightOptions& f)
+    {
+        int k;
+        {
+            std::lock_guard lk(m);
+            k = calls++;
+        }
+        if (threads > 1 && k % 2 == 0 && k + 1 < runs) {
+            std::unique_lock lk(m);
+            if (cv.wait_for(lk, std::chrono::seconds(60), [&] { return finished.count(k + 1) > 0; }))
+                ++swapped;
+            else
+                timedOut = true;
+        }
+        FlightResult r = fakeFlight(c, f);
+        {
+            std::lock_guard lk(m);
+            finished.insert(k);
+        }
+        cv.notify_all();
+        return r;
+    }
+};
+
 } // namespace
 
 class TestMonteCarlo : public QObject {
@@ -126,17 +171,18 @@ private slots:
         EnsembleOptions o;
         o.runs = 57;
         o.seed = 123456789;
-        // Random delays scramble the completion order between threads.
-        o.flight = [](const SimulationCase& c, const FlightOptions& f) {
-            Rng jitter(static_cast<std::uint64_t>(f.dispersion.cdScale * 1e9), 0);
-            return fakeFlight(c, f, 1e9, static_cast<int>(jitter.uniform() * 2000));
-        };
+        PairSwap swap;
+        o.flight = [&](const SimulationCase& c, const FlightOptions& f) { return swap.fly(c, f); };
         std::vector<EnsembleResult> res;
         for (int t : {1, 2, 3}) {
             o.threads = t;
+            swap.reset(t, o.runs);
             res.push_back(runMonteCarlo(SimulationCase{}, spec(), o));
             QCOMPARE(res.back().threads, t);
+            QVERIFY(!swap.timedOut);
+            QCOMPARE(swap.swapped, t > 1 ? 28 : 0); // every pair of the 57 finished the wrong way round
         }
+        o.flight = [](const SimulationCase& c, const FlightOptions& f) { return fakeFlight(c, f); };
         for (int k = 1; k < 3; ++k) {
             QCOMPARE(res[k].runs.size(), res[0].runs.size());
             for (std::size_t i = 0; i < res[0].runs.size(); ++i)
@@ -161,10 +207,9 @@ private slots:
         o.threads = 3;
         o.reorderWindow = 4;
         o.keepTracks = false;
-        o.flight = [](const SimulationCase& c, const FlightOptions& f) {
-            Rng jitter(static_cast<std::uint64_t>(f.dispersion.thrustScale * 1e9), 0);
-            return fakeFlight(c, f, 1e9, static_cast<int>(jitter.uniform() * 3000));
-        };
+        PairSwap swap;
+        swap.reset(o.threads, o.runs);
+        o.flight = [&](const SimulationCase& c, const FlightOptions& f) { return swap.fly(c, f); };
         std::vector<int> order;
         std::mutex m;
         o.onFlight = [&](int run, const SampledInputs& in, const FlightResult& fr) {
@@ -178,6 +223,8 @@ private slots:
         QCOMPARE(order.size(), std::size_t(40));
         for (int i = 0; i < 40; ++i)
             QCOMPARE(order[static_cast<std::size_t>(i)], i);
+        QVERIFY(!swap.timedOut);
+        QCOMPARE(swap.swapped, 20);             // results arrived out of order, were written in order
         QVERIFY(r.runs.front().tracks.empty()); // keepTracks = false
     }
 
@@ -221,7 +268,11 @@ private slots:
         o.runs = 1000;
         o.threads = 2;
         o.cancel = &cancel;
-        o.flight = [](const SimulationCase& c, const FlightOptions& f) { return fakeFlight(c, f, 1e9, 200); };
+        // No delays needed: progress runs on the worker right after each
+        // finished flight and before it takes the next run, so once 25 are
+        // done the cancel is set before any thread starts another; the
+        // other thread may finish the one flight it already has.
+        o.flight = [](const SimulationCase& c, const FlightOptions& f) { return fakeFlight(c, f); };
         long lastDone = 0;
         o.progress = [&](long done, long total) {
             QCOMPARE(total, 1000L);
@@ -233,7 +284,7 @@ private slots:
         o.onFlight = [&](int run, const SampledInputs&, const FlightResult&) { streamed.push_back(run); };
         const EnsembleResult r = runMonteCarlo(SimulationCase{}, spec(), o);
         QVERIFY(r.cancelled);
-        QVERIFY(r.completed >= 25 && r.completed < 1000);
+        QVERIFY2(r.completed >= 25 && r.completed <= 25 + o.threads - 1, qPrintable(QString::number(r.completed)));
         QCOMPARE(static_cast<long>(r.runs.size()), r.completed);
         QCOMPARE(lastDone, r.completed);
         QCOMPARE(static_cast<long>(streamed.size()), r.completed);
@@ -249,7 +300,7 @@ private slots:
         o.runs = 500;
         o.threads = 3;
         o.reorderWindow = 4;
-        o.flight = [](const SimulationCase& c, const FlightOptions& f) { return fakeFlight(c, f, 1e9, 100); };
+        o.flight = [](const SimulationCase& c, const FlightOptions& f) { return fakeFlight(c, f); };
         int written = 0;
         o.onFlight = [&](int run, const SampledInputs&, const FlightResult&) {
             if (run == 7)
