@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <map>
 #include <mutex>
 #include <set>
 
@@ -72,6 +73,17 @@ UncertaintySpec spec()
     return u;
 }
 
+/// Each run's (cd, thrust) draw, to recognise the run inside a flight.
+std::map<std::pair<double, double>, int> drawsOf(std::uint64_t seed, int runs)
+{
+    std::map<std::pair<double, double>, int> m;
+    for (int i = 0; i < runs; ++i) {
+        const Dispersion d = sampleRunInputs(spec(), SimulationCase{}, seed, i).dispersion;
+        m[{d.cdScale, d.thrustScale}] = i;
+    }
+    return m;
+}
+
 bool sameRecord(const RunRecord& a, const RunRecord& b)
 {
     if (a.run != b.run || a.status != b.status || a.failureReason != b.failureReason)
@@ -97,34 +109,33 @@ bool sameRecord(const RunRecord& a, const RunRecord& b)
 }
 
 /// Makes an ensemble's flights finish out of order by construction (no
-/// sleeps): with more than one thread, the k-th flight started (k even)
-/// waits until the (k+1)-th has finished, which another thread is flying.
-/// Runs are handed out in order and a waiting flight is always the earliest
-/// unfinished one, so its partner is never stuck behind a waiter (nor behind
-/// the writer's reorder window). The wait is bounded: a timeout is counted
-/// and fails the test instead of hanging it.
+/// sleeps): with more than one thread, run 2j waits until run 2j+1 has
+/// finished, which another thread is flying. Runs are handed out in order,
+/// so a waiting run's partner has been or will be taken by a thread that
+/// does not wait, and it lies within the writer's reorder window of the
+/// earliest unfinished run. The wait is bounded: a timeout is counted and
+/// fails the test instead of hanging it. A flight is told its run only
+/// through its dispersion, so the runs are recognised by their draws.
 struct PairSwap {
     std::mutex m;
     std::condition_variable cv;
     std::set<int> finished;
-    int calls = 0, threads = 1, runs = 0, swapped = 0;
+    std::map<std::pair<double, double>, int> runOf; // (cd, thrust) scale -> run
+    int threads = 1, runs = 0, swapped = 0;
     bool timedOut = false;
 
-    void reset(int threadCount, int runCount)
+    void reset(int threadCount, int runCount, std::map<std::pair<double, double>, int> draws)
     {
         std::lock_guard lk(m);
         finished.clear();
-        calls = swapped = 0;
+        swapped = 0;
         threads = threadCount;
         runs = runCount;
+        runOf = std::move(draws);
     }
     FlightResult fly(const SimulationCase& c, const FlightOptions& f)
     {
-        int k;
-        {
-            std::lock_guard lk(m);
-            k = calls++;
-        }
+        const int k = runOf.at({f.dispersion.cdScale, f.dispersion.thrustScale});
         if (threads > 1 && k % 2 == 0 && k + 1 < runs) {
             std::unique_lock lk(m);
             if (cv.wait_for(lk, std::chrono::seconds(60), [&] { return finished.count(k + 1) > 0; }))
@@ -176,7 +187,7 @@ private slots:
         std::vector<EnsembleResult> res;
         for (int t : {1, 2, 3}) {
             o.threads = t;
-            swap.reset(t, o.runs);
+            swap.reset(t, o.runs, drawsOf(o.seed, o.runs));
             res.push_back(runMonteCarlo(SimulationCase{}, spec(), o));
             QCOMPARE(res.back().threads, t);
             QVERIFY(!swap.timedOut);
@@ -208,7 +219,7 @@ private slots:
         o.reorderWindow = 4;
         o.keepTracks = false;
         PairSwap swap;
-        swap.reset(o.threads, o.runs);
+        swap.reset(o.threads, o.runs, drawsOf(o.seed, o.runs));
         o.flight = [&](const SimulationCase& c, const FlightOptions& f) { return swap.fly(c, f); };
         std::vector<int> order;
         std::mutex m;
