@@ -163,6 +163,35 @@ private slots:
         // drifts south-south-east, far beyond the apogee's offset
         QVERIFY(r.summary.landingNorth < -500.0);
         QVERIFY(r.summary.landingEast > 0.0);
+        // and by how much: under the canopy (open from apogee) the rocket
+        // moves with the air, so from apogee to the ground it drifts by the
+        // wind at its altitude integrated over time (the profile's FROM
+        // vectors, linear between its altitudes, along the flight's samples)
+        {
+            const WindProfile w =
+                readWindProfile(std::string(ROCKETSIM_TEST_DATA_DIR) + "/crs/Atmospheres/wpNWsterly.xml");
+            auto at = [&](const std::vector<double>& y, double z) {
+                if (z <= w.altitude.front())
+                    return y.front();
+                for (std::size_t i = 1; i < w.altitude.size(); ++i)
+                    if (z <= w.altitude[i])
+                        return y[i - 1] +
+                            (z - w.altitude[i - 1]) / (w.altitude[i] - w.altitude[i - 1]) * (y[i] - y[i - 1]);
+                return y.back();
+            };
+            Eigen::Vector2d drift = Eigen::Vector2d::Zero();
+            for (std::size_t i = 1; i < b.samples.size(); ++i) {
+                if (b.samples[i - 1].time < b.apogeeTime)
+                    continue;
+                const double z0 = b.samples[i - 1].position.z(), z1 = b.samples[i].position.z();
+                const double dt = b.samples[i].time - b.samples[i - 1].time;
+                drift -= 0.5 * dt * Eigen::Vector2d(at(w.east, z0) + at(w.east, z1), at(w.north, z0) + at(w.north, z1));
+            }
+            const Eigen::Vector2d moved = (b.landingPosition - b.apogeePosition).head<2>();
+            qInfo("descent drift (%.1f, %.1f) m, wind integrated (%.1f, %.1f) m", moved.x(), moved.y(), drift.x(),
+                drift.y());
+            QVERIFY((moved - drift).norm() < 0.01 * drift.norm());
+        }
         QVERIFY(std::abs(b.landingPosition.z()) <= 1e-9);
         // weathercocking: the rocket turns into the wind, with angle of attack
         double maxAoa = 0.0;
