@@ -293,8 +293,9 @@ private slots:
 
     void originalExportRegression()
     {
-        // The original's 100-run CSV: every run starts at the pad and the
-        // statistics reproduce the nominal's end and the ensemble's size.
+        // The original's 100-run CSV: every run starts at the pad, and the
+        // statistics reproduce the nominal's end, the ensemble's size and the
+        // landing scatter.
         const TrackSet s = readTrajectoryCsv(std::string(ROCKETSIM_TEST_DATA_DIR) + "/crs/rocket_trajectories.csv");
         QCOMPARE(s.tracks.size(), std::size_t(100));
         const AlignedEnsemble a = alignTracks(s);
@@ -308,12 +309,25 @@ private slots:
         for (long n = 0; n < a.size(); ++n)
             QVERIFY(a.point(n, 0).norm() < 1.0);
         const TrajectoryStatistics st = computeStatistics(a);
-        // The nominal lands at (218.8, 1500.75); the ensemble's mean landing
-        // is within its own spread of it.
+        // The last aligned point is each run's landing: its mean and
+        // population covariance by the two-pass textbook formulas, written
+        // here from the CSV's end points.
         const Eigen::Matrix3d& cl = st.populationCovariance[99];
-        QVERIFY(std::fabs(st.mean[99].x() - 218.811) < 3 * std::sqrt(cl(0, 0)));
-        QVERIFY(std::fabs(st.mean[99].y() - 1500.75) < 3 * std::sqrt(cl(1, 1)));
-        QVERIFY(cl(0, 0) > 1.0 && cl(1, 1) > 1.0);
+        {
+            Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+            for (const Track& t : s.tracks)
+                mean += Eigen::Vector3d(t.points.back().east, t.points.back().north, t.points.back().altitude) / 100.0;
+            Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+            for (const Track& t : s.tracks) {
+                const Eigen::Vector3d d =
+                    Eigen::Vector3d(t.points.back().east, t.points.back().north, t.points.back().altitude) - mean;
+                cov += d * d.transpose() / 100.0;
+            }
+            QVERIFY2(
+                (st.mean[99] - mean).norm() < 1e-9, qPrintable(QString("%1 %2").arg(st.mean[99].x()).arg(mean.x())));
+            QVERIFY((cl - cov).cwiseAbs().maxCoeff() < 1e-9 * cov.cwiseAbs().maxCoeff());
+            QVERIFY(cov(0, 0) > 1.0 && cov(1, 1) > 1.0); // the runs scatter: the comparison is not of zeros
+        }
         const auto land = landingPoints(s);
         QCOMPARE(land.size(), std::size_t(100));
         QCOMPARE(land.front().x(), 218.811);
