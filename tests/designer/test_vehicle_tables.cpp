@@ -63,10 +63,30 @@ private slots:
         QVERIFY(std::fabs(t.jetDamping[n / 2] - mdot * std::pow(1.161 + 0.005 - t.cg[n / 2], 2)) < 1e-9);
         // Aero tables.
         QCOMPARE(t.cnAlpha.size(), VehicleTableOptions{}.machs.size());
-        AeroConditions c;
-        c.mach = 0.3;
-        QVERIFY(std::fabs(t.cnAlpha.eval(0.3) - computeAero(d.rocket, c).cna) < 1e-12);
-        QVERIFY(std::fabs(t.cp.eval(0.3) - computeAero(d.rocket, c).cp) < 1e-12);
+        // At Mach 0.3 (a table node) by hand from the design's dimensions:
+        // nose CNa 2 at the tangent ogive's volume centroid L - V/A (0.15261
+        // m; V by Simpson), four fins by OpenRocket's subsonic Barrowman form
+        // 2 pi s^2/Aref / (1 + sqrt(1 + (beta s^2 / (Afin cos Gc))^2)) per
+        // pair with the body interference 1 + R/(s + R), at Barrowman's CP.
+        {
+            const double R = 0.055, L = 0.33, A = M_PI * R * R, Ro = (R * R + L * L) / (2 * R);
+            auto area = [&](double x) { return M_PI * std::pow(std::sqrt(Ro * Ro - (L - x) * (L - x)) + R - Ro, 2); };
+            double V = area(0) + area(L);
+            for (int i = 1; i < 2000; ++i)
+                V += (i % 2 ? 4 : 2) * area(i * L / 2000);
+            V *= L / 2000 / 3;
+            const double cr = 0.2, ct = 0.08, span = 0.06, sweep = 0.12, beta = std::sqrt(1 - 0.09);
+            const double cosMid = std::cos(std::atan2(sweep + ct / 2 - cr / 2, span));
+            const double fins = (1 + R / (span + R)) * 4 * M_PI * span * span / A /
+                (1 + std::sqrt(1 + std::pow(beta * span * span / ((cr + ct) / 2 * span * cosMid), 2)));
+            const double xFins =
+                1.161 - cr + sweep * (cr + 2 * ct) / (3 * (cr + ct)) + (cr + ct - cr * ct / (cr + ct)) / 6;
+            QVERIFY2(
+                std::fabs(t.cnAlpha.eval(0.3) - (2 + fins)) < 1e-6, qPrintable(QString::number(t.cnAlpha.eval(0.3))));
+            QVERIFY(std::fabs(t.cp.eval(0.3) - (2 * (L - V / A) + fins * xFins) / (2 + fins)) < 1e-6);
+            // Compressibility raises the fins' share with Mach (beta falls).
+            QVERIFY(t.cnAlpha.eval(0.8) > t.cnAlpha.eval(0.3));
+        }
         QVERIFY(!t.cdMachPowerOn.empty());
         QVERIFY(t.cdMachPowerOn.eval(0.3) < t.cdMach.eval(0.3)); // jet fills part of the base
         // Without the power-on base drag (OpenRocket's model) there is no
