@@ -156,7 +156,9 @@ private slots:
         // this project's drag build-up and m dv/dt = F (measured 08:33 UTC;
         // 2444.38 m in the original's momentum form, which designs flew
         // before; the sample itself 2613 m with the original's own drag
-        // table), lands under its 3 m canopy, and the scenario
+        // table; the figure itself is checked against an independent 1-D
+        // flight in tests/designer/test_example_flight), lands under its 3 m
+        // canopy, and the scenario
         // "Parachute failure" (--simulation 1) falls much faster.
         QTemporaryDir dir;
         const QString json = dir.filePath("run.json");
