@@ -12,6 +12,9 @@
 //
 // The child reports how the code ended through its exit status; the parent
 // checks the files afterwards. Either way the test never skips.
+//
+// - ActAsNobody: the same read-only directory without a fork, by changing
+//   only the effective ids for a moment (for the desktop program's tests).
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -82,5 +85,34 @@ inline ChildOutcome runWithWriteFailure(WriteFailure how, const std::function<vo
         return ChildOutcome::SetupFailed;
     }
 }
+
+/// For code that cannot run in a forked child (a GUI with its display
+/// connection): while this lives, a root process acts with the effective
+/// uid/gid 65534, so a 0555 directory refuses it; the real and saved ids stay
+/// root, and the destructor takes root back. A no-op for other users.
+class ActAsNobody {
+public:
+    ActAsNobody() : mWasRoot(::geteuid() == 0)
+    {
+        if (mWasRoot)
+            mOk = ::setegid(kNobody) == 0 && ::seteuid(kNobody) == 0;
+    }
+    ~ActAsNobody()
+    {
+        if (mWasRoot) {
+            // uid first: only root may set the gid back.
+            [[maybe_unused]] const int a = ::seteuid(0);
+            [[maybe_unused]] const int b = ::setegid(0);
+        }
+    }
+    ActAsNobody(const ActAsNobody&) = delete;
+    ActAsNobody& operator=(const ActAsNobody&) = delete;
+    /// False if root could not drop its effective ids.
+    bool ok() const { return mOk; }
+
+private:
+    bool mWasRoot = false;
+    bool mOk = true;
+};
 
 } // namespace testsupport
