@@ -105,14 +105,14 @@ private slots:
     void warnsWhenUnstable()
     {
         // Move the payload of the example to the tail: the margin goes negative.
-        designer::Design d = designer::loadDesign(example("example.rsim").toStdString());
+        designer::Project d = designer::loadProject(example("example.rsim").toStdString());
         d.rocket.stages[0].components[0].children[0].placement = {designer::AxialMethod::Absolute, 1.0};
         auto& tube = d.rocket.stages[0].components[1];
         tube.children.push_back(d.rocket.stages[0].components[0].children[0]);
         d.rocket.stages[0].components[0].children.clear();
         QTemporaryDir dir;
         const QString path = dir.filePath("unstable.rsim");
-        designer::saveDesign(d, path.toStdString());
+        designer::saveProject(d, path.toStdString());
         const Run r = runCli({"inspect", path, "--json", "-"});
         QCOMPARE(r.code, 0);
         const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
