@@ -57,7 +57,7 @@ private slots:
         w.runEnsemble();
         QVERIFY(w.runner()->isRunning());
         QVERIFY(w.progressBar()->isVisible());
-        QVERIFY(finished.wait(120000));
+        QVERIFY(finished.wait(600000)); // bounded; ends at the signal (the sanitizer build on two cores is slow)
         const auto o = finished.takeFirst().at(0).value<RunOutcomePtr>();
         QVERIFY(o->ensemble);
         // 50 runs in all, the nominal run 0 among them, as rocketsim-cli --runs 50
@@ -72,12 +72,15 @@ private slots:
         QTRY_VERIFY(!w.progressBar()->isVisible());
 
         // The results tab shows the ensemble: nominal apogee of the original's
-        // reference flight (2613 m in the original core; our core within 2 %),
-        // mean and sigma filled in.
+        // reference flight (2613.04 m in the original core; this core 0.3 %
+        // lower, docs/physics.md: within 1 %), and pinned to 0.1 m as the
+        // command line is (test_cli_run: 2604.607 m for this input in the
+        // momentum form the imported tables fly), mean and sigma filled in.
         ResultsTab* r = w.resultsTab();
         QCOMPARE(r->current(), o);
         const double nominalApogee = ResultsTab::nominalValue(*o, ResultsTab::Apogee);
-        QVERIFY2(std::abs(nominalApogee - 2613.0) < 0.02 * 2613.0, qPrintable(QString::number(nominalApogee)));
+        QVERIFY2(std::abs(nominalApogee - 2613.04) < 0.01 * 2613.04, qPrintable(QString::number(nominalApogee)));
+        QVERIFY2(std::abs(nominalApogee - 2604.607) < 0.1, qPrintable(QString::number(nominalApogee, 'f', 3)));
         const simcore::QuantityStats apogee = ResultsTab::ensembleStats(*o, ResultsTab::Apogee);
         QCOMPARE(apogee.count, 50L);
         // The sample standard deviation (n - 1), computed here by hand from
@@ -149,7 +152,7 @@ private slots:
             }
         });
         w.runEnsemble();
-        QVERIFY(finished.wait(300000));
+        QVERIFY(finished.wait(600000)); // bounded; ends at the signal
         QVERIFY(clicked);
         const auto o = finished.takeFirst().at(0).value<RunOutcomePtr>();
         QVERIFY(o->ensembleResult.cancelled);

@@ -12,6 +12,8 @@
 #include <QFile>
 #include <QSpinBox>
 
+#include "write_failure.h"
+
 #include "designer/formats/design_file.h"
 #include "designer/formats/open_input.h"
 #include "document.h"
@@ -149,16 +151,25 @@ private slots:
         QTemporaryDir dir;
         QDir(dir.path()).mkdir("ro");
         const QString ro = dir.filePath("ro");
-        QFile::setPermissions(ro, QFileDevice::ReadOwner | QFileDevice::ExeOwner);
-        if (QFileInfo(ro).isWritable())
-            QSKIP("running as a user who can write into read-only directories (root)");
+        // r-x for everyone; root (CI's user) writes through permission bits,
+        // so the save is tried with the effective ids of uid 65534.
+        QFile::setPermissions(ro,
+            QFileDevice::ReadOwner | QFileDevice::ExeOwner | QFileDevice::ReadGroup | QFileDevice::ExeGroup |
+                QFileDevice::ReadOther | QFileDevice::ExeOther);
         MainWindow w;
         w.setProperty("noDialogs", true);
         QString error;
         QVERIFY(w.openFile(example(), &error));
         type(w.launchTab(), "railLength", 3.0);
         const QString target = ro + "/x.rsim";
-        QVERIFY(!w.saveTo(target, &error));
+        bool saved = false;
+        {
+            testsupport::ActAsNobody nobody;
+            QVERIFY(nobody.ok());
+            QVERIFY(!QFileInfo(ro).isWritable()); // the condition the test needs, for any user
+            saved = w.saveTo(target, &error);
+        }
+        QVERIFY(!saved);
         QVERIFY2(error.contains("x.rsim"), qPrintable(error));
         QVERIFY(w.document()->isModified());
         QVERIFY(!QFile::exists(target));

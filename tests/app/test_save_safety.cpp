@@ -19,7 +19,10 @@
 #include <csignal>
 #include <cstdio>
 #include <sys/resource.h>
+#include <optional>
 #include <unistd.h>
+
+#include "write_failure.h"
 
 #include "designer/formats/design_file.h"
 #include "document.h"
@@ -181,30 +184,48 @@ private slots:
 
     void readOnlyFileSystemKeepsModified()
     {
-        // Root writes through permission bits, so a read-only tmpfs mount
-        // stands in for a read-only disk where mounting is allowed.
-        if (::geteuid() != 0)
-            QSKIP("needs root to mount a read-only file system (test_project_files covers permissions)");
+        // A read-only disk: where mounting is allowed, a tmpfs remounted
+        // read-only (EROFS); elsewhere (CI: root without mount rights, or an
+        // ordinary user) a read-only directory (EACCES), tried as uid 65534
+        // when root. Either way the save must fail and keep the file.
         QTemporaryDir dir;
         const QString mnt = dir.filePath("ro");
         QVERIFY(QDir().mkpath(mnt));
-        if (QProcess::execute("mount", {"-t", "tmpfs", "-o", "size=1m", "rocketsim-test", mnt}) != 0)
-            QSKIP("mount is not permitted here");
-        auto unmount = qScopeGuard([&] { QProcess::execute("umount", {mnt}); });
+        const bool mounted = ::geteuid() == 0 &&
+            QProcess::execute("mount", {"-t", "tmpfs", "-o", "size=1m", "rocketsim-test", mnt}) == 0;
+        auto unmount = qScopeGuard([&] {
+            if (mounted)
+                QProcess::execute("umount", {mnt});
+        });
         const QString target = mnt + "/design.rsim";
         QVERIFY(QFile::copy(example(), target));
         const QByteArray before = readBytes(target);
-        QCOMPARE(QProcess::execute("mount", {"-o", "remount,ro", mnt}), 0);
+        if (mounted)
+            QCOMPARE(QProcess::execute("mount", {"-o", "remount,ro", mnt}), 0);
+        else
+            QVERIFY(QFile::setPermissions(mnt,
+                QFileDevice::ReadOwner | QFileDevice::ExeOwner | QFileDevice::ReadGroup | QFileDevice::ExeGroup |
+                    QFileDevice::ReadOther | QFileDevice::ExeOther));
+        qInfo("read-only by %s", mounted ? "a read-only tmpfs" : "a 0555 directory");
 
         MainWindow w;
         w.setProperty("noDialogs", true);
         QString error;
         QVERIFY2(w.openFile(target, &error), qPrintable(error));
         editRail(w, 5.5);
-        QVERIFY(!w.saveTo(target, &error));
+        bool saved = false;
+        {
+            std::optional<testsupport::ActAsNobody> nobody;
+            if (!mounted)
+                nobody.emplace();
+            saved = w.saveTo(target, &error);
+        }
+        QVERIFY(!saved);
         QVERIFY2(error.contains("design.rsim"), qPrintable(error));
         QVERIFY(w.document()->isModified());
         QCOMPARE(readBytes(target), before);
+        if (!mounted)
+            QFile::setPermissions(mnt, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
     }
 };
 

@@ -67,7 +67,7 @@ private slots:
         QSignalSpy finished(w.runner(), &SimulationRunner::jobFinished);
         w.runEnsemble();
         s->findChild<QPushButton*>("runAllScenarios")->click();
-        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 4, 300000);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 4, 600000); // bounded; ends when all four are done
         QTRY_VERIFY(!w.runner()->isRunning());
         for (const auto& args : finished) {
             const auto o = args.at(0).value<RunOutcomePtr>();

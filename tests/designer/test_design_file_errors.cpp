@@ -53,7 +53,7 @@ Failure load(const std::string& xml, const std::string& fileName = "bad.rsim")
 {
     Failure f;
     try {
-        parseDesign(xml, fileName);
+        parseProject(xml, fileName);
     } catch (const simcore::InputError& e) {
         f.thrown = true;
         f.line = e.line();

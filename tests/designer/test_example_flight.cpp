@@ -90,11 +90,11 @@ class TestExampleFlight : public QObject {
 private slots:
     void exampleAgainstOneDimensionalFlight()
     {
-        const Design d = loadDesign(std::string(ROCKETSIM_RESOURCES_DIR) + "/examples/example.rsim");
+        const Project d = loadProject(std::string(ROCKETSIM_RESOURCES_DIR) + "/examples/example.rsim");
         QCOMPARE(d.site.declinationDeg, 0.0);
         QVERIFY(d.wind.altitude.empty() || d.wind.east.empty() ||
             std::all_of(d.wind.east.begin(), d.wind.east.end(), [](double w) { return w == 0; }));
-        const simcore::SimulationCase sc = d.simulationCase();
+        const simcore::SimulationCase sc = d.flightCase();
         QVERIFY(sc.settings.massFlow == simcore::MassFlowForm::Velocity); // m dv/dt = F, as written above
         const simcore::FlightResult r = simcore::simulateFlight(sc);
         QCOMPARE(r.status, simcore::FlightStatus::Ok);

@@ -19,7 +19,8 @@
 
 #include <cmath>
 
-#include "designer/formats/ork_case.h"
+#include "designer/formats/open_input.h"
+#include "designer/formats/ork_import.h"
 #include "designer/motors/motor_database.h"
 #include "simcore/flight/flight.h"
 
@@ -122,6 +123,15 @@ private:
     MotorDatabase mDb;
 
     static std::string path(const char* file) { return std::string(ROCKETSIM_TEST_DATA_DIR) + "/openrocket/" + file; }
+    /// Stored simulation k as the command line opens it (--simulation k).
+    simcore::SimulationCase open(const char* file, int k) const
+    {
+        OpenOptions o;
+        o.simulation = k;
+        o.motors = &mDb;
+        const OpenedInput in = openInput(path(file), o);
+        return in.project.flightCase(in.scenario);
+    }
 
 private slots:
     void initTestCase()
@@ -136,8 +146,7 @@ private slots:
         const QStringList files = QDir(QString(ROCKETSIM_TEST_DATA_DIR) + "/openrocket").entryList({"*.ork"});
         QCOMPARE(files.size(), 17);
         for (const QString& f : files) {
-            const OrkCase first = loadOrkCase(path(qPrintable(f)), 1, &mDb);
-            const int stored = static_cast<int>(first.import.simulations.size());
+            const int stored = static_cast<int>(importOrk(path(qPrintable(f)), &mDb).simulations.size());
             QVERIFY2(stored >= 1, qPrintable(f));
             for (int k = 1; k <= stored; ++k) {
                 int n = 0;
@@ -160,8 +169,7 @@ private slots:
     {
         QFETCH(int, index);
         const Case& c = kCases[index];
-        const OrkCase oc = loadOrkCase(path(c.file), c.simulation, &mDb);
-        const simcore::FlightResult r = simcore::simulateFlight(oc.simulation);
+        const simcore::FlightResult r = simcore::simulateFlight(open(c.file, c.simulation));
         QCOMPARE(r.status, simcore::FlightStatus::Ok);
         QVERIFY(r.summary.apogee > 0.0);
         if (c.openRocket <= 0) {
@@ -184,8 +192,7 @@ private slots:
     void groundedSimulationsFailOnTheRail()
     {
         for (const Grounded& g : kGrounded) {
-            const OrkCase oc = loadOrkCase(path(g.file), g.simulation, &mDb);
-            const simcore::FlightResult r = simcore::simulateFlight(oc.simulation);
+            const simcore::FlightResult r = simcore::simulateFlight(open(g.file, g.simulation));
             QVERIFY2(r.status == simcore::FlightStatus::Failed || r.summary.apogee < 1.0,
                 qPrintable(QString("%1 %2 flies (%3 m): move it to the table (%4)")
                                .arg(g.file)
