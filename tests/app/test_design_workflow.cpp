@@ -163,11 +163,35 @@ private slots:
         addAction(d, "parachute")->trigger();
         setProperty(d, "propDiameter", 300.0);
 
-        // Live figures: the label and the figures agree with the designer's own lift-off summary.
-        const designer::LiftoffSummary ref = designer::liftoffSummary(doc->rocket());
+        // Live figures: CNa and CP at Mach 0.3 by hand from the dimensions
+        // typed above (not from the designer's function the figures call):
+        // nose CNa 2 at the tangent ogive's volume centroid L - V/A, three
+        // fins at the tube's aft end by OpenRocket's subsonic Barrowman form
+        // (N/2) 2 pi s^2/Aref / (1 + sqrt(1 + (beta s^2/(Afin cos Gc))^2))
+        // with the body interference 1 + R/(s + R), at Barrowman's CP; the
+        // margin is (CP - CG) / 24.8 mm.
         QVERIFY(d->figures().valid);
-        QCOMPARE(d->figures().margin, ref.margin);
-        QCOMPARE(d->figures().mass, ref.mass);
+        {
+            const double R = 0.0124, L = 0.1, A = M_PI * R * R, Ro = (R * R + L * L) / (2 * R);
+            auto area = [&](double x) { return M_PI * std::pow(std::sqrt(Ro * Ro - (L - x) * (L - x)) + R - Ro, 2); };
+            double V = area(0) + area(L);
+            for (int i = 1; i < 2000; ++i)
+                V += (i % 2 ? 4 : 2) * area(i * L / 2000);
+            V *= L / 2000 / 3;
+            const double cr = 0.06, ct = 0.03, span = 0.045, sweep = 0.03, beta = std::sqrt(1 - 0.09);
+            const double cosMid = std::cos(std::atan2(sweep + ct / 2 - cr / 2, span));
+            const double fins = (1 + R / (span + R)) * 1.5 * 2 * M_PI * span * span / A /
+                (1 + std::sqrt(1 + std::pow(beta * span * span / ((cr + ct) / 2 * span * cosMid), 2)));
+            const double xFins =
+                0.4 - cr + sweep * (cr + 2 * ct) / (3 * (cr + ct)) + (cr + ct - cr * ct / (cr + ct)) / 6;
+            const double cp = (2 * (L - V / A) + fins * xFins) / (2 + fins);
+            qInfo("figures: CNa %.5f CP %.5f m (hand %.5f, %.5f m), CG %.5f m, margin %.3f", d->figures().cna,
+                d->figures().cp, 2 + fins, cp, d->figures().cg, d->figures().margin);
+            QVERIFY2(std::fabs(d->figures().cna - (2 + fins)) < 1e-6, qPrintable(QString::number(d->figures().cna)));
+            QVERIFY2(std::fabs(d->figures().cp - cp) < 1e-6, qPrintable(QString::number(d->figures().cp)));
+            QVERIFY(std::fabs(d->figures().margin - (d->figures().cp - d->figures().cg) / 0.0248) < 1e-9);
+        }
+        const designer::LiftoffSummary ref = designer::liftoffSummary(doc->rocket()); // for the later steps
         QVERIFY2(ref.margin > 0.5 && ref.margin < 5.0, qPrintable(QString::number(ref.margin)));
         auto* label = d->findChild<QLabel*>("designFigures");
         QVERIFY(label->text().contains(QString::number(ref.margin, 'f', 2)));

@@ -88,8 +88,18 @@ private slots:
                     return t->item(r, 4)->text().remove(" %").toDouble();
             return -1.0;
         };
-        QVERIFY(unchangedOf("Thrust 5 %", "100") > unchangedOf("Southerly wind", "100"));
-        QVERIFY(unchangedOf("Southerly wind", "100") >= 0.0);
+        // The paper's ranking (Table 5: unchanged 91.9 / 84.3 / 21.9 % at
+        // 100 m): the thrust spread changes the region least, the southerly
+        // wind most, at every block size; and the strong wind moves most of
+        // the region (the paper keeps a fifth of it).
+        for (const QString block : {"100", "50", "20"}) {
+            const double thrust = unchangedOf("Thrust 5 %", block), wind = unchangedOf("Southerly wind", block);
+            const double chute = unchangedOf("Parachute failure", block);
+            qInfo("%s m: unchanged thrust %.1f, parachute %.1f, wind %.1f %%", qPrintable(block), thrust, chute, wind);
+            QVERIFY(thrust >= 0 && chute >= 0 && wind >= 0); // rows found
+            QVERIFY2(thrust > wind && chute > wind, qPrintable(block));
+            QVERIFY2(wind < 50.0, qPrintable(QString::number(wind)));
+        }
     }
 };
 
