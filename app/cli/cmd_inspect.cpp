@@ -10,6 +10,7 @@
 #include "designer/physics/aero.h"
 #include "designer/formats/crs_export.h"
 #include "designer/formats/open_input.h"
+#include "designer/formats/rasaero.h"
 #include "designer/physics/geometry.h"
 #include "designer/physics/mass.h"
 #include "designer/physics/vehicle_tables.h"
@@ -23,13 +24,16 @@ namespace cli {
 namespace {
 
 const char* kInspectUsage =
-    "Usage: rocketsim-cli inspect DESIGN [--json F] [--simulation K]\n"
-    "  DESIGN            a design file (.rsim) or an OpenRocket file (.ork)\n"
+    "Usage: rocketsim-cli inspect DESIGN [--json F] [--simulation K] [--cdx1 F]\n"
+    "  DESIGN            a design file (.rsim), an OpenRocket (.ork), RockSim (.rkt) or RASAero II\n"
+    "                    (.CDX1) file\n"
     "  --json F          also write the figures as JSON ('-' = standard output)\n"
     "  --simulation K    OpenRocket: the stored simulation whose motors and rail to use (1-based;\n"
     "                    default 0 = the file's default motor configuration, as OpenRocket shows it,\n"
     "                    on the rail of the first simulation flying it, else of the first)\n"
     "  --crs-xml F       .rsim: also write the design as the original system's SimulationInput.xml\n"
+    "  --cdx1 F          also write the design as a RASAero II file (.CDX1) with its motors, lift-off\n"
+    "                    weight and CG and launch rail\n"
     "Prints the lift-off mass, CG, CP and CNa (Mach 0.3), the static margin, CD at\n"
     "Mach 0.3 (power off), the motor, and per-component mass, CG and CP.\n"
     "Exit status: 0 success, 2 bad usage or bad input.\n";
@@ -48,8 +52,8 @@ Loaded loadForInspect(const std::string& path, int simulation)
     // The one way in (designer::openInput): an OpenRocket file's default
     // case, or stored simulation K, by the rule of open_input.h.
     const std::string kind = designer::inputKind(path);
-    if (kind != "design" && kind != "ork")
-        throw UsageError(path + ": not a design file (expected .rsim or .ork)");
+    if (kind != "design" && kind != "ork" && kind != "rocksim" && kind != "rasaero")
+        throw UsageError(path + ": not a design file (expected .rsim, .ork, .rkt or .CDX1)");
     designer::OpenOptions oo;
     oo.simulation = kind == "ork" ? simulation : 0;
     designer::OpenedInput in = designer::openInput(path, oo);
@@ -68,7 +72,7 @@ Loaded loadForInspect(const std::string& path, int simulation)
 
 int cmdInspect(const Args& argv)
 {
-    const ParsedArgs args = parseArgs(argv, {"json", "simulation", "crs-xml"}, {"help"});
+    const ParsedArgs args = parseArgs(argv, {"json", "simulation", "crs-xml", "cdx1"}, {"help"});
     if (args.flags.count("help")) {
         std::fputs(kInspectUsage, stdout);
         return 0;
@@ -189,6 +193,21 @@ int cmdInspect(const Args& argv)
                 w.push_back(x);
             for (const std::string& x : w)
                 std::fprintf(stderr, "rocketsim-cli inspect: --crs-xml: %s\n", x.c_str());
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "rocketsim-cli inspect: %s\n", e.what());
+            return 2;
+        }
+    }
+
+    if (auto cdxPath = args.get("cdx1")) {
+        try {
+            designer::RasAeroExportOptions opt;
+            opt.site.railLength = in.railLength;
+            opt.site.declinationDeg = in.declinationDeg;
+            std::vector<std::string> w;
+            designer::saveRasAero(*cdxPath, r, opt, &w);
+            for (const std::string& x : w)
+                std::fprintf(stderr, "rocketsim-cli inspect: --cdx1: %s\n", x.c_str());
         } catch (const std::exception& e) {
             std::fprintf(stderr, "rocketsim-cli inspect: %s\n", e.what());
             return 2;

@@ -31,4 +31,8 @@ void saveProject(const Document& doc, const QString& path);
 /// returns the format's warnings (what it cannot hold).
 QStringList exportSimulationInput(const Document& doc, const QString& path, bool monteCarlo);
 
+/// Write the design as a RASAero II file (designer::saveRasAero, atomic);
+/// returns what the format cannot hold. Throws std::runtime_error.
+QStringList exportRasAero(const Document& doc, const QString& path);
+
 } // namespace app
