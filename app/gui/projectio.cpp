@@ -1,5 +1,6 @@
 #include "projectio.h"
 
+#include <QDir>
 #include <QFileInfo>
 #include <stdexcept>
 
@@ -31,10 +32,22 @@ void saveProject(const Document& doc, const QString& path)
         throw std::runtime_error(path.toStdString() +
             ": the vehicle tables imported from the original system are not a component design "
             "and cannot be saved as a design file; export them as SimulationInput.xml instead");
+    // A wind-model file is named relative to the design: saved elsewhere
+    // (Save As, an import), the name is made relative to the new place so
+    // that the saved design still finds it.
+    designer::Project p = doc.project();
+    if (p.windModel == designer::WindModelSource::File && !p.windModelFile.empty()) {
+        const QString file = QString::fromStdString(p.windModelFile);
+        QString absolute = file;
+        if (QFileInfo(file).isRelative() && !p.fileName.empty())
+            absolute = QFileInfo(QString::fromStdString(p.fileName)).absoluteDir().absoluteFilePath(file);
+        if (QFileInfo(absolute).isAbsolute())
+            p.windModelFile = QFileInfo(path).absoluteDir().relativeFilePath(absolute).toStdString();
+    }
     // The designer's serialiser; QSaveFile: written to a temporary and
     // renamed on commit, so a full or read-only disk leaves the old file
     // (and the document stays modified).
-    writeTextFile(path, QByteArray::fromStdString(designer::projectToXml(doc.project())));
+    writeTextFile(path, QByteArray::fromStdString(designer::projectToXml(p)));
 }
 
 QStringList exportSimulationInput(const Document& doc, const QString& path, bool monteCarlo)

@@ -131,8 +131,19 @@ private slots:
         QTemporaryDir dir;
         const QString out = dir.filePath("saved.rsim");
         QVERIFY2(w.saveTo(out, &error), qPrintable(error));
+        // (A wind-model file is named relative to the design: compare where
+        // the names point, the saved file's being relative to its new place.)
+        auto resolved = [](designer::Project p) {
+            const QString file = QString::fromStdString(p.windModelFile);
+            if (!file.isEmpty() && QFileInfo(file).isRelative())
+                p.windModelFile =
+                    QFileInfo(QFileInfo(QString::fromStdString(p.fileName)).absoluteDir().absoluteFilePath(file))
+                        .canonicalFilePath()
+                        .toStdString();
+            return p;
+        };
         const designer::Project back = designer::loadProject(out.toStdString());
-        QVERIFY(designer::sameProject(back, reference));
+        QVERIFY(designer::sameProject(resolved(back), resolved(reference)));
         // ... and saved again, the same bytes.
         const QString again = dir.filePath("again.rsim");
         MainWindow w2;
