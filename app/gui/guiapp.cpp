@@ -132,7 +132,8 @@ int runApplication(QApplication& a)
         "OUT.json");
     p.addOptions({shot, tab, size, run, runs, seed, chart, compare, lang, saveAs, exportSummary});
     p.addPositionalArgument("file",
-        QCoreApplication::translate("main", "Design (.rsim), OpenRocket (.ork) or SimulationInput.xml to open."));
+        QCoreApplication::translate("main",
+            "Design (.rsim), OpenRocket (.ork), RockSim (.rkt), RASAero II (.CDX1) or SimulationInput.xml to open."));
     p.process(a);
 
     // Headless commands (no window shown, nothing remembered in the

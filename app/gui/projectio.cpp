@@ -7,6 +7,7 @@
 #include "designer/formats/crs_export.h"
 #include "designer/formats/design_file.h"
 #include "designer/formats/open_input.h"
+#include "designer/formats/rasaero.h"
 #include "document.h"
 #include "fileio.h"
 #include "simcore/formats/crs_io.h"
@@ -61,6 +62,21 @@ QStringList exportSimulationInput(const Document& doc, const QString& path, bool
     }
     for (const auto& w : simcore::writeSimulationInput(path.toStdString(), in))
         warnings.push_back(w);
+    QStringList out;
+    for (const auto& w : warnings)
+        out << QString::fromStdString(w);
+    return out;
+}
+
+QStringList exportRasAero(const Document& doc, const QString& path)
+{
+    if (doc.hasImportedTables())
+        throw std::runtime_error(path.toStdString() +
+            ": the vehicle tables imported from the original system are not a component design");
+    designer::RasAeroExportOptions opt;
+    opt.site = doc.site();
+    std::vector<std::string> warnings;
+    designer::saveRasAero(path.toStdString(), doc.rocket(), opt, &warnings);
     QStringList out;
     for (const auto& w : warnings)
         out << QString::fromStdString(w);
