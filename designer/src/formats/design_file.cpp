@@ -784,21 +784,22 @@ Project parseProject(const std::string& text, const std::string& fileName)
         d.site.declinationDeg = r.number(ls, "declinationDeg", Check::Any, false, 0);
         if (d.site.declinationDeg < 0 || d.site.declinationDeg >= 90)
             r.fail(ls, "attribute 'declinationDeg': must be in [0, 90)");
+        // Each value is checked first (a bad one is named), then that both
+        // are there.
         const bool hasLat = r.has(ls, "latitudeDeg"), hasLon = r.has(ls, "longitudeDeg");
+        GeoPosition g;
+        g.latitudeDeg = r.number(ls, "latitudeDeg", Check::Any, false, 0);
+        g.longitudeDeg = r.number(ls, "longitudeDeg", Check::Any, false, 0);
+        if (std::abs(g.latitudeDeg) > 90)
+            r.fail(ls, "attribute 'latitudeDeg': must be a number from -90 to 90");
+        if (std::abs(g.longitudeDeg) > 180)
+            r.fail(ls, "attribute 'longitudeDeg': must be a number from -180 to 180");
         if (hasLat != hasLon)
             r.fail(ls,
                 hasLat ? "missing attribute 'longitudeDeg' (latitudeDeg is given)"
                        : "missing attribute 'latitudeDeg' (longitudeDeg is given)");
-        if (hasLat) {
-            GeoPosition g;
-            g.latitudeDeg = r.number(ls, "latitudeDeg", Check::Any, true, 0);
-            g.longitudeDeg = r.number(ls, "longitudeDeg", Check::Any, true, 0);
-            if (std::abs(g.latitudeDeg) > 90)
-                r.fail(ls, "attribute 'latitudeDeg': must be a number from -90 to 90");
-            if (std::abs(g.longitudeDeg) > 180)
-                r.fail(ls, "attribute 'longitudeDeg': must be a number from -180 to 180");
+        if (hasLat)
             d.position = g;
-        }
     }
     if (auto* at = r.child(root, "Atmosphere", false)) {
         const std::string model = r.str(at, "model", false, "standard1976");
