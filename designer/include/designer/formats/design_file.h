@@ -36,15 +36,8 @@ void saveProject(const Project& p, const std::string& path);
 /// matrices compared through windModel).
 bool sameProject(const Project& a, const Project& b);
 
-// Older names of the above, kept while callers move over.
-inline Project parseDesign(const std::string& xmlText, const std::string& fileName)
-{
-    return parseProject(xmlText, fileName);
-}
+/// Older name of loadProject, kept for the desktop program's tests.
 inline Project loadDesign(const std::string& path) { return loadProject(path); }
-inline std::string designToXml(const Project& p) { return projectToXml(p); }
-inline void saveDesign(const Project& p, const std::string& path) { saveProject(p, path); }
-inline bool sameDesign(const Project& a, const Project& b) { return sameProject(a, b); }
 
 } // namespace designer
 

@@ -137,15 +137,6 @@ struct Project {
     simcore::UncertaintySpec uncertaintyFor(int scenario = -1) const;
     /// Index of the scenario named `name`, -1 if none.
     int findScenario(const std::string& name) const;
-
-    /// Deprecated spelling of flightCase (kept while callers move over).
-    simcore::SimulationCase simulationCase(int scenario = -1, std::vector<std::string>* warnings = nullptr) const
-    {
-        return flightCase(scenario, warnings);
-    }
 };
-
-/// Deprecated name of Project (kept while callers move over).
-using Design = Project;
 
 } // namespace designer
