@@ -38,6 +38,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+# The weather readers: GRIB (ecCodes), netCDF, Open-Meteo JSON.
+find_package(eccodes REQUIRED)
+find_package(netCDF REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 if(ROCKETSIM_BUILD_GUI OR ROCKETSIM_BUILD_TESTS)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets Test Concurrent Charts OpenGL OpenGLWidgets LinguistTools Svg)

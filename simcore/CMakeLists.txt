@@ -2,9 +2,6 @@
 # weather readers. Links Eigen and tinyxml2 (plus the thread library), and for
 # the weather files ecCodes (GRIB), the netCDF C library and nlohmann-json:
 # no Qt, no VTK.
-find_package(eccodes REQUIRED)
-find_package(netCDF REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 file(GLOB_RECURSE SIMCORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(simcore STATIC ${SIMCORE_SOURCES})
 target_include_directories(simcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -20,7 +20,8 @@ function(rocketsim_add_module_tests module)
   endforeach()
 endfunction()
 
-rocketsim_add_module_tests(simcore LIBS simcore)
+# ecCodes: the weather tests write their own GRIB files.
+rocketsim_add_module_tests(simcore LIBS simcore eccodes)
 rocketsim_add_module_tests(designer LIBS designer simcore)
 rocketsim_add_module_tests(cli LIBS rocketsim_cli_lib)
 if(ROCKETSIM_BUILD_VIZ)
