@@ -227,16 +227,13 @@ private slots:
                 // Relative humidity -> specific humidity -> virtual
                 // temperature, at the file's two times; between them the
                 // profile is linear in time.
-                auto moist = [&](double h, double* rho) {
+                auto moist = [&](double h) {
                     const double Th = field("t", L0, 33.3, 0.7, h, 0);
                     const double e = field("r", L0, 33.3, 0.7, h, 0) / 100.0 * saturation(Th);
-                    const double q = 0.622 * e / (L0 * 100.0 - 0.378 * e);
-                    *rho = L0 * 100.0 / (kRd * Th * (1.0 + 0.608 * q));
-                    return q;
+                    return 0.622 * e / (L0 * 100.0 - 0.378 * e);
                 };
-                double rho0 = 0.0, rho1 = 0.0;
-                const double q0 = moist(0.0, &rho0), q1 = moist(1.0, &rho1);
-                const double q = q0 + hours * (q1 - q0), rho = rho0 + hours * (rho1 - rho0);
+                const double q = moist(0.0) + hours * (moist(1.0) - moist(0.0));
+                const double rho = L0 * 100.0 / (kRd * T * (1.0 + 0.608 * q));
                 QVERIFY2(
                     std::abs(p.specificHumidity[k] - q) < 2e-6, qPrintable(QString::number(p.specificHumidity[k] - q)));
                 QVERIFY2(std::abs(p.density[k] / rho - 1.0) < 1e-5, qPrintable(QString::number(p.density[k] / rho)));

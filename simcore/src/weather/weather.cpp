@@ -29,6 +29,16 @@ double saturationVapourPressure(double t)
     return 611.2 * std::exp(17.67 * c / (c + 243.5));
 }
 
+} // namespace
+
+double virtualTemperature(double t, double q)
+{
+    // T (1 + (1/eps - 1) q): moist air is lighter than dry air at the same p, T.
+    return t * (1.0 + (1.0 / kEpsilon - 1.0) * q);
+}
+
+namespace {
+
 /// Linear interpolation in x (increasing), held outside.
 double interp(const std::vector<double>& x, const std::vector<double>& y, double q)
 {
@@ -133,8 +143,7 @@ WeatherProfile buildProfile(const Column& c, const std::string& file, const std:
             l.n = interp(zw, nw, l.z);
         }
         const double q = std::isfinite(l.q) ? l.q : 0.0;
-        // Virtual temperature T (1 + (1/eps - 1) q): moist air is lighter.
-        const double tv = l.t * (1.0 + (1.0 / kEpsilon - 1.0) * q);
+        const double tv = virtualTemperature(l.t, q);
         out.altitude.push_back(l.z);
         out.pressure.push_back(l.p);
         out.temperature.push_back(l.t);
@@ -337,11 +346,17 @@ WeatherProfile weatherProfileAt(const WeatherData& d, std::optional<std::int64_t
         for (std::size_t k = 0; k < r.pressure.size(); ++k)
             r.pressure[k] = std::exp(std::log(a.pressure[k]) + f * (std::log(b.pressure[k]) - std::log(a.pressure[k])));
     r.temperature = mix(a.temperature, b.temperature);
-    r.density = mix(a.density, b.density);
     r.east = mix(a.east, b.east);
     r.north = mix(a.north, b.north);
     if (a.specificHumidity.size() == a.size() && b.specificHumidity.size() == a.size())
         r.specificHumidity = mix(a.specificHumidity, b.specificHumidity);
+    // The density follows from the blended state (the gas law holds at
+    // every time, a blend of two densities would not obey it).
+    r.density.resize(r.size());
+    for (std::size_t k = 0; k < r.size(); ++k) {
+        const double q = r.specificHumidity.empty() ? 0.0 : r.specificHumidity[k];
+        r.density[k] = r.pressure[k] / (kGasConstantAir * virtualTemperature(r.temperature[k], q));
+    }
     // Level-wise blending keeps the order unless the levels cross in
     // altitude between the two times (they do not in a real atmosphere).
     for (std::size_t k = 1; k < r.altitude.size(); ++k)

@@ -36,6 +36,9 @@ struct Column {
 /// column in errors (e.g. "2024-06-01T12:00Z member 3").
 WeatherProfile buildProfile(const Column& c, const std::string& file, const std::string& where);
 
+/// Virtual temperature (K) of air at temperature t (K) with specific humidity q (kg/kg).
+double virtualTemperature(double t, double q);
+
 /// Geometric altitude (m above sea level) of a geopotential height (gpm),
 /// the inverse of simcore::geopotentialAltitude.
 double geometricFromGeopotential(double h);

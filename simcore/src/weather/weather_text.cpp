@@ -218,7 +218,7 @@ WeatherData parseIgra2(const std::string& text, const std::string& path)
             static_cast<int>(hour), static_cast<int>(minute));
         Column c;
         const std::size_t n = static_cast<std::size_t>(numLev);
-        if (i + n >= lines.size() + 1)
+        if (i + n >= lines.size())
             throw InputError(
                 path, lineNo, "NUMLEV", "the header announces " + std::to_string(n) + " levels, the file ends before");
         for (std::size_t k = 1; k <= n; ++k) {
