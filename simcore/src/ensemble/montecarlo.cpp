@@ -13,6 +13,7 @@
 #include <sys/resource.h>
 
 #include "simcore/core/rng.h"
+#include "simcore/weather/weather.h"
 
 namespace simcore {
 
@@ -185,6 +186,10 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
     };
 
     auto work = [&]() {
+        // With weather, each dispersed run flies its own member and launch
+        // time: a per-thread copy of the case whose wind and atmosphere are
+        // replaced run by run (the vehicle tables are copied once per thread).
+        std::optional<SimulationCase> local;
         for (;;) {
             const long i = first + nextRun.fetch_add(1);
             if (i >= last)
@@ -198,13 +203,33 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
             }
             std::optional<std::pair<SampledInputs, FlightResult>> out;
             if (!cancelled()) {
-                SampledInputs in = sampleRunInputs(u, sc, opt.seed, i);
+                const SimulationCase* rc = &sc;
+                std::optional<WeatherDraw> wd;
+                std::string weatherError;
+                if (sc.weatherEnsemble && i > 0) {
+                    wd = drawWeather(*sc.weatherEnsemble, opt.seed, i);
+                    if (!local)
+                        local.emplace(sc);
+                    try {
+                        applyWeather(*local, weatherProfileAt(sc.weatherEnsemble->data, wd->time, wd->member));
+                    } catch (const std::exception& e) {
+                        weatherError = e.what();
+                    }
+                    rc = &*local;
+                }
+                SampledInputs in = sampleRunInputs(u, *rc, opt.seed, i);
+                if (wd) {
+                    in.weatherMember = wd->member;
+                    in.weatherTime = wd->time.value_or(0);
+                }
                 FlightOptions fo;
                 fo.dispersion = in.dispersion;
                 fo.cancel = opt.cancel;
                 FlightResult fr;
                 try {
-                    fr = fly(sc, fo);
+                    if (!weatherError.empty())
+                        throw std::runtime_error("weather: " + weatherError);
+                    fr = fly(*rc, fo);
                 } catch (const std::exception& e) {
                     fr = FlightResult{};
                     fr.status = FlightStatus::Failed;

@@ -10,6 +10,7 @@
 #include <numeric>
 
 #include "../formats/crs_xml_util.h"
+#include "simcore/core/rng.h"
 #include "simcore/flight/models.h"
 #include "weather_internal.h"
 
@@ -413,6 +414,26 @@ void applyWeather(SimulationCase& sc, const WeatherProfile& p)
     sc.atmosphere.density = full.density;
     sc.atmosphere.temperature = full.temperature;
     sc.wind = std::move(w);
+}
+
+WeatherDraw drawWeather(const WeatherEnsemble& w, std::uint64_t seed, long run)
+{
+    // A stream apart from the other inputs' (which use Rng(seed, run)), so
+    // that adding weather leaves their draws as they were.
+    Rng rng(seed ^ 0x5745415448455221ULL, static_cast<std::uint64_t>(run));
+    WeatherDraw d;
+    const std::size_t k = w.data.members.size();
+    if (w.drawMember && k > 0)
+        d.member = w.data.members[std::min(k - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(k)))];
+    else
+        d.member = w.member ? *w.member : (k ? w.data.members.front() : 0);
+    const double u = rng.uniform(); // drawn whether used or not: one layout of the stream
+    if (w.timeBegin && w.timeEnd && *w.timeEnd > *w.timeBegin)
+        d.time =
+            *w.timeBegin + static_cast<std::int64_t>(std::llround(u * static_cast<double>(*w.timeEnd - *w.timeBegin)));
+    else
+        d.time = w.timeBegin;
+    return d;
 }
 
 std::optional<std::int64_t> parseUtcTime(const std::string& text)

@@ -93,6 +93,10 @@ struct SampledInputs {
     Dispersion dispersion;
     double cd = 1.0, cp = 1.0, cn = 1.0, firstChute = 1.0, otherChutes = 1.0, thrust = 1.0, mass = 1.0;
     double declinationDeg = 0.0, azimuthDeg = 0.0, windSpeed = 1.0, windDirectionDeg = 0.0;
+    /// The weather member and launch time (UTC seconds) the run flew, when
+    /// the case has a WeatherEnsemble (member -1: none).
+    int weatherMember = -1;
+    std::int64_t weatherTime = 0;
 };
 
 /// Draw one run's inputs. `nominal` supplies the wind profile (for the

@@ -10,6 +10,7 @@
 // pressure) are metres from the nose tip, aft positive, as in the original
 // input files. Angles are radians unless named *Deg. World frame: east,
 // north, up (ENU), origin at the launch site.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -97,9 +98,13 @@ struct Stage {
 struct LaunchSite {
     double east = 0.0, north = 0.0; ///< m, reported positions are offset by these
     double altitude = 0.0;          ///< m above sea level of the launch site
-    double railLength = 1.0;        ///< m travelled along the rail before release
-    double azimuthDeg = 0.0;        ///< launch direction, degrees from north towards east
-    double declinationDeg = 0.0;    ///< rail angle from vertical, degrees
+    /// Geodetic position (WGS84, degrees) when known: the weather is read
+    /// there. The original's SimulationInput.xml has none.
+    bool hasPosition = false;
+    double latitudeDeg = 0.0, longitudeDeg = 0.0;
+    double railLength = 1.0;     ///< m travelled along the rail before release
+    double azimuthDeg = 0.0;     ///< launch direction, degrees from north towards east
+    double declinationDeg = 0.0; ///< rail angle from vertical, degrees
 };
 
 /// Wind profile: components against altitude above the launch site (m).
@@ -162,12 +167,18 @@ struct FlightSettings {
     MassFlowForm massFlow = MassFlowForm::Momentum;
 };
 
+struct WeatherEnsemble;
+
 struct SimulationCase {
     Vehicle vehicle;
     LaunchSite site;
     AtmosphereSpec atmosphere;
     WindProfile wind;
     FlightSettings settings;
+    /// Weather members and launch times the Monte Carlo draws from (see
+    /// simcore/weather/weather.h); null = every run flies `wind` and
+    /// `atmosphere`. A single flight ignores it.
+    std::shared_ptr<const WeatherEnsemble> weatherEnsemble;
 };
 
 } // namespace simcore

@@ -86,6 +86,27 @@ WeatherProfile continueWithStandardAtmosphere(const WeatherProfile& p, double to
 /// standard atmosphere continued above the top level.
 void applyWeather(SimulationCase& sc, const WeatherProfile& p);
 
+/// What a Monte Carlo ensemble draws from a weather file, on top of the
+/// other uncertain inputs: each dispersed run (run > 0) a member, uniformly
+/// among the file's members (or the fixed `member`), and a launch time
+/// uniformly in [timeBegin, timeEnd] (equal: a fixed time). The nominal run
+/// flies the case's own wind and atmosphere.
+struct WeatherEnsemble {
+    WeatherData data;
+    bool drawMember = true;
+    std::optional<int> member;                      ///< the member when !drawMember (nullopt: the first)
+    std::optional<std::int64_t> timeBegin, timeEnd; ///< nullopt: the file's first time
+};
+
+/// The member and launch time of run `run` of an ensemble with master seed
+/// `seed`, from a generator of its own (Rng(seed ^ constant, run)): the
+/// other inputs' draws are those of the same ensemble without weather.
+struct WeatherDraw {
+    int member = 0;
+    std::optional<std::int64_t> time;
+};
+WeatherDraw drawWeather(const WeatherEnsemble& w, std::uint64_t seed, long run);
+
 /// "YYYY-MM-DDTHH:MMZ" (also with seconds, without the Z, or with a space for
 /// the T) as UTC seconds; nullopt if it is not such a time.
 std::optional<std::int64_t> parseUtcTime(const std::string& text);
