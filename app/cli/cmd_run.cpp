@@ -17,6 +17,7 @@
 #include "simcore/core/input_error.h"
 #include "simcore/formats/output_xml.h"
 #include "simcore/formats/wind_io.h"
+#include "weather_cli.h"
 
 namespace cli {
 
@@ -36,6 +37,11 @@ const char* kRunUsage =
     "  --summary F           write the JSON summary ('-' or /dev/stdout: standard output)\n"
     "  --uncertainty F       uncertainty XML for the ensemble (default: the original's defaults)\n"
     "  --wind F              replace the input's wind profile (WindProfile XML or wind CSV)\n"
+    "  --weather F           fly in a weather file's wind and atmosphere (GRIB2, netCDF, sounding,\n"
+    "                        Open-Meteo; docs/weather.md) at the design's site or --site LAT,LON\n"
+    "  --time T --member K   the weather's UTC time (YYYY-MM-DDTHH:MMZ) and member; an ensemble draws a\n"
+    "                        member per run unless --member is given\n"
+    "  --time-window T0,T1   an ensemble's runs launch at times uniform in [T0, T1]\n"
     "  --simulation K        stored simulation of an OpenRocket input (1-based)\n"
     "  --mass-flow velocity|momentum   the burn's equation: velocity = m dv/dt = F (default for\n"
     "                        .rsim and .ork), momentum = dP/dt = F (default for SimulationInput.xml,\n"
@@ -104,6 +110,8 @@ int cmdRun(const Args& args)
 {
     const ParsedArgs a = parseArgs(args,
         {"runs", "seed", "threads", "xml", "csv", "summary", "uncertainty", "wind", "simulation", "mass-flow",
+            // the launch day's weather (weather_cli.h)
+            "weather", "site", "time", "member", "time-window",
             // the ensemble's distribution over processes (shard_distribution.h)
             "shard", "out-shard",
             // ground polygons for the landing probabilities (ensembles)
@@ -142,6 +150,7 @@ int cmdRun(const Args& args)
             simcore::applyWindProfile(in.sc, wind, false);
             in.warnings.push_back("wind profile replaced by " + *w);
         }
+        applyWeatherOptions(a, in.sc, in.warnings);
         applyMassFlowOption(a, in);
     } catch (const simcore::InputError& e) {
         return inputError(e.what());

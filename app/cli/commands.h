@@ -16,5 +16,6 @@ int cmdCompare(const Args& args); // cmd_compare.cpp
 int cmdStudy(const Args& args);   // cmd_study.cpp
 int cmdRender(const Args& args);  // cmd_render.cpp
 int cmdMerge(const Args& args);   // cmd_merge.cpp
+int cmdWeather(const Args& args); // cmd_weather.cpp
 
 } // namespace cli

@@ -21,6 +21,8 @@ static void usage()
         "  study DIR                      run the bundled four-scenario study of the paper\n"
         "  render INPUT_OR_CSV --png OUT.png [--size WxH] [--view iso|side|top] [--compare OTHER.csv] [--sigma K]\n"
         "  merge SHARD... [--summary F] [--csv F] [--xml F]   join shard files\n"
+        "  weather FILE [--site LAT,LON] [--time T] [--member K] [--csv OUT.csv]\n"
+        "                                 the profile of a weather file at a site (docs/weather.md)\n"
         "Run 'rocketsim-cli COMMAND --help' for a command's options. See docs/cli.md.\n",
         stderr);
 }
@@ -46,6 +48,8 @@ int main(int argc, char** argv)
             return cli::cmdRender(args);
         if (cmd == "merge")
             return cli::cmdMerge(args);
+        if (cmd == "weather")
+            return cli::cmdWeather(args);
         if (cmd == "--help" || cmd == "-h" || cmd == "help") {
             usage();
             return 0;
