@@ -42,6 +42,9 @@ find_package(Threads REQUIRED)
 find_package(eccodes REQUIRED)
 find_package(netCDF REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# GeographicLib (ellipsoid geodesy: the site's local frame to WGS84).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 
 if(ROCKETSIM_BUILD_GUI OR ROCKETSIM_BUILD_TESTS)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets Test Concurrent Charts OpenGL OpenGLWidgets LinguistTools Svg)

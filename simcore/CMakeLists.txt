@@ -1,10 +1,10 @@
 # simcore: pure C++20 flight core, Monte Carlo engine, statistics and the
 # weather readers. Links Eigen and tinyxml2 (plus the thread library), and for
-# the weather files ecCodes (GRIB), the netCDF C library and nlohmann-json:
-# no Qt, no VTK.
+# the weather files ecCodes (GRIB), the netCDF C library and nlohmann-json,
+# for the WGS84 Earth GeographicLib: no Qt, no VTK.
 file(GLOB_RECURSE SIMCORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(simcore STATIC ${SIMCORE_SOURCES})
 target_include_directories(simcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(simcore PUBLIC Eigen3::Eigen tinyxml2::tinyxml2 Threads::Threads
-  PRIVATE eccodes netCDF::netcdf nlohmann_json::nlohmann_json)
+  PRIVATE eccodes netCDF::netcdf nlohmann_json::nlohmann_json PkgConfig::GEOGRAPHICLIB)
 set_target_properties(simcore PROPERTIES AUTOMOC OFF POSITION_INDEPENDENT_CODE ON)

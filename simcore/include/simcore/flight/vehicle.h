@@ -165,6 +165,11 @@ struct FlightSettings {
     /// for the original system's inputs; the designer's own motors (measured
     /// static thrust curves) fly with Velocity.
     MassFlowForm massFlow = MassFlowForm::Momentum;
+    /// When the site has a geodetic position: the Earth rotates (normal
+    /// gravity with its centrifugal part, and the Coriolis acceleration).
+    /// false: gravitation alone, no Coriolis. Without a position the Earth is
+    /// the original's, flat and still, whatever this says.
+    bool earthRotation = true;
 };
 
 struct WeatherEnsemble;
