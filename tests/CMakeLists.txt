@@ -42,7 +42,8 @@ if(ROCKETSIM_BUILD_BENCHMARKS AND benchmark_FOUND)
   foreach(src ${bench_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE rocketsim_cli_lib benchmark::benchmark)
+    # ecCodes: bench_weather writes its own GRIB file.
+    target_link_libraries(${name} PRIVATE rocketsim_cli_lib benchmark::benchmark eccodes)
     target_compile_definitions(${name} PRIVATE ROCKETSIM_TEST_DATA_DIR="${ROCKETSIM_TEST_DATA_DIR}"
       ROCKETSIM_RESOURCES_DIR="${ROCKETSIM_RESOURCES_DIR}")
     set_target_properties(${name} PROPERTIES AUTOMOC OFF)
