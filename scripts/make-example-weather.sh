@@ -2,7 +2,8 @@
 # Makes the bundled example weather file resources/examples/weather/
 # spaceport_2024-06-21.grib2 with ecCodes' grib_filter (libeccodes-tools)
 # from its regular_ll_pl_grib2 sample: a 3 x 3, 0.25 deg grid around
-# Spaceport America (32.99 N, 106.97 W), eight pressure levels 850..200 hPa,
+# Spaceport America (32.99 N, 106.97 W, 1401 m), nine pressure levels
+# 900..200 hPa (900 hPa lies below the ground there, as in a real model),
 # two forecast steps (2024-06-21 12:00Z and 18:00Z) and five ensemble members
 # (perturbationNumber 0..4). The fields are made up, a plausible early-summer
 # afternoon over southern New Mexico: westerlies increasing with height,
@@ -17,16 +18,16 @@ rules="$(mktemp)"
 trap 'rm -f "$rules"' EXIT
 rm -f "$out"
 awk -v out="$out" 'BEGIN {
-  split("850 700 600 500 400 300 250 200", lev, " ")
-  split("1540 3170 4420 5890 7600 9690 10950 12420", gh, " ")
-  split("303 288 278 267 254 237 227 218", t, " ")
-  split("3 6 9 12 16 22 25 24", u, " ")
-  split("4 3 1 -1 -2 -3 -3 -2", v, " ")
-  split("20 28 32 30 28 25 22 15", r, " ")
+  split("900 850 700 600 500 400 300 250 200", lev, " ")
+  split("1000 1540 3170 4420 5890 7600 9690 10950 12420", gh, " ")
+  split("307 303 288 278 267 254 237 227 218", t, " ")
+  split("2 3 6 9 12 16 22 25 24", u, " ")
+  split("4 4 3 1 -1 -2 -3 -3 -2", v, " ")
+  split("18 20 28 32 30 28 25 22 15", r, " ")
   nvar = split("gh t u v r", var, " ")
   for (step = 0; step <= 6; step += 6)
     for (m = 0; m <= 4; ++m)
-      for (k = 1; k <= 8; ++k)
+      for (k = 1; k <= 9; ++k)
         for (n = 1; n <= nvar; ++n) {
           vals = ""
           # rows north to south (33.25, 33.0, 32.75), columns west to east
@@ -34,11 +35,11 @@ awk -v out="$out" 'BEGIN {
             for (i = 0; i < 3; ++i) {
               dy = 1 - j; dx = i - 1   # grid steps north / east of the centre
               h = step / 6
-              if (var[n] == "gh") x = gh[k] + 4 * dy - 2 * dx + 6 * h * (k <= 2) + 3 * (m - 2)
-              if (var[n] == "t")  x = t[k] - 0.4 * dy + 0.2 * dx + 3 * h * (k <= 2) + 0.3 * (m - 2)
+              if (var[n] == "gh") x = gh[k] + 4 * dy - 2 * dx + 6 * h * (k <= 3) + 3 * (m - 2)
+              if (var[n] == "t")  x = t[k] - 0.4 * dy + 0.2 * dx + 3 * h * (k <= 3) + 0.3 * (m - 2)
               if (var[n] == "u")  x = u[k] + 0.5 * dy + 0.3 * dx + 2 * h + 1.5 * (m - 2)
               if (var[n] == "v")  x = v[k] - 0.3 * dy + 0.2 * dx + ((3 * m) % 5 - 2)
-              if (var[n] == "r")  x = r[k] + 2 * dy - 4 * h * (k <= 2)
+              if (var[n] == "r")  x = r[k] + 2 * dy - 4 * h * (k <= 3)
               vals = vals (vals == "" ? "" : ",") sprintf("%.2f", x)
             }
           print "set productDefinitionTemplateNumber = 1;"

@@ -37,6 +37,11 @@ simcore::Json nominalSummary(const simcore::FlightResult& r)
     j["burnout_time_s"] = s.burnoutTime;
     j["landing_east_m"] = s.landingEast;
     j["landing_north_m"] = s.landingNorth;
+    if (s.geodetic) {
+        // the site has a geodetic position (WGS84, GeographicLib LocalCartesian)
+        j["landing_lat_deg"] = s.landingLatDeg;
+        j["landing_lon_deg"] = s.landingLonDeg;
+    }
     j["landing_time_s"] = s.landingTime;
     j["landing_speed_mps"] = s.landingSpeed;
     j["min_stability_cal"] = s.minStabilityCal;

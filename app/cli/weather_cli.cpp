@@ -108,7 +108,16 @@ void applyWeatherOptions(const ParsedArgs& a, simcore::SimulationCase& sc, std::
         warnings.push_back(*file + ": " + s);
     if (!time && w0)
         time = w0; // the nominal flight launches at the window's start
-    simcore::applyWeather(sc, simcore::weatherProfileAt(d, time, member));
+    const simcore::WeatherProfile profile = simcore::weatherProfileAt(d, time, member);
+    if (profile.altitude.front() > sc.site.altitude + 100.0) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+            "the weather's lowest level is %.0f m above the launch site (site altitude %.0f m): the flight holds "
+            "its values below it; ask for lower pressure levels, or check the site's altitude",
+            profile.altitude.front() - sc.site.altitude, sc.site.altitude);
+        warnings.push_back(buf);
+    }
+    simcore::applyWeather(sc, profile);
     warnings.push_back("weather from " + describe(d, time, member));
     if (w0) {
         // refuse a window the file does not cover now, not run by run

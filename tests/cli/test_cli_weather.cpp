@@ -40,7 +40,7 @@ private slots:
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY2(r.err.contains("member(s) 0 1 2 3 4"), qPrintable(r.err));
         const QStringList lines = rows(QString::fromStdString(readAll(out)));
-        QCOMPARE(lines.size(), 9);
+        QCOMPARE(lines.size(), 10);
         QCOMPARE(lines[0],
             QString("altitude_m,pressure_pa,temperature_k,density_kgm3,speed_mps,direction_deg,east_mps,north_mps"));
         double prev = -1e9;
@@ -49,9 +49,9 @@ private slots:
             QVERIFY(z > prev);
             prev = z;
         }
-        // 500 hPa (row 4), member 3, 15:00Z: the site is 0.04 grid steps
+        // 500 hPa (row 5), member 3, 15:00Z: the site is 0.04 grid steps
         // south and 0.12 east of the centre, halfway between the steps.
-        const QStringList c = lines[4].split(',');
+        const QStringList c = lines[5].split(',');
         QCOMPARE(c[1].toDouble(), 50000.0);
         const double u = 12 + 0.5 * -0.04 + 0.3 * 0.12 + 2 * 0.5 + 1.5 * (3 - 2);
         const double v = -1 - 0.3 * -0.04 + 0.2 * 0.12 + ((3 * 3) % 5 - 2);

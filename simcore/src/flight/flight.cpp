@@ -16,6 +16,7 @@
 #include <Eigen/Dense>
 
 #include "simcore/flight/flight.h"
+#include "simcore/flight/earth.h"
 #include "simcore/flight/integrator.h"
 #include "simcore/flight/models.h"
 
@@ -111,7 +112,9 @@ public:
           opt_(opt),
           disp_(opt.dispersion),
           atmo_(sc.atmosphere, sc.site.altitude),
-          wind_(sc.wind, opt.dispersion)
+          wind_(sc.wind, opt.dispersion),
+          earth_(EarthModel::forCase(sc)),
+          geo_(earth_.geodetic())
     {
         const auto& st = sc.settings;
         DormandPrince::Options o;
@@ -169,7 +172,8 @@ public:
         const double pu = y[iP6] * u.x() + y[iP6 + 1] * u.y() + y[iP6 + 2] * u.z();
         const double vu = pu / m;
         const double z = y[2];
-        const double g = gravityAt(sc_.site.altitude + z);
+        const Eigen::Vector3d gv = geo_ ? earth_.gravity(Eigen::Vector3d(y[0], y[1], y[2])) : Eigen::Vector3d::Zero();
+        const double g = geo_ ? gv.norm() : gravityAt(sc_.site.altitude + z);
         const AtmosphereState a = atmo_.at(z);
         const double thrust = cappedThrust(mp.thrust, m, g, t);
         const double V = std::abs(vu); // no wind on the rail (as the original)
@@ -177,7 +181,9 @@ public:
         const double re = a.density * V * b.aero.refLength() / a.viscosity;
         const double cd = b.aero.axialCd(0.0, re, mach, thrust > 0.0);
         const double drag = cd * 0.5 * a.density * V * V * b.aero.refArea();
-        double fu = thrust - (vu > 0.0 ? drag : (vu < 0.0 ? -drag : 0.0)) - m * g * u.z();
+        // Along the rail: the Coriolis acceleration of a motion along it is
+        // normal to it (the rail takes it), gravity's component is not.
+        double fu = thrust - (vu > 0.0 ? drag : (vu < 0.0 ? -drag : 0.0)) - (geo_ ? -m * gv.dot(u) : m * g * u.z());
         if (pu <= 0.0 && fu < 0.0)
             fu = 0.0; // held by the launcher: no sliding back
         const double vpos = std::max(vu, 0.0);
@@ -219,7 +225,8 @@ public:
         const Eigen::Vector3d ra = R.col(2);
         const Eigen::Vector3d v = P / m;
         const double z = y[2];
-        const double g = gravityAt(sc_.site.altitude + z);
+        const Eigen::Vector3d gv = geo_ ? earth_.gravity(Eigen::Vector3d(y[0], y[1], y[2])) : Eigen::Vector3d::Zero();
+        const double g = geo_ ? gv.norm() : gravityAt(sc_.site.altitude + z);
         const AtmosphereState a = atmo_.at(z);
         const Eigen::Vector3d vr = v + wind_.at(z); // air-relative (wind is a FROM-vector)
         const double V = vr.norm();
@@ -256,7 +263,10 @@ public:
         const double cna = b.aero.normalSlope(mach);
         const Eigen::Vector3d FN = -(cna * 0.5 * a.density * A * vcp.norm()) * vcpPerp;
         F += FN;
-        F.z() -= m * g;
+        if (geo_)
+            F += m * (gv + earth_.coriolis(v)); // the rotating frame's Coriolis term
+        else
+            F.z() -= m * g;
         Eigen::Vector3d tau = rcp.cross(FN);
         const Eigen::Vector3d wperp = ww - ww.dot(ra) * ra;
         tau -= mp.jetDamping * wperp;
@@ -300,7 +310,8 @@ public:
         const Eigen::Vector3d P(y[iP3], y[iP3 + 1], y[iP3 + 2]);
         const Eigen::Vector3d v = P / m;
         const double z = y[2];
-        const double g = gravityAt(sc_.site.altitude + z);
+        const Eigen::Vector3d gv = geo_ ? earth_.gravity(Eigen::Vector3d(y[0], y[1], y[2])) : Eigen::Vector3d::Zero();
+        const double g = geo_ ? gv.norm() : gravityAt(sc_.site.altitude + z);
         const AtmosphereState a = atmo_.at(z);
         const Eigen::Vector3d vr = v + wind_.at(z);
         const double V = vr.norm();
@@ -314,7 +325,10 @@ public:
         Eigen::Vector3d F = -k * vr;
         if (thrust > 0.0)
             F += thrust * (b.held * Eigen::Vector3d::UnitZ());
-        F.z() -= m * g;
+        if (geo_)
+            F += m * (gv + earth_.coriolis(v));
+        else
+            F.z() -= m * g;
         if (velocityForm_)
             F += mp.massRate * v;
         dy[0] = v.x();
@@ -393,6 +407,10 @@ private:
     const Dispersion& disp_;
     AtmosphereModel atmo_;
     WindModel wind_;
+    // The original's flat Earth (gravityAt, straight down: its arithmetic
+    // kept exactly) unless the site has a geodetic position (geo_).
+    EarthModel earth_;
+    bool geo_ = false;
     DormandPrince dp_;
     DormandPrince aux_; // re-integration of a step up to an event
     double cap_ = 250.0;
@@ -1129,6 +1147,8 @@ FlightResult FlightSim::run()
     if (top.landed) {
         s.landingEast = top.landingPosition.x();
         s.landingNorth = top.landingPosition.y();
+        double h = 0.0;
+        s.geodetic = earth_.toGeodetic(top.landingPosition, &s.landingLatDeg, &s.landingLonDeg, &h);
         s.landingTime = top.landingTime;
         s.landingSpeed = top.landingSpeed;
     }

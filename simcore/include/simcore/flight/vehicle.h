@@ -98,13 +98,14 @@ struct Stage {
 struct LaunchSite {
     double east = 0.0, north = 0.0; ///< m, reported positions are offset by these
     double altitude = 0.0;          ///< m above sea level of the launch site
+    double railLength = 1.0;        ///< m travelled along the rail before release
+    double azimuthDeg = 0.0;        ///< launch direction, degrees from north towards east
+    double declinationDeg = 0.0;    ///< rail angle from vertical, degrees
     /// Geodetic position (WGS84, degrees) when known: the weather is read
-    /// there. The original's SimulationInput.xml has none.
+    /// there, and the flight flies over the rotating WGS84 Earth
+    /// (simcore/flight/earth.h). The original's SimulationInput.xml has none.
     bool hasPosition = false;
     double latitudeDeg = 0.0, longitudeDeg = 0.0;
-    double railLength = 1.0;     ///< m travelled along the rail before release
-    double azimuthDeg = 0.0;     ///< launch direction, degrees from north towards east
-    double declinationDeg = 0.0; ///< rail angle from vertical, degrees
 };
 
 /// Wind profile: components against altitude above the launch site (m).
