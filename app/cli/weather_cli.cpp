@@ -59,7 +59,8 @@ std::optional<int> memberOption(const ParsedArgs& a)
     return static_cast<int>(m);
 }
 
-void applyWeatherOptions(const ParsedArgs& a, simcore::SimulationCase& sc, std::vector<std::string>& warnings)
+void applyWeatherOptions(const ParsedArgs& a, simcore::SimulationCase& sc, std::vector<std::string>& warnings,
+    const std::optional<simcore::GeoSite>& designSite)
 {
     const auto file = a.get("weather");
     const auto site = siteOption(a);
@@ -75,10 +76,14 @@ void applyWeatherOptions(const ParsedArgs& a, simcore::SimulationCase& sc, std::
         if (!w0 || !w1 || *w1 < *w0)
             throw UsageError("--time-window: expected T0,T1 (UTC, YYYY-MM-DDTHH:MMZ, T0 <= T1), got '" + *w + "'");
     }
-    if (site) {
+    // The design's position alone leaves the flight on the original's flat
+    // Earth (its figures unchanged); asking for the day's weather or giving
+    // --site places it on the WGS84 Earth.
+    const std::optional<simcore::GeoSite> where = site ? site : (file ? designSite : std::nullopt);
+    if (where && (site || simcore::isWeatherFile(*file))) {
         sc.site.hasPosition = true;
-        sc.site.latitudeDeg = site->latitudeDeg;
-        sc.site.longitudeDeg = site->longitudeDeg;
+        sc.site.latitudeDeg = where->latitudeDeg;
+        sc.site.longitudeDeg = where->longitudeDeg;
     }
     if (!file) {
         if (time || member || w0)
@@ -98,9 +103,6 @@ void applyWeatherOptions(const ParsedArgs& a, simcore::SimulationCase& sc, std::
         warnings.push_back("wind profile replaced by " + *file);
         return;
     }
-    std::optional<simcore::GeoSite> where;
-    if (sc.site.hasPosition)
-        where = simcore::GeoSite{sc.site.latitudeDeg, sc.site.longitudeDeg};
     auto w = std::make_shared<simcore::WeatherEnsemble>();
     w->data = simcore::readWeather(*file, where);
     const simcore::WeatherData& d = w->data;
