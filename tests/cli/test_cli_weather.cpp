@@ -94,8 +94,9 @@ private slots:
         const QString calm = dir.filePath("calm.json"), windy = dir.filePath("windy.json");
         Run r = cli({"run", kDesign, "--quiet", "--summary", calm});
         QVERIFY2(r.code == 0, qPrintable(r.err));
-        r = cli({"run", kDesign, "--quiet", "--weather", kGrib, "--site", "32.99,-106.97", "--time",
-            "2024-06-21T15:00Z", "--member", "4", "--summary", windy});
+        // the design's LaunchSite latitudeDeg / longitudeDeg is the weather's site
+        r = cli({"run", kDesign, "--quiet", "--weather", kGrib, "--time", "2024-06-21T15:00Z", "--member", "4",
+            "--summary", windy});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         simcore::Json a = readJson(calm)["nominal"], b = readJson(windy)["nominal"];
         // No wind: straight up and down. Member 4 blows from the south-west
@@ -103,6 +104,11 @@ private slots:
         QVERIFY(std::abs(a["landing_east_m"].toNumber()) < 1.0);
         QVERIFY(b["landing_east_m"].toNumber() > 200.0);
         QVERIFY(b["landing_north_m"].toNumber() > 100.0);
+        // The landing on WGS84 over the rotating Earth, north-east of the pad;
+        // the design's position alone keeps the original's flat Earth.
+        QVERIFY(!a.find("landing_lat_deg"));
+        QVERIFY(b["landing_lat_deg"].toNumber() > 32.99 && b["landing_lat_deg"].toNumber() < 33.0);
+        QVERIFY(b["landing_lon_deg"].toNumber() > -106.97 && b["landing_lon_deg"].toNumber() < -106.95);
         // The ensemble draws members and launch times.
         const QString ens = dir.filePath("ensemble.json");
         r = cli({"run", kDesign, "--quiet", "--weather", kGrib, "--site", "32.99,-106.97", "--time-window",
