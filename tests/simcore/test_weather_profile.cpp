@@ -4,6 +4,7 @@
 
 #include <QtTest>
 
+#include "simcore/flight/flight.h"
 #include "simcore/flight/models.h"
 #include "simcore/weather/weather.h"
 
