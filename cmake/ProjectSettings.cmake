@@ -54,6 +54,9 @@ pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 find_package(Threads REQUIRED)
 # Boost.Math (header-only): the quantile functions of the ensemble's distributions.
 find_package(Boost 1.71 REQUIRED)
+# The weather readers: GRIB (ecCodes), netCDF (nlohmann-json and GeographicLib are found above).
+find_package(eccodes REQUIRED)
+find_package(netCDF REQUIRED)
 
 if(ROCKETSIM_BUILD_GUI OR ROCKETSIM_BUILD_TESTS)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets Test Concurrent Charts OpenGL OpenGLWidgets LinguistTools Svg)

@@ -17,6 +17,7 @@
 #include "simcore/formats/csv.h"
 #include "simcore/core/input_error.h"
 #include "simcore/formats/output_xml.h"
+#include "weather_cli.h"
 
 namespace cli {
 
@@ -40,6 +41,12 @@ const char* kRunUsage =
     "  --uncertainty F       uncertainty XML for the ensemble (default: a design's own, else the\n"
     "                        original's defaults)\n"
     "  --wind F              replace the input's wind profile (WindProfile XML or wind CSV)\n"
+    "  --weather F           fly in a weather file's wind and atmosphere (GRIB2, netCDF, sounding,\n"
+    "                        Open-Meteo; docs/weather.md) at the design's site or --site LAT,LON\n"
+    "  --site LAT,LON        the site's geodetic position: the flight flies over the rotating Earth\n"
+    "  --time T --member K   the weather's UTC time (YYYY-MM-DDTHH:MMZ) and member; an ensemble draws a\n"
+    "                        member per run unless --member is given\n"
+    "  --time-window T0,T1   an ensemble's runs launch at times uniform in [T0, T1]\n"
     "  --simulation K        OpenRocket: stored simulation K's motors and launch conditions (1-based;\n"
     "                        default: the default motor configuration in the conditions of the first\n"
     "                        simulation flying it, else of the first); design: scenario K\n"
@@ -115,6 +122,8 @@ int cmdRun(const Args& args)
 {
     const ParsedArgs a = parseArgs(args,
         {"runs", "seed", "threads", "xml", "csv", "summary", "uncertainty", "wind", "simulation", "mass-flow",
+            // the launch day's weather and the site's position (weather_cli.h)
+            "weather", "site", "time", "member", "time-window",
             // the ensemble's distribution over processes (shard_distribution.h)
             "shard", "out-shard",
             // ground polygons for the landing probabilities (ensembles)
@@ -161,6 +170,10 @@ int cmdRun(const Args& args)
         oo.simulation = static_cast<int>(simulation);
         in = designer::openInput(a.positional[0], oo);
         run = designer::prepareRun(in, ro);
+        std::optional<simcore::GeoSite> designSite;
+        if (run.position)
+            designSite = simcore::GeoSite{run.position->latitudeDeg, run.position->longitudeDeg};
+        applyWeatherOptions(a, run.sc, run.warnings, designSite);
     } catch (const simcore::InputError& e) {
         return inputError(e.what());
     } catch (const std::runtime_error& e) {

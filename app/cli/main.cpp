@@ -23,6 +23,8 @@ static void usage()
         "  render INPUT_OR_CSV --png OUT.png [--size WxH] [--view iso|side|top] [--compare OTHER.csv] [--sigma K]\n"
         "  merge SHARD... [--summary F] [--csv F] [--xml F]   join shard files\n"
         "  --version                      print the version and exit\n"
+        "  weather FILE [--site LAT,LON] [--time T] [--member K] [--csv OUT.csv]\n"
+        "                                 the profile of a weather file at a site (docs/weather.md)\n"
         "Run 'rocketsim-cli COMMAND --help' for a command's options. See docs/cli.md.\n",
         stderr);
 }
@@ -52,6 +54,8 @@ int main(int argc, char** argv)
             std::printf("rocketsim-cli %s\n", simcore::version());
             return 0;
         }
+        if (cmd == "weather")
+            return cli::cmdWeather(args);
         if (cmd == "--help" || cmd == "-h" || cmd == "help") {
             usage();
             return 0;

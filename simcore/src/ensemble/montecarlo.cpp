@@ -13,6 +13,7 @@
 #include <sys/resource.h>
 
 #include "simcore/core/rng.h"
+#include "simcore/weather/weather.h"
 
 namespace simcore {
 
@@ -190,6 +191,10 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
     };
 
     auto work = [&]() {
+        // With weather, each dispersed run flies its own member and launch
+        // time: a per-thread copy of the case whose wind and atmosphere are
+        // replaced run by run (the vehicle tables are copied once per thread).
+        std::optional<SimulationCase> local;
         for (;;) {
             const long i = first + nextRun.fetch_add(1);
             if (i >= last)
@@ -203,21 +208,42 @@ EnsembleResult runMonteCarlo(const SimulationCase& scIn, const UncertaintySpec& 
             }
             std::optional<std::pair<SampledInputs, FlightResult>> out;
             if (!cancelled()) {
-                SampledInputs in = sampleRunInputs(u, sc, opt.seed, i);
+                const SimulationCase* rc = &sc;
+                std::optional<WeatherDraw> wd;
+                std::string weatherError;
+                if (sc.weatherEnsemble && i > 0) {
+                    wd = drawWeather(*sc.weatherEnsemble, opt.seed, i);
+                    if (!local)
+                        local.emplace(sc);
+                    try {
+                        applyWeather(*local, weatherProfileAt(sc.weatherEnsemble->data, wd->time, wd->member));
+                    } catch (const std::exception& e) {
+                        weatherError = e.what();
+                    }
+                    rc = &*local;
+                }
+                SampledInputs in = sampleRunInputs(u, *rc, opt.seed, i);
+                if (wd) {
+                    in.weatherMember = wd->member;
+                    in.weatherTime = wd->time.value_or(0);
+                }
                 FlightOptions fo;
                 fo.dispersion = in.dispersion;
                 fo.cancel = opt.cancel;
                 FlightResult fr;
                 try {
+                    if (!weatherError.empty())
+                        throw std::runtime_error("weather: " + weatherError);
                     if (perRunCase && i != 0) {
                         // This run's own tables: the perturbed design, then
-                        // the motor / recovery / launcher inputs.
-                        SimulationCase rc = opt.caseBuilder ? opt.caseBuilder(sc, in) : sc;
-                        rc.settings = sc.settings;
-                        applyCaseInputs(u, in, rc);
-                        fr = fly(rc, fo);
+                        // the motor / recovery / launcher inputs (on top of
+                        // the run's weather, which the builder keeps).
+                        SimulationCase pc = opt.caseBuilder ? opt.caseBuilder(*rc, in) : *rc;
+                        pc.settings = rc->settings;
+                        applyCaseInputs(u, in, pc);
+                        fr = fly(pc, fo);
                     } else
-                        fr = fly(sc, fo);
+                        fr = fly(*rc, fo);
                 } catch (const std::exception& e) {
                     fr = FlightResult{};
                     fr.status = FlightStatus::Failed;

@@ -160,6 +160,10 @@ struct SampledInputs {
     /// empty when the model is off. They say how much of the spread the
     /// wind model explains.
     std::vector<double> windNormals;
+    /// The weather member and launch time (UTC seconds) the run flew, when
+    /// the case has a WeatherEnsemble (member -1: none).
+    int weatherMember = -1;
+    std::int64_t weatherTime = 0;
 };
 
 /// Apply the drawn inputs whose targets change the case's tables (motor.*,

@@ -10,6 +10,7 @@
 // pressure) are metres from the nose tip, aft positive, as in the original
 // input files. Angles are radians unless named *Deg. World frame: east,
 // north, up (ENU), origin at the launch site.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -100,6 +101,11 @@ struct LaunchSite {
     double railLength = 1.0;        ///< m travelled along the rail before release
     double azimuthDeg = 0.0;        ///< launch direction, degrees from north towards east
     double declinationDeg = 0.0;    ///< rail angle from vertical, degrees
+    /// Geodetic position (WGS84, degrees) when known: the weather is read
+    /// there, and the flight flies over the rotating WGS84 Earth
+    /// (simcore/flight/earth.h). The original's SimulationInput.xml has none.
+    bool hasPosition = false;
+    double latitudeDeg = 0.0, longitudeDeg = 0.0;
 };
 
 /// Wind profile: components against altitude above the launch site (m).
@@ -160,7 +166,14 @@ struct FlightSettings {
     /// for the original system's inputs; the designer's own motors (measured
     /// static thrust curves) fly with Velocity.
     MassFlowForm massFlow = MassFlowForm::Momentum;
+    /// When the site has a geodetic position: the Earth rotates (normal
+    /// gravity with its centrifugal part, and the Coriolis acceleration).
+    /// false: gravitation alone, no Coriolis. Without a position the Earth is
+    /// the original's, flat and still, whatever this says.
+    bool earthRotation = true;
 };
+
+struct WeatherEnsemble;
 
 struct SimulationCase {
     Vehicle vehicle;
@@ -168,6 +181,10 @@ struct SimulationCase {
     AtmosphereSpec atmosphere;
     WindProfile wind;
     FlightSettings settings;
+    /// Weather members and launch times the Monte Carlo draws from (see
+    /// simcore/weather/weather.h); null = every run flies `wind` and
+    /// `atmosphere`. A single flight ignores it.
+    std::shared_ptr<const WeatherEnsemble> weatherEnsemble;
 };
 
 } // namespace simcore
