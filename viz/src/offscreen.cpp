@@ -73,6 +73,7 @@ QImage OffscreenView::render(std::optional<ViewPreset> view)
         d->builtCamera = cam;
     }
     d->props.adjustToCamera(cam);
+    d->props.layoutLegend(d->renderer);
     d->renderer->ResetCameraClippingRange();
     d->window->Render();
     auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
@@ -110,6 +111,17 @@ double OffscreenView::timeFrame(double azimuthStepDeg, bool interactive)
     setInteractiveQuality(d->renderer, false);
     d->props.setInteractive(false);
     return std::chrono::duration<double, std::milli>(t1 - t0).count();
+}
+
+std::optional<LegendGeometry> OffscreenView::legendGeometry() const
+{
+    int box[4], text[4], font = 0;
+    if (!d->props.legendGeometry(d->renderer, box, text, &font))
+        return std::nullopt;
+    // Viewport rows run bottom-up; QRect's top-down.
+    auto rect = [h = d->height](
+                    const int r[4]) { return QRect(QPoint(r[0], h - r[3]), QPoint(r[2] - 1, h - 1 - r[1])); };
+    return LegendGeometry{rect(box), rect(text), font};
 }
 
 int OffscreenView::pickRun(int x, int y) { return EnsembleScene::Impl::pick(d->renderer, d->props, x, y, d->height); }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <set>
@@ -40,6 +41,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
+#include <vtkTextMapper.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowedSincPolyDataFilter.h>
@@ -65,6 +67,34 @@ public:
     }
 };
 vtkStandardNewMacro(SceneCubeAxes);
+
+// A legend box whose drawn entry text can be read back (for the layout
+// check in the tests); VTK keeps its text mappers protected.
+class SceneLegend : public vtkLegendBoxActor {
+public:
+    static SceneLegend* New();
+    vtkTypeMacro(SceneLegend, vtkLegendBoxActor)
+        /// Union of the drawn entry texts in viewport pixels (origin bottom
+        /// left) and their font size, as of the last render.
+        void drawnText(vtkViewport* vp, int rect[4], int* fontSize)
+    {
+        rect[0] = rect[1] = std::numeric_limits<int>::max();
+        rect[2] = rect[3] = std::numeric_limits<int>::min();
+        *fontSize = 0;
+        for (int i = 0; i < NumberOfEntries; ++i) {
+            int size[2];
+            TextMapper[i]->GetSize(vp, size);
+            const double* pos = TextActor[i]->GetPosition();
+            // Left justified, vertically centred on pos.
+            rect[0] = std::min(rect[0], static_cast<int>(pos[0]));
+            rect[2] = std::max(rect[2], static_cast<int>(pos[0]) + size[0]);
+            rect[1] = std::min(rect[1], static_cast<int>(pos[1] - size[1] / 2.0));
+            rect[3] = std::max(rect[3], static_cast<int>(pos[1] + size[1] / 2.0));
+            *fontSize = TextMapper[i]->GetTextProperty()->GetFontSize();
+        }
+    }
+};
+vtkStandardNewMacro(SceneLegend);
 
 QString trScene(const char* s) { return QCoreApplication::translate("viz::EnsembleScene", s); }
 
@@ -437,7 +467,7 @@ struct EnsembleScene::Impl::PropBuilder {
     vtkRenderer* ren = nullptr;
     vtkCamera* cam = nullptr;
     ViewProps vp;
-    vtkSmartPointer<vtkLegendBoxActor> legend;
+    vtkSmartPointer<SceneLegend> legend;
     std::vector<Entry> entries;
     std::array<double, 6> b{};
     Eigen::Vector3d sc;
@@ -474,7 +504,7 @@ ViewProps EnsembleScene::Impl::populate(vtkRenderer* ren, vtkCamera* cam) const
     const Eigen::Vector3d& sc = pb.sc;
     pb.ext = std::max({(b[1] - b[0]) * sc.x(), (b[3] - b[2]) * sc.y(), (b[5] - b[4]) * sc.z()});
     pb.ey = pb.ext / sc.y();
-    pb.legend = vtkSmartPointer<vtkLegendBoxActor>::New();
+    pb.legend = vtkSmartPointer<SceneLegend>::New();
     pb.lift = 0.002 * pb.ext / sc.z();
 
     // Drawn in this order: later props draw over earlier ones.
@@ -876,12 +906,12 @@ void EnsembleScene::Impl::addLegend(PropBuilder& pb) const
         pb.legend->SetBackgroundColor(1, 1, 1);
         pb.legend->SetBackgroundOpacity(0.85);
         pb.legend->BorderOn();
-        pb.legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-        pb.legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
-        const double h = std::min(0.042 * static_cast<double>(pb.entries.size()), 0.6);
-        pb.legend->GetPositionCoordinate()->SetValue(0.01, 0.97 - h);
-        pb.legend->GetPosition2Coordinate()->SetValue(0.22, h);
+        // The box keeps the size given (layoutLegend sizes it to the text).
+        pb.legend->LockBorderOn();
+        pb.legend->GetPositionCoordinate()->SetCoordinateSystemToViewport();
+        pb.legend->GetPosition2Coordinate()->SetCoordinateSystemToViewport();
         pb.add(pb.legend);
+        pb.vp.legend = pb.legend;
     }
 }
 
@@ -954,6 +984,75 @@ void ViewProps::adjustToCamera(vtkCamera* cam) const
     }
     for (vtkProp* p : scaleBar)
         p->SetVisibility(std::abs(d[2]) > limit);
+}
+
+void ViewProps::layoutLegend(vtkRenderer* ren) const
+{
+    if (!legend || legend->GetNumberOfEntries() == 0)
+        return;
+    const int* vsize = ren->GetSize();
+    const double w = vsize[0], h = vsize[1];
+    if (w < 1 || h < 1)
+        return;
+    const int n = legend->GetNumberOfEntries();
+    // The widest entry text, measured with the legend's own font.
+    int widest = 0;
+    for (int i = 1; i < n; ++i)
+        if (std::strlen(legend->GetEntryString(i)) > std::strlen(legend->GetEntryString(widest)))
+            widest = i;
+    auto mapper = vtkSmartPointer<vtkTextMapper>::New();
+    mapper->GetTextProperty()->ShallowCopy(legend->GetEntryTextProperty());
+    mapper->SetInput(legend->GetEntryString(widest));
+    // vtkLegendBoxActor gives the symbols the share swr / (swr + twr) of the
+    // inner width, swr being the widest symbol's width/height (4 for the line
+    // bar, 1 for the block cube) and twr the widest text's at 12 pt.
+    double swr = 1.0;
+    for (int i = 0; i < n; ++i)
+        if (vtkPolyData* sym = legend->GetEntrySymbol(i)) {
+            const double* bb = sym->GetBounds();
+            if (bb[3] > bb[2])
+                swr = std::max(swr, (bb[1] - bb[0]) / (bb[3] - bb[2]));
+        }
+    int size[2];
+    mapper->GetTextProperty()->SetFontSize(12);
+    mapper->GetSize(ren, size);
+    const double twr = size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0;
+    const double symbolShare = swr / (swr + twr);
+    const int pad = legend->GetPadding();
+    // Font about 1/40 of the shorter side (12 px at 640x480, 24 px at
+    // 1280x960 and above), smaller when the box would cover more than a
+    // third of the view, or be wider than 45 % or taller than 80 % of it.
+    int font = std::clamp(static_cast<int>(std::lround(std::min(w, h) / 40.0)), 11, 24);
+    double bw = 0, bh = 0;
+    for (; font >= 6; --font) {
+        mapper->GetTextProperty()->SetFontSize(font);
+        mapper->GetSize(ren, size);
+        // A row a little taller than the text; +2 px so the constrained font
+        // search in the legend lands on `font`, not one below.
+        bh = n * (size[1] + std::ceil(0.3 * font)) + 2.0 * pad;
+        bw = (size[0] + 2.0) / (1.0 - symbolShare) + 2.0 * pad;
+        if (bw * bh <= w * h / 3.0 && bw <= 0.45 * w && bh <= 0.8 * h)
+            break;
+    }
+    legend->GetEntryTextProperty()->SetFontSize(font);
+    // Top left, clear of the edge by 1 % of the view.
+    const double x0 = std::round(0.01 * w), top = std::round(0.97 * h);
+    legend->GetPositionCoordinate()->SetValue(x0, top - std::round(bh));
+    legend->GetPosition2Coordinate()->SetValue(std::round(bw), std::round(bh)); // relative to Position
+}
+
+bool ViewProps::legendGeometry(vtkRenderer* ren, int box[4], int text[4], int* fontSize) const
+{
+    if (!legend || legend->GetNumberOfEntries() == 0 || !legend->GetVisibility())
+        return false;
+    const int* p1 = legend->GetPositionCoordinate()->GetComputedViewportValue(ren);
+    box[0] = p1[0];
+    box[1] = p1[1];
+    const int* p2 = legend->GetPosition2Coordinate()->GetComputedViewportValue(ren);
+    box[2] = p2[0];
+    box[3] = p2[1];
+    static_cast<SceneLegend*>(legend)->drawnText(ren, text, fontSize);
+    return true;
 }
 
 int EnsembleScene::Impl::pick(vtkRenderer* ren, const ViewProps& props, int x, int y, int height)

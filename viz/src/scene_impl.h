@@ -11,6 +11,7 @@
 class vtkActor;
 class vtkCamera;
 class vtkCubeAxesActor;
+class vtkLegendBoxActor;
 class vtkPolyData;
 class vtkProp;
 class vtkRenderer;
@@ -22,9 +23,10 @@ struct ViewProps {
     std::vector<vtkSmartPointer<vtkProp>> props;
     std::vector<vtkActor*> pickable; ///< trajectory actors (cell data "run")
     vtkCubeAxesActor* axes = nullptr;
-    std::vector<vtkProp*> scaleBar; ///< the ground scale bar and its label
-    vtkActor* tracksFull = nullptr; ///< all drawn tracks
-    vtkActor* tracksLod = nullptr;  ///< a subset for interactive frames (big ensembles only)
+    vtkLegendBoxActor* legend = nullptr; ///< the scene's legend (a SceneLegend), if drawn
+    std::vector<vtkProp*> scaleBar;      ///< the ground scale bar and its label
+    vtkActor* tracksFull = nullptr;      ///< all drawn tracks
+    vtkActor* tracksLod = nullptr;       ///< a subset for interactive frames (big ensembles only)
     /// Interactive frames show the subset of tracks, still frames all.
     void setInteractive(bool on) const;
     /// Hide what the camera sees edge-on: an axis within 8 degrees of the
@@ -32,6 +34,14 @@ struct ViewProps {
     /// bar when the ground is seen from less than 8 degrees above. Called
     /// by the views before every frame.
     void adjustToCamera(vtkCamera* cam) const;
+    /// Size the legend to its entries and the viewport's pixel size (font
+    /// about 1/40 of the shorter side, box fitted to the widest text, at
+    /// most a third of the view). Called by the views before every frame.
+    void layoutLegend(vtkRenderer* ren) const;
+    /// The legend's box and the union of its drawn entry texts, in viewport
+    /// pixels (x0, y0, x1, y1; origin bottom left), and the drawn font size,
+    /// as of the last render. False when no legend is drawn.
+    bool legendGeometry(vtkRenderer* ren, int box[4], int text[4], int* fontSize) const;
 };
 
 struct SigmaSurface {

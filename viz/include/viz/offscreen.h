@@ -7,11 +7,19 @@
 #include <optional>
 
 #include <QImage>
+#include <QRect>
 #include <QString>
 
 #include "viz/scene.h"
 
 namespace viz {
+
+/// Where the legend was drawn, in image pixels (origin top left).
+struct LegendGeometry {
+    QRect box;          ///< the legend's box
+    QRect text;         ///< the union of its drawn entry texts
+    int fontPixels = 0; ///< the entry text's drawn font size
+};
 
 class OffscreenView {
 public:
@@ -33,6 +41,8 @@ public:
     double timeFrame(double azimuthStepDeg = 2.0, bool interactive = true);
     /// Run under display pixel (x, y), origin top left, of the last render; -1 if none.
     int pickRun(int x, int y);
+    /// The legend of the last render; none when no legend is drawn.
+    std::optional<LegendGeometry> legendGeometry() const;
 
 private:
     struct Impl;
