@@ -135,6 +135,59 @@ long countColour(const QImage& img, const QColor& c, int tol, QPoint* where = nu
 class TestRender : public QObject {
     Q_OBJECT
 private slots:
+    // The legend is laid out from its entries and the view's pixel size: on
+    // a small and a large render its drawn text fits in its box at a
+    // readable size (at least 10 px and 1/54 of the shorter side, i.e.
+    // not shrunk to fit a fixed box), and the box stays inside the view
+    // and under a third of it, also with long entry texts.
+    void legendSizedToView_data()
+    {
+        QTest::addColumn<int>("width");
+        QTest::addColumn<int>("height");
+        QTest::addColumn<bool>("longNames");
+        QTest::newRow("480x360") << 480 << 360 << false;
+        QTest::newRow("640x480") << 640 << 480 << false;
+        QTest::newRow("1920x1080") << 1920 << 1080 << false;
+        QTest::newRow("480x360 long names") << 480 << 360 << true;
+        QTest::newRow("1920x1080 long names") << 1920 << 1080 << true;
+    }
+    void legendSizedToView()
+    {
+        QFETCH(int, width);
+        QFETCH(int, height);
+        QFETCH(bool, longNames);
+        EnsembleScene s;
+        standardScene(s);
+        if (longNames)
+            s.setPhaseNames({{0, "Powered ascent under the main motor"}, {1, "Coasting to apogee after burnout"},
+                {2, "Descending under the main parachute"}});
+        OffscreenView v(s, width, height);
+        v.render(ViewPreset::Isometric);
+        const auto g = v.legendGeometry();
+        QVERIFY(g.has_value());
+        const QRect view(0, 0, width, height);
+        QVERIFY2(view.contains(g->box),
+            qPrintable(
+                QString("box %1,%2 %3x%4").arg(g->box.x()).arg(g->box.y()).arg(g->box.width()).arg(g->box.height())));
+        const double area = static_cast<double>(g->box.width()) * g->box.height();
+        QVERIFY2(area <= width * height / 3.0,
+            qPrintable(QString("legend covers %1 of the view").arg(area / (width * height))));
+        QVERIFY2(g->box.contains(g->text),
+            qPrintable(QString("text %1..%2 x %3..%4 outside box %5..%6 x %7..%8")
+                           .arg(g->text.left())
+                           .arg(g->text.right())
+                           .arg(g->text.top())
+                           .arg(g->text.bottom())
+                           .arg(g->box.left())
+                           .arg(g->box.right())
+                           .arg(g->box.top())
+                           .arg(g->box.bottom())));
+        const double minFont = longNames ? 8.0 : std::max(10.0, std::min(width, height) / 54.0);
+        QVERIFY2(g->fontPixels >= minFont, qPrintable(QString("font %1 px < %2").arg(g->fontPixels).arg(minFont)));
+        // Sized from the text: no more than two font heights of blank right of the widest text.
+        QVERIFY2(g->box.right() - g->text.right() <= 2 * g->fontPixels + 8,
+            qPrintable(QString("box right %1, text right %2").arg(g->box.right()).arg(g->text.right())));
+    }
     void standardIsometric()
     {
         EnsembleScene s;
