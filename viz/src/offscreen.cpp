@@ -73,7 +73,7 @@ QImage OffscreenView::render(std::optional<ViewPreset> view)
         d->builtCamera = cam;
     }
     d->props.adjustToCamera(cam);
-    d->props.layoutLegend(d->renderer);
+    d->props.layoutToViewport(d->renderer);
     d->renderer->ResetCameraClippingRange();
     d->window->Render();
     auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();

@@ -986,6 +986,33 @@ void ViewProps::adjustToCamera(vtkCamera* cam) const
         p->SetVisibility(std::abs(d[2]) > limit);
 }
 
+void ViewProps::layoutToViewport(vtkRenderer* ren) const
+{
+    layoutAxes(ren);
+    layoutLegend(ren);
+}
+
+void ViewProps::layoutAxes(vtkRenderer* ren) const
+{
+    if (!axes)
+        return;
+    const int* vsize = ren->GetSize();
+    const double side = std::min(vsize[0], vsize[1]);
+    // Labels about 1/48 of the shorter side (10 px at 480, 16 px at 768 and
+    // above), titles 2 px larger; the offsets grow with the font so that a
+    // title clears labels of five characters ("-2000") and the labels clear
+    // the tick marks.
+    const int label = std::clamp(static_cast<int>(std::lround(side / 48.0)), 10, 16);
+    const int title = label + 2;
+    for (int i = 0; i < 3; ++i) {
+        axes->GetTitleTextProperty(i)->SetFontSize(title);
+        axes->GetLabelTextProperty(i)->SetFontSize(label);
+    }
+    axes->SetLabelOffset(1.4 * label);
+    axes->SetTitleOffset(3.0 * label);
+    static_cast<SceneCubeAxes*>(axes)->setTitleOffsets2D(-4.8 * label, -(3.2 * label + 0.6 * 5 * label));
+}
+
 void ViewProps::layoutLegend(vtkRenderer* ren) const
 {
     if (!legend || legend->GetNumberOfEntries() == 0)

@@ -34,9 +34,14 @@ struct ViewProps {
     /// bar when the ground is seen from less than 8 degrees above. Called
     /// by the views before every frame.
     void adjustToCamera(vtkCamera* cam) const;
+    /// Size the 2-D parts to the viewport's pixel size (layoutAxes and
+    /// layoutLegend). Called by the views before every frame.
+    void layoutToViewport(vtkRenderer* ren) const;
+    /// Axis label and title fonts and their offsets from the view's size.
+    void layoutAxes(vtkRenderer* ren) const;
     /// Size the legend to its entries and the viewport's pixel size (font
     /// about 1/40 of the shorter side, box fitted to the widest text, at
-    /// most a third of the view). Called by the views before every frame.
+    /// most a third of the view).
     void layoutLegend(vtkRenderer* ren) const;
     /// The legend's box and the union of its drawn entry texts, in viewport
     /// pixels (x0, y0, x1, y1; origin bottom left), and the drawn font size,

@@ -168,7 +168,7 @@ void ViewWidget::paintGL()
             d->builtRevision = s.revision;
         }
         d->props.adjustToCamera(s.camera);
-        d->props.layoutLegend(d->renderer);
+        d->props.layoutToViewport(d->renderer);
         d->renderer->ResetCameraClippingRange();
     }
     vtkOpenGLState* state = d->window->GetState();
