@@ -1,15 +1,15 @@
 // The command line on the designer's Project: 'run' flies what openInput
 // opens (an OpenRocket file's default case by the documented rule), the
 // project's ensemble runs and seed (--ensemble, --runs/--seed override),
-// reports the site's latitude/longitude, and its summary is the one
-// designer::runSummary builds for the desktop program, byte for byte.
+// reports the site's latitude/longitude. (That the desktop program's summary
+// equals the command line's is tested by running both programs:
+// tests/app/test_headless.cpp; comparing the CLI with the library function
+// it calls itself could not fail.)
 #include <QtTest>
 
 #include <fstream>
 
 #include "cli_runner.h"
-#include "designer/formats/open_input.h"
-#include "designer/results/run_summary.h"
 
 using clitest::cli;
 using clitest::readJson;
@@ -18,19 +18,6 @@ namespace {
 
 QString example(const char* name) { return QStringLiteral(ROCKETSIM_RESOURCES_DIR "/examples/") + name; }
 QString data(const char* rel) { return QStringLiteral(ROCKETSIM_TEST_DATA_DIR "/") + rel; }
-
-/// `text` without the lines of the machine-dependent keys.
-std::string stable(const std::string& text)
-{
-    std::string out;
-    std::istringstream in(text);
-    std::string line;
-    static const QRegularExpression volatileKey(QStringLiteral("^\\s*\"(threads|wall_s|runs_per_s)\"\\s*:"));
-    while (std::getline(in, line))
-        if (!volatileKey.match(QString::fromStdString(line)).hasMatch())
-            out += line + "\n";
-    return out;
-}
 
 double num(const simcore::Json& j, std::initializer_list<const char*> path)
 {
@@ -48,40 +35,6 @@ double num(const simcore::Json& j, std::initializer_list<const char*> path)
 class TestCliProject : public QObject {
     Q_OBJECT
 private slots:
-    void librarySummaryIsTheCommandLines_data()
-    {
-        QTest::addColumn<QString>("input");
-        QTest::addColumn<long>("runs");
-        for (long runs : {1L, 16L}) {
-            const QByteArray tag = runs == 1 ? "nominal" : "ensemble";
-            QTest::newRow("design " + tag) << example("example.rsim") << runs;
-            QTest::newRow("ork " + tag) << data("openrocket/Dual_parachute_deployment.ork") << runs;
-            QTest::newRow("crs " + tag) << data("crs/SimulationInput.xml") << runs;
-        }
-    }
-    void librarySummaryIsTheCommandLines()
-    {
-        QFETCH(QString, input);
-        QFETCH(long, runs);
-        QTemporaryDir dir;
-        const QString out = dir.filePath("summary.json");
-        const clitest::Run r =
-            cli({"run", input, "--runs", QString::number(runs), "--seed", "7", "--summary", out, "--quiet"});
-        QVERIFY2(r.code == 0, qPrintable(r.err));
-        const std::string fromCli = clitest::readAll(out);
-
-        designer::RunOptions o;
-        o.runs = runs;
-        o.seed = 7;
-        const std::string fromLib =
-            designer::summaryText(designer::runSummary(designer::openInput(input.toStdString()), o));
-        if (runs == 1)
-            QCOMPARE(fromLib, fromCli); // every byte
-        else
-            QCOMPARE(stable(fromLib), stable(fromCli)); // all but threads, wall_s, runs_per_s
-        QVERIFY(fromCli.find("\"nominal\"") != std::string::npos);
-    }
-
     void ensembleSettingsOfTheProject()
     {
         QTemporaryDir dir;
