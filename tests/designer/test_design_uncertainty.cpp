@@ -33,7 +33,7 @@ class TestDesignUncertainty : public QObject {
 private slots:
     void extensionInputsRoundTrip()
     {
-        Design d = loadDesign(example("example.rsim"));
+        Project d = loadProject(example("example.rsim"));
         d.hasUncertainty = true;
         d.uncertainty.inputs = {
             input("impulse", "motor.impulse", simcore::InputMode::Scale, simcore::Distribution::normal(1.0, 0.03)),
@@ -47,10 +47,10 @@ private slots:
                 "chute", "recovery.canopy_cd", simcore::InputMode::Scale, simcore::Distribution::logNormal(0.0, 0.08))};
         d.uncertainty.correlation.names = {"impulse", "burn"};
         d.uncertainty.correlation.matrix = Eigen::Matrix2d{{1.0, -0.35}, {-0.35, 1.0}};
-        const std::string text = designToXml(d);
+        const std::string text = projectToXml(d);
         QVERIFY(text.find("target=\"component:Fins.cant_deg\"") != std::string::npos);
-        const Design b = parseDesign(text, "mem.rsim");
-        QCOMPARE(designToXml(b), text); // byte for byte
+        const Project b = parseProject(text, "mem.rsim");
+        QCOMPARE(projectToXml(b), text); // byte for byte
         const simcore::UncertaintySpec& u = b.uncertainty;
         QCOMPARE(u.inputs.size(), std::size_t(5));
         QCOMPARE(u.inputs[3].name, std::string("cant"));
@@ -65,18 +65,18 @@ private slots:
 
     void badExtensionNamesLine()
     {
-        Design d = loadDesign(example("example.rsim"));
+        Project d = loadProject(example("example.rsim"));
         d.hasUncertainty = true;
         d.uncertainty.inputs = {
             input("x", "motor.impulse", simcore::InputMode::Scale, simcore::Distribution::normal(1.0, 0.03))};
-        std::string text = designToXml(d);
+        std::string text = projectToXml(d);
         const std::string good = "target=\"motor.impulse\"";
         const std::size_t at = text.find(good);
         QVERIFY(at != std::string::npos);
         text.replace(at, good.size(), "target=\"motor.sparkle\"");
         const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n')) + 1;
         try {
-            parseDesign(text, "bad.rsim");
+            parseProject(text, "bad.rsim");
             QFAIL("no error");
         } catch (const simcore::InputError& e) {
             QCOMPARE(e.file(), std::string("bad.rsim"));
@@ -89,8 +89,8 @@ private slots:
     {
         // "component:" inputs: the payload mass (a mass component's own
         // field, by name) and the body tube's length (by id 4).
-        const Design d = loadDesign(example("example.rsim"));
-        Design probe = d;
+        const Project d = loadProject(example("example.rsim"));
+        Project probe = d;
         double* payload = componentField(probe, "component:Payload and avionics.mass");
         QVERIFY(payload);
         QCOMPARE(*payload, 2.554);
@@ -110,7 +110,7 @@ private slots:
         QVERIFY(componentInputsProblem(d, u).empty());
         const auto build = componentCaseBuilder(d, u);
         QVERIFY(static_cast<bool>(build));
-        const simcore::SimulationCase nominal = d.simulationCase();
+        const simcore::SimulationCase nominal = d.flightCase();
         simcore::SampledInputs in;
         in.values = {0.5, 1.1};
         const simcore::SimulationCase rc = build(nominal, in);
