@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "designer/formats/open_input.h"
 #include "designer/formats/rasaero.h"
 #include "designer/physics/geometry.h"
 #include "designer/physics/mass.h"
@@ -100,7 +101,8 @@ private slots:
     void complexTwoStageFlies()
     {
         const ForeignImport imp = importRasAero(cdx("Complex.Two-Stage.CDX1"));
-        const simcore::FlightResult res = simcore::simulateFlight(foreignCase(imp, "Complex"));
+        const simcore::FlightResult res =
+            simcore::simulateFlight(openInput(cdx("Complex.Two-Stage.CDX1")).project.flightCase(-1, nullptr));
         const double ref = imp.simulations.front().maxAltitude;
         QVERIFY(std::abs(ref - 4351.988 * 0.3048) < 1e-6);
         QVERIFY2(std::abs(res.summary.apogee - ref) < 0.35 * ref, std::to_string(res.summary.apogee).c_str());

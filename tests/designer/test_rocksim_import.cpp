@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "designer/formats/open_input.h"
 #include "designer/formats/foreign_design.h"
 #include "designer/formats/rocksim_import.h"
 #include "designer/physics/geometry.h"
@@ -130,7 +131,8 @@ private slots:
         // It flies (RockSim: 134 m; ours about 77 m: our CP is 31 mm aft of
         // RockSim's, see docs/rocksim-rasaero.md).
         std::vector<std::string> w;
-        const simcore::FlightResult r = simcore::simulateFlight(foreignCase(imp, "TubeFins2.rkt", &w));
+        const simcore::FlightResult r =
+            simcore::simulateFlight(openInput(rkt("TubeFins2.rkt")).project.flightCase(-1, &w));
         QVERIFY2(r.summary.apogee > 30.0 && r.summary.apogee < 200.0, std::to_string(r.summary.apogee).c_str());
     }
 

@@ -16,6 +16,7 @@
 #include "designer/motors/motor.h"
 #include "designer/motors/motor_database.h"
 #include "designer/formats/zip_reader.h"
+#include "foreign_xml.h"
 
 namespace designer {
 
@@ -48,17 +49,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-std::string trim(const char* s)
-{
-    if (!s)
-        return {};
-    std::string t(s);
-    const auto b = t.find_first_not_of(" \t\r\n");
-    if (b == std::string::npos)
-        return {};
-    const auto e = t.find_last_not_of(" \t\r\n");
-    return t.substr(b, e - b + 1);
-}
+using foreign::trim; // the XML readers of the other programs' files share it
 
 /// Short decimal form for messages ("146.05", not "146.050000").
 std::string fmt(double v)

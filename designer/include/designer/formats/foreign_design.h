@@ -77,11 +77,4 @@ struct ForeignImport {
     std::vector<std::string> warnings;      ///< "<file>:<line>: <element>: <message>"
 };
 
-/// The flight problem of an import: its design (motors mounted) and launch
-/// site, flown with m dv/dt = F (the motors are measured static thrust
-/// curves). Warnings of building the vehicle are appended to `warnings`.
-/// Throws std::invalid_argument naming `name` for a design that cannot fly.
-simcore::SimulationCase foreignCase(
-    const ForeignImport& imp, const std::string& name, std::vector<std::string>* warnings = nullptr);
-
 } // namespace designer
