@@ -39,6 +39,21 @@ public:
         return mFile + ":" + std::to_string(e ? e->GetLineNum() : 0) + ": " + (e ? e->Name() : "");
     }
 
+    /// Parse `xml` into `doc` and return its root element, which must be
+    /// <rootTag>; otherwise throw naming the file and line ("not a
+    /// `what` document (expected <rootTag>)").
+    const XMLElement* root(
+        tinyxml2::XMLDocument& doc, const std::string& xml, const char* rootTag, const char* what) const
+    {
+        if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS)
+            throw ForeignFileError(
+                mFile, doc.ErrorLineNum(), "", std::string("malformed XML: ") + (doc.ErrorStr() ? doc.ErrorStr() : ""));
+        const XMLElement* r = doc.RootElement();
+        if (!r || std::string(r->Name()) != rootTag)
+            throw ForeignFileError(mFile, r ? r->GetLineNum() : 1, r ? r->Name() : "",
+                std::string("not a ") + what + " document (expected <" + rootTag + ">)");
+        return r;
+    }
     static const XMLElement* child(const XMLElement* e, const char* tag) { return e->FirstChildElement(tag); }
     static std::string text(const XMLElement* e, const char* tag)
     {

@@ -216,13 +216,7 @@ void RaImporter::applySimulation(const ForeignSimulation& sim)
 ForeignImport RaImporter::run(const std::string& xml)
 {
     tinyxml2::XMLDocument doc;
-    if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS)
-        throw ForeignFileError(
-            mX.file(), doc.ErrorLineNum(), "", std::string("malformed XML: ") + (doc.ErrorStr() ? doc.ErrorStr() : ""));
-    const XMLElement* root = doc.RootElement();
-    if (!root || name(root) != "RASAeroDocument")
-        throw ForeignFileError(mX.file(), root ? root->GetLineNum() : 1, root ? root->Name() : "",
-            "not a RASAero II document (expected <RASAeroDocument>)");
+    const XMLElement* root = mX.root(doc, xml, "RASAeroDocument", "RASAero II");
     mOut.format = "RASAero II";
     mOut.fileVersion = XmlReader::text(root, "FileVersion");
     const XMLElement* design = XmlReader::child(root, "RocketDesign");

@@ -720,13 +720,7 @@ void RkImporter::mountMotors(const ForeignSimulation& sim)
 ForeignImport RkImporter::run(const std::string& xml)
 {
     tinyxml2::XMLDocument doc;
-    if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS)
-        throw ForeignFileError(
-            mX.file(), doc.ErrorLineNum(), "", std::string("malformed XML: ") + (doc.ErrorStr() ? doc.ErrorStr() : ""));
-    const XMLElement* root = doc.RootElement();
-    if (!root || name(root) != "RockSimDocument")
-        throw ForeignFileError(mX.file(), root ? root->GetLineNum() : 1, root ? root->Name() : "",
-            "not a RockSim document (expected <RockSimDocument>)");
+    const XMLElement* root = mX.root(doc, xml, "RockSimDocument", "RockSim");
     mOut.format = "RockSim";
     mOut.fileVersion = XmlReader::text(root, "FileVersion");
     const XMLElement* info = XmlReader::child(root, "DesignInformation");
