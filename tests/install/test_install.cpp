@@ -124,14 +124,15 @@ private slots:
 
     void desktopFilesValidate()
     {
-        // The freedesktop tools, where installed (Debian: appstream,
-        // desktop-file-utils, shared-mime-info; scripts/package.sh installs them).
+        // The freedesktop tools (Debian: appstream, desktop-file-utils,
+        // shared-mime-info), which scripts/setup.sh installs: a missing one
+        // is a broken set-up, not a reason to skip.
         const QString appstream = QStandardPaths::findExecutable("appstreamcli");
         const QString desktop = QStandardPaths::findExecutable("desktop-file-validate");
         const QString mime = QStandardPaths::findExecutable("update-mime-database");
-        if (appstream.isEmpty() && desktop.isEmpty() && mime.isEmpty())
-            QSKIP("no appstreamcli, desktop-file-validate or update-mime-database");
-        if (!appstream.isEmpty()) {
+        QVERIFY2(!appstream.isEmpty() && !desktop.isEmpty() && !mime.isEmpty(),
+            "appstreamcli, desktop-file-validate and update-mime-database are needed (scripts/setup.sh)");
+        { // the metainfo
             const QString meta =
                 QDir(mPrefix + "/share/metainfo").entryInfoList({"*.metainfo.xml"}).value(0).filePath();
             const Run r = run(appstream, {"validate", "--no-net", meta}, mElsewhere);
@@ -140,13 +141,13 @@ private slots:
             QVERIFY(f.open(QIODevice::ReadOnly));
             QVERIFY(f.readAll().contains("<release version=\"" ROCKETSIM_PROJECT_VERSION "\""));
         }
-        if (!desktop.isEmpty()) {
+        { // the desktop entry
             const QString entry =
                 QDir(mPrefix + "/share/applications").entryInfoList({"*.desktop"}).value(0).filePath();
             const Run r = run(desktop, {entry}, mElsewhere);
             QVERIFY2(r.exitCode == 0 && r.out.trimmed().isEmpty(), (r.out + r.err).constData());
         }
-        if (!mime.isEmpty()) {
+        { // the MIME package
             // Compile the installed package into a scratch database: each
             // type with its pattern in the generated glob list.
             const QString db = mRoot.filePath("mime");
